@@ -1,0 +1,96 @@
+#include "app/cli/cli_args.h"
+
+#include "core/common/error.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace sinergia::cli {
+
+CliArgs::CliArgs(const std::vector<std::string>& args, const Spec& spec)
+{
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        if (arg.rfind("--", 0) != 0 || arg == "--") {
+            m_positionals.push_back(arg);
+            continue;
+        }
+        std::string name = arg.substr(2);
+        std::optional<std::string> inlineValue;
+        if (auto eq = name.find('='); eq != std::string::npos) {
+            inlineValue = name.substr(eq + 1);
+            name = name.substr(0, eq);
+        }
+        if (spec.flags.count(name)) {
+            if (inlineValue) throw InputError("", 0, "--" + name, "takes no value");
+            m_flags.insert(name);
+        } else if (spec.options.count(name) || spec.repeatable.count(name)) {
+            std::string value;
+            if (inlineValue) value = *inlineValue;
+            else if (i + 1 < args.size()) value = args[++i];
+            else throw InputError("", 0, "--" + name, "needs a value");
+            auto& values = m_options[name];
+            if (!values.empty() && !spec.repeatable.count(name))
+                throw InputError("", 0, "--" + name, "given twice");
+            values.push_back(value);
+        } else {
+            throw InputError("", 0, "--" + name, "unknown option; usage: " + spec.usage);
+        }
+    }
+    const int n = static_cast<int>(m_positionals.size());
+    if (n < spec.minPositionals || n > spec.maxPositionals)
+        throw InputError("", 0, "", "wrong number of arguments; usage: " + spec.usage);
+}
+
+std::optional<std::string> CliArgs::option(const std::string& name) const
+{
+    auto it = m_options.find(name);
+    if (it == m_options.end()) return std::nullopt;
+    return it->second.front();
+}
+
+std::string CliArgs::required(const std::string& name) const
+{
+    auto value = option(name);
+    if (!value) throw InputError("", 0, "--" + name, "is required");
+    return *value;
+}
+
+std::vector<std::string> CliArgs::all(const std::string& name) const
+{
+    auto it = m_options.find(name);
+    return it == m_options.end() ? std::vector<std::string>{} : it->second;
+}
+
+double CliArgs::number(const std::string& name, double fallback, double minimum, double maximum) const
+{
+    auto text = option(name);
+    if (!text) return fallback;
+    char* end = nullptr;
+    errno = 0;
+    const double value = std::strtod(text->c_str(), &end);
+    if (text->empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+        throw InputError("", 0, "--" + name, "expected a number, got '" + *text + "'");
+    if (value < minimum || value > maximum)
+        throw InputError("", 0, "--" + name, *text + " is outside [" + std::to_string(minimum) + ", " +
+                                                 std::to_string(maximum) + "]");
+    return value;
+}
+
+long long CliArgs::integer(const std::string& name, long long fallback, long long minimum, long long maximum) const
+{
+    auto text = option(name);
+    if (!text) return fallback;
+    char* end = nullptr;
+    errno = 0;
+    const long long value = std::strtoll(text->c_str(), &end, 10);
+    if (text->empty() || *end != '\0' || errno == ERANGE)
+        throw InputError("", 0, "--" + name, "expected an integer, got '" + *text + "'");
+    if (value < minimum || value > maximum)
+        throw InputError("", 0, "--" + name, *text + " is outside [" + std::to_string(minimum) + ", " +
+                                                 std::to_string(maximum) + "]");
+    return value;
+}
+
+}  // namespace sinergia::cli

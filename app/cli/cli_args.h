@@ -1,0 +1,44 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace sinergia::cli {
+
+/// Command-line arguments of one subcommand: positionals, `--name value` options (some
+/// repeatable) and `--flag`s. Anything not declared is an error naming it.
+class CliArgs {
+public:
+    struct Spec {
+        std::set<std::string> options;     ///< take one value
+        std::set<std::string> repeatable;  ///< take one value, may repeat
+        std::set<std::string> flags;       ///< take none
+        int minPositionals = 0;
+        int maxPositionals = 0;
+        std::string usage;
+    };
+
+    /// @throws InputError for an unknown option, a missing value or a wrong count of positionals.
+    CliArgs(const std::vector<std::string>& args, const Spec& spec);
+
+    const std::vector<std::string>& positionals() const { return m_positionals; }
+    bool flag(const std::string& name) const { return m_flags.count(name) > 0; }
+    std::optional<std::string> option(const std::string& name) const;
+    /// The option's value; throws InputError naming it when absent.
+    std::string required(const std::string& name) const;
+    std::vector<std::string> all(const std::string& name) const;
+
+    /// Numbers with range checks; throw InputError naming the option.
+    double number(const std::string& name, double fallback, double minimum, double maximum) const;
+    long long integer(const std::string& name, long long fallback, long long minimum, long long maximum) const;
+
+private:
+    std::vector<std::string> m_positionals;
+    std::map<std::string, std::vector<std::string>> m_options;
+    std::set<std::string> m_flags;
+};
+
+}  // namespace sinergia::cli

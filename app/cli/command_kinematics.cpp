@@ -1,0 +1,134 @@
+#include "app/cli/cli_args.h"
+#include "app/cli/cli_output.h"
+#include "app/cli/commands.h"
+#include "core/collision/collision_context.h"
+#include "core/common/error.h"
+#include "core/geometry/pose.h"
+#include "core/model/dls_ik.h"
+#include "core/model/kinematics.h"
+#include "core/model/ur5_ik.h"
+#include "core/scene/scene_loader.h"
+
+#include <sstream>
+
+namespace sinergia::cli {
+namespace {
+
+struct LinkRef {
+    int robot = -1;
+    int link = -1;
+};
+
+LinkRef findLink(const scene::Scene& scene, const std::string& qualified)
+{
+    const auto slash = qualified.find('/');
+    if (slash == std::string::npos) throw InputError("", 0, "--link", "expected ROBOT/LINK, got '" + qualified + "'");
+    LinkRef ref;
+    ref.robot = scene.robotIndex(qualified.substr(0, slash));
+    if (ref.robot < 0) throw InputError("", 0, "--link", "no robot '" + qualified.substr(0, slash) + "'");
+    ref.link = scene.robots()[ref.robot].model->linkIndex(qualified.substr(slash + 1));
+    if (ref.link < 0) throw InputError("", 0, "--link", "robot has no link '" + qualified.substr(slash + 1) + "'");
+    return ref;
+}
+
+nlohmann::json poseJson(const Eigen::Isometry3d& pose)
+{
+    Eigen::Quaterniond q(pose.linear());
+    if (q.w() < 0) q.coeffs() *= -1.0;
+    return {{"position", toJson(pose.translation())},
+            {"quaternion", {q.w(), q.x(), q.y(), q.z()}},
+            {"rpy", toJson(geometry::rpyFromRotation(pose.linear()))}};
+}
+
+Eigen::VectorXd referenceConfiguration(const scene::Scene& scene, const CliArgs& cli)
+{
+    if (auto text = cli.option("config")) return scene.parseConfiguration(*text, "--config");
+    if (!scene.namedConfigurations().empty()) return scene.namedConfigurations().front().second;
+    return (scene.lowerLimits() + scene.upperLimits()) / 2.0;
+}
+
+Eigen::Isometry3d parsePose(const std::string& text)
+{
+    std::vector<double> v;
+    std::stringstream stream(text);
+    std::string item;
+    while (std::getline(stream, item, ',')) {
+        try {
+            size_t used = 0;
+            v.push_back(std::stod(item, &used));
+            if (used != item.size()) throw std::invalid_argument(item);
+        } catch (const std::exception&) {
+            throw InputError("", 0, "--pose", "'" + item + "' is not a number");
+        }
+    }
+    if (v.size() != 7) throw InputError("", 0, "--pose", "expected x,y,z,qw,qx,qy,qz (7 numbers)");
+    Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
+    if (std::abs(q.norm() - 1.0) > 1e-3) throw InputError("", 0, "--pose", "the quaternion is not unit");
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+    pose.linear() = q.normalized().toRotationMatrix();
+    return pose;
+}
+
+}  // namespace
+
+int runFk(const std::vector<std::string>& args, const Services&)
+{
+    CliArgs cli(args, {{"config", "link"}, {}, {}, 1, 1, "sinergia-cli fk SCENE --config NAME|q --link ROBOT/LINK"});
+    auto scene = scene::loadScene(cli.positionals()[0]);
+    const Eigen::VectorXd q = scene->parseConfiguration(cli.required("config"), "--config");
+    const LinkRef ref = findLink(*scene, cli.required("link"));
+    const auto& robot = scene->robots()[ref.robot];
+    const Eigen::VectorXd robotQ = q.segment(robot.dofOffset, robot.model->dofCount());
+    printJson({{"link", cli.required("link")}, {"pose", poseJson(model::linkPose(*robot.model, robot.base, robotQ, ref.link))}});
+    return kExitSuccess;
+}
+
+int runIk(const std::vector<std::string>& args, const Services&)
+{
+    CliArgs cli(args, {{"config", "link", "pose"}, {}, {}, 1, 1,
+                       "sinergia-cli ik SCENE --link ROBOT/LINK --pose x,y,z,qw,qx,qy,qz [--config NAME|q]"});
+    auto scene = scene::loadScene(cli.positionals()[0]);
+    const LinkRef ref = findLink(*scene, cli.required("link"));
+    const Eigen::Isometry3d target = parsePose(cli.required("pose"));
+    const Eigen::VectorXd reference = referenceConfiguration(*scene, cli);
+    const auto& robot = scene->robots()[ref.robot];
+    const auto& model = *robot.model;
+
+    // candidate robot configurations: all UR5 analytic solutions, or one DLS solution
+    std::vector<Eigen::VectorXd> candidates;
+    std::string method;
+    const Eigen::VectorXd robotRef = reference.segment(robot.dofOffset, model.dofCount());
+    try {
+        model::Ur5Arm arm(model, model.links()[0].name, model.links()[ref.link].name);
+        method = "ur5-analytic";
+        model::Ur5Joints armRef;
+        for (int i = 0; i < 6; ++i) armRef[i] = robotRef[arm.dofIndices()[i]];
+        for (const auto& s : arm.solve(robot.base.inverse() * target, armRef)) {
+            Eigen::VectorXd q = robotRef;
+            for (int i = 0; i < 6; ++i) q[arm.dofIndices()[i]] = s[i];
+            candidates.push_back(q);
+        }
+    } catch (const InputError&) {
+        method = "damped-least-squares";
+        model::DlsIkResult dls = model::solveDlsIk(model, robot.base, ref.link, target, robotRef);
+        if (dls.converged) candidates.push_back(dls.q);
+    }
+
+    collision::CollisionWorld world(scene);
+    collision::CollisionContext context(world);
+    nlohmann::json solutions = nlohmann::json::array();
+    for (const auto& robotQ : candidates) {
+        Eigen::VectorXd q = reference;
+        q.segment(robot.dofOffset, model.dofCount()) = robotQ;
+        const collision::CollisionReport report = context.check(q);
+        nlohmann::json pairs = nlohmann::json::array();
+        for (const auto& [a, b] : report.pairs) pairs.push_back({a, b});
+        solutions.push_back({{"robot_joints", toJson(robotQ)}, {"config", toJson(q)},
+                             {"collision_free", !report.inCollision}, {"collisions", pairs}});
+    }
+    printJson({{"link", cli.required("link")}, {"method", method}, {"solutions", solutions}});
+    return candidates.empty() ? kExitFailed : kExitSuccess;
+}
+
+}  // namespace sinergia::cli

@@ -1,0 +1,36 @@
+#include "app/cli/cli_args.h"
+#include "app/cli/cli_output.h"
+#include "app/cli/commands.h"
+#include "core/collision/collision_world.h"
+#include "core/planning/path_io.h"
+#include "core/planning/path_validator.h"
+#include "core/scene/scene_loader.h"
+
+namespace sinergia::cli {
+
+int runValidate(const std::vector<std::string>& args, const Services&)
+{
+    CliArgs cli(args, {{"resolution"}, {}, {}, 2, 2, "sinergia-cli validate SCENE path.json [--resolution RAD]"});
+    auto scene = scene::loadScene(cli.positionals()[0]);
+    const planning::PathFile file = planning::readPathJson(cli.positionals()[1]);
+    const double resolution = cli.number("resolution", scene->motionResolution(), 1e-6, 10.0);
+    collision::CollisionWorld world(scene);
+    const planning::PathValidation validation = planning::validatePath(world, file.path, resolution);
+
+    nlohmann::json json;
+    json["valid"] = validation.valid;
+    json["checked_states"] = validation.checkedStates;
+    json["waypoints"] = file.path.waypoints.size();
+    json["resolution"] = resolution;
+    if (validation.valid) {
+        json["first_invalid_segment"] = nullptr;
+    } else {
+        json["first_invalid_segment"] = {{"index", validation.firstInvalidSegment},
+                                         {"fraction", validation.firstInvalidFraction},
+                                         {"reason", validation.reason}};
+    }
+    printJson(json);
+    return validation.valid ? kExitSuccess : kExitFailed;
+}
+
+}  // namespace sinergia::cli

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sinergia::planning {
+class PlannerRegistry;
+}
+
+namespace sinergia::cli {
+
+/// Services built once in main() and handed to the commands.
+struct Services {
+    const planning::PlannerRegistry& planners;
+};
+
+/// Each returns the process exit code; InputError escapes to main(), which reports it.
+int runInfo(const std::vector<std::string>& args, const Services& services);
+int runCheck(const std::vector<std::string>& args, const Services& services);
+int runPlan(const std::vector<std::string>& args, const Services& services);
+int runValidate(const std::vector<std::string>& args, const Services& services);
+int runExport(const std::vector<std::string>& args, const Services& services);
+int runPlanners(const std::vector<std::string>& args, const Services& services);
+int runFk(const std::vector<std::string>& args, const Services& services);
+int runIk(const std::vector<std::string>& args, const Services& services);
+
+}  // namespace sinergia::cli

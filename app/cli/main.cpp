@@ -1,0 +1,75 @@
+// sinergia-cli: every step of the workbench, headless.
+
+#include "app/cli/cli_output.h"
+#include "app/cli/commands.h"
+#include "core/common/error.h"
+#include "core/common/version.h"
+#include "core/planning/planner_registry.h"
+
+#include <functional>
+#include <iostream>
+#include <map>
+
+namespace {
+
+const char* kUsage = R"(usage: sinergia-cli COMMAND [ARGS]
+
+Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
+
+  info SCENE [--json]                       robots, joints, obstacles, named configurations
+  check SCENE --config NAME|q1,...          limits and collisions of one configuration
+        [--distance]
+  plan SCENE --start NAME|q --goal NAME|q   plan a path (prints metrics as JSON)
+        [--planner RRTConnect] [--param key=value]... [--seed N]
+        [--time-limit S] [--simplify] [--out path.json]
+  validate SCENE path.json                  re-check a path at the scene's resolution
+        [--resolution RAD]
+  export path.json --format csv|json --out FILE [--allow-approximate]
+  planners [--json]                         the planners and their parameters
+  fk SCENE --config NAME|q --link ROBOT/LINK   pose of a link
+  ik SCENE --link ROBOT/LINK --pose x,y,z,qw,qx,qy,qz [--config NAME|q]
+                                            every IK solution for a link pose
+  version
+
+Exit codes: 0 success, 1 the operation ran but failed (no path, invalid), 2 bad input.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    using namespace sinergia;
+    if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
+        std::string(argv[1]) == "help") {
+        std::cout << kUsage;
+        return argc < 2 ? cli::kExitBadInput : cli::kExitSuccess;
+    }
+    const std::string command = argv[1];
+    const std::vector<std::string> args(argv + 2, argv + argc);
+    if (command == "version" || command == "--version") {
+        std::cout << "sinergia-cli " << kVersion << "\n";
+        return cli::kExitSuccess;
+    }
+
+    const planning::PlannerRegistry planners = planning::PlannerRegistry::withOmplPlanners();
+    const cli::Services services{planners};
+    const std::map<std::string, std::function<int(const std::vector<std::string>&, const cli::Services&)>> commands = {
+        {"info", cli::runInfo},         {"check", cli::runCheck},   {"plan", cli::runPlan},
+        {"validate", cli::runValidate}, {"export", cli::runExport}, {"planners", cli::runPlanners},
+        {"fk", cli::runFk},             {"ik", cli::runIk},
+    };
+    auto found = commands.find(command);
+    if (found == commands.end()) {
+        std::cerr << "sinergia-cli: unknown command '" << command << "'\n\n" << kUsage;
+        return cli::kExitBadInput;
+    }
+    try {
+        return found->second(args, services);
+    } catch (const InputError& e) {
+        std::cerr << "sinergia-cli " << command << ": " << e.what() << "\n";
+        return cli::kExitBadInput;
+    } catch (const std::exception& e) {
+        std::cerr << "sinergia-cli " << command << ": internal error: " << e.what() << "\n";
+        return cli::kExitFailed;
+    }
+}

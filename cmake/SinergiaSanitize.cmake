@@ -1,0 +1,10 @@
+# SINERGIA_SANITIZE=address|thread instruments every target of the build.
+if(SINERGIA_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(SINERGIA_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT SINERGIA_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "SINERGIA_SANITIZE must be empty, 'address' or 'thread', not '${SINERGIA_SANITIZE}'")
+endif()

@@ -1,0 +1,46 @@
+# The headless library: one target per heavy dependency, none links Qt.
+function(sinergia_core_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(sinergia_${name} STATIC ${M_SOURCES})
+  add_library(sinergia::${name} ALIAS sinergia_${name})
+  target_include_directories(sinergia_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(sinergia_${name} PUBLIC ${M_DEPS} PRIVATE sinergia::warnings)
+  set_target_properties(sinergia_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/common/version.h @ONLY)
+
+sinergia_core_module(common
+  SOURCES common/error.cpp common/stop_token.cpp common/memory.cpp common/atomic_file.cpp
+  DEPS Eigen3::Eigen)
+target_include_directories(sinergia_common PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+sinergia_core_module(geometry
+  SOURCES geometry/mesh_loader.cpp geometry/pose.cpp
+  DEPS sinergia::common)
+target_link_libraries(sinergia_geometry PRIVATE assimp::assimp)
+
+sinergia_core_module(model
+  SOURCES model/robot_model.cpp model/urdf_loader.cpp model/kinematics.cpp
+          model/ur5_ik.cpp model/dls_ik.cpp
+  DEPS sinergia::geometry)
+target_link_libraries(sinergia_model PRIVATE ${urdfdom_LIBRARIES})
+target_include_directories(sinergia_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+
+sinergia_core_module(scene
+  SOURCES scene/scene.cpp scene/scene_loader.cpp scene/yaml_reader.cpp
+  DEPS sinergia::model)
+target_link_libraries(sinergia_scene PRIVATE yaml-cpp)
+
+sinergia_core_module(collision
+  SOURCES collision/collision_world.cpp collision/collision_context.cpp
+          collision/allowed_pairs.cpp
+  DEPS sinergia::scene)
+target_link_libraries(sinergia_collision PRIVATE fcl)
+
+sinergia_core_module(planning
+  SOURCES planning/planner_registry.cpp planning/joint_path.cpp planning/path_io.cpp
+          planning/motion_planner.cpp planning/ompl_setup.cpp planning/path_validator.cpp
+  DEPS sinergia::collision nlohmann_json::nlohmann_json)
+target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})

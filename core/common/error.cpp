@@ -1,0 +1,30 @@
+#include "core/common/error.h"
+
+namespace sinergia {
+namespace {
+
+std::string formatLocation(const std::string& file, int line, const std::string& field,
+                           const std::string& message)
+{
+    std::string text;
+    if (!file.empty()) {
+        text += file;
+        if (line > 0) text += ":" + std::to_string(line);
+        text += ": ";
+    }
+    if (!field.empty()) text += "'" + field + "': ";
+    return text + message;
+}
+
+}  // namespace
+
+InputError::InputError(std::string file, int line, std::string field, const std::string& message)
+    : std::runtime_error(formatLocation(file, line, field, message)),
+      m_file(std::move(file)),
+      m_line(line),
+      m_field(std::move(field)),
+      m_message(message)
+{
+}
+
+}  // namespace sinergia

@@ -1,0 +1,79 @@
+#pragma once
+
+#include "core/common/stop_token.h"
+#include "core/planning/joint_path.h"
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+
+namespace sinergia::collision {
+class CollisionWorld;
+}
+
+namespace sinergia::planning {
+
+class PlannerRegistry;
+class PlanningSpace;
+
+/// How a planning run ended. Expected outcomes are statuses, never exceptions.
+enum class PlanStatus { Exact, Approximate, Timeout, Cancelled, InvalidStart, InvalidGoal };
+/// "exact", "approximate", "timeout", "cancelled", "invalid_start", "invalid_goal".
+const char* planStatusName(PlanStatus status);
+
+struct PlanRequest {
+    std::string planner = "RRTConnect";
+    std::map<std::string, std::string> params;  ///< as given by the user, checked by the registry
+    std::uint32_t seed = 1;                     ///< same seed, same path (single thread)
+    double timeLimit = 10.0;                    ///< [s] of planning (simplification not included)
+    bool simplify = false;                      ///< shortcut the path after planning
+    double simplifyTimeLimit = 1.0;             ///< [s]
+};
+
+/// Metrics of one run, as the seeds define them.
+struct PlanMetrics {
+    double timeSeconds = 0.0;        ///< planning wall time
+    std::uint64_t iterations = 0;    ///< random samples the planner drew
+    std::uint64_t treeNodes = 0;     ///< vertices of the planner's trees or roadmap
+    std::uint64_t collisionChecks = 0;  ///< configurations checked (planning only)
+    std::uint64_t motionChecks = 0;  ///< segments (tree extensions) checked
+    double validSegments = 0.0;      ///< [%] of checked segments that were collision-free
+    double lengthRad = 0.0;          ///< sum of absolute joint displacements along the path
+    double peakMemoryMb = 0.0;       ///< peak resident memory of the process during the run
+    double simplifySeconds = 0.0;    ///< path simplification wall time (not in timeSeconds)
+    std::uint64_t simplifyChecks = 0;  ///< configurations checked while simplifying
+    double lengthBeforeSimplifyRad = 0.0;
+};
+
+/// Live figures of a run, reported from the planning thread about every 100 ms.
+struct PlanProgress {
+    double elapsedSeconds = 0.0;
+    std::uint64_t iterations = 0;
+    std::uint64_t collisionChecks = 0;
+};
+using PlanProgressCallback = std::function<void(const PlanProgress&)>;
+
+struct PlanResult {
+    PlanStatus status = PlanStatus::Timeout;
+    std::string message;                     ///< why, for invalid start/goal
+    PlanMetrics metrics;
+    JointPath path;                          ///< empty unless exact or approximate
+    std::map<std::string, std::string> usedParams;  ///< the planner's parameters as it ran
+    double motionResolution = 0.0;           ///< [rad] used for motion checks
+
+    bool solved() const { return status == PlanStatus::Exact; }
+};
+
+/// Plans from `start` to `goal` (coordinates of `space`) with a registry planner.
+/// Validity is joint limits plus collisions; motions are checked every
+/// `world.scene().motionResolution()` of the largest joint change.
+/// Thread-safe: each call uses its own collision contexts.
+/// @throws InputError for an unknown planner or bad parameter (bad input, not an outcome).
+PlanResult planMotion(const collision::CollisionWorld& world, const PlanningSpace& space,
+                      const PlannerRegistry& registry, const Eigen::VectorXd& start,
+                      const Eigen::VectorXd& goal, const PlanRequest& request,
+                      const StopToken& stop = {}, const PlanProgressCallback& progress = {});
+
+}  // namespace sinergia::planning

@@ -1,0 +1,213 @@
+#include "core/planning/ompl_setup.h"
+
+#include "core/planning/ompl_log.h"
+#include "core/scene/scene.h"
+
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+namespace sinergia::planning {
+namespace {
+
+class OmplOutput : public ompl::msg::OutputHandler {
+public:
+    void log(const std::string& text, ompl::msg::LogLevel level, const char*, int) override
+    {
+        if (text.find("Random number generation already started") != std::string::npos) return;
+        LogLevel ours = level == ompl::msg::LOG_ERROR ? LogLevel::Error
+                        : level == ompl::msg::LOG_WARN ? LogLevel::Warning
+                        : level == ompl::msg::LOG_INFO ? LogLevel::Info
+                                                       : LogLevel::Debug;
+        if (ours < m_minimum) return;
+        std::lock_guard<std::mutex> lock(m_mutex);
+        if (m_sink) m_sink(ours, text);
+        else std::cerr << "ompl: " << text << "\n";
+    }
+    void set(std::function<void(LogLevel, const std::string&)> sink, LogLevel minimum)
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_sink = std::move(sink);
+        m_minimum = minimum;
+    }
+
+private:
+    std::mutex m_mutex;
+    std::function<void(LogLevel, const std::string&)> m_sink;
+    LogLevel m_minimum = LogLevel::Warning;
+};
+
+OmplOutput& omplOutput()
+{
+    static OmplOutput* output = [] {
+        auto* handler = new OmplOutput;  // lives as long as OMPL may log: the whole process
+        ompl::msg::useOutputHandler(handler);
+        ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG);
+        return handler;
+    }();
+    return *output;
+}
+
+std::uint64_t nextCheckerId()
+{
+    static std::atomic<std::uint64_t> id{1};
+    return id.fetch_add(1);
+}
+
+}  // namespace
+
+void setOmplLogSink(std::function<void(LogLevel, const std::string&)> sink, LogLevel minimum)
+{
+    omplOutput().set(std::move(sink), minimum);
+}
+
+namespace detail {
+
+std::mutex& omplSeedMutex()
+{
+    static std::mutex mutex;
+    return mutex;
+}
+
+void seedOmpl(std::uint32_t seed)
+{
+    omplOutput();  // route OMPL's messages before it speaks
+    ompl::RNG::setSeed(seed == 0 ? 1 : seed);
+}
+
+void toState(const Eigen::VectorXd& z, ob::State* state)
+{
+    auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    for (Eigen::Index i = 0; i < z.size(); ++i) values[i] = z[i];
+}
+
+Eigen::VectorXd fromState(const ob::State* state, int dimension)
+{
+    const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    return Eigen::Map<const Eigen::VectorXd>(values, dimension);
+}
+
+SceneValidityChecker::SceneValidityChecker(const ob::SpaceInformationPtr& si, const collision::CollisionWorld& world,
+                                           const PlanningSpace& space, RunCounters& counters)
+    : ob::StateValidityChecker(si), m_world(world), m_space(space), m_counters(counters), m_id(nextCheckerId()),
+      m_start(std::chrono::steady_clock::now()), m_lastReport(m_start)
+{
+}
+
+SceneValidityChecker::~SceneValidityChecker() = default;
+
+void SceneValidityChecker::setProgress(PlanProgressCallback callback)
+{
+    m_progress = std::move(callback);
+    m_start = m_lastReport = std::chrono::steady_clock::now();
+}
+
+collision::CollisionContext& SceneValidityChecker::context() const
+{
+    // one context per thread and checker; a new checker id replaces a stale one
+    thread_local std::uint64_t owner = 0;
+    thread_local std::unique_ptr<collision::CollisionContext> context;
+    if (owner != m_id) {
+        context = std::make_unique<collision::CollisionContext>(m_world);
+        owner = m_id;
+    }
+    return *context;
+}
+
+void SceneValidityChecker::lift(const ob::State* state, Eigen::VectorXd& q) const
+{
+    m_space.lift(fromState(state, m_space.dimension()), q);
+}
+
+bool SceneValidityChecker::isValidConfiguration(const Eigen::VectorXd& q) const
+{
+    const std::uint64_t count = m_counters.states.fetch_add(1, std::memory_order_relaxed) + 1;
+    if (m_progress && (count & 127) == 0) {
+        auto now = std::chrono::steady_clock::now();
+        if (now - m_lastReport >= std::chrono::milliseconds(100)) {
+            m_lastReport = now;
+            m_progress({std::chrono::duration<double>(now - m_start).count(),
+                        m_counters.samples.load(std::memory_order_relaxed), count});
+        }
+    }
+    if (!m_world.scene().withinLimits(q)) return false;
+    return !context().inCollision(q);
+}
+
+bool SceneValidityChecker::isValid(const ob::State* state) const
+{
+    thread_local Eigen::VectorXd q;
+    lift(state, q);
+    return isValidConfiguration(q);
+}
+
+JointMotionValidator::JointMotionValidator(const ob::SpaceInformationPtr& si, const SceneValidityChecker& checker,
+                                           double resolution, RunCounters& counters)
+    : ob::MotionValidator(si), m_checker(checker), m_resolution(resolution), m_counters(counters)
+{
+}
+
+int JointMotionValidator::stepsBetween(const Eigen::VectorXd& q1, const Eigen::VectorXd& q2) const
+{
+    return std::max(1, static_cast<int>(std::ceil((q2 - q1).cwiseAbs().maxCoeff() / m_resolution - 1e-9)));
+}
+
+bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const
+{
+    std::pair<ob::State*, double> unused{nullptr, 0.0};
+    return checkMotion(s1, s2, unused);
+}
+
+bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
+                                       std::pair<ob::State*, double>& lastValid) const
+{
+    m_counters.motions.fetch_add(1, std::memory_order_relaxed);
+    Eigen::VectorXd q1, q2;
+    m_checker.lift(s1, q1);
+    m_checker.lift(s2, q2);
+    const int steps = stepsBetween(q1, q2);
+    // s1 is valid (it is in the tree); check the states after it in order
+    for (int i = 1; i <= steps; ++i) {
+        const double t = static_cast<double>(i) / steps;
+        const Eigen::VectorXd q = q1 + t * (q2 - q1);
+        if (!m_checker.isValidConfiguration(q)) {
+            if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, (i - 1.0) / steps, lastValid.first);
+            lastValid.second = (i - 1.0) / steps;
+            ++invalid_;
+            return false;
+        }
+    }
+    ++valid_;
+    m_counters.validMotions.fetch_add(1, std::memory_order_relaxed);
+    return true;
+}
+
+CountingSampler::CountingSampler(const ob::StateSpace* space, std::uint32_t seed, RunCounters& counters)
+    : ob::RealVectorStateSampler(space), m_counters(counters)
+{
+    rng_.setLocalSeed(seed == 0 ? 1 : seed);
+}
+
+void CountingSampler::sampleUniform(ob::State* state)
+{
+    m_counters.samples.fetch_add(1, std::memory_order_relaxed);
+    ob::RealVectorStateSampler::sampleUniform(state);
+}
+
+void CountingSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance)
+{
+    m_counters.samples.fetch_add(1, std::memory_order_relaxed);
+    ob::RealVectorStateSampler::sampleUniformNear(state, near, distance);
+}
+
+void CountingSampler::sampleGaussian(ob::State* state, const ob::State* mean, double stdDev)
+{
+    m_counters.samples.fetch_add(1, std::memory_order_relaxed);
+    ob::RealVectorStateSampler::sampleGaussian(state, mean, stdDev);
+}
+
+}  // namespace detail
+}  // namespace sinergia::planning

@@ -1,0 +1,101 @@
+#pragma once
+
+// Internal to core/planning: OMPL glue shared by the planners of this module.
+
+#include "core/collision/collision_context.h"
+#include "core/planning/motion_planner.h"
+#include "core/planning/planning_space.h"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+
+namespace sinergia::planning::detail {
+
+namespace ob = ompl::base;
+
+/// Counters of one planning run, shared by its checker, validator and samplers.
+struct RunCounters {
+    std::atomic<std::uint64_t> states{0};
+    std::atomic<std::uint64_t> motions{0};
+    std::atomic<std::uint64_t> validMotions{0};
+    std::atomic<std::uint64_t> samples{0};
+};
+
+/// Joint limits plus collisions of the lifted configuration; one collision context per
+/// thread that calls it.
+class SceneValidityChecker : public ob::StateValidityChecker {
+public:
+    SceneValidityChecker(const ob::SpaceInformationPtr& si, const collision::CollisionWorld& world,
+                         const PlanningSpace& space, RunCounters& counters);
+    ~SceneValidityChecker() override;
+
+    bool isValid(const ob::State* state) const override;
+    /// Limits and collisions of a full configuration; counts one check.
+    bool isValidConfiguration(const Eigen::VectorXd& q) const;
+
+    /// Full configuration of a state.
+    void lift(const ob::State* state, Eigen::VectorXd& q) const;
+
+    /// Called from isValid about every 100 ms with the run's live figures.
+    void setProgress(PlanProgressCallback callback);
+
+private:
+    collision::CollisionContext& context() const;
+
+    const collision::CollisionWorld& m_world;
+    const PlanningSpace& m_space;
+    RunCounters& m_counters;
+    const std::uint64_t m_id;
+    PlanProgressCallback m_progress;
+    std::chrono::steady_clock::time_point m_start;
+    mutable std::chrono::steady_clock::time_point m_lastReport;
+};
+
+/// Checks a straight motion at the scene's joint-space resolution: a segment whose largest
+/// joint change is d is checked at ceil(d / resolution) states, the end state included.
+class JointMotionValidator : public ob::MotionValidator {
+public:
+    JointMotionValidator(const ob::SpaceInformationPtr& si, const SceneValidityChecker& checker,
+                         double resolution, RunCounters& counters);
+    bool checkMotion(const ob::State* s1, const ob::State* s2) const override;
+    bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& lastValid) const override;
+
+private:
+    int stepsBetween(const Eigen::VectorXd& q1, const Eigen::VectorXd& q2) const;
+
+    const SceneValidityChecker& m_checker;
+    double m_resolution;
+    RunCounters& m_counters;
+};
+
+/// Uniform sampler with its own seed that counts what it draws (a planner's iterations).
+class CountingSampler : public ob::RealVectorStateSampler {
+public:
+    CountingSampler(const ob::StateSpace* space, std::uint32_t seed, RunCounters& counters);
+    void sampleUniform(ob::State* state) override;
+    void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override;
+    void sampleGaussian(ob::State* state, const ob::State* mean, double stdDev) override;
+
+private:
+    RunCounters& m_counters;
+};
+
+/// OMPL's process-wide seed generator is consulted whenever an RNG is built (planners,
+/// simplifiers): hold this lock while seeding and building them so runs started from
+/// several threads stay reproducible.
+std::mutex& omplSeedMutex();
+/// Re-seeds OMPL's generator; the caller holds omplSeedMutex().
+void seedOmpl(std::uint32_t seed);
+
+/// Copies z into a state / a state into z.
+void toState(const Eigen::VectorXd& z, ob::State* state);
+Eigen::VectorXd fromState(const ob::State* state, int dimension);
+
+}  // namespace sinergia::planning::detail

@@ -1,0 +1,56 @@
+#include "core/planning/path_validator.h"
+
+#include "core/collision/collision_context.h"
+#include "core/common/error.h"
+#include "core/scene/scene.h"
+
+#include <cmath>
+
+namespace sinergia::planning {
+
+PathValidation validatePath(const collision::CollisionWorld& world, const JointPath& path, double resolution)
+{
+    const auto& scene = world.scene();
+    if (path.jointNames != scene.jointNames())
+        throw InputError("", 0, "joint_names", "the path's joints are not the scene's (" +
+                                                   std::to_string(path.jointNames.size()) + " vs " +
+                                                   std::to_string(scene.dofCount()) + " joints, or another order)");
+    PathValidation result;
+    if (path.waypoints.empty()) {
+        result.reason = "the path has no waypoints";
+        return result;
+    }
+    collision::CollisionContext context(world);
+    auto check = [&](const Eigen::VectorXd& q) -> std::string {
+        ++result.checkedStates;
+        for (int i = 0; i < scene.dofCount(); ++i)
+            if (q[i] < scene.lowerLimits()[i] - 1e-9 || q[i] > scene.upperLimits()[i] + 1e-9)
+                return "joint " + scene.jointNames()[i] + " outside its limits";
+        collision::CollisionReport report = context.check(q);
+        if (report.inCollision) return "collision " + report.pairs.front().first + " - " + report.pairs.front().second;
+        return {};
+    };
+    if (std::string why = check(path.waypoints.front()); !why.empty()) {
+        result.firstInvalidSegment = 0;
+        result.reason = "first waypoint: " + why;
+        return result;
+    }
+    for (size_t s = 0; s + 1 < path.waypoints.size(); ++s) {
+        const Eigen::VectorXd& a = path.waypoints[s];
+        const Eigen::VectorXd& b = path.waypoints[s + 1];
+        const int steps = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / resolution - 1e-9)));
+        for (int i = 1; i <= steps; ++i) {
+            const double t = static_cast<double>(i) / steps;
+            if (std::string why = check(a + t * (b - a)); !why.empty()) {
+                result.firstInvalidSegment = static_cast<int>(s);
+                result.firstInvalidFraction = t;
+                result.reason = why;
+                return result;
+            }
+        }
+    }
+    result.valid = true;
+    return result;
+}
+
+}  // namespace sinergia::planning

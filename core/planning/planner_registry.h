@@ -1,0 +1,64 @@
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ompl::base {
+class Planner;
+class SpaceInformation;
+}  // namespace ompl::base
+
+namespace sinergia::planning {
+
+enum class ParamType { Real, Integer, Bool };
+const char* paramTypeName(ParamType type);
+
+/// A planner parameter, declared once so that every front end (CLI, GUI editor) sets it the
+/// same way. The name is the planner's own parameter name (OMPL's ParamSet key).
+struct ParamDecl {
+    std::string name;
+    ParamType type = ParamType::Real;
+    double minimum = 0.0;
+    double maximum = 1.0;
+    double defaultValue = 0.0;
+    std::string help;
+};
+
+/// A planner that the registry can build.
+struct PlannerInfo {
+    using Factory = std::function<std::shared_ptr<ompl::base::Planner>(
+        const std::shared_ptr<ompl::base::SpaceInformation>&)>;
+    std::string name;
+    std::string description;
+    std::vector<ParamDecl> params;
+    Factory factory;
+};
+
+/// Planners by name. Built in main() and passed to whoever plans; no global instance.
+class PlannerRegistry {
+public:
+    /// A registry with the OMPL geometric planners Sinergia supports (RRTConnect, RRT,
+    /// RRTstar, PRM, KPIECE1, BiTRRT, ...).
+    static PlannerRegistry withOmplPlanners();
+
+    /// @throws std::logic_error when the name is taken.
+    void add(PlannerInfo info);
+    const PlannerInfo* find(const std::string& name) const;
+    std::vector<std::string> names() const;
+    const std::vector<PlannerInfo>& planners() const { return m_planners; }
+
+    /// Checks user-given parameter values (text, as from a command line) against the
+    /// declarations of `planner` and returns them as numbers, defaults filled in.
+    /// @throws InputError naming the parameter: unknown name, not a number of its type,
+    ///         or outside its range.
+    std::map<std::string, double> resolveParams(const std::string& planner,
+                                                const std::map<std::string, std::string>& given) const;
+
+private:
+    std::vector<PlannerInfo> m_planners;
+};
+
+}  // namespace sinergia::planning

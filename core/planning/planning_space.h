@@ -1,0 +1,41 @@
+#pragma once
+
+#include <Eigen/Core>
+
+namespace sinergia::scene {
+class Scene;
+}
+
+namespace sinergia::planning {
+
+/// The space a planner searches: coordinates z within box bounds, lifted to a full scene
+/// configuration q for checking. The lift is affine, so a straight segment in z maps to a
+/// straight segment in q and motions are checked at the same joint-space resolution in
+/// every space (fair comparisons between full-space and subspace planning).
+class PlanningSpace {
+public:
+    virtual ~PlanningSpace() = default;
+    virtual int dimension() const = 0;
+    virtual const Eigen::VectorXd& lowerBounds() const = 0;
+    virtual const Eigen::VectorXd& upperBounds() const = 0;
+    /// q = lift(z); q has the scene's dofCount().
+    virtual void lift(const Eigen::VectorXd& z, Eigen::VectorXd& q) const = 0;
+    /// Short description for results ("joint space (12-D)").
+    virtual const char* kind() const = 0;
+};
+
+/// The scene's full joint space: z = q, bounds = joint limits.
+class JointSpace final : public PlanningSpace {
+public:
+    explicit JointSpace(const scene::Scene& scene);
+    int dimension() const override { return static_cast<int>(m_lower.size()); }
+    const Eigen::VectorXd& lowerBounds() const override { return m_lower; }
+    const Eigen::VectorXd& upperBounds() const override { return m_upper; }
+    void lift(const Eigen::VectorXd& z, Eigen::VectorXd& q) const override { q = z; }
+    const char* kind() const override { return "joint space"; }
+
+private:
+    Eigen::VectorXd m_lower, m_upper;
+};
+
+}  // namespace sinergia::planning

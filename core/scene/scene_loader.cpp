@@ -1,0 +1,213 @@
+#include "core/scene/scene_loader.h"
+
+#include "core/common/error.h"
+#include "core/model/urdf_loader.h"
+#include "core/scene/yaml_reader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+
+namespace sinergia::scene {
+namespace fs = std::filesystem;
+namespace {
+
+std::string resolveRelative(const std::string& base, const std::string& path)
+{
+    fs::path p(path);
+    return p.is_absolute() ? p.string() : (fs::path(base).parent_path() / p).lexically_normal().string();
+}
+
+geometry::Shape readShape(const YamlReader& reader, const YAML::Node& node, const std::string& path)
+{
+    geometry::Shape shape;
+    const std::string kind = reader.text(reader.require(node, "shape", path), path + ".shape");
+    if (kind == "box") {
+        shape.kind = geometry::ShapeKind::Box;
+        shape.size = reader.vector3(reader.require(node, "size", path), path + ".size");
+        if ((shape.size.array() <= 0.0).any()) reader.fail(node["size"], path + ".size", "sides must be positive");
+    } else if (kind == "cylinder" || kind == "capsule") {
+        shape.kind = kind == "cylinder" ? geometry::ShapeKind::Cylinder : geometry::ShapeKind::Capsule;
+        shape.radius = reader.number(reader.require(node, "radius", path), path + ".radius");
+        shape.length = reader.number(reader.require(node, "length", path), path + ".length");
+        if (shape.radius <= 0.0 || shape.length < 0.0) reader.fail(node, path, "radius and length must be positive");
+    } else if (kind == "sphere") {
+        shape.kind = geometry::ShapeKind::Sphere;
+        shape.radius = reader.number(reader.require(node, "radius", path), path + ".radius");
+        if (shape.radius <= 0.0) reader.fail(node["radius"], path + ".radius", "must be positive");
+    } else if (kind == "mesh") {
+        shape.kind = geometry::ShapeKind::Mesh;
+        const YAML::Node file = reader.require(node, "file", path);
+        shape.meshPath = resolveRelative(reader.file(), reader.text(file, path + ".file"));
+        if (!fs::is_regular_file(shape.meshPath)) reader.fail(file, path + ".file", "no such file: " + shape.meshPath);
+        if (node["scale"]) shape.meshScale = reader.vector3(node["scale"], path + ".scale");
+    } else {
+        reader.fail(node["shape"], path + ".shape", "unknown shape '" + kind + "' (box, cylinder, capsule, sphere, mesh)");
+    }
+    return shape;
+}
+
+std::vector<SceneBody> readBodies(const YamlReader& reader, const YAML::Node& list, const std::string& key,
+                                  bool graspable)
+{
+    std::vector<SceneBody> bodies;
+    if (!list) return bodies;
+    if (!list.IsSequence()) reader.fail(list, key, "expected a list");
+    for (size_t i = 0; i < list.size(); ++i) {
+        const std::string path = key + "[" + std::to_string(i) + "]";
+        const YAML::Node node = list[i];
+        reader.rejectUnknownKeys(node, {"name", "shape", "size", "radius", "length", "file", "scale", "pose", "color"}, path);
+        SceneBody body;
+        body.name = reader.text(reader.require(node, "name", path), path + ".name");
+        body.graspable = graspable;
+        body.shape.shape = readShape(reader, node, path);
+        if (node["pose"]) body.shape.origin = reader.pose(node["pose"], path + ".pose");
+        if (node["color"]) {
+            auto c = reader.numbers(node["color"], path + ".color", 4);
+            body.shape.rgba = Eigen::Vector4f(float(c[0]), float(c[1]), float(c[2]), float(c[3]));
+        }
+        bodies.push_back(std::move(body));
+    }
+    return bodies;
+}
+
+Eigen::VectorXd readConfiguration(const YamlReader& reader, const YAML::Node& node, const std::string& path,
+                                  const std::vector<SceneRobot>& robots)
+{
+    int dof = 0;
+    for (const auto& r : robots) dof += r.model->dofCount();
+    Eigen::VectorXd q(dof);
+    if (node.IsSequence()) {
+        auto values = reader.numbers(node, path, dof);
+        q = Eigen::Map<Eigen::VectorXd>(values.data(), dof);
+    } else if (node.IsMap()) {
+        // per robot: {left: [...], right: [...]}, every robot given
+        std::vector<std::string> names;
+        for (const auto& r : robots) names.push_back(r.name);
+        reader.rejectUnknownKeys(node, names, path);
+        int offset = 0;
+        for (const auto& r : robots) {
+            auto values = reader.numbers(reader.require(node, r.name, path), path + "." + r.name, r.model->dofCount());
+            for (int i = 0; i < r.model->dofCount(); ++i) q[offset + i] = values[i];
+            offset += r.model->dofCount();
+        }
+    } else {
+        reader.fail(node, path, "expected a list of joint values or a map from robot name to its values");
+    }
+    // within limits
+    int offset = 0;
+    for (const auto& r : robots) {
+        for (int i = 0; i < r.model->dofCount(); ++i) {
+            const auto& joint = r.model->joints()[r.model->dofJoint(i)];
+            const double v = q[offset + i];
+            if (v < joint.limits.lower - 1e-9 || v > joint.limits.upper + 1e-9)
+                reader.fail(node, path, "joint '" + r.name + "/" + joint.name + "' = " + std::to_string(v) +
+                                            " is outside its limits [" + std::to_string(joint.limits.lower) +
+                                            ", " + std::to_string(joint.limits.upper) + "]");
+        }
+        offset += r.model->dofCount();
+    }
+    return q;
+}
+
+std::shared_ptr<const Scene> loadBareUrdf(const std::string& path)
+{
+    Scene::Description d;
+    d.sourcePath = path;
+    SceneRobot robot;
+    robot.model = model::loadUrdf(path);
+    robot.urdfPath = path;
+    robot.name = robot.model->name().empty() ? fs::path(path).stem().string() : robot.model->name();
+    d.name = robot.name;
+    Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.model->dofCount());
+    bool zeroWithin = true;
+    for (int i = 0; i < robot.model->dofCount(); ++i) {
+        const auto& l = robot.model->joints()[robot.model->dofJoint(i)].limits;
+        zeroWithin = zeroWithin && l.lower <= 0.0 && 0.0 <= l.upper;
+    }
+    d.robots.push_back(std::move(robot));
+    if (zeroWithin) d.configurations.emplace_back("zero", zero);
+    return std::make_shared<const Scene>(std::move(d));
+}
+
+}  // namespace
+
+std::shared_ptr<const Scene> loadScene(const std::string& path)
+{
+    if (!fs::is_regular_file(path)) throw InputError(path, 0, "", "no such file");
+    std::string extension = fs::path(path).extension().string();
+    for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (extension == ".urdf") return loadBareUrdf(path);
+
+    YAML::Node root;
+    try {
+        root = YAML::LoadFile(path);
+    } catch (const YAML::ParserException& e) {
+        throw InputError(path, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+    } catch (const YAML::Exception& e) {
+        throw InputError(path, 0, "", std::string("cannot read: ") + e.what());
+    }
+    YamlReader reader(path);
+    if (!root.IsMap()) throw InputError(path, 1, "", "a scene file is a YAML map (scene, robots, obstacles, ...)");
+    reader.rejectUnknownKeys(root, {"scene", "description", "motion_resolution", "mesh_paths", "robots",
+                                    "obstacles", "objects", "allowed_collisions", "configurations"},
+                             "");
+
+    Scene::Description d;
+    d.sourcePath = path;
+    d.name = reader.text(reader.require(root, "scene", ""), "scene");
+    if (root["motion_resolution"]) d.motionResolution = reader.number(root["motion_resolution"], "motion_resolution");
+    if (!(d.motionResolution > 0.0)) reader.fail(root["motion_resolution"], "motion_resolution", "must be positive");
+
+    model::MeshSearchPaths searchPaths;
+    if (const YAML::Node paths = root["mesh_paths"]) {
+        if (!paths.IsSequence()) reader.fail(paths, "mesh_paths", "expected a list of folders");
+        for (size_t i = 0; i < paths.size(); ++i)
+            searchPaths.directories.push_back(
+                resolveRelative(path, reader.text(paths[i], "mesh_paths[" + std::to_string(i) + "]")));
+    }
+
+    const YAML::Node robots = reader.require(root, "robots", "");
+    if (!robots.IsSequence() || robots.size() == 0) reader.fail(robots, "robots", "expected a non-empty list");
+    for (size_t i = 0; i < robots.size(); ++i) {
+        const std::string field = "robots[" + std::to_string(i) + "]";
+        const YAML::Node node = robots[i];
+        reader.rejectUnknownKeys(node, {"name", "urdf", "base"}, field);
+        SceneRobot robot;
+        robot.name = reader.text(reader.require(node, "name", field), field + ".name");
+        if (robot.name.find('/') != std::string::npos) reader.fail(node["name"], field + ".name", "must not contain '/'");
+        const YAML::Node urdf = reader.require(node, "urdf", field);
+        robot.urdfPath = resolveRelative(path, reader.text(urdf, field + ".urdf"));
+        try {
+            robot.model = model::loadUrdf(robot.urdfPath, searchPaths);
+        } catch (const InputError& e) {
+            reader.fail(urdf, field + ".urdf", e.what());
+        }
+        if (node["base"]) robot.base = reader.pose(node["base"], field + ".base");
+        d.robots.push_back(std::move(robot));
+    }
+
+    d.obstacles = readBodies(reader, root["obstacles"], "obstacles", false);
+    d.objects = readBodies(reader, root["objects"], "objects", true);
+
+    if (const YAML::Node allowed = root["allowed_collisions"]) {
+        if (!allowed.IsSequence()) reader.fail(allowed, "allowed_collisions", "expected a list of [name, name] pairs");
+        for (size_t i = 0; i < allowed.size(); ++i) {
+            const std::string field = "allowed_collisions[" + std::to_string(i) + "]";
+            if (!allowed[i].IsSequence() || allowed[i].size() != 2) reader.fail(allowed[i], field, "expected [name, name]");
+            d.allowedCollisions.emplace_back(reader.text(allowed[i][0], field), reader.text(allowed[i][1], field));
+        }
+    }
+
+    if (const YAML::Node configurations = root["configurations"]) {
+        if (!configurations.IsMap()) reader.fail(configurations, "configurations", "expected a map from name to joint values");
+        for (const auto& entry : configurations) {
+            const std::string name = entry.first.as<std::string>();
+            d.configurations.emplace_back(
+                name, readConfiguration(reader, entry.second, "configurations." + name, d.robots));
+        }
+    }
+    return std::make_shared<const Scene>(std::move(d));
+}
+
+}  // namespace sinergia::scene
