@@ -1,0 +1,60 @@
+# Two UR5 arms mounted like human arms on a torso, facing a table: the dual-arm system of
+# seed 001 (Fig. 3), with the task objects of its Section V-B.
+#
+# World frame: origin at the torso origin, x to the robot's right, y forward (towards the
+# table), z up. Shoulders 0.479 m apart and 0.61 m above the origin (the lab's own mount in
+# its Kautham demo: left base at (-0.2396, 0, 0.6099)). Each base is turned 135 degrees about
+# y so that its z axis (the shoulder pan axis) points outwards and down at 45 degrees; the
+# left and right mounts are mirror images in x. (The lab's axis-angle values describe a UR5
+# model whose base is yawed -pi/4 from the standard one; composed with that yaw they are
+# these rotations to within 0.001 rad, which only shifts the shoulder pan's zero.)
+scene: dual_arm
+description: Two UR5 arms with simple hands on a torso, at a table with the seed-001 task objects
+motion_resolution: 0.02   # rad: largest joint change between two checked states of a motion
+
+robots:
+  - name: left
+    urdf: ../robots/ur5_hand.urdf
+    base: {position: [-0.2396, 0.0, 0.6099], rpy: [0.0, -2.356194490192345, 0.0]}
+  - name: right
+    urdf: ../robots/ur5_hand.urdf
+    base: {position: [0.2396, 0.0, 0.6099], rpy: [0.0, 2.356194490192345, 0.0]}
+
+obstacles:
+  - {name: torso, shape: box, size: [0.30, 0.24, 0.90], pose: {position: [0.0, -0.03, 0.12]}, color: [0.55, 0.57, 0.6, 1]}
+  - {name: head, shape: sphere, radius: 0.10, pose: {position: [0.0, 0.0, 0.80]}, color: [0.55, 0.57, 0.6, 1]}
+  - {name: table, shape: box, size: [1.20, 0.70, 0.04], pose: {position: [0.0, 0.65, 0.20]}, color: [0.76, 0.6, 0.42, 1]}
+
+# On the table top (z = 0.22). Cylinders stand on their base: centre at half height.
+objects:
+  - {name: cylindrical_box, shape: cylinder, radius: 0.045, length: 0.12, pose: {position: [-0.22, 0.52, 0.28]}, color: [0.8, 0.2, 0.2, 1]}
+  - {name: soda_can, shape: cylinder, radius: 0.033, length: 0.122, pose: {position: [0.22, 0.52, 0.281]}, color: [0.85, 0.85, 0.9, 1]}
+  - {name: glass, shape: cylinder, radius: 0.035, length: 0.11, pose: {position: [-0.06, 0.50, 0.275]}, color: [0.7, 0.85, 0.95, 0.5]}
+  - {name: cube, shape: box, size: [0.05, 0.05, 0.05], pose: {position: [0.20, 0.64, 0.245]}, color: [0.2, 0.6, 0.3, 1]}
+  - {name: open_box, shape: box, size: [0.16, 0.12, 0.08], pose: {position: [-0.25, 0.70, 0.26]}, color: [0.6, 0.45, 0.3, 1]}
+  - {name: bottle, shape: cylinder, radius: 0.035, length: 0.22, pose: {position: [0.06, 0.56, 0.33]}, color: [0.2, 0.5, 0.3, 0.8]}
+  - {name: cap, shape: cylinder, radius: 0.016, length: 0.02, pose: {position: [0.06, 0.56, 0.45]}, color: [0.9, 0.9, 0.2, 1]}
+
+# The cap sits on the bottle; neither moves, so they are never checked against each other.
+allowed_collisions:
+  - [bottle, cap]
+
+# Found with scripts/find_configurations.py: this project's UR5 IK, collision-free, reachable
+# from home by a short plan, the elbow nearest to where a relaxed human elbow hangs. Hands: approach forward, thumbs inward.
+configurations:
+  home: {left: [2.4386, -1.6908, -2.5076, -1.8221, -0.9351, -2.5374], right: [-2.4386, -1.4508, 2.5076, -1.3195, 0.9351, 2.5374]}
+  # Assembly: grasp the cylindrical box and the soda can, bring them to a pre-assembly pose
+  assembly_start: {left: [2.3757, -1.8341, -2.2384, 0.9309, 0.7659, 0.7854], right: [-2.3925, -1.2794, 2.2328, 2.1881, -0.7491, -0.7854]}
+  assembly_goal: {left: [2.3810, -1.7038, -2.4849, -2.3544, -1.3496, -2.1596], right: [-2.3136, -1.2702, 2.5331, -1.0062, 1.4148, 2.1771]}
+  # Pouring: grasp the glass and the can, pour from above the glass
+  pouring_start: {left: [2.5246, -1.8062, -2.2122, -1.9834, -0.8523, -2.5670], right: [1.4807, -1.5144, -2.1392, -2.4174, -1.4483, 2.3527]}
+  pouring_goal: {left: [2.6547, -1.9269, -2.3141, -1.3696, -0.3420, -2.9771], right: [-2.2498, 1.1256, -2.2365, 1.6435, 1.5280, 2.1541]}
+  # Box: the left hand holds the box cover, the right the cube; the cube goes into the box
+  box_start: {left: [2.2648, -1.6660, -2.3351, -2.2820, -0.8768, -2.3562], right: [-2.2959, -1.3605, 2.1395, -0.7790, 0.8457, 2.3562]}
+  box_goal: {left: [1.6471, -2.1264, -2.2421, -1.2180, -2.1001, -2.1857], right: [-2.2462, -0.1978, 1.3847, -1.6310, 1.7339, 2.3356]}
+  # Bottle (no demonstration in seed 001, Section VI-B): hold the bottle, reach for the cap
+  bottle_start: {left: [-1.1761, -0.9091, 2.1738, -1.4786, 1.7462, -2.4169], right: [-1.8774, -1.0223, 2.3860, -1.2446, 1.8286, 2.2760]}
+  bottle_goal: {left: [-1.6655, -0.6687, 2.4324, -2.6540, 0.8718, -1.9745], right: [-1.7965, -0.1732, 2.1715, -2.5727, 2.2814, 1.9204]}
+  # Free movement: from rest to the hands raised wide
+  free_start: {left: [2.4386, -1.6908, -2.5076, -1.8221, -0.9351, -2.5374], right: [-2.4386, -1.4508, 2.5076, -1.3195, 0.9351, 2.5374]}
+  free_goal: {left: [-2.8374, -1.6778, 2.7616, -1.4902, 0.5569, -1.9831], right: [2.8374, -1.4638, -2.7616, -1.6514, -0.5569, 1.9831]}
