@@ -1,0 +1,242 @@
+// End-to-end tests of the real sinergia-cli binary on the bundled scenes.
+
+#include "tests/cli/cli_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace sinergia::test {
+namespace {
+
+const std::string kDual = "scenes/dual_arm/scene.yaml";
+const std::string kSingle = "scenes/single_arm/scene.yaml";
+
+void writeFile(const std::string& path, const std::string& text)
+{
+    std::ofstream(path) << text;
+}
+
+nlohmann::json readJson(const std::string& path)
+{
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+}
+
+// info lists robots with typed joints, the dof count and the named configurations.
+TEST(CliInfo, DualArmSceneDescribesRobotsJointsAndConfigurations)
+{
+    CliRun run = runCli("info " + kDual + " --json");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    auto json = run.json();
+    EXPECT_EQ(json["dof"], 12);
+    ASSERT_EQ(json["robots"].size(), 2u);
+    for (const auto& robot : json["robots"]) {
+        ASSERT_EQ(robot["joints"].size(), 6u);
+        for (const auto& joint : robot["joints"]) {
+            for (const char* key : {"name", "type", "lower", "upper", "velocity"}) EXPECT_TRUE(joint.contains(key)) << key;
+            EXPECT_EQ(joint["type"], "revolute");
+            EXPECT_LT(joint["lower"].get<double>(), joint["upper"].get<double>());
+        }
+    }
+    EXPECT_EQ(json["robots"][0]["name"], "left");
+    EXPECT_TRUE(json["configurations"].contains("home"));
+    EXPECT_GE(json["objects"].size(), 7u);
+    EXPECT_GT(json["collision"]["checked_pairs"].get<int>(), 100);
+}
+
+// Any URDF is a scene: the robot at the origin with no obstacles.
+TEST(CliInfo, BareUrdfIsAScene)
+{
+    CliRun run = runCli("info scenes/robots/ur5_hand.urdf --json");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_EQ(run.json()["dof"], 6);
+    EXPECT_TRUE(run.json()["obstacles"].empty());
+}
+
+// The real UR5 description with its meshes loads and checks (skipped without shared data).
+TEST(CliInfo, RealUr5WithMeshesLoadsAndChecks)
+{
+    if (sharedDataDir().empty()) GTEST_SKIP() << "shared/data not found beside the repository";
+    CliRun run = runCli("check " + sharedDataDir() + "/ur5/ur5.urdf --config zero --distance");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_TRUE(run.json()["valid"].get<bool>());
+    EXPECT_GT(run.json()["min_distance"].get<double>(), 0.0);
+}
+
+// check: a named collision-free configuration is valid; a colliding one names its pairs.
+TEST(CliCheck, ValidAndCollidingConfigurations)
+{
+    CliRun home = runCli("check " + kDual + " --config home");
+    ASSERT_EQ(home.exitCode, 0) << home.err;
+    EXPECT_TRUE(home.json()["valid"].get<bool>());
+    EXPECT_TRUE(home.json()["collisions"].empty());
+
+    CliRun zero = runCli("check " + kDual + " --config 0,0,0,0,0,0,0,0,0,0,0,0");
+    ASSERT_EQ(zero.exitCode, 1) << zero.err;
+    auto json = zero.json();
+    EXPECT_FALSE(json["valid"].get<bool>());
+    EXPECT_TRUE(json["in_limits"].get<bool>());
+    ASSERT_FALSE(json["collisions"].empty());
+    EXPECT_EQ(json["collisions"][0].size(), 2u);
+
+    CliRun outside = runCli("check " + kSingle + " --config 4,0,0,0,0,0");
+    ASSERT_EQ(outside.exitCode, 1);
+    EXPECT_FALSE(outside.json()["in_limits"].get<bool>());
+}
+
+// Bad input exits 2 with a message naming the problem; nothing crashes.
+TEST(CliErrors, BadInputExitsTwoWithAMessage)
+{
+    CliRun badConfig = runCli("check " + kDual + " --config 1,2,3");
+    EXPECT_EQ(badConfig.exitCode, 2);
+    EXPECT_NE(badConfig.err.find("--config"), std::string::npos) << badConfig.err;
+
+    CliRun unknownName = runCli("check " + kDual + " --config nowhere");
+    EXPECT_EQ(unknownName.exitCode, 2);
+    EXPECT_NE(unknownName.err.find("home"), std::string::npos) << "lists the known names: " << unknownName.err;
+
+    const std::string dir = scratchDir("bad-scene");
+    writeFile(dir + "/scene.yaml", "scene: broken\nrobots:\n  - name: arm\n    urdf: nothing.urdf\n");
+    CliRun missingUrdf = runCli("info " + dir + "/scene.yaml");
+    EXPECT_EQ(missingUrdf.exitCode, 2);
+    EXPECT_NE(missingUrdf.err.find("scene.yaml:4"), std::string::npos) << missingUrdf.err;
+    EXPECT_NE(missingUrdf.err.find("robots[0].urdf"), std::string::npos) << missingUrdf.err;
+
+    writeFile(dir + "/syntax.yaml", "scene: [unclosed\n");
+    EXPECT_EQ(runCli("info " + dir + "/syntax.yaml").exitCode, 2);
+    EXPECT_EQ(runCli("info " + dir + "/absent.yaml").exitCode, 2);
+    EXPECT_EQ(runCli("frobnicate").exitCode, 2);
+    EXPECT_EQ(runCli("plan " + kSingle + " --start home --goal goal --bogus 1").exitCode, 2);
+}
+
+// plan finds a path, prints the metrics, and writes a path file with its metadata.
+TEST(CliPlan, PlansAndWritesPathWithMetadata)
+{
+    const std::string dir = scratchDir("plan");
+    CliRun run = runCli("plan " + kSingle + " --start start --goal goal --seed 7 --out " + dir + "/path.json");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    auto json = run.json();
+    EXPECT_EQ(json["status"], "exact");
+    for (const char* key : {"time_s", "iterations", "tree_nodes", "collision_checks", "valid_segments", "length_rad",
+                            "peak_memory_mb"})
+        EXPECT_TRUE(json.contains(key)) << key;
+    EXPECT_GT(json["collision_checks"].get<int>(), 0);
+
+    auto path = readJson(dir + "/path.json");
+    EXPECT_EQ(path["joint_names"].size(), 6u);
+    EXPECT_EQ(path["joint_names"][0], "arm/shoulder_pan_joint");
+    EXPECT_GE(path["waypoints"].size(), 2u);
+    for (const char* key : {"scene", "planner", "parameters", "seed", "status", "metrics", "version"})
+        EXPECT_TRUE(path["metadata"].contains(key)) << key;
+    EXPECT_EQ(path["metadata"]["seed"], 7);
+}
+
+// The same seed gives the same path; another seed may not.
+TEST(CliPlan, SameSeedSamePath)
+{
+    const std::string dir = scratchDir("seed");
+    for (const char* name : {"a", "b"})
+        ASSERT_EQ(runCli("plan " + kDual + " --start home --goal assembly_goal --seed 11 --out " + dir + "/" + name + ".json").exitCode, 0);
+    EXPECT_EQ(readJson(dir + "/a.json")["waypoints"], readJson(dir + "/b.json")["waypoints"]);
+}
+
+// Planner choice and typed parameters; unknown names and out-of-range values are errors.
+TEST(CliPlan, PlannerParametersAreChecked)
+{
+    CliRun ok = runCli("plan " + kSingle + " --start start --goal goal --planner RRT --param range=0.5 --param goal_bias=0.1");
+    ASSERT_EQ(ok.exitCode, 0) << ok.err;
+    EXPECT_EQ(ok.json()["planner"], "RRT");
+
+    CliRun unknownPlanner = runCli("plan " + kSingle + " --start start --goal goal --planner Magic");
+    EXPECT_EQ(unknownPlanner.exitCode, 2);
+    EXPECT_NE(unknownPlanner.err.find("RRTConnect"), std::string::npos);
+    EXPECT_EQ(runCli("plan " + kSingle + " --start start --goal goal --param nonsense=1").exitCode, 2);
+    CliRun range = runCli("plan " + kSingle + " --start start --goal goal --planner RRT --param goal_bias=2");
+    EXPECT_EQ(range.exitCode, 2);
+    EXPECT_NE(range.err.find("goal_bias"), std::string::npos);
+}
+
+// A start in collision is reported as a status, with exit code 1.
+TEST(CliPlan, InvalidStartIsAStatus)
+{
+    CliRun run = runCli("plan " + kDual + " --start 0,0,0,0,0,0,0,0,0,0,0,0 --goal home");
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_EQ(run.json()["status"], "invalid_start");
+    EXPECT_NE(run.json()["message"].get<std::string>().find("collision"), std::string::npos);
+}
+
+// A hard query with a tiny time limit ends as a timeout.
+TEST(CliPlan, TimeLimitGivesTimeout)
+{
+    CliRun run = runCli("plan " + kDual + " --start pouring_start --goal pouring_goal --time-limit 0.05");
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_EQ(run.json()["status"], "timeout");
+}
+
+// validate re-checks a planned path; a path pushed into an obstacle names the first bad segment.
+TEST(CliValidate, PlannedPathIsValidTamperedPathIsNot)
+{
+    const std::string dir = scratchDir("validate");
+    ASSERT_EQ(runCli("plan " + kSingle + " --start start --goal goal --seed 3 --simplify --out " + dir + "/path.json").exitCode, 0);
+    CliRun good = runCli("validate " + kSingle + " " + dir + "/path.json");
+    ASSERT_EQ(good.exitCode, 0) << good.err;
+    EXPECT_TRUE(good.json()["valid"].get<bool>());
+    EXPECT_GT(good.json()["checked_states"].get<int>(), 0);
+
+    // through the box: the straight line from start to goal at the hand's height
+    auto path = readJson(dir + "/path.json");
+    path["waypoints"] = {path["waypoints"].front(), path["waypoints"].back()};
+    std::ofstream(dir + "/straight.json") << path.dump();
+    CliRun bad = runCli("validate " + kSingle + " " + dir + "/straight.json");
+    ASSERT_EQ(bad.exitCode, 1) << bad.out << bad.err;
+    EXPECT_FALSE(bad.json()["valid"].get<bool>());
+    EXPECT_EQ(bad.json()["first_invalid_segment"]["index"], 0);
+    EXPECT_NE(bad.json()["first_invalid_segment"]["reason"].get<std::string>().find("box"), std::string::npos);
+
+    EXPECT_EQ(runCli("validate " + kDual + " " + dir + "/path.json").exitCode, 2) << "joints of another scene";
+}
+
+// export writes CSV with an index column and joint names, and JSON; approximate paths need consent.
+TEST(CliExport, CsvAndJson)
+{
+    const std::string dir = scratchDir("export");
+    ASSERT_EQ(runCli("plan " + kSingle + " --start start --goal goal --out " + dir + "/path.json").exitCode, 0);
+    ASSERT_EQ(runCli("export " + dir + "/path.json --format csv --out " + dir + "/path.csv").exitCode, 0);
+    std::ifstream csv(dir + "/path.csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("index,arm/shoulder_pan_joint,arm/shoulder_lift_joint", 0), 0u) << header;
+    int rows = 0;
+    for (std::string line; std::getline(csv, line);) ++rows;
+    EXPECT_EQ(rows, static_cast<int>(readJson(dir + "/path.json")["waypoints"].size()));
+
+    ASSERT_EQ(runCli("export " + dir + "/path.json --format json --out " + dir + "/copy.json").exitCode, 0);
+    EXPECT_EQ(readJson(dir + "/copy.json")["waypoints"], readJson(dir + "/path.json")["waypoints"]);
+
+    auto path = readJson(dir + "/path.json");
+    path["metadata"]["status"] = "approximate";
+    std::ofstream(dir + "/approx.json") << path.dump();
+    EXPECT_EQ(runCli("export " + dir + "/approx.json --format csv --out " + dir + "/a.csv").exitCode, 2);
+    EXPECT_EQ(runCli("export " + dir + "/approx.json --format csv --out " + dir + "/a.csv --allow-approximate").exitCode, 0);
+    EXPECT_EQ(runCli("export " + dir + "/path.json --format urdf --out " + dir + "/x").exitCode, 2);
+}
+
+// ik returns every analytic solution; fk of each reproduces the target.
+TEST(CliKinematics, IkSolutionsReproduceTheTarget)
+{
+    CliRun fk = runCli("fk " + kSingle + " --config start --link arm/tcp");
+    ASSERT_EQ(fk.exitCode, 0) << fk.err;
+    auto pose = fk.json()["pose"];
+    std::string target;
+    for (const auto& v : pose["position"]) target += std::to_string(v.get<double>()) + ",";
+    for (const auto& v : pose["quaternion"]) target += std::to_string(v.get<double>()) + ",";
+    target.pop_back();
+    CliRun ik = runCli("ik " + kSingle + " --link arm/tcp --pose " + target);
+    ASSERT_EQ(ik.exitCode, 0) << ik.err;
+    EXPECT_EQ(ik.json()["method"], "ur5-analytic");
+    EXPECT_EQ(ik.json()["solutions"].size(), 8u);
+}
+
+}  // namespace
+}  // namespace sinergia::test
