@@ -1,0 +1,11 @@
+find_package(benchmark REQUIRED)
+
+# Cost of one full collision check: bundled primitives vs the real UR5 meshes.
+add_executable(bench_collision bench_collision.cpp)
+target_link_libraries(bench_collision PRIVATE sinergia::collision sinergia::scene benchmark::benchmark sinergia::warnings)
+target_compile_definitions(bench_collision PRIVATE SINERGIA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# A batch of seeded dual-arm queries with RRTConnect: medians per query.
+add_executable(bench_planning bench_planning.cpp)
+target_link_libraries(bench_planning PRIVATE sinergia::planning sinergia::collision sinergia::scene sinergia::warnings)
+target_compile_definitions(bench_planning PRIVATE SINERGIA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,85 @@
+// One full collision check of the dual-arm scene (every checked pair, stop at the first
+// contact), with the bundled primitive robots and with the real UR5 meshes in the same mount.
+// Run: build/bench/bench_collision   (Release; the binary says which build it is)
+
+#include "core/collision/collision_context.h"
+#include "core/scene/scene_loader.h"
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+namespace {
+using namespace sinergia;
+
+const std::string kScene = SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml";
+
+/// The dual-arm scene with the real UR5 (COLLADA/STL meshes) in place of the bundled arm,
+/// or "" without shared/data.
+std::string meshScene()
+{
+    namespace fs = std::filesystem;
+    const std::string urdf = SINERGIA_SOURCE_DIR "/../shared/data/ur5/ur5.urdf";
+    if (!fs::exists(urdf)) return {};
+    std::ifstream in(kScene);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const std::string from = "../robots/ur5_hand.urdf";
+    for (size_t at; (at = text.find(from)) != std::string::npos;) text.replace(at, from.size(), fs::canonical(urdf).string());
+    // same mount, table and objects; the real UR5 has no hand, and its root frame is turned
+    // by pi from the DH base, so the named configurations are other poses there
+    const std::string path = (fs::temp_directory_path() / "sinergia_bench_mesh_scene.yaml").string();
+    std::ofstream(path) << text;
+    return path;
+}
+
+std::vector<Eigen::VectorXd> configurations(const scene::Scene& scene, int count)
+{
+    // named configurations plus seeded random ones within the limits
+    std::vector<Eigen::VectorXd> qs;
+    for (const auto& [name, q] : scene.namedConfigurations()) qs.push_back(q);
+    std::mt19937 rng(42);
+    while (static_cast<int>(qs.size()) < count) {
+        Eigen::VectorXd q(scene.dofCount());
+        for (int i = 0; i < scene.dofCount(); ++i)
+            q[i] = std::uniform_real_distribution<double>(scene.lowerLimits()[i], scene.upperLimits()[i])(rng);
+        qs.push_back(q);
+    }
+    return qs;
+}
+
+void runChecks(benchmark::State& state, const std::string& path, bool fullReport)
+{
+    if (path.empty()) {
+        state.SkipWithError("shared/data not found: no real UR5 meshes");
+        return;
+    }
+    auto scene = scene::loadScene(path);
+    collision::CollisionWorld world(scene);
+    collision::CollisionContext context(world);
+    const auto qs = configurations(*scene, 256);
+    size_t i = 0;
+    int colliding = 0;
+    for (auto _ : state) {
+        const auto& q = qs[i++ % qs.size()];
+        if (fullReport) colliding += context.check(q).inCollision;
+        else colliding += context.inCollision(q);
+    }
+    state.counters["colliding_share"] = double(colliding) / double(state.iterations());
+    state.counters["checked_pairs"] = world.checkedPairCount();
+}
+
+void BM_DualArmPrimitives(benchmark::State& state) { runChecks(state, kScene, false); }
+void BM_DualArmRealMeshes(benchmark::State& state) { runChecks(state, meshScene(), false); }
+void BM_DualArmPrimitivesAllPairs(benchmark::State& state) { runChecks(state, kScene, true); }
+void BM_DualArmRealMeshesAllPairs(benchmark::State& state) { runChecks(state, meshScene(), true); }
+
+BENCHMARK(BM_DualArmPrimitives)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DualArmRealMeshes)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DualArmPrimitivesAllPairs)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DualArmRealMeshesAllPairs)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs every Debian package Sinergia needs to build, test and run (as root, or with sudo),
+# then configures and builds it in ./build (Release).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config git
+  qt6-base-dev qt6-charts-dev libqt6opengl6-dev libgl-dev
+  libeigen3-dev libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libfcl-dev libassimp-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev
+  libyaml-cpp-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  SUDO=""
+  [[ $(id -u) -ne 0 ]] && SUDO="sudo"
+  echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release ${SINERGIA_CMAKE_ARGS:-}
+cmake --build build -j"$(nproc)"
