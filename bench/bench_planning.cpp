@@ -1,6 +1,7 @@
 // A batch of seeded dual-arm queries with RRTConnect in the full joint space: medians per
 // query of planning time, collision checks, tree nodes and path length, and the share of
-// planning time spent in collision checking (checks x the cost of one check measured here).
+// planning time per collision check, next to the cost of one isolated check measured here
+// (their ratio is the share of planning time spent checking).
 // Run: build/bench/bench_planning [runs-per-query = 10] [time-limit-s = 10]
 
 #include "core/collision/collision_context.h"
@@ -64,7 +65,7 @@ int main(int argc, char** argv)
                 timeLimit, build);
     std::printf("one collision check: %.2f us (mean over the named configurations)\n\n", cost * 1e6);
     std::printf("%-32s %8s %12s %12s %10s %12s %10s %12s\n", "query", "success", "median_ms", "median_chk",
-                "med_nodes", "med_len_rad", "valid_%", "check_share");
+                "med_nodes", "med_len_rad", "valid_%", "us_per_check");
     std::vector<double> allTimes;
     for (const auto& [start, goal] : queries) {
         std::vector<double> times, checks, nodes, lengths, valid;
@@ -85,10 +86,10 @@ int main(int argc, char** argv)
             }
         }
         allTimes.insert(allTimes.end(), times.begin(), times.end());
-        const double share = median(times) > 0 ? median(checks) * cost / median(times) : 0.0;
+        const double perCheck = median(checks) > 0 ? median(times) / median(checks) : 0.0;
         std::printf("%-32s %7.0f%% %12.2f %12.0f %10.0f %12.2f %10.1f %12.2f\n", (start + " -> " + goal).c_str(),
                     100.0 * solved / runs, median(times) * 1e3, median(checks), median(nodes), median(lengths),
-                    median(valid), share);
+                    median(valid), perCheck * 1e6);
     }
     std::printf("\nmedian over all runs: %.2f ms\n", median(allTimes) * 1e3);
     return 0;

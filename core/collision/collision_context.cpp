@@ -142,7 +142,7 @@ void CollisionContext::update(const Eigen::VectorXd& q)
     m_impl->movingManager.update();
 }
 
-bool CollisionContext::inCollision(const Eigen::VectorXd& q)
+CollisionReport CollisionContext::collide(const Eigen::VectorXd& q, bool stopAtFirst)
 {
     ++m_checks;
     update(q);
@@ -150,23 +150,21 @@ bool CollisionContext::inCollision(const Eigen::VectorXd& q)
     CollideData data;
     data.world = &m_world;
     data.report = &report;
+    data.stopAtFirst = stopAtFirst;
+    // moving bodies among themselves, then against everything fixed
     m_impl->movingManager.collide(&data, collideCallback);
-    if (!report.inCollision) m_impl->movingManager.collide(&m_impl->fixedManager, &data, collideCallback);
-    return report.inCollision;
+    if (!(stopAtFirst && report.inCollision)) m_impl->movingManager.collide(&m_impl->fixedManager, &data, collideCallback);
+    return report;
+}
+
+bool CollisionContext::inCollision(const Eigen::VectorXd& q)
+{
+    return collide(q, true).inCollision;
 }
 
 CollisionReport CollisionContext::check(const Eigen::VectorXd& q)
 {
-    ++m_checks;
-    update(q);
-    CollisionReport report;
-    CollideData data;
-    data.world = &m_world;
-    data.report = &report;
-    data.stopAtFirst = false;
-    m_impl->movingManager.collide(&data, collideCallback);
-    m_impl->movingManager.collide(&m_impl->fixedManager, &data, collideCallback);
-    return report;
+    return collide(q, false);
 }
 
 DistanceReport CollisionContext::minimumDistance(const Eigen::VectorXd& q)

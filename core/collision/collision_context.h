@@ -53,6 +53,7 @@ public:
 private:
     struct Impl;
     void update(const Eigen::VectorXd& q);
+    CollisionReport collide(const Eigen::VectorXd& q, bool stopAtFirst);
 
     const CollisionWorld& m_world;
     std::unique_ptr<Impl> m_impl;

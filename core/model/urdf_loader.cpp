@@ -11,6 +11,7 @@
 #include <functional>
 #include <mutex>
 #include <sstream>
+#include <type_traits>
 
 namespace sinergia::model {
 namespace fs = std::filesystem;
@@ -79,34 +80,23 @@ geometry::Shape toShape(const urdf::Geometry& g, const std::string& urdfPath,
     return shape;
 }
 
-std::vector<geometry::PlacedShape> toShapes(const std::vector<urdf::VisualSharedPtr>& visuals,
+/// Visual or collision elements of a link as placed shapes (visuals keep their colour).
+template <typename Element>
+std::vector<geometry::PlacedShape> toShapes(const std::vector<std::shared_ptr<Element>>& elements,
                                             const std::string& path, const MeshSearchPaths& sp,
                                             const std::string& link)
 {
     std::vector<geometry::PlacedShape> shapes;
-    for (const auto& visual : visuals) {
-        if (!visual || !visual->geometry) continue;
+    for (const auto& element : elements) {
+        if (!element || !element->geometry) continue;
         geometry::PlacedShape placed;
-        placed.shape = toShape(*visual->geometry, path, sp, link);
-        placed.origin = toIsometry(visual->origin);
-        if (visual->material)
-            placed.rgba = Eigen::Vector4f(visual->material->color.r, visual->material->color.g,
-                                          visual->material->color.b, visual->material->color.a);
-        shapes.push_back(std::move(placed));
-    }
-    return shapes;
-}
-
-std::vector<geometry::PlacedShape> toShapes(const std::vector<urdf::CollisionSharedPtr>& collisions,
-                                            const std::string& path, const MeshSearchPaths& sp,
-                                            const std::string& link)
-{
-    std::vector<geometry::PlacedShape> shapes;
-    for (const auto& collision : collisions) {
-        if (!collision || !collision->geometry) continue;
-        geometry::PlacedShape placed;
-        placed.shape = toShape(*collision->geometry, path, sp, link);
-        placed.origin = toIsometry(collision->origin);
+        placed.shape = toShape(*element->geometry, path, sp, link);
+        placed.origin = toIsometry(element->origin);
+        if constexpr (std::is_same_v<Element, urdf::Visual>) {
+            if (element->material)
+                placed.rgba = Eigen::Vector4f(element->material->color.r, element->material->color.g,
+                                              element->material->color.b, element->material->color.a);
+        }
         shapes.push_back(std::move(placed));
     }
     return shapes;
