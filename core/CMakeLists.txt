@@ -11,7 +11,7 @@ endfunction()
 configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/common/version.h @ONLY)
 
 sinergia_core_module(common
-  SOURCES common/error.cpp common/stop_token.cpp common/memory.cpp common/atomic_file.cpp
+  SOURCES common/error.cpp common/stop_token.cpp common/memory.cpp common/atomic_file.cpp common/csv.cpp
   DEPS Eigen3::Eigen)
 target_include_directories(sinergia_common PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
@@ -44,3 +44,12 @@ sinergia_core_module(planning
   DEPS sinergia::collision nlohmann_json::nlohmann_json)
 target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})
+
+sinergia_core_module(synergy
+  SOURCES synergy/joint_table.cpp synergy/synergy_basis.cpp synergy/subspace.cpp synergy/likeness.cpp
+          synergy/task_map.cpp synergy/time_fit.cpp
+  DEPS sinergia::common nlohmann_json::nlohmann_json)
+
+sinergia_core_module(demos
+  SOURCES demos/recording.cpp demos/hand_chains.cpp demos/virtual_demonstrator.cpp demos/mapping.cpp
+  DEPS sinergia::scene sinergia::synergy)

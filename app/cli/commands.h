@@ -23,5 +23,10 @@ int runExport(const std::vector<std::string>& args, const Services& services);
 int runPlanners(const std::vector<std::string>& args, const Services& services);
 int runFk(const std::vector<std::string>& args, const Services& services);
 int runIk(const std::vector<std::string>& args, const Services& services);
+int runDemo(const std::vector<std::string>& args, const Services& services);
+int runSynergies(const std::vector<std::string>& args, const Services& services);
+int runLikeness(const std::vector<std::string>& args, const Services& services);
+int runTaskMap(const std::vector<std::string>& args, const Services& services);
+int runFitTime(const std::vector<std::string>& args, const Services& services);
 
 }  // namespace sinergia::cli

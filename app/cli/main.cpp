@@ -29,6 +29,13 @@ Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
   fk SCENE --config NAME|q --link ROBOT/LINK   pose of a link
   ik SCENE --link ROBOT/LINK --pose x,y,z,qw,qx,qy,qz [--config NAME|q]
                                             every IK solution for a link pose
+  demo record SCENE --task NAME [--operators 3] [--executions 10] [--seed N] --out rec.csv
+  demo map SCENE rec.csv [--reference NAME|q] --out joints.csv
+  synergies compute joints.csv [--alpha 0.05] [--beta 0.05] [--name TASK] --out basis.json
+  synergies show basis.json [--json]        Table I rows: variance per PMD, total, q, lambda
+  likeness basis.json... [--names a,b,...] --out likeness.json
+  taskmap likeness.json [--dims 3] [--origin NAME] --out map.json
+  fit-time table.csv [--likeness likeness.json] --out fit.json
   version
 
 Exit codes: 0 success, 1 the operation ran but failed (no path, invalid), 2 bad input.
@@ -56,7 +63,9 @@ int main(int argc, char** argv)
     const std::map<std::string, std::function<int(const std::vector<std::string>&, const cli::Services&)>> commands = {
         {"info", cli::runInfo},         {"check", cli::runCheck},   {"plan", cli::runPlan},
         {"validate", cli::runValidate}, {"export", cli::runExport}, {"planners", cli::runPlanners},
-        {"fk", cli::runFk},             {"ik", cli::runIk},
+        {"fk", cli::runFk},             {"ik", cli::runIk},         {"demo", cli::runDemo},
+        {"synergies", cli::runSynergies}, {"likeness", cli::runLikeness}, {"taskmap", cli::runTaskMap},
+        {"fit-time", cli::runFitTime},
     };
     auto found = commands.find(command);
     if (found == commands.end()) {

@@ -41,8 +41,21 @@ Scene::Scene(Description description) : m_d(std::move(description))
             throw InputError(m_d.sourcePath, 0, "configurations." + name,
                              "has " + std::to_string(q.size()) + " values, the scene has " +
                                  std::to_string(m_dofCount) + " joints");
+    for (const auto& t : m_d.tasks) {
+        if (t.freeMovement) continue;
+        for (const auto* config : {&t.startConfiguration, &t.goalConfiguration})
+            if (!namedConfiguration(*config))
+                throw InputError(m_d.sourcePath, 0, "tasks." + t.name, "no configuration named '" + *config + "'");
+    }
     if (!(m_d.motionResolution > 0.0))
         throw InputError(m_d.sourcePath, 0, "motion_resolution", "must be positive");
+}
+
+const TaskDefinition* Scene::task(const std::string& name) const
+{
+    for (const auto& t : m_d.tasks)
+        if (t.name == name) return &t;
+    return nullptr;
 }
 
 int Scene::robotIndex(const std::string& name) const

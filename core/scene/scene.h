@@ -2,6 +2,7 @@
 
 #include "core/geometry/shape.h"
 #include "core/model/robot_model.h"
+#include "core/scene/task_definition.h"
 
 #include <Eigen/Geometry>
 #include <map>
@@ -42,6 +43,7 @@ public:
         std::vector<SceneBody> objects;
         std::vector<std::pair<std::string, std::string>> allowedCollisions;
         std::vector<std::pair<std::string, Eigen::VectorXd>> configurations;  ///< in file order
+        std::vector<TaskDefinition> tasks;
         double motionResolution = 0.02;
     };
 
@@ -62,6 +64,10 @@ public:
     {
         return m_d.configurations;
     }
+
+    const std::vector<TaskDefinition>& tasks() const { return m_d.tasks; }
+    /// The task with this name, or nullptr.
+    const TaskDefinition* task(const std::string& name) const;
 
     /// Largest change of any joint between two states checked along a motion [rad or m].
     double motionResolution() const { return m_d.motionResolution; }

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <filesystem>
 
 namespace sinergia::scene {
@@ -110,6 +111,50 @@ Eigen::VectorXd readConfiguration(const YamlReader& reader, const YAML::Node& no
     return q;
 }
 
+std::array<Eigen::Vector3d, 2> readHandPair(const YamlReader& reader, const YAML::Node& node, const std::string& path)
+{
+    reader.rejectUnknownKeys(node, {"left", "right"}, path);
+    return {reader.vector3(reader.require(node, "left", path), path + ".left"),
+            reader.vector3(reader.require(node, "right", path), path + ".right")};
+}
+
+std::vector<TaskDefinition> readTasks(const YamlReader& reader, const YAML::Node& list)
+{
+    std::vector<TaskDefinition> tasks;
+    if (!list) return tasks;
+    if (!list.IsSequence()) reader.fail(list, "tasks", "expected a list");
+    for (size_t i = 0; i < list.size(); ++i) {
+        const std::string path = "tasks[" + std::to_string(i) + "]";
+        const YAML::Node node = list[i];
+        reader.rejectUnknownKeys(node, {"name", "description", "start", "goal", "start_area", "goal_area",
+                                        "rotation_spread", "duration", "free_movement", "workspace_centre",
+                                        "workspace_size", "demonstrated"},
+                                 path);
+        TaskDefinition task;
+        task.name = reader.text(reader.require(node, "name", path), path + ".name");
+        if (node["description"]) task.description = reader.text(node["description"], path + ".description");
+        if (node["free_movement"]) task.freeMovement = reader.boolean(node["free_movement"], path + ".free_movement");
+        if (node["demonstrated"]) task.demonstrated = reader.boolean(node["demonstrated"], path + ".demonstrated");
+        task.startConfiguration = reader.text(reader.require(node, "start", path), path + ".start");
+        if (!task.freeMovement) task.goalConfiguration = reader.text(reader.require(node, "goal", path), path + ".goal");
+        if (node["start_area"]) task.startArea = readHandPair(reader, node["start_area"], path + ".start_area");
+        if (node["goal_area"]) task.goalArea = readHandPair(reader, node["goal_area"], path + ".goal_area");
+        if (node["rotation_spread"]) task.rotationSpread = reader.number(node["rotation_spread"], path + ".rotation_spread");
+        if (node["duration"]) {
+            auto d = reader.numbers(node["duration"], path + ".duration", 2);
+            if (!(d[0] > 0.0 && d[0] <= d[1])) reader.fail(node["duration"], path + ".duration", "expected [min, max] with 0 < min <= max");
+            task.minDuration = d[0];
+            task.maxDuration = d[1];
+        }
+        if (task.freeMovement) {
+            task.workspaceCentre = readHandPair(reader, reader.require(node, "workspace_centre", path), path + ".workspace_centre");
+            task.workspaceSize = readHandPair(reader, reader.require(node, "workspace_size", path), path + ".workspace_size");
+        }
+        tasks.push_back(std::move(task));
+    }
+    return tasks;
+}
+
 std::shared_ptr<const Scene> loadBareUrdf(const std::string& path)
 {
     Scene::Description d;
@@ -150,7 +195,7 @@ std::shared_ptr<const Scene> loadScene(const std::string& path)
     YamlReader reader(path);
     if (!root.IsMap()) throw InputError(path, 1, "", "a scene file is a YAML map (scene, robots, obstacles, ...)");
     reader.rejectUnknownKeys(root, {"scene", "description", "motion_resolution", "mesh_paths", "robots",
-                                    "obstacles", "objects", "allowed_collisions", "configurations"},
+                                    "obstacles", "objects", "allowed_collisions", "configurations", "tasks"},
                              "");
 
     Scene::Description d;
@@ -207,7 +252,15 @@ std::shared_ptr<const Scene> loadScene(const std::string& path)
                 name, readConfiguration(reader, entry.second, "configurations." + name, d.robots));
         }
     }
-    return std::make_shared<const Scene>(std::move(d));
+    d.tasks = readTasks(reader, root["tasks"]);
+    try {
+        return std::make_shared<const Scene>(std::move(d));
+    } catch (const InputError& e) {
+        // the scene's own consistency checks: give the line of the section at fault
+        const std::string section = e.field().substr(0, e.field().find('.'));
+        const YAML::Node node = root[section];
+        throw InputError(path, node && node.Mark().line >= 0 ? node.Mark().line + 1 : 0, e.field(), e.message());
+    }
 }
 
 }  // namespace sinergia::scene

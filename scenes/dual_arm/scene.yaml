@@ -58,3 +58,48 @@ configurations:
   # Free movement: from rest to the hands raised wide
   free_start: {left: [2.4386, -1.6908, -2.5076, -1.8221, -0.9351, -2.5374], right: [-2.4386, -1.4508, 2.5076, -1.3195, 0.9351, 2.5374]}
   free_goal: {left: [-2.8374, -1.6778, 2.7616, -1.4902, 0.5569, -1.9831], right: [2.8374, -1.4638, -2.7616, -1.6514, -0.5569, 1.9831]}
+
+# The demonstration tasks of seed 001 (Section V-B) and the new Bottle task (Section VI-B).
+# The virtual demonstrator moves each hand from where the start configuration holds it to
+# where the goal configuration holds it; the objects' start positions vary within
+# start_area (full side lengths, m) and the goal within goal_area.
+tasks:
+  - name: assembly
+    description: grasp the cylindrical box and the soda can, bring them to a pre-assembly pose
+    start: assembly_start
+    goal: assembly_goal
+    start_area: {left: [0.10, 0.08, 0.0], right: [0.10, 0.08, 0.0]}
+    goal_area: {left: [0.04, 0.04, 0.03], right: [0.04, 0.04, 0.03]}
+    rotation_spread: 0.2
+    duration: [2.0, 3.5]
+  - name: pouring
+    description: grasp the glass and the can, pour from above the glass
+    start: pouring_start
+    goal: pouring_goal
+    start_area: {left: [0.08, 0.08, 0.0], right: [0.10, 0.08, 0.0]}
+    goal_area: {left: [0.04, 0.04, 0.02], right: [0.04, 0.04, 0.04]}
+    rotation_spread: 0.2
+    duration: [2.5, 4.0]
+  - name: box
+    description: the left hand opens the box, the right puts the cube in
+    start: box_start
+    goal: box_goal
+    start_area: {left: [0.08, 0.06, 0.0], right: [0.10, 0.08, 0.0]}
+    goal_area: {left: [0.05, 0.05, 0.04], right: [0.04, 0.04, 0.02]}
+    rotation_spread: 0.2
+    duration: [2.0, 3.5]
+  - name: free
+    description: both hands move freely over the natural workspace in front of the body
+    free_movement: true
+    start: free_start
+    workspace_centre: {left: [-0.22, 0.48, 0.43], right: [0.22, 0.48, 0.43]}
+    workspace_size: {left: [0.40, 0.30, 0.30], right: [0.40, 0.30, 0.30]}
+    duration: [30.0, 40.0]
+  - name: bottle
+    description: hold the bottle and reach for its cap (no demonstration)
+    start: bottle_start
+    goal: bottle_goal
+    start_area: {left: [0.06, 0.06, 0.0], right: [0.06, 0.06, 0.0]}
+    goal_area: {left: [0.04, 0.04, 0.03], right: [0.04, 0.04, 0.03]}
+    rotation_spread: 0.2
+    demonstrated: false

@@ -1,0 +1,78 @@
+#include "app/cli/cli_args.h"
+#include "app/cli/cli_output.h"
+#include "app/cli/commands.h"
+#include "core/common/error.h"
+#include "core/demos/mapping.h"
+#include "core/demos/recording.h"
+#include "core/demos/virtual_demonstrator.h"
+#include "core/scene/scene_loader.h"
+
+namespace sinergia::cli {
+namespace {
+
+const scene::TaskDefinition& findTask(const scene::Scene& scene, const std::string& name)
+{
+    if (const auto* task = scene.task(name)) return *task;
+    std::string known;
+    for (const auto& t : scene.tasks()) known += (known.empty() ? "" : ", ") + t.name;
+    throw InputError("", 0, "--task", "no task '" + name + "' in the scene (tasks: " + (known.empty() ? "none" : known) + ")");
+}
+
+int runRecord(const std::vector<std::string>& args)
+{
+    CliArgs cli(args, {{"task", "operators", "executions", "seed", "out"}, {}, {}, 1, 1,
+                       "sinergia-cli demo record SCENE --task NAME [--operators 3] [--executions 10] [--seed N] --out rec.csv"});
+    auto scene = scene::loadScene(cli.positionals()[0]);
+    const auto& task = findTask(*scene, cli.required("task"));
+    demos::DemonstratorOptions options;
+    options.operators = static_cast<int>(cli.integer("operators", 3, 1, 100));
+    options.executions = static_cast<int>(cli.integer("executions", 10, 1, 1000));
+    options.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, 4294967295LL));
+    const std::string out = cli.required("out");
+    const demos::Recording recording = demos::recordDemonstrations(*scene, task, options);
+    demos::writeRecordingCsv(out, recording);
+    printJson({{"task", task.name}, {"operators", options.operators}, {"executions", options.executions},
+               {"seed", options.seed}, {"samples", recording.samples.size()}, {"out", out}});
+    return kExitSuccess;
+}
+
+int runMap(const std::vector<std::string>& args)
+{
+    CliArgs cli(args, {{"out", "reference"}, {}, {}, 2, 2,
+                       "sinergia-cli demo map SCENE rec.csv [--reference NAME|q] --out joints.csv"});
+    auto scene = scene::loadScene(cli.positionals()[0]);
+    const demos::Recording recording = demos::readRecordingCsv(cli.positionals()[1]);
+    // the reference posture (the person's rest posture, whose IK branch every execution
+    // starts from): given, or the scene's "home", or its first named configuration
+    Eigen::VectorXd reference;
+    if (auto text = cli.option("reference")) reference = scene->parseConfiguration(*text, "--reference");
+    else if (auto home = scene->namedConfiguration("home")) reference = *home;
+    else if (!scene->namedConfigurations().empty()) reference = scene->namedConfigurations().front().second;
+    else throw InputError("", 0, "--reference", "the scene has no named configuration: give --reference");
+    const std::string out = cli.required("out");
+    const demos::MappingResult result = demos::mapRecording(*scene, recording, reference);
+    if (result.mapped == 0) throw InputError(cli.positionals()[1], 0, "", "no sample could be mapped onto the robot");
+    synergy::writeJointCsv(out, result.joints);
+    nlohmann::json json = {{"samples", result.samples}, {"mapped", result.mapped}, {"unreachable", result.unreachable},
+                           {"adjusted_values", result.adjusted}, {"out", out}};
+    if (!result.unreachableIds.empty()) {
+        std::vector<long long> first(result.unreachableIds.begin(),
+                                     result.unreachableIds.begin() + std::min<size_t>(20, result.unreachableIds.size()));
+        json["first_unreachable_samples"] = first;
+    }
+    printJson(json);
+    return kExitSuccess;
+}
+
+}  // namespace
+
+int runDemo(const std::vector<std::string>& args, const Services&)
+{
+    if (args.empty()) throw InputError("", 0, "", "usage: sinergia-cli demo record|map ...");
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (args[0] == "record") return runRecord(rest);
+    if (args[0] == "map") return runMap(rest);
+    throw InputError("", 0, args[0], "unknown demo command (record, map)");
+}
+
+}  // namespace sinergia::cli

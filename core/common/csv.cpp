@@ -1,0 +1,72 @@
+#include "core/common/csv.h"
+
+#include "core/common/error.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace sinergia {
+
+std::vector<std::string> splitCsvLine(const std::string& line)
+{
+    std::vector<std::string> cells;
+    std::string cell;
+    std::stringstream stream(line);
+    while (std::getline(stream, cell, ',')) {
+        const auto first = cell.find_first_not_of(" \t\r");
+        const auto last = cell.find_last_not_of(" \t\r");
+        cells.push_back(first == std::string::npos ? std::string() : cell.substr(first, last - first + 1));
+    }
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    return cells;
+}
+
+int CsvFile::column(const std::string& name) const
+{
+    for (size_t c = 0; c < header.size(); ++c)
+        if (header[c] == name) return static_cast<int>(c);
+    return -1;
+}
+
+double CsvFile::number(size_t row, int column) const
+{
+    const std::string& cell = rows[row][size_t(column)];
+    char* end = nullptr;
+    errno = 0;
+    const double value = std::strtod(cell.c_str(), &end);
+    if (cell.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+        throw InputError(path, lines[row], header[size_t(column)], "'" + cell + "' is not a finite number");
+    return value;
+}
+
+CsvFile readCsv(const std::string& path)
+{
+    std::ifstream in(path);
+    if (!in) throw InputError(path, 0, "", "cannot open file");
+    CsvFile csv;
+    csv.path = path;
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+        auto cells = splitCsvLine(line);
+        if (csv.header.empty()) {
+            csv.header = std::move(cells);
+            csv.headerLine = number;
+            continue;
+        }
+        if (cells.size() != csv.header.size())
+            throw InputError(path, number, "", "has " + std::to_string(cells.size()) + " values, the header has " +
+                                                   std::to_string(csv.header.size()));
+        csv.rows.push_back(std::move(cells));
+        csv.lines.push_back(number);
+    }
+    if (csv.header.empty()) throw InputError(path, 0, "", "empty file: expected a header line");
+    return csv;
+}
+
+}  // namespace sinergia

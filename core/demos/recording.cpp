@@ -1,0 +1,99 @@
+#include "core/demos/recording.h"
+
+#include "core/common/atomic_file.h"
+#include "core/common/csv.h"
+#include "core/common/error.h"
+
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+namespace sinergia::demos {
+namespace {
+
+const char* kHands[2] = {"left", "right"};
+const char* kFields[9] = {"x", "y", "z", "qw", "qx", "qy", "qz", "flexion", "abduction"};
+
+}  // namespace
+
+Eigen::Isometry3d WristSample::handPose() const
+{
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = position;
+    pose.linear() = (orientation.normalized() * Eigen::AngleAxisd(flexion, Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(abduction, Eigen::Vector3d::UnitX()))
+                        .toRotationMatrix();
+    return pose;
+}
+
+void writeRecordingCsv(const std::string& path, const Recording& recording)
+{
+    std::ostringstream out;
+    out << std::setprecision(10);
+    if (!recording.task.empty()) out << "# task: " << recording.task << '\n';
+    out << "sample,time,operator,execution";
+    for (const char* hand : kHands)
+        for (const char* field : kFields) out << ',' << hand << '_' << field;
+    out << '\n';
+    for (const auto& s : recording.samples) {
+        out << s.id << ',' << s.time << ',' << s.operatorId << ',' << s.execution;
+        for (const auto& w : s.wrists)
+            out << ',' << w.position.x() << ',' << w.position.y() << ',' << w.position.z() << ',' << w.orientation.w()
+                << ',' << w.orientation.x() << ',' << w.orientation.y() << ',' << w.orientation.z() << ',' << w.flexion
+                << ',' << w.abduction;
+        out << '\n';
+    }
+    writeFileAtomically(path, out.str());
+}
+
+Recording readRecordingCsv(const std::string& path)
+{
+    const CsvFile csv = readCsv(path);
+    auto need = [&](const std::string& name) {
+        const int c = csv.column(name);
+        if (c < 0) throw InputError(path, csv.headerLine, name, "missing column");
+        return c;
+    };
+    const int sample = need("sample"), time = need("time");
+    const int op = csv.column("operator"), execution = csv.column("execution");
+    int columns[2][9];
+    for (int h = 0; h < 2; ++h)
+        for (int f = 0; f < 9; ++f) columns[h][f] = need(std::string(kHands[h]) + "_" + kFields[f]);
+
+    Recording recording;
+    // the task name, when the file says it in its first comment line
+    if (auto text = readTextFile(path); text.rfind("# task: ", 0) == 0)
+        recording.task = text.substr(8, text.find('\n') - 8);
+    std::map<std::pair<int, int>, double> lastTime;
+    for (size_t r = 0; r < csv.rows.size(); ++r) {
+        RecordingSample s;
+        s.id = static_cast<long long>(csv.number(r, sample));
+        s.time = csv.number(r, time);
+        s.operatorId = op >= 0 ? static_cast<int>(csv.number(r, op)) : 0;
+        s.execution = execution >= 0 ? static_cast<int>(csv.number(r, execution)) : 0;
+        for (int h = 0; h < 2; ++h) {
+            double v[9];
+            for (int f = 0; f < 9; ++f) v[f] = csv.number(r, columns[h][f]);
+            WristSample& w = s.wrists[size_t(h)];
+            w.position = Eigen::Vector3d(v[0], v[1], v[2]);
+            Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
+            if (std::abs(q.norm() - 1.0) > 1e-3)
+                throw InputError(path, csv.lines[r], std::string(kHands[h]) + "_q",
+                                 "not a unit quaternion (norm " + std::to_string(q.norm()) + ")");
+            w.orientation = q.normalized();
+            w.flexion = v[7];
+            w.abduction = v[8];
+        }
+        auto key = std::pair{s.operatorId, s.execution};
+        if (auto it = lastTime.find(key); it != lastTime.end() && s.time < it->second)
+            throw InputError(path, csv.lines[r], "time", "goes backwards within operator " + std::to_string(s.operatorId) +
+                                                             ", execution " + std::to_string(s.execution));
+        lastTime[key] = s.time;
+        recording.samples.push_back(s);
+    }
+    if (recording.samples.empty()) throw InputError(path, csv.headerLine, "", "no samples after the header");
+    return recording;
+}
+
+}  // namespace sinergia::demos

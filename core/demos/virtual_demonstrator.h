@@ -1,0 +1,30 @@
+#pragma once
+
+#include "core/demos/recording.h"
+#include "core/scene/scene.h"
+
+#include <cstdint>
+
+namespace sinergia::demos {
+
+struct DemonstratorOptions {
+    int operators = 3;
+    int executions = 10;     ///< per operator
+    std::uint32_t seed = 1;
+    double rate = 50.0;      ///< [Hz], the rig's
+};
+
+/// A virtual demonstrator: records executions of a scene task as people make them, so that
+/// everything works without a motion-capture rig. Each operator has a style (pace, how far
+/// the hand path bulges and in which direction, the lag of one hand behind the other, wrist
+/// posture, tremor); each execution draws the objects' start and goal positions in the task's
+/// areas and orientations within its spread, then moves both wrists start -> goal with
+/// minimum-jerk timing (bell-shaped speed) along a curved path, holding briefly at both ends.
+/// Free movement sweeps random points of each hand's workspace box instead, with the wrist
+/// postures the hands take in the scene's named configurations.
+/// Same seed, same recording. Wrist poses are those of the `tool0` frames, in the world.
+/// @throws InputError when the task is not demonstrated or the scene lacks left/right UR5s.
+Recording recordDemonstrations(const scene::Scene& scene, const scene::TaskDefinition& task,
+                               const DemonstratorOptions& options = {});
+
+}  // namespace sinergia::demos

@@ -1,0 +1,114 @@
+#include "core/synergy/likeness.h"
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+
+#include <Eigen/Cholesky>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace sinergia::synergy {
+namespace {
+
+double wrapToPi(double angle)
+{
+    // to [-pi, pi)
+    double wrapped = std::fmod(angle + M_PI, 2.0 * M_PI);
+    if (wrapped < 0) wrapped += 2.0 * M_PI;
+    return wrapped - M_PI;
+}
+
+Eigen::VectorXd flooredSigma(const SynergyBasis& basis, double floor)
+{
+    return basis.sigma.cwiseAbs2().cwiseMax(floor).cwiseSqrt();
+}
+
+}  // namespace
+
+double logLikeness(const SynergyBasis& a, const SynergyBasis& b, const LikenessOptions& options)
+{
+    if (a.jointNames != b.jointNames)
+        throw InputError("", 0, "joint_names", "the bases describe different joints (" + std::to_string(a.dimension()) +
+                                                   " vs " + std::to_string(b.dimension()) + ", or another order)");
+    const int m = a.dimension();
+    const Eigen::VectorXd sa = flooredSigma(a, options.varianceFloor);
+    const Eigen::VectorXd sb = flooredSigma(b, options.varianceFloor);
+    const Eigen::MatrixXd sum = a.vectors * sa.cwiseAbs2().asDiagonal() * a.vectors.transpose() +
+                                b.vectors * sb.cwiseAbs2().asDiagonal() * b.vectors.transpose();
+    Eigen::VectorXd d(m);
+    for (int j = 0; j < m; ++j) d[j] = wrapToPi(a.mean[j] - b.mean[j]);
+
+    // eq. (4): ln Phi_AB = -1/2 d^T S^-1 d - 1/2 (m ln 2pi + ln |S|)
+    const Eigen::LLT<Eigen::MatrixXd> cholesky(0.5 * (sum + sum.transpose()));
+    const Eigen::MatrixXd l = cholesky.matrixL();
+    double logDet = 0.0;
+    for (int j = 0; j < m; ++j) logDet += 2.0 * std::log(l(j, j));
+    const double mahalanobis = d.dot(cholesky.solve(d));
+    const double logPhi = -0.5 * mahalanobis - 0.5 * (m * std::log(2.0 * M_PI) + logDet);
+    // eq. (5): ln Phi_ABmax = -(m/2) ln pi - sum ln(sigma_Aj + sigma_Bj)
+    const double logPhiMax = -0.5 * m * std::log(M_PI) - (sa + sb).array().log().sum();
+    return std::min(0.0, logPhi - logPhiMax);
+}
+
+double likeness(const SynergyBasis& a, const SynergyBasis& b, const LikenessOptions& options)
+{
+    return std::exp(logLikeness(a, b, options));
+}
+
+LikenessMatrix likenessMatrix(const std::vector<SynergyBasis>& bases, const std::vector<std::string>& names,
+                              const LikenessOptions& options)
+{
+    LikenessMatrix matrix;
+    matrix.tasks = names;
+    const auto n = static_cast<Eigen::Index>(bases.size());
+    matrix.values = Eigen::MatrixXd::Ones(n, n);
+    for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index j = i + 1; j < n; ++j)
+            matrix.values(i, j) = matrix.values(j, i) = likeness(bases[size_t(i)], bases[size_t(j)], options);
+    return matrix;
+}
+
+void writeLikenessJson(const std::string& path, const LikenessMatrix& matrix)
+{
+    nlohmann::json json;
+    json["tasks"] = matrix.tasks;
+    json["likeness"] = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < matrix.values.rows(); ++i) {
+        std::vector<double> row(size_t(matrix.values.cols()));
+        for (Eigen::Index j = 0; j < matrix.values.cols(); ++j) row[size_t(j)] = matrix.values(i, j);
+        json["likeness"].push_back(row);
+    }
+    writeFileAtomically(path, json.dump(2) + "\n");
+}
+
+LikenessMatrix readLikenessJson(const std::string& path)
+{
+    nlohmann::json json;
+    try {
+        json = nlohmann::json::parse(readTextFile(path));
+    } catch (const nlohmann::json::parse_error& e) {
+        throw InputError(path, 0, "", std::string("not valid JSON: ") + e.what());
+    }
+    LikenessMatrix matrix;
+    if (!json.contains("tasks") || !json["tasks"].is_array()) throw InputError(path, 0, "tasks", "missing or not a list");
+    for (const auto& t : json["tasks"]) matrix.tasks.push_back(t.get<std::string>());
+    const auto n = static_cast<Eigen::Index>(matrix.tasks.size());
+    if (n < 2) throw InputError(path, 0, "tasks", "needs at least 2 tasks");
+    const auto& rows = json.value("likeness", nlohmann::json());
+    if (!rows.is_array() || Eigen::Index(rows.size()) != n) throw InputError(path, 0, "likeness", "expected an n x n matrix");
+    matrix.values.resize(n, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        if (!rows[size_t(i)].is_array() || Eigen::Index(rows[size_t(i)].size()) != n)
+            throw InputError(path, 0, "likeness[" + std::to_string(i) + "]", "expected " + std::to_string(n) + " values");
+        for (Eigen::Index j = 0; j < n; ++j) {
+            const double v = rows[size_t(i)][size_t(j)].get<double>();
+            if (!(v >= 0.0 && v <= 1.0 + 1e-12))
+                throw InputError(path, 0, "likeness[" + std::to_string(i) + "][" + std::to_string(j) + "]", "must be in [0, 1]");
+            matrix.values(i, j) = v;
+        }
+    }
+    return matrix;
+}
+
+}  // namespace sinergia::synergy
