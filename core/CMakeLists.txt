@@ -51,5 +51,5 @@ sinergia_core_module(synergy
   DEPS sinergia::common nlohmann_json::nlohmann_json)
 
 sinergia_core_module(demos
-  SOURCES demos/recording.cpp demos/hand_chains.cpp demos/virtual_demonstrator.cpp demos/mapping.cpp
+  SOURCES demos/recording.cpp demos/hand_chains.cpp demos/virtual_demonstrator.cpp demos/mapping.cpp demos/bvh.cpp
   DEPS sinergia::scene sinergia::synergy)

@@ -16,3 +16,6 @@ sinergia_test(test_cli
   DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE SINERGIA_CLI="$<TARGET_FILE:sinergia-cli>")
 add_dependencies(test_cli sinergia-cli)
+
+sinergia_test(test_synergy SOURCES core/test_synergy.cpp DEPS sinergia::synergy)
+sinergia_test(test_demos SOURCES core/test_demos.cpp DEPS sinergia::demos sinergia::synergy sinergia::scene)

@@ -2,6 +2,7 @@
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
 #include "core/common/error.h"
+#include "core/demos/bvh.h"
 #include "core/demos/mapping.h"
 #include "core/demos/recording.h"
 #include "core/demos/virtual_demonstrator.h"
@@ -64,15 +65,29 @@ int runMap(const std::vector<std::string>& args)
     return kExitSuccess;
 }
 
+int runImportBvh(const std::vector<std::string>& args)
+{
+    CliArgs cli(args, {{"out", "rate"}, {}, {}, 2, 2, "sinergia-cli demo import-bvh SCENE FILE.bvh [--rate 50] --out rec.csv"});
+    auto scene = scene::loadScene(cli.positionals()[0]);
+    demos::BvhImportOptions options;
+    options.rate = cli.number("rate", 50.0, 1.0, 10000.0);
+    const demos::Recording recording = demos::importBvh(*scene, cli.positionals()[1], options);
+    const std::string out = cli.required("out");
+    demos::writeRecordingCsv(out, recording);
+    printJson({{"samples", recording.samples.size()}, {"rate", options.rate}, {"out", out}});
+    return kExitSuccess;
+}
+
 }  // namespace
 
 int runDemo(const std::vector<std::string>& args, const Services&)
 {
-    if (args.empty()) throw InputError("", 0, "", "usage: sinergia-cli demo record|map ...");
+    if (args.empty()) throw InputError("", 0, "", "usage: sinergia-cli demo record|map|import-bvh ...");
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (args[0] == "record") return runRecord(rest);
     if (args[0] == "map") return runMap(rest);
-    throw InputError("", 0, args[0], "unknown demo command (record, map)");
+    if (args[0] == "import-bvh") return runImportBvh(rest);
+    throw InputError("", 0, args[0], "unknown demo command (record, map, import-bvh)");
 }
 
 }  // namespace sinergia::cli

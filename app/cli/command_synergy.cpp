@@ -1,6 +1,7 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
+#include "app/plots/synergy_plots.h"
 #include "core/common/error.h"
 #include "core/synergy/likeness.h"
 #include "core/synergy/synergy_basis.h"
@@ -17,14 +18,15 @@ namespace {
 
 int runCompute(const std::vector<std::string>& args)
 {
-    CliArgs cli(args, {{"alpha", "beta", "out", "name"}, {}, {}, 1, 1,
-                       "sinergia-cli synergies compute joints.csv [--alpha 0.05] [--beta 0.05] [--name TASK] --out basis.json"});
+    CliArgs cli(args, {{"alpha", "beta", "out", "name", "plot"}, {}, {}, 1, 1,
+                       "sinergia-cli synergies compute joints.csv [--alpha 0.05] [--beta 0.05] [--name TASK] --out basis.json [--plot spectrum.png]"});
     const synergy::JointTable table = synergy::readJointCsv(cli.positionals()[0]);
     synergy::SynergyBasis basis = synergy::computeSynergyBasis(table, cli.number("alpha", 0.05, 1e-9, 1.0 - 1e-9),
                                                                cli.number("beta", 0.05, 0.0, 1.0 - 1e-9));
     basis.name = cli.option("name").value_or(std::filesystem::path(cli.positionals()[0]).stem().string());
     const std::string out = cli.required("out");
     synergy::writeBasisJson(out, basis);
+    if (auto plot = cli.option("plot")) plots::plotVarianceSpectrum(basis, *plot);
     printJson({{"name", basis.name}, {"samples", basis.samples}, {"dimension", basis.dimension()}, {"q", basis.q},
                {"lambda", basis.lambda}, {"total_variance", basis.totalVariance()}, {"data_hash", basis.dataHash},
                {"out", out}});
@@ -74,8 +76,8 @@ int runSynergies(const std::vector<std::string>& args, const Services&)
 
 int runLikeness(const std::vector<std::string>& args, const Services&)
 {
-    CliArgs cli(args, {{"names", "out", "variance-floor"}, {}, {}, 2, 1000,
-                       "sinergia-cli likeness basis.json basis.json... [--names a,b,...] [--variance-floor 1e-8] --out likeness.json"});
+    CliArgs cli(args, {{"names", "out", "variance-floor", "plot"}, {}, {}, 2, 1000,
+                       "sinergia-cli likeness basis.json basis.json... [--names a,b,...] [--variance-floor 1e-8] --out likeness.json [--plot heatmap.png]"});
     std::vector<synergy::SynergyBasis> bases;
     std::vector<std::string> names;
     for (const auto& file : cli.positionals()) {
@@ -95,6 +97,7 @@ int runLikeness(const std::vector<std::string>& args, const Services&)
     const synergy::LikenessMatrix matrix = synergy::likenessMatrix(bases, names, options);
     const std::string out = cli.required("out");
     synergy::writeLikenessJson(out, matrix);
+    if (auto plot = cli.option("plot")) plots::plotLikenessHeatmap(matrix, *plot);
     nlohmann::json rows = nlohmann::json::array();
     for (Eigen::Index i = 0; i < matrix.values.rows(); ++i) rows.push_back(toJson(matrix.values.row(i).transpose()));
     printJson({{"tasks", names}, {"likeness", rows}, {"out", out}});
@@ -103,8 +106,8 @@ int runLikeness(const std::vector<std::string>& args, const Services&)
 
 int runTaskMap(const std::vector<std::string>& args, const Services&)
 {
-    CliArgs cli(args, {{"dims", "origin", "out", "family-threshold"}, {}, {}, 1, 1,
-                       "sinergia-cli taskmap likeness.json [--dims 3] [--origin NAME] [--family-threshold 0.5] --out map.json"});
+    CliArgs cli(args, {{"dims", "origin", "out", "family-threshold", "plot"}, {}, {}, 1, 1,
+                       "sinergia-cli taskmap likeness.json [--dims 3] [--origin NAME] [--family-threshold 0.5] --out map.json [--plot map.png]"});
     const synergy::LikenessMatrix matrix = synergy::readLikenessJson(cli.positionals()[0]);
     std::string origin = cli.option("origin").value_or("");
     if (origin.empty())
@@ -114,6 +117,7 @@ int runTaskMap(const std::vector<std::string>& args, const Services&)
                                                          cli.number("family-threshold", 0.5, 0.0, 1.0));
     const std::string out = cli.required("out");
     synergy::writeTaskMapJson(out, map);
+    if (auto plot = cli.option("plot")) plots::plotTaskMap(map, *plot);
     printJson({{"tasks", map.tasks}, {"max_relative_error", map.maxRelativeError},
                {"mds_max_relative_error", map.mdsMaxRelativeError}, {"families", map.families}, {"origin", map.origin},
                {"out", out}});
@@ -122,14 +126,15 @@ int runTaskMap(const std::vector<std::string>& args, const Services&)
 
 int runFitTime(const std::vector<std::string>& args, const Services&)
 {
-    CliArgs cli(args, {{"out", "likeness"}, {}, {}, 1, 1,
-                       "sinergia-cli fit-time table.csv [--likeness likeness.json] --out fit.json"});
+    CliArgs cli(args, {{"out", "likeness", "plot"}, {}, {}, 1, 1,
+                       "sinergia-cli fit-time table.csv [--likeness likeness.json] --out fit.json [--plot fit.png]"});
     std::optional<synergy::LikenessMatrix> matrix;
     if (auto file = cli.option("likeness")) matrix = synergy::readLikenessJson(*file);
     const auto rows = synergy::readTimeTable(cli.positionals()[0], matrix ? &*matrix : nullptr);
     const synergy::TimeFit fit = synergy::fitPlanningTime(rows);
     const std::string out = cli.required("out");
     synergy::writeTimeFitJson(out, fit);
+    if (auto plot = cli.option("plot")) plots::plotTimeFit(fit, *plot);
     printJson({{"kappa_0", fit.kappa0}, {"kappa_L", fit.kappaL}, {"kappa_q", fit.kappaQ}, {"r_squared", fit.rSquared},
                {"rows", fit.rows.size()}, {"out", out}});
     return kExitSuccess;

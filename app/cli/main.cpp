@@ -30,6 +30,7 @@ Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
   ik SCENE --link ROBOT/LINK --pose x,y,z,qw,qx,qy,qz [--config NAME|q]
                                             every IK solution for a link pose
   demo record SCENE --task NAME [--operators 3] [--executions 10] [--seed N] --out rec.csv
+  demo import-bvh SCENE FILE.bvh [--rate 50] --out rec.csv
   demo map SCENE rec.csv [--reference NAME|q] --out joints.csv
   synergies compute joints.csv [--alpha 0.05] [--beta 0.05] [--name TASK] --out basis.json
   synergies show basis.json [--json]        Table I rows: variance per PMD, total, q, lambda

@@ -31,6 +31,8 @@ double logLikeness(const SynergyBasis& a, const SynergyBasis& b, const LikenessO
     if (a.jointNames != b.jointNames)
         throw InputError("", 0, "joint_names", "the bases describe different joints (" + std::to_string(a.dimension()) +
                                                    " vs " + std::to_string(b.dimension()) + ", or another order)");
+    // the same basis: L = 1 exactly (the general formula leaves round-off of ~1e-15)
+    if (a.mean == b.mean && a.sigma == b.sigma && a.vectors == b.vectors) return 0.0;
     const int m = a.dimension();
     const Eigen::VectorXd sa = flooredSigma(a, options.varianceFloor);
     const Eigen::VectorXd sb = flooredSigma(b, options.varianceFloor);

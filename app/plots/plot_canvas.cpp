@@ -1,0 +1,89 @@
+#include "app/plots/plot_canvas.h"
+
+#include "core/common/error.h"
+
+#include <QGuiApplication>
+
+#include <cstdlib>
+#include <string>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <memory>
+
+namespace sinergia::plots {
+
+void ensureGuiApplication()
+{
+    if (QGuiApplication::instance()) return;
+    if (!std::getenv("QT_QPA_PLATFORM") && !std::getenv("DISPLAY")) setenv("QT_QPA_PLATFORM", "offscreen", 0);
+    if (!std::getenv("XDG_RUNTIME_DIR")) {
+        const std::string runtime = "/tmp/sinergia-runtime-" + std::to_string(::getuid());
+        ::mkdir(runtime.c_str(), 0700);
+        setenv("XDG_RUNTIME_DIR", runtime.c_str(), 0);
+    }
+    static int argc = 1;
+    static char name[] = "sinergia-cli";
+    static char* argv[] = {name, nullptr};
+    static std::unique_ptr<QGuiApplication> app = std::make_unique<QGuiApplication>(argc, argv);
+}
+
+PlotCanvas::PlotCanvas(int width, int height, const QString& title)
+    : m_image(width, height, QImage::Format_ARGB32_Premultiplied)
+{
+    ensureGuiApplication();
+    m_image.fill(Qt::white);
+    m_painter.begin(&m_image);
+    m_painter.setRenderHint(QPainter::Antialiasing);
+    QFont font = m_painter.font();
+    font.setPixelSize(18);
+    font.setBold(true);
+    m_painter.setFont(font);
+    m_painter.drawText(QRectF(0, 8, width, 30), Qt::AlignCenter, title);
+    font.setPixelSize(13);
+    font.setBold(false);
+    m_painter.setFont(font);
+    m_area = QRectF(80, 50, width - 120, height - 110);
+}
+
+void PlotCanvas::setAxes(double xMin, double xMax, double yMin, double yMax, const QString& xLabel,
+                         const QString& yLabel, int xTicks, int yTicks)
+{
+    m_xMin = xMin;
+    m_xMax = xMax > xMin ? xMax : xMin + 1;
+    m_yMin = yMin;
+    m_yMax = yMax > yMin ? yMax : yMin + 1;
+    m_painter.setPen(QPen(Qt::black, 1.2));
+    m_painter.drawRect(m_area);
+    for (int i = 0; xTicks > 0 && i <= xTicks; ++i) {
+        const double x = m_xMin + (m_xMax - m_xMin) * i / xTicks;
+        const QPointF p = map(x, m_yMin);
+        m_painter.drawLine(p, p + QPointF(0, 5));
+        m_painter.drawText(QRectF(p.x() - 40, p.y() + 6, 80, 18), Qt::AlignCenter, QString::number(x, 'g', 3));
+    }
+    for (int i = 0; yTicks > 0 && i <= yTicks; ++i) {
+        const double y = m_yMin + (m_yMax - m_yMin) * i / yTicks;
+        const QPointF p = map(m_xMin, y);
+        m_painter.drawLine(p, p - QPointF(5, 0));
+        m_painter.drawText(QRectF(p.x() - 75, p.y() - 9, 68, 18), Qt::AlignRight | Qt::AlignVCenter, QString::number(y, 'g', 3));
+    }
+    m_painter.drawText(QRectF(m_area.left(), m_area.bottom() + 26, m_area.width(), 20), Qt::AlignCenter, xLabel);
+    m_painter.save();
+    m_painter.translate(18, m_area.center().y());
+    m_painter.rotate(-90);
+    m_painter.drawText(QRectF(-m_area.height() / 2, -10, m_area.height(), 20), Qt::AlignCenter, yLabel);
+    m_painter.restore();
+}
+
+QPointF PlotCanvas::map(double x, double y) const
+{
+    return {m_area.left() + (x - m_xMin) / (m_xMax - m_xMin) * m_area.width(),
+            m_area.bottom() - (y - m_yMin) / (m_yMax - m_yMin) * m_area.height()};
+}
+
+void PlotCanvas::save(const QString& path)
+{
+    m_painter.end();
+    if (!m_image.save(path, "PNG")) throw InputError(path.toStdString(), 0, "--plot", "cannot write the PNG");
+}
+
+}  // namespace sinergia::plots

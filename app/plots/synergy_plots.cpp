@@ -1,0 +1,166 @@
+#include "app/plots/synergy_plots.h"
+
+#include "app/plots/plot_canvas.h"
+#include "core/synergy/likeness.h"
+#include "core/synergy/synergy_basis.h"
+#include "core/synergy/task_map.h"
+#include "core/synergy/time_fit.h"
+
+#include <QColor>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace sinergia::plots {
+namespace {
+
+QColor paletteColor(int i)
+{
+    static const QColor colors[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44),
+                                    QColor(255, 127, 14), QColor(148, 103, 189), QColor(140, 86, 75),
+                                    QColor(227, 119, 194), QColor(127, 127, 127)};
+    return colors[i % 8];
+}
+
+QString qs(const std::string& s) { return QString::fromStdString(s); }
+
+}  // namespace
+
+void plotVarianceSpectrum(const synergy::SynergyBasis& basis, const std::string& path)
+{
+    const int m = basis.dimension();
+    PlotCanvas canvas(900, 560, "Variance per PMD: " + qs(basis.name.empty() ? "basis" : basis.name));
+    canvas.setAxes(0.5, m + 0.5, 0.0, 100.0, "PMD", "variance [%]", 0, 5);
+    auto& p = canvas.painter();
+    for (int j = 1; j <= m; ++j) {
+        const QPointF tick = canvas.map(j, 0.0);
+        p.drawText(QRectF(tick.x() - 20, tick.y() + 6, 40, 18), Qt::AlignCenter, QString::number(j));
+    }
+    // bars: variance of each PMD; q PMDs in a darker shade
+    const double width = canvas.area().width() / m * 0.6;
+    for (int j = 0; j < m; ++j) {
+        const QPointF top = canvas.map(j + 1, 100.0 * basis.varianceFraction[j]);
+        const QPointF bottom = canvas.map(j + 1, 0.0);
+        p.fillRect(QRectF(top.x() - width / 2, top.y(), width, bottom.y() - top.y()),
+                   j < basis.q ? QColor(31, 119, 180) : QColor(160, 190, 220));
+    }
+    // accumulated variance
+    p.setPen(QPen(QColor(214, 39, 40), 2.5));
+    double accumulated = 0.0;
+    QPointF previous;
+    for (int j = 0; j < m; ++j) {
+        accumulated += basis.varianceFraction[j];
+        const QPointF point = canvas.map(j + 1, 100.0 * accumulated);
+        if (j > 0) p.drawLine(previous, point);
+        p.drawEllipse(point, 3.5, 3.5);
+        previous = point;
+    }
+    // the 1 - beta line and q
+    p.setPen(QPen(Qt::darkGray, 1.5, Qt::DashLine));
+    const double level = 100.0 * (1.0 - basis.beta);
+    p.drawLine(canvas.map(0.5, level), canvas.map(m + 0.5, level));
+    p.drawText(canvas.map(0.6, level) + QPointF(4, -6), QString("%1% (1 - beta)").arg(level, 0, 'f', 0));
+    const QPointF qLine = canvas.map(basis.q + 0.5, 0.0);
+    p.drawLine(qLine, canvas.map(basis.q + 0.5, 100.0));
+    p.setPen(Qt::black);
+    p.drawText(canvas.map(basis.q + 0.55, 60.0), QString("q = %1").arg(basis.q));
+    p.drawText(QRectF(canvas.area().right() - 300, canvas.area().top() + 40, 290, 40), Qt::AlignRight,
+               QString("total variance %1 rad^2\n%2 samples").arg(basis.totalVariance(), 0, 'f', 3).arg(basis.samples));
+    canvas.save(qs(path));
+}
+
+void plotLikenessHeatmap(const synergy::LikenessMatrix& matrix, const std::string& path)
+{
+    const int n = static_cast<int>(matrix.tasks.size());
+    const int cell = std::clamp(560 / n, 50, 140);
+    PlotCanvas canvas(200 + n * cell, 160 + n * cell, "Task likeness L(S_A, S_B)");
+    auto& p = canvas.painter();
+    const QPointF origin(160, 70);
+    for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+            const double v = matrix.values(i, j);
+            // colour by log10 L so that small likeness values stay distinguishable
+            const double shade = std::clamp(1.0 + std::log10(std::max(v, 1e-12)) / 12.0, 0.0, 1.0);
+            const QColor color = QColor::fromHsvF(0.6 - 0.6 * shade, 0.75, 0.95);
+            const QRectF rect(origin.x() + j * cell, origin.y() + i * cell, cell, cell);
+            p.fillRect(rect, color);
+            p.setPen(QPen(Qt::white, 1));
+            p.drawRect(rect);
+            p.setPen(Qt::black);
+            p.drawText(rect, Qt::AlignCenter, v >= 1e-3 ? QString::number(v, 'f', 4) : QString::number(v, 'e', 1));
+        }
+        p.drawText(QRectF(4, origin.y() + i * cell, origin.x() - 10, cell), Qt::AlignRight | Qt::AlignVCenter, qs(matrix.tasks[size_t(i)]));
+        p.drawText(QRectF(origin.x() + i * cell, origin.y() + n * cell + 4, cell, 20), Qt::AlignCenter, qs(matrix.tasks[size_t(i)]));
+    }
+    p.drawText(QRectF(origin.x(), origin.y() + n * cell + 30, n * cell, 20), Qt::AlignCenter,
+               "colour: log10 L from -12 (blue) to 0 (red)");
+    canvas.save(qs(path));
+}
+
+void plotTaskMap(const synergy::TaskMap& map, const std::string& path)
+{
+    PlotCanvas canvas(800, 700, "Task map (D = 1 - L), origin at " + qs(map.origin));
+    double lo = 0.0, hi = 0.0;
+    for (Eigen::Index i = 0; i < map.points2d.rows(); ++i)
+        for (int k = 0; k < 2; ++k) {
+            lo = std::min(lo, map.points2d(i, k));
+            hi = std::max(hi, map.points2d(i, k));
+        }
+    const double pad = 0.15 * std::max(hi - lo, 1e-6);
+    canvas.setAxes(lo - pad, hi + pad, lo - pad, hi + pad, "plane axis 1", "plane axis 2");
+    auto& p = canvas.painter();
+    std::map<std::string, int> family;
+    for (size_t f = 0; f < map.families.size(); ++f)
+        for (const auto& t : map.families[f]) family[t] = int(f);
+    for (size_t i = 0; i < map.tasks.size(); ++i) {
+        const QPointF point = canvas.map(map.points2d(Eigen::Index(i), 0), map.points2d(Eigen::Index(i), 1));
+        p.setBrush(paletteColor(family[map.tasks[i]]));
+        p.setPen(QPen(Qt::black, 1));
+        p.drawEllipse(point, 9, 9);
+        p.drawText(point + QPointF(12, -10), qs(map.tasks[i]));
+    }
+    p.setBrush(Qt::NoBrush);
+    p.drawText(QRectF(canvas.area().left() + 8, canvas.area().top() + 8, 500, 40), Qt::AlignLeft,
+               QString("max relative error %1 (MDS %2), colours: families at D < %3")
+                   .arg(map.maxRelativeError, 0, 'g', 3)
+                   .arg(map.mdsMaxRelativeError, 0, 'g', 3)
+                   .arg(map.familyThreshold));
+    canvas.save(qs(path));
+}
+
+void plotTimeFit(const synergy::TimeFit& fit, const std::string& path)
+{
+    PlotCanvas canvas(860, 600, "Normalised planning time vs likeness");
+    canvas.setAxes(0.0, 1.0, -0.1, 1.1, "likeness L", "normalised time t-hat");
+    auto& p = canvas.painter();
+    std::set<int> qs_;
+    for (const auto& r : fit.rows) qs_.insert(r.q);
+    int index = 0;
+    for (int q : qs_) {
+        const QColor color = paletteColor(index);
+        // the plane's line at this q
+        p.setPen(QPen(color, 2, Qt::DashLine));
+        p.drawLine(canvas.map(0.0, fit.kappa0 + fit.kappaQ * q), canvas.map(1.0, fit.kappa0 + fit.kappaL + fit.kappaQ * q));
+        p.setPen(QPen(Qt::black, 1));
+        p.setBrush(color);
+        for (const auto& r : fit.rows)
+            if (r.q == q) p.drawEllipse(canvas.map(r.likeness, r.normalisedTime), 6, 6);
+        p.drawText(QRectF(canvas.area().right() - 120, canvas.area().top() + 10 + 20 * index, 110, 18), Qt::AlignRight,
+                   QString("q = %1").arg(q));
+        ++index;
+    }
+    p.setBrush(Qt::NoBrush);
+    p.drawText(QRectF(canvas.area().left() + 8, canvas.area().top() + 8, 600, 20), Qt::AlignLeft,
+               QString("t-hat = %1 %2 %3 L %4 %5 q   (R^2 = %6)")
+                   .arg(fit.kappa0, 0, 'f', 3)
+                   .arg(fit.kappaL < 0 ? "-" : "+")
+                   .arg(std::abs(fit.kappaL), 0, 'f', 3)
+                   .arg(fit.kappaQ < 0 ? "-" : "+")
+                   .arg(std::abs(fit.kappaQ), 0, 'f', 3)
+                   .arg(fit.rSquared, 0, 'f', 3));
+    canvas.save(QString::fromStdString(path));
+}
+
+}  // namespace sinergia::plots
