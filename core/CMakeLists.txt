@@ -47,7 +47,7 @@ target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})
 
 sinergia_core_module(synergy
   SOURCES synergy/joint_table.cpp synergy/synergy_basis.cpp synergy/subspace.cpp synergy/likeness.cpp
-          synergy/task_map.cpp synergy/time_fit.cpp
+          synergy/task_map.cpp synergy/time_fit.cpp synergy/virtual_basis.cpp
   DEPS sinergia::common nlohmann_json::nlohmann_json)
 
 sinergia_core_module(demos

@@ -6,6 +6,7 @@
 #include "core/synergy/synergy_basis.h"
 #include "core/synergy/task_map.h"
 #include "core/synergy/time_fit.h"
+#include "core/synergy/virtual_basis.h"
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -346,6 +347,33 @@ TEST(JointTable, ReadsAndRejectsWithLines)
     EXPECT_EQ(lineOf("time,a\n1,2\n0.5,2\n"), 3) << "time backwards";
     EXPECT_EQ(lineOf("a,b\n"), 1) << "no samples";
     EXPECT_EQ(lineOf(""), 0) << "empty file";
+}
+
+}  // namespace
+}  // namespace sinergia::synergy
+
+namespace sinergia::synergy {
+namespace {
+
+// The virtual basis does not depend on how waypoints are spaced; the ranking leaves out the named basis.
+TEST(VirtualBasis, IndependentOfWaypointSpacingAndRanked)
+{
+    std::vector<Eigen::VectorXd> path = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0.5, 0), Eigen::Vector3d(1, 1, 0.5)};
+    std::vector<Eigen::VectorXd> finer = {path[0], 0.5 * (path[0] + path[1]), path[1], path[2]};
+    const std::vector<std::string> joints = {"a", "b", "c"};
+    const SynergyBasis v = virtualBasis(path, joints, 0.001);
+    const SynergyBasis w = virtualBasis(finer, joints, 0.001);
+    EXPECT_NEAR(likeness(v, w), 1.0, 1e-3);
+    EXPECT_THROW(virtualBasis({path[0]}, joints), InputError);
+
+    SynergyBasis near = v, far = v, self = v;
+    // moved along the path's main direction (the path is planar: across it the basis is flat)
+    near.mean += 0.05 * v.vectors.col(0);
+    far.mean += 1.0 * v.vectors.col(0);
+    const auto ranked = rankByLikeness(v, {far, self, near}, {"far", "free", "near"}, "free");
+    ASSERT_EQ(ranked.size(), 2u);
+    EXPECT_EQ(ranked[0].name, "near");
+    EXPECT_GT(ranked[0].likeness, ranked[1].likeness);
 }
 
 }  // namespace
