@@ -40,7 +40,7 @@ target_link_libraries(sinergia_collision PRIVATE fcl)
 
 sinergia_core_module(planning
   SOURCES planning/planner_registry.cpp planning/joint_path.cpp planning/path_io.cpp
-          planning/motion_planner.cpp planning/ompl_setup.cpp planning/path_validator.cpp
+          planning/motion_planner.cpp planning/planner_instance.cpp planning/ompl_setup.cpp planning/path_validator.cpp
   DEPS sinergia::collision nlohmann_json::nlohmann_json)
 target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})

@@ -1,0 +1,199 @@
+#include "core/planning/planner_instance.h"
+
+#include "core/collision/collision_world.h"
+#include "core/common/error.h"
+#include "core/common/memory.h"
+#include "core/planning/ompl_setup.h"
+#include "core/planning/planner_registry.h"
+#include "core/scene/scene.h"
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace sinergia::planning {
+namespace {
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using Clock = std::chrono::steady_clock;
+
+std::string formatParam(double value, ParamType type)
+{
+    if (type != ParamType::Real) return std::to_string(static_cast<long long>(std::llround(value)));
+    std::ostringstream text;
+    text.precision(17);
+    text << value;
+    return text.str();
+}
+
+}  // namespace
+
+std::string whyInvalid(const collision::CollisionWorld& world, const PlanningSpace& space, const Eigen::VectorXd& z)
+{
+    const auto& scene = world.scene();
+    if (z.size() != space.dimension())
+        return "has " + std::to_string(z.size()) + " values, the space has " + std::to_string(space.dimension());
+    for (int i = 0; i < space.dimension(); ++i)
+        if (z[i] < space.lowerBounds()[i] - 1e-9 || z[i] > space.upperBounds()[i] + 1e-9)
+            return "coordinate " + std::to_string(i) + " is outside the space bounds";
+    Eigen::VectorXd q;
+    space.lift(z, q);
+    for (int i = 0; i < scene.dofCount(); ++i)
+        if (q[i] < scene.lowerLimits()[i] - 1e-9 || q[i] > scene.upperLimits()[i] + 1e-9)
+            return "joint " + scene.jointNames()[i] + " is outside its limits";
+    collision::CollisionContext context(world);
+    collision::CollisionReport report = context.check(q);
+    if (report.inCollision) {
+        std::string pairs;
+        for (const auto& [a, b] : report.pairs) pairs += (pairs.empty() ? "" : ", ") + a + " - " + b;
+        return "in collision: " + pairs;
+    }
+    return {};
+}
+
+struct PlannerInstance::Impl {
+    const collision::CollisionWorld& world;
+    const PlanningSpace& space;
+    PlanRequest request;
+    detail::RunCounters counters;
+    std::uint32_t samplerCount = 0;
+    std::shared_ptr<ob::RealVectorStateSpace> stateSpace;
+    std::shared_ptr<ob::SpaceInformation> si;
+    std::shared_ptr<detail::SceneValidityChecker> checker;
+    std::shared_ptr<ob::ProblemDefinition> pdef;
+    std::shared_ptr<ob::Planner> planner;
+    std::unique_ptr<og::PathSimplifier> simplifier;
+    std::map<std::string, std::string> usedParams;
+    double seconds = 0.0;
+    bool exact = false;
+
+    Impl(const collision::CollisionWorld& w, const PlanningSpace& s, const PlanRequest& r) : world(w), space(s), request(r) {}
+};
+
+PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const PlanningSpace& space,
+                                 const PlannerRegistry& registry, const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                 const PlanRequest& request)
+    : m_impl(std::make_unique<Impl>(world, space, request))
+{
+    const PlannerInfo* info = registry.find(request.planner);
+    const std::map<std::string, double> params = registry.resolveParams(request.planner, request.params);
+    Impl& d = *m_impl;
+    const int dim = space.dimension();
+    d.stateSpace = std::make_shared<ob::RealVectorStateSpace>(dim);
+    ob::RealVectorBounds bounds(dim);
+    for (int i = 0; i < dim; ++i) {
+        bounds.setLow(i, space.lowerBounds()[i]);
+        bounds.setHigh(i, space.upperBounds()[i]);
+    }
+    d.stateSpace->setBounds(bounds);
+    const std::uint32_t seed = request.seed;
+    Impl* self = &d;
+    d.stateSpace->setStateSamplerAllocator([seed, self](const ob::StateSpace* s) {
+        return std::make_shared<detail::CountingSampler>(s, seed * 7919u + 104729u * ++self->samplerCount, self->counters);
+    });
+    d.si = std::make_shared<ob::SpaceInformation>(d.stateSpace);
+    d.checker = std::make_shared<detail::SceneValidityChecker>(d.si, world, space, d.counters);
+    d.si->setStateValidityChecker(d.checker);
+    d.si->setMotionValidator(std::make_shared<detail::JointMotionValidator>(d.si, *d.checker,
+                                                                             world.scene().motionResolution(), d.counters));
+    ob::ScopedState<> startState(d.stateSpace), goalState(d.stateSpace);
+    detail::toState(start, startState.get());
+    detail::toState(goal, goalState.get());
+    d.pdef = std::make_shared<ob::ProblemDefinition>(d.si);
+    d.pdef->setStartAndGoalStates(startState, goalState);
+
+    // built under the seed lock so that every RNG inside is reproducible
+    std::lock_guard<std::mutex> lock(detail::omplSeedMutex());
+    detail::seedOmpl(seed);
+    d.si->setup();
+    d.planner = info->factory(d.si);
+    for (const auto& decl : info->params) {
+        if (request.params.count(decl.name) == 0) continue;  // OMPL's own default
+        if (!d.planner->params().setParam(decl.name, formatParam(params.at(decl.name), decl.type)))
+            throw InputError("", 0, "param " + decl.name, "rejected by " + request.planner);
+    }
+    d.planner->setProblemDefinition(d.pdef);
+    d.planner->setup();
+    if (request.simplify) d.simplifier = std::make_unique<og::PathSimplifier>(d.si);
+    d.planner->params().getParams(d.usedParams);
+}
+
+PlannerInstance::~PlannerInstance() = default;
+
+void PlannerInstance::setProgress(PlanProgressCallback progress)
+{
+    m_impl->checker->setProgress(std::move(progress));
+}
+
+PlanStatus PlannerInstance::run(const std::function<bool()>& stopWhen)
+{
+    Impl& d = *m_impl;
+    if (d.exact) return PlanStatus::Exact;
+    ob::PlannerTerminationCondition ptc(stopWhen);
+    const auto begin = Clock::now();
+    const ob::PlannerStatus status = d.planner->solve(ptc);
+    d.seconds += std::chrono::duration<double>(Clock::now() - begin).count();
+    if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+        d.exact = true;
+        return PlanStatus::Exact;
+    }
+    return status == ob::PlannerStatus::APPROXIMATE_SOLUTION ? PlanStatus::Approximate : PlanStatus::Timeout;
+}
+
+bool PlannerInstance::solved() const { return m_impl->exact; }
+
+std::uint64_t PlannerInstance::iterations() const { return m_impl->counters.samples.load(); }
+
+PlanResult PlannerInstance::result(PlanStatus status, const StopToken& stop) const
+{
+    const Impl& d = *m_impl;
+    PlanResult result;
+    result.status = status;
+    result.motionResolution = d.world.scene().motionResolution();
+    result.usedParams = d.usedParams;
+    ob::PlannerData data(d.si);
+    d.planner->getPlannerData(data);
+    result.metrics.timeSeconds = d.seconds;
+    result.metrics.treeNodes = data.numVertices();
+    result.metrics.iterations = d.counters.samples.load();
+    result.metrics.collisionChecks = d.counters.states.load();
+    result.metrics.motionChecks = d.counters.motions.load();
+    result.metrics.validSegments = d.counters.motions.load() == 0
+                                       ? 100.0
+                                       : 100.0 * double(d.counters.validMotions.load()) / double(d.counters.motions.load());
+    if (status == PlanStatus::Exact || status == PlanStatus::Approximate) {
+        auto* path = d.pdef->getSolutionPath()->as<og::PathGeometric>();
+        auto lifted = [&](og::PathGeometric& p) {
+            JointPath out;
+            out.jointNames = d.world.scene().jointNames();
+            for (const ob::State* s : p.getStates()) {
+                Eigen::VectorXd q;
+                d.checker->lift(s, q);
+                out.waypoints.push_back(q);
+            }
+            return out;
+        };
+        result.metrics.lengthBeforeSimplifyRad = lifted(*path).lengthL1();
+        if (d.simplifier && status == PlanStatus::Exact) {
+            const std::uint64_t before = d.counters.states.load();
+            const auto begin = Clock::now();
+            const StopToken limit = stop.withTimeLimit(d.request.simplifyTimeLimit);
+            ob::PlannerTerminationCondition ptc([&limit] { return limit.stopRequested(); });
+            d.simplifier->simplify(*path, ptc);
+            result.metrics.simplifySeconds = std::chrono::duration<double>(Clock::now() - begin).count();
+            result.metrics.simplifyChecks = d.counters.states.load() - before;
+        }
+        result.path = lifted(*path);
+        result.metrics.lengthRad = result.path.lengthL1();
+    }
+    result.metrics.peakMemoryMb = peakResidentMegabytes();
+    return result;
+}
+
+}  // namespace sinergia::planning

@@ -1,0 +1,45 @@
+#pragma once
+
+#include "core/planning/motion_planner.h"
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace sinergia::planning {
+
+/// One OMPL planner set up for one query of one space, that can be run in slices: run()
+/// grows its trees until a solution or until `stopWhen` says so, and a later run()
+/// continues where it stopped. Seeded at construction; not thread-safe (one thread at a
+/// time may run it, any thread may build it).
+class PlannerInstance {
+public:
+    /// @throws InputError for an unknown planner or bad parameter.
+    PlannerInstance(const collision::CollisionWorld& world, const PlanningSpace& space, const PlannerRegistry& registry,
+                    const Eigen::VectorXd& start, const Eigen::VectorXd& goal, const PlanRequest& request);
+    ~PlannerInstance();
+    PlannerInstance(const PlannerInstance&) = delete;
+    PlannerInstance& operator=(const PlannerInstance&) = delete;
+
+    /// Plans until an exact solution or `stopWhen()` returns true. Returns the planner's
+    /// status of this slice (Exact, Approximate or Timeout).
+    PlanStatus run(const std::function<bool()>& stopWhen);
+    bool solved() const;
+    /// Random samples drawn so far (the planner's iterations).
+    std::uint64_t iterations() const;
+    void setProgress(PlanProgressCallback progress);
+
+    /// Metrics, used parameters and the path (lifted to the full configuration; shortcut when
+    /// the request asked for it and the solution is exact). `status` is the caller's verdict.
+    PlanResult result(PlanStatus status, const StopToken& stop) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+/// Why a configuration (space coordinates) cannot start or end a path, or "" when it can.
+std::string whyInvalid(const collision::CollisionWorld& world, const PlanningSpace& space, const Eigen::VectorXd& z);
+
+}  // namespace sinergia::planning
