@@ -38,12 +38,6 @@ sinergia_core_module(collision
   DEPS sinergia::scene)
 target_link_libraries(sinergia_collision PRIVATE fcl)
 
-sinergia_core_module(planning
-  SOURCES planning/planner_registry.cpp planning/joint_path.cpp planning/path_io.cpp
-          planning/motion_planner.cpp planning/planner_instance.cpp planning/ompl_setup.cpp planning/path_validator.cpp
-  DEPS sinergia::collision nlohmann_json::nlohmann_json)
-target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})
 
 sinergia_core_module(synergy
   SOURCES synergy/joint_table.cpp synergy/synergy_basis.cpp synergy/subspace.cpp synergy/likeness.cpp
@@ -53,3 +47,11 @@ sinergia_core_module(synergy
 sinergia_core_module(demos
   SOURCES demos/recording.cpp demos/hand_chains.cpp demos/virtual_demonstrator.cpp demos/mapping.cpp demos/bvh.cpp
   DEPS sinergia::scene sinergia::synergy)
+
+sinergia_core_module(planning
+  SOURCES planning/planner_registry.cpp planning/joint_path.cpp planning/path_io.cpp
+          planning/motion_planner.cpp planning/planner_instance.cpp planning/ompl_setup.cpp planning/path_validator.cpp
+          planning/synergy_space.cpp planning/task_queries.cpp planning/task_planner.cpp
+  DEPS sinergia::collision sinergia::synergy sinergia::demos nlohmann_json::nlohmann_json)
+target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})

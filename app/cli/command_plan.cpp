@@ -8,8 +8,13 @@
 #include "core/planning/path_io.h"
 #include "core/planning/planner_registry.h"
 #include "core/planning/planning_space.h"
+#include "core/planning/synergy_space.h"
+#include "core/planning/task_planner.h"
+#include "core/synergy/synergy_basis.h"
 #include "core/scene/scene_loader.h"
 
+#include <memory>
+#include <optional>
 #include <thread>
 
 namespace sinergia::cli {
@@ -43,28 +48,139 @@ nlohmann::json metricsJson(const planning::PlanResult& result)
             {"length_before_simplify_rad", m.lengthBeforeSimplifyRad}};
 }
 
-}  // namespace
-
-int runPlan(const std::vector<std::string>& args, const Services& services)
+nlohmann::json pathMetadata(const scene::Scene& scene, const planning::PlanRequest& request,
+                            const planning::PlanResult& result, const char* space)
 {
-    CliArgs cli(args, {{"start", "goal", "planner", "seed", "time-limit", "out"},
-                       {"param"},
-                       {"simplify"},
-                       1,
-                       1,
-                       "sinergia-cli plan SCENE --start NAME|q --goal NAME|q [--planner NAME] [--param k=v]... "
-                       "[--seed N] [--time-limit S] [--simplify] [--out path.json]"});
-    auto scene = scene::loadScene(cli.positionals()[0]);
-    const Eigen::VectorXd start = scene->parseConfiguration(cli.required("start"), "--start");
-    const Eigen::VectorXd goal = scene->parseConfiguration(cli.required("goal"), "--goal");
+    return {{"scene", scene.sourcePath()},
+            {"scene_name", scene.name()},
+            {"planner", request.planner},
+            {"parameters", result.usedParams},
+            {"seed", request.seed},
+            {"time_limit_s", request.timeLimit},
+            {"motion_resolution", result.motionResolution},
+            {"simplified", request.simplify},
+            {"status", planning::planStatusName(result.status)},
+            {"metrics", metricsJson(result)},
+            {"space", space},
+            {"program", "sinergia-cli"},
+            {"version", kVersion},
+            {"hardware_threads", std::thread::hardware_concurrency()}};
+}
 
+planning::PlanRequest planRequest(const CliArgs& cli, const planning::PlannerRegistry& planners)
+{
     planning::PlanRequest request;
     request.planner = cli.option("planner").value_or("RRTConnect");
     request.params = parseParams(cli.all("param"));
     request.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, 4294967295LL));
     request.timeLimit = cli.number("time-limit", 10.0, 1e-3, 1e6);
     request.simplify = cli.flag("simplify");
-    services.planners.resolveParams(request.planner, request.params);  // bad input before any work
+    planners.resolveParams(request.planner, request.params);  // bad input before any work
+    return request;
+}
+
+/// plan --task: task queries near the basis's subspace (or in the full space), planned in parallel.
+int runTaskPlan(const CliArgs& cli, const Services& services)
+{
+    auto scene = scene::loadScene(cli.positionals()[0]);
+    const std::string taskName = cli.required("task");
+    const scene::TaskDefinition* task = scene->task(taskName);
+    if (!task) throw InputError("", 0, "--task", "no task '" + taskName + "' in the scene");
+    const planning::PlanRequest request = planRequest(cli, services.planners);
+    planning::TaskPlanRequest taskRequest;
+    taskRequest.plan = request;
+    taskRequest.threads = static_cast<int>(cli.integer("threads", 0, 0, 1024));
+    planning::TaskQueryOptions options;
+    options.sampled = static_cast<int>(cli.integer("queries", 100, 1, 100000));
+    options.selected = static_cast<int>(cli.integer("select", 10, 1, 100000));
+    options.seed = request.seed;
+
+    collision::CollisionWorld world(scene);
+    std::optional<synergy::SynergyBasis> basis;
+    std::unique_ptr<planning::PlanningSpace> space;
+    std::unique_ptr<planning::SynergySpace> synergySpace;
+    if (auto file = cli.option("basis")) {
+        basis = synergy::readBasisJson(*file);
+        synergySpace = std::make_unique<planning::SynergySpace>(*scene, *basis, static_cast<int>(cli.integer("pmds", 0, 0, 1000)));
+    } else {
+        space = std::make_unique<planning::JointSpace>(*scene);
+    }
+    const planning::PlanningSpace& planningSpace = synergySpace ? static_cast<const planning::PlanningSpace&>(*synergySpace) : *space;
+    const planning::TaskQuerySet queries =
+        planning::sampleTaskQueries(world, *task, synergySpace ? &synergySpace->box() : nullptr, options);
+
+    nlohmann::json json;
+    json["task"] = task->name;
+    json["basis"] = basis ? nlohmann::json(basis->name.empty() ? *cli.option("basis") : basis->name) : nlohmann::json(nullptr);
+    json["queries_sampled"] = queries.sampled;
+    json["queries_valid"] = queries.valid;
+    json["queries_kept"] = queries.kept;
+    json["queries_planned"] = queries.queries.size();
+    json["queries_rejected"] = {{"too_far", queries.tooFar}, {"projection_in_collision", queries.projectionInCollision},
+                                {"segment_in_collision", queries.segmentInCollision}};
+    json["mean_distance_to_subspace"] = queries.meanDistance;
+    json["planner"] = request.planner;
+    json["seed"] = request.seed;
+    json["time_limit_s"] = request.timeLimit;
+    if (queries.queries.empty()) {
+        json["status"] = "no_query";
+        json["message"] = "no sampled query was collision-free (with its projections) near the subspace";
+        printJson(json);
+        return kExitFailed;
+    }
+    const planning::TaskPlanResult result = planning::planTask(world, planningSpace, services.planners, queries, taskRequest);
+    json.update(metricsJson(result.result));
+    json["status"] = planning::planStatusName(result.result.status);
+    json["dimension"] = result.dimension;
+    json["pmds"] = result.pmds;
+    json["path_in_subspace"] = result.pathInSubspace;
+    json["winner"] = result.winner;
+    json["threads"] = result.threads;
+    json["total_collision_checks"] = result.totalCollisionChecks;
+    json["total_iterations"] = result.totalIterations;
+    json["motion_resolution"] = result.result.motionResolution;
+    json["waypoints"] = result.result.path.waypoints.size();
+    if (result.result.solved()) {
+        json["valid"] = result.validation.valid;
+        if (!result.validation.valid) json["invalid_reason"] = result.validation.reason;
+    }
+    if (auto out = cli.option("out"); out && result.result.solved()) {
+        planning::PathFile file;
+        file.path = result.result.path;
+        file.metadata = pathMetadata(*scene, request, result.result, planningSpace.kind());
+        file.metadata["task"] = task->name;
+        file.metadata["basis"] = json["basis"];
+        file.metadata["pmds"] = result.pmds;
+        file.metadata["winner"] = result.winner;
+        file.metadata["threads"] = result.threads;
+        file.metadata["path_in_subspace"] = result.pathInSubspace;
+        planning::writePathJson(*out, file);
+        json["out"] = *out;
+    }
+    printJson(json);
+    return result.result.solved() && result.validation.valid ? kExitSuccess : kExitFailed;
+}
+
+}  // namespace
+
+int runPlan(const std::vector<std::string>& args, const Services& services)
+{
+    CliArgs cli(args, {{"start", "goal", "planner", "seed", "time-limit", "out", "task", "basis", "pmds", "queries",
+                        "select", "threads"},
+                       {"param"},
+                       {"simplify"},
+                       1,
+                       1,
+                       "sinergia-cli plan SCENE --start NAME|q --goal NAME|q [--planner NAME] [--param k=v]... "
+                       "[--seed N] [--time-limit S] [--simplify] [--out path.json]\n"
+                       "   or: sinergia-cli plan SCENE --task NAME [--basis basis.json] [--pmds Q] [--queries 100] "
+                       "[--select 10] [--threads N] [--planner NAME] [--seed N] [--time-limit S] [--out path.json]"});
+    if (cli.option("task")) return runTaskPlan(cli, services);
+    auto scene = scene::loadScene(cli.positionals()[0]);
+    const Eigen::VectorXd start = scene->parseConfiguration(cli.required("start"), "--start");
+    const Eigen::VectorXd goal = scene->parseConfiguration(cli.required("goal"), "--goal");
+
+    const planning::PlanRequest request = planRequest(cli, services.planners);
 
     collision::CollisionWorld world(scene);
     planning::JointSpace space(*scene);
@@ -83,20 +199,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     if (auto out = cli.option("out"); out && !result.path.empty()) {
         planning::PathFile file;
         file.path = result.path;
-        file.metadata = {{"scene", scene->sourcePath()},
-                         {"scene_name", scene->name()},
-                         {"planner", request.planner},
-                         {"parameters", result.usedParams},
-                         {"seed", request.seed},
-                         {"time_limit_s", request.timeLimit},
-                         {"motion_resolution", result.motionResolution},
-                         {"simplified", request.simplify},
-                         {"status", planning::planStatusName(result.status)},
-                         {"metrics", metricsJson(result)},
-                         {"space", space.kind()},
-                         {"program", "sinergia-cli"},
-                         {"version", kVersion},
-                         {"hardware_threads", std::thread::hardware_concurrency()}};
+        file.metadata = pathMetadata(*scene, request, result, space.kind());
         planning::writePathJson(*out, file);
         json["out"] = *out;
     }

@@ -22,6 +22,10 @@ Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
   plan SCENE --start NAME|q --goal NAME|q   plan a path (prints metrics as JSON)
         [--planner RRTConnect] [--param key=value]... [--seed N]
         [--time-limit S] [--simplify] [--out path.json]
+  plan SCENE --task NAME [--basis basis.json] [--queries 100] [--select 10]
+        [--threads N] [--planner NAME] [--seed N] [--time-limit S] [--out path.json]
+                                            task queries planned in parallel, in B_q of the basis
+                                            (or in the full space without --basis)
   validate SCENE path.json                  re-check a path at the scene's resolution
         [--resolution RAD]
   export path.json --format csv|json --out FILE [--allow-approximate]

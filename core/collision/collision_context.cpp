@@ -56,11 +56,18 @@ bool distanceCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void
     const auto* t1 = static_cast<const ObjectTag*>(o1->getUserData());
     const auto* t2 = static_cast<const ObjectTag*>(o2->getUserData());
     if (!data->world->checked(t1->body, t2->body)) return false;
+    // FCL's own GJK with a tight tolerance: libccd's default leaves errors of ~1e-4 m on
+    // cylinders, and they depended on the order of queries
     fcl::DistanceRequestd request;
+    request.gjk_solver_type = fcl::GST_INDEP;
+    request.distance_tolerance = 1e-9;
     fcl::DistanceResultd result;
+    // the report holds the running minimum of every query of this check (FCL's `best`
+    // starts afresh with each manager query)
+    best = std::min(best, data->report->distance);
     fcl::distance(o1, o2, request, result);
-    double d = std::max(0.0, result.min_distance);
-    if (d < best) {
+    const double d = std::max(0.0, result.min_distance);
+    if (d < data->report->distance) {
         best = d;
         data->report->distance = d;
         data->report->first = data->world->bodies()[t1->body].name;

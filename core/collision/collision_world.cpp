@@ -6,6 +6,7 @@
 
 #include <fcl/fcl.h>
 
+#include <atomic>
 #include <map>
 #include <sstream>
 
@@ -80,6 +81,8 @@ const char* exclusionReasonName(ExclusionReason reason)
 
 CollisionWorld::CollisionWorld(std::shared_ptr<const scene::Scene> scene) : m_scene(std::move(scene))
 {
+    static std::atomic<std::uint64_t> nextId{1};
+    m_id = nextId.fetch_add(1);
     GeometryFactory factory;
     const auto& robots = m_scene->robots();
     m_linkBody.resize(robots.size());

@@ -3,6 +3,7 @@
 #include "core/scene/scene.h"
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -48,6 +49,8 @@ public:
     ~CollisionWorld();
 
     const scene::Scene& scene() const { return *m_scene; }
+    /// Unique in the process: tells per-thread caches which world a context belongs to.
+    std::uint64_t id() const { return m_id; }
     std::shared_ptr<const scene::Scene> scenePtr() const { return m_scene; }
     const std::vector<CollisionBody>& bodies() const { return m_bodies; }
 
@@ -62,6 +65,7 @@ public:
 
 private:
     std::shared_ptr<const scene::Scene> m_scene;
+    std::uint64_t m_id = 0;
     std::vector<CollisionBody> m_bodies;
     std::vector<ExclusionReason> m_exclusion;
     std::vector<std::vector<int>> m_linkBody;  ///< [robot][link] -> body or -1

@@ -15,6 +15,8 @@ StopReason StopToken::reason() const
 StopToken StopToken::withTimeLimit(double seconds) const
 {
     StopToken limited = *this;
+    // a limit beyond a century is no limit (and would overflow the clock's range)
+    if (!(seconds < 3.15e9)) return limited;
     auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                        std::chrono::duration<double>(seconds));
     if (deadline < limited.m_deadline) limited.m_deadline = deadline;

@@ -20,7 +20,8 @@ public:
     bool stopRequested() const { return reason() != StopReason::None; }
     StopReason reason() const;
 
-    /// A token that also stops after `seconds` from now (the earlier of both deadlines).
+    /// A token that also stops after `seconds` from now (the earlier of both deadlines); a limit
+    /// of a century or more adds no deadline.
     StopToken withTimeLimit(double seconds) const;
 
 private:

@@ -25,4 +25,13 @@ Eigen::Isometry3d HandChains::handPose(int hand, const Eigen::VectorXd& q) const
     return model::linkPose(*robot.model, robot.base, robotQ, m_arms[size_t(hand)]->tipLink());
 }
 
+Eigen::Isometry3d perturbPose(const Eigen::Isometry3d& pose, const Eigen::Vector3d& area, double spread, std::mt19937& rng)
+{
+    std::uniform_real_distribution<double> unit(-0.5, 0.5);
+    Eigen::Isometry3d out = pose;
+    out.translation() += Eigen::Vector3d(area.x() * unit(rng), area.y() * unit(rng), area.z() * unit(rng));
+    out.linear() = Eigen::AngleAxisd(spread * unit(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix() * pose.linear();
+    return out;
+}
+
 }  // namespace sinergia::demos

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <memory>
+#include <random>
 #include <string>
 
 namespace sinergia::demos {
@@ -30,5 +31,9 @@ private:
     std::array<int, 2> m_robots{-1, -1};
     std::array<std::unique_ptr<model::Ur5Arm>, 2> m_arms;
 };
+
+/// `pose` moved uniformly within a box of full side lengths `area` [m] (world axes) and turned
+/// about the world's vertical by an angle uniform in [-spread/2, spread/2] [rad].
+Eigen::Isometry3d perturbPose(const Eigen::Isometry3d& pose, const Eigen::Vector3d& area, double spread, std::mt19937& rng);
 
 }  // namespace sinergia::demos

@@ -25,15 +25,6 @@ double minimumJerk(double tau)
     return tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
 }
 
-Eigen::Isometry3d perturb(const Eigen::Isometry3d& pose, const Eigen::Vector3d& area, double spread, std::mt19937& rng)
-{
-    std::uniform_real_distribution<double> unit(-0.5, 0.5);
-    Eigen::Isometry3d out = pose;
-    out.translation() += Eigen::Vector3d(area.x() * unit(rng), area.y() * unit(rng), area.z() * unit(rng));
-    out.linear() = Eigen::AngleAxisd(spread * unit(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix() * pose.linear();
-    return out;
-}
-
 /// A wrist sample for a hand pose: the glove angles given, the tracker pose such that
 /// handPose() of the sample equals `hand`.
 WristSample wristFor(const Eigen::Isometry3d& hand, double flexion, double abduction)
@@ -122,8 +113,8 @@ Recording recordDemonstrations(const scene::Scene& scene, const scene::TaskDefin
                 const double duration = style.pace * between(task.minDuration, task.maxDuration);
                 for (int h = 0; h < 2; ++h) {
                     Stroke s;
-                    s.from = perturb(startPose[size_t(h)], task.startArea[size_t(h)], task.rotationSpread, rng);
-                    s.to = perturb(goalPose[size_t(h)], task.goalArea[size_t(h)], task.rotationSpread, rng);
+                    s.from = perturbPose(startPose[size_t(h)], task.startArea[size_t(h)], task.rotationSpread, rng);
+                    s.to = perturbPose(goalPose[size_t(h)], task.goalArea[size_t(h)], task.rotationSpread, rng);
                     s.bulge = style.bulge * between(0.7, 1.3) *
                               bulgeDirection(s.from.translation(), s.to.translation(), h, style.bulgeTilt);
                     s.begin = hold + (h == scene::kRight ? style.lag : 0.0);

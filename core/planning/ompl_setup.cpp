@@ -51,12 +51,6 @@ OmplOutput& omplOutput()
     return *output;
 }
 
-std::uint64_t nextCheckerId()
-{
-    static std::atomic<std::uint64_t> id{1};
-    return id.fetch_add(1);
-}
-
 }  // namespace
 
 void setOmplLogSink(std::function<void(LogLevel, const std::string&)> sink, LogLevel minimum)
@@ -92,7 +86,7 @@ Eigen::VectorXd fromState(const ob::State* state, int dimension)
 
 SceneValidityChecker::SceneValidityChecker(const ob::SpaceInformationPtr& si, const collision::CollisionWorld& world,
                                            const PlanningSpace& space, RunCounters& counters)
-    : ob::StateValidityChecker(si), m_world(world), m_space(space), m_counters(counters), m_id(nextCheckerId()),
+    : ob::StateValidityChecker(si), m_world(world), m_space(space), m_counters(counters),
       m_start(std::chrono::steady_clock::now()), m_lastReport(m_start)
 {
 }
@@ -107,12 +101,12 @@ void SceneValidityChecker::setProgress(PlanProgressCallback callback)
 
 collision::CollisionContext& SceneValidityChecker::context() const
 {
-    // one context per thread and checker; a new checker id replaces a stale one
+    // one context per thread and collision world, shared by the planners that thread runs
     thread_local std::uint64_t owner = 0;
     thread_local std::unique_ptr<collision::CollisionContext> context;
-    if (owner != m_id) {
+    if (owner != m_world.id()) {
         context = std::make_unique<collision::CollisionContext>(m_world);
-        owner = m_id;
+        owner = m_world.id();
     }
     return *context;
 }

@@ -52,7 +52,6 @@ private:
     const collision::CollisionWorld& m_world;
     const PlanningSpace& m_space;
     RunCounters& m_counters;
-    const std::uint64_t m_id;
     PlanProgressCallback m_progress;
     std::chrono::steady_clock::time_point m_start;
     mutable std::chrono::steady_clock::time_point m_lastReport;

@@ -168,7 +168,9 @@ PlanResult PlannerInstance::result(PlanStatus status, const StopToken& stop) con
                                        ? 100.0
                                        : 100.0 * double(d.counters.validMotions.load()) / double(d.counters.motions.load());
     if (status == PlanStatus::Exact || status == PlanStatus::Approximate) {
-        auto* path = d.pdef->getSolutionPath()->as<og::PathGeometric>();
+        // a copy: result() may be called again and must give the same answer
+        og::PathGeometric solution(*d.pdef->getSolutionPath()->as<og::PathGeometric>());
+        og::PathGeometric* path = &solution;
         auto lifted = [&](og::PathGeometric& p) {
             JointPath out;
             out.jointNames = d.world.scene().jointNames();
@@ -185,7 +187,11 @@ PlanResult PlannerInstance::result(PlanStatus status, const StopToken& stop) con
             const auto begin = Clock::now();
             const StopToken limit = stop.withTimeLimit(d.request.simplifyTimeLimit);
             ob::PlannerTerminationCondition ptc([&limit] { return limit.stopRequested(); });
-            d.simplifier->simplify(*path, ptc);
+            og::PathGeometric shortened(*path);
+            d.simplifier->simplify(shortened, ptc);
+            // OMPL shortens in its Euclidean metric; keep the result only when it is not longer
+            // in the seeds' (sum of joint changes)
+            if (lifted(shortened).lengthL1() <= result.metrics.lengthBeforeSimplifyRad) solution = shortened;
             result.metrics.simplifySeconds = std::chrono::duration<double>(Clock::now() - begin).count();
             result.metrics.simplifyChecks = d.counters.states.load() - before;
         }

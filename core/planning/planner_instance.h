@@ -31,7 +31,9 @@ public:
     void setProgress(PlanProgressCallback progress);
 
     /// Metrics, used parameters and the path (lifted to the full configuration; shortcut when
-    /// the request asked for it and the solution is exact). `status` is the caller's verdict.
+    /// the request asked for it and the solution is exact, and kept only when shortcutting did
+    /// not lengthen it). `status` is the caller's verdict. Repeatable: the stored solution is
+    /// not changed.
     PlanResult result(PlanStatus status, const StopToken& stop) const;
 
 private:

@@ -78,11 +78,18 @@ Eigen::VectorXd Scene::parseConfiguration(const std::string& text, const std::st
     std::vector<double> values;
     std::stringstream stream(text);
     std::string item;
+    // plain decimal numbers only: no empty items (a trailing comma), no hex, spaces trimmed
+    const bool trailingComma = !text.empty() && text.back() == ',';
     while (std::getline(stream, item, ',')) {
+        const auto first = item.find_first_not_of(" \t");
+        const auto last = item.find_last_not_of(" \t");
+        item = first == std::string::npos ? std::string() : item.substr(first, last - first + 1);
         char* end = nullptr;
         errno = 0;
         const double value = std::strtod(item.c_str(), &end);
-        if (item.empty() || end == item.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(value)) {
+        const bool decimal = item.find_first_not_of("0123456789+-.eE") == std::string::npos;
+        if (item.empty() || !decimal || end == item.c_str() || *end != '\0' || errno == ERANGE ||
+            !std::isfinite(value)) {
             std::string known;
             for (const auto& [n, q] : m_d.configurations) known += (known.empty() ? "" : ", ") + n;
             throw InputError("", 0, field,
@@ -92,6 +99,7 @@ Eigen::VectorXd Scene::parseConfiguration(const std::string& text, const std::st
         }
         values.push_back(value);
     }
+    if (trailingComma) throw InputError("", 0, field, "'" + text + "' ends with a comma");
     if (static_cast<int>(values.size()) != m_dofCount)
         throw InputError("", 0, field,
                          "expected " + std::to_string(m_dofCount) + " joint values, got " +

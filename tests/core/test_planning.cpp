@@ -1,1 +1,581 @@
+// Tests of core/planning: the planner registry and its parameters, planMotion on the
+// dual-arm scene (outcomes, metrics, reproducibility, time limits, cancelling, progress,
+// simplification), path validation and path files.
+
+#include "core/collision/collision_world.h"
+#include "core/common/error.h"
+#include "core/common/stop_token.h"
+#include "core/planning/joint_path.h"
+#include "core/planning/motion_planner.h"
+#include "core/planning/path_io.h"
+#include "core/planning/path_validator.h"
+#include "core/planning/planner_registry.h"
+#include "core/planning/planning_space.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_loader.h"
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
 #include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <unistd.h>
+
+namespace sinergia {
+namespace {
+
+namespace fs = std::filesystem;
+using planning::PlanRequest;
+using planning::PlanResult;
+using planning::PlanStatus;
+using Clock = std::chrono::steady_clock;
+
+const std::string kDualArm = std::string(SINERGIA_SOURCE_DIR) + "/scenes/dual_arm/scene.yaml";
+
+/// A folder under the system temp dir, removed with the object.
+class TempDir {
+public:
+    TempDir()
+    {
+        static int counter = 0;
+        m_path = fs::temp_directory_path() /
+                 ("sinergia_test_planning_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+        fs::create_directories(m_path);
+    }
+    ~TempDir()
+    {
+        std::error_code ignored;
+        fs::remove_all(m_path, ignored);
+    }
+    std::string path(const std::string& name) const { return (m_path / name).string(); }
+    std::string write(const std::string& name, const std::string& contents) const
+    {
+        std::ofstream(m_path / name) << contents;
+        return path(name);
+    }
+
+private:
+    fs::path m_path;
+};
+
+std::string readFile(const std::string& path)
+{
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+/// The text form a declared parameter's default takes on a command line.
+std::string defaultText(const planning::ParamDecl& decl)
+{
+    if (decl.type != planning::ParamType::Real) return std::to_string(static_cast<long long>(std::llround(decl.defaultValue)));
+    std::ostringstream text;
+    text.precision(17);
+    text << decl.defaultValue;
+    return text.str();
+}
+
+// The registry offers the planners Sinergia documents.
+TEST(PlannerRegistry, HasTheDocumentedPlanners)
+{
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
+    for (const char* name : {"RRTConnect", "RRT", "RRTstar", "PRM", "KPIECE1", "BiTRRT"}) {
+        const planning::PlannerInfo* info = registry.find(name);
+        ASSERT_NE(info, nullptr) << name;
+        EXPECT_EQ(info->name, name);
+        EXPECT_TRUE(static_cast<bool>(info->factory)) << name;
+        EXPECT_FALSE(info->description.empty()) << name;
+    }
+    EXPECT_EQ(registry.find("NoSuchPlanner"), nullptr);
+    EXPECT_EQ(registry.names().size(), registry.planners().size());
+    auto copy = registry;
+    EXPECT_THROW(copy.add(*registry.find("RRT")), std::logic_error);
+}
+
+// Every declared parameter of every planner is a parameter of the OMPL planner it builds
+// (so setParam cannot silently miss), its default lies in its range, and the planner
+// accepts the default in the text form planMotion passes.
+TEST(PlannerRegistry, DeclaredParamsExistInOmpl)
+{
+    namespace ob = ompl::base;
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 1.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State*) { return true; });
+    si->setup();
+    for (const planning::PlannerInfo& info : registry.planners()) {
+        std::shared_ptr<ob::Planner> planner = info.factory(si);
+        ASSERT_NE(planner, nullptr) << info.name;
+        for (const planning::ParamDecl& decl : info.params) {
+            EXPECT_TRUE(planner->params().hasParam(decl.name)) << info.name << " has no parameter '" << decl.name << "'";
+            EXPECT_LE(decl.minimum, decl.defaultValue) << info.name << "." << decl.name;
+            EXPECT_LE(decl.defaultValue, decl.maximum) << info.name << "." << decl.name;
+            EXPECT_FALSE(decl.help.empty()) << info.name << "." << decl.name;
+            if (planner->params().hasParam(decl.name)) {
+                EXPECT_TRUE(planner->params().setParam(decl.name, defaultText(decl)))
+                    << info.name << "." << decl.name << " = " << defaultText(decl);
+            }
+        }
+    }
+}
+
+// resolveParams fills in defaults and converts text; it rejects unknown planners and
+// parameters, values out of range, non-integers for integers and bad booleans.
+TEST(PlannerRegistry, ResolveParams)
+{
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
+    auto values = registry.resolveParams("RRT", {});
+    EXPECT_DOUBLE_EQ(values.at("goal_bias"), 0.05);
+    EXPECT_DOUBLE_EQ(values.at("range"), 0.0);
+    values = registry.resolveParams("RRT", {{"goal_bias", "0.25"}, {"intermediate_states", "true"}});
+    EXPECT_DOUBLE_EQ(values.at("goal_bias"), 0.25);
+    EXPECT_DOUBLE_EQ(values.at("intermediate_states"), 1.0);
+    EXPECT_DOUBLE_EQ(registry.resolveParams("PRM", {{"max_nearest_neighbors", "20"}}).at("max_nearest_neighbors"), 20.0);
+
+    auto expectError = [&](const std::string& planner, const std::map<std::string, std::string>& given,
+                           const std::string& field) {
+        try {
+            registry.resolveParams(planner, given);
+            ADD_FAILURE() << "accepted " << planner << " " << (given.empty() ? "" : given.begin()->first);
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.field(), field) << e.what();
+        }
+    };
+    expectError("NoSuchPlanner", {}, "planner");
+    expectError("RRT", {{"no_such_param", "1"}}, "param no_such_param");
+    expectError("PRM", {{"range", "1"}}, "param range");  // RRT's parameter, not PRM's
+    expectError("RRT", {{"goal_bias", "1.5"}}, "param goal_bias");
+    expectError("RRT", {{"goal_bias", "-0.1"}}, "param goal_bias");
+    expectError("RRT", {{"range", "abc"}}, "param range");
+    expectError("RRT", {{"range", ""}}, "param range");
+    expectError("RRT", {{"range", "1.0x"}}, "param range");
+    expectError("RRT", {{"range", "nan"}}, "param range");
+    expectError("PRM", {{"max_nearest_neighbors", "2.5"}}, "param max_nearest_neighbors");
+    expectError("PRM", {{"max_nearest_neighbors", "0"}}, "param max_nearest_neighbors");
+    expectError("RRT", {{"intermediate_states", "yes"}}, "param intermediate_states");
+}
+
+/// The dual-arm scene, its world, joint space and registry, loaded once for the file.
+class DualArmPlanning : public ::testing::Test {
+protected:
+    static void SetUpTestSuite()
+    {
+        s_scene = scene::loadScene(kDualArm);
+        s_world = std::make_unique<collision::CollisionWorld>(s_scene);
+        s_space = std::make_unique<planning::JointSpace>(*s_scene);
+        s_registry = std::make_unique<planning::PlannerRegistry>(planning::PlannerRegistry::withOmplPlanners());
+    }
+    static void TearDownTestSuite()
+    {
+        s_registry.reset();
+        s_space.reset();
+        s_world.reset();
+        s_scene.reset();
+    }
+
+    static const scene::Scene& sceneRef() { return *s_scene; }
+    static const collision::CollisionWorld& world() { return *s_world; }
+
+    static Eigen::VectorXd named(const std::string& name)
+    {
+        auto q = s_scene->namedConfiguration(name);
+        EXPECT_TRUE(q.has_value()) << name;
+        return q.value_or(Eigen::VectorXd::Zero(s_scene->dofCount()));
+    }
+
+    static PlanResult plan(const Eigen::VectorXd& start, const Eigen::VectorXd& goal, const PlanRequest& request,
+                           const StopToken& stop = {}, const planning::PlanProgressCallback& progress = {})
+    {
+        return planning::planMotion(*s_world, *s_space, *s_registry, start, goal, request, stop, progress);
+    }
+
+    static PlanRequest request(std::uint32_t seed, double timeLimit)
+    {
+        PlanRequest r;
+        r.planner = "RRTConnect";
+        r.seed = seed;
+        r.timeLimit = timeLimit;
+        return r;
+    }
+
+private:
+    static inline std::shared_ptr<const scene::Scene> s_scene;
+    static inline std::unique_ptr<collision::CollisionWorld> s_world;
+    static inline std::unique_ptr<planning::JointSpace> s_space;
+    static inline std::unique_ptr<planning::PlannerRegistry> s_registry;
+};
+
+// RRTConnect solves home -> assembly_goal exactly; the path joins start to goal, is valid
+// at the scene's resolution, and the metrics are consistent.
+TEST_F(DualArmPlanning, ExactPathAndMetrics)
+{
+    const Eigen::VectorXd start = named("home"), goal = named("assembly_goal");
+    const PlanResult result = plan(start, goal, request(5, 10.0));
+    ASSERT_EQ(result.status, PlanStatus::Exact) << planning::planStatusName(result.status) << ": " << result.message;
+    EXPECT_TRUE(result.solved());
+    ASSERT_GE(result.path.waypoints.size(), 2u);
+    EXPECT_EQ(result.path.jointNames, sceneRef().jointNames());
+    EXPECT_LT((result.path.waypoints.front() - start).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((result.path.waypoints.back() - goal).cwiseAbs().maxCoeff(), 1e-12);
+    for (const auto& w : result.path.waypoints) EXPECT_TRUE(sceneRef().withinLimits(w));
+
+    EXPECT_DOUBLE_EQ(result.motionResolution, sceneRef().motionResolution());
+    const planning::PathValidation validation = planning::validatePath(world(), result.path, sceneRef().motionResolution());
+    EXPECT_TRUE(validation.valid) << validation.reason << " (segment " << validation.firstInvalidSegment << ")";
+    EXPECT_EQ(validation.firstInvalidSegment, -1);
+    EXPECT_GT(validation.checkedStates, result.path.waypoints.size() - 1);
+
+    const planning::PlanMetrics& m = result.metrics;
+    EXPECT_GT(m.collisionChecks, 0u);
+    EXPECT_GT(m.treeNodes, 0u);
+    EXPECT_GT(m.motionChecks, 0u);
+    EXPECT_GT(m.iterations, 0u);
+    EXPECT_GT(m.validSegments, 0.0);
+    EXPECT_LE(m.validSegments, 100.0);
+    EXPECT_GT(m.timeSeconds, 0.0);
+    EXPECT_LT(m.timeSeconds, 10.0);
+    EXPECT_EQ(m.lengthRad, result.path.lengthL1());
+    EXPECT_EQ(m.lengthBeforeSimplifyRad, m.lengthRad);
+    EXPECT_GE(m.lengthRad, (goal - start).cwiseAbs().sum() - 1e-9);  // no shorter than straight
+    EXPECT_EQ(m.simplifyChecks, 0u);
+    EXPECT_TRUE(result.usedParams.count("range")) << "the planner's parameters as it ran";
+}
+
+// The same seed in the same process gives the same path, waypoint for waypoint.
+TEST_F(DualArmPlanning, SameSeedSamePath)
+{
+    const PlanResult first = plan(named("home"), named("assembly_goal"), request(5, 10.0));
+    const PlanResult second = plan(named("home"), named("assembly_goal"), request(5, 10.0));
+    ASSERT_EQ(first.status, PlanStatus::Exact);
+    ASSERT_EQ(second.status, PlanStatus::Exact);
+    ASSERT_EQ(first.path.waypoints.size(), second.path.waypoints.size());
+    for (size_t i = 0; i < first.path.waypoints.size(); ++i)
+        EXPECT_EQ(first.path.waypoints[i], second.path.waypoints[i]) << "waypoint " << i;
+    EXPECT_EQ(first.metrics.collisionChecks, second.metrics.collisionChecks);
+    EXPECT_EQ(first.metrics.iterations, second.metrics.iterations);
+}
+
+// A start in collision is an outcome, InvalidStart, whose message says why.
+TEST_F(DualArmPlanning, CollidingStartIsInvalid)
+{
+    const PlanResult result = plan(Eigen::VectorXd::Zero(12), named("assembly_goal"), request(5, 10.0));
+    EXPECT_EQ(result.status, PlanStatus::InvalidStart);
+    EXPECT_NE(result.message.find("collision"), std::string::npos) << result.message;
+    EXPECT_NE(result.message.find("torso"), std::string::npos) << result.message;
+    EXPECT_TRUE(result.path.empty());
+    EXPECT_FALSE(result.solved());
+}
+
+// A goal in collision, a start out of limits and a start of the wrong size are outcomes too.
+TEST_F(DualArmPlanning, OtherInvalidEndpoints)
+{
+    const PlanResult goal = plan(named("home"), Eigen::VectorXd::Zero(12), request(5, 10.0));
+    EXPECT_EQ(goal.status, PlanStatus::InvalidGoal);
+    EXPECT_NE(goal.message.find("collision"), std::string::npos) << goal.message;
+
+    Eigen::VectorXd outside = named("home");
+    outside[3] = 4.0;
+    const PlanResult limits = plan(outside, named("assembly_goal"), request(5, 10.0));
+    EXPECT_EQ(limits.status, PlanStatus::InvalidStart);
+    EXPECT_NE(limits.message.find("outside"), std::string::npos) << limits.message;
+
+    const PlanResult size = plan(Eigen::VectorXd::Zero(11), named("assembly_goal"), request(5, 10.0));
+    EXPECT_EQ(size.status, PlanStatus::InvalidStart);
+}
+
+// Bad input (unknown planner, bad parameter, non-positive time limit) throws InputError.
+TEST_F(DualArmPlanning, BadRequestThrows)
+{
+    PlanRequest unknown = request(5, 10.0);
+    unknown.planner = "NoSuchPlanner";
+    EXPECT_THROW(plan(named("home"), named("assembly_goal"), unknown), InputError);
+    PlanRequest badParam = request(5, 10.0);
+    badParam.params = {{"goal_bias", "0.1"}};  // not an RRTConnect parameter
+    EXPECT_THROW(plan(named("home"), named("assembly_goal"), badParam), InputError);
+    EXPECT_THROW(plan(named("home"), named("assembly_goal"), request(5, 0.0)), InputError);
+}
+
+// Parameters given by the user reach the planner.
+TEST_F(DualArmPlanning, ParamsReachThePlanner)
+{
+    PlanRequest r = request(5, 10.0);
+    r.params = {{"range", "0.75"}};
+    const PlanResult result = plan(named("home"), named("assembly_goal"), r);
+    ASSERT_EQ(result.status, PlanStatus::Exact);
+    ASSERT_TRUE(result.usedParams.count("range"));
+    EXPECT_DOUBLE_EQ(std::stod(result.usedParams.at("range")), 0.75);
+}
+
+// A tiny time limit on the hard pouring query ends in Timeout, without a path.
+TEST_F(DualArmPlanning, TinyTimeLimitTimesOut)
+{
+    const auto begin = Clock::now();
+    const PlanResult result = plan(named("pouring_start"), named("pouring_goal"), request(5, 1e-3));
+    const double wall = std::chrono::duration<double>(Clock::now() - begin).count();
+    EXPECT_EQ(result.status, PlanStatus::Timeout) << planning::planStatusName(result.status);
+    EXPECT_TRUE(result.path.empty());
+    EXPECT_LT(wall, 1.0);
+}
+
+// requestStop() from another thread ends a 30 s run promptly with status Cancelled.
+TEST_F(DualArmPlanning, CancelFromAnotherThread)
+{
+    StopSource source;
+    Clock::time_point requested;
+    std::thread canceller([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the deliberate delay
+        requested = Clock::now();
+        source.requestStop();
+    });
+    const PlanResult result = plan(named("pouring_start"), named("pouring_goal"), request(5, 30.0), source.token());
+    const Clock::time_point returned = Clock::now();
+    canceller.join();
+    const double latency = std::chrono::duration<double>(returned - requested).count();
+    RecordProperty("cancel_latency_ms", std::to_string(latency * 1e3));
+    EXPECT_EQ(result.status, PlanStatus::Cancelled) << planning::planStatusName(result.status);
+    EXPECT_TRUE(result.path.empty());
+    EXPECT_GE(latency, 0.0);
+    EXPECT_LT(latency, 5.0) << "returned " << latency << " s after the request";
+}
+
+// A source that is already stopped cancels before any planning.
+TEST_F(DualArmPlanning, AlreadyCancelled)
+{
+    StopSource source;
+    source.requestStop();
+    const PlanResult result = plan(named("pouring_start"), named("pouring_goal"), request(5, 30.0), source.token());
+    EXPECT_EQ(result.status, PlanStatus::Cancelled);
+}
+
+// The progress callback is called, from the planning call, with growing figures, on a run
+// longer than 0.3 s.
+TEST_F(DualArmPlanning, ProgressIsReported)
+{
+    std::vector<planning::PlanProgress> reports;
+    const std::thread::id caller = std::this_thread::get_id();
+    bool sameThread = true;
+    const PlanResult result =
+        plan(named("pouring_start"), named("pouring_goal"), request(5, 0.5), {}, [&](const planning::PlanProgress& p) {
+            reports.push_back(p);
+            sameThread = sameThread && std::this_thread::get_id() == caller;
+        });
+    EXPECT_EQ(result.status, PlanStatus::Timeout);
+    EXPECT_GE(result.metrics.timeSeconds, 0.45);
+    ASSERT_GE(reports.size(), 1u);
+    EXPECT_TRUE(sameThread);
+    for (size_t i = 0; i < reports.size(); ++i) {
+        EXPECT_GT(reports[i].collisionChecks, 0u);
+        EXPECT_LE(reports[i].collisionChecks, result.metrics.collisionChecks);
+        EXPECT_LE(reports[i].elapsedSeconds, result.metrics.timeSeconds + 0.05);
+        if (i > 0) {
+            EXPECT_GE(reports[i].elapsedSeconds, reports[i - 1].elapsedSeconds);
+            EXPECT_GE(reports[i].collisionChecks, reports[i - 1].collisionChecks);
+        }
+    }
+}
+
+/// Plans with simplification and checks that the path stays valid, joins the same ends and
+/// gets no longer.
+void expectSimplifiedPathValid(const PlanResult& result, const collision::CollisionWorld& world,
+                               const Eigen::VectorXd& start, const Eigen::VectorXd& goal)
+{
+    ASSERT_EQ(result.status, PlanStatus::Exact);
+    const planning::PathValidation validation = planning::validatePath(world, result.path, world.scene().motionResolution());
+    EXPECT_TRUE(validation.valid) << validation.reason;
+    EXPECT_LT((result.path.waypoints.front() - start).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((result.path.waypoints.back() - goal).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_EQ(result.metrics.lengthRad, result.path.lengthL1());
+    EXPECT_LE(result.metrics.lengthRad, result.metrics.lengthBeforeSimplifyRad + 1e-9);
+    EXPECT_GT(result.metrics.simplifyChecks, 0u);
+    EXPECT_GT(result.metrics.simplifySeconds, 0.0);
+}
+
+// Simplification keeps the path valid and makes it no longer (home -> assembly_goal and
+// two more task queries).
+TEST_F(DualArmPlanning, SimplifiedPathStaysValidAndShorter)
+{
+    for (auto [from, to] : {std::pair{"home", "assembly_goal"}, {"box_start", "box_goal"}, {"bottle_start", "bottle_goal"}}) {
+        SCOPED_TRACE(std::string(from) + " -> " + to);
+        PlanRequest r = request(5, 10.0);
+        r.simplify = true;
+        const PlanResult result = plan(named(from), named(to), r);
+        expectSimplifiedPathValid(result, world(), named(from), named(to));
+        // the run before simplification is the unsimplified run of the same seed
+        const PlanResult raw = plan(named(from), named(to), request(5, 10.0));
+        ASSERT_EQ(raw.status, PlanStatus::Exact);
+        EXPECT_EQ(result.metrics.lengthBeforeSimplifyRad, raw.metrics.lengthRad);
+    }
+}
+
+// Shortcutting never lengthens the path (seed 5 on Assembly once made OMPL's simplifier
+// return a longer path in both metrics; the longer one is not kept).
+TEST_F(DualArmPlanning, SimplifyNeverLengthensAssembly)
+{
+    PlanRequest r = request(5, 10.0);
+    r.simplify = true;
+    const PlanResult result = plan(named("assembly_start"), named("assembly_goal"), r);
+    expectSimplifiedPathValid(result, world(), named("assembly_start"), named("assembly_goal"));
+}
+
+// validatePath finds the first invalid segment of a path through a collision, and rejects
+// a path whose joints are not the scene's.
+TEST_F(DualArmPlanning, ValidatePathFindsCollisions)
+{
+    planning::JointPath path;
+    path.jointNames = sceneRef().jointNames();
+    Eigen::VectorXd table = named("home");
+    table[2] = -2.0;  // left hand in the table
+    path.waypoints = {named("home"), table, named("home")};
+    const planning::PathValidation bad = planning::validatePath(world(), path, sceneRef().motionResolution());
+    EXPECT_FALSE(bad.valid);
+    EXPECT_EQ(bad.firstInvalidSegment, 0);
+    EXPECT_GT(bad.firstInvalidFraction, 0.0);
+    EXPECT_LE(bad.firstInvalidFraction, 1.0);
+    // on the way down the fingers meet the cylindrical box before the table
+    EXPECT_NE(bad.reason.find("collision left/fingers - cylindrical_box"), std::string::npos) << bad.reason;
+
+    path.waypoints = {named("home")};
+    EXPECT_TRUE(planning::validatePath(world(), path, sceneRef().motionResolution()).valid);
+    path.waypoints.clear();
+    EXPECT_FALSE(planning::validatePath(world(), path, sceneRef().motionResolution()).valid);
+
+    path.jointNames.pop_back();
+    EXPECT_THROW(planning::validatePath(world(), path, sceneRef().motionResolution()), InputError);
+}
+
+/// A small path with awkward numbers.
+planning::PathFile samplePathFile()
+{
+    planning::PathFile file;
+    file.path.jointNames = {"left/shoulder_pan_joint", "left/elbow_joint", "right/wrist_3_joint"};
+    Eigen::VectorXd a(3), b(3), c(3);
+    a << 0.1, -2.5076, M_PI;
+    b << 1.0 / 3.0, 1e-17, -123456.789012345678;
+    c << -0.0, 6.283185307179586, 2.0 / 7.0;
+    file.path.waypoints = {a, b, c};
+    file.metadata = {{"scene", "dual_arm"}, {"planner", "RRTConnect"}, {"seed", 5}};
+    return file;
+}
+
+// writePathJson then readPathJson gives back the same names, the same numbers (bit for
+// bit) and the metadata.
+TEST(PathIo, JsonRoundTrip)
+{
+    TempDir dir;
+    const planning::PathFile written = samplePathFile();
+    const std::string file = dir.path("path.json");
+    planning::writePathJson(file, written);
+    const planning::PathFile read = planning::readPathJson(file);
+    EXPECT_EQ(read.path.jointNames, written.path.jointNames);
+    ASSERT_EQ(read.path.waypoints.size(), written.path.waypoints.size());
+    for (size_t i = 0; i < read.path.waypoints.size(); ++i)
+        EXPECT_EQ(read.path.waypoints[i], written.path.waypoints[i]) << "waypoint " << i;
+    EXPECT_EQ(read.metadata, written.metadata);
+    // no temporary file left behind
+    int files = 0;
+    for (const auto& entry : fs::directory_iterator(fs::path(file).parent_path())) files += entry.is_regular_file();
+    EXPECT_EQ(files, 1);
+}
+
+// readPathJson names the waypoint of the wrong size, and the file.
+TEST(PathIo, JsonWrongWaypointSize)
+{
+    TempDir dir;
+    const std::string file = dir.write("bad.json", R"({"joint_names": ["a", "b"],
+        "waypoints": [[0.0, 1.0], [0.5], [1.0, 2.0]]})");
+    try {
+        planning::readPathJson(file);
+        FAIL() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), file);
+        EXPECT_EQ(e.field(), "waypoints[1]");
+        EXPECT_NE(std::string(e.what()).find("waypoints[1]"), std::string::npos) << e.what();
+    }
+}
+
+// readPathJson rejects other malformed files with an InputError naming the file.
+TEST(PathIo, JsonOtherErrors)
+{
+    TempDir dir;
+    auto expectError = [&](const std::string& name, const std::string& contents, const std::string& field) {
+        const std::string file = dir.write(name, contents);
+        try {
+            planning::readPathJson(file);
+            ADD_FAILURE() << "accepted " << name;
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.file(), file) << name;
+            EXPECT_EQ(e.field(), field) << name << ": " << e.what();
+        }
+    };
+    expectError("syntax.json", "{\"joint_names\": [", "");
+    expectError("array.json", "[1, 2]", "");
+    expectError("names.json", R"({"waypoints": []})", "joint_names");
+    expectError("waypoints.json", R"({"joint_names": ["a"]})", "waypoints");
+    expectError("text.json", R"({"joint_names": ["a"], "waypoints": [[0.0], ["x"]]})", "waypoints[1]");
+    const std::string missing = dir.path("missing.json");
+    try {
+        planning::readPathJson(missing);
+        ADD_FAILURE() << "read a missing file";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), missing);
+    }
+}
+
+// writePathCsv writes the header "index,<joint names>" then one row per waypoint; with
+// times the first column is "time".
+TEST(PathIo, Csv)
+{
+    TempDir dir;
+    const planning::PathFile path = samplePathFile();
+    const std::string file = dir.path("path.csv");
+    planning::writePathCsv(file, path.path);
+    std::istringstream csv(readFile(file));
+    std::string line;
+    ASSERT_TRUE(std::getline(csv, line));
+    EXPECT_EQ(line, "index,left/shoulder_pan_joint,left/elbow_joint,right/wrist_3_joint");
+    int rows = 0;
+    while (std::getline(csv, line)) {
+        EXPECT_EQ(line.rfind(std::to_string(rows) + ",", 0), 0u) << line;
+        EXPECT_EQ(std::count(line.begin(), line.end(), ','), 3) << line;
+        ++rows;
+    }
+    EXPECT_EQ(rows, 3);
+
+    const std::vector<double> times = {0.0, 0.5, 1.25};
+    planning::writePathCsv(file, path.path, &times);
+    std::istringstream timed(readFile(file));
+    ASSERT_TRUE(std::getline(timed, line));
+    EXPECT_EQ(line, "time,left/shoulder_pan_joint,left/elbow_joint,right/wrist_3_joint");
+    std::getline(timed, line);
+    std::getline(timed, line);
+    EXPECT_EQ(line.rfind("0.5,", 0), 0u) << line;
+}
+
+// The L1 length is the sum over segments of the absolute joint changes.
+TEST(JointPathTest, LengthL1)
+{
+    planning::JointPath path;
+    EXPECT_EQ(path.lengthL1(), 0.0);
+    Eigen::VectorXd a(2), b(2), c(2);
+    a << 0.0, 0.0;
+    b << 1.0, -2.0;
+    c << 1.5, -2.0;
+    path.waypoints = {a};
+    EXPECT_EQ(path.lengthL1(), 0.0);
+    path.waypoints = {a, b, c};
+    EXPECT_DOUBLE_EQ(path.lengthL1(), 3.5);
+}
+
+}  // namespace
+}  // namespace sinergia

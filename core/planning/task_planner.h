@@ -1,0 +1,40 @@
+#pragma once
+
+#include "core/planning/motion_planner.h"
+#include "core/planning/path_validator.h"
+#include "core/planning/task_queries.h"
+
+#include <cstdint>
+
+namespace sinergia::planning {
+
+struct TaskPlanRequest {
+    PlanRequest plan;          ///< planner, parameters, seed, time limit (for the whole run)
+    int threads = 0;           ///< planner threads; 0 = the machine's hardware threads
+    std::uint64_t slice = 64;  ///< samples an instance draws per turn of its thread's round robin
+};
+
+struct TaskPlanResult {
+    PlanResult result;   ///< status, the winner's metrics (time: wall clock of the whole run), full path
+    int winner = -1;     ///< index into the queries of the instance that solved first
+    int threads = 1;
+    int dimension = 0;   ///< of the planning space
+    int pmds = 0;        ///< 0 in the full space
+    double pathInSubspace = 0.0;  ///< [%] of the path length inside B_q (0 in the full space)
+    std::uint64_t totalCollisionChecks = 0;  ///< over all instances
+    std::uint64_t totalIterations = 0;
+    PathValidation validation;  ///< of the whole path c_s -> c'_s -> ... -> c'_g -> c_g
+};
+
+/// Plans task queries in parallel (seed 001, §III-B): one planner instance per query, their
+/// seeds derived from the request's seed; `threads` workers each run their share of the
+/// instances in a fixed round robin (`slice` samples per turn); the first exact solution
+/// stops all the others through a shared stop source. With one thread the run is fully
+/// reproducible (same seed, same path); with more, which instance wins can depend on timing
+/// and the result records it. The returned path is c_s -> c'_s -> (path in the space) ->
+/// c'_g -> c_g, validated end to end.
+/// @throws InputError for bad planner parameters or an empty query set.
+TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSpace& space, const PlannerRegistry& registry,
+                        const TaskQuerySet& queries, const TaskPlanRequest& request, const StopToken& stop = {});
+
+}  // namespace sinergia::planning

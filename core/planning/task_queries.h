@@ -1,0 +1,60 @@
+#pragma once
+
+#include "core/scene/task_definition.h"
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace sinergia::collision {
+class CollisionWorld;
+}
+namespace sinergia::synergy {
+class SubspaceBox;
+}
+
+namespace sinergia::planning {
+
+struct TaskQueryOptions {
+    int sampled = 100;   ///< N_c: queries drawn from the task's start and goal sets
+    int selected = 10;   ///< n_c: the ones planned, closest to B_q
+    double maxDistance = std::numeric_limits<double>::infinity();  ///< [rad] d(c_s, B_q) + d(c_g, B_q)
+    std::uint32_t seed = 1;
+};
+
+/// One task query c = {c_s, c_g} and its projections onto B_q (the configurations
+/// themselves when planning in the full space).
+struct TaskQuery {
+    Eigen::VectorXd start, goal;                  ///< c_s, c_g (full configurations)
+    Eigen::VectorXd startProjected, goalProjected;  ///< c'_s, c'_g
+    Eigen::VectorXd zStart, zGoal;                ///< planning-space coordinates of c'_s, c'_g
+    double distance = 0.0;                        ///< d(c_s, B_q) + d(c_g, B_q) [rad]
+    int index = 0;                                ///< which of the N_c samples it is
+};
+
+struct TaskQuerySet {
+    std::vector<TaskQuery> queries;  ///< the selected ones, closest first (sampling order in full space)
+    int sampled = 0;
+    int valid = 0;   ///< with collision-free IK solutions for both hands at start and goal
+    int kept = 0;    ///< also with collision-free projections and connecting segments
+    int tooFar = 0;               ///< rejected: farther from B_q than maxDistance
+    int projectionInCollision = 0;  ///< rejected: c'_s or c'_g outside limits or in collision
+    int segmentInCollision = 0;   ///< rejected: c_s -> c'_s or c'_g -> c_g collides
+    double meanDistance = 0.0;    ///< mean d(c_s, B_q) + d(c_g, B_q) of the valid queries [rad]
+};
+
+/// Samples task queries (seed 001, §III-B): object poses drawn in the task's start and goal
+/// areas move the hands of its start and goal configurations; each hand is solved with the
+/// analytic UR5 IK (every solution within limits), and every combination of the two hands
+/// is checked for collisions. With a subspace box, the combination nearest B_q is taken and
+/// the query is kept when c'_s, c'_g and the straight segments c_s -> c'_s, c'_g -> c_g are
+/// collision-free (at the scene's motion resolution); the `selected` nearest are returned.
+/// Without one (full space), the combination nearest the task's named configuration is
+/// taken (its human-like elbow) and the first `selected` valid queries are returned.
+/// Seeded: the same seed gives the same queries.
+/// @throws InputError for a free-movement task (it has no goal) or bad options.
+TaskQuerySet sampleTaskQueries(const collision::CollisionWorld& world, const scene::TaskDefinition& task,
+                               const synergy::SubspaceBox* box, const TaskQueryOptions& options);
+
+}  // namespace sinergia::planning
