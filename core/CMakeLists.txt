@@ -46,7 +46,7 @@ sinergia_core_module(synergy
 
 sinergia_core_module(demos
   SOURCES demos/recording.cpp demos/hand_chains.cpp demos/virtual_demonstrator.cpp demos/mapping.cpp demos/bvh.cpp
-  DEPS sinergia::scene sinergia::synergy)
+  DEPS sinergia::scene sinergia::synergy sinergia::collision)
 
 sinergia_core_module(planning
   SOURCES planning/planner_registry.cpp planning/joint_path.cpp planning/path_io.cpp

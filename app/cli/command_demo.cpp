@@ -1,12 +1,15 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
+#include "core/collision/collision_world.h"
 #include "core/common/error.h"
 #include "core/demos/bvh.h"
 #include "core/demos/mapping.h"
 #include "core/demos/recording.h"
 #include "core/demos/virtual_demonstrator.h"
 #include "core/scene/scene_loader.h"
+
+#include <memory>
 
 namespace sinergia::cli {
 namespace {
@@ -39,8 +42,9 @@ int runRecord(const std::vector<std::string>& args)
 
 int runMap(const std::vector<std::string>& args)
 {
-    CliArgs cli(args, {{"out", "reference"}, {}, {}, 2, 2,
-                       "sinergia-cli demo map SCENE rec.csv [--reference NAME|q] --out joints.csv"});
+    CliArgs cli(args, {{"out", "reference", "task"}, {}, {"collision-aware"}, 2, 2,
+                       "sinergia-cli demo map SCENE rec.csv [--reference NAME|q] [--collision-aware [--task NAME]] "
+                       "--out joints.csv"});
     auto scene = scene::loadScene(cli.positionals()[0]);
     const demos::Recording recording = demos::readRecordingCsv(cli.positionals()[1]);
     // the reference posture (the person's rest posture, whose IK branch every execution
@@ -51,11 +55,22 @@ int runMap(const std::vector<std::string>& args)
     else if (!scene->namedConfigurations().empty()) reference = scene->namedConfigurations().front().second;
     else throw InputError("", 0, "--reference", "the scene has no named configuration: give --reference");
     const std::string out = cli.required("out");
-    const demos::MappingResult result = demos::mapRecording(*scene, recording, reference);
+    // optionally, IK solutions chosen collision-free in the task's scene (the recorded task, or --task)
+    demos::MappingOptions options;
+    std::unique_ptr<collision::CollisionWorld> world;
+    if (cli.flag("collision-aware")) {
+        const std::string taskName = cli.option("task").value_or(recording.task);
+        const scene::TaskDefinition* task = scene->task(taskName);
+        if (cli.option("task") && !task) throw InputError("", 0, "--task", "no task '" + taskName + "' in the scene");
+        world = std::make_unique<collision::CollisionWorld>(task ? scene->forTask(*task) : scene);
+        options.world = world.get();
+    }
+    const demos::MappingResult result = demos::mapRecording(*scene, recording, reference, options);
     if (result.mapped == 0) throw InputError(cli.positionals()[1], 0, "", "no sample could be mapped onto the robot");
     synergy::writeJointCsv(out, result.joints);
     nlohmann::json json = {{"samples", result.samples}, {"mapped", result.mapped}, {"unreachable", result.unreachable},
-                           {"adjusted_values", result.adjusted}, {"out", out}};
+                           {"adjusted_values", result.adjusted},
+                           {"in_collision", result.inCollision}, {"collision_checked", options.world != nullptr}, {"out", out}};
     if (!result.unreachableIds.empty()) {
         std::vector<long long> first(result.unreachableIds.begin(),
                                      result.unreachableIds.begin() + std::min<size_t>(20, result.unreachableIds.size()));

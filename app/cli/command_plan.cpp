@@ -95,7 +95,8 @@ int runTaskPlan(const CliArgs& cli, const Services& services)
     options.selected = static_cast<int>(cli.integer("select", 10, 1, 100000));
     options.seed = request.seed;
 
-    collision::CollisionWorld world(scene);
+    // the task's scene: the objects it moves travel with the hands
+    collision::CollisionWorld world(scene->forTask(*task));
     std::optional<synergy::SynergyBasis> basis;
     std::unique_ptr<planning::PlanningSpace> space;
     std::unique_ptr<planning::SynergySpace> synergySpace;

@@ -1,66 +1,158 @@
 #include "core/demos/mapping.h"
 
 #include "core/common/error.h"
+#include "core/collision/collision_context.h"
 #include "core/demos/hand_chains.h"
 
 #include <cmath>
+#include <algorithm>
 #include <limits>
+#include <memory>
+#include <optional>
 
 namespace sinergia::demos {
+
+namespace {
+
+using Track = std::vector<std::optional<model::Ur5Joints>>;
+
+double squaredDistance(const model::Ur5Joints& a, const model::Ur5Joints& b)
+{
+    double d = 0.0;
+    for (int i = 0; i < 6; ++i) d += (a[size_t(i)] - b[size_t(i)]) * (a[size_t(i)] - b[size_t(i)]);
+    return d;
+}
+
+/// One arm through the samples [begin, end) of an execution: from `initial` (a solution of the
+/// first reachable sample), each sample takes the solution nearest the previous one.
+Track followArm(const scene::Scene& scene, const HandChains& chains, int hand, const Recording& recording, size_t begin,
+                size_t end, const model::Ur5Joints& initial)
+{
+    const auto& robot = scene.robots()[size_t(chains.robot(hand))];
+    const auto& arm = chains.arm(hand);
+    Track track;
+    model::Ur5Joints previous = initial;
+    for (size_t k = begin; k < end; ++k) {
+        const Eigen::Isometry3d target = robot.base.inverse() * recording.samples[k].wrists[size_t(hand)].handPose();
+        const auto solutions = arm.solve(target, previous);
+        if (solutions.empty()) {
+            track.emplace_back();
+            continue;
+        }
+        const model::Ur5Joints* best = &solutions.front();
+        for (const auto& s : solutions)
+            if (squaredDistance(s, previous) < squaredDistance(*best, previous)) best = &s;
+        track.emplace_back(*best);
+        previous = *best;
+    }
+    return track;
+}
+
+void place(const scene::Scene& scene, const HandChains& chains, int hand, const model::Ur5Joints& joints, Eigen::VectorXd& q)
+{
+    const auto& robot = scene.robots()[size_t(chains.robot(hand))];
+    for (int i = 0; i < 6; ++i) q[robot.dofOffset + chains.arm(hand).dofIndices()[size_t(i)]] = joints[size_t(i)];
+}
+
+model::Ur5Joints armOf(const scene::Scene& scene, const HandChains& chains, int hand, const Eigen::VectorXd& q)
+{
+    const auto& robot = scene.robots()[size_t(chains.robot(hand))];
+    model::Ur5Joints joints;
+    for (int i = 0; i < 6; ++i) joints[size_t(i)] = q[robot.dofOffset + chains.arm(hand).dofIndices()[size_t(i)]];
+    return joints;
+}
+
+}  // namespace
 
 MappingResult mapRecording(const scene::Scene& scene, const Recording& recording, const Eigen::VectorXd& reference,
                            const MappingOptions& options)
 {
     if (reference.size() != scene.dofCount()) throw InputError("", 0, "reference", "has the wrong number of joints");
     const HandChains chains(scene);
+    std::unique_ptr<collision::CollisionContext> context;
+    if (options.world) context = std::make_unique<collision::CollisionContext>(*options.world);
     MappingResult result;
     result.samples = static_cast<long long>(recording.samples.size());
     result.joints.jointNames = scene.jointNames();
     std::vector<Eigen::VectorXd> rows;
     std::vector<double> times;
 
-    Eigen::VectorXd previous = reference;
-    int lastOperator = -1, lastExecution = -1;
-    for (const auto& sample : recording.samples) {
-        if (sample.operatorId != lastOperator || sample.execution != lastExecution) {
-            previous = reference;  // a new execution starts from the task's posture
-            lastOperator = sample.operatorId;
-            lastExecution = sample.execution;
-        }
-        Eigen::VectorXd q = previous;
-        bool reachable = true;
-        for (int h = 0; h < 2 && reachable; ++h) {
+    // execution by execution: each arm follows one IK branch continuously from its first sample
+    for (size_t begin = 0; begin < recording.samples.size();) {
+        size_t end = begin;
+        while (end < recording.samples.size() && recording.samples[end].operatorId == recording.samples[begin].operatorId &&
+               recording.samples[end].execution == recording.samples[begin].execution)
+            ++end;
+        std::array<Track, 2> tracks;
+        for (int h = 0; h < 2; ++h) {
             const auto& robot = scene.robots()[size_t(chains.robot(h))];
-            const auto& arm = chains.arm(h);
-            model::Ur5Joints current;
-            for (int i = 0; i < 6; ++i) current[size_t(i)] = previous[robot.dofOffset + arm.dofIndices()[size_t(i)]];
-            const Eigen::Isometry3d target = robot.base.inverse() * sample.wrists[size_t(h)].handPose();
-            // the root link is the arm's base link (HandChains builds them so)
-            const auto solutions = arm.solve(target, current);
-            if (solutions.empty()) {
-                reachable = false;
-                break;
+            const model::Ur5Joints rest = armOf(scene, chains, h, reference);
+            // the first sample this arm reaches, and its solutions: the candidate branches
+            std::vector<model::Ur5Joints> starts;
+            size_t first = begin;
+            for (; first < end && starts.empty(); ++first)
+                starts = chains.arm(h).solve(robot.base.inverse() * recording.samples[first].wrists[size_t(h)].handPose(), rest);
+            if (starts.empty()) {
+                tracks[size_t(h)] = Track(end - begin);
+                continue;
             }
-            double best = std::numeric_limits<double>::infinity();
-            const model::Ur5Joints* chosen = nullptr;
-            for (const auto& s : solutions) {
-                double distance = 0.0;
-                for (int i = 0; i < 6; ++i) distance += (s[size_t(i)] - current[size_t(i)]) * (s[size_t(i)] - current[size_t(i)]);
-                if (distance < best) {
-                    best = distance;
-                    chosen = &s;
+            std::sort(starts.begin(), starts.end(), [&](const auto& a, const auto& b) {
+                return squaredDistance(a, rest) < squaredDistance(b, rest);
+            });
+            // without a world: the branch nearest the rest posture; with one, the branch whose
+            // samples collide least (every 4th checked, the other arm at rest), nearest on ties
+            int bestCollisions = std::numeric_limits<int>::max();
+            for (const auto& start : starts) {
+                Track track = followArm(scene, chains, h, recording, begin, end, start);
+                if (!context) {
+                    tracks[size_t(h)] = std::move(track);
+                    break;
                 }
+                int collisions = 0;
+                Eigen::VectorXd q = reference;
+                if (h == 1) {
+                    // the left arm's chosen track is known
+                    for (size_t k = 0; k < track.size(); k += 4) {
+                        if (!track[k]) continue;
+                        if (tracks[0][k]) place(scene, chains, 0, *tracks[0][k], q);
+                        place(scene, chains, h, *track[k], q);
+                        collisions += context->inCollision(q) ? 1 : 0;
+                    }
+                } else {
+                    for (size_t k = 0; k < track.size(); k += 4) {
+                        if (!track[k]) continue;
+                        place(scene, chains, h, *track[k], q);
+                        const auto report = context->check(q);
+                        for (const auto& [a, b] : report.pairs)
+                            if (a.rfind(robot.name + "/", 0) == 0 || b.rfind(robot.name + "/", 0) == 0) {
+                                ++collisions;
+                                break;
+                            }
+                    }
+                }
+                if (collisions < bestCollisions) {
+                    bestCollisions = collisions;
+                    tracks[size_t(h)] = std::move(track);
+                }
+                if (collisions == 0) break;
             }
-            for (int i = 0; i < 6; ++i) q[robot.dofOffset + arm.dofIndices()[size_t(i)]] = (*chosen)[size_t(i)];
         }
-        if (!reachable) {
-            ++result.unreachable;
-            result.unreachableIds.push_back(sample.id);
-            continue;
+        for (size_t k = begin; k < end; ++k) {
+            const auto& left = tracks[0][k - begin];
+            const auto& right = tracks[1][k - begin];
+            if (!left || !right) {
+                ++result.unreachable;
+                result.unreachableIds.push_back(recording.samples[k].id);
+                continue;
+            }
+            Eigen::VectorXd q = reference;
+            place(scene, chains, 0, *left, q);
+            place(scene, chains, 1, *right, q);
+            if (context && context->inCollision(q)) ++result.inCollision;
+            rows.push_back(q);
+            times.push_back(double(recording.samples[k].id) / options.rate);
         }
-        previous = q;
-        rows.push_back(q);
-        times.push_back(double(sample.id) / options.rate);
+        begin = end;
     }
     result.mapped = static_cast<long long>(rows.size());
 

@@ -7,11 +7,18 @@
 #include <Eigen/Core>
 #include <vector>
 
+namespace sinergia::collision {
+class CollisionWorld;
+}
+
 namespace sinergia::demos {
 
 struct MappingOptions {
     double rate = 50.0;         ///< [Hz] time column of the joint table: sample id / rate
     bool circularAdjust = true; ///< seed 000's joint-angle adjustment by circular mean
+    /// When given, each execution's IK branches are chosen to collide least in this world;
+    /// mapped samples still in collision are counted.
+    const collision::CollisionWorld* world = nullptr;
 };
 
 struct MappingResult {
@@ -21,14 +28,16 @@ struct MappingResult {
     long long unreachable = 0;   ///< samples with a wrist that no IK solution within limits reaches
     std::vector<long long> unreachableIds;
     long long adjusted = 0;      ///< joint values shifted by 2 pi by the circular-mean adjustment
+    long long inCollision = 0;   ///< mapped samples with no collision-free solution (world given)
 };
 
 /// Maps a recording onto the scene's left and right UR5s (seed 001 §V-C, seed 000): each
 /// wrist's hand pose (tracker pose and glove angles) becomes the arm's tool0 pose, solved
-/// with the analytic IK (all solutions within limits); the solution kept is the one nearest
-/// the previous sample's (continuity), and at the start of each execution the one nearest
-/// `reference` (the rest posture, "home": every task and the free movement then stay in
-/// the same IK branches, as a person's arm does). Then, per joint,
+/// with the analytic IK (all solutions within limits). In each execution each arm follows
+/// one branch continuously (every sample takes the solution nearest the previous one); the
+/// branch starts from the first sample's solution nearest `reference` (the rest posture,
+/// "home"), or, with a world, from the one whose samples collide least (a person's arm
+/// goes around the table, not through it), nearest `reference` on ties. Then, per joint,
 /// theta_bar = atan2(sum sin, sum cos) and each value with |theta - theta_bar| > pi is shifted
 /// by -+2 pi when the shifted value is within the joint's limits.
 /// Samples that cannot be mapped are counted and listed, never invented; the rows of the

@@ -2,6 +2,7 @@
 
 #include "core/common/error.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -42,6 +43,11 @@ Scene::Scene(Description description) : m_d(std::move(description))
                              "has " + std::to_string(q.size()) + " values, the scene has " +
                                  std::to_string(m_dofCount) + " joints");
     for (const auto& t : m_d.tasks) {
+        for (const auto& object : t.objects) {
+            bool known = false;
+            for (const auto& b : m_d.objects) known = known || b.name == object;
+            if (!known) throw InputError(m_d.sourcePath, 0, "tasks." + t.name, "no object named '" + object + "'");
+        }
         if (t.freeMovement) continue;
         for (const auto* config : {&t.startConfiguration, &t.goalConfiguration})
             if (!namedConfiguration(*config))
@@ -56,6 +62,23 @@ const TaskDefinition* Scene::task(const std::string& name) const
     for (const auto& t : m_d.tasks)
         if (t.name == name) return &t;
     return nullptr;
+}
+
+std::shared_ptr<const Scene> Scene::forTask(const TaskDefinition& task) const
+{
+    if (task.objects.empty()) return shared_from_this();
+    Description d = m_d;
+    auto moved = [&](const std::string& name) {
+        return std::find(task.objects.begin(), task.objects.end(), name) != task.objects.end();
+    };
+    d.objects.erase(std::remove_if(d.objects.begin(), d.objects.end(), [&](const SceneBody& b) { return moved(b.name); }),
+                    d.objects.end());
+    d.allowedCollisions.erase(std::remove_if(d.allowedCollisions.begin(), d.allowedCollisions.end(),
+                                             [&](const auto& pair) { return moved(pair.first) || moved(pair.second); }),
+                              d.allowedCollisions.end());
+    for (auto& t : d.tasks) t.objects.erase(std::remove_if(t.objects.begin(), t.objects.end(), moved), t.objects.end());
+    d.name += "/" + task.name;
+    return std::make_shared<const Scene>(std::move(d));
 }
 
 int Scene::robotIndex(const std::string& name) const

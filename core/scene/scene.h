@@ -33,7 +33,7 @@ struct SceneBody {
 
 /// Everything a scene file describes, constant once loaded. Joint names are qualified by
 /// the robot name ("left/shoulder_pan_joint"); so are link names ("left/wrist_3_link").
-class Scene {
+class Scene : public std::enable_shared_from_this<Scene> {
 public:
     struct Description {
         std::string name;
@@ -68,6 +68,10 @@ public:
     const std::vector<TaskDefinition>& tasks() const { return m_d.tasks; }
     /// The task with this name, or nullptr.
     const TaskDefinition* task(const std::string& name) const;
+
+    /// The scene as a task sees it: without the objects the task moves (they travel with the
+    /// hands), and without allowed pairs that name them. The same scene when it moves none.
+    std::shared_ptr<const Scene> forTask(const TaskDefinition& task) const;
 
     /// Largest change of any joint between two states checked along a motion [rad or m].
     double motionResolution() const { return m_d.motionResolution; }

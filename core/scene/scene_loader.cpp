@@ -128,12 +128,17 @@ std::vector<TaskDefinition> readTasks(const YamlReader& reader, const YAML::Node
         const YAML::Node node = list[i];
         reader.rejectUnknownKeys(node, {"name", "description", "start", "goal", "start_area", "goal_area",
                                         "rotation_spread", "duration", "free_movement", "workspace_centre",
-                                        "workspace_size", "demonstrated"},
+                                        "workspace_size", "demonstrated", "objects"},
                                  path);
         TaskDefinition task;
         task.name = reader.text(reader.require(node, "name", path), path + ".name");
         if (node["description"]) task.description = reader.text(node["description"], path + ".description");
         if (node["free_movement"]) task.freeMovement = reader.boolean(node["free_movement"], path + ".free_movement");
+        if (const YAML::Node objects = node["objects"]) {
+            if (!objects.IsSequence()) reader.fail(objects, path + ".objects", "expected a list of object names");
+            for (size_t k = 0; k < objects.size(); ++k)
+                task.objects.push_back(reader.text(objects[k], path + ".objects[" + std::to_string(k) + "]"));
+        }
         if (node["demonstrated"]) task.demonstrated = reader.boolean(node["demonstrated"], path + ".demonstrated");
         task.startConfiguration = reader.text(reader.require(node, "start", path), path + ".start");
         if (!task.freeMovement) task.goalConfiguration = reader.text(reader.require(node, "goal", path), path + ".goal");

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <string>
+#include <vector>
 
 namespace sinergia::scene {
 
@@ -32,6 +33,10 @@ struct TaskDefinition {
     bool freeMovement = false;
     std::array<Eigen::Vector3d, 2> workspaceCentre{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
     std::array<Eigen::Vector3d, 2> workspaceSize{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    /// The scene objects the hands grasp or move in this task. Their poses in the scene file
+    /// are only where they usually stand: while the task runs they move with the hands, so
+    /// the task's collision checks leave them out (see Scene::forTask).
+    std::vector<std::string> objects;
     /// False for tasks planned without demonstrations (the Bottle task of §VI-B).
     bool demonstrated = true;
 };

@@ -62,9 +62,11 @@ configurations:
 # The demonstration tasks of seed 001 (Section V-B) and the new Bottle task (Section VI-B).
 # The virtual demonstrator moves each hand from where the start configuration holds it to
 # where the goal configuration holds it; the objects' start positions vary within
-# start_area (full side lengths, m) and the goal within goal_area.
+# start_area (full side lengths, m) and the goal within goal_area. `objects` are the ones the
+# task moves: they travel with the hands, so the task's collision checks leave them out.
 tasks:
   - name: assembly
+    objects: [cylindrical_box, soda_can]
     description: grasp the cylindrical box and the soda can, bring them to a pre-assembly pose
     start: assembly_start
     goal: assembly_goal
@@ -73,6 +75,7 @@ tasks:
     rotation_spread: 0.2
     duration: [2.0, 3.5]
   - name: pouring
+    objects: [glass, soda_can]
     description: grasp the glass and the can, pour from above the glass
     start: pouring_start
     goal: pouring_goal
@@ -81,6 +84,7 @@ tasks:
     rotation_spread: 0.2
     duration: [2.5, 4.0]
   - name: box
+    objects: [cube]
     description: the left hand opens the box, the right puts the cube in
     start: box_start
     goal: box_goal
@@ -96,6 +100,7 @@ tasks:
     workspace_size: {left: [0.40, 0.30, 0.30], right: [0.40, 0.30, 0.30]}
     duration: [30.0, 40.0]
   - name: bottle
+    objects: [bottle, cap]
     description: hold the bottle and reach for its cap (no demonstration)
     start: bottle_start
     goal: bottle_goal

@@ -1,0 +1,192 @@
+// Planning in synergy subspaces: the space, task queries near B_q, parallel instances.
+
+#include "core/collision/collision_context.h"
+#include "core/common/error.h"
+#include "core/demos/mapping.h"
+#include "core/demos/virtual_demonstrator.h"
+#include "core/planning/planner_registry.h"
+#include "core/planning/synergy_space.h"
+#include "core/planning/task_planner.h"
+#include "core/scene/scene_loader.h"
+#include "core/synergy/synergy_basis.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+namespace sinergia::planning {
+namespace {
+
+const std::string kScene = SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml";
+
+struct Fixture {
+    std::shared_ptr<const scene::Scene> scene = scene::loadScene(kScene);
+    PlannerRegistry registry = PlannerRegistry::withOmplPlanners();
+
+    /// The Box task's basis from a small virtual demonstration, mapped collision-aware.
+    synergy::SynergyBasis taskBasis(const std::string& name) const
+    {
+        const auto& task = *scene->task(name);
+        demos::DemonstratorOptions options;
+        options.operators = 2;
+        options.executions = 4;
+        collision::CollisionWorld world(scene->forTask(task));
+        demos::MappingOptions mapping;
+        mapping.world = &world;
+        const auto mapped = demos::mapRecording(*scene, demos::recordDemonstrations(*scene, task, options),
+                                                *scene->namedConfiguration("home"), mapping);
+        return synergy::computeSynergyBasis(mapped.joints);
+    }
+};
+
+const Fixture& fixture()
+{
+    static const Fixture f;
+    return f;
+}
+
+// The subspace lifts z to mu + sum z_j sigma_j u_j, within [-lambda, lambda]^q.
+TEST(SynergySpace, LiftAndBounds)
+{
+    const auto& f = fixture();
+    const synergy::SynergyBasis basis = f.taskBasis("box");
+    const SynergySpace space(*f.scene, basis);
+    ASSERT_EQ(space.dimension(), basis.q);
+    EXPECT_TRUE(space.upperBounds().isApprox(Eigen::VectorXd::Constant(basis.q, basis.lambda)));
+    EXPECT_TRUE(space.lowerBounds().isApprox(Eigen::VectorXd::Constant(basis.q, -basis.lambda)));
+    Eigen::VectorXd z = Eigen::VectorXd::LinSpaced(basis.q, -1.0, 1.5);
+    Eigen::VectorXd q;
+    space.lift(z, q);
+    Eigen::VectorXd expected = basis.mean;
+    for (int j = 0; j < basis.q; ++j) expected += z[j] * basis.sigma[j] * basis.vectors.col(j);
+    EXPECT_TRUE(q.isApprox(expected, 1e-12));
+    synergy::SynergyBasis other = basis;
+    other.jointNames[0] = "not/a_joint";
+    EXPECT_THROW(SynergySpace(*f.scene, other), InputError);
+}
+
+// A query whose projection onto B_q collides is rejected: a basis centred on a colliding
+// configuration, with tiny spread, puts every projection in collision.
+TEST(TaskQueries, ProjectionInCollisionIsRejected)
+{
+    const auto& f = fixture();
+    synergy::SynergyBasis basis = f.taskBasis("box");
+    basis.mean = Eigen::VectorXd::Zero(12);  // both arms into the torso
+    basis.sigma *= 1e-6;
+    const SynergySpace space(*f.scene, basis);
+    collision::CollisionWorld world(f.scene->forTask(*f.scene->task("box")));
+    TaskQueryOptions options;
+    options.sampled = 10;
+    const TaskQuerySet set = sampleTaskQueries(world, *f.scene->task("box"), &space.box(), options);
+    EXPECT_GT(set.valid, 0);
+    EXPECT_EQ(set.kept, 0);
+    EXPECT_EQ(set.projectionInCollision, set.valid);
+    EXPECT_TRUE(set.queries.empty());
+}
+
+// Task queries are seeded, collision-free, and the kept ones are sorted nearest B_q first.
+TEST(TaskQueries, SeededValidAndSorted)
+{
+    const auto& f = fixture();
+    const synergy::SynergyBasis basis = f.taskBasis("box");
+    const SynergySpace space(*f.scene, basis);
+    collision::CollisionWorld world(f.scene->forTask(*f.scene->task("box")));
+    collision::CollisionContext context(world);
+    TaskQueryOptions options;
+    options.sampled = 30;
+    options.selected = 5;
+    const TaskQuerySet a = sampleTaskQueries(world, *f.scene->task("box"), &space.box(), options);
+    const TaskQuerySet b = sampleTaskQueries(world, *f.scene->task("box"), &space.box(), options);
+    ASSERT_FALSE(a.queries.empty());
+    ASSERT_EQ(a.queries.size(), b.queries.size());
+    for (size_t i = 0; i < a.queries.size(); ++i) {
+        EXPECT_EQ(a.queries[i].start, b.queries[i].start);
+        EXPECT_FALSE(context.inCollision(a.queries[i].start));
+        EXPECT_FALSE(context.inCollision(a.queries[i].goalProjected));
+        EXPECT_TRUE(space.box().contains(a.queries[i].startProjected, 1e-9));
+        if (i > 0) {
+            EXPECT_LE(a.queries[i - 1].distance, a.queries[i].distance);
+        }
+    }
+    EXPECT_LE(int(a.queries.size()), options.selected);
+    EXPECT_THROW(sampleTaskQueries(world, *f.scene->task("free"), nullptr, options), InputError);
+}
+
+// One thread: the same seed gives the same path, and the path is valid end to end.
+TEST(TaskPlanner, OneThreadIsReproducibleAndValid)
+{
+    const auto& f = fixture();
+    collision::CollisionWorld world(f.scene->forTask(*f.scene->task("box")));
+    const JointSpace space(*f.scene);
+    TaskQueryOptions options;
+    options.sampled = 8;
+    options.selected = 4;
+    const TaskQuerySet queries = sampleTaskQueries(world, *f.scene->task("box"), nullptr, options);
+    ASSERT_GE(queries.queries.size(), 2u);
+    TaskPlanRequest request;
+    request.threads = 1;
+    request.slice = 16;
+    request.plan.seed = 3;
+    request.plan.timeLimit = 20.0;
+    const TaskPlanResult a = planTask(world, space, f.registry, queries, request);
+    const TaskPlanResult b = planTask(world, space, f.registry, queries, request);
+    ASSERT_EQ(a.result.status, PlanStatus::Exact);
+    EXPECT_EQ(a.winner, b.winner);
+    EXPECT_EQ(a.result.path.waypoints, b.result.path.waypoints);
+    EXPECT_TRUE(a.validation.valid) << a.validation.reason;
+    EXPECT_EQ(a.result.path.waypoints.front(), queries.queries[size_t(a.winner)].start);
+    EXPECT_EQ(a.result.path.waypoints.back(), queries.queries[size_t(a.winner)].goal);
+    request.plan.seed = 4;
+    const TaskPlanResult c = planTask(world, space, f.registry, queries, request);
+    EXPECT_NE(a.result.path.waypoints, c.result.path.waypoints) << "another seed, another path";
+}
+
+// Several threads: the first solution stops the others; planTask returns with every worker
+// joined, long before the time limit.
+TEST(TaskPlanner, FirstSolutionStopsTheOthers)
+{
+    const auto& f = fixture();
+    collision::CollisionWorld world(f.scene->forTask(*f.scene->task("box")));
+    const JointSpace space(*f.scene);
+    TaskQueryOptions options;
+    options.sampled = 6;
+    options.selected = 6;
+    const TaskQuerySet queries = sampleTaskQueries(world, *f.scene->task("box"), nullptr, options);
+    ASSERT_GE(queries.queries.size(), 2u);
+    TaskPlanRequest request;
+    request.threads = 2;
+    request.plan.timeLimit = 60.0;
+    const auto begin = std::chrono::steady_clock::now();
+    const TaskPlanResult result = planTask(world, space, f.registry, queries, request);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    ASSERT_EQ(result.result.status, PlanStatus::Exact);
+    EXPECT_GE(result.winner, 0);
+    EXPECT_EQ(result.threads, 2);
+    EXPECT_LT(seconds, 30.0) << "the others stopped with the first solution";
+    EXPECT_EQ(result.pmds, 0);
+    EXPECT_EQ(result.pathInSubspace, 0.0);
+    EXPECT_TRUE(result.validation.valid);
+}
+
+// Cancelling the run returns with status cancelled.
+TEST(TaskPlanner, CancelReturnsCancelled)
+{
+    const auto& f = fixture();
+    collision::CollisionWorld world(f.scene->forTask(*f.scene->task("pouring")));
+    const JointSpace space(*f.scene);
+    TaskQuerySet queries;
+    TaskQuery query;
+    query.start = query.startProjected = query.zStart = *f.scene->namedConfiguration("pouring_start");
+    query.goal = query.goalProjected = query.zGoal = *f.scene->namedConfiguration("pouring_goal");
+    queries.queries = {query};
+    StopSource cancel;
+    cancel.requestStop();
+    TaskPlanRequest request;
+    request.threads = 1;
+    const TaskPlanResult result = planTask(world, space, f.registry, queries, request, cancel.token());
+    EXPECT_EQ(result.result.status, PlanStatus::Cancelled);
+    EXPECT_TRUE(result.result.path.empty());
+}
+
+}  // namespace
+}  // namespace sinergia::planning
