@@ -1,5 +1,6 @@
 // One full collision check of the dual-arm scene (every checked pair, stop at the first
-// contact), with the bundled primitive robots and with the real UR5 meshes in the same mount.
+// contact), with the bundled primitive robots and with the real UR5 meshes in the same mount;
+// the listed-pairs search against FCL's broadphase trees as the baseline, in the same run.
 // Run: build/bench/bench_collision   (Release; the binary says which build it is)
 
 #include "core/collision/collision_context.h"
@@ -49,7 +50,8 @@ std::vector<Eigen::VectorXd> configurations(const scene::Scene& scene, int count
     return qs;
 }
 
-void runChecks(benchmark::State& state, const std::string& path, bool fullReport)
+void runChecks(benchmark::State& state, const std::string& path, bool fullReport,
+               collision::PairSearch search = collision::PairSearch::PairList)
 {
     if (path.empty()) {
         state.SkipWithError("shared/data not found: no real UR5 meshes");
@@ -57,7 +59,7 @@ void runChecks(benchmark::State& state, const std::string& path, bool fullReport
     }
     auto scene = scene::loadScene(path);
     collision::CollisionWorld world(scene);
-    collision::CollisionContext context(world);
+    collision::CollisionContext context(world, search);
     const auto qs = configurations(*scene, 256);
     size_t i = 0;
     int colliding = 0;
@@ -75,6 +77,12 @@ void BM_DualArmRealMeshes(benchmark::State& state) { runChecks(state, meshScene(
 void BM_DualArmPrimitivesAllPairs(benchmark::State& state) { runChecks(state, kScene, true); }
 void BM_DualArmRealMeshesAllPairs(benchmark::State& state) { runChecks(state, meshScene(), true); }
 
+// the baseline: FCL's broadphase trees instead of the listed pairs
+void BM_DualArmPrimitivesBroadphase(benchmark::State& state) { runChecks(state, kScene, false, collision::PairSearch::Broadphase); }
+void BM_DualArmRealMeshesBroadphase(benchmark::State& state) { runChecks(state, meshScene(), false, collision::PairSearch::Broadphase); }
+
+BENCHMARK(BM_DualArmPrimitivesBroadphase)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DualArmRealMeshesBroadphase)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DualArmPrimitives)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DualArmRealMeshes)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DualArmPrimitivesAllPairs)->Unit(benchmark::kMicrosecond);

@@ -4,6 +4,7 @@
 
 #include <fcl/fcl.h>
 
+#include <algorithm>
 #include <cassert>
 #include <limits>
 
@@ -85,9 +86,12 @@ struct CollisionContext::Impl {
     std::vector<fcl::CollisionObjectd*> moving, fixed, movingDistance, fixedDistance;
     fcl::DynamicAABBTreeCollisionManagerd movingManager, fixedManager;
     fcl::DynamicAABBTreeCollisionManagerd movingDistanceManager, fixedDistanceManager;
+    /// Object pairs (indices into `objects`) of the checked body pairs with a moving side.
+    std::vector<std::pair<int, int>> pairs;
 };
 
-CollisionContext::CollisionContext(const CollisionWorld& world) : m_world(world), m_impl(std::make_unique<Impl>())
+CollisionContext::CollisionContext(const CollisionWorld& world, PairSearch search)
+    : m_world(world), m_search(search), m_impl(std::make_unique<Impl>())
 {
     const auto& bodies = world.bodies();
     size_t partCount = 0;
@@ -118,6 +122,14 @@ CollisionContext::CollisionContext(const CollisionWorld& world) : m_world(world)
             }
         }
     }
+    // every part pair of every checked body pair that can move relative to each other
+    for (size_t a = 0; a < m_impl->objects.size(); ++a)
+        for (size_t b = a + 1; b < m_impl->objects.size(); ++b) {
+            const auto& ta = m_impl->tags[a];
+            const auto& tb = m_impl->tags[b];
+            if ((bodies[size_t(ta.body)].moving || bodies[size_t(tb.body)].moving) && world.checked(ta.body, tb.body))
+                m_impl->pairs.emplace_back(int(a), int(b));
+        }
     m_impl->movingManager.registerObjects(m_impl->moving);
     m_impl->fixedManager.registerObjects(m_impl->fixed);
     m_impl->movingDistanceManager.registerObjects(m_impl->movingDistance);
@@ -146,7 +158,35 @@ void CollisionContext::update(const Eigen::VectorXd& q)
         }
     };
     place(m_impl->moving);
-    m_impl->movingManager.update();
+    if (m_search == PairSearch::Broadphase) m_impl->movingManager.update();
+}
+
+void CollisionContext::collideListed(CollisionReport& report, bool stopAtFirst)
+{
+    const auto& bodies = m_world.bodies();
+    fcl::CollisionRequestd request;
+    std::vector<std::pair<int, int>> reported;  // body pairs, each reported once
+    auto& pairs = m_impl->pairs;
+    for (size_t k = 0; k < pairs.size(); ++k) {
+        const auto [a, b] = pairs[k];
+        const fcl::CollisionObjectd& oa = *m_impl->objects[size_t(a)];
+        const fcl::CollisionObjectd& ob = *m_impl->objects[size_t(b)];
+        if (!oa.getAABB().overlap(ob.getAABB())) continue;
+        const int ba = m_impl->tags[size_t(a)].body, bb = m_impl->tags[size_t(b)].body;
+        if (std::find(reported.begin(), reported.end(), std::pair{ba, bb}) != reported.end()) continue;
+        fcl::CollisionResultd result;
+        fcl::collide(&oa, &ob, request, result);
+        if (!result.isCollision()) continue;
+        report.inCollision = true;
+        report.pairs.emplace_back(bodies[size_t(ba)].name, bodies[size_t(bb)].name);
+        if (stopAtFirst) {
+            // the pair that collided is tried first next time: configurations a planner checks
+            // in a row tend to hit the same obstacle (results do not depend on the order)
+            std::rotate(pairs.begin(), pairs.begin() + long(k), pairs.begin() + long(k) + 1);
+            return;
+        }
+        reported.emplace_back(ba, bb);
+    }
 }
 
 CollisionReport CollisionContext::collide(const Eigen::VectorXd& q, bool stopAtFirst)
@@ -158,6 +198,10 @@ CollisionReport CollisionContext::collide(const Eigen::VectorXd& q, bool stopAtF
     data.world = &m_world;
     data.report = &report;
     data.stopAtFirst = stopAtFirst;
+    if (m_search == PairSearch::PairList) {
+        collideListed(report, stopAtFirst);
+        return report;
+    }
     // moving bodies among themselves, then against everything fixed
     m_impl->movingManager.collide(&data, collideCallback);
     if (!(stopAtFirst && report.inCollision)) m_impl->movingManager.collide(&m_impl->fixedManager, &data, collideCallback);

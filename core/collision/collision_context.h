@@ -23,12 +23,18 @@ struct DistanceReport {
     std::string first, second;
 };
 
+/// How a context finds the candidate pairs of a check.
+enum class PairSearch {
+    PairList,    ///< the checked pairs listed once, each tested by its bounding boxes (default)
+    Broadphase,  ///< FCL's dynamic AABB trees (moving bodies, fixed bodies), rebuilt per check
+};
+
 /// One thread's collision checker for a CollisionWorld: its own FCL objects (sharing the
 /// world's geometry), broadphase structures and forward-kinematics buffers. Not
 /// thread-safe; make one per thread. The world must outlive it.
 class CollisionContext {
 public:
-    explicit CollisionContext(const CollisionWorld& world);
+    explicit CollisionContext(const CollisionWorld& world, PairSearch search = PairSearch::PairList);
     ~CollisionContext();
     CollisionContext(const CollisionContext&) = delete;
     CollisionContext& operator=(const CollisionContext&) = delete;
@@ -54,8 +60,10 @@ private:
     struct Impl;
     void update(const Eigen::VectorXd& q);
     CollisionReport collide(const Eigen::VectorXd& q, bool stopAtFirst);
+    void collideListed(CollisionReport& report, bool stopAtFirst);
 
     const CollisionWorld& m_world;
+    PairSearch m_search;
     std::unique_ptr<Impl> m_impl;
     std::vector<std::vector<Eigen::Isometry3d>> m_linkPoses;
     std::uint64_t m_checks = 0;
