@@ -29,7 +29,7 @@ obstacles:
 objects:
   - {name: cylindrical_box, shape: cylinder, radius: 0.045, length: 0.12, pose: {position: [-0.22, 0.52, 0.28]}, color: [0.8, 0.2, 0.2, 1]}
   - {name: soda_can, shape: cylinder, radius: 0.033, length: 0.122, pose: {position: [0.22, 0.52, 0.281]}, color: [0.85, 0.85, 0.9, 1]}
-  - {name: glass, shape: cylinder, radius: 0.035, length: 0.11, pose: {position: [-0.06, 0.50, 0.275]}, color: [0.7, 0.85, 0.95, 0.5]}
+  - {name: glass, shape: cylinder, radius: 0.035, length: 0.11, pose: {position: [0.0, 0.46, 0.275]}, color: [0.7, 0.85, 0.95, 0.5]}
   - {name: cube, shape: box, size: [0.05, 0.05, 0.05], pose: {position: [0.20, 0.64, 0.245]}, color: [0.2, 0.6, 0.3, 1]}
   - {name: open_box, shape: box, size: [0.16, 0.12, 0.08], pose: {position: [-0.25, 0.70, 0.26]}, color: [0.6, 0.45, 0.3, 1]}
   - {name: bottle, shape: cylinder, radius: 0.035, length: 0.22, pose: {position: [0.06, 0.56, 0.33]}, color: [0.2, 0.5, 0.3, 0.8]}
@@ -44,13 +44,13 @@ allowed_collisions:
 configurations:
   home: {left: [2.4386, -1.6908, -2.5076, -1.8221, -0.9351, -2.5374], right: [-2.4386, -1.4508, 2.5076, -1.3195, 0.9351, 2.5374]}
   # Assembly: grasp the cylindrical box and the soda can, bring them to a pre-assembly pose
-  assembly_start: {left: [2.3757, -1.8341, -2.2384, 0.9309, 0.7659, 0.7854], right: [-2.3925, -1.2794, 2.2328, 2.1881, -0.7491, -0.7854]}
-  assembly_goal: {left: [2.3810, -1.7038, -2.4849, -2.3544, -1.3496, -2.1596], right: [-2.3136, -1.2702, 2.5331, -1.0062, 1.4148, 2.1771]}
+  assembly_start: {left: [2.2673, -1.9296, -2.3242, 1.1122, 0.8743, 0.7854], right: [-2.2871, -1.1828, 2.3183, 2.0061, -0.8545, -0.7854]}
+  assembly_goal: {left: [2.3368, -1.7424, -2.5089, -2.2896, -1.3923, -2.1711], right: [-2.2649, -1.2184, 2.5476, -1.0741, 1.4619, 2.1896]}
   # Pouring: grasp the glass and the can, pour from above the glass
-  pouring_start: {left: [2.5246, -1.8062, -2.2122, -1.9834, -0.8523, -2.5670], right: [1.4807, -1.5144, -2.1392, -2.4174, -1.4483, 2.3527]}
-  pouring_goal: {left: [2.6547, -1.9269, -2.3141, -1.3696, -0.3420, -2.9771], right: [-2.2498, 1.1256, -2.2365, 1.6435, 1.5280, 2.1541]}
+  pouring_start: {left: [2.6181, -1.9799, -2.3490, -1.6471, -0.7628, -2.6045], right: [-2.1665, -1.0474, 2.2816, 1.6812, -1.1993, -0.6792]}
+  pouring_goal: {left: [-0.9653, -1.0320, 2.2670, -1.5388, 2.3682, -2.5540], right: [-2.1288, -1.0514, 2.3697, -0.7853, 1.6322, 2.2155]}
   # Box: the left hand holds the box cover, the right the cube; the cube goes into the box
-  box_start: {left: [2.2648, -1.6660, -2.3351, -2.2820, -0.8768, -2.3562], right: [-2.2959, -1.3605, 2.1395, -0.7790, 0.8457, 2.3562]}
+  box_start: {left: [2.1367, -1.7922, -2.2316, -2.2594, -1.0048, -2.3562], right: [-2.2041, -1.4219, 2.1675, -0.7456, 0.9375, 2.3562]}
   box_goal: {left: [1.6471, -2.1264, -2.2421, -1.2180, -2.1001, -2.1857], right: [-2.2462, -0.1978, 1.3847, -1.6310, 1.7339, 2.3356]}
   # Bottle (no demonstration in seed 001, Section VI-B): hold the bottle, reach for the cap
   bottle_start: {left: [-1.1761, -0.9091, 2.1738, -1.4786, 1.7462, -2.4169], right: [-1.8774, -1.0223, 2.3860, -1.2446, 1.8286, 2.2760]}
@@ -96,8 +96,8 @@ tasks:
     description: both hands move freely over the natural workspace in front of the body
     free_movement: true
     start: free_start
-    workspace_centre: {left: [-0.22, 0.48, 0.43], right: [0.22, 0.48, 0.43]}
-    workspace_size: {left: [0.40, 0.30, 0.30], right: [0.40, 0.30, 0.30]}
+    workspace_centre: {left: [-0.22, 0.45, 0.52], right: [0.22, 0.45, 0.52]}
+    workspace_size: {left: [0.36, 0.26, 0.24], right: [0.36, 0.26, 0.24]}
     duration: [30.0, 40.0]
   - name: bottle
     objects: [bottle, cap]

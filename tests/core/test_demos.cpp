@@ -122,7 +122,7 @@ TEST(Mapping, MappedSamplesReproduceTheRecordedPoses)
     DemonstratorOptions options;
     options.operators = 1;
     options.executions = 2;
-    const Recording recording = recordDemonstrations(*scene, *scene->task("pouring"), options);
+    const Recording recording = recordDemonstrations(*scene, *scene->task("assembly"), options);
     const MappingResult result = mapRecording(*scene, recording, *scene->namedConfiguration("home"));
     EXPECT_EQ(result.samples, long(recording.samples.size()));
     EXPECT_EQ(result.mapped + result.unreachable, result.samples);

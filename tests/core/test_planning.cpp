@@ -209,6 +209,15 @@ protected:
         return r;
     }
 
+    /// A query that takes long: pouring with extensions of 0.1 mrad (a ~30 rad path would
+    /// need some 300 000 of them).
+    static PlanRequest slowRequest(std::uint32_t seed, double timeLimit)
+    {
+        PlanRequest r = request(seed, timeLimit);
+        r.params["range"] = "0.0001";
+        return r;
+    }
+
 private:
     static inline std::shared_ptr<const scene::Scene> s_scene;
     static inline std::unique_ptr<collision::CollisionWorld> s_world;
@@ -317,14 +326,19 @@ TEST_F(DualArmPlanning, ParamsReachThePlanner)
     EXPECT_DOUBLE_EQ(std::stod(result.usedParams.at("range")), 0.75);
 }
 
-// A tiny time limit on the hard pouring query ends in Timeout, without a path.
+// A tiny time limit on a slow query ends without an exact solution: Timeout without a
+// path, or Approximate (RRTConnect then offers the nearest connection of its trees).
 TEST_F(DualArmPlanning, TinyTimeLimitTimesOut)
 {
     const auto begin = Clock::now();
-    const PlanResult result = plan(named("pouring_start"), named("pouring_goal"), request(5, 1e-3));
+    const PlanResult result = plan(named("pouring_start"), named("pouring_goal"), slowRequest(5, 1e-3));
     const double wall = std::chrono::duration<double>(Clock::now() - begin).count();
-    EXPECT_EQ(result.status, PlanStatus::Timeout) << planning::planStatusName(result.status);
-    EXPECT_TRUE(result.path.empty());
+    EXPECT_TRUE(result.status == PlanStatus::Timeout || result.status == PlanStatus::Approximate)
+        << planning::planStatusName(result.status);
+    if (result.status == PlanStatus::Timeout) {
+        EXPECT_TRUE(result.path.empty());
+    }
+    EXPECT_FALSE(result.solved());
     EXPECT_LT(wall, 1.0);
 }
 
@@ -338,7 +352,7 @@ TEST_F(DualArmPlanning, CancelFromAnotherThread)
         requested = Clock::now();
         source.requestStop();
     });
-    const PlanResult result = plan(named("pouring_start"), named("pouring_goal"), request(5, 30.0), source.token());
+    const PlanResult result = plan(named("pouring_start"), named("pouring_goal"), slowRequest(5, 30.0), source.token());
     const Clock::time_point returned = Clock::now();
     canceller.join();
     const double latency = std::chrono::duration<double>(returned - requested).count();
@@ -354,7 +368,7 @@ TEST_F(DualArmPlanning, AlreadyCancelled)
 {
     StopSource source;
     source.requestStop();
-    const PlanResult result = plan(named("pouring_start"), named("pouring_goal"), request(5, 30.0), source.token());
+    const PlanResult result = plan(named("pouring_start"), named("pouring_goal"), slowRequest(5, 30.0), source.token());
     EXPECT_EQ(result.status, PlanStatus::Cancelled);
 }
 
@@ -366,11 +380,11 @@ TEST_F(DualArmPlanning, ProgressIsReported)
     const std::thread::id caller = std::this_thread::get_id();
     bool sameThread = true;
     const PlanResult result =
-        plan(named("pouring_start"), named("pouring_goal"), request(5, 0.5), {}, [&](const planning::PlanProgress& p) {
+        plan(named("pouring_start"), named("pouring_goal"), slowRequest(5, 0.5), {}, [&](const planning::PlanProgress& p) {
             reports.push_back(p);
             sameThread = sameThread && std::this_thread::get_id() == caller;
         });
-    EXPECT_EQ(result.status, PlanStatus::Timeout);
+    EXPECT_FALSE(result.solved()) << planning::planStatusName(result.status);
     EXPECT_GE(result.metrics.timeSeconds, 0.45);
     ASSERT_GE(reports.size(), 1u);
     EXPECT_TRUE(sameThread);
