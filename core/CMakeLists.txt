@@ -46,12 +46,14 @@ sinergia_core_module(synergy
 
 sinergia_core_module(demos
   SOURCES demos/recording.cpp demos/hand_chains.cpp demos/virtual_demonstrator.cpp demos/mapping.cpp demos/bvh.cpp
+          demos/task_basis.cpp
   DEPS sinergia::scene sinergia::synergy sinergia::collision)
 
 sinergia_core_module(planning
   SOURCES planning/planner_registry.cpp planning/joint_path.cpp planning/path_io.cpp
           planning/motion_planner.cpp planning/planner_instance.cpp planning/ompl_setup.cpp planning/path_validator.cpp
           planning/synergy_space.cpp planning/task_queries.cpp planning/task_planner.cpp
+          planning/benchmark_experiment.cpp planning/benchmark_results.cpp
   DEPS sinergia::collision sinergia::synergy sinergia::demos nlohmann_json::nlohmann_json)
 target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})
+target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES} yaml-cpp)

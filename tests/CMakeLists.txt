@@ -25,3 +25,4 @@ sinergia_test(test_collision SOURCES core/test_collision.cpp DEPS sinergia::coll
 sinergia_test(test_planning SOURCES core/test_planning.cpp DEPS sinergia::planning ${OMPL_LIBRARIES})
 target_include_directories(test_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 sinergia_test(test_task_planning SOURCES core/test_task_planning.cpp DEPS sinergia::planning sinergia::demos)
+sinergia_test(test_benchmark SOURCES core/test_benchmark.cpp DEPS sinergia::planning)

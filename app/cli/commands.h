@@ -28,5 +28,6 @@ int runSynergies(const std::vector<std::string>& args, const Services& services)
 int runLikeness(const std::vector<std::string>& args, const Services& services);
 int runTaskMap(const std::vector<std::string>& args, const Services& services);
 int runFitTime(const std::vector<std::string>& args, const Services& services);
+int runBench(const std::vector<std::string>& args, const Services& services);
 
 }  // namespace sinergia::cli

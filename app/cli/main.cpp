@@ -41,6 +41,9 @@ Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
   likeness basis.json... [--names a,b,...] --out likeness.json
   taskmap likeness.json [--dims 3] [--origin NAME] --out map.json
   fit-time table.csv [--likeness likeness.json] --out fit.json
+  bench EXPERIMENT.yaml --out DIR [--shard K/N] [--threads N] [--jobs N] [--runs N]
+                                            Table II: per-run records, summary (md, csv), OMPL logs
+  bench merge DIR... --out DIR              combine shards into the tables one run gives
   version
 
 Exit codes: 0 success, 1 the operation ran but failed (no path, invalid), 2 bad input.
@@ -70,7 +73,7 @@ int main(int argc, char** argv)
         {"validate", cli::runValidate}, {"export", cli::runExport}, {"planners", cli::runPlanners},
         {"fk", cli::runFk},             {"ik", cli::runIk},         {"demo", cli::runDemo},
         {"synergies", cli::runSynergies}, {"likeness", cli::runLikeness}, {"taskmap", cli::runTaskMap},
-        {"fit-time", cli::runFitTime},
+        {"fit-time", cli::runFitTime},  {"bench", cli::runBench},
     };
     auto found = commands.find(command);
     if (found == commands.end()) {

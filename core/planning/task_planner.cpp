@@ -73,6 +73,7 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     out.result = instances[size_t(reported)]->result(status, stop);
     for (const auto& instance : instances) out.totalCollisionChecks += instance->result(PlanStatus::Timeout, stop).metrics.collisionChecks;
     out.result.metrics.timeSeconds = seconds;
+    out.pmds = std::string(space.kind()) == "joint space" ? 0 : space.dimension();
     if (status != PlanStatus::Exact) {
         out.result.path = {};
         out.result.metrics.lengthRad = 0.0;
@@ -81,6 +82,7 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
 
     // c_s -> c'_s -> path in the space -> c'_g -> c_g
     const TaskQuery& query = queries.queries[size_t(out.winner)];
+
     const JointPath inner = out.result.path;
     JointPath full;
     full.jointNames = world.scene().jointNames();
@@ -96,7 +98,6 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     out.pathInSubspace = std::string(space.kind()) == "joint space" || full.lengthL1() <= 0
                              ? 0.0
                              : 100.0 * innerLength / full.lengthL1();
-    out.pmds = std::string(space.kind()) == "joint space" ? 0 : space.dimension();
     out.validation = validatePath(world, full, world.scene().motionResolution());
     return out;
 }

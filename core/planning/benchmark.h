@@ -1,0 +1,110 @@
+#pragma once
+
+#include "core/common/stop_token.h"
+#include "core/demos/virtual_demonstrator.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sinergia::planning {
+
+class PlannerRegistry;
+
+/// One column of seed 001's Table II: a task solved in the full space ("none") or with the
+/// PMDs of a basis.
+struct BenchmarkCase {
+    std::string task;
+    std::string basis = "none";
+    std::string planner = "RRTConnect";
+    std::map<std::string, std::string> params;
+    std::string name() const;  ///< "task/basis/planner"
+};
+
+/// A benchmark experiment (YAML): scene, tasks, bases, planners, runs, limits, seed.
+struct Experiment {
+    std::string name = "experiment";
+    std::string path;       ///< the experiment file
+    std::string scenePath;  ///< resolved against the experiment file
+    int runs = 5;
+    double timeLimit = 10.0;
+    std::uint32_t seed = 1;
+    int threads = 1;   ///< planner threads per run
+    int jobs = 1;      ///< runs side by side
+    int queries = 100;
+    int select = 10;
+    /// Bases by name: a basis file, or "" for one computed from the virtual demonstrator.
+    std::map<std::string, std::string> basisFiles;
+    demos::DemonstratorOptions demonstrations;
+    std::vector<BenchmarkCase> cases;
+};
+
+/// Reads an experiment file:
+///   name, scene, runs, time_limit, seed, threads, jobs, queries, select,
+///   planners: [{name: RRTConnect, params: {range: 1.0}}],
+///   bases: {assembly: file.json | demonstrate, ...}, demonstrations: {operators, executions, seed},
+///   tasks: [assembly, pouring, box]   (each task x (none + every basis) x every planner)
+/// @throws InputError naming the file, line and field.
+Experiment readExperiment(const std::string& path);
+
+/// One run of one case, as written to the JSON-lines records.
+struct RunRecord {
+    int index = 0;  ///< global run index (case-major), the unit of sharding
+    BenchmarkCase benchCase;
+    int run = 0;
+    std::uint32_t seed = 0;
+    std::string status;
+    double timeSeconds = 0.0;
+    double iterations = 0, treeNodes = 0, collisionChecks = 0, totalCollisionChecks = 0;
+    double validSegments = 0.0, lengthRad = 0.0, pathInSubspace = 0.0, peakMemoryMb = 0.0;
+    int dimension = 0, pmds = 0, winner = -1, threads = 1, jobs = 1, queriesKept = 0;
+    bool valid = false;
+
+    nlohmann::json toJson() const;
+    /// @throws InputError naming `file` for a malformed record.
+    static RunRecord fromJson(const nlohmann::json& json, const std::string& file);
+};
+
+struct Shard {
+    int index = 0;  ///< K of --shard K/N
+    int count = 1;  ///< N
+    bool owns(int runIndex) const { return runIndex % count == index; }
+};
+
+struct BenchmarkProgress {
+    int done = 0, total = 0;
+    double elapsedSeconds = 0.0;
+    std::string current;
+};
+
+/// Runs the experiment's runs that the shard owns (all by default): bases loaded or
+/// demonstrated once, then per case and run the task queries (seeded by the run) planned
+/// with planTask. The full-space case plans the same kind of queries as the task's own basis
+/// would (IK combinations nearest its B_q when the task has a basis) from c_s to c_g, so that
+/// the cases differ only in the space planned in. `progress` is called after every run.
+std::vector<RunRecord> runExperiment(const Experiment& experiment, const PlannerRegistry& registry, const Shard& shard = {},
+                                     const std::function<void(const BenchmarkProgress&)>& progress = {},
+                                     const StopToken& stop = {});
+
+/// Table II: per case, success rate, and mean and median of the metrics over its runs.
+struct CaseSummary {
+    BenchmarkCase benchCase;
+    int runs = 0, solved = 0, pmds = 0, dimension = 0;
+    std::map<std::string, double> mean, median;  ///< time_ms, tree_nodes, length_rad, valid_segments, collision_checks, path_in_subspace
+};
+std::vector<CaseSummary> summarize(const std::vector<RunRecord>& records);
+
+/// The summary as Markdown (the layout of Table II: one column per case) and as CSV; the
+/// run records as JSON lines; one OMPL benchmark log per case (Planner Arena and
+/// ompl_benchmark_statistics.py read it), with the synergy properties as common properties.
+void writeBenchmarkResults(const std::string& directory, const Experiment& experiment,
+                           const std::vector<RunRecord>& records, const std::string& provenance);
+
+/// Reads the run records of a results directory (records.jsonl).
+std::vector<RunRecord> readRunRecords(const std::string& directory);
+
+}  // namespace sinergia::planning

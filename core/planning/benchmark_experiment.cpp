@@ -1,0 +1,229 @@
+#include "core/planning/benchmark.h"
+
+#include "core/collision/collision_world.h"
+#include "core/common/error.h"
+#include "core/demos/task_basis.h"
+#include "core/planning/planner_registry.h"
+#include "core/planning/synergy_space.h"
+#include "core/planning/task_planner.h"
+#include "core/scene/scene_loader.h"
+#include "core/scene/yaml_reader.h"
+#include "core/synergy/synergy_basis.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+namespace sinergia::planning {
+namespace fs = std::filesystem;
+
+std::string BenchmarkCase::name() const { return task + "/" + basis + "/" + planner; }
+
+Experiment readExperiment(const std::string& path)
+{
+    YAML::Node root;
+    try {
+        root = YAML::LoadFile(path);
+    } catch (const YAML::ParserException& e) {
+        throw InputError(path, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+    } catch (const YAML::Exception& e) {
+        throw InputError(path, 0, "", std::string("cannot read: ") + e.what());
+    }
+    const scene::YamlReader reader(path);
+    reader.rejectUnknownKeys(root, {"name", "scene", "runs", "time_limit", "seed", "threads", "jobs", "queries", "select",
+                                    "planners", "bases", "demonstrations", "tasks"},
+                             "");
+    Experiment e;
+    e.path = path;
+    if (root["name"]) e.name = reader.text(root["name"], "name");
+    const std::string scene = reader.text(reader.require(root, "scene", ""), "scene");
+    e.scenePath = fs::path(scene).is_absolute() ? scene : (fs::path(path).parent_path() / scene).lexically_normal().string();
+    auto integer = [&](const char* key, int fallback, int lo, int hi) {
+        if (!root[key]) return fallback;
+        const double v = reader.number(root[key], key);
+        if (v != std::floor(v) || v < lo || v > hi)
+            reader.fail(root[key], key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+        return int(v);
+    };
+    e.runs = integer("runs", 5, 1, 1000000);
+    e.seed = std::uint32_t(integer("seed", 1, 0, 2147483647));
+    e.threads = integer("threads", 1, 0, 1024);
+    e.jobs = integer("jobs", 1, 1, 1024);
+    e.queries = integer("queries", 100, 1, 1000000);
+    e.select = integer("select", 10, 1, 1000000);
+    if (root["time_limit"]) e.timeLimit = reader.number(root["time_limit"], "time_limit");
+    if (!(e.timeLimit > 0)) reader.fail(root["time_limit"], "time_limit", "must be positive");
+    if (const YAML::Node d = root["demonstrations"]) {
+        reader.rejectUnknownKeys(d, {"operators", "executions", "seed"}, "demonstrations");
+        if (d["operators"]) e.demonstrations.operators = int(reader.number(d["operators"], "demonstrations.operators"));
+        if (d["executions"]) e.demonstrations.executions = int(reader.number(d["executions"], "demonstrations.executions"));
+        if (d["seed"]) e.demonstrations.seed = std::uint32_t(reader.number(d["seed"], "demonstrations.seed"));
+    }
+    std::vector<std::string> bases;
+    if (const YAML::Node b = root["bases"]) {
+        if (!b.IsMap()) reader.fail(b, "bases", "expected a map from basis name to a file or 'demonstrate'");
+        for (const auto& entry : b) {
+            const std::string name = entry.first.as<std::string>();
+            const std::string value = reader.text(entry.second, "bases." + name);
+            if (name == "none") reader.fail(entry.first, "bases.none", "'none' is the full space: pick another name");
+            e.basisFiles[name] = value == "demonstrate" ? std::string()
+                                 : fs::path(value).is_absolute()
+                                     ? value
+                                     : (fs::path(path).parent_path() / value).lexically_normal().string();
+            bases.push_back(name);
+        }
+    }
+    std::vector<std::pair<std::string, std::map<std::string, std::string>>> planners;
+    if (const YAML::Node p = root["planners"]) {
+        if (!p.IsSequence()) reader.fail(p, "planners", "expected a list");
+        for (size_t i = 0; i < p.size(); ++i) {
+            const std::string field = "planners[" + std::to_string(i) + "]";
+            reader.rejectUnknownKeys(p[i], {"name", "params"}, field);
+            std::map<std::string, std::string> params;
+            if (const YAML::Node ps = p[i]["params"])
+                for (const auto& entry : ps) params[entry.first.as<std::string>()] = reader.text(entry.second, field + ".params");
+            planners.emplace_back(reader.text(reader.require(p[i], "name", field), field + ".name"), params);
+        }
+    } else {
+        planners.emplace_back("RRTConnect", std::map<std::string, std::string>{});
+    }
+    const YAML::Node tasks = reader.require(root, "tasks", "");
+    if (!tasks.IsSequence() || tasks.size() == 0) reader.fail(tasks, "tasks", "expected a non-empty list of task names");
+    for (size_t i = 0; i < tasks.size(); ++i) {
+        const std::string task = reader.text(tasks[i], "tasks[" + std::to_string(i) + "]");
+        for (const auto& [planner, params] : planners) {
+            e.cases.push_back({task, "none", planner, params});
+            for (const auto& basis : bases) e.cases.push_back({task, basis, planner, params});
+        }
+    }
+    return e;
+}
+
+std::vector<RunRecord> runExperiment(const Experiment& experiment, const PlannerRegistry& registry, const Shard& shard,
+                                     const std::function<void(const BenchmarkProgress&)>& progress, const StopToken& stop)
+{
+    if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
+        throw InputError("", 0, "--shard", "expected K/N with 0 <= K < N");
+    const auto scene = scene::loadScene(experiment.scenePath);
+    for (const auto& c : experiment.cases) {
+        if (!scene->task(c.task)) throw InputError(experiment.path, 0, "tasks", "no task '" + c.task + "' in the scene");
+        registry.resolveParams(c.planner, c.params);
+    }
+    // the bases, loaded or demonstrated once
+    std::map<std::string, synergy::SynergyBasis> bases;
+    for (const auto& [name, file] : experiment.basisFiles) {
+        if (!file.empty()) {
+            bases[name] = synergy::readBasisJson(file);
+        } else {
+            const scene::TaskDefinition* task = scene->task(name);
+            if (!task) throw InputError(experiment.path, 0, "bases." + name, "'demonstrate' needs a scene task of that name");
+            bases[name] = demos::demonstratedBasis(*scene, *task, experiment.demonstrations);
+        }
+    }
+
+    // every run the shard owns, in global order
+    struct Job {
+        int index;
+        size_t caseIndex;
+        int run;
+    };
+    std::vector<Job> jobs;
+    int index = 0;
+    for (size_t c = 0; c < experiment.cases.size(); ++c)
+        for (int r = 0; r < experiment.runs; ++r, ++index)
+            if (shard.owns(index)) jobs.push_back({index, c, r});
+
+    std::vector<RunRecord> records(jobs.size());
+    std::atomic<size_t> next{0};
+    std::atomic<int> done{0};
+    std::mutex progressMutex;
+    const auto begin = std::chrono::steady_clock::now();
+    auto work = [&] {
+        for (size_t j; (j = next.fetch_add(1)) < jobs.size() && !stop.stopRequested();) {
+            const BenchmarkCase& c = experiment.cases[jobs[j].caseIndex];
+            const scene::TaskDefinition& task = *scene->task(c.task);
+            collision::CollisionWorld world(scene->forTask(task));
+            std::unique_ptr<PlanningSpace> space;
+            std::unique_ptr<SynergySpace> synergy;
+            // the task's own basis chooses the IK combinations of the full-space queries too
+            const auto own = bases.find(c.task);
+            std::unique_ptr<SynergySpace> chooser;
+            if (c.basis != "none") synergy = std::make_unique<SynergySpace>(*scene, bases.at(c.basis));
+            else if (own != bases.end()) chooser = std::make_unique<SynergySpace>(*scene, own->second);
+            RunRecord record;
+            record.index = jobs[j].index;
+            record.benchCase = c;
+            record.run = jobs[j].run;
+            record.seed = experiment.seed * 1000u + std::uint32_t(jobs[j].run);
+            record.threads = experiment.threads;
+            record.jobs = experiment.jobs;
+            TaskQueryOptions options;
+            options.sampled = experiment.queries;
+            options.selected = experiment.select;
+            options.seed = record.seed;
+            const synergy::SubspaceBox* box = synergy ? &synergy->box() : chooser ? &chooser->box() : nullptr;
+            TaskQuerySet queries = sampleTaskQueries(world, task, box, options);
+            if (!synergy)
+                for (auto& q : queries.queries) {  // full space: from c_s to c_g themselves
+                    q.startProjected = q.zStart = q.start;
+                    q.goalProjected = q.zGoal = q.goal;
+                }
+            record.queriesKept = queries.kept;
+            record.dimension = synergy ? synergy->dimension() : scene->dofCount();
+            record.pmds = synergy ? synergy->dimension() : 0;
+            if (queries.queries.empty()) {
+                record.status = "no_query";
+            } else {
+                TaskPlanRequest request;
+                request.threads = experiment.threads;
+                request.plan.planner = c.planner;
+                request.plan.params = c.params;
+                request.plan.seed = record.seed;
+                request.plan.timeLimit = experiment.timeLimit;
+                const JointSpace joints(*scene);
+                const PlanningSpace& planningSpace = synergy ? static_cast<const PlanningSpace&>(*synergy) : joints;
+                const TaskPlanResult result = planTask(world, planningSpace, registry, queries, request, stop);
+                const auto& m = result.result.metrics;
+                record.status = planStatusName(result.result.status);
+                record.timeSeconds = m.timeSeconds;
+                record.iterations = double(m.iterations);
+                record.treeNodes = double(m.treeNodes);
+                record.collisionChecks = double(m.collisionChecks);
+                record.totalCollisionChecks = double(result.totalCollisionChecks);
+                record.validSegments = m.validSegments;
+                record.lengthRad = m.lengthRad;
+                record.peakMemoryMb = m.peakMemoryMb;
+                record.pathInSubspace = result.pathInSubspace;
+                record.dimension = result.dimension;
+                record.pmds = result.pmds;
+                record.winner = result.winner;
+                record.threads = result.threads;
+                record.valid = result.result.solved() && result.validation.valid;
+            }
+            records[j] = record;
+            const int finished = ++done;
+            if (progress) {
+                std::lock_guard<std::mutex> lock(progressMutex);
+                progress({finished, int(jobs.size()),
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(), c.name()});
+            }
+        }
+    };
+    std::vector<std::thread> workers;
+    for (int w = 1; w < experiment.jobs; ++w) workers.emplace_back(work);
+    work();
+    for (auto& t : workers) t.join();
+    // runs not reached (cancelled) have no status: drop them
+    records.erase(std::remove_if(records.begin(), records.end(), [](const RunRecord& r) { return r.status.empty(); }),
+                  records.end());
+    return records;
+}
+
+}  // namespace sinergia::planning

@@ -1,0 +1,181 @@
+// The benchmark runner: Table II from the run records, shards, OMPL logs.
+
+#include "core/common/error.h"
+#include "core/planning/benchmark.h"
+#include "core/planning/planner_registry.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace sinergia::planning {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string scratch(const std::string& name)
+{
+    auto dir = fs::temp_directory_path() / ("sinergia-bench-" + std::to_string(::getpid())) / name;
+    fs::create_directories(dir);
+    return dir.string();
+}
+
+/// A small experiment: pouring in the full space and with its own PMDs, 3 runs.
+Experiment smallExperiment()
+{
+    const std::string file = scratch("exp") + "/small.yaml";
+    std::ofstream(file) << "name: small\nscene: " SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml\nruns: 3\ntime_limit: 3\n"
+                           "seed: 5\nqueries: 12\nselect: 3\nbases: {pouring: demonstrate}\n"
+                           "demonstrations: {operators: 1, executions: 3, seed: 2}\ntasks: [pouring]\n";
+    return readExperiment(file);
+}
+
+const std::vector<RunRecord>& fullRun()
+{
+    static const std::vector<RunRecord> records = runExperiment(smallExperiment(), PlannerRegistry::withOmplPlanners());
+    return records;
+}
+
+// The experiment expands to task x (none + bases) x planners; unknown fields are errors.
+TEST(Experiment, ReadsCasesAndRejectsUnknownFields)
+{
+    const Experiment e = smallExperiment();
+    ASSERT_EQ(e.cases.size(), 2u);
+    EXPECT_EQ(e.cases[0].name(), "pouring/none/RRTConnect");
+    EXPECT_EQ(e.cases[1].name(), "pouring/pouring/RRTConnect");
+    EXPECT_EQ(e.runs, 3);
+    const std::string file = scratch("exp") + "/bad.yaml";
+    std::ofstream(file) << "scene: x.yaml\ntasks: [a]\nruns: 3\nrunz: 4\n";
+    EXPECT_THROW(readExperiment(file), InputError);
+}
+
+// The summary is recomputed here from the run records.
+TEST(Benchmark, SummaryRecomputedFromRecords)
+{
+    const auto& records = fullRun();
+    ASSERT_EQ(records.size(), 6u);
+    const auto summaries = summarize(records);
+    ASSERT_EQ(summaries.size(), 2u);
+    for (const auto& s : summaries) {
+        std::vector<double> times;
+        int solved = 0;
+        for (const auto& r : records)
+            if (r.benchCase.name() == s.benchCase.name() && r.status == "exact") {
+                ++solved;
+                times.push_back(1e3 * r.timeSeconds);
+            }
+        EXPECT_EQ(s.solved, solved);
+        EXPECT_EQ(s.runs, 3);
+        if (solved == 0) continue;
+        double mean = 0.0;
+        for (double t : times) mean += t / double(times.size());
+        EXPECT_NEAR(s.mean.at("time_ms"), mean, 1e-9);
+        std::sort(times.begin(), times.end());
+        const double median = times.size() % 2 ? times[times.size() / 2]
+                                               : 0.5 * (times[times.size() / 2 - 1] + times[times.size() / 2]);
+        EXPECT_NEAR(s.median.at("time_ms"), median, 1e-9);
+    }
+    EXPECT_EQ(summaries[0].pmds, 0);
+    EXPECT_EQ(summaries[0].dimension, 12);
+    EXPECT_GT(summaries[1].pmds, 0);
+}
+
+// Shards 0/2 and 1/2 together are exactly the one run.
+TEST(Benchmark, ShardsTogetherEqualOneRun)
+{
+    const Experiment e = smallExperiment();
+    const auto registry = PlannerRegistry::withOmplPlanners();
+    auto a = runExperiment(e, registry, {0, 2});
+    auto b = runExperiment(e, registry, {1, 2});
+    EXPECT_EQ(a.size() + b.size(), fullRun().size());
+    a.insert(a.end(), b.begin(), b.end());
+    std::sort(a.begin(), a.end(), [](const RunRecord& x, const RunRecord& y) { return x.index < y.index; });
+    for (size_t i = 0; i < a.size(); ++i) {
+        const auto& full = fullRun()[i];
+        EXPECT_EQ(a[i].index, full.index);
+        EXPECT_EQ(a[i].seed, full.seed);
+        EXPECT_EQ(a[i].status, full.status);
+        if (full.status == "exact") {
+            // threads = 1: the same seed gives the same path
+            EXPECT_DOUBLE_EQ(a[i].lengthRad, full.lengthRad);
+            EXPECT_EQ(a[i].treeNodes, full.treeNodes);
+        }
+    }
+}
+
+/// Parses an OMPL benchmark log as ompl_benchmark_statistics.py does; returns the number of runs.
+int parseOmplLog(const std::string& file)
+{
+    std::ifstream in(file);
+    std::string line;
+    auto next = [&]() {
+        if (!std::getline(in, line)) throw std::runtime_error("unexpected end of " + file);
+        return line;
+    };
+    if (next().rfind("OMPL version ", 0) != 0) throw std::runtime_error("no version line");
+    if (next().rfind("Experiment ", 0) != 0) throw std::runtime_error("no experiment line");
+    if (next().rfind("Running on ", 0) != 0) throw std::runtime_error("no host line");
+    if (next().rfind("Starting at ", 0) != 0) throw std::runtime_error("no date line");
+    for (int block = 0; block < 2; ++block) {
+        if (next() != "<<<|") throw std::runtime_error("no <<<| block");
+        while (next() != "|>>>") {
+        }
+    }
+    const char* counted[] = {" is the random seed", " seconds per run", " MB per run", " runs per planner",
+                             " seconds spent to collect the data"};
+    for (const char* suffix : counted)
+        if (next().find(suffix) == std::string::npos) throw std::runtime_error(std::string("missing '") + suffix + "'");
+    const int enums = std::stoi(next().substr(0, line.find(' ')));
+    for (int i = 0; i < enums; ++i)
+        if (next().find('|') == std::string::npos) throw std::runtime_error("bad enum line");
+    const int planners = std::stoi(next().substr(0, line.find(' ')));
+    int runs = 0;
+    for (int p = 0; p < planners; ++p) {
+        next();  // planner name
+        const int common = std::stoi(next().substr(0, line.find(' ')));
+        for (int i = 0; i < common; ++i)
+            if (next().find(" = ") == std::string::npos) throw std::runtime_error("bad common property");
+        const int properties = std::stoi(next().substr(0, line.find(' ')));
+        for (int i = 0; i < properties; ++i) {
+            const std::string type = next().substr(line.rfind(' ') + 1);
+            if (type != "REAL" && type != "INTEGER" && type != "BOOLEAN" && type != "ENUM")
+                throw std::runtime_error("bad property type " + type);
+        }
+        runs = std::stoi(next().substr(0, line.find(' ')));
+        for (int r = 0; r < runs; ++r) {
+            next();
+            int fields = 0;
+            for (char c : line) fields += c == ';';
+            if (fields != properties || line.back() != ';') throw std::runtime_error("bad run line: " + line);
+        }
+        if (next() != ".") throw std::runtime_error("no closing '.'");
+    }
+    return runs;
+}
+
+// The written results: records, Table II in Markdown and CSV, OMPL logs that parse.
+TEST(Benchmark, ResultsFilesAndOmplLogGrammar)
+{
+    const std::string dir = scratch("results");
+    writeBenchmarkResults(dir, smallExperiment(), fullRun(), "made in a test");
+    const auto back = readRunRecords(dir);
+    ASSERT_EQ(back.size(), fullRun().size());
+    EXPECT_EQ(back[3].toJson(), fullRun()[3].toJson());
+    std::ifstream md(dir + "/summary.md");
+    std::string text((std::istreambuf_iterator<char>(md)), {});
+    for (const char* row : {"# of used PMDs", "Space dimension", "Success rate [%]", "Used time [ms]", "# of tree nodes",
+                            "Solution length [rad]", "Valid segments [%]", "# of collision checks", "Path in B_q [%]"})
+        EXPECT_NE(text.find(row), std::string::npos) << row;
+    int logs = 0;
+    for (const auto& entry : fs::directory_iterator(dir + "/logs")) {
+        EXPECT_EQ(parseOmplLog(entry.path().string()), 3) << entry.path();
+        ++logs;
+    }
+    EXPECT_EQ(logs, 2);
+}
+
+}  // namespace
+}  // namespace sinergia::planning
