@@ -42,9 +42,9 @@ int runRecord(const std::vector<std::string>& args)
 
 int runMap(const std::vector<std::string>& args)
 {
-    CliArgs cli(args, {{"out", "reference", "task"}, {}, {"collision-aware"}, 2, 2,
-                       "sinergia-cli demo map SCENE rec.csv [--reference NAME|q] [--collision-aware [--task NAME]] "
-                       "--out joints.csv"});
+    CliArgs cli(args, {{"out", "reference", "task"}, {}, {"collision-aware", "drop-colliding"}, 2, 2,
+                       "sinergia-cli demo map SCENE rec.csv [--reference NAME|q] [--collision-aware [--task NAME] "
+                       "[--drop-colliding]] --out joints.csv"});
     auto scene = scene::loadScene(cli.positionals()[0]);
     const demos::Recording recording = demos::readRecordingCsv(cli.positionals()[1]);
     // the reference posture (the person's rest posture, whose IK branch every execution
@@ -64,13 +64,15 @@ int runMap(const std::vector<std::string>& args)
         if (cli.option("task") && !task) throw InputError("", 0, "--task", "no task '" + taskName + "' in the scene");
         world = std::make_unique<collision::CollisionWorld>(task ? scene->forTask(*task) : scene);
         options.world = world.get();
+        options.dropColliding = cli.flag("drop-colliding");
     }
     const demos::MappingResult result = demos::mapRecording(*scene, recording, reference, options);
     if (result.mapped == 0) throw InputError(cli.positionals()[1], 0, "", "no sample could be mapped onto the robot");
     synergy::writeJointCsv(out, result.joints);
     nlohmann::json json = {{"samples", result.samples}, {"mapped", result.mapped}, {"unreachable", result.unreachable},
                            {"adjusted_values", result.adjusted},
-                           {"in_collision", result.inCollision}, {"collision_checked", options.world != nullptr}, {"out", out}};
+                           {"in_collision", result.inCollision}, {"collision_checked", options.world != nullptr},
+                           {"colliding_dropped", options.dropColliding}, {"out", out}};
     if (!result.unreachableIds.empty()) {
         std::vector<long long> first(result.unreachableIds.begin(),
                                      result.unreachableIds.begin() + std::min<size_t>(20, result.unreachableIds.size()));

@@ -1,6 +1,7 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
+#include "app/cli/plan_json.h"
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
 #include "core/common/version.h"
@@ -32,21 +33,6 @@ std::map<std::string, std::string> parseParams(const std::vector<std::string>& i
     return params;
 }
 
-nlohmann::json metricsJson(const planning::PlanResult& result)
-{
-    const auto& m = result.metrics;
-    return {{"time_s", m.timeSeconds},
-            {"iterations", m.iterations},
-            {"tree_nodes", m.treeNodes},
-            {"collision_checks", m.collisionChecks},
-            {"motion_checks", m.motionChecks},
-            {"valid_segments", m.validSegments},
-            {"length_rad", m.lengthRad},
-            {"peak_memory_mb", m.peakMemoryMb},
-            {"simplify_time_s", m.simplifySeconds},
-            {"simplify_collision_checks", m.simplifyChecks},
-            {"length_before_simplify_rad", m.lengthBeforeSimplifyRad}};
-}
 
 nlohmann::json pathMetadata(const scene::Scene& scene, const planning::PlanRequest& request,
                             const planning::PlanResult& result, const char* space)
@@ -130,21 +116,9 @@ int runTaskPlan(const CliArgs& cli, const Services& services)
         return kExitFailed;
     }
     const planning::TaskPlanResult result = planning::planTask(world, planningSpace, services.planners, queries, taskRequest);
-    json.update(metricsJson(result.result));
-    json["status"] = planning::planStatusName(result.result.status);
-    json["dimension"] = result.dimension;
-    json["pmds"] = result.pmds;
-    json["path_in_subspace"] = result.pathInSubspace;
-    json["winner"] = result.winner;
-    json["threads"] = result.threads;
-    json["total_collision_checks"] = result.totalCollisionChecks;
-    json["total_iterations"] = result.totalIterations;
+    json.update(taskPlanJson(result));
     json["motion_resolution"] = result.result.motionResolution;
-    json["waypoints"] = result.result.path.waypoints.size();
-    if (result.result.solved()) {
-        json["valid"] = result.validation.valid;
-        if (!result.validation.valid) json["invalid_reason"] = result.validation.reason;
-    }
+    if (result.result.solved() && !result.validation.valid) json["invalid_reason"] = result.validation.reason;
     if (auto out = cli.option("out"); out && result.result.solved()) {
         planning::PathFile file;
         file.path = result.result.path;
@@ -163,6 +137,38 @@ int runTaskPlan(const CliArgs& cli, const Services& services)
 }
 
 }  // namespace
+
+nlohmann::json metricsJson(const planning::PlanResult& result)
+{
+    const auto& m = result.metrics;
+    return {{"time_s", m.timeSeconds},
+            {"iterations", m.iterations},
+            {"tree_nodes", m.treeNodes},
+            {"collision_checks", m.collisionChecks},
+            {"motion_checks", m.motionChecks},
+            {"valid_segments", m.validSegments},
+            {"length_rad", m.lengthRad},
+            {"peak_memory_mb", m.peakMemoryMb},
+            {"simplify_time_s", m.simplifySeconds},
+            {"simplify_collision_checks", m.simplifyChecks},
+            {"length_before_simplify_rad", m.lengthBeforeSimplifyRad}};
+}
+
+nlohmann::json taskPlanJson(const planning::TaskPlanResult& result)
+{
+    nlohmann::json json = metricsJson(result.result);
+    json["status"] = planning::planStatusName(result.result.status);
+    json["dimension"] = result.dimension;
+    json["pmds"] = result.pmds;
+    json["path_in_subspace"] = result.pathInSubspace;
+    json["winner"] = result.winner;
+    json["threads"] = result.threads;
+    json["total_collision_checks"] = result.totalCollisionChecks;
+    json["total_iterations"] = result.totalIterations;
+    json["waypoints"] = result.result.path.waypoints.size();
+    if (result.result.solved()) json["valid"] = result.validation.valid;
+    return json;
+}
 
 int runPlan(const std::vector<std::string>& args, const Services& services)
 {

@@ -2,6 +2,7 @@
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
 #include "core/collision/collision_world.h"
+#include "core/common/error.h"
 #include "core/planning/path_io.h"
 #include "core/planning/path_validator.h"
 #include "core/scene/scene_loader.h"
@@ -10,11 +11,17 @@ namespace sinergia::cli {
 
 int runValidate(const std::vector<std::string>& args, const Services&)
 {
-    CliArgs cli(args, {{"resolution"}, {}, {}, 2, 2, "sinergia-cli validate SCENE path.json [--resolution RAD]"});
+    CliArgs cli(args, {{"resolution", "task"}, {}, {}, 2, 2,
+                       "sinergia-cli validate SCENE path.json [--resolution RAD] [--task NAME]"});
     auto scene = scene::loadScene(cli.positionals()[0]);
     const planning::PathFile file = planning::readPathJson(cli.positionals()[1]);
     const double resolution = cli.number("resolution", scene->motionResolution(), 1e-6, 10.0);
-    collision::CollisionWorld world(scene);
+    // a task's path is checked in the task's scene (the objects it moves travel with the hands):
+    // the task given, or the one the path file names
+    std::string taskName = cli.option("task").value_or(file.metadata.value("task", std::string()));
+    const scene::TaskDefinition* task = taskName.empty() ? nullptr : scene->task(taskName);
+    if (!taskName.empty() && !task) throw InputError("", 0, "--task", "no task '" + taskName + "' in the scene");
+    collision::CollisionWorld world(task ? scene->forTask(*task) : scene);
     const planning::PathValidation validation = planning::validatePath(world, file.path, resolution);
 
     nlohmann::json json;
@@ -22,6 +29,7 @@ int runValidate(const std::vector<std::string>& args, const Services&)
     json["checked_states"] = validation.checkedStates;
     json["waypoints"] = file.path.waypoints.size();
     json["resolution"] = resolution;
+    json["task"] = task ? nlohmann::json(task->name) : nlohmann::json(nullptr);
     if (validation.valid) {
         json["first_invalid_segment"] = nullptr;
     } else {

@@ -29,5 +29,7 @@ int runLikeness(const std::vector<std::string>& args, const Services& services);
 int runTaskMap(const std::vector<std::string>& args, const Services& services);
 int runFitTime(const std::vector<std::string>& args, const Services& services);
 int runBench(const std::vector<std::string>& args, const Services& services);
+int runPlanNewTask(const std::vector<std::string>& args, const Services& services);
+int runReproduce(const std::vector<std::string>& args, const Services& services);
 
 }  // namespace sinergia::cli

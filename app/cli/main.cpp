@@ -41,9 +41,14 @@ Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
   likeness basis.json... [--names a,b,...] --out likeness.json
   taskmap likeness.json [--dims 3] [--origin NAME] --out map.json
   fit-time table.csv [--likeness likeness.json] --out fit.json
+  plan-new-task SCENE --task NAME --free BASIS --library BASIS...
+                                            seed 001 VI-B: plan with free movement, rank the library
+                                            by likeness to the path's virtual basis, plan again
   bench EXPERIMENT.yaml --out DIR [--shard K/N] [--threads N] [--jobs N] [--runs N]
                                             Table II: per-run records, summary (md, csv), OMPL logs
   bench merge DIR... --out DIR              combine shards into the tables one run gives
+  reproduce [SCENE] --out DIR [--runs 3] [--time-limit 5] [--seed 1]
+                                            seed 001's tables and figures as a report folder
   version
 
 Exit codes: 0 success, 1 the operation ran but failed (no path, invalid), 2 bad input.
@@ -74,6 +79,7 @@ int main(int argc, char** argv)
         {"fk", cli::runFk},             {"ik", cli::runIk},         {"demo", cli::runDemo},
         {"synergies", cli::runSynergies}, {"likeness", cli::runLikeness}, {"taskmap", cli::runTaskMap},
         {"fit-time", cli::runFitTime},  {"bench", cli::runBench},
+        {"plan-new-task", cli::runPlanNewTask}, {"reproduce", cli::runReproduce},
     };
     auto found = commands.find(command);
     if (found == commands.end()) {

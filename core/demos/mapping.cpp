@@ -148,7 +148,10 @@ MappingResult mapRecording(const scene::Scene& scene, const Recording& recording
             Eigen::VectorXd q = reference;
             place(scene, chains, 0, *left, q);
             place(scene, chains, 1, *right, q);
-            if (context && context->inCollision(q)) ++result.inCollision;
+            if (context && context->inCollision(q)) {
+                ++result.inCollision;
+                if (options.dropColliding) continue;
+            }
             rows.push_back(q);
             times.push_back(double(recording.samples[k].id) / options.rate);
         }

@@ -19,6 +19,8 @@ struct MappingOptions {
     /// When given, each execution's IK branches are chosen to collide least in this world;
     /// mapped samples still in collision are counted.
     const collision::CollisionWorld* world = nullptr;
+    /// With a world: leave out the samples still in collision (counted in `inCollision`).
+    bool dropColliding = false;
 };
 
 struct MappingResult {
@@ -28,7 +30,7 @@ struct MappingResult {
     long long unreachable = 0;   ///< samples with a wrist that no IK solution within limits reaches
     std::vector<long long> unreachableIds;
     long long adjusted = 0;      ///< joint values shifted by 2 pi by the circular-mean adjustment
-    long long inCollision = 0;   ///< mapped samples with no collision-free solution (world given)
+    long long inCollision = 0;   ///< samples with no collision-free solution (world given); left out when dropColliding
 };
 
 /// Maps a recording onto the scene's left and right UR5s (seed 001 §V-C, seed 000): each

@@ -15,6 +15,7 @@ synergy::SynergyBasis demonstratedBasis(const scene::Scene& scene, const scene::
     if (collisionAware) {
         world = std::make_unique<collision::CollisionWorld>(scene.forTask(task));
         mappingOptions.world = world.get();
+        mappingOptions.dropColliding = true;
     }
     const Eigen::VectorXd rest = scene.namedConfiguration("home").value_or(*scene.namedConfiguration(task.startConfiguration));
     MappingResult mapped = mapRecording(scene, recording, rest, mappingOptions);

@@ -11,6 +11,10 @@
 #include <string>
 #include <vector>
 
+namespace sinergia::synergy {
+struct SynergyBasis;
+}
+
 namespace sinergia::planning {
 
 class PlannerRegistry;
@@ -89,6 +93,13 @@ struct BenchmarkProgress {
 std::vector<RunRecord> runExperiment(const Experiment& experiment, const PlannerRegistry& registry, const Shard& shard = {},
                                      const std::function<void(const BenchmarkProgress&)>& progress = {},
                                      const StopToken& stop = {});
+
+/// Same, with the bases given (by name) instead of read or demonstrated.
+std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, const PlannerRegistry& registry,
+                                              const std::map<std::string, synergy::SynergyBasis>& bases,
+                                              const Shard& shard = {},
+                                              const std::function<void(const BenchmarkProgress&)>& progress = {},
+                                              const StopToken& stop = {});
 
 /// Table II: per case, success rate, and mean and median of the metrics over its runs.
 struct CaseSummary {

@@ -127,6 +127,22 @@ std::vector<RunRecord> runExperiment(const Experiment& experiment, const Planner
             bases[name] = demos::demonstratedBasis(*scene, *task, experiment.demonstrations);
         }
     }
+    return runExperimentWithBases(experiment, registry, bases, shard, progress, stop);
+}
+
+std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, const PlannerRegistry& registry,
+                                              const std::map<std::string, synergy::SynergyBasis>& bases, const Shard& shard,
+                                              const std::function<void(const BenchmarkProgress&)>& progress,
+                                              const StopToken& stop)
+{
+    if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
+        throw InputError("", 0, "--shard", "expected K/N with 0 <= K < N");
+    const auto scene = scene::loadScene(experiment.scenePath);
+    for (const auto& c : experiment.cases) {
+        if (!scene->task(c.task)) throw InputError(experiment.path, 0, "tasks", "no task '" + c.task + "' in the scene");
+        if (c.basis != "none" && !bases.count(c.basis)) throw InputError(experiment.path, 0, "bases", "no basis '" + c.basis + "'");
+        registry.resolveParams(c.planner, c.params);
+    }
 
     // every run the shard owns, in global order
     struct Job {

@@ -1,0 +1,78 @@
+#include "app/cli/cli_args.h"
+#include "app/cli/cli_output.h"
+#include "app/cli/commands.h"
+#include "app/cli/plan_json.h"
+#include "core/common/error.h"
+#include "core/planning/new_task.h"
+#include "core/planning/path_io.h"
+#include "core/planning/planner_registry.h"
+#include "core/scene/scene_loader.h"
+
+#include <filesystem>
+
+namespace sinergia::cli {
+
+int runPlanNewTask(const std::vector<std::string>& args, const Services& services)
+{
+    CliArgs cli(args, {{"task", "free", "seed", "threads", "time-limit", "queries", "select", "planner", "out"},
+                       {"library"},
+                       {},
+                       1,
+                       1,
+                       "sinergia-cli plan-new-task SCENE --task NAME --free BASIS --library BASIS [--library BASIS]... "
+                       "[--planner NAME] [--seed N] [--threads N] [--time-limit S] [--queries 100] [--select 10] [--out path.json]"});
+    auto scene = scene::loadScene(cli.positionals()[0]);
+    const std::string taskName = cli.required("task");
+    const scene::TaskDefinition* task = scene->task(taskName);
+    if (!task) throw InputError("", 0, "--task", "no task '" + taskName + "' in the scene");
+    const std::string freeFile = cli.required("free");
+    synergy::SynergyBasis free = synergy::readBasisJson(freeFile);
+    const std::string freeName = free.name.empty() ? std::filesystem::path(freeFile).stem().string() : free.name;
+    std::vector<synergy::SynergyBasis> library;
+    std::vector<std::string> names;
+    for (const auto& file : cli.all("library")) {
+        library.push_back(synergy::readBasisJson(file));
+        names.push_back(library.back().name.empty() ? std::filesystem::path(file).stem().string() : library.back().name);
+    }
+    if (library.empty()) throw InputError("", 0, "--library", "give at least one demonstrated basis");
+
+    planning::NewTaskRequest request;
+    request.plan.plan.planner = cli.option("planner").value_or("RRTConnect");
+    request.plan.plan.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, 4294967295LL));
+    request.plan.plan.timeLimit = cli.number("time-limit", 10.0, 1e-3, 1e6);
+    request.plan.threads = static_cast<int>(cli.integer("threads", 0, 0, 1024));
+    request.queries.sampled = static_cast<int>(cli.integer("queries", 100, 1, 100000));
+    request.queries.selected = static_cast<int>(cli.integer("select", 10, 1, 100000));
+    request.queries.seed = request.plan.plan.seed;
+    services.planners.resolveParams(request.plan.plan.planner, {});
+
+    const planning::NewTaskResult result =
+        planning::planNewTask(*scene, *task, services.planners, free, freeName, library, names, request);
+    nlohmann::json json;
+    json["task"] = task->name;
+    json["with_free"] = taskPlanJson(result.withFree);
+    json["with_free"]["basis"] = freeName;
+    json["with_free"]["queries_kept"] = result.queriesFree;
+    nlohmann::json ranking = nlohmann::json::array();
+    for (const auto& r : result.ranking) ranking.push_back({{"basis", r.name}, {"likeness", r.likeness}});
+    json["likeness_to_virtual_basis"] = ranking;
+    if (!result.chosen.empty()) {
+        json["chosen"] = result.chosen;
+        json["with_chosen"] = taskPlanJson(result.withChosen);
+        json["with_chosen"]["queries_kept"] = result.queriesChosen;
+    }
+    if (auto out = cli.option("out"); out && result.withChosen.result.solved()) {
+        planning::PathFile file;
+        file.path = result.withChosen.result.path;
+        file.metadata = {{"scene", scene->sourcePath()}, {"task", task->name}, {"basis", result.chosen},
+                         {"procedure", "new task (seed 001, VI-B)"}, {"seed", request.plan.plan.seed},
+                         {"planner", request.plan.plan.planner}, {"status", "exact"},
+                         {"metrics", metricsJson(result.withChosen.result)}};
+        planning::writePathJson(*out, file);
+        json["out"] = *out;
+    }
+    printJson(json);
+    return result.withChosen.result.solved() ? kExitSuccess : kExitFailed;
+}
+
+}  // namespace sinergia::cli

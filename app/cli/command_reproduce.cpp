@@ -1,0 +1,242 @@
+// sinergia-cli reproduce: seed 001's study on the bundled dual-arm scene, as a report folder.
+
+#include "app/cli/cli_args.h"
+#include "app/cli/cli_output.h"
+#include "app/cli/commands.h"
+#include "app/plots/synergy_plots.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/common/version.h"
+#include "core/demos/task_basis.h"
+#include "core/planning/benchmark.h"
+#include "core/planning/new_task.h"
+#include "core/planning/planner_registry.h"
+#include "core/scene/scene_loader.h"
+#include "core/synergy/likeness.h"
+#include "core/synergy/task_map.h"
+#include "core/synergy/time_fit.h"
+
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+namespace sinergia::cli {
+namespace {
+namespace fs = std::filesystem;
+
+std::string fixed(double v, int precision)
+{
+    std::ostringstream t;
+    t << std::fixed << std::setprecision(precision) << v;
+    return t.str();
+}
+
+std::string likenessText(double v) { return v >= 1e-3 ? fixed(v, 4) : [&] { std::ostringstream t; t << std::scientific << std::setprecision(1) << v; return t.str(); }(); }
+
+class Step {
+public:
+    explicit Step(std::string name) : m_name(std::move(name)), m_begin(std::chrono::steady_clock::now())
+    {
+        std::cerr << "reproduce: " << m_name << " ..." << std::flush;
+    }
+    ~Step()
+    {
+        std::cerr << " " << fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - m_begin).count(), 1)
+                  << " s\n";
+    }
+
+private:
+    std::string m_name;
+    std::chrono::steady_clock::time_point m_begin;
+};
+
+}  // namespace
+
+int runReproduce(const std::vector<std::string>& args, const Services& services)
+{
+    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "operators", "executions", "threads", "queries", "select"}, {}, {},
+                       0, 1,
+                       "sinergia-cli reproduce [SCENE] --out DIR [--runs 3] [--time-limit 5] [--seed 1] [--operators 3] "
+                       "[--executions 10] [--threads 1] [--queries 100] [--select 10]"});
+    const std::string scenePath = cli.positionals().empty() ? std::string(SINERGIA_DEFAULT_SCENE) : cli.positionals()[0];
+    const std::string out = cli.required("out");
+    fs::create_directories(out);
+    auto scene = scene::loadScene(scenePath);
+    demos::DemonstratorOptions demo;
+    demo.operators = static_cast<int>(cli.integer("operators", 3, 1, 100));
+    demo.executions = static_cast<int>(cli.integer("executions", 10, 1, 1000));
+    demo.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, 2147483647));
+    const std::vector<std::string> tasks = {"assembly", "pouring", "box"};
+    const std::vector<std::string> all = {"assembly", "pouring", "box", "free"};
+    for (const auto& t : all)
+        if (!scene->task(t)) throw InputError(scenePath, 0, "tasks", "reproduce needs the tasks assembly, pouring, box, free");
+
+    std::ostringstream report;
+    report << "# Seed 001 reproduced on " << scene->name() << "\n\n"
+           << "Made by sinergia-cli " << kVersion << " (" << scenePath << "); virtual demonstrator: " << demo.operators
+           << " operators x " << demo.executions << " executions, seed " << demo.seed << "; machine threads "
+           << std::thread::hardware_concurrency() << ".\n\n";
+
+    // Table I and Fig. 5
+    std::map<std::string, synergy::SynergyBasis> bases;
+    {
+        Step step("demonstrations and synergy bases (Table I, Fig. 5)");
+        report << "## Table I: variance along each PMD\n\nEach execution is mapped with the IK branches that collide least; "
+                  "samples still in collision are left out.\n\n| PMD |";
+        for (const auto& t : all) {
+            demos::MappingResult mapping;
+            bases[t] = demos::demonstratedBasis(*scene, *scene->task(t), demo, true, &mapping);
+            synergy::writeBasisJson((fs::path(out) / (t + ".basis.json")).string(), bases[t]);
+            plots::plotVarianceSpectrum(bases[t], (fs::path(out) / ("fig5_" + t + ".png")).string());
+            report << " " << t << " var. | acc. |";
+        }
+        report << "\n|---|";
+        for (size_t i = 0; i < all.size(); ++i) report << "---|---|";
+        report << "\n";
+        for (int j = 0; j < 12; ++j) {
+            report << "| " << j + 1 << " |";
+            for (const auto& t : all) report << " " << fixed(100 * bases[t].varianceFraction[j], 1) << "% | "
+                                             << fixed(100 * bases[t].varianceFraction.head(j + 1).sum(), 1) << "% |";
+            report << "\n";
+        }
+        report << "| total [rad^2] |";
+        for (const auto& t : all) report << " " << fixed(bases[t].totalVariance(), 3) << " | |";
+        report << "\n| q (95%) |";
+        for (const auto& t : all) report << " " << bases[t].q << " | |";
+        report << "\n| samples |";
+        for (const auto& t : all) report << " " << bases[t].samples << " | |";
+        report << "\n\n";
+        for (const auto& t : all) report << "![" << t << "](fig5_" << t << ".png) ";
+        report << "\n\n";
+    }
+
+    // Table III and Fig. 6
+    std::vector<synergy::SynergyBasis> library;
+    for (const auto& t : all) library.push_back(bases[t]);
+    const synergy::LikenessMatrix likeness = synergy::likenessMatrix(library, all);
+    {
+        Step step("likeness and task map (Table III, Fig. 6)");
+        synergy::writeLikenessJson((fs::path(out) / "likeness.json").string(), likeness);
+        plots::plotLikenessHeatmap(likeness, (fs::path(out) / "table3_likeness.png").string());
+        const synergy::TaskMap map = synergy::computeTaskMap(likeness, 3, "free");
+        synergy::writeTaskMapJson((fs::path(out) / "taskmap.json").string(), map);
+        plots::plotTaskMap(map, (fs::path(out) / "fig6_taskmap.png").string());
+        report << "## Table III: likeness L(S_A, S_B)\n\n| |";
+        for (const auto& t : all) report << " " << t << " |";
+        report << "\n|---|";
+        for (size_t i = 0; i < all.size(); ++i) report << "---|";
+        report << "\n";
+        for (size_t i = 0; i < all.size(); ++i) {
+            report << "| " << all[i] << " |";
+            for (size_t j = 0; j < all.size(); ++j) report << " " << likenessText(likeness.values(Eigen::Index(i), Eigen::Index(j))) << " |";
+            report << "\n";
+        }
+        report << "\n![likeness](table3_likeness.png)\n\n## Fig. 6: task map\n\nMaximum relative error " << map.maxRelativeError
+               << " (classical MDS: " << map.mdsMaxRelativeError << "); distances from the best plane:";
+        for (size_t i = 0; i < map.tasks.size(); ++i) report << " " << map.tasks[i] << " " << fixed(map.planeDistances[Eigen::Index(i)], 4);
+        report << ".\n\n![task map](fig6_taskmap.png)\n\n";
+    }
+
+    // Table II
+    planning::Experiment experiment;
+    experiment.name = "reproduce";
+    experiment.path = "(reproduce)";
+    experiment.scenePath = scenePath;
+    experiment.runs = static_cast<int>(cli.integer("runs", 3, 1, 100000));
+    experiment.timeLimit = cli.number("time-limit", 5.0, 1e-3, 1e6);
+    experiment.seed = demo.seed;
+    experiment.threads = static_cast<int>(cli.integer("threads", 1, 0, 1024));
+    experiment.queries = static_cast<int>(cli.integer("queries", 100, 1, 100000));
+    experiment.select = static_cast<int>(cli.integer("select", 10, 1, 100000));
+    for (const auto& t : tasks) {
+        experiment.cases.push_back({t, "none", "RRTConnect", {}});
+        for (const auto& b : all) experiment.cases.push_back({t, b, "RRTConnect", {}});
+    }
+    std::vector<planning::RunRecord> records;
+    {
+        Step step("benchmark (Table II)");
+        std::cerr << "\n";
+        records = planning::runExperimentWithBases(experiment, services.planners, bases, {}, [](const planning::BenchmarkProgress& p) {
+            std::cerr << "\r  [" << p.done << "/" << p.total << "] " << fixed(p.elapsedSeconds, 1) << " s, remaining ~"
+                      << fixed(p.done ? p.elapsedSeconds / p.done * (p.total - p.done) : 0.0, 1) << " s   " << std::flush;
+        });
+        std::cerr << "\n";
+        const std::string provenance = "RRTConnect, " + std::to_string(experiment.runs) + " runs per case, time limit " +
+                                       fixed(experiment.timeLimit, 1) + " s, seed " + std::to_string(experiment.seed) + ", " +
+                                       std::to_string(experiment.select) + " of " + std::to_string(experiment.queries) +
+                                       " task queries, planner threads " + std::to_string(experiment.threads) + ".";
+        planning::writeBenchmarkResults((fs::path(out) / "table2").string(), experiment, records, provenance);
+        const std::string table = readTextFile((fs::path(out) / "table2" / "summary.md").string());
+        report << "## Table II: planning without PMDs, with the task's PMDs and with other tasks' PMDs\n\n"
+               << table.substr(table.find('\n') + 1) << "\nPer-run records, CSV and OMPL logs: `table2/`.\n\n";
+    }
+
+    // Fig. 7: normalised time against likeness and q
+    {
+        Step step("likeness and planning time (Fig. 7)");
+        std::vector<synergy::TimeRow> rows;
+        for (const auto& s : planning::summarize(records)) {
+            if (s.benchCase.basis == "none" || s.solved == 0) continue;
+            const auto ia = std::find(all.begin(), all.end(), s.benchCase.task) - all.begin();
+            const auto ib = std::find(all.begin(), all.end(), s.benchCase.basis) - all.begin();
+            rows.push_back({s.benchCase.task, s.benchCase.basis, likeness.values(ia, ib), s.pmds, s.mean.at("time_ms"), 0.0});
+        }
+        report << "## Fig. 7: normalised time against likeness and PMDs\n\n";
+        try {
+            const synergy::TimeFit fit = synergy::fitPlanningTime(rows);
+            synergy::writeTimeFitJson((fs::path(out) / "fig7_fit.json").string(), fit);
+            plots::plotTimeFit(fit, (fs::path(out) / "fig7_fit.png").string());
+            report << "t-hat = " << fixed(fit.kappa0, 3) << " + (" << fixed(fit.kappaL, 3) << ") L + (" << fixed(fit.kappaQ, 3)
+                   << ") q, R^2 = " << fixed(fit.rSquared, 3) << " over " << fit.rows.size()
+                   << " solved cases (the seed's claim: kappa_L < 0).\n\n![fit](fig7_fit.png)\n\n";
+        } catch (const InputError& e) {
+            report << "No fit: " << e.message() << ".\n\n";
+        }
+    }
+
+    // Table IV and the Bottle task
+    {
+        Step step("new tasks (Table IV, Bottle)");
+        planning::NewTaskRequest request;
+        request.plan.plan.seed = experiment.seed;
+        request.plan.plan.timeLimit = experiment.timeLimit;
+        request.plan.threads = experiment.threads;
+        request.queries.sampled = experiment.queries;
+        request.queries.selected = experiment.select;
+        request.queries.seed = experiment.seed;
+        std::vector<synergy::SynergyBasis> demonstrated;
+        for (const auto& t : tasks) demonstrated.push_back(bases[t]);
+        report << "## Table IV: likeness between virtual and demonstrated bases\n\nEach task planned with the "
+                  "Free-movement PMDs; the virtual basis is the PCA of that path.\n\n| task |";
+        for (const auto& t : tasks) report << " " << t << " |";
+        report << " chosen | re-planned |\n|---|";
+        for (size_t i = 0; i < tasks.size() + 2; ++i) report << "---|";
+        report << "\n";
+        for (const std::string t : {"assembly", "pouring", "box", "bottle"}) {
+            if (!scene->task(t)) continue;
+            const planning::NewTaskResult r =
+                planning::planNewTask(*scene, *scene->task(t), services.planners, bases["free"], "free", demonstrated, tasks, request);
+            report << "| " << t << " |";
+            for (const auto& name : tasks) {
+                auto found = std::find_if(r.ranking.begin(), r.ranking.end(), [&](const auto& x) { return x.name == name; });
+                report << " " << (found == r.ranking.end() ? std::string("-") : likenessText(found->likeness)) << " |";
+            }
+            report << " " << (r.chosen.empty() ? "-" : r.chosen) << " | ";
+            if (!r.withFree.result.solved()) report << "no path with the Free-movement PMDs (" << r.queriesFree << " queries kept) |\n";
+            else if (!r.withChosen.result.solved()) report << "free: " << fixed(1e3 * r.withFree.result.metrics.timeSeconds, 1) << " ms; " << r.chosen << ": not solved |\n";
+            else
+                report << "free: " << fixed(1e3 * r.withFree.result.metrics.timeSeconds, 1) << " ms, " << fixed(r.withFree.result.metrics.lengthRad, 2)
+                       << " rad; " << r.chosen << ": " << fixed(1e3 * r.withChosen.result.metrics.timeSeconds, 1) << " ms, "
+                       << fixed(r.withChosen.result.metrics.lengthRad, 2) << " rad |\n";
+        }
+        report << "\n";
+    }
+    writeFileAtomically((fs::path(out) / "README.md").string(), report.str());
+    printJson({{"out", out}, {"report", (fs::path(out) / "README.md").string()}, {"runs", records.size()}});
+    return kExitSuccess;
+}
+
+}  // namespace sinergia::cli

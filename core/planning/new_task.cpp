@@ -1,0 +1,49 @@
+#include "core/planning/new_task.h"
+
+#include "core/collision/collision_world.h"
+#include "core/planning/synergy_space.h"
+#include "core/scene/scene.h"
+
+namespace sinergia::planning {
+namespace {
+
+TaskPlanResult planWith(const collision::CollisionWorld& world, const scene::TaskDefinition& task,
+                        const PlannerRegistry& registry, const synergy::SynergyBasis& basis, const NewTaskRequest& request,
+                        int& kept)
+{
+    const SynergySpace space(world.scene(), basis);
+    const TaskQuerySet queries = sampleTaskQueries(world, task, &space.box(), request.queries);
+    kept = queries.kept;
+    if (queries.queries.empty()) {
+        TaskPlanResult none;
+        none.result.status = PlanStatus::Timeout;
+        none.result.message = "no task query near the subspace";
+        none.dimension = space.dimension();
+        none.pmds = space.dimension();
+        return none;
+    }
+    return planTask(world, space, registry, queries, request.plan);
+}
+
+}  // namespace
+
+NewTaskResult planNewTask(const scene::Scene& scene, const scene::TaskDefinition& task, const PlannerRegistry& registry,
+                          const synergy::SynergyBasis& free, const std::string& freeName,
+                          const std::vector<synergy::SynergyBasis>& library, const std::vector<std::string>& names,
+                          const NewTaskRequest& request)
+{
+    const collision::CollisionWorld world(scene.forTask(task));
+    NewTaskResult out;
+    out.withFree = planWith(world, task, registry, free, request, out.queriesFree);
+    if (!out.withFree.result.solved()) return out;
+    out.virtualBasis = synergy::virtualBasis(out.withFree.result.path.waypoints, scene.jointNames(), 0.01, free.alpha, free.beta);
+    out.virtualBasisComputed = true;
+    out.ranking = synergy::rankByLikeness(out.virtualBasis, library, names, freeName);
+    if (out.ranking.empty()) return out;
+    out.chosen = out.ranking.front().name;
+    for (size_t i = 0; i < names.size(); ++i)
+        if (names[i] == out.chosen) out.withChosen = planWith(world, task, registry, library[i], request, out.queriesChosen);
+    return out;
+}
+
+}  // namespace sinergia::planning

@@ -1,0 +1,117 @@
+// End-to-end: task planning, benchmarks with shards, the new-task procedure and reproduce,
+// through the real sinergia-cli binary, in short configurations.
+
+#include "tests/cli/cli_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace sinergia::test {
+namespace {
+
+const std::string kDual = "scenes/dual_arm/scene.yaml";
+
+std::string readText(const std::string& path)
+{
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+/// A basis of the pouring task from a short demonstration.
+std::string pouringBasis(const std::string& dir)
+{
+    EXPECT_EQ(runCli("demo record " + kDual + " --task pouring --operators 1 --executions 3 --out " + dir + "/p.rec.csv").exitCode, 0);
+    EXPECT_EQ(runCli("demo map " + kDual + " " + dir + "/p.rec.csv --collision-aware --drop-colliding --out " + dir + "/p.csv").exitCode, 0);
+    EXPECT_EQ(runCli("synergies compute " + dir + "/p.csv --name pouring --out " + dir + "/pouring.json").exitCode, 0);
+    return dir + "/pouring.json";
+}
+
+// plan --task in B_q of the task's basis: the path is valid end to end, mostly inside B_q.
+TEST(CliTaskPlan, PlansInTheSubspaceAndInTheFullSpace)
+{
+    const std::string dir = scratchDir("task-plan");
+    const std::string basis = pouringBasis(dir);
+    CliRun sub = runCli("plan " + kDual + " --task pouring --basis " + basis + " --queries 20 --select 3 --threads 1 --seed 2 --out " + dir + "/sub.json");
+    ASSERT_EQ(sub.exitCode, 0) << sub.out << sub.err;
+    auto s = sub.json();
+    EXPECT_EQ(s["status"], "exact");
+    EXPECT_TRUE(s["valid"].get<bool>());
+    EXPECT_GT(s["pmds"].get<int>(), 0);
+    EXPECT_EQ(s["dimension"], s["pmds"]);
+    EXPECT_GT(s["path_in_subspace"].get<double>(), 0.0);
+    for (const char* key : {"queries_sampled", "queries_kept", "winner", "threads", "time_s", "collision_checks"})
+        EXPECT_TRUE(s.contains(key)) << key;
+    EXPECT_EQ(runCli("validate " + kDual + " " + dir + "/sub.json").exitCode, 0);
+
+    CliRun full = runCli("plan " + kDual + " --task pouring --queries 10 --select 2 --threads 1");
+    ASSERT_EQ(full.exitCode, 0) << full.err;
+    EXPECT_EQ(full.json()["dimension"], 12);
+    EXPECT_EQ(full.json()["pmds"], 0);
+    EXPECT_EQ(runCli("plan " + kDual + " --task free").exitCode, 2) << "free movement has no goal";
+}
+
+// bench: shards 0/2 and 1/2 merged give the tables one run gives.
+TEST(CliBench, ShardsMergeToOneRun)
+{
+    const std::string dir = scratchDir("bench");
+    const std::string basis = pouringBasis(dir);
+    std::ofstream(dir + "/exp.yaml") << "name: cli\nscene: " SINERGIA_SOURCE_DIR "/" + kDual + "\nruns: 2\ntime_limit: 3\nseed: 3\n"
+                                        "queries: 10\nselect: 2\nbases: {pouring: " + basis + "}\ntasks: [pouring]\n";
+    ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/all --quiet").exitCode, 0);
+    ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/s0 --shard 0/2 --quiet").exitCode, 0);
+    ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/s1 --shard 1/2 --quiet").exitCode, 0);
+    CliRun merge = runCli("bench merge " + dir + "/s0 " + dir + "/s1 --out " + dir + "/merged");
+    ASSERT_EQ(merge.exitCode, 0) << merge.err;
+    EXPECT_TRUE(merge.json()["complete"].get<bool>());
+    // the same records, hence the same tables, timings aside
+    std::ifstream a(dir + "/all/records.jsonl"), b(dir + "/merged/records.jsonl");
+    std::string la, lb;
+    int lines = 0;
+    while (std::getline(a, la) && std::getline(b, lb)) {
+        auto ja = nlohmann::json::parse(la), jb = nlohmann::json::parse(lb);
+        for (auto* j : {&ja, &jb})
+            for (const char* k : {"time_s", "peak_memory_mb"}) j->erase(k);
+        EXPECT_EQ(ja, jb);
+        ++lines;
+    }
+    EXPECT_EQ(lines, 4);
+    for (const char* file : {"summary.md", "summary.csv", "records.jsonl", "experiment.json"})
+        EXPECT_TRUE(std::filesystem::exists(dir + "/merged/" + file)) << file;
+    EXPECT_NE(readText(dir + "/merged/summary.md").find("Success rate [%]"), std::string::npos);
+    EXPECT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/x --shard 2/2").exitCode, 2);
+}
+
+// plan-new-task ranks the library by likeness to the virtual basis of the Free-movement plan.
+TEST(CliNewTask, RanksTheLibraryAndReplans)
+{
+    const std::string dir = scratchDir("new-task");
+    const std::string basis = pouringBasis(dir);
+    // the pouring basis plays both roles here: the procedure's mechanics, in a few seconds
+    CliRun run = runCli("plan-new-task " + kDual + " --task pouring --free " + basis + " --library " + basis +
+                        " --queries 20 --select 3 --threads 1 --time-limit 5");
+    auto j = run.json();
+    ASSERT_TRUE(j.contains("with_free")) << run.out;
+    EXPECT_EQ(j["with_free"]["status"], "exact");
+    EXPECT_TRUE(j["likeness_to_virtual_basis"].empty()) << "the Free-movement basis is left out of the ranking";
+    EXPECT_EQ(run.exitCode, 1) << "no basis left to re-plan with";
+}
+
+// reproduce writes the report with every table and figure (a very short configuration).
+TEST(CliReproduce, WritesTheReport)
+{
+    const std::string dir = scratchDir("reproduce");
+    CliRun run = runCli("reproduce --out " + dir + " --runs 1 --time-limit 1 --operators 1 --executions 2 --queries 10 --select 2");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const std::string report = readText(dir + "/README.md");
+    for (const char* heading : {"Table I", "Table III", "Fig. 6", "Table II", "Fig. 7", "Table IV"})
+        EXPECT_NE(report.find(heading), std::string::npos) << heading;
+    for (const char* file : {"fig5_free.png", "table3_likeness.png", "fig6_taskmap.png", "likeness.json", "taskmap.json",
+                             "table2/summary.csv"})
+        EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
+    EXPECT_NE(report.find("runs per case"), std::string::npos) << "tables say how they were made";
+}
+
+}  // namespace
+}  // namespace sinergia::test
