@@ -8,6 +8,7 @@
 #include "core/synergy/task_map.h"
 #include "core/synergy/time_fit.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -136,7 +137,9 @@ int runFitTime(const std::vector<std::string>& args, const Services&)
     synergy::writeTimeFitJson(out, fit);
     if (auto plot = cli.option("plot")) plots::plotTimeFit(fit, *plot);
     printJson({{"kappa_0", fit.kappa0}, {"kappa_L", fit.kappaL}, {"kappa_q", fit.kappaQ}, {"r_squared", fit.rSquared},
-               {"rows", fit.rows.size()}, {"out", out}});
+               {"rows", fit.rows.size()},
+               {"rows_in_fit", std::count_if(fit.rows.begin(), fit.rows.end(), [](const auto& r) { return r.inFit; })},
+               {"out", out}});
     return kExitSuccess;
 }
 

@@ -136,7 +136,8 @@ void plotTimeFit(const synergy::TimeFit& fit, const std::string& path)
     canvas.setAxes(0.0, 1.0, -0.1, 1.1, "likeness L", "normalised time t-hat");
     auto& p = canvas.painter();
     std::set<int> qs_;
-    for (const auto& r : fit.rows) qs_.insert(r.q);
+    for (const auto& r : fit.rows)
+        if (r.inFit) qs_.insert(r.q);
     int index = 0;
     for (int q : qs_) {
         const QColor color = paletteColor(index);
@@ -146,7 +147,7 @@ void plotTimeFit(const synergy::TimeFit& fit, const std::string& path)
         p.setPen(QPen(Qt::black, 1));
         p.setBrush(color);
         for (const auto& r : fit.rows)
-            if (r.q == q) p.drawEllipse(canvas.map(r.likeness, r.normalisedTime), 6, 6);
+            if (r.inFit && r.q == q) p.drawEllipse(canvas.map(r.likeness, r.normalisedTime), 6, 6);
         p.drawText(QRectF(canvas.area().right() - 120, canvas.area().top() + 10 + 20 * index, 110, 18), Qt::AlignRight,
                    QString("q = %1").arg(q));
         ++index;

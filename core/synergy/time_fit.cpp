@@ -33,10 +33,10 @@ std::vector<TimeRow> readTimeTable(const std::string& path, const LikenessMatrix
         TimeRow row;
         row.task = csv.rows[r][size_t(task)];
         row.basis = csv.rows[r][size_t(basis)];
-        if (row.basis.empty() || row.basis == "none") continue;
         row.q = static_cast<int>(csv.number(r, q));
         row.time = csv.number(r, time);
-        row.likeness = l >= 0 ? csv.number(r, l) : lookup(row.task, row.basis, csv.lines[r]);
+        row.inFit = !(row.basis.empty() || row.basis == "none");
+        if (row.inFit) row.likeness = l >= 0 ? csv.number(r, l) : lookup(row.task, row.basis, csv.lines[r]);
         rows.push_back(row);
     }
     return rows;
@@ -44,7 +44,8 @@ std::vector<TimeRow> readTimeTable(const std::string& path, const LikenessMatrix
 
 TimeFit fitPlanningTime(std::vector<TimeRow> rows)
 {
-    if (rows.size() < 3) throw InputError("", 0, "rows", "a plane fit needs at least 3 cases with a basis");
+    const auto fitted = std::count_if(rows.begin(), rows.end(), [](const TimeRow& r) { return r.inFit; });
+    if (fitted < 3) throw InputError("", 0, "rows", "a plane fit needs at least 3 cases with a basis");
     // eq. (8): per task, t-hat = (t - t_min) / (t_max - t_min)
     std::map<std::string, std::pair<double, double>> range;
     for (const auto& r : rows) {
@@ -52,13 +53,15 @@ TimeFit fitPlanningTime(std::vector<TimeRow> rows)
         it->second.first = std::min(it->second.first, r.time);
         it->second.second = std::max(it->second.second, r.time);
     }
-    Eigen::MatrixXd a(rows.size(), 3);
-    Eigen::VectorXd y(rows.size());
-    for (size_t i = 0; i < rows.size(); ++i) {
-        const auto [low, high] = range[rows[i].task];
-        rows[i].normalisedTime = high > low ? (rows[i].time - low) / (high - low) : 0.0;
-        a.row(Eigen::Index(i)) << 1.0, rows[i].likeness, double(rows[i].q);
-        y[Eigen::Index(i)] = rows[i].normalisedTime;
+    Eigen::MatrixXd a(fitted, 3);
+    Eigen::VectorXd y(fitted);
+    Eigen::Index k = 0;
+    for (auto& row : rows) {
+        const auto [low, high] = range[row.task];
+        row.normalisedTime = high > low ? (row.time - low) / (high - low) : 0.0;
+        if (!row.inFit) continue;
+        a.row(k) << 1.0, row.likeness, double(row.q);
+        y[k++] = row.normalisedTime;
     }
     const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
     if (qr.rank() < 3) throw InputError("", 0, "rows", "the cases do not determine a plane (likeness and q are collinear)");
@@ -84,8 +87,9 @@ void writeTimeFitJson(const std::string& path, const TimeFit& fit)
     json["r_squared"] = fit.rSquared;
     json["rows"] = nlohmann::json::array();
     for (const auto& r : fit.rows)
-        json["rows"].push_back({{"task", r.task}, {"basis", r.basis}, {"likeness", r.likeness}, {"q", r.q},
-                                {"time", r.time}, {"t_hat", r.normalisedTime}});
+        json["rows"].push_back({{"task", r.task}, {"basis", r.basis},
+                                {"likeness", r.inFit ? nlohmann::json(r.likeness) : nlohmann::json(nullptr)}, {"q", r.q},
+                                {"time", r.time}, {"t_hat", r.normalisedTime}, {"in_fit", r.inFit}});
     writeFileAtomically(path, json.dump(2) + "\n");
 }
 

@@ -15,6 +15,9 @@ struct TimeRow {
     int q = 0;              ///< PMDs used
     double time = 0.0;      ///< mean planning time (any unit)
     double normalisedTime = 0.0;  ///< t-hat of eq. (8), filled by fitPlanningTime
+    /// False for the full-space case ("none"): it has no likeness, so it only sets the
+    /// task's time range for the normalisation.
+    bool inFit = true;
 };
 
 /// t-hat = kappa0 + kappaL L + kappaQ q, fitted by least squares (seed 001, §VI-A, Fig. 7).
@@ -25,13 +28,15 @@ struct TimeFit {
 };
 
 /// Reads a table with columns task, basis, q, time and optionally likeness; rows whose
-/// basis is "none" or empty (full-space planning) are skipped, as they have no likeness.
+/// basis is "none" or empty (full-space planning) only take part in the normalisation.
 /// Without a likeness column, L is looked up in `likeness` (which must then be given).
 /// @throws InputError naming the file, line and column.
 std::vector<TimeRow> readTimeTable(const std::string& path, const LikenessMatrix* likeness = nullptr);
 
-/// Normalises each task's times to [0, 1] (eq. 8; a task whose times are all equal gets
-/// t-hat = 0) and fits the plane. @throws InputError for fewer than 3 rows or a singular fit.
+/// Normalises each task's times to [0, 1] over all its rows (eq. 8: t_Amin and t_Amax are the
+/// task's fastest and slowest case, full space included; a task whose times are all equal gets
+/// t-hat = 0) and fits the plane to the rows in the fit.
+/// @throws InputError for fewer than 3 rows in the fit or a singular fit.
 TimeFit fitPlanningTime(std::vector<TimeRow> rows);
 
 void writeTimeFitJson(const std::string& path, const TimeFit& fit);

@@ -69,7 +69,8 @@ TEST(CliSynergy, FromDemonstrationsToTaskMap)
                                          "assembly,box,3,73.4\nassembly,free,7,66.5\nbox,box,3,46.2\nbox,assembly,2,93.9\nbox,free,7,103.4\n";
     CliRun fit = runCli("fit-time " + dir + "/times.csv --likeness " + dir + "/likeness.json --out " + dir + "/fit.json --plot " + dir + "/fit.png");
     ASSERT_EQ(fit.exitCode, 0) << fit.err;
-    EXPECT_EQ(fit.json()["rows"], 6);
+    EXPECT_EQ(fit.json()["rows"], 7);
+    EXPECT_EQ(fit.json()["rows_in_fit"], 6) << "the full-space row only normalises";
     EXPECT_TRUE(isPng(dir + "/fit.png"));
 }
 

@@ -293,7 +293,7 @@ TEST(TimeFit, RecoversAKnownPlane)
     const std::vector<std::tuple<std::string, std::string, double, int>> cases = {
         {"a", "a", 1.0, 2}, {"a", "b", 0.1, 2}, {"a", "f", 0.6, 7}, {"b", "b", 1.0, 2}, {"b", "a", 0.1, 2},
         {"b", "f", 0.57, 7}};
-    for (const auto& [task, basis, l, q] : cases) rows.push_back({task, basis, l, q, 0.0, 0.0});
+    for (const auto& [task, basis, l, q] : cases) rows.push_back({task, basis, l, q, 0.0, 0.0, true});
     // times: t = 10 + 5 * (plane value), so t-hat is the plane value rescaled per task
     for (auto& r : rows) r.time = 10.0 + 5.0 * (k0 + kl * r.likeness + kq * r.q);
     const TimeFit fit = fitPlanningTime(rows);
@@ -317,8 +317,13 @@ TEST(TimeFit, ReadsTablesWithAndWithoutLikeness)
     matrix.values.resize(3, 3);
     matrix.values << 1, 0.1, 0.6, 0.1, 1, 0.57, 0.6, 0.57, 1;
     const auto rows = readTimeTable(file, &matrix);
-    ASSERT_EQ(rows.size(), 3u) << "the full-space row has no likeness";
-    EXPECT_DOUBLE_EQ(rows[1].likeness, 0.6);
+    ASSERT_EQ(rows.size(), 4u);
+    EXPECT_FALSE(rows[0].inFit) << "the full-space row has no likeness: it only normalises";
+    EXPECT_DOUBLE_EQ(rows[2].likeness, 0.6);
+    // t_Amax comes from the full-space row (82.9): the slowest PMD case is below 1
+    const TimeFit fit = fitPlanningTime(rows);
+    EXPECT_DOUBLE_EQ(fit.rows[0].normalisedTime, 1.0);
+    EXPECT_LT(fit.rows[2].normalisedTime, 1.0);
     EXPECT_THROW(readTimeTable(file), InputError);
     std::ofstream(file, std::ios::app) << "assembly,box,3,73.4\n";
     EXPECT_THROW(readTimeTable(file, &matrix), InputError);
