@@ -106,6 +106,21 @@ TEST(Benchmark, ShardsTogetherEqualOneRun)
     }
 }
 
+// Runs side by side (--jobs 2) give the records of one run after another.
+TEST(Benchmark, JobsSideBySideGiveTheSameRecords)
+{
+    Experiment e = smallExperiment();
+    e.jobs = 2;
+    const auto records = runExperiment(e, PlannerRegistry::withOmplPlanners());
+    ASSERT_EQ(records.size(), fullRun().size());
+    for (size_t i = 0; i < records.size(); ++i) {
+        EXPECT_EQ(records[i].index, fullRun()[i].index);
+        EXPECT_EQ(records[i].status, fullRun()[i].status);
+        EXPECT_DOUBLE_EQ(records[i].lengthRad, fullRun()[i].lengthRad);
+        EXPECT_EQ(records[i].jobs, 2);
+    }
+}
+
 /// Parses an OMPL benchmark log as ompl_benchmark_statistics.py does; returns the number of runs.
 int parseOmplLog(const std::string& file)
 {
