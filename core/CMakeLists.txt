@@ -41,7 +41,8 @@ target_link_libraries(sinergia_collision PRIVATE fcl)
 
 sinergia_core_module(synergy
   SOURCES synergy/joint_table.cpp synergy/synergy_basis.cpp synergy/subspace.cpp synergy/likeness.cpp
-          synergy/task_map.cpp synergy/time_fit.cpp synergy/virtual_basis.cpp
+          synergy/task_map.cpp synergy/time_fit.cpp synergy/virtual_basis.cpp synergy/velocity_partition.cpp
+          synergy/human_likeness.cpp
   DEPS sinergia::common nlohmann_json::nlohmann_json)
 
 sinergia_core_module(demos

@@ -26,3 +26,4 @@ sinergia_test(test_planning SOURCES core/test_planning.cpp DEPS sinergia::planni
 target_include_directories(test_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 sinergia_test(test_task_planning SOURCES core/test_task_planning.cpp DEPS sinergia::planning sinergia::demos)
 sinergia_test(test_benchmark SOURCES core/test_benchmark.cpp DEPS sinergia::planning)
+sinergia_test(test_human_likeness SOURCES core/test_human_likeness.cpp DEPS sinergia::synergy sinergia::demos)

@@ -68,11 +68,12 @@ int runShow(const std::vector<std::string>& args)
 
 int runSynergies(const std::vector<std::string>& args, const Services&)
 {
-    if (args.empty()) throw InputError("", 0, "", "usage: sinergia-cli synergies compute|show ...");
+    if (args.empty()) throw InputError("", 0, "", "usage: sinergia-cli synergies compute|show|velocity ...");
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (args[0] == "compute") return runCompute(rest);
     if (args[0] == "show") return runShow(rest);
-    throw InputError("", 0, args[0], "unknown synergies command (compute, show)");
+    if (args[0] == "velocity") return runVelocitySynergies(rest);
+    throw InputError("", 0, args[0], "unknown synergies command (compute, show, velocity)");
 }
 
 int runLikeness(const std::vector<std::string>& args, const Services&)

@@ -31,5 +31,7 @@ int runFitTime(const std::vector<std::string>& args, const Services& services);
 int runBench(const std::vector<std::string>& args, const Services& services);
 int runPlanNewTask(const std::vector<std::string>& args, const Services& services);
 int runReproduce(const std::vector<std::string>& args, const Services& services);
+int runHumanLike(const std::vector<std::string>& args, const Services& services);
+int runVelocitySynergies(const std::vector<std::string>& args);
 
 }  // namespace sinergia::cli

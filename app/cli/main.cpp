@@ -38,6 +38,10 @@ Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
   demo map SCENE rec.csv [--reference NAME|q] --out joints.csv
   synergies compute joints.csv [--alpha 0.05] [--beta 0.05] [--name TASK] --out basis.json
   synergies show basis.json [--json]        Table I rows: variance per PMD, total, q, lambda
+  synergies velocity joints.csv [--min-samples 500] --out partition.json [--kautham-xml tree.xml]
+                                            velocity synergies in a k-d partition (seed 000)
+  humanlike SCENE path.json --partition partition.json [--out segments.csv]
+                                            the human-likeness index Q_P of a path
   likeness basis.json... [--names a,b,...] --out likeness.json
   taskmap likeness.json [--dims 3] [--origin NAME] --out map.json
   fit-time table.csv [--likeness likeness.json] --out fit.json
@@ -80,6 +84,7 @@ int main(int argc, char** argv)
         {"synergies", cli::runSynergies}, {"likeness", cli::runLikeness}, {"taskmap", cli::runTaskMap},
         {"fit-time", cli::runFitTime},  {"bench", cli::runBench},
         {"plan-new-task", cli::runPlanNewTask}, {"reproduce", cli::runReproduce},
+        {"humanlike", cli::runHumanLike},
     };
     auto found = commands.find(command);
     if (found == commands.end()) {

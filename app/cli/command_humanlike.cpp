@@ -1,0 +1,65 @@
+#include "app/cli/cli_args.h"
+#include "app/cli/cli_output.h"
+#include "app/cli/commands.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/planning/path_io.h"
+#include "core/scene/scene_loader.h"
+#include "core/synergy/human_likeness.h"
+#include "core/synergy/synergy_basis.h"
+#include "core/synergy/velocity_partition.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+namespace sinergia::cli {
+
+int runVelocitySynergies(const std::vector<std::string>& args)
+{
+    CliArgs cli(args, {{"min-samples", "rate", "window", "max-depth", "out", "kautham-xml"}, {}, {}, 1, 1,
+                       "sinergia-cli synergies velocity joints.csv [--min-samples 500] [--rate 50] [--window 5] "
+                       "[--max-depth 12] --out partition.json [--kautham-xml tree.xml]"});
+    const synergy::JointTable table = synergy::readJointCsv(cli.positionals()[0]);
+    const synergy::VelocitySamples samples = synergy::jointVelocities(
+        table, cli.number("rate", 50.0, 1e-3, 1e6), static_cast<int>(cli.integer("window", 5, 1, 1000)));
+    const synergy::VelocityPartition partition = synergy::buildVelocityPartition(
+        samples, static_cast<int>(cli.integer("min-samples", 500, 2, 100000000)), static_cast<int>(cli.integer("max-depth", 12, 0, 64)));
+    const std::string out = cli.required("out");
+    synergy::writePartitionJson(out, partition);
+    if (auto xml = cli.option("kautham-xml")) {
+        const synergy::SynergyBasis positions = synergy::computeSynergyBasis(samples.positions, table.jointNames, 0.05, 0.05, "");
+        synergy::writeKauthamSynergyTree(*xml, partition, positions.mean, positions.vectors, positions.sigma);
+    }
+    printJson({{"samples", samples.positions.rows()}, {"cells", partition.leaves().size()}, {"nodes", partition.nodes.size()},
+               {"min_samples", partition.minSamples}, {"out", out}});
+    return kExitSuccess;
+}
+
+int runHumanLike(const std::vector<std::string>& args, const Services&)
+{
+    CliArgs cli(args, {{"partition", "out", "worst"}, {}, {}, 2, 2,
+                       "sinergia-cli humanlike SCENE path.json --partition partition.json [--worst 5] [--out segments.csv]"});
+    auto scene = scene::loadScene(cli.positionals()[0]);
+    const planning::PathFile file = planning::readPathJson(cli.positionals()[1]);
+    if (file.path.jointNames != scene->jointNames())
+        throw InputError(cli.positionals()[1], 0, "joint_names", "the path's joints are not the scene's");
+    const synergy::VelocityPartition partition = synergy::readPartitionJson(cli.required("partition"));
+    const synergy::HumanLikeness q = synergy::humanLikeness(partition, file.path.waypoints, file.path.jointNames);
+    std::vector<synergy::SegmentHumanLikeness> worst = q.segments;
+    std::stable_sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) { return a.eta * a.length > b.eta * b.length; });
+    worst.resize(std::min<size_t>(worst.size(), size_t(cli.integer("worst", 5, 0, 100000))));
+    nlohmann::json worstJson = nlohmann::json::array();
+    for (const auto& s : worst) worstJson.push_back({{"segment", s.segment}, {"eta", s.eta}, {"length_rad", s.length}});
+    if (auto out = cli.option("out")) {
+        std::ostringstream csv;
+        csv << std::setprecision(10) << "segment,length_rad,eta\n";
+        for (const auto& s : q.segments) csv << s.segment << ',' << s.length << ',' << s.eta << '\n';
+        writeFileAtomically(*out, csv.str());
+    }
+    printJson({{"human_likeness", q.index}, {"length_rad", q.length}, {"segments", q.segments.size()},
+               {"zero_length_steps", q.zeroLengthSteps}, {"worst_segments", worstJson}});
+    return kExitSuccess;
+}
+
+}  // namespace sinergia::cli
