@@ -11,6 +11,7 @@
 #include "core/planning/planning_space.h"
 #include "core/planning/synergy_space.h"
 #include "core/planning/task_planner.h"
+#include "core/synergy/human_likeness.h"
 #include "core/synergy/synergy_basis.h"
 #include "core/scene/scene_loader.h"
 
@@ -51,6 +52,15 @@ nlohmann::json pathMetadata(const scene::Scene& scene, const planning::PlanReque
             {"program", "sinergia-cli"},
             {"version", kVersion},
             {"hardware_threads", std::thread::hardware_concurrency()}};
+}
+
+/// Q_P of a solved path against --partition, or the scene's Free-movement partition; null when neither.
+nlohmann::json humanLikenessOf(const CliArgs& cli, const scene::Scene& scene, const planning::JointPath& path)
+{
+    std::string file = cli.option("partition").value_or(scene.velocityPartitionPath());
+    if (file.empty() || path.waypoints.size() < 2 || !(path.lengthL1() > 0)) return nullptr;
+    const synergy::VelocityPartition partition = synergy::readPartitionJson(file);
+    return synergy::humanLikeness(partition, path.waypoints, path.jointNames).index;
 }
 
 planning::PlanRequest planRequest(const CliArgs& cli, const planning::PlannerRegistry& planners)
@@ -119,6 +129,7 @@ int runTaskPlan(const CliArgs& cli, const Services& services)
     json.update(taskPlanJson(result));
     json["motion_resolution"] = result.result.motionResolution;
     if (result.result.solved() && !result.validation.valid) json["invalid_reason"] = result.validation.reason;
+    if (result.result.solved()) json["human_likeness"] = humanLikenessOf(cli, *scene, result.result.path);
     if (auto out = cli.option("out"); out && result.result.solved()) {
         planning::PathFile file;
         file.path = result.result.path;
@@ -173,13 +184,13 @@ nlohmann::json taskPlanJson(const planning::TaskPlanResult& result)
 int runPlan(const std::vector<std::string>& args, const Services& services)
 {
     CliArgs cli(args, {{"start", "goal", "planner", "seed", "time-limit", "out", "task", "basis", "pmds", "queries",
-                        "select", "threads"},
+                        "select", "threads", "partition"},
                        {"param"},
                        {"simplify"},
                        1,
                        1,
                        "sinergia-cli plan SCENE --start NAME|q --goal NAME|q [--planner NAME] [--param k=v]... "
-                       "[--seed N] [--time-limit S] [--simplify] [--out path.json]\n"
+                       "[--seed N] [--time-limit S] [--simplify] [--partition velocity.json] [--out path.json]\n"
                        "   or: sinergia-cli plan SCENE --task NAME [--basis basis.json] [--pmds Q] [--queries 100] "
                        "[--select 10] [--threads N] [--planner NAME] [--seed N] [--time-limit S] [--out path.json]"});
     if (cli.option("task")) return runTaskPlan(cli, services);
@@ -202,6 +213,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     json["motion_resolution"] = result.motionResolution;
     json["waypoints"] = result.path.waypoints.size();
     json["simplified"] = request.simplify;
+    if (result.solved()) json["human_likeness"] = humanLikenessOf(cli, *scene, result.path);
 
     if (auto out = cli.option("out"); out && !result.path.empty()) {
         planning::PathFile file;

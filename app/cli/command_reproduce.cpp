@@ -12,7 +12,9 @@
 #include "core/planning/new_task.h"
 #include "core/planning/planner_registry.h"
 #include "core/scene/scene_loader.h"
+#include "core/synergy/human_likeness.h"
 #include "core/synergy/likeness.h"
+#include "core/synergy/velocity_partition.h"
 #include "core/synergy/task_map.h"
 #include "core/synergy/time_fit.h"
 
@@ -82,6 +84,7 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
 
     // Table I and Fig. 5
     std::map<std::string, synergy::SynergyBasis> bases;
+    synergy::VelocityPartition partition;
     {
         Step step("demonstrations and synergy bases (Table I, Fig. 5)");
         report << "## Table I: variance along each PMD\n\nEach execution is mapped with the IK branches that collide least; "
@@ -89,6 +92,12 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
         for (const auto& t : all) {
             demos::MappingResult mapping;
             bases[t] = demos::demonstratedBasis(*scene, *scene->task(t), demo, true, &mapping);
+            if (t == "free") {
+                // the reference of the human-likeness index: velocity synergies of free movement
+                partition = synergy::buildVelocityPartition(synergy::jointVelocities(mapping.joints),
+                                                            std::max<int>(100, int(mapping.joints.samples.rows() / 40)));
+                synergy::writePartitionJson((fs::path(out) / "free.partition.json").string(), partition);
+            }
             synergy::writeBasisJson((fs::path(out) / (t + ".basis.json")).string(), bases[t]);
             plots::plotVarianceSpectrum(bases[t], (fs::path(out) / ("fig5_" + t + ".png")).string());
             report << " " << t << " var. | acc. |";
@@ -159,10 +168,13 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
     {
         Step step("benchmark (Table II)");
         std::cerr << "\n";
-        records = planning::runExperimentWithBases(experiment, services.planners, bases, {}, [](const planning::BenchmarkProgress& p) {
-            std::cerr << "\r  [" << p.done << "/" << p.total << "] " << fixed(p.elapsedSeconds, 1) << " s, remaining ~"
-                      << fixed(p.done ? p.elapsedSeconds / p.done * (p.total - p.done) : 0.0, 1) << " s   " << std::flush;
-        });
+        records = planning::runExperimentWithBases(
+            experiment, services.planners, bases, {},
+            [](const planning::BenchmarkProgress& p) {
+                std::cerr << "\r  [" << p.done << "/" << p.total << "] " << fixed(p.elapsedSeconds, 1) << " s, remaining ~"
+                          << fixed(p.done ? p.elapsedSeconds / p.done * (p.total - p.done) : 0.0, 1) << " s   " << std::flush;
+            },
+            {}, &partition);
         std::cerr << "\n";
         const std::string provenance = "RRTConnect, " + std::to_string(experiment.runs) + " runs per case, time limit " +
                                        fixed(experiment.timeLimit, 1) + " s, seed " + std::to_string(experiment.seed) + ", " +
@@ -172,6 +184,16 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
         const std::string table = readTextFile((fs::path(out) / "table2" / "summary.md").string());
         report << "## Table II: planning without PMDs, with the task's PMDs and with other tasks' PMDs\n\n"
                << table.substr(table.find('\n') + 1) << "\nPer-run records, CSV and OMPL logs: `table2/`.\n\n";
+        // how human-like: full space against the task's own PMDs
+        report << "Human-likeness Q_P against the Free-movement velocity partition (" << partition.leaves().size()
+               << " cells, `free.partition.json`), median over solved runs:";
+        for (const auto& s : planning::summarize(records)) {
+            if (s.benchCase.basis != "none" && s.benchCase.basis != s.benchCase.task) continue;
+            auto q = s.median.find("human_likeness");
+            report << " " << s.benchCase.task << (s.benchCase.basis == "none" ? " full space " : " own PMDs ")
+                   << (q == s.median.end() ? std::string("-") : fixed(q->second, 3)) << ";";
+        }
+        report << "\n\n";
     }
 
     // Fig. 7: normalised time against likeness and q

@@ -13,6 +13,7 @@
 
 namespace sinergia::synergy {
 struct SynergyBasis;
+struct VelocityPartition;
 }
 
 namespace sinergia::planning {
@@ -67,6 +68,7 @@ struct RunRecord {
     double validSegments = 0.0, lengthRad = 0.0, pathInSubspace = 0.0, peakMemoryMb = 0.0;
     int dimension = 0, pmds = 0, winner = -1, threads = 1, jobs = 1, queriesKept = 0;
     bool valid = false;
+    double humanLikeness = -1.0;  ///< Q_P against the scene's Free-movement partition; -1 when none
 
     nlohmann::json toJson() const;
     /// @throws InputError naming `file` for a malformed record.
@@ -90,22 +92,25 @@ struct BenchmarkProgress {
 /// with planTask. The full-space case plans the same kind of queries as the task's own basis
 /// would (IK combinations nearest its B_q when the task has a basis) from c_s to c_g, so that
 /// the cases differ only in the space planned in. `progress` is called after every run.
+/// When the scene names a velocity partition, solved paths get their human-likeness Q_P.
 std::vector<RunRecord> runExperiment(const Experiment& experiment, const PlannerRegistry& registry, const Shard& shard = {},
                                      const std::function<void(const BenchmarkProgress&)>& progress = {},
                                      const StopToken& stop = {});
 
 /// Same, with the bases given (by name) instead of read or demonstrated.
+/// Solved paths get Q_P against `partition` (when given).
 std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, const PlannerRegistry& registry,
                                               const std::map<std::string, synergy::SynergyBasis>& bases,
                                               const Shard& shard = {},
                                               const std::function<void(const BenchmarkProgress&)>& progress = {},
-                                              const StopToken& stop = {});
+                                              const StopToken& stop = {},
+                                              const synergy::VelocityPartition* partition = nullptr);
 
 /// Table II: per case, success rate, and mean and median of the metrics over its runs.
 struct CaseSummary {
     BenchmarkCase benchCase;
     int runs = 0, solved = 0, pmds = 0, dimension = 0;
-    std::map<std::string, double> mean, median;  ///< time_ms, tree_nodes, length_rad, valid_segments, collision_checks, path_in_subspace
+    std::map<std::string, double> mean, median;  ///< time_ms, tree_nodes, length_rad, valid_segments, collision_checks, path_in_subspace, human_likeness
 };
 std::vector<CaseSummary> summarize(const std::vector<RunRecord>& records);
 

@@ -8,6 +8,7 @@
 #include "core/planning/task_planner.h"
 #include "core/scene/scene_loader.h"
 #include "core/scene/yaml_reader.h"
+#include "core/synergy/human_likeness.h"
 #include "core/synergy/synergy_basis.h"
 
 #include <yaml-cpp/yaml.h>
@@ -127,13 +128,16 @@ std::vector<RunRecord> runExperiment(const Experiment& experiment, const Planner
             bases[name] = demos::demonstratedBasis(*scene, *task, experiment.demonstrations);
         }
     }
-    return runExperimentWithBases(experiment, registry, bases, shard, progress, stop);
+    std::unique_ptr<synergy::VelocityPartition> partition;
+    if (!scene->velocityPartitionPath().empty())
+        partition = std::make_unique<synergy::VelocityPartition>(synergy::readPartitionJson(scene->velocityPartitionPath()));
+    return runExperimentWithBases(experiment, registry, bases, shard, progress, stop, partition.get());
 }
 
 std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, const PlannerRegistry& registry,
                                               const std::map<std::string, synergy::SynergyBasis>& bases, const Shard& shard,
                                               const std::function<void(const BenchmarkProgress&)>& progress,
-                                              const StopToken& stop)
+                                              const StopToken& stop, const synergy::VelocityPartition* partition)
 {
     if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
         throw InputError("", 0, "--shard", "expected K/N with 0 <= K < N");
@@ -222,6 +226,9 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
                 record.winner = result.winner;
                 record.threads = result.threads;
                 record.valid = result.result.solved() && result.validation.valid;
+                if (partition && result.result.solved() && result.result.path.lengthL1() > 0)
+                    record.humanLikeness =
+                        synergy::humanLikeness(*partition, result.result.path.waypoints, result.result.path.jointNames).index;
             }
             records[j] = record;
             const int finished = ++done;

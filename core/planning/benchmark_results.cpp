@@ -69,7 +69,7 @@ nlohmann::json RunRecord::toJson() const
             {"total_collision_checks", totalCollisionChecks}, {"valid_segments", validSegments}, {"length_rad", lengthRad},
             {"path_in_subspace", pathInSubspace}, {"peak_memory_mb", peakMemoryMb}, {"dimension", dimension},
             {"pmds", pmds}, {"winner", winner}, {"threads", threads}, {"jobs", jobs}, {"queries_kept", queriesKept},
-            {"valid", valid}};
+            {"valid", valid}, {"human_likeness", humanLikeness}};
 }
 
 RunRecord RunRecord::fromJson(const nlohmann::json& j, const std::string& file)
@@ -100,6 +100,7 @@ RunRecord RunRecord::fromJson(const nlohmann::json& j, const std::string& file)
         r.jobs = j.at("jobs");
         r.queriesKept = j.at("queries_kept");
         r.valid = j.at("valid");
+        r.humanLikeness = j.value("human_likeness", -1.0);
         return r;
     } catch (const nlohmann::json::exception& e) {
         throw InputError(file, 0, "", std::string("malformed run record: ") + e.what());
@@ -129,6 +130,7 @@ std::vector<CaseSummary> summarize(const std::vector<RunRecord>& records)
         v["valid_segments"].push_back(r.validSegments);
         v["collision_checks"].push_back(r.collisionChecks);
         v["path_in_subspace"].push_back(r.pathInSubspace);
+        if (r.humanLikeness >= 0) v["human_likeness"].push_back(r.humanLikeness);
     }
     // in the order of the runs: records are sorted by index, cases are contiguous
     for (auto& s : summaries) {
@@ -184,6 +186,9 @@ void writeBenchmarkResults(const std::string& directory, const Experiment& exper
         {"Valid segments [%]", metric("valid_segments", 2)},
         {"# of collision checks", metric("collision_checks", 2)},
         {"Path in B_q [%]", metric("path_in_subspace", 2)},
+        {"Human-likeness Q_P", [metric](const CaseSummary& s, bool median) {
+             return (median ? s.median : s.mean).count("human_likeness") ? metric("human_likeness", 3)(s, median) : std::string("-");
+         }},
     };
     std::ostringstream md, csv;
     md << "# " << experiment.name << "\n\n" << provenance << "\n\n";
@@ -237,17 +242,17 @@ void writeBenchmarkResults(const std::string& directory, const Experiment& exper
         log << "space_dimension INTEGER = " << s.dimension << "\n";
         log << "threads INTEGER = " << experiment.threads << "\n";
         log << "task_queries INTEGER = " << experiment.select << "\n";
-        log << "12 properties for each run\n"
+        log << "13 properties for each run\n"
                "time REAL\nsolved BOOLEAN\nstatus ENUM\napproximate solution BOOLEAN\ncorrect solution BOOLEAN\n"
                "iterations INTEGER\ngraph states INTEGER\ncollision checks INTEGER\nvalid segments REAL\n"
-               "solution length REAL\npath in subspace REAL\nmemory REAL\n";
+               "solution length REAL\npath in subspace REAL\nmemory REAL\nhuman likeness REAL\n";
         log << s.runs << " runs\n";
         for (const auto& r : records) {
             if (r.benchCase.name() != s.benchCase.name()) continue;
             log << r.timeSeconds << "; " << (r.status == "exact" ? 1 : 0) << "; " << statusIndex(r.status) << "; "
                 << (r.status == "approximate" ? 1 : 0) << "; " << (r.valid ? 1 : 0) << "; " << (long long)r.iterations << "; "
                 << (long long)r.treeNodes << "; " << (long long)r.collisionChecks << "; " << r.validSegments << "; "
-                << r.lengthRad << "; " << r.pathInSubspace << "; " << r.peakMemoryMb << ";\n";
+                << r.lengthRad << "; " << r.pathInSubspace << "; " << r.peakMemoryMb << "; " << r.humanLikeness << ";\n";
         }
         log << ".\n";
         writeFileAtomically((fs::path(directory) / "logs" / (fileNameOf(s.benchCase) + ".log")).string(), log.str());

@@ -45,6 +45,7 @@ public:
         std::vector<std::pair<std::string, Eigen::VectorXd>> configurations;  ///< in file order
         std::vector<TaskDefinition> tasks;
         double motionResolution = 0.02;
+        std::string velocityPartitionPath;  ///< the Free-movement velocity partition, or ""
     };
 
     /// @throws InputError when names clash or a configuration has the wrong size.
@@ -66,6 +67,9 @@ public:
     }
 
     const std::vector<TaskDefinition>& tasks() const { return m_d.tasks; }
+    /// The scene's reference velocity partition (Free movement) for the human-likeness index,
+    /// or "" when the scene names none.
+    const std::string& velocityPartitionPath() const { return m_d.velocityPartitionPath; }
     /// The task with this name, or nullptr.
     const TaskDefinition* task(const std::string& name) const;
 

@@ -200,7 +200,7 @@ std::shared_ptr<const Scene> loadScene(const std::string& path)
     YamlReader reader(path);
     if (!root.IsMap()) throw InputError(path, 1, "", "a scene file is a YAML map (scene, robots, obstacles, ...)");
     reader.rejectUnknownKeys(root, {"scene", "description", "motion_resolution", "mesh_paths", "robots",
-                                    "obstacles", "objects", "allowed_collisions", "configurations", "tasks"},
+                                    "obstacles", "objects", "allowed_collisions", "configurations", "tasks", "velocity_partition"},
                              "");
 
     Scene::Description d;
@@ -258,6 +258,11 @@ std::shared_ptr<const Scene> loadScene(const std::string& path)
         }
     }
     d.tasks = readTasks(reader, root["tasks"]);
+    if (const YAML::Node partition = root["velocity_partition"]) {
+        d.velocityPartitionPath = resolveRelative(path, reader.text(partition, "velocity_partition"));
+        if (!fs::is_regular_file(d.velocityPartitionPath))
+            reader.fail(partition, "velocity_partition", "no such file: " + d.velocityPartitionPath);
+    }
     try {
         return std::make_shared<const Scene>(std::move(d));
     } catch (const InputError& e) {

@@ -76,9 +76,13 @@ VelocitySamples jointVelocities(const JointTable& table, double rate, int window
             begin = i;
         }
     }
+    std::vector<Eigen::Index> kept;
     for (const auto& [a, b] : runs) {
-        if (b - a < 2) throw InputError("", 0, "samples", "a run of " + std::to_string(b - a) + " sample at row " +
-                                                              std::to_string(a + 1) + " has no velocity");
+        if (b - a < 2) {
+            out.isolatedSamples += b - a;
+            continue;
+        }
+        for (Eigen::Index i = a; i < b; ++i) kept.push_back(i);
         const int half = window / 2;
         for (Eigen::Index i = a; i < b; ++i) {
             const Eigen::Index lo = std::max(a, i - half), hi = std::min(b - 1, i + half);
@@ -89,6 +93,16 @@ VelocitySamples jointVelocities(const JointTable& table, double rate, int window
             const double dt = timeOf(hi) - timeOf(lo);
             out.velocities.row(i) = (out.positions.row(hi) - out.positions.row(lo)) / (dt > 0 ? dt : period);
         }
+    }
+    if (kept.empty()) throw InputError("", 0, "samples", "no run of 2 or more samples: no velocity");
+    if (Eigen::Index(kept.size()) < n) {
+        Eigen::MatrixXd positions(Eigen::Index(kept.size()), m), velocities(Eigen::Index(kept.size()), m);
+        for (size_t k = 0; k < kept.size(); ++k) {
+            positions.row(Eigen::Index(k)) = out.positions.row(kept[k]);
+            velocities.row(Eigen::Index(k)) = out.velocities.row(kept[k]);
+        }
+        out.positions = std::move(positions);
+        out.velocities = std::move(velocities);
     }
     return out;
 }

@@ -13,12 +13,13 @@ namespace sinergia::synergy {
 /// 50 Hz; shorter at the ends), then differentiated by central differences (one-sided at the
 /// ends). Executions are told apart where the time goes back or jumps by more than three
 /// periods; without a time column the samples are `1/rate` apart. Positions are returned
-/// alongside (the smoothed ones), row for row.
-/// @throws InputError when a run of samples is shorter than 2.
+/// alongside (the smoothed ones), row for row. A run of a single sample has no velocity: it is
+/// left out and counted. @throws InputError when no run has 2 samples.
 struct VelocitySamples {
     std::vector<std::string> jointNames;
     Eigen::MatrixXd positions;   ///< N x m [rad]
     Eigen::MatrixXd velocities;  ///< N x m [rad/s]
+    long long isolatedSamples = 0;  ///< single-sample runs left out
 };
 VelocitySamples jointVelocities(const JointTable& table, double rate = 50.0, int window = 5);
 

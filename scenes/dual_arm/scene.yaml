@@ -11,6 +11,9 @@
 scene: dual_arm
 description: Two UR5 arms with simple hands on a torso, at a table with the seed-001 task objects
 motion_resolution: 0.02   # rad: largest joint change between two checked states of a motion
+# The reference of the human-likeness index (Free-movement velocity synergies); written by
+# scripts/make_free_partition.sh (the file must exist while this line names it).
+velocity_partition: free.partition.json
 
 robots:
   - name: left

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 namespace sinergia::test {
@@ -122,6 +123,7 @@ TEST(CliPlan, PlansAndWritesPathWithMetadata)
                             "peak_memory_mb"})
         EXPECT_TRUE(json.contains(key)) << key;
     EXPECT_GT(json["collision_checks"].get<int>(), 0);
+    EXPECT_TRUE(json["human_likeness"].is_null()) << "the single-arm scene names no velocity partition";
 
     auto path = readJson(dir + "/path.json");
     EXPECT_EQ(path["joint_names"].size(), 6u);
@@ -139,6 +141,22 @@ TEST(CliPlan, SameSeedSamePath)
     for (const char* name : {"a", "b"})
         ASSERT_EQ(runCli("plan " + kDual + " --start home --goal assembly_goal --seed 11 --out " + dir + "/" + name + ".json").exitCode, 0);
     EXPECT_EQ(readJson(dir + "/a.json")["waypoints"], readJson(dir + "/b.json")["waypoints"]);
+}
+
+// On the dual-arm scene every planned path reports Q_P against the scene's Free-movement partition.
+TEST(CliPlan, ReportsHumanLikeness)
+{
+    CliRun run = runCli("plan " + kDual + " --start home --goal assembly_goal --seed 2");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const double q = run.json()["human_likeness"].get<double>();
+    EXPECT_GE(q, 0.0);
+    EXPECT_LE(q, 1.0);
+    const std::string dir = scratchDir("humanlike");
+    ASSERT_EQ(runCli("plan " + kDual + " --start home --goal assembly_goal --seed 2 --out " + dir + "/p.json").exitCode, 0);
+    CliRun humanlike = runCli("humanlike " + kDual + " " + dir + "/p.json --partition scenes/dual_arm/free.partition.json --out " + dir + "/seg.csv");
+    ASSERT_EQ(humanlike.exitCode, 0) << humanlike.err;
+    EXPECT_NEAR(humanlike.json()["human_likeness"].get<double>(), q, 1e-12);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/seg.csv"));
 }
 
 // Planner choice and typed parameters; unknown names and out-of-range values are errors.
