@@ -58,3 +58,8 @@ sinergia_core_module(planning
   DEPS sinergia::collision sinergia::synergy sinergia::demos nlohmann_json::nlohmann_json)
 target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES} yaml-cpp)
+
+sinergia_core_module(trajectory
+  SOURCES trajectory/trajectory.cpp trajectory/exporters.cpp
+  DEPS sinergia::planning)
+target_link_libraries(sinergia_trajectory PRIVATE yaml-cpp)

@@ -28,7 +28,10 @@ Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
                                             (or in the full space without --basis)
   validate SCENE path.json                  re-check a path at the scene's resolution
         [--resolution RAD]
-  export path.json --format csv|json --out FILE [--allow-approximate]
+  export path.json --format csv|json|ros-yaml|urscript --out FILE [--period S] [--arm NAME]
+        [--vel-scale F] [--acc-scale F] [--allow-approximate]
+                                            the path, or (with --period, ros-yaml, urscript) a timed
+                                            trajectory within the joints' limits
   planners [--json]                         the planners and their parameters
   fk SCENE --config NAME|q --link ROBOT/LINK   pose of a link
   ik SCENE --link ROBOT/LINK --pose x,y,z,qw,qx,qy,qz [--config NAME|q]

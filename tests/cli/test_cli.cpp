@@ -241,6 +241,29 @@ TEST(CliExport, CsvAndJson)
     EXPECT_EQ(runCli("export " + dir + "/path.json --format urdf --out " + dir + "/x").exitCode, 2);
 }
 
+// Timed exports: within the joints' limits, collision-free, per arm for URScript.
+TEST(CliExport, TimedTrajectories)
+{
+    const std::string dir = scratchDir("timed");
+    ASSERT_EQ(runCli("plan " + kDual + " --start home --goal assembly_goal --simplify --out " + dir + "/p.json").exitCode, 0);
+    for (const std::string format : {"json", "csv", "ros-yaml"}) {
+        CliRun run = runCli("export " + dir + "/p.json --format " + format + " --period 0.008 --vel-scale 0.5 --out " + dir + "/t." + format);
+        ASSERT_EQ(run.exitCode, 0) << run.err;
+        EXPECT_TRUE(run.json()["timed"].get<bool>());
+        EXPECT_LE(run.json()["velocity_limit_ratio"].get<double>(), 1.0 + 1e-9);
+        EXPECT_LE(run.json()["acceleration_limit_ratio"].get<double>(), 1.0 + 1e-9);
+        EXPECT_TRUE(run.json()["collision_free"].get<bool>());
+    }
+    CliRun script = runCli("export " + dir + "/p.json --format urscript --arm right --out " + dir + "/right.script");
+    ASSERT_EQ(script.exitCode, 0) << script.err;
+    std::ifstream in(dir + "/right.script");
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(text.find("servoj(["), std::string::npos);
+    EXPECT_NE(text.find("# planner: RRTConnect"), std::string::npos);
+    EXPECT_EQ(runCli("export " + dir + "/p.json --format urscript --out " + dir + "/x.script").exitCode, 2) << "needs --arm";
+    EXPECT_EQ(runCli("export " + dir + "/p.json --format urscript --arm left --gain 5 --out " + dir + "/x.script").exitCode, 2);
+}
+
 // ik returns every analytic solution; fk of each reproduces the target.
 TEST(CliKinematics, IkSolutionsReproduceTheTarget)
 {

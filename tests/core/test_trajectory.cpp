@@ -1,0 +1,147 @@
+// Timing paths for controllers and the exports.
+
+#include "core/common/error.h"
+#include "core/trajectory/exporters.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+namespace sinergia::trajectory {
+namespace {
+
+std::string scratch(const std::string& name)
+{
+    auto dir = std::filesystem::temp_directory_path() / ("sinergia-traj-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    return (dir / name).string();
+}
+
+JointLimits limits(int n)
+{
+    JointLimits l;
+    l.lower = Eigen::VectorXd::Constant(n, -M_PI);
+    l.upper = Eigen::VectorXd::Constant(n, M_PI);
+    l.velocity = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
+    l.acceleration = Eigen::VectorXd::LinSpaced(n, 3.0, 1.5);
+    return l;
+}
+
+planning::JointPath path(std::vector<std::vector<double>> rows, const std::string& robot = "arm")
+{
+    planning::JointPath p;
+    for (size_t j = 0; j < rows.front().size(); ++j) p.jointNames.push_back(robot + "/j" + std::to_string(j));
+    for (const auto& r : rows) p.waypoints.push_back(Eigen::Map<const Eigen::VectorXd>(r.data(), Eigen::Index(r.size())));
+    return p;
+}
+
+/// Every sample within limits, times strictly increasing, at rest at both ends, on the path's end.
+void expectWellTimed(const Trajectory& t, const planning::JointPath& p, const JointLimits& l, double period)
+{
+    ASSERT_GE(t.times.size(), 2u);
+    EXPECT_DOUBLE_EQ(t.times.front(), 0.0);
+    for (size_t i = 1; i < t.times.size(); ++i) {
+        EXPECT_GT(t.times[i], t.times[i - 1]) << i;
+        EXPECT_LE(t.times[i] - t.times[i - 1], period + 1e-12);
+    }
+    EXPECT_LE(velocityLimitRatio(t, l), 1.0 + 1e-9);
+    EXPECT_LE(accelerationLimitRatio(t, l), 1.0 + 1e-9);
+    EXPECT_TRUE(t.velocities.front().isZero() && t.velocities.back().isZero());
+    EXPECT_TRUE(t.accelerations.front().isZero() && t.accelerations.back().isZero());
+    EXPECT_LT((t.positions.front() - p.waypoints.front()).norm(), 1e-12);
+    EXPECT_LT((t.positions.back() - p.waypoints.back()).norm(), 1e-12);
+    for (const auto& q : t.positions) EXPECT_TRUE((q.array() >= l.lower.array() - 1e-12).all() && (q.array() <= l.upper.array() + 1e-12).all());
+    // numerical velocity agrees with the reported one
+    for (size_t i = 1; i + 1 < t.times.size(); ++i) {
+        const Eigen::VectorXd numeric = (t.positions[i + 1] - t.positions[i - 1]) / (t.times[i + 1] - t.times[i - 1]);
+        EXPECT_LT((numeric - t.velocities[i]).cwiseAbs().maxCoeff(), 0.05) << i;
+    }
+}
+
+// A straight segment, a sharp turn, a return to the start and duplicate waypoints all time well.
+TEST(Trapezoids, LimitsMonotonicTimesRestAtEnds)
+{
+    const JointLimits l = limits(3);
+    const std::vector<planning::JointPath> paths = {
+        path({{0, 0, 0}, {1.5, -0.5, 0.2}}),
+        path({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}),                    // a right angle
+        path({{0, 0, 0}, {1, 1, 1}, {1e-9, 0, 0}}),                  // back near the start
+        path({{0, 0, 0}, {0, 0, 0}, {0.5, 0, 0}, {0.5, 0, 0}, {0.5, 1e-9, 0}, {0.5, 0.5, 0.5}}),  // duplicates
+    };
+    for (const auto& p : paths) {
+        SCOPED_TRACE(p.waypoints.size());
+        expectWellTimed(timeWithTrapezoids(p, l, 0.008), p, l, 0.008);
+        expectWellTimed(timeWithTrapezoids(p, l, 0.002), p, l, 0.002);
+    }
+    EXPECT_EQ(cleanPath(paths[3], l).waypoints.size(), 3u);
+    EXPECT_THROW(timeWithTrapezoids(paths[0], l, 0.0), InputError);
+    JointLimits bad = l;
+    bad.velocity[1] = 0.0;
+    EXPECT_THROW(timeWithTrapezoids(paths[0], bad, 0.008), InputError);
+    // a single waypoint: one sample at rest
+    EXPECT_EQ(timeWithTrapezoids(path({{0.1, 0.2, 0.3}}), l, 0.008).times.size(), 1u);
+}
+
+// JSON, CSV and ROS YAML round-trip.
+TEST(Exporters, RoundTrips)
+{
+    const JointLimits l = limits(3);
+    const Trajectory t = timeWithTrapezoids(path({{0, 0, 0}, {1, 0.5, -0.5}, {0.2, 1, 0}}), l, 0.01);
+    auto same = [&](const Trajectory& back, double tolerance) {
+        ASSERT_EQ(back.times.size(), t.times.size());
+        EXPECT_EQ(back.jointNames.size(), t.jointNames.size());
+        for (size_t i = 0; i < t.times.size(); ++i) {
+            EXPECT_NEAR(back.times[i], t.times[i], tolerance);
+            EXPECT_LT((back.positions[i] - t.positions[i]).cwiseAbs().maxCoeff(), tolerance);
+            EXPECT_LT((back.velocities[i] - t.velocities[i]).cwiseAbs().maxCoeff(), tolerance);
+        }
+    };
+    writeTrajectoryJson(scratch("t.json"), t, {});
+    same(readTrajectoryJson(scratch("t.json")), 1e-12);
+    writeTrajectoryCsv(scratch("t.csv"), t, true);
+    same(readTrajectoryCsv(scratch("t.csv")), 1e-9);
+    writeRosJointTrajectoryYaml(scratch("t.yaml"), t, "arm");
+    const Trajectory ros = readRosJointTrajectoryYaml(scratch("t.yaml"));
+    same(ros, 1e-9);
+    EXPECT_EQ(ros.jointNames.front(), "j0") << "joint names without the robot prefix";
+}
+
+// URScript: a movej to the start, then one servoj per sample with the arm's 6 joints and the period.
+TEST(Exporters, UrScriptStructure)
+{
+    planning::JointPath twoArms;
+    for (const char* robot : {"left", "right"})
+        for (int j = 0; j < 6; ++j) twoArms.jointNames.push_back(std::string(robot) + "/j" + std::to_string(j));
+    twoArms.waypoints = {Eigen::VectorXd::Zero(12), Eigen::VectorXd::LinSpaced(12, 0.1, 1.2)};
+    const JointLimits l = limits(12);
+    const Trajectory t = timeWithTrapezoids(twoArms, l, 0.008);
+    writeUrScript(scratch("right.script"), t, "right", {"p.json", "RRTConnect", "1", "test"});
+    std::ifstream in(scratch("right.script"));
+    std::string line;
+    int servos = 0, movejBeforeServo = 0;
+    const std::regex servo(R"(^  servoj\(\[([^\]]*)\], 0, 0, 0\.008, 0\.1, 300\)$)");
+    while (std::getline(in, line)) {
+        std::smatch m;
+        if (line.rfind("  movej(", 0) == 0 && servos == 0) ++movejBeforeServo;
+        if (line.find("servoj") == std::string::npos || line[0] == '#') continue;
+        ASSERT_TRUE(std::regex_match(line, m, servo)) << line;
+        std::stringstream values(m[1].str());
+        std::vector<double> q;
+        for (std::string v; std::getline(values, v, ',');) q.push_back(std::stod(v));
+        ASSERT_EQ(q.size(), 6u);
+        // the right arm's joints: 0.7 .. 1.2 at the end
+        ++servos;
+        if (servos == int(t.times.size()) - 1) {
+            EXPECT_NEAR(q.back(), 1.2, 1e-9);
+        }
+    }
+    EXPECT_EQ(servos, int(t.times.size()) - 1);
+    EXPECT_EQ(movejBeforeServo, 1);
+    EXPECT_THROW(writeUrScript(scratch("x.script"), timeWithTrapezoids(path({{0, 0}, {1, 1}}), limits(2), 0.008), "arm", {}),
+                 InputError) << "not a 6-joint arm";
+}
+
+}  // namespace
+}  // namespace sinergia::trajectory
