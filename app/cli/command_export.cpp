@@ -7,6 +7,8 @@
 #include "core/planning/path_validator.h"
 #include "core/scene/scene_loader.h"
 #include "core/trajectory/exporters.h"
+#include "core/trajectory/kautham_controls.h"
+#include "core/synergy/synergy_basis.h"
 
 #include <iostream>
 #include <memory>
@@ -106,6 +108,24 @@ int runExport(const std::vector<std::string>& args, const Services&)
                {"acceleration_limit_ratio", trajectory::accelerationLimitRatio(t, limits)},
                {"collision_free", validation.valid}, {"status", status}, {"timed", true}});
     return validation.valid ? kExitSuccess : kExitFailed;
+}
+
+}  // namespace sinergia::cli
+
+namespace sinergia::cli {
+
+int runExportBasis(const std::vector<std::string>& args, const Services&)
+{
+    CliArgs cli(args, {{"format", "scene", "out"}, {}, {}, 1, 1,
+                       "sinergia-cli export-basis basis.json --format cntr --scene SCENE --out FILE.cntr"});
+    const std::string format = cli.required("format");
+    if (format != "cntr") throw InputError("", 0, "--format", "unknown format '" + format + "' (cntr)");
+    const synergy::SynergyBasis basis = synergy::readBasisJson(cli.positionals()[0]);
+    auto scene = scene::loadScene(cli.required("scene"));
+    const std::string out = cli.required("out");
+    trajectory::writeKauthamControls(out, basis, *scene);
+    printJson({{"out", out}, {"format", format}, {"controls", basis.q}, {"dofs", basis.dimension()}});
+    return kExitSuccess;
 }
 
 }  // namespace sinergia::cli

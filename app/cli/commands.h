@@ -20,6 +20,7 @@ int runCheck(const std::vector<std::string>& args, const Services& services);
 int runPlan(const std::vector<std::string>& args, const Services& services);
 int runValidate(const std::vector<std::string>& args, const Services& services);
 int runExport(const std::vector<std::string>& args, const Services& services);
+int runExportBasis(const std::vector<std::string>& args, const Services& services);
 int runPlanners(const std::vector<std::string>& args, const Services& services);
 int runFk(const std::vector<std::string>& args, const Services& services);
 int runIk(const std::vector<std::string>& args, const Services& services);
