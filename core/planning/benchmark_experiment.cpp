@@ -29,14 +29,7 @@ std::string BenchmarkCase::name() const { return task + "/" + basis + "/" + plan
 
 Experiment readExperiment(const std::string& path)
 {
-    YAML::Node root;
-    try {
-        root = YAML::LoadFile(path);
-    } catch (const YAML::ParserException& e) {
-        throw InputError(path, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
-    } catch (const YAML::Exception& e) {
-        throw InputError(path, 0, "", std::string("cannot read: ") + e.what());
-    }
+    const YAML::Node root = scene::loadYamlFile(path);
     const scene::YamlReader reader(path);
     reader.rejectUnknownKeys(root, {"name", "scene", "runs", "time_limit", "seed", "threads", "jobs", "queries", "select",
                                     "planners", "bases", "demonstrations", "tasks"},

@@ -2,6 +2,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/json_file.h"
 
 #include <cmath>
 #include <iomanip>
@@ -22,12 +23,7 @@ void writePathJson(const std::string& file, const PathFile& path)
 
 PathFile readPathJson(const std::string& file)
 {
-    nlohmann::json json;
-    try {
-        json = nlohmann::json::parse(readTextFile(file));
-    } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(file, 0, "", std::string("not valid JSON: ") + e.what());
-    }
+    const nlohmann::json json = readJsonFile(file);
     if (!json.is_object()) throw InputError(file, 0, "", "a path file is a JSON object");
     PathFile result;
     if (!json.contains("joint_names") || !json["joint_names"].is_array())

@@ -189,14 +189,7 @@ std::shared_ptr<const Scene> loadScene(const std::string& path)
     for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (extension == ".urdf") return loadBareUrdf(path);
 
-    YAML::Node root;
-    try {
-        root = YAML::LoadFile(path);
-    } catch (const YAML::ParserException& e) {
-        throw InputError(path, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
-    } catch (const YAML::Exception& e) {
-        throw InputError(path, 0, "", std::string("cannot read: ") + e.what());
-    }
+    const YAML::Node root = loadYamlFile(path);
     YamlReader reader(path);
     if (!root.IsMap()) throw InputError(path, 1, "", "a scene file is a YAML map (scene, robots, obstacles, ...)");
     reader.rejectUnknownKeys(root, {"scene", "description", "motion_resolution", "mesh_paths", "robots",

@@ -10,6 +10,17 @@
 
 namespace sinergia::scene {
 
+YAML::Node loadYamlFile(const std::string& path)
+{
+    try {
+        return YAML::LoadFile(path);
+    } catch (const YAML::ParserException& e) {
+        throw InputError(path, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+    } catch (const YAML::Exception& e) {
+        throw InputError(path, 0, "", std::string("cannot read: ") + e.what());
+    }
+}
+
 void YamlReader::fail(const YAML::Node& node, const std::string& path, const std::string& message) const
 {
     const int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;

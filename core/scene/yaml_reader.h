@@ -10,6 +10,9 @@ class Node;
 
 namespace sinergia::scene {
 
+/// Loads a YAML file. @throws InputError naming the file (and the line of a syntax error).
+YAML::Node loadYamlFile(const std::string& path);
+
 /// Typed access to a YAML document that turns every problem into an InputError naming the
 /// file, the 1-based line and the dotted field path ("robots[1].base.position").
 class YamlReader {

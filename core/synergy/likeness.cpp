@@ -2,6 +2,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/json_file.h"
 
 #include <Eigen/Cholesky>
 #include <nlohmann/json.hpp>
@@ -86,12 +87,7 @@ void writeLikenessJson(const std::string& path, const LikenessMatrix& matrix)
 
 LikenessMatrix readLikenessJson(const std::string& path)
 {
-    nlohmann::json json;
-    try {
-        json = nlohmann::json::parse(readTextFile(path));
-    } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(path, 0, "", std::string("not valid JSON: ") + e.what());
-    }
+    const nlohmann::json json = readJsonFile(path);
     LikenessMatrix matrix;
     if (!json.contains("tasks") || !json["tasks"].is_array()) throw InputError(path, 0, "tasks", "missing or not a list");
     for (const auto& t : json["tasks"]) matrix.tasks.push_back(t.get<std::string>());

@@ -2,6 +2,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/json_file.h"
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
@@ -120,12 +121,7 @@ void writeBasisJson(const std::string& path, const SynergyBasis& b)
 
 SynergyBasis readBasisJson(const std::string& path)
 {
-    nlohmann::json json;
-    try {
-        json = nlohmann::json::parse(readTextFile(path));
-    } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(path, 0, "", std::string("not valid JSON: ") + e.what());
-    }
+    const nlohmann::json json = readJsonFile(path);
     auto need = [&](const char* key) -> const nlohmann::json& {
         if (!json.contains(key)) throw InputError(path, 0, key, "missing field");
         return json[key];

@@ -2,6 +2,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/json_file.h"
 #include "core/synergy/likeness.h"
 
 #include <Eigen/Eigenvalues>
@@ -232,12 +233,7 @@ void writePartitionJson(const std::string& path, const VelocityPartition& p)
 
 VelocityPartition readPartitionJson(const std::string& path)
 {
-    nlohmann::json json;
-    try {
-        json = nlohmann::json::parse(readTextFile(path));
-    } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(path, 0, "", std::string("not valid JSON: ") + e.what());
-    }
+    const nlohmann::json json = readJsonFile(path);
     VelocityPartition p;
     try {
         p.jointNames = json.at("joint_names").get<std::vector<std::string>>();
