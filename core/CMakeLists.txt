@@ -63,3 +63,11 @@ sinergia_core_module(trajectory
   SOURCES trajectory/trajectory.cpp trajectory/exporters.cpp trajectory/kautham_controls.cpp
   DEPS sinergia::planning sinergia::synergy sinergia::scene)
 target_link_libraries(sinergia_trajectory PRIVATE yaml-cpp)
+
+# A second collision backend on Bullet, for cross-checks of FCL (double precision build).
+sinergia_core_module(collision_bullet
+  SOURCES collision/bullet_checker.cpp
+  DEPS sinergia::collision)
+target_include_directories(sinergia_collision_bullet SYSTEM PUBLIC /usr/include/bullet)
+target_compile_definitions(sinergia_collision_bullet PUBLIC BT_USE_DOUBLE_PRECISION)
+target_link_libraries(sinergia_collision_bullet PUBLIC BulletCollision-float64 LinearMath-float64)
