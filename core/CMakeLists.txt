@@ -71,3 +71,11 @@ sinergia_core_module(collision_bullet
 target_include_directories(sinergia_collision_bullet SYSTEM PUBLIC /usr/include/bullet)
 target_compile_definitions(sinergia_collision_bullet PUBLIC BT_USE_DOUBLE_PRECISION)
 target_link_libraries(sinergia_collision_bullet PUBLIC BulletCollision-float64 LinearMath-float64)
+
+# The physics check of an execution (Bullet dynamics, double precision).
+sinergia_core_module(sim
+  SOURCES sim/execution_check.cpp
+  DEPS sinergia::collision sinergia::trajectory)
+target_include_directories(sinergia_sim SYSTEM PUBLIC /usr/include/bullet)
+target_compile_definitions(sinergia_sim PUBLIC BT_USE_DOUBLE_PRECISION)
+target_link_libraries(sinergia_sim PUBLIC BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)

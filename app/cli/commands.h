@@ -21,6 +21,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services);
 int runValidate(const std::vector<std::string>& args, const Services& services);
 int runExport(const std::vector<std::string>& args, const Services& services);
 int runExportBasis(const std::vector<std::string>& args, const Services& services);
+int runSimulate(const std::vector<std::string>& args, const Services& services);
 int runPlanners(const std::vector<std::string>& args, const Services& services);
 int runFk(const std::vector<std::string>& args, const Services& services);
 int runIk(const std::vector<std::string>& args, const Services& services);

@@ -34,6 +34,9 @@ Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
                                             trajectory within the joints' limits
   export-basis basis.json --format cntr --scene SCENE --out FILE.cntr
                                             a synergy basis as a Kautham control file
+  simulate SCENE trajectory.json [--planned object,...]
+                                            replay a timed trajectory in Bullet: unplanned contacts,
+                                            moved objects, peak joint velocity and acceleration
   planners [--json]                         the planners and their parameters
   fk SCENE --config NAME|q --link ROBOT/LINK   pose of a link
   ik SCENE --link ROBOT/LINK --pose x,y,z,qw,qx,qy,qz [--config NAME|q]
@@ -84,7 +87,8 @@ int main(int argc, char** argv)
     const cli::Services services{planners};
     const std::map<std::string, std::function<int(const std::vector<std::string>&, const cli::Services&)>> commands = {
         {"info", cli::runInfo},         {"check", cli::runCheck},   {"plan", cli::runPlan},
-        {"validate", cli::runValidate}, {"export", cli::runExport}, {"export-basis", cli::runExportBasis}, {"planners", cli::runPlanners},
+        {"validate", cli::runValidate}, {"export", cli::runExport}, {"export-basis", cli::runExportBasis},
+        {"simulate", cli::runSimulate}, {"planners", cli::runPlanners},
         {"fk", cli::runFk},             {"ik", cli::runIk},         {"demo", cli::runDemo},
         {"synergies", cli::runSynergies}, {"likeness", cli::runLikeness}, {"taskmap", cli::runTaskMap},
         {"fit-time", cli::runFitTime},  {"bench", cli::runBench},

@@ -1,0 +1,40 @@
+#include "app/cli/cli_args.h"
+#include "app/cli/cli_output.h"
+#include "app/cli/commands.h"
+#include "core/collision/collision_world.h"
+#include "core/common/error.h"
+#include "core/scene/scene_loader.h"
+#include "core/sim/execution_check.h"
+#include "core/trajectory/exporters.h"
+
+#include <sstream>
+
+namespace sinergia::cli {
+
+int runSimulate(const std::vector<std::string>& args, const Services&)
+{
+    CliArgs cli(args, {{"planned", "contact-tolerance", "settle"}, {}, {}, 2, 2,
+                       "sinergia-cli simulate SCENE trajectory.json [--planned object,...] [--contact-tolerance M] [--settle S]"});
+    auto scene = scene::loadScene(cli.positionals()[0]);
+    const trajectory::Trajectory t = trajectory::readTrajectoryJson(cli.positionals()[1]);
+    sim::ExecutionOptions options;
+    options.contactTolerance = cli.number("contact-tolerance", options.contactTolerance, 0.0, 0.1);
+    options.settleSeconds = cli.number("settle", options.settleSeconds, 0.0, 60.0);
+    if (auto planned = cli.option("planned")) {
+        std::stringstream list(*planned);
+        for (std::string name; std::getline(list, name, ',');) options.plannedObjects.push_back(name);
+    }
+    const collision::CollisionWorld world(scene);
+    const sim::ExecutionReport report = sim::checkExecution(world, t, options);
+    nlohmann::json contacts = nlohmann::json::array();
+    for (const auto& c : report.contacts)
+        contacts.push_back({{"pair", {c.first, c.second}}, {"time_s", c.time}, {"depth_m", c.depth}});
+    nlohmann::json moved = nlohmann::json::array();
+    for (const auto& m : report.movedObjects) moved.push_back({{"object", m.name}, {"displacement_m", m.displacement}, {"fell", m.fell}});
+    printJson({{"clean", report.clean()}, {"unplanned_contacts", contacts}, {"moved_objects", moved},
+               {"peak_velocity_rad_s", report.peakVelocity}, {"peak_acceleration_rad_s2", report.peakAcceleration},
+               {"simulated_s", report.simulatedSeconds}});
+    return report.clean() ? kExitSuccess : kExitFailed;
+}
+
+}  // namespace sinergia::cli

@@ -1,0 +1,52 @@
+#pragma once
+
+#include "core/collision/collision_world.h"
+#include "core/trajectory/trajectory.h"
+
+#include <string>
+#include <vector>
+
+namespace sinergia::sim {
+
+/// A contact that the plan did not ask for, at one time of the execution.
+struct UnplannedContact {
+    std::string first, second;  ///< body names
+    double time = 0.0;          ///< [s]
+    double depth = 0.0;         ///< [m], > 0
+};
+
+/// An object that the execution moved.
+struct MovedObject {
+    std::string name;
+    double displacement = 0.0;  ///< [m] from its start
+    bool fell = false;          ///< dropped more than 5 cm
+};
+
+struct ExecutionReport {
+    std::vector<UnplannedContact> contacts;  ///< the first contact of each pair, deepest depth seen
+    std::vector<MovedObject> movedObjects;
+    double peakVelocity = 0.0;      ///< largest |joint velocity| commanded [rad/s]
+    double peakAcceleration = 0.0;  ///< largest |joint acceleration| commanded [rad/s^2]
+    double simulatedSeconds = 0.0;
+    bool clean() const { return contacts.empty() && movedObjects.empty(); }
+};
+
+struct ExecutionOptions {
+    double contactTolerance = 1e-3;   ///< [m] penetration below this is touching, not a contact
+    double moveTolerance = 0.01;      ///< [m] an object that moved more has been disturbed
+    double settleSeconds = 0.5;       ///< simulated after the trajectory ends
+    double objectMass = 0.3;          ///< [kg] of each movable object
+    /// Objects the hands may touch (the task's grasped objects): contacts with them are planned.
+    std::vector<std::string> plannedObjects;
+};
+
+/// Replays a timed trajectory in a Bullet world (seed 006 issue): the robots' links as
+/// kinematic bodies driven along the samples, obstacles static, the scene's objects dynamic
+/// bodies under gravity; every contact deeper than the tolerance between pairs the collision
+/// world checks (and robot links against objects not planned) is reported, with objects that
+/// moved or fell and the peak joint velocity and acceleration commanded.
+/// @throws InputError when the trajectory's joints are not the scene's.
+ExecutionReport checkExecution(const collision::CollisionWorld& world, const trajectory::Trajectory& trajectory,
+                               const ExecutionOptions& options = {});
+
+}  // namespace sinergia::sim
