@@ -54,17 +54,32 @@ ExecutionReport checkExecution(const collision::CollisionWorld& world, const tra
     if (trajectory.jointNames != scene.jointNames()) throw InputError("", 0, "joint_names", "the trajectory's joints are not the scene's");
     if (trajectory.times.size() < 2) throw InputError("", 0, "time_from_start", "a trajectory of at least 2 samples is needed");
 
-    btDefaultCollisionConfiguration configuration;
-    btCollisionDispatcher dispatcher(&configuration);
-    btDbvtBroadphase broadphase;
-    btSequentialImpulseConstraintSolver solver;
-    btDiscreteDynamicsWorld dynamics(&dispatcher, &broadphase, &solver, &configuration);
+    // the Bullet world and what it holds; the bodies leave the world before anything is freed,
+    // also when a shape cannot be built halfway
+    struct PhysicsWorld {
+        btDefaultCollisionConfiguration configuration;
+        btCollisionDispatcher dispatcher{&configuration};
+        btDbvtBroadphase broadphase;
+        btSequentialImpulseConstraintSolver solver;
+        btDiscreteDynamicsWorld dynamics{&dispatcher, &broadphase, &solver, &configuration};
+        std::vector<std::unique_ptr<btCollisionShape>> shapes;
+        std::vector<std::unique_ptr<btCompoundShape>> compounds;
+        std::vector<std::unique_ptr<btDefaultMotionState>> states;
+        std::vector<std::unique_ptr<btRigidBody>> bodies;
+        ~PhysicsWorld()
+        {
+            for (auto& b : bodies)
+                if (b && b->isInWorld()) dynamics.removeRigidBody(b.get());
+        }
+    } physics;
+    physics.bodies.resize(world.bodies().size());
+    auto& dispatcher = physics.dispatcher;
+    auto& dynamics = physics.dynamics;
+    auto& shapes = physics.shapes;
+    auto& compounds = physics.compounds;
+    auto& states = physics.states;
+    auto& bodies = physics.bodies;
     dynamics.setGravity(btVector3(0, 0, -9.81));
-
-    std::vector<std::unique_ptr<btCollisionShape>> shapes;
-    std::vector<std::unique_ptr<btCompoundShape>> compounds;
-    std::vector<std::unique_ptr<btDefaultMotionState>> states;
-    std::vector<std::unique_ptr<btRigidBody>> bodies(world.bodies().size());
     std::vector<Eigen::Vector3d> startPositions(world.bodies().size());
 
     // one compound body per collision body: links kinematic, obstacles static, objects dynamic
@@ -191,7 +206,6 @@ ExecutionReport checkExecution(const collision::CollisionWorld& world, const tra
         const bool fell = startPositions[b].z() - now.z() > 0.05;
         if (moved > options.moveTolerance || fell) report.movedObjects.push_back({world.bodies()[b].name, moved, fell});
     }
-    for (auto& b : bodies) dynamics.removeRigidBody(b.get());
     return report;
 }
 

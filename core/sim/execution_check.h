@@ -40,12 +40,14 @@ struct ExecutionOptions {
     std::vector<std::string> plannedObjects;
 };
 
-/// Replays a timed trajectory in a Bullet world (seed 006 issue): the robots' links as
-/// kinematic bodies driven along the samples, obstacles static, the scene's objects dynamic
+/// Replays a timed trajectory in a Bullet world: the robots' links as kinematic bodies
+/// driven along the samples, obstacles static, the scene's objects dynamic
 /// bodies under gravity; every contact deeper than the tolerance between pairs the collision
 /// world checks (and robot links against objects not planned) is reported, with objects that
 /// moved or fell and the peak joint velocity and acceleration commanded.
-/// @throws InputError when the trajectory's joints are not the scene's.
+/// Primitive shapes only: a mesh's convex hull would report contacts the mesh does not have
+/// (5 mm between the real UR5's base and upper arm), so mesh scenes are refused.
+/// @throws InputError when the trajectory's joints are not the scene's, or a body is a mesh.
 ExecutionReport checkExecution(const collision::CollisionWorld& world, const trajectory::Trajectory& trajectory,
                                const ExecutionOptions& options = {});
 
