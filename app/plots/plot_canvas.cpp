@@ -5,6 +5,7 @@
 #include <QGuiApplication>
 
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -17,7 +18,8 @@ void ensureGuiApplication()
     if (QGuiApplication::instance()) return;
     if (!std::getenv("QT_QPA_PLATFORM") && !std::getenv("DISPLAY")) setenv("QT_QPA_PLATFORM", "offscreen", 0);
     if (!std::getenv("XDG_RUNTIME_DIR")) {
-        const std::string runtime = "/tmp/sinergia-runtime-" + std::to_string(::getuid());
+        const std::string runtime =
+            (std::filesystem::temp_directory_path() / ("sinergia-runtime-" + std::to_string(::getuid()))).string();
         ::mkdir(runtime.c_str(), 0700);
         setenv("XDG_RUNTIME_DIR", runtime.c_str(), 0);
     }

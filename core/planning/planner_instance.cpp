@@ -150,6 +150,8 @@ bool PlannerInstance::solved() const { return m_impl->exact; }
 
 std::uint64_t PlannerInstance::iterations() const { return m_impl->counters.samples.load(); }
 
+std::uint64_t PlannerInstance::collisionChecks() const { return m_impl->counters.states.load(); }
+
 PlanResult PlannerInstance::result(PlanStatus status, const StopToken& stop) const
 {
     const Impl& d = *m_impl;

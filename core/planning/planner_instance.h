@@ -28,6 +28,8 @@ public:
     bool solved() const;
     /// Random samples drawn so far (the planner's iterations).
     std::uint64_t iterations() const;
+    /// Configurations checked so far.
+    std::uint64_t collisionChecks() const;
     void setProgress(PlanProgressCallback progress);
 
     /// Metrics, used parameters and the path (lifted to the full configuration; shortcut when

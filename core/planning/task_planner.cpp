@@ -64,14 +64,16 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     for (auto& t : workers) t.join();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 
-    for (const auto& instance : instances) out.totalIterations += instance->iterations();
+    for (const auto& instance : instances) {
+        out.totalIterations += instance->iterations();
+        out.totalCollisionChecks += instance->collisionChecks();
+    }
     out.winner = winner.load();
     PlanStatus status = PlanStatus::Timeout;
     if (out.winner >= 0) status = PlanStatus::Exact;
     else if (stop.reason() == StopReason::Cancelled) status = PlanStatus::Cancelled;
     const int reported = out.winner >= 0 ? out.winner : 0;
     out.result = instances[size_t(reported)]->result(status, stop);
-    for (const auto& instance : instances) out.totalCollisionChecks += instance->result(PlanStatus::Timeout, stop).metrics.collisionChecks;
     out.result.metrics.timeSeconds = seconds;
     out.pmds = std::string(space.kind()) == "joint space" ? 0 : space.dimension();
     if (status != PlanStatus::Exact) {

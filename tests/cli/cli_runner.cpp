@@ -27,14 +27,6 @@ CliRun runCli(const std::string& args)
     return run;
 }
 
-std::string scratchDir(const std::string& name)
-{
-    namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / ("sinergia-tests-" + std::to_string(::getpid())) / name;
-    fs::create_directories(dir);
-    return dir.string();
-}
-
 std::string sharedDataDir()
 {
     const std::string dir = SINERGIA_SOURCE_DIR "/../shared/data";

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "tests/support/temp_dir.h"
+
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -16,8 +18,6 @@ struct CliRun {
 /// Runs sinergia-cli with `args` (a shell-quoted argument string) from the repository root.
 CliRun runCli(const std::string& args);
 
-/// A fresh empty folder for one test's files.
-std::string scratchDir(const std::string& name);
 
 /// shared/data beside the repository, or "" when absent.
 std::string sharedDataDir();

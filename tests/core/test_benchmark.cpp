@@ -4,6 +4,8 @@
 #include "core/planning/benchmark.h"
 #include "core/planning/planner_registry.h"
 
+#include "tests/support/temp_dir.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,17 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string scratch(const std::string& name)
-{
-    auto dir = fs::temp_directory_path() / ("sinergia-bench-" + std::to_string(::getpid())) / name;
-    fs::create_directories(dir);
-    return dir.string();
-}
-
 /// A small experiment: pouring in the full space and with its own PMDs, 3 runs.
 Experiment smallExperiment()
 {
-    const std::string file = scratch("exp") + "/small.yaml";
+    const std::string file = test::scratchDir("exp") + "/small.yaml";
     std::ofstream(file) << "name: small\nscene: " SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml\nruns: 3\ntime_limit: 3\n"
                            "seed: 5\nqueries: 12\nselect: 3\nbases: {pouring: demonstrate}\n"
                            "demonstrations: {operators: 1, executions: 3, seed: 2}\ntasks: [pouring]\n";
@@ -47,7 +42,7 @@ TEST(Experiment, ReadsCasesAndRejectsUnknownFields)
     EXPECT_EQ(e.cases[0].name(), "pouring/none/RRTConnect");
     EXPECT_EQ(e.cases[1].name(), "pouring/pouring/RRTConnect");
     EXPECT_EQ(e.runs, 3);
-    const std::string file = scratch("exp") + "/bad.yaml";
+    const std::string file = test::scratchDir("exp") + "/bad.yaml";
     std::ofstream(file) << "scene: x.yaml\ntasks: [a]\nruns: 3\nrunz: 4\n";
     EXPECT_THROW(readExperiment(file), InputError);
 }
@@ -174,7 +169,7 @@ int parseOmplLog(const std::string& file)
 // The written results: records, Table II in Markdown and CSV, OMPL logs that parse.
 TEST(Benchmark, ResultsFilesAndOmplLogGrammar)
 {
-    const std::string dir = scratch("results");
+    const std::string dir = test::scratchDir("results");
     writeBenchmarkResults(dir, smallExperiment(), fullRun(), "made in a test");
     const auto back = readRunRecords(dir);
     ASSERT_EQ(back.size(), fullRun().size());

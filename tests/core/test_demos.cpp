@@ -10,6 +10,8 @@
 #include "core/synergy/likeness.h"
 #include "core/synergy/synergy_basis.h"
 
+#include "tests/support/temp_dir.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -20,13 +22,6 @@ namespace sinergia::demos {
 namespace {
 
 const std::string kScene = SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml";
-
-std::string scratch(const std::string& name)
-{
-    auto dir = std::filesystem::temp_directory_path() / ("sinergia-demos-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    return (dir / name).string();
-}
 
 std::shared_ptr<const scene::Scene> dualArm()
 {
@@ -69,7 +64,7 @@ TEST(VirtualDemonstrator, SeededAndRoundTrips)
     EXPECT_EQ(a.samples.back().operatorId, 1);
     EXPECT_EQ(a.samples.back().execution, 1);
 
-    const std::string file = scratch("rec.csv");
+    const std::string file = test::scratchFile("rec.csv");
     writeRecordingCsv(file, a);
     const Recording back = readRecordingCsv(file);
     EXPECT_EQ(back.task, "assembly");
@@ -85,7 +80,7 @@ TEST(Recording, RejectsMalformedRows)
     DemonstratorOptions options;
     options.operators = 1;
     options.executions = 1;
-    const std::string file = scratch("good.csv");
+    const std::string file = test::scratchFile("good.csv");
     writeRecordingCsv(file, recordDemonstrations(*scene, *scene->task("box"), options));
     std::ifstream in(file);
     std::vector<std::string> lines;
@@ -99,11 +94,11 @@ TEST(Recording, RejectsMalformedRows)
         std::string joined;
         for (size_t i = 0; i < cells.size(); ++i) joined += (i ? "," : "") + cells[i];
         copy[size_t(row)] = joined;
-        std::ofstream out(scratch("bad.csv"));
+        std::ofstream out(test::scratchFile("bad.csv"));
         for (const auto& l : copy) out << l << "\n";
         out.close();
         try {
-            readRecordingCsv(scratch("bad.csv"));
+            readRecordingCsv(test::scratchFile("bad.csv"));
         } catch (const InputError& e) {
             return e.line();
         }
@@ -210,7 +205,7 @@ TEST(Bvh, CmuDrinkSodaImportsAndMaps)
 // A BVH with a broken hierarchy names its line.
 TEST(Bvh, MalformedFileNamesTheLine)
 {
-    const std::string file = scratch("broken.bvh");
+    const std::string file = test::scratchFile("broken.bvh");
     std::ofstream(file) << "HIERARCHY\nROOT hip\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Wrotation\n}\n";
     try {
         readBvh(file);

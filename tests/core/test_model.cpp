@@ -8,6 +8,8 @@
 #include "core/model/ur5_ik.h"
 #include "core/model/urdf_loader.h"
 
+#include "tests/support/temp_dir.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,31 +32,7 @@ const std::string kSharedData = std::string(SINERGIA_SOURCE_DIR) + "/../shared/d
 const char* const kUr5Joints[6] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
                                    "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
 
-/// A folder under the system temp dir, removed with the object.
-class TempDir {
-public:
-    TempDir()
-    {
-        static int counter = 0;
-        m_path = fs::temp_directory_path() /
-                 ("sinergia_test_model_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-        fs::create_directories(m_path);
-    }
-    ~TempDir()
-    {
-        std::error_code ignored;
-        fs::remove_all(m_path, ignored);
-    }
-    std::string write(const std::string& name, const std::string& contents) const
-    {
-        const fs::path file = m_path / name;
-        std::ofstream(file) << contents;
-        return file.string();
-    }
-
-private:
-    fs::path m_path;
-};
+using test::TempDir;
 
 double rotationError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b)
 {
@@ -378,7 +356,7 @@ TEST(UrdfLoader, MalformedFileNamesTheFile)
 TEST(UrdfLoader, MissingFileNamesTheFile)
 {
     TempDir dir;
-    const std::string path = dir.write("placeholder", "") + ".urdf";
+    const std::string path = dir.path("absent.urdf");
     try {
         model::loadUrdf(path);
         FAIL() << "no InputError";

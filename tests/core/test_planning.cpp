@@ -18,6 +18,8 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "tests/support/temp_dir.h"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -41,31 +43,7 @@ using Clock = std::chrono::steady_clock;
 
 const std::string kDualArm = std::string(SINERGIA_SOURCE_DIR) + "/scenes/dual_arm/scene.yaml";
 
-/// A folder under the system temp dir, removed with the object.
-class TempDir {
-public:
-    TempDir()
-    {
-        static int counter = 0;
-        m_path = fs::temp_directory_path() /
-                 ("sinergia_test_planning_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-        fs::create_directories(m_path);
-    }
-    ~TempDir()
-    {
-        std::error_code ignored;
-        fs::remove_all(m_path, ignored);
-    }
-    std::string path(const std::string& name) const { return (m_path / name).string(); }
-    std::string write(const std::string& name, const std::string& contents) const
-    {
-        std::ofstream(m_path / name) << contents;
-        return path(name);
-    }
-
-private:
-    fs::path m_path;
-};
+using test::TempDir;
 
 std::string readFile(const std::string& path)
 {

@@ -5,6 +5,8 @@
 #include "core/scene/scene.h"
 #include "core/scene/scene_loader.h"
 
+#include "tests/support/temp_dir.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -23,31 +25,7 @@ const std::string kSourceDir = SINERGIA_SOURCE_DIR;
 const std::string kDualArm = kSourceDir + "/scenes/dual_arm/scene.yaml";
 const std::string kBundledUrdf = kSourceDir + "/scenes/robots/ur5_hand.urdf";
 
-/// A folder under the system temp dir, removed with the object.
-class TempDir {
-public:
-    TempDir()
-    {
-        static int counter = 0;
-        m_path = fs::temp_directory_path() /
-                 ("sinergia_test_scene_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-        fs::create_directories(m_path);
-    }
-    ~TempDir()
-    {
-        std::error_code ignored;
-        fs::remove_all(m_path, ignored);
-    }
-    std::string write(const std::string& name, const std::string& contents) const
-    {
-        const fs::path file = m_path / name;
-        std::ofstream(file) << contents;
-        return file.string();
-    }
-
-private:
-    fs::path m_path;
-};
+using test::TempDir;
 
 /// The InputError that loading `path` throws (fails the test when none is thrown).
 InputError loadError(const std::string& path)
@@ -147,7 +125,7 @@ TEST(SceneLoader, BareUrdf)
 TEST(SceneLoader, MissingFile)
 {
     TempDir dir;
-    const std::string path = dir.write("placeholder", "") + ".yaml";
+    const std::string path = dir.path("absent.yaml");
     expectLocation(loadError(path), path, 0, "");
 }
 

@@ -9,6 +9,8 @@
 #include "core/synergy/virtual_basis.h"
 
 #include <Eigen/Eigenvalues>
+#include "tests/support/temp_dir.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,13 +20,6 @@
 
 namespace sinergia::synergy {
 namespace {
-
-std::string scratch(const std::string& name)
-{
-    auto dir = std::filesystem::temp_directory_path() / ("sinergia-synergy-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    return (dir / name).string();
-}
 
 Eigen::MatrixXd randomOrthogonal(int m, std::mt19937& rng)
 {
@@ -135,7 +130,7 @@ TEST(SynergyBasis, DegenerateData)
     const SynergyBasis constant = computeSynergyBasis(Eigen::MatrixXd::Ones(5, 3), names(3), 0.05, 0.05, "");
     EXPECT_TRUE(constant.varianceFraction.allFinite());
     EXPECT_TRUE(constant.sigma.isZero());
-    const std::string file = scratch("constant.json");
+    const std::string file = test::scratchFile("constant.json");
     writeBasisJson(file, constant);
     std::ifstream in(file);
     std::string text((std::istreambuf_iterator<char>(in)), {});
@@ -150,15 +145,15 @@ TEST(SynergyBasis, JsonRoundTrip)
     const Eigen::MatrixXd u = randomOrthogonal(3, rng);
     SynergyBasis basis = basisOf(Eigen::Vector3d(0.1, -0.2, 0.3), Eigen::Vector3d(1.0, 0.5, 0.1), u);
     basis.name = "task";
-    const std::string file = scratch("basis.json");
+    const std::string file = test::scratchFile("basis.json");
     writeBasisJson(file, basis);
     const SynergyBasis back = readBasisJson(file);
     EXPECT_EQ(back.name, "task");
     EXPECT_TRUE(back.vectors.isApprox(basis.vectors));
     EXPECT_TRUE(back.mean.isApprox(basis.mean));
-    std::ofstream(scratch("bad.json")) << R"({"joint_names": ["a", "b"], "mean": [0, 0], "sigma": [1]})";
+    std::ofstream(test::scratchFile("bad.json")) << R"({"joint_names": ["a", "b"], "mean": [0, 0], "sigma": [1]})";
     try {
-        readBasisJson(scratch("bad.json"));
+        readBasisJson(test::scratchFile("bad.json"));
         FAIL() << "expected InputError";
     } catch (const InputError& e) {
         EXPECT_EQ(e.field(), "sigma");
@@ -309,7 +304,7 @@ TEST(TimeFit, RecoversAKnownPlane)
 // A table without a likeness column looks L up in the matrix; unknown names are errors.
 TEST(TimeFit, ReadsTablesWithAndWithoutLikeness)
 {
-    const std::string file = scratch("times.csv");
+    const std::string file = test::scratchFile("times.csv");
     std::ofstream(file) << "task,basis,q,time\nassembly,none,12,82.9\nassembly,assembly,2,42.0\nassembly,free,7,66.5\n"
                            "assembly,pouring,2,62.1\n";
     LikenessMatrix matrix;
@@ -332,7 +327,7 @@ TEST(TimeFit, ReadsTablesWithAndWithoutLikeness)
 // Joint CSVs: the optional time column, and errors with file and line.
 TEST(JointTable, ReadsAndRejectsWithLines)
 {
-    const std::string file = scratch("joints.csv");
+    const std::string file = test::scratchFile("joints.csv");
     std::ofstream(file) << "time,a,b\n0,0.1,0.2\n0.02,0.3,0.4\n";
     const JointTable table = readJointCsv(file);
     EXPECT_EQ(table.jointNames, (std::vector<std::string>{"a", "b"}));

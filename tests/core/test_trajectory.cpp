@@ -6,6 +6,8 @@
 #include "core/trajectory/exporters.h"
 #include "core/trajectory/kautham_controls.h"
 
+#include "tests/support/temp_dir.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,13 +16,6 @@
 
 namespace sinergia::trajectory {
 namespace {
-
-std::string scratch(const std::string& name)
-{
-    auto dir = std::filesystem::temp_directory_path() / ("sinergia-traj-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    return (dir / name).string();
-}
 
 JointLimits limits(int n)
 {
@@ -101,12 +96,12 @@ TEST(Exporters, RoundTrips)
             EXPECT_LT((back.velocities[i] - t.velocities[i]).cwiseAbs().maxCoeff(), tolerance);
         }
     };
-    writeTrajectoryJson(scratch("t.json"), t, {});
-    same(readTrajectoryJson(scratch("t.json")), 1e-12);
-    writeTrajectoryCsv(scratch("t.csv"), t, true);
-    same(readTrajectoryCsv(scratch("t.csv")), 1e-9);
-    writeRosJointTrajectoryYaml(scratch("t.yaml"), t, "arm");
-    const Trajectory ros = readRosJointTrajectoryYaml(scratch("t.yaml"));
+    writeTrajectoryJson(test::scratchFile("t.json"), t, {});
+    same(readTrajectoryJson(test::scratchFile("t.json")), 1e-12);
+    writeTrajectoryCsv(test::scratchFile("t.csv"), t, true);
+    same(readTrajectoryCsv(test::scratchFile("t.csv")), 1e-9);
+    writeRosJointTrajectoryYaml(test::scratchFile("t.yaml"), t, "arm");
+    const Trajectory ros = readRosJointTrajectoryYaml(test::scratchFile("t.yaml"));
     same(ros, 1e-9);
     EXPECT_EQ(ros.jointNames.front(), "j0") << "joint names without the robot prefix";
 }
@@ -120,8 +115,8 @@ TEST(Exporters, UrScriptStructure)
     twoArms.waypoints = {Eigen::VectorXd::Zero(12), Eigen::VectorXd::LinSpaced(12, 0.1, 1.2)};
     const JointLimits l = limits(12);
     const Trajectory t = timeWithTrapezoids(twoArms, l, 0.008);
-    writeUrScript(scratch("right.script"), t, "right", {"p.json", "RRTConnect", "1", "test"});
-    std::ifstream in(scratch("right.script"));
+    writeUrScript(test::scratchFile("right.script"), t, "right", {"p.json", "RRTConnect", "1", "test"});
+    std::ifstream in(test::scratchFile("right.script"));
     std::string line;
     int servos = 0, movejBeforeServo = 0;
     const std::regex servo(R"(^  servoj\(\[([^\]]*)\], 0, 0, 0\.008, 0\.1, 300\)$)");
@@ -142,7 +137,7 @@ TEST(Exporters, UrScriptStructure)
     }
     EXPECT_EQ(servos, int(t.times.size()) - 1);
     EXPECT_EQ(movejBeforeServo, 1);
-    EXPECT_THROW(writeUrScript(scratch("x.script"), timeWithTrapezoids(path({{0, 0}, {1, 1}}), limits(2), 0.008), "arm", {}),
+    EXPECT_THROW(writeUrScript(test::scratchFile("x.script"), timeWithTrapezoids(path({{0, 0}, {1, 1}}), limits(2), 0.008), "arm", {}),
                  InputError) << "not a 6-joint arm";
 }
 
@@ -158,8 +153,8 @@ TEST(KauthamControls, ControlsSpanTheBox)
     basis.vectors = Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(6, 6)).householderQ();
     basis.q = 2;
     basis.lambda = synergy::boxLambda(0.05, 6);
-    writeKauthamControls(scratch("b.cntr"), basis, *scene);
-    std::ifstream in(scratch("b.cntr"));
+    writeKauthamControls(test::scratchFile("b.cntr"), basis, *scene);
+    std::ifstream in(test::scratchFile("b.cntr"));
     std::string text((std::istreambuf_iterator<char>(in)), {});
     // offset and controls, in file order
     std::vector<double> offset;
