@@ -28,6 +28,7 @@ find_package(ompl REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(widgets)
 add_subdirectory(app)
 
 if(SINERGIA_BUILD_TESTS)

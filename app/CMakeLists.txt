@@ -1,10 +1,4 @@
-# The programs. sinergia-cli is headless; the GUI arrives with the workbench issue.
-find_package(Qt6 REQUIRED COMPONENTS Gui)
-
-# Figures of the analytics, rendered with Qt's painter into PNGs (offscreen; no display needed).
-add_library(sinergia_plots STATIC plots/plot_canvas.cpp plots/synergy_plots.cpp)
-target_include_directories(sinergia_plots PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sinergia_plots PUBLIC Qt6::Gui PRIVATE sinergia::synergy sinergia::warnings)
+# The programs: sinergia-cli (headless) and sinergia (the workbench window).
 
 add_executable(sinergia-cli
   cli/main.cpp cli/cli_args.cpp cli/cli_output.cpp
@@ -15,3 +9,24 @@ target_link_libraries(sinergia-cli PRIVATE sinergia_plots sinergia::sim sinergia
   sinergia::model nlohmann_json::nlohmann_json sinergia::warnings)
 target_include_directories(sinergia-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sinergia-cli PRIVATE SINERGIA_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scenes/dual_arm/scene.yaml")
+
+# The workbench window: controllers (jobs off the GUI thread, the session document) and the GUI.
+find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGLWidgets)
+set(CMAKE_AUTOMOC ON)
+add_library(sinergia_controllers STATIC
+  controllers/workbench.cpp controllers/plan_run.cpp controllers/plan_controller.cpp
+  controllers/analysis_controller.cpp controllers/session_controller.cpp controllers/path_preview.cpp
+  controllers/ompl_log.cpp
+  controllers/workbench.h controllers/plan_controller.h controllers/analysis_controller.h
+  controllers/session_controller.h)
+target_include_directories(sinergia_controllers PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sinergia_controllers PUBLIC sinergia_widgets sinergia::trajectory sinergia::demos sinergia::planning
+  sinergia::collision sinergia::synergy Qt6::Widgets PRIVATE ${OMPL_LIBRARIES} sinergia::warnings)
+target_include_directories(sinergia_controllers SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+
+add_library(sinergia_window STATIC gui/main_window.cpp gui/main_window.h)
+target_link_libraries(sinergia_window PUBLIC sinergia_controllers PRIVATE sinergia::warnings)
+
+add_executable(sinergia gui/main.cpp)
+target_link_libraries(sinergia PRIVATE sinergia_window sinergia::warnings)
+target_compile_definitions(sinergia PRIVATE SINERGIA_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scenes/dual_arm/scene.yaml")

@@ -53,14 +53,14 @@ sinergia_core_module(demos
 sinergia_core_module(planning
   SOURCES planning/planner_registry.cpp planning/joint_path.cpp planning/path_io.cpp
           planning/motion_planner.cpp planning/planner_instance.cpp planning/ompl_setup.cpp planning/path_validator.cpp
-          planning/synergy_space.cpp planning/task_queries.cpp planning/task_planner.cpp
+          planning/synergy_space.cpp planning/task_queries.cpp planning/task_planner.cpp planning/scene_task_plan.cpp planning/plan_report.cpp
           planning/benchmark_experiment.cpp planning/benchmark_results.cpp planning/new_task.cpp
   DEPS sinergia::collision sinergia::synergy sinergia::demos nlohmann_json::nlohmann_json)
 target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES} yaml-cpp)
 
 sinergia_core_module(trajectory
-  SOURCES trajectory/trajectory.cpp trajectory/exporters.cpp trajectory/kautham_controls.cpp
+  SOURCES trajectory/trajectory.cpp trajectory/exporters.cpp trajectory/kautham_controls.cpp trajectory/scene_limits.cpp trajectory/path_export.cpp
   DEPS sinergia::planning sinergia::synergy sinergia::scene)
 target_link_libraries(sinergia_trajectory PRIVATE yaml-cpp)
 

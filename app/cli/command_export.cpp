@@ -1,12 +1,10 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
-#include "core/collision/collision_world.h"
 #include "core/common/error.h"
 #include "core/planning/path_io.h"
-#include "core/planning/path_validator.h"
 #include "core/scene/scene_loader.h"
-#include "core/trajectory/exporters.h"
+#include "core/trajectory/path_export.h"
 #include "core/trajectory/kautham_controls.h"
 #include "core/synergy/synergy_basis.h"
 
@@ -14,22 +12,6 @@
 #include <memory>
 
 namespace sinergia::cli {
-namespace {
-
-/// Limits of the scene's joints: URDF velocities x vel-scale, acceleration limit x acc-scale.
-trajectory::JointLimits limitsOf(const scene::Scene& scene, double velocityScale, double acceleration, double accelerationScale)
-{
-    trajectory::JointLimits limits;
-    limits.lower = scene.lowerLimits();
-    limits.upper = scene.upperLimits();
-    limits.velocity = scene.velocityLimits() * velocityScale;
-    for (Eigen::Index j = 0; j < limits.velocity.size(); ++j)
-        if (!(limits.velocity[j] > 0)) limits.velocity[j] = 1.0 * velocityScale;  // URDF without a velocity limit
-    limits.acceleration = Eigen::VectorXd::Constant(scene.dofCount(), acceleration * accelerationScale);
-    return limits;
-}
-
-}  // namespace
 
 int runExport(const std::vector<std::string>& args, const Services&)
 {
@@ -42,72 +24,32 @@ int runExport(const std::vector<std::string>& args, const Services&)
                        "[--vel-scale F] [--acc-scale F] [--acc-limit RAD/S2] [--scene SCENE] [--movej] [--lookahead S] "
                        "[--gain G] [--derivatives] [--allow-approximate]"});
     const std::string input = cli.positionals()[0];
-    const std::string format = cli.required("format");
-    const std::string out = cli.required("out");
-    if (format != "csv" && format != "json" && format != "ros-yaml" && format != "urscript")
-        throw InputError("", 0, "--format", "unknown format '" + format + "' (csv, json, ros-yaml, urscript)");
     const planning::PathFile file = planning::readPathJson(input);
-    if (file.path.waypoints.empty()) throw InputError(input, 0, "waypoints", "the path has no waypoints");
-    const std::string status = file.metadata.value("status", std::string("unknown"));
-    if (status == "approximate" && !cli.flag("allow-approximate"))
-        throw InputError(input, 0, "metadata.status",
-                         "the path is approximate (it does not reach the goal); pass --allow-approximate to export it anyway");
+    trajectory::PathExportOptions options;
+    options.format = cli.required("format");
+    options.timed = options.format == "ros-yaml" || options.format == "urscript" || cli.option("period").has_value();
+    options.period = cli.number("period", 0.008, 1e-4, 10.0);
+    options.velocityScale = cli.number("vel-scale", 1.0, 1e-3, 1.0);
+    options.accelerationScale = cli.number("acc-scale", 1.0, 1e-3, 1.0);
+    options.acceleration = cli.number("acc-limit", 2.0, 1e-3, 1000.0);
+    options.arm = cli.option("arm").value_or("");
+    options.derivatives = cli.flag("derivatives");
+    options.allowApproximate = cli.flag("allow-approximate");
+    options.urscript.servo = !cli.flag("movej");
+    options.urscript.lookahead = cli.number("lookahead", 0.1, 0.0, 1.0);
+    options.urscript.gain = cli.number("gain", 300.0, 0.0, 10000.0);
+    options.urscript.blend = cli.number("blend", 0.01, 0.0, 1.0);
 
-    // untimed path exports, as planned
-    const bool timed = format == "ros-yaml" || format == "urscript" || cli.option("period");
-    if (!timed) {
-        if (format == "csv") planning::writePathCsv(out, file.path);
-        else planning::writePathJson(out, file);
-        printJson({{"out", out}, {"format", format}, {"waypoints", file.path.waypoints.size()},
-                   {"joints", file.path.jointNames.size()}, {"status", status}, {"timed", false}});
-        return kExitSuccess;
+    // timed exports take the limits of the scene the path was planned in
+    std::shared_ptr<const scene::Scene> scene;
+    if (options.timed) {
+        const std::string scenePath = cli.option("scene").value_or(file.metadata.value("scene", std::string()));
+        if (scenePath.empty()) throw InputError("", 0, "--scene", "the path names no scene: give --scene for the joint limits");
+        scene = scene::loadScene(scenePath);
     }
-
-    // timed: limits from the scene the path was planned in
-    const std::string scenePath = cli.option("scene").value_or(file.metadata.value("scene", std::string()));
-    if (scenePath.empty()) throw InputError("", 0, "--scene", "the path names no scene: give --scene for the joint limits");
-    auto scene = scene::loadScene(scenePath);
-    if (scene->jointNames() != file.path.jointNames) throw InputError(input, 0, "joint_names", "the path's joints are not the scene's");
-    const double velocityScale = cli.number("vel-scale", 1.0, 1e-3, 1.0);
-    const double accelerationScale = cli.number("acc-scale", 1.0, 1e-3, 1.0);
-    const double acceleration = cli.number("acc-limit", 2.0, 1e-3, 1000.0);
-    const trajectory::JointLimits limits = limitsOf(*scene, velocityScale, acceleration, accelerationScale);
-    const double period = cli.number("period", 0.008, 1e-4, 10.0);
-    const trajectory::Trajectory t = trajectory::timeWithTrapezoids(file.path, limits, period);
-
-    // the samples stay on the path: check them at the scene's resolution
-    planning::JointPath sampled;
-    sampled.jointNames = t.jointNames;
-    sampled.waypoints = t.positions;
-    const std::string taskName = file.metadata.value("task", std::string());
-    const scene::TaskDefinition* task = taskName.empty() ? nullptr : scene->task(taskName);
-    collision::CollisionWorld world(task ? scene->forTask(*task) : scene);
-    const planning::PathValidation validation = planning::validatePath(world, sampled, scene->motionResolution());
-
-    trajectory::ExportInfo info;
-    info.source = input;
-    info.planner = file.metadata.value("planner", std::string("unknown"));
-    info.seed = file.metadata.contains("seed") ? file.metadata["seed"].dump() : "unknown";
-    info.limits = "URDF velocities x " + std::to_string(velocityScale) + ", acceleration " + std::to_string(acceleration) +
-                  " rad/s^2 x " + std::to_string(accelerationScale);
-    const std::string arm = cli.option("arm").value_or("");
-    if (format == "json") trajectory::writeTrajectoryJson(out, t, info);
-    else if (format == "csv") trajectory::writeTrajectoryCsv(out, t, cli.flag("derivatives"));
-    else if (format == "ros-yaml") trajectory::writeRosJointTrajectoryYaml(out, t, arm);
-    else {
-        if (arm.empty()) throw InputError("", 0, "--arm", "URScript is per arm: name the robot (e.g. --arm left)");
-        trajectory::UrScriptOptions options;
-        options.servo = !cli.flag("movej");
-        options.lookahead = cli.number("lookahead", 0.1, 0.0, 1.0);
-        options.gain = cli.number("gain", 300.0, 0.0, 10000.0);
-        options.blend = cli.number("blend", 0.01, 0.0, 1.0);
-        trajectory::writeUrScript(out, t, arm, info, options);
-    }
-    printJson({{"out", out}, {"format", format}, {"samples", t.times.size()}, {"duration_s", t.duration()}, {"period_s", period},
-               {"method", t.method}, {"velocity_limit_ratio", trajectory::velocityLimitRatio(t, limits)},
-               {"acceleration_limit_ratio", trajectory::accelerationLimitRatio(t, limits)},
-               {"collision_free", validation.valid}, {"status", status}, {"timed", true}});
-    return validation.valid ? kExitSuccess : kExitFailed;
+    const nlohmann::json report = trajectory::exportPath(file, scene.get(), input, cli.required("out"), options);
+    printJson(report);
+    return report.value("collision_free", true) ? kExitSuccess : kExitFailed;
 }
 
 }  // namespace sinergia::cli

@@ -1,7 +1,7 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
-#include "app/cli/plan_json.h"
+#include "core/planning/plan_report.h"
 #include "core/common/error.h"
 #include "core/planning/new_task.h"
 #include "core/planning/path_io.h"
@@ -50,7 +50,7 @@ int runPlanNewTask(const std::vector<std::string>& args, const Services& service
         planning::planNewTask(*scene, *task, services.planners, free, freeName, library, names, request);
     nlohmann::json json;
     json["task"] = task->name;
-    json["with_free"] = taskPlanJson(result.withFree);
+    json["with_free"] = planning::taskPlanJson(result.withFree);
     json["with_free"]["basis"] = freeName;
     json["with_free"]["queries_kept"] = result.queriesFree;
     nlohmann::json ranking = nlohmann::json::array();
@@ -58,7 +58,7 @@ int runPlanNewTask(const std::vector<std::string>& args, const Services& service
     json["likeness_to_virtual_basis"] = ranking;
     if (!result.chosen.empty()) {
         json["chosen"] = result.chosen;
-        json["with_chosen"] = taskPlanJson(result.withChosen);
+        json["with_chosen"] = planning::taskPlanJson(result.withChosen);
         json["with_chosen"]["queries_kept"] = result.queriesChosen;
     }
     if (auto out = cli.option("out"); out && result.withChosen.result.solved()) {
@@ -67,7 +67,7 @@ int runPlanNewTask(const std::vector<std::string>& args, const Services& service
         file.metadata = {{"scene", scene->sourcePath()}, {"task", task->name}, {"basis", result.chosen},
                          {"procedure", "new task (seed 001, VI-B)"}, {"seed", request.plan.plan.seed},
                          {"planner", request.plan.plan.planner}, {"status", "exact"},
-                         {"metrics", metricsJson(result.withChosen.result)}};
+                         {"metrics", planning::metricsJson(result.withChosen.result)}};
         planning::writePathJson(*out, file);
         json["out"] = *out;
     }

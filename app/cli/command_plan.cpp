@@ -1,7 +1,7 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
-#include "app/cli/plan_json.h"
+#include "core/planning/plan_report.h"
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
 #include "core/common/version.h"
@@ -10,7 +10,7 @@
 #include "core/planning/planner_registry.h"
 #include "core/planning/planning_space.h"
 #include "core/planning/synergy_space.h"
-#include "core/planning/task_planner.h"
+#include "core/planning/scene_task_plan.h"
 #include "core/synergy/human_likeness.h"
 #include "core/synergy/synergy_basis.h"
 #include "core/scene/scene_loader.h"
@@ -47,7 +47,7 @@ nlohmann::json pathMetadata(const scene::Scene& scene, const planning::PlanReque
             {"motion_resolution", result.motionResolution},
             {"simplified", request.simplify},
             {"status", planning::planStatusName(result.status)},
-            {"metrics", metricsJson(result)},
+            {"metrics", planning::metricsJson(result)},
             {"space", space},
             {"program", "sinergia-cli"},
             {"version", kVersion},
@@ -91,20 +91,12 @@ int runTaskPlan(const CliArgs& cli, const Services& services)
     options.selected = static_cast<int>(cli.integer("select", 10, 1, 100000));
     options.seed = request.seed;
 
-    // the task's scene: the objects it moves travel with the hands
-    collision::CollisionWorld world(scene->forTask(*task));
     std::optional<synergy::SynergyBasis> basis;
-    std::unique_ptr<planning::PlanningSpace> space;
-    std::unique_ptr<planning::SynergySpace> synergySpace;
-    if (auto file = cli.option("basis")) {
-        basis = synergy::readBasisJson(*file);
-        synergySpace = std::make_unique<planning::SynergySpace>(*scene, *basis, static_cast<int>(cli.integer("pmds", 0, 0, 1000)));
-    } else {
-        space = std::make_unique<planning::JointSpace>(*scene);
-    }
-    const planning::PlanningSpace& planningSpace = synergySpace ? static_cast<const planning::PlanningSpace&>(*synergySpace) : *space;
-    const planning::TaskQuerySet queries =
-        planning::sampleTaskQueries(world, *task, synergySpace ? &synergySpace->box() : nullptr, options);
+    if (auto file = cli.option("basis")) basis = synergy::readBasisJson(*file);
+    const planning::SceneTaskPlan plan =
+        planning::planSceneTask(*scene, taskName, basis ? &*basis : nullptr, static_cast<int>(cli.integer("pmds", 0, 0, 1000)),
+                                options, taskRequest, services.planners);
+    const planning::TaskQuerySet& queries = plan.queries;
 
     nlohmann::json json;
     json["task"] = task->name;
@@ -119,21 +111,21 @@ int runTaskPlan(const CliArgs& cli, const Services& services)
     json["planner"] = request.planner;
     json["seed"] = request.seed;
     json["time_limit_s"] = request.timeLimit;
-    if (queries.queries.empty()) {
+    if (!plan.result) {
         json["status"] = "no_query";
         json["message"] = "no sampled query was collision-free (with its projections) near the subspace";
         printJson(json);
         return kExitFailed;
     }
-    const planning::TaskPlanResult result = planning::planTask(world, planningSpace, services.planners, queries, taskRequest);
-    json.update(taskPlanJson(result));
+    const planning::TaskPlanResult& result = *plan.result;
+    json.update(planning::taskPlanJson(result));
     json["motion_resolution"] = result.result.motionResolution;
     if (result.result.solved() && !result.validation.valid) json["invalid_reason"] = result.validation.reason;
     if (result.result.solved()) json["human_likeness"] = humanLikenessOf(cli, *scene, result.result.path);
     if (auto out = cli.option("out"); out && result.result.solved()) {
         planning::PathFile file;
         file.path = result.result.path;
-        file.metadata = pathMetadata(*scene, request, result.result, planningSpace.kind());
+        file.metadata = pathMetadata(*scene, request, result.result, plan.spaceKind);
         file.metadata["task"] = task->name;
         file.metadata["basis"] = json["basis"];
         file.metadata["pmds"] = result.pmds;
@@ -148,38 +140,6 @@ int runTaskPlan(const CliArgs& cli, const Services& services)
 }
 
 }  // namespace
-
-nlohmann::json metricsJson(const planning::PlanResult& result)
-{
-    const auto& m = result.metrics;
-    return {{"time_s", m.timeSeconds},
-            {"iterations", m.iterations},
-            {"tree_nodes", m.treeNodes},
-            {"collision_checks", m.collisionChecks},
-            {"motion_checks", m.motionChecks},
-            {"valid_segments", m.validSegments},
-            {"length_rad", m.lengthRad},
-            {"peak_memory_mb", m.peakMemoryMb},
-            {"simplify_time_s", m.simplifySeconds},
-            {"simplify_collision_checks", m.simplifyChecks},
-            {"length_before_simplify_rad", m.lengthBeforeSimplifyRad}};
-}
-
-nlohmann::json taskPlanJson(const planning::TaskPlanResult& result)
-{
-    nlohmann::json json = metricsJson(result.result);
-    json["status"] = planning::planStatusName(result.result.status);
-    json["dimension"] = result.dimension;
-    json["pmds"] = result.pmds;
-    json["path_in_subspace"] = result.pathInSubspace;
-    json["winner"] = result.winner;
-    json["threads"] = result.threads;
-    json["total_collision_checks"] = result.totalCollisionChecks;
-    json["total_iterations"] = result.totalIterations;
-    json["waypoints"] = result.result.path.waypoints.size();
-    if (result.result.solved()) json["valid"] = result.validation.valid;
-    return json;
-}
 
 int runPlan(const std::vector<std::string>& args, const Services& services)
 {
@@ -204,7 +164,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     planning::JointSpace space(*scene);
     const planning::PlanResult result = planning::planMotion(world, space, services.planners, start, goal, request);
 
-    nlohmann::json json = metricsJson(result);
+    nlohmann::json json = planning::metricsJson(result);
     json["status"] = planning::planStatusName(result.status);
     if (!result.message.empty()) json["message"] = result.message;
     json["planner"] = request.planner;

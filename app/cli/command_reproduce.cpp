@@ -3,7 +3,7 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
-#include "app/plots/synergy_plots.h"
+#include "widgets/plots/synergy_plots.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/version.h"

@@ -1,7 +1,7 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
-#include "app/plots/synergy_plots.h"
+#include "widgets/plots/synergy_plots.h"
 #include "core/common/error.h"
 #include "core/synergy/likeness.h"
 #include "core/synergy/synergy_basis.h"

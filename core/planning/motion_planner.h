@@ -52,6 +52,7 @@ struct PlanProgress {
     double elapsedSeconds = 0.0;
     std::uint64_t iterations = 0;
     std::uint64_t collisionChecks = 0;
+    std::uint64_t validMotions = 0;  ///< collision-free extensions so far: the tree's growth for tree planners
 };
 using PlanProgressCallback = std::function<void(const PlanProgress&)>;
 

@@ -124,7 +124,8 @@ bool SceneValidityChecker::isValidConfiguration(const Eigen::VectorXd& q) const
         if (now - m_lastReport >= std::chrono::milliseconds(100)) {
             m_lastReport = now;
             m_progress({std::chrono::duration<double>(now - m_start).count(),
-                        m_counters.samples.load(std::memory_order_relaxed), count});
+                        m_counters.samples.load(std::memory_order_relaxed), count,
+                        m_counters.validMotions.load(std::memory_order_relaxed)});
         }
     }
     if (!m_world.scene().withinLimits(q)) return false;

@@ -10,7 +10,7 @@
 
 namespace sinergia::planning {
 
-void writePathJson(const std::string& file, const PathFile& path)
+nlohmann::json pathToJson(const PathFile& path)
 {
     nlohmann::json json;
     json["joint_names"] = path.path.jointNames;
@@ -18,12 +18,21 @@ void writePathJson(const std::string& file, const PathFile& path)
     for (const auto& w : path.path.waypoints) waypoints.push_back(std::vector<double>(w.data(), w.data() + w.size()));
     json["waypoints"] = std::move(waypoints);
     json["metadata"] = path.metadata;
-    writeFileAtomically(file, json.dump(2) + "\n");
+    return json;
+}
+
+void writePathJson(const std::string& file, const PathFile& path)
+{
+    writeFileAtomically(file, pathToJson(path).dump(2) + "\n");
 }
 
 PathFile readPathJson(const std::string& file)
 {
-    const nlohmann::json json = readJsonFile(file);
+    return pathFromJson(readJsonFile(file), file);
+}
+
+PathFile pathFromJson(const nlohmann::json& json, const std::string& file)
+{
     if (!json.is_object()) throw InputError(file, 0, "", "a path file is a JSON object");
     PathFile result;
     if (!json.contains("joint_names") || !json["joint_names"].is_array())

@@ -20,6 +20,10 @@ void writePathJson(const std::string& file, const PathFile& path);
 ///         wrong size or a value that is not a finite number.
 PathFile readPathJson(const std::string& file);
 
+/// The path file's JSON object, and back (errors name `source` as the file).
+nlohmann::json pathToJson(const PathFile& path);
+PathFile pathFromJson(const nlohmann::json& json, const std::string& source);
+
 /// CSV: header "index" (or "time" when `times` is given), then the joint names; one row per
 /// waypoint; values in SI units (rad, m, s). Written atomically.
 void writePathCsv(const std::string& file, const JointPath& path, const std::vector<double>* times = nullptr);

@@ -99,7 +99,7 @@ SynergyBasis computeSynergyBasis(const JointTable& table, double alpha, double b
     return computeSynergyBasis(table.samples, table.jointNames, alpha, beta, hashTable(table));
 }
 
-void writeBasisJson(const std::string& path, const SynergyBasis& b)
+nlohmann::json basisToJson(const SynergyBasis& b)
 {
     auto vec = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
     nlohmann::json json;
@@ -116,12 +116,21 @@ void writeBasisJson(const std::string& path, const SynergyBasis& b)
     json["q"] = b.q;
     json["lambda"] = b.lambda;
     json["data_hash"] = b.dataHash;
-    writeFileAtomically(path, json.dump(2) + "\n");
+    return json;
+}
+
+void writeBasisJson(const std::string& path, const SynergyBasis& basis)
+{
+    writeFileAtomically(path, basisToJson(basis).dump(2) + "\n");
 }
 
 SynergyBasis readBasisJson(const std::string& path)
 {
-    const nlohmann::json json = readJsonFile(path);
+    return basisFromJson(readJsonFile(path), path);
+}
+
+SynergyBasis basisFromJson(const nlohmann::json& json, const std::string& path)
+{
     auto need = [&](const char* key) -> const nlohmann::json& {
         if (!json.contains(key)) throw InputError(path, 0, key, "missing field");
         return json[key];

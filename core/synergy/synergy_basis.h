@@ -3,6 +3,7 @@
 #include "core/synergy/joint_table.h"
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -52,5 +53,9 @@ SynergyBasis computeSynergyBasis(const Eigen::MatrixXd& samples, const std::vect
 void writeBasisJson(const std::string& path, const SynergyBasis& basis);
 /// @throws InputError naming the file and field for missing fields, wrong sizes or non-finite values.
 SynergyBasis readBasisJson(const std::string& path);
+
+/// The basis file's JSON object, and back (errors name `source` as the file).
+nlohmann::json basisToJson(const SynergyBasis& basis);
+SynergyBasis basisFromJson(const nlohmann::json& json, const std::string& source);
 
 }  // namespace sinergia::synergy

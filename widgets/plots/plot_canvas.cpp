@@ -1,4 +1,4 @@
-#include "app/plots/plot_canvas.h"
+#include "widgets/plots/plot_canvas.h"
 
 #include "core/common/error.h"
 
@@ -29,12 +29,11 @@ void ensureGuiApplication()
     static std::unique_ptr<QGuiApplication> app = std::make_unique<QGuiApplication>(argc, argv);
 }
 
-PlotCanvas::PlotCanvas(int width, int height, const QString& title)
-    : m_image(width, height, QImage::Format_ARGB32_Premultiplied)
+PlotCanvas::PlotCanvas(QPaintDevice& device, const QString& title) : m_width(device.width()), m_height(device.height())
 {
-    ensureGuiApplication();
-    m_image.fill(Qt::white);
-    m_painter.begin(&m_image);
+    const int width = m_width, height = m_height;
+    m_painter.begin(&device);
+    m_painter.fillRect(QRectF(0, 0, width, height), Qt::white);
     m_painter.setRenderHint(QPainter::Antialiasing);
     QFont font = m_painter.font();
     font.setPixelSize(18);
@@ -82,10 +81,13 @@ QPointF PlotCanvas::map(double x, double y) const
             m_area.bottom() - (y - m_yMin) / (m_yMax - m_yMin) * m_area.height()};
 }
 
-void PlotCanvas::save(const QString& path)
+void savePng(int width, int height, const QString& path, const std::function<void(QPaintDevice&)>& paint)
 {
-    m_painter.end();
-    if (!m_image.save(path, "PNG")) throw InputError(path.toStdString(), 0, "--plot", "cannot write the PNG");
+    ensureGuiApplication();
+    QImage image(width, height, QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::white);
+    paint(image);
+    if (!image.save(path, "PNG")) throw InputError(path.toStdString(), 0, "--plot", "cannot write the PNG");
 }
 
 }  // namespace sinergia::plots

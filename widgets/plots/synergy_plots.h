@@ -1,6 +1,11 @@
 #pragma once
 
+#include <QPaintDevice>
+#include <QPointF>
+#include <QSize>
+
 #include <string>
+#include <utility>
 
 namespace sinergia::synergy {
 struct SynergyBasis;
@@ -19,5 +24,16 @@ void plotLikenessHeatmap(const synergy::LikenessMatrix& matrix, const std::strin
 void plotTaskMap(const synergy::TaskMap& map, const std::string& path);
 /// t-hat against L for each q, with the fitted plane's lines t-hat = k0 + kL L + kq q (Fig. 7).
 void plotTimeFit(const synergy::TimeFit& fit, const std::string& path);
+
+/// The same figures painted on any device (an image, a widget), filling it.
+void paintVarianceSpectrum(QPaintDevice& device, const synergy::SynergyBasis& basis);
+void paintLikenessHeatmap(QPaintDevice& device, const synergy::LikenessMatrix& matrix);
+void paintTaskMap(QPaintDevice& device, const synergy::TaskMap& map);
+void paintTimeFit(QPaintDevice& device, const synergy::TimeFit& fit);
+
+/// The heatmap's layout on a device of `size` for n tasks: the cell (row, column) under a point, or (-1, -1).
+int heatmapCellSize(QSize size, int n);
+QPointF heatmapOrigin();
+std::pair<int, int> heatmapCellAt(QSize size, int n, QPointF point);
 
 }  // namespace sinergia::plots

@@ -1,6 +1,6 @@
-#include "app/plots/synergy_plots.h"
+#include "widgets/plots/synergy_plots.h"
 
-#include "app/plots/plot_canvas.h"
+#include "widgets/plots/plot_canvas.h"
 #include "core/synergy/likeness.h"
 #include "core/synergy/synergy_basis.h"
 #include "core/synergy/task_map.h"
@@ -28,10 +28,10 @@ QString qs(const std::string& s) { return QString::fromStdString(s); }
 
 }  // namespace
 
-void plotVarianceSpectrum(const synergy::SynergyBasis& basis, const std::string& path)
+void paintVarianceSpectrum(QPaintDevice& device, const synergy::SynergyBasis& basis)
 {
     const int m = basis.dimension();
-    PlotCanvas canvas(900, 560, "Variance per PMD: " + qs(basis.name.empty() ? "basis" : basis.name));
+    PlotCanvas canvas(device, "Variance per PMD: " + qs(basis.name.empty() ? "basis" : basis.name));
     canvas.setAxes(0.5, m + 0.5, 0.0, 100.0, "PMD", "variance [%]", 0, 5);
     auto& p = canvas.painter();
     for (int j = 1; j <= m; ++j) {
@@ -68,16 +68,15 @@ void plotVarianceSpectrum(const synergy::SynergyBasis& basis, const std::string&
     p.drawText(canvas.map(basis.q + 0.55, 60.0), QString("q = %1").arg(basis.q));
     p.drawText(QRectF(canvas.area().right() - 300, canvas.area().top() + 40, 290, 40), Qt::AlignRight,
                QString("total variance %1 rad^2\n%2 samples").arg(basis.totalVariance(), 0, 'f', 3).arg(basis.samples));
-    canvas.save(qs(path));
 }
 
-void plotLikenessHeatmap(const synergy::LikenessMatrix& matrix, const std::string& path)
+void paintLikenessHeatmap(QPaintDevice& device, const synergy::LikenessMatrix& matrix)
 {
     const int n = static_cast<int>(matrix.tasks.size());
-    const int cell = std::clamp(560 / n, 50, 140);
-    PlotCanvas canvas(200 + n * cell, 160 + n * cell, "Task likeness L(S_A, S_B)");
+    const int cell = heatmapCellSize(QSize(device.width(), device.height()), n);
+    PlotCanvas canvas(device, "Task likeness L(S_A, S_B)");
     auto& p = canvas.painter();
-    const QPointF origin(160, 70);
+    const QPointF origin = heatmapOrigin();
     for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
             const double v = matrix.values(i, j);
@@ -94,14 +93,13 @@ void plotLikenessHeatmap(const synergy::LikenessMatrix& matrix, const std::strin
         p.drawText(QRectF(4, origin.y() + i * cell, origin.x() - 10, cell), Qt::AlignRight | Qt::AlignVCenter, qs(matrix.tasks[size_t(i)]));
         p.drawText(QRectF(origin.x() + i * cell, origin.y() + n * cell + 4, cell, 20), Qt::AlignCenter, qs(matrix.tasks[size_t(i)]));
     }
-    p.drawText(QRectF(origin.x(), origin.y() + n * cell + 30, n * cell, 20), Qt::AlignCenter,
+    p.drawText(QRectF(origin.x(), origin.y() + n * cell + 30, std::max(n * cell, 420), 20), Qt::AlignLeft,
                "colour: log10 L from -12 (blue) to 0 (red)");
-    canvas.save(qs(path));
 }
 
-void plotTaskMap(const synergy::TaskMap& map, const std::string& path)
+void paintTaskMap(QPaintDevice& device, const synergy::TaskMap& map)
 {
-    PlotCanvas canvas(800, 700, "Task map (D = 1 - L), origin at " + qs(map.origin));
+    PlotCanvas canvas(device, "Task map (D = 1 - L), origin at " + qs(map.origin));
     double lo = 0.0, hi = 0.0;
     for (Eigen::Index i = 0; i < map.points2d.rows(); ++i)
         for (int k = 0; k < 2; ++k) {
@@ -127,12 +125,11 @@ void plotTaskMap(const synergy::TaskMap& map, const std::string& path)
                    .arg(map.maxRelativeError, 0, 'g', 3)
                    .arg(map.mdsMaxRelativeError, 0, 'g', 3)
                    .arg(map.familyThreshold));
-    canvas.save(qs(path));
 }
 
-void plotTimeFit(const synergy::TimeFit& fit, const std::string& path)
+void paintTimeFit(QPaintDevice& device, const synergy::TimeFit& fit)
 {
-    PlotCanvas canvas(860, 600, "Normalised planning time vs likeness");
+    PlotCanvas canvas(device, "Normalised planning time vs likeness");
     canvas.setAxes(0.0, 1.0, -0.1, 1.1, "likeness L", "normalised time t-hat");
     auto& p = canvas.painter();
     std::set<int> qs_;
@@ -161,7 +158,44 @@ void plotTimeFit(const synergy::TimeFit& fit, const std::string& path)
                    .arg(fit.kappaQ < 0 ? "-" : "+")
                    .arg(std::abs(fit.kappaQ), 0, 'f', 3)
                    .arg(fit.rSquared, 0, 'f', 3));
-    canvas.save(QString::fromStdString(path));
+}
+
+int heatmapCellSize(QSize size, int n)
+{
+    return std::max(8, std::min((size.width() - 170) / std::max(n, 1), (size.height() - 100) / std::max(n, 1)));
+}
+
+QPointF heatmapOrigin() { return {150, 45}; }
+
+std::pair<int, int> heatmapCellAt(QSize size, int n, QPointF point)
+{
+    const int cell = heatmapCellSize(size, n);
+    const QPointF local = point - heatmapOrigin();
+    const int row = int(std::floor(local.y() / cell)), column = int(std::floor(local.x() / cell));
+    if (row < 0 || column < 0 || row >= n || column >= n) return {-1, -1};
+    return {row, column};
+}
+
+void plotVarianceSpectrum(const synergy::SynergyBasis& basis, const std::string& path)
+{
+    savePng(900, 560, qs(path), [&](QPaintDevice& d) { paintVarianceSpectrum(d, basis); });
+}
+
+void plotLikenessHeatmap(const synergy::LikenessMatrix& matrix, const std::string& path)
+{
+    const int n = static_cast<int>(matrix.tasks.size());
+    const int cell = std::clamp(560 / std::max(n, 1), 50, 140);
+    savePng(170 + n * cell, 100 + n * cell, qs(path), [&](QPaintDevice& d) { paintLikenessHeatmap(d, matrix); });
+}
+
+void plotTaskMap(const synergy::TaskMap& map, const std::string& path)
+{
+    savePng(800, 700, qs(path), [&](QPaintDevice& d) { paintTaskMap(d, map); });
+}
+
+void plotTimeFit(const synergy::TimeFit& fit, const std::string& path)
+{
+    savePng(860, 600, qs(path), [&](QPaintDevice& d) { paintTimeFit(d, fit); });
 }
 
 }  // namespace sinergia::plots

@@ -5,13 +5,15 @@
 #include <QRectF>
 #include <QString>
 
+#include <functional>
+
 namespace sinergia::plots {
 
-/// A white image with a title and one plotting area with linear axes, for the CLI's
-/// --plot figures. Rendering only: the data come from core results.
+/// A white page with a title and one plotting area with linear axes, painted on an image (the
+/// CLI's --plot figures) or a widget (the workbench). Rendering only: the data come from core results.
 class PlotCanvas {
 public:
-    PlotCanvas(int width, int height, const QString& title);
+    PlotCanvas(QPaintDevice& device, const QString& title);
 
     /// Sets the data ranges of the plotting area and draws the axes with ticks and labels.
     void setAxes(double xMin, double xMax, double yMin, double yMax, const QString& xLabel, const QString& yLabel,
@@ -20,15 +22,19 @@ public:
     QRectF area() const { return m_area; }
     QPainter& painter() { return m_painter; }
 
-    /// Finishes painting and writes a PNG. @throws InputError naming the path on failure.
-    void save(const QString& path);
+    int width() const { return m_width; }
+    int height() const { return m_height; }
 
 private:
-    QImage m_image;
     QPainter m_painter;
+    int m_width = 0, m_height = 0;
     QRectF m_area;
     double m_xMin = 0, m_xMax = 1, m_yMin = 0, m_yMax = 1;
 };
+
+/// Paints `paint` on a white image of the given size and writes it as PNG.
+/// @throws InputError naming the path on failure.
+void savePng(int width, int height, const QString& path, const std::function<void(QPaintDevice&)>& paint);
 
 /// Ensures a QGuiApplication exists (offscreen platform when no display is set), so that
 /// fonts render in a headless process.

@@ -1,0 +1,52 @@
+#pragma once
+
+#include "core/common/stop_token.h"
+#include "core/synergy/synergy_basis.h"
+
+#include <QObject>
+#include <QStringList>
+
+#include <memory>
+#include <vector>
+
+class QThread;
+
+namespace sinergia::scene {
+class Scene;
+}
+
+namespace sinergia::app {
+
+/// Demonstrations and synergy bases off the GUI thread: for each task, the virtual
+/// demonstrator records executions, they are mapped onto the robot (collision-aware IK
+/// branches) and the basis is computed; or a basis file is read. One job at a time; Cancel
+/// stops between tasks.
+class AnalysisController : public QObject {
+    Q_OBJECT
+public:
+    explicit AnalysisController(QObject* parent = nullptr);
+    ~AnalysisController() override;
+
+    /// Demonstrates and computes the bases of `tasks` (seeded). False while a job runs.
+    bool computeBases(std::shared_ptr<const scene::Scene> scene, const QStringList& tasks, std::uint32_t seed, int operators,
+                      int executions);
+    /// Reads basis files. False while a job runs.
+    bool loadBases(const QStringList& files);
+    void cancel();
+    bool running() const { return m_thread != nullptr; }
+
+signals:
+    void progress(int done, int total, const QString& current);
+    /// The bases made, and one message per failure (empty when all went well).
+    void finished(const std::vector<sinergia::synergy::SynergyBasis>& bases, const QStringList& errors);
+
+private:
+    bool launch(std::function<void(const StopToken&)> work);
+
+    QThread* m_thread = nullptr;
+    std::unique_ptr<StopSource> m_stop;
+};
+
+}  // namespace sinergia::app
+
+Q_DECLARE_METATYPE(std::vector<sinergia::synergy::SynergyBasis>)

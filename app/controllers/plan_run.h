@@ -1,0 +1,48 @@
+#pragma once
+
+#include "core/planning/joint_path.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sinergia::app {
+
+/// What a user asked a planning run to do: point to point (start -> goal) or a task's queries.
+struct PlanSettings {
+    std::string planner = "RRTConnect";
+    std::map<std::string, std::string> params;  ///< as edited; checked by the registry
+    std::uint32_t seed = 1;
+    double timeLimit = 10.0;  ///< [s]
+    int threads = 1;          ///< task runs: planner threads (1 = deterministic round robin)
+    std::string task;         ///< empty: point to point between the start and goal configurations
+    std::string basis;        ///< name of a session basis to plan in its subspace; empty: full space
+    int queries = 100;        ///< task runs: N_c
+    int select = 10;          ///< task runs: n_c
+};
+
+/// One run of this session, with its result.
+struct PlanRun {
+    int id = 0;
+    PlanSettings settings;
+    std::string status;             ///< exact, approximate, timeout, cancelled, invalid_start, ..., no_query, error
+    std::string message;
+    nlohmann::json metrics = nlohmann::json::object();  ///< as `sinergia-cli plan` prints them
+    planning::JointPath path;       ///< empty unless solved
+    double humanLikeness = std::numeric_limits<double>::quiet_NaN();  ///< Q_P, NaN without a partition
+    std::vector<double> eta;        ///< per path segment, empty without a partition
+    bool solved() const { return status == "exact" && !path.empty(); }
+};
+
+nlohmann::json planSettingsToJson(const PlanSettings& settings);
+PlanSettings planSettingsFromJson(const nlohmann::json& json);
+nlohmann::json planRunToJson(const PlanRun& run);
+/// @throws InputError (source named) for a malformed run.
+PlanRun planRunFromJson(const nlohmann::json& json, const std::string& source);
+
+}  // namespace sinergia::app

@@ -1,0 +1,150 @@
+#include "app/controllers/session_controller.h"
+
+#include "app/controllers/workbench.h"
+#include "core/common/atomic_file.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_loader.h"
+
+#include <QFileInfo>
+#include <QSettings>
+#include <QThread>
+#include <QTimer>
+
+#include <exception>
+#include <filesystem>
+
+namespace sinergia::app {
+
+SessionController::SessionController(Workbench& workbench, QString recoveryFile, QObject* parent)
+    : QObject(parent), m_workbench(workbench), m_recoveryFile(std::move(recoveryFile)), m_autosave(new QTimer(this))
+{
+    connect(m_autosave, &QTimer::timeout, this, &SessionController::autosave);
+    setAutosaveInterval(60);
+}
+
+SessionController::~SessionController()
+{
+    if (!m_thread) return;
+    m_thread->wait();
+    delete m_thread;
+}
+
+void SessionController::setAutosaveInterval(int seconds)
+{
+    if (seconds <= 0 || m_recoveryFile.isEmpty()) {
+        m_autosave->stop();
+        return;
+    }
+    m_autosave->start(seconds * 1000);
+}
+
+void SessionController::open(const QString& path) { openFile(path, false); }
+
+void SessionController::recover()
+{
+    if (hasRecovery()) openFile(m_recoveryFile, true);
+}
+
+void SessionController::openFile(const QString& path, bool recovered)
+{
+    if (m_thread) {
+        emit failed(tr("still opening another file"));
+        return;
+    }
+    m_thread = QThread::create([this, path, recovered] {
+        std::shared_ptr<const scene::Scene> scene;
+        QString sessionText, error;
+        try {
+            std::string scenePath = path.toStdString();
+            if (path.endsWith(".json", Qt::CaseInsensitive)) {
+                const std::string text = readTextFile(path.toStdString());
+                sessionText = QString::fromStdString(text);
+                const nlohmann::json json = nlohmann::json::parse(text);
+                scenePath = json.value("scene", std::string());
+                if (scenePath.empty()) throw std::runtime_error(path.toStdString() + ": the session names no scene");
+            }
+            scene = scene::loadScene(scenePath);
+        } catch (const std::exception& e) {
+            error = QString::fromUtf8(e.what());
+        }
+        QMetaObject::invokeMethod(this, [=] { finishOpen(path, scene, sessionText, error, recovered); }, Qt::QueuedConnection);
+    });
+    m_thread->start();
+}
+
+void SessionController::finishOpen(const QString& path, std::shared_ptr<const scene::Scene> scene, const QString& sessionText,
+                                   const QString& error, bool recovered)
+{
+    m_thread->wait();
+    delete m_thread;
+    m_thread = nullptr;
+    if (!error.isEmpty()) {
+        emit failed(error);
+        return;
+    }
+    try {
+        m_workbench.setScene(scene);
+        if (!sessionText.isEmpty()) m_workbench.fromJson(nlohmann::json::parse(sessionText.toStdString()), path.toStdString());
+    } catch (const std::exception& e) {
+        emit failed(QString::fromUtf8(e.what()));
+        return;
+    }
+    m_sessionPath = sessionText.isEmpty() || recovered ? QString() : path;
+    if (recovered) m_workbench.setModified(true);
+    else addRecent(path);
+    emit opened(path);
+}
+
+bool SessionController::save(const QString& path, QString* error)
+{
+    try {
+        writeFileAtomically(path.toStdString(), m_workbench.toJson().dump(1) + "\n");
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromUtf8(e.what());
+        return false;
+    }
+    m_sessionPath = path;
+    m_workbench.setModified(false);
+    discardRecovery();
+    addRecent(path);
+    emit saved(path);
+    return true;
+}
+
+void SessionController::autosave()
+{
+    if (m_recoveryFile.isEmpty() || !m_workbench.modified() || !m_workbench.scene()) return;
+    try {
+        std::filesystem::create_directories(std::filesystem::path(m_recoveryFile.toStdString()).parent_path());
+        writeFileAtomically(m_recoveryFile.toStdString(), m_workbench.toJson().dump(1) + "\n");
+    } catch (const std::exception& e) {
+        emit failed(tr("autosave failed: %1").arg(QString::fromUtf8(e.what())));
+    }
+}
+
+bool SessionController::hasRecovery() const
+{
+    return !m_recoveryFile.isEmpty() && QFileInfo::exists(m_recoveryFile);
+}
+
+void SessionController::discardRecovery()
+{
+    if (!m_recoveryFile.isEmpty()) QFile::remove(m_recoveryFile);
+}
+
+QStringList SessionController::recentFiles() const
+{
+    return QSettings().value("recentFiles").toStringList();
+}
+
+void SessionController::addRecent(const QString& path)
+{
+    QStringList recent = recentFiles();
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    recent.removeAll(absolute);
+    recent.prepend(absolute);
+    while (recent.size() > 8) recent.removeLast();
+    QSettings().setValue("recentFiles", recent);
+}
+
+}  // namespace sinergia::app

@@ -1,0 +1,240 @@
+#include "app/controllers/workbench.h"
+
+#include "core/collision/collision_context.h"
+#include "core/collision/collision_world.h"
+#include "core/common/error.h"
+#include "core/scene/scene.h"
+#include "core/synergy/velocity_partition.h"
+
+#include <QDateTime>
+#include <QUndoStack>
+
+namespace sinergia::app {
+namespace {
+
+/// An edit of one configuration; consecutive edits of the same slot within a short time (a
+/// slider drag) merge into one step.
+class ConfigurationEdit : public QUndoCommand {
+public:
+    ConfigurationEdit(Workbench& workbench, ConfigSlot slot, Eigen::VectorXd before, Eigen::VectorXd after)
+        : m_workbench(workbench), m_slot(slot), m_before(std::move(before)), m_after(std::move(after)),
+          m_time(QDateTime::currentMSecsSinceEpoch())
+    {
+        setText(QString("edit %1 configuration").arg(configSlotName(slot)));
+    }
+    void undo() override { m_workbench.setConfiguration(m_slot, m_before, false); }
+    void redo() override { m_workbench.setConfiguration(m_slot, m_after, false); }
+    int id() const override { return 1; }
+    bool mergeWith(const QUndoCommand* other) override
+    {
+        const auto* edit = static_cast<const ConfigurationEdit*>(other);
+        if (edit->m_slot != m_slot || edit->m_time - m_time > 700) return false;
+        m_after = edit->m_after;
+        m_time = edit->m_time;
+        return true;
+    }
+
+private:
+    Workbench& m_workbench;
+    ConfigSlot m_slot;
+    Eigen::VectorXd m_before, m_after;
+    qint64 m_time;
+};
+
+std::vector<double> toStd(const Eigen::VectorXd& v)
+{
+    return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+}  // namespace
+
+const char* configSlotName(ConfigSlot slot)
+{
+    switch (slot) {
+    case ConfigSlot::Current: return "current";
+    case ConfigSlot::Start: return "start";
+    case ConfigSlot::Goal: return "goal";
+    }
+    return "current";
+}
+
+Workbench::Workbench(QObject* parent) : QObject(parent), m_undo(new QUndoStack(this)) {}
+
+Workbench::~Workbench() = default;
+
+void Workbench::setScene(std::shared_ptr<const scene::Scene> scene)
+{
+    m_context.reset();
+    m_world.reset();
+    m_partition.reset();
+    m_scene = std::move(scene);
+    m_bases.clear();
+    m_likeness.reset();
+    m_runs.clear();
+    m_undo->clear();
+    if (m_scene) {
+        m_world = std::make_unique<collision::CollisionWorld>(m_scene);
+        m_context = std::make_unique<collision::CollisionContext>(*m_world);
+        if (!m_scene->velocityPartitionPath().empty())
+            m_partition = std::make_shared<const synergy::VelocityPartition>(synergy::readPartitionJson(m_scene->velocityPartitionPath()));
+        const Eigen::VectorXd home = m_scene->namedConfiguration("home").value_or(Eigen::VectorXd::Zero(m_scene->dofCount()));
+        for (auto& q : m_configs) q = home;
+        for (const auto& [name, q] : m_scene->namedConfigurations()) {
+            if (name.size() > 6 && name.compare(name.size() - 6, 6, "_start") == 0) {
+                m_configs[size_t(ConfigSlot::Start)] = q;
+                m_configs[size_t(ConfigSlot::Goal)] = m_scene->namedConfiguration(name.substr(0, name.size() - 6) + "_goal").value_or(home);
+                break;
+            }
+        }
+    }
+    updateCollision();
+    emit sceneChanged();
+    emit basesChanged();
+    emit runsReset();
+    setModified(false);
+}
+
+void Workbench::setConfiguration(ConfigSlot slot, const Eigen::VectorXd& q, bool undoable)
+{
+    if (!m_scene || q.size() != m_scene->dofCount()) return;
+    if (q == m_configs[size_t(slot)]) return;
+    if (undoable) {
+        m_undo->push(new ConfigurationEdit(*this, slot, m_configs[size_t(slot)], q));  // redo() applies it
+        return;
+    }
+    m_configs[size_t(slot)] = q;
+    if (slot == ConfigSlot::Current) updateCollision();
+    setModified(true);
+    emit configurationChanged(slot);
+}
+
+void Workbench::updateCollision()
+{
+    QStringList pairs;
+    if (m_context) {
+        const collision::CollisionReport report = m_context->check(m_configs[size_t(ConfigSlot::Current)]);
+        for (const auto& [a, b] : report.pairs) pairs << QString::fromStdString(a) + " <-> " + QString::fromStdString(b);
+    }
+    if (pairs != m_colliding) {
+        m_colliding = pairs;
+        emit collisionChanged(m_colliding);
+    }
+}
+
+QStringList Workbench::collidingBodies() const
+{
+    QStringList bodies;
+    for (const QString& pair : m_colliding)
+        for (const QString& body : pair.split(" <-> ")) if (!bodies.contains(body)) bodies << body;
+    return bodies;
+}
+
+void Workbench::addBasis(synergy::SynergyBasis basis)
+{
+    if (!m_scene) return;
+    if (basis.jointNames != m_scene->jointNames())
+        throw InputError(basis.name, 0, "joint_names", "the basis is for other joints than the scene's");
+    auto it = std::find_if(m_bases.begin(), m_bases.end(), [&](const auto& b) { return b.name == basis.name; });
+    if (it != m_bases.end()) *it = std::move(basis);
+    else m_bases.push_back(std::move(basis));
+    recomputeLikeness();
+    setModified(true);
+    emit basesChanged();
+}
+
+const synergy::SynergyBasis* Workbench::basis(const std::string& name) const
+{
+    for (const auto& b : m_bases)
+        if (b.name == name) return &b;
+    return nullptr;
+}
+
+void Workbench::recomputeLikeness()
+{
+    m_likeness.reset();
+    if (m_bases.size() < 2) return;
+    std::vector<std::string> names;
+    for (const auto& b : m_bases) names.push_back(b.name);
+    m_likeness = synergy::likenessMatrix(m_bases, names);
+}
+
+int Workbench::addRun(PlanRun run)
+{
+    run.id = m_nextRunId++;
+    m_runs.push_back(std::move(run));
+    setModified(true);
+    emit runAdded(m_runs.back().id);
+    return m_runs.back().id;
+}
+
+const PlanRun* Workbench::run(int id) const
+{
+    for (const auto& r : m_runs)
+        if (r.id == id) return &r;
+    return nullptr;
+}
+
+void Workbench::setModified(bool modified)
+{
+    if (m_modified == modified) return;
+    m_modified = modified;
+    emit modifiedChanged(modified);
+}
+
+nlohmann::json Workbench::toJson() const
+{
+    nlohmann::json j;
+    j["format"] = "sinergia-session";
+    j["version"] = 1;
+    j["scene"] = m_scene ? m_scene->sourcePath() : std::string();
+    for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal})
+        j["configurations"][configSlotName(slot)] = toStd(m_configs[size_t(slot)]);
+    j["bases"] = nlohmann::json::array();
+    for (const auto& b : m_bases) j["bases"].push_back(synergy::basisToJson(b));
+    if (m_likeness) {
+        j["likeness"]["tasks"] = m_likeness->tasks;
+        for (Eigen::Index r = 0; r < m_likeness->values.rows(); ++r)
+            j["likeness"]["values"].push_back(toStd(m_likeness->values.row(r).transpose()));
+    }
+    j["runs"] = nlohmann::json::array();
+    for (const auto& r : m_runs) j["runs"].push_back(planRunToJson(r));
+    j["next_run_id"] = m_nextRunId;
+    j["plan_settings"] = planSettingsToJson(m_planSettings);
+    return j;
+}
+
+void Workbench::fromJson(const nlohmann::json& j, const std::string& source)
+{
+    if (!j.is_object() || j.value("format", "") != "sinergia-session")
+        throw InputError(source, 0, "format", "not a Sinergia session (expected format: sinergia-session)");
+    if (!m_scene || m_scene->sourcePath() != j.value("scene", std::string()))
+        throw InputError(source, 0, "scene", "the session's scene is not the loaded one");
+    const int n = m_scene->dofCount();
+    std::array<Eigen::VectorXd, 3> configs = m_configs;
+    for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) {
+        const auto values = j.at("configurations").value(configSlotName(slot), std::vector<double>());
+        if (int(values.size()) != n)
+            throw InputError(source, 0, std::string("configurations.") + configSlotName(slot), "expected " + std::to_string(n) + " values");
+        configs[size_t(slot)] = Eigen::Map<const Eigen::VectorXd>(values.data(), n);
+    }
+    std::vector<synergy::SynergyBasis> bases;
+    for (const auto& b : j.value("bases", nlohmann::json::array())) bases.push_back(synergy::basisFromJson(b, source));
+    std::vector<PlanRun> runs;
+    for (const auto& r : j.value("runs", nlohmann::json::array())) runs.push_back(planRunFromJson(r, source));
+
+    // everything parsed: apply
+    m_configs = configs;
+    m_bases = std::move(bases);
+    recomputeLikeness();
+    m_runs = std::move(runs);
+    m_nextRunId = j.value("next_run_id", int(m_runs.size()) + 1);
+    m_planSettings = planSettingsFromJson(j.value("plan_settings", nlohmann::json::object()));
+    m_undo->clear();
+    updateCollision();
+    for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) emit configurationChanged(slot);
+    emit basesChanged();
+    emit runsReset();
+    setModified(false);
+}
+
+}  // namespace sinergia::app

@@ -1,0 +1,107 @@
+#pragma once
+
+#include "app/controllers/plan_run.h"
+#include "core/synergy/likeness.h"
+#include "core/synergy/synergy_basis.h"
+
+#include <Eigen/Core>
+#include <QObject>
+#include <QStringList>
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+class QUndoStack;
+
+namespace sinergia::scene {
+class Scene;
+}
+namespace sinergia::collision {
+class CollisionWorld;
+class CollisionContext;
+}
+namespace sinergia::synergy {
+struct VelocityPartition;
+}
+
+namespace sinergia::app {
+
+enum class ConfigSlot { Current = 0, Start = 1, Goal = 2 };
+const char* configSlotName(ConfigSlot slot);
+
+/// The open session: the scene, the three edited configurations (with undo), the synergy
+/// bases and their likeness, the runs and their paths. It lives on the GUI thread; jobs get
+/// immutable snapshots (the scene is shared as const) and hand results back by value.
+class Workbench : public QObject {
+    Q_OBJECT
+public:
+    explicit Workbench(QObject* parent = nullptr);
+    ~Workbench() override;
+
+    /// Replaces the scene (and clears everything that belonged to the previous one).
+    void setScene(std::shared_ptr<const scene::Scene> scene);
+    std::shared_ptr<const scene::Scene> scene() const { return m_scene; }
+    const collision::CollisionWorld* world() const { return m_world.get(); }
+    /// The Free-movement velocity partition the scene names, or nullptr.
+    std::shared_ptr<const synergy::VelocityPartition> partition() const { return m_partition; }
+
+    const Eigen::VectorXd& configuration(ConfigSlot slot) const { return m_configs[size_t(slot)]; }
+    /// Sets a configuration; undoable edits go through the undo stack (merging a slider drag).
+    void setConfiguration(ConfigSlot slot, const Eigen::VectorXd& q, bool undoable = true);
+    QUndoStack* undoStack() const { return m_undo; }
+    /// Colliding pairs of the current configuration, as "a <-> b".
+    const QStringList& collidingPairs() const { return m_colliding; }
+    QStringList collidingBodies() const;
+
+    const std::vector<synergy::SynergyBasis>& bases() const { return m_bases; }
+    /// Adds or replaces (same name) a basis; recomputes the likeness matrix.
+    void addBasis(synergy::SynergyBasis basis);
+    const synergy::SynergyBasis* basis(const std::string& name) const;
+    const std::optional<synergy::LikenessMatrix>& likeness() const { return m_likeness; }
+
+    const std::vector<PlanRun>& runs() const { return m_runs; }
+    /// Adds a run, numbering it; returns its id.
+    int addRun(PlanRun run);
+    const PlanRun* run(int id) const;
+    int nextRunId() const { return m_nextRunId; }
+
+    PlanSettings& planSettings() { return m_planSettings; }
+    bool modified() const { return m_modified; }
+    void setModified(bool modified);
+
+    /// The whole session as one JSON document (scene by reference), and back.
+    nlohmann::json toJson() const;
+    /// @throws InputError (naming `source`) for a malformed session or one whose scene does not load.
+    void fromJson(const nlohmann::json& json, const std::string& source);
+
+signals:
+    void sceneChanged();
+    void configurationChanged(sinergia::app::ConfigSlot slot);
+    void collisionChanged(const QStringList& pairs);
+    void basesChanged();
+    void runAdded(int id);
+    void runsReset();
+    void modifiedChanged(bool modified);
+
+private:
+    void updateCollision();
+    void recomputeLikeness();
+
+    std::shared_ptr<const scene::Scene> m_scene;
+    std::unique_ptr<collision::CollisionWorld> m_world;
+    std::unique_ptr<collision::CollisionContext> m_context;
+    std::shared_ptr<const synergy::VelocityPartition> m_partition;
+    std::array<Eigen::VectorXd, 3> m_configs;
+    QStringList m_colliding;
+    QUndoStack* m_undo = nullptr;
+    std::vector<synergy::SynergyBasis> m_bases;
+    std::optional<synergy::LikenessMatrix> m_likeness;
+    std::vector<PlanRun> m_runs;
+    int m_nextRunId = 1;
+    PlanSettings m_planSettings;
+    bool m_modified = false;
+};
+
+}  // namespace sinergia::app

@@ -1,0 +1,71 @@
+// sinergia: the workbench window. `sinergia` opens the bundled dual-arm scene, `sinergia FILE`
+// a scene (.yaml) or a saved session (.json). `--screenshot PNG` saves the window once the
+// file is open and quits (for scripts and headless checks under xvfb-run).
+
+#include "app/controllers/session_controller.h"
+#include "app/controllers/workbench.h"
+#include "app/gui/main_window.h"
+#include "core/common/version.h"
+#include "core/planning/planner_registry.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QMessageBox>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTimer>
+
+#include <iostream>
+
+int main(int argc, char** argv)
+{
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setSamples(4);
+    QSurfaceFormat::setDefaultFormat(format);
+
+    QApplication app(argc, argv);
+    QApplication::setApplicationName("sinergia");
+    QApplication::setOrganizationName("sinergia");
+    QApplication::setApplicationVersion(sinergia::kVersion);
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription("Sinergia: human-like motion planning with synergies");
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument("file", "scene (.yaml) or session (.json); default: the bundled dual-arm scene");
+    QCommandLineOption screenshot("screenshot", "save the window as PNG once the file is open, then quit", "png");
+    parser.addOption(screenshot);
+    parser.process(app);
+
+    const sinergia::planning::PlannerRegistry registry = sinergia::planning::PlannerRegistry::withOmplPlanners();
+    const QString recovery = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/recovery.session.json";
+    sinergia::app::MainWindow window(registry, parser.isSet(screenshot) ? QString() : recovery);
+    window.show();
+
+    const QString file = parser.positionalArguments().value(0, SINERGIA_DEFAULT_SCENE);
+    auto& session = window.session();
+    if (parser.isSet(screenshot)) {
+        const QString png = parser.value(screenshot);
+        QObject::connect(&session, &sinergia::app::SessionController::opened, &window, [&window, png] {
+            QTimer::singleShot(500, &window, [&window, png] {
+                const bool ok = window.grab().save(png);
+                std::cout << (ok ? "saved " : "could not save ") << png.toStdString() << std::endl;
+                QApplication::exit(ok ? 0 : 1);
+            });
+        });
+        QObject::connect(&session, &sinergia::app::SessionController::failed, &window, [](const QString& message) {
+            std::cerr << message.toStdString() << std::endl;
+            QApplication::exit(2);
+        });
+    }
+    if (session.hasRecovery() &&
+        QMessageBox::question(&window, "Recover", "Sinergia did not close cleanly. Recover the autosaved session?") == QMessageBox::Yes)
+        session.recover();
+    else
+        session.open(file);
+    return app.exec();
+}

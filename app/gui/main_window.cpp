@@ -1,0 +1,567 @@
+#include "app/gui/main_window.h"
+
+#include "app/controllers/analysis_controller.h"
+#include "app/controllers/ompl_log.h"
+#include "app/controllers/plan_controller.h"
+#include "app/controllers/session_controller.h"
+#include "app/controllers/workbench.h"
+#include "core/planning/path_io.h"
+#include "core/scene/scene.h"
+#include "core/synergy/subspace.h"
+#include "core/synergy/task_map.h"
+#include "core/trajectory/path_export.h"
+#include "widgets/animation_bar.h"
+#include "widgets/joint_panel.h"
+#include "widgets/log_view.h"
+#include "widgets/planner_panel.h"
+#include "widgets/plot_widget.h"
+#include "widgets/plots/path_plot.h"
+#include "widgets/plots/synergy_plots.h"
+#include "widgets/results_model.h"
+#include "widgets/scene_tree_model.h"
+#include "widgets/scene_view.h"
+#include "widgets/synergy_panel.h"
+#include "widgets/tasks_panel.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDialog>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSortFilterProxyModel>
+#include <QStatusBar>
+#include <QTableView>
+#include <QToolBar>
+#include <QTreeView>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace sinergia::app {
+namespace {
+
+std::vector<double> toStd(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+Eigen::VectorXd toEigen(const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size())); }
+
+widgets::ResultRow rowOf(const PlanRun& run)
+{
+    widgets::ResultRow row;
+    row.id = run.id;
+    row.status = QString::fromStdString(run.status);
+    row.query = run.settings.task.empty() ? QObject::tr("start → goal") : QString::fromStdString(run.settings.task);
+    row.planner = QString::fromStdString(run.settings.planner);
+    row.basis = run.settings.basis.empty() ? QObject::tr("full space") : QString::fromStdString(run.settings.basis);
+    row.seed = run.settings.seed;
+    row.timeSeconds = run.metrics.value("time_s", 0.0);
+    row.iterations = run.metrics.value("iterations", 0ull);
+    row.treeNodes = run.metrics.value("tree_nodes", 0ull);
+    row.collisionChecks = run.metrics.value("collision_checks", 0ull);
+    row.lengthRad = run.metrics.value("length_rad", 0.0);
+    row.humanLikeness = std::isfinite(run.humanLikeness) ? run.humanLikeness : -1.0;
+    row.waypoints = int(run.path.waypoints.size());
+    return row;
+}
+
+QDockWidget* addDock(QMainWindow* window, const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area)
+{
+    auto* dock = new QDockWidget(title, window);
+    dock->setObjectName(name);
+    dock->setWidget(content);
+    window->addDockWidget(area, dock);
+    return dock;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(const planning::PlannerRegistry& registry, const QString& recoveryFile, QWidget* parent)
+    : QMainWindow(parent), m_registry(registry)
+{
+    m_workbench = new Workbench(this);
+    m_session = new SessionController(*m_workbench, recoveryFile, this);
+    m_plan = new PlanController(registry, this);
+    m_analysis = new AnalysisController(this);
+
+    m_view = new widgets::SceneView;
+    m_animation = new widgets::AnimationBar;
+    auto* central = new QWidget;
+    auto* layout = new QVBoxLayout(central);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_view, 1);
+    layout->addWidget(m_animation);
+    setCentralWidget(central);
+    m_collisionLabel = new QLabel;
+    statusBar()->addPermanentWidget(m_collisionLabel);
+
+    buildDocks();
+    buildMenus();
+    m_omplLog = std::make_unique<OmplLogRouter>(m_log);
+    connectWorkbench();
+    connectPlanning();
+    connectAnalysis();
+    updateTitle();
+    resize(1500, 950);
+}
+
+MainWindow::~MainWindow()
+{
+    // jobs stop (and their threads join) before the log they may write to goes away
+    delete m_plan;
+    delete m_analysis;
+    m_omplLog.reset();
+}
+
+QDockWidget* MainWindow::dock(const QString& objectName) const { return findChild<QDockWidget*>(objectName); }
+
+void MainWindow::buildDocks()
+{
+    m_tree = new widgets::SceneTreeModel(this);
+    m_treeView = new QTreeView;
+    m_treeView->setModel(m_tree);
+    m_treeView->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_joints = new widgets::JointPanel;
+    m_plannerPanel = new widgets::PlannerPanel(m_registry);
+    m_synergy = new widgets::SynergyPanel;
+    m_tasks = new widgets::TasksPanel;
+    m_results = new widgets::ResultsModel(this);
+    m_resultsSort = new QSortFilterProxyModel(this);
+    m_resultsSort->setSourceModel(m_results);
+    m_resultsSort->setSortRole(Qt::UserRole);
+    m_resultsView = new QTableView;
+    m_resultsView->setModel(m_resultsSort);
+    m_resultsView->setSortingEnabled(true);
+    m_resultsView->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_resultsView->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_resultsView->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_heatmap = new widgets::PlotWidget;
+    m_heatmap->setPlaceholder(tr("The likeness heatmap appears once the session has two bases or more"));
+    m_taskMap = new widgets::PlotWidget;
+    m_taskMap->setPlaceholder(tr("The task map appears once the session has three bases or more"));
+    m_jointPlot = new widgets::PlotWidget;
+    m_jointPlot->setPlaceholder(tr("Select a run to see its joints over time"));
+    m_log = new widgets::LogView;
+
+    QDockWidget* tree = addDock(this, tr("Scene"), "sceneDock", m_treeView, Qt::LeftDockWidgetArea);
+    m_joints->setMinimumWidth(400);
+    QDockWidget* joints = addDock(this, tr("Joints"), "jointsDock", m_joints, Qt::LeftDockWidgetArea);
+    tabifyDockWidget(tree, joints);
+    joints->raise();
+    QDockWidget* planner = addDock(this, tr("Planner"), "plannerDock", m_plannerPanel, Qt::RightDockWidgetArea);
+    QDockWidget* synergy = addDock(this, tr("Synergies"), "synergyDock", m_synergy, Qt::RightDockWidgetArea);
+    QDockWidget* tasks = addDock(this, tr("Tasks"), "tasksDock", m_tasks, Qt::RightDockWidgetArea);
+    tabifyDockWidget(planner, synergy);
+    tabifyDockWidget(synergy, tasks);
+    planner->raise();
+    QDockWidget* results = addDock(this, tr("Results"), "resultsDock", m_resultsView, Qt::BottomDockWidgetArea);
+    QDockWidget* plot = addDock(this, tr("Joint plot"), "jointPlotDock", m_jointPlot, Qt::BottomDockWidgetArea);
+    QDockWidget* heatmap = addDock(this, tr("Likeness"), "likenessDock", m_heatmap, Qt::BottomDockWidgetArea);
+    QDockWidget* map = addDock(this, tr("Task map"), "taskMapDock", m_taskMap, Qt::BottomDockWidgetArea);
+    QDockWidget* log = addDock(this, tr("Log"), "logDock", m_log, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(results, plot);
+    tabifyDockWidget(plot, heatmap);
+    tabifyDockWidget(heatmap, map);
+    tabifyDockWidget(map, log);
+    results->raise();
+    resizeDocks({results}, {330}, Qt::Vertical);
+    resizeDocks({planner}, {380}, Qt::Horizontal);
+}
+
+void MainWindow::buildMenus()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&Open scene or session…"), QKeySequence::Open, this, [this] { openDialog(); });
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    file->addAction(tr("&Save session"), QKeySequence::Save, this, [this] {
+        if (m_session->sessionPath().isEmpty()) saveAs();
+        else m_session->save(m_session->sessionPath());
+    });
+    file->addAction(tr("Save session &as…"), QKeySequence::SaveAs, this, [this] { saveAs(); });
+    file->addSeparator();
+    file->addAction(tr("&Export path…"), this, [this] { exportDialog(); });
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = m_workbench->undoStack()->createUndoAction(this);
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = m_workbench->undoStack()->createRedoAction(this);
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QToolBar* toolbar = addToolBar(tr("View"));
+    toolbar->setObjectName("viewToolbar");
+    auto* fit = view->addAction(tr("&Fit to scene"), this, [this] { m_view->fitToScene(); });
+    toolbar->addAction(fit);
+    for (auto [name, preset] : {std::pair{tr("Front"), widgets::SceneView::Preset::Front}, std::pair{tr("Side"), widgets::SceneView::Preset::Side},
+                                std::pair{tr("Top"), widgets::SceneView::Preset::Top}, std::pair{tr("Iso"), widgets::SceneView::Preset::Iso}}) {
+        QAction* a = view->addAction(name, this, [this, preset = preset] { m_view->setPreset(preset); });
+        toolbar->addAction(a);
+    }
+    QAction* collision = view->addAction(tr("&Collision geometry"));
+    collision->setCheckable(true);
+    connect(collision, &QAction::toggled, m_view, &widgets::SceneView::setCollisionGeometry);
+    toolbar->addAction(collision);
+    QAction* grid = view->addAction(tr("Floor &grid"));
+    grid->setCheckable(true);
+    grid->setChecked(true);
+    connect(grid, &QAction::toggled, m_view, &widgets::SceneView::setGridVisible);
+    view->addSeparator();
+    for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+
+    QMenu* plan = menuBar()->addMenu(tr("&Plan"));
+    plan->addAction(tr("&Run"), QKeySequence(Qt::CTRL | Qt::Key_R), this, [this] { startRun(); });
+    plan->addAction(tr("&Cancel"), QKeySequence(Qt::Key_Escape), this, [this] { m_plan->cancel(); });
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu()
+{
+    m_recentMenu->clear();
+    for (const QString& f : m_session->recentFiles())
+        m_recentMenu->addAction(f, this, [this, f] {
+            if (confirmDiscard()) m_session->open(f);
+        });
+    m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
+}
+
+void MainWindow::connectWorkbench()
+{
+    Workbench* w = m_workbench;
+    connect(w, &Workbench::sceneChanged, this, [this, w] {
+        const auto scene = w->scene();
+        m_view->setScene(scene);
+        m_tree->setScene(scene.get());
+        m_treeView->expandToDepth(0);
+        m_shownRun = -1;
+        m_preview = {};
+        m_animation->setDuration(0, 0.02);
+        QStringList tasks, named;
+        if (scene) {
+            m_joints->setJoints(scene->jointNames(), toStd(scene->lowerLimits()), toStd(scene->upperLimits()));
+            for (const auto& t : scene->tasks()) tasks << QString::fromStdString(t.name);
+            for (const auto& [name, q] : scene->namedConfigurations()) named << QString::fromStdString(name);
+            m_log->append(widgets::LogView::Level::Info, tr("scene %1: %2 joints, %3 tasks").arg(QString::fromStdString(scene->sourcePath())).arg(scene->dofCount()).arg(tasks.size()));
+        }
+        m_joints->setNamedConfigurations(named);
+        m_plannerPanel->setTasks(tasks);
+        m_tasks->setTasks(tasks);
+        for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) emit w->configurationChanged(slot);
+        emit w->collisionChanged(w->collidingPairs());
+        updateTitle();
+    });
+    connect(w, &Workbench::configurationChanged, this, [this, w](ConfigSlot slot) {
+        if (slot == ConfigSlot::Current) {
+            m_view->setConfiguration(toStd(w->configuration(slot)));
+            const synergy::SynergyBasis* basis = w->basis(m_synergy->basisName().toStdString());
+            m_synergy->setDistance(basis ? synergy::SubspaceBox(*basis).project(w->configuration(slot)).distance : -1.0);
+        } else {
+            m_view->setGhost(slot == ConfigSlot::Start ? widgets::SceneView::Ghost::Start : widgets::SceneView::Ghost::Goal,
+                             toStd(w->configuration(slot)), true);
+        }
+        if (int(slot) == m_joints->slot()) refreshJointPanel();
+    });
+    connect(w, &Workbench::collisionChanged, this, [this, w](const QStringList& pairs) {
+        m_view->setHighlighted(w->collidingBodies());
+        m_collisionLabel->setText(pairs.isEmpty() ? tr("collision-free") : tr("in collision: %1").arg(pairs.join(", ")));
+        m_collisionLabel->setStyleSheet(pairs.isEmpty() ? "color: #207030" : "color: #c00000; font-weight: bold");
+    });
+    connect(w, &Workbench::basesChanged, this, [this] { refreshSynergyViews(); });
+    connect(w, &Workbench::runAdded, this, [this, w](int id) {
+        const PlanRun* run = w->run(id);
+        m_results->addRow(rowOf(*run));
+        const QString qp = std::isfinite(run->humanLikeness) ? QString(", Q_P %1").arg(run->humanLikeness, 0, 'f', 3) : QString();
+        m_log->append(run->solved() ? widgets::LogView::Level::Info : widgets::LogView::Level::Warning,
+                      tr("run %1: %2 %3%4").arg(id).arg(QString::fromStdString(run->status)).arg(QString::fromStdString(run->message)).arg(qp));
+        if (run->solved()) {
+            const int row = m_resultsSort->mapFromSource(m_results->index(m_results->rowOfId(id), 0)).row();
+            m_resultsView->selectRow(row);
+        }
+    });
+    connect(w, &Workbench::runsReset, this, [this, w] {
+        std::vector<widgets::ResultRow> rows;
+        for (const auto& r : w->runs()) rows.push_back(rowOf(r));
+        m_results->setRows(std::move(rows));
+    });
+    connect(w, &Workbench::modifiedChanged, this, [this] { updateTitle(); });
+
+    connect(m_joints, &widgets::JointPanel::valuesEdited, this,
+            [this, w](const std::vector<double>& q) { w->setConfiguration(ConfigSlot(m_joints->slot()), toEigen(q)); });
+    connect(m_joints, &widgets::JointPanel::slotChanged, this, [this] { refreshJointPanel(); });
+    connect(m_joints, &widgets::JointPanel::namedConfigurationChosen, this, [this, w](const QString& name) {
+        if (auto q = w->scene()->namedConfiguration(name.toStdString())) w->setConfiguration(ConfigSlot(m_joints->slot()), *q);
+    });
+    connect(m_treeView->selectionModel(), &QItemSelectionModel::currentChanged, this,
+            [this](const QModelIndex& index) { m_view->setSelected(index.data(Qt::UserRole).toString()); });
+
+    connect(m_resultsView->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& index) {
+        if (!index.isValid()) return;
+        showRun(m_results->row(m_resultsSort->mapToSource(index).row()).id);
+    });
+    connect(m_animation, &widgets::AnimationBar::timeChanged, this, [this](double t) {
+        if (m_preview.timed.positions.empty()) return;
+        m_view->setConfiguration(sampleAt(m_preview.timed, t));
+        const auto& timed = m_preview.timed;
+        std::vector<std::vector<double>> series(timed.jointNames.size());
+        for (size_t j = 0; j < series.size(); ++j)
+            for (const auto& p : timed.positions) series[j].push_back(p[Eigen::Index(j)]);
+        m_jointPlot->setPainter([times = timed.times, series, names = timed.jointNames, t](QPaintDevice& d) {
+            plots::paintJointPlot(d, times, series, names, "rad", t);
+        });
+    });
+
+    connect(m_session, &SessionController::opened, this, [this](const QString& path) {
+        m_log->append(widgets::LogView::Level::Info, tr("opened %1").arg(path));
+        updateRecentMenu();
+        updateTitle();
+    });
+    connect(m_session, &SessionController::saved, this, [this](const QString& path) {
+        m_log->append(widgets::LogView::Level::Info, tr("saved %1").arg(path));
+        updateRecentMenu();
+        updateTitle();
+    });
+    connect(m_session, &SessionController::failed, this, [this](const QString& message) {
+        m_log->append(widgets::LogView::Level::Error, message);
+        statusBar()->showMessage(message, 10000);
+    });
+}
+
+void MainWindow::refreshJointPanel()
+{
+    m_joints->setValues(toStd(m_workbench->configuration(ConfigSlot(m_joints->slot()))));
+}
+
+void MainWindow::connectPlanning()
+{
+    connect(m_plannerPanel, &widgets::PlannerPanel::runRequested, this, [this] { startRun(); });
+    connect(m_plannerPanel, &widgets::PlannerPanel::cancelRequested, m_plan, &PlanController::cancel);
+    connect(m_plan, &PlanController::started, this, [this] { m_plannerPanel->setRunning(true); });
+    connect(m_plan, &PlanController::progress, m_plannerPanel, &widgets::PlannerPanel::showProgress);
+    connect(m_plan, &PlanController::finished, this, [this](const PlanRun& run) {
+        m_plannerPanel->setRunning(false);
+        m_plannerPanel->showStatus(tr("%1 in %2 s").arg(QString::fromStdString(run.status)).arg(run.metrics.value("time_s", 0.0), 0, 'f', 3));
+        m_workbench->addRun(run);
+    });
+}
+
+void MainWindow::startRun()
+{
+    if (!m_workbench->scene() || m_plan->running()) return;
+    PlanJob job;
+    job.scene = m_workbench->scene();
+    job.settings.planner = m_plannerPanel->planner();
+    job.settings.params = m_plannerPanel->params();
+    job.settings.seed = m_plannerPanel->seed();
+    job.settings.timeLimit = m_plannerPanel->timeLimit();
+    job.settings.threads = m_plannerPanel->threads();
+    job.settings.task = m_plannerPanel->task();
+    job.settings.queries = m_plannerPanel->queries();
+    job.settings.select = m_plannerPanel->select();
+    if (!job.settings.task.empty()) job.settings.basis = m_plannerPanel->basis();
+    if (const auto* basis = m_workbench->basis(job.settings.basis)) job.basis = *basis;
+    job.start = m_workbench->configuration(ConfigSlot::Start);
+    job.goal = m_workbench->configuration(ConfigSlot::Goal);
+    job.partition = m_workbench->partition();
+    m_workbench->planSettings() = job.settings;
+    m_plan->start(std::move(job));
+}
+
+void MainWindow::showRun(int id)
+{
+    const PlanRun* run = m_workbench->run(id);
+    if (!run || !m_workbench->scene()) return;
+    m_shownRun = id;
+    try {
+        m_preview = makePathPreview(*m_workbench->scene(), *run);
+    } catch (const std::exception& e) {
+        m_log->append(widgets::LogView::Level::Error, QString::fromUtf8(e.what()));
+        m_preview = {};
+    }
+    m_view->setTraces(m_preview.traces);
+    m_animation->setDuration(m_preview.timed.duration(), 0.1);
+    if (!run->eta.empty())
+        statusBar()->showMessage(tr("run %1: trace coloured by η (yellow aligned → dark red misaligned), Q_P = %2")
+                                     .arg(id).arg(run->humanLikeness, 0, 'f', 3), 15000);
+}
+
+bool MainWindow::exportShownRun(const QString& file, const QString& format, QString* message)
+{
+    const PlanRun* run = m_workbench->run(m_shownRun);
+    if (!run || run->path.empty()) {
+        if (message) *message = tr("select a solved run first");
+        return false;
+    }
+    try {
+        planning::PathFile path{run->path, nlohmann::json::object()};
+        path.metadata["status"] = run->status;
+        path.metadata["planner"] = run->settings.planner;
+        path.metadata["seed"] = run->settings.seed;
+        path.metadata["scene"] = m_workbench->scene()->sourcePath();
+        if (!run->settings.task.empty()) path.metadata["task"] = run->settings.task;
+        trajectory::PathExportOptions options;
+        options.format = format.toStdString();
+        options.timed = true;
+        if (format == "urscript") options.arm = m_workbench->scene()->robots().front().name;
+        const nlohmann::json report = trajectory::exportPath(path, m_workbench->scene().get(), "session run " + std::to_string(run->id),
+                                                             file.toStdString(), options);
+        if (message) *message = QString::fromStdString(report.dump());
+        return report.value("collision_free", true);
+    } catch (const std::exception& e) {
+        if (message) *message = QString::fromUtf8(e.what());
+        return false;
+    }
+}
+
+void MainWindow::exportDialog()
+{
+    const QString filter = tr("Trajectory JSON (*.json);;Trajectory CSV (*.csv);;ROS JointTrajectory YAML (*.yaml);;URScript, first arm (*.script)");
+    QString chosen;
+    const QString file = QFileDialog::getSaveFileName(this, tr("Export path"), QString(), filter, &chosen);
+    if (file.isEmpty()) return;
+    const QString format = chosen.contains("CSV") ? "csv" : chosen.contains("ROS") ? "ros-yaml" : chosen.contains("URScript") ? "urscript" : "json";
+    QString message;
+    const bool ok = exportShownRun(file, format, &message);
+    m_log->append(ok ? widgets::LogView::Level::Info : widgets::LogView::Level::Warning, tr("export: %1").arg(message));
+}
+
+void MainWindow::connectAnalysis()
+{
+    connect(m_tasks, &widgets::TasksPanel::computeRequested, this, [this](const QStringList& tasks) {
+        if (m_analysis->computeBases(m_workbench->scene(), tasks, m_tasks->seed(), m_tasks->operators(), m_tasks->executions()))
+            m_tasks->setBusy(true);
+    });
+    connect(m_tasks, &widgets::TasksPanel::openBasesRequested, this, [this] {
+        const QStringList files = QFileDialog::getOpenFileNames(this, tr("Open synergy bases"), QString(), tr("Basis (*.json)"));
+        if (!files.isEmpty() && m_analysis->loadBases(files)) m_tasks->setBusy(true);
+    });
+    connect(m_tasks, &widgets::TasksPanel::cancelRequested, m_analysis, &AnalysisController::cancel);
+    connect(m_analysis, &AnalysisController::progress, m_tasks, &widgets::TasksPanel::showProgress);
+    connect(m_analysis, &AnalysisController::finished, this,
+            [this](const std::vector<synergy::SynergyBasis>& bases, const QStringList& errors) {
+                m_tasks->setBusy(false);
+                QStringList added;
+                for (const auto& b : bases) {
+                    try {
+                        m_workbench->addBasis(b);
+                        added << QString::fromStdString(b.name);
+                    } catch (const std::exception& e) {
+                        m_log->append(widgets::LogView::Level::Error, QString::fromUtf8(e.what()));
+                    }
+                }
+                for (const QString& e : errors) m_log->append(widgets::LogView::Level::Warning, e);
+                m_tasks->showStatus(tr("bases: %1").arg(added.join(", ")));
+                if (!added.isEmpty()) m_synergy->setBasisName(added.back());
+            });
+    connect(m_synergy, &widgets::SynergyPanel::basisChosen, this, [this](const QString& name) {
+        m_synergy->showBasis(m_workbench->basis(name.toStdString()));
+    });
+    connect(m_synergy, &widgets::SynergyPanel::coordinatesEdited, this, [this](const std::vector<double>& z) {
+        const synergy::SynergyBasis* basis = m_workbench->basis(m_synergy->basisName().toStdString());
+        if (!basis) return;
+        const synergy::SubspaceBox box(*basis);
+        m_workbench->setConfiguration(ConfigSlot::Current, box.lift(toEigen(z)));
+    });
+    connect(m_heatmap, &widgets::PlotWidget::clicked, this, [this](QPointF position, QSize size) {
+        const auto& likeness = m_workbench->likeness();
+        if (!likeness) return;
+        const auto [row, column] = plots::heatmapCellAt(size, int(likeness->tasks.size()), position);
+        if (row < 0) return;
+        const synergy::SynergyBasis* a = m_workbench->basis(likeness->tasks[size_t(row)]);
+        const synergy::SynergyBasis* b = m_workbench->basis(likeness->tasks[size_t(column)]);
+        if (!a || !b) return;
+        auto* dialog = new QDialog(this);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->setObjectName("basesSideBySide");
+        dialog->setWindowTitle(tr("%1 and %2: L = %3").arg(QString::fromStdString(a->name), QString::fromStdString(b->name))
+                                   .arg(likeness->values(row, column), 0, 'g', 4));
+        auto* layout = new QHBoxLayout(dialog);
+        for (const synergy::SynergyBasis* basis : {a, b}) {
+            auto* plot = new widgets::PlotWidget;
+            plot->setPainter([copy = *basis](QPaintDevice& d) { plots::paintVarianceSpectrum(d, copy); });
+            plot->setMinimumSize(480, 320);
+            layout->addWidget(plot);
+        }
+        dialog->show();
+    });
+}
+
+void MainWindow::refreshSynergyViews()
+{
+    QStringList names;
+    for (const auto& b : m_workbench->bases()) names << QString::fromStdString(b.name);
+    m_synergy->setBasisNames(names);
+    m_synergy->showBasis(m_workbench->basis(m_synergy->basisName().toStdString()));
+    m_plannerPanel->setBases(names);
+    const auto& likeness = m_workbench->likeness();
+    if (likeness) m_heatmap->setPainter([copy = *likeness](QPaintDevice& d) { plots::paintLikenessHeatmap(d, copy); });
+    else m_heatmap->setPainter({});
+    if (likeness && likeness->tasks.size() >= 3) {
+        try {
+            const synergy::TaskMap map = synergy::computeTaskMap(*likeness, 3, "");
+            m_taskMap->setPainter([map](QPaintDevice& d) { plots::paintTaskMap(d, map); });
+        } catch (const std::exception& e) {
+            m_log->append(widgets::LogView::Level::Warning, tr("task map: %1").arg(QString::fromUtf8(e.what())));
+        }
+    } else {
+        m_taskMap->setPainter({});
+    }
+}
+
+void MainWindow::openDialog()
+{
+    if (!confirmDiscard()) return;
+    const QString file = QFileDialog::getOpenFileName(this, tr("Open scene or session"), QString(),
+                                                      tr("Scenes and sessions (*.yaml *.yml *.json);;All files (*)"));
+    if (!file.isEmpty()) m_session->open(file);
+}
+
+void MainWindow::saveAs()
+{
+    const QString file = QFileDialog::getSaveFileName(this, tr("Save session"), m_session->sessionPath(), tr("Sinergia session (*.json)"));
+    if (file.isEmpty()) return;
+    QString error;
+    if (!m_session->save(file, &error)) QMessageBox::warning(this, tr("Save failed"), error);
+}
+
+bool MainWindow::confirmDiscard()
+{
+    if (!m_workbench->modified()) return true;
+    const auto answer = QMessageBox::question(this, tr("Unsaved work"), tr("The session has unsaved changes. Save them first?"),
+                                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Cancel) return false;
+    if (answer == QMessageBox::Save) {
+        if (m_session->sessionPath().isEmpty()) saveAs();
+        else m_session->save(m_session->sessionPath());
+        return !m_workbench->modified();
+    }
+    return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!confirmDiscard()) {
+        event->ignore();
+        return;
+    }
+    m_session->discardRecovery();
+    event->accept();
+}
+
+void MainWindow::updateTitle()
+{
+    const auto scene = m_workbench->scene();
+    QString title = "Sinergia";
+    if (scene) title += " — " + QString::fromStdString(scene->name());
+    if (!m_session->sessionPath().isEmpty()) title += " (" + QFileInfo(m_session->sessionPath()).fileName() + ")";
+    setWindowTitle(title + (m_workbench->modified() ? " *" : ""));
+}
+
+}  // namespace sinergia::app

@@ -1,0 +1,121 @@
+#pragma once
+
+#include "app/controllers/path_preview.h"
+
+#include <QMainWindow>
+
+#include <memory>
+#include <optional>
+
+class QAction;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QSortFilterProxyModel;
+class QTableView;
+class QTreeView;
+
+namespace sinergia::planning {
+class PlannerRegistry;
+}
+namespace sinergia::widgets {
+class AnimationBar;
+class JointPanel;
+class LogView;
+class PlannerPanel;
+class PlotWidget;
+class ResultsModel;
+class SceneTreeModel;
+class SceneView;
+class SynergyPanel;
+class TasksPanel;
+}
+
+namespace sinergia::app {
+
+class AnalysisController;
+class OmplLogRouter;
+class PlanController;
+class SessionController;
+class Workbench;
+
+/// The workbench window: assembles the 3-D view, the docks, menus and toolbars, and connects
+/// the controllers (which run the work) to the widgets (which show and edit).
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    /// @param recoveryFile the autosave file (empty: no autosave)
+    MainWindow(const planning::PlannerRegistry& registry, const QString& recoveryFile, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    Workbench& workbench() const { return *m_workbench; }
+    SessionController& session() const { return *m_session; }
+    PlanController& planner() const { return *m_plan; }
+    AnalysisController& analysis() const { return *m_analysis; }
+    widgets::SceneView* sceneView() const { return m_view; }
+    widgets::JointPanel* jointPanel() const { return m_joints; }
+    widgets::PlannerPanel* plannerPanel() const { return m_plannerPanel; }
+    widgets::SynergyPanel* synergyPanel() const { return m_synergy; }
+    widgets::AnimationBar* animationBar() const { return m_animation; }
+    widgets::ResultsModel* resultsModel() const { return m_results; }
+    QTableView* resultsView() const { return m_resultsView; }
+    widgets::PlotWidget* heatmap() const { return m_heatmap; }
+    widgets::LogView* log() const { return m_log; }
+    QLabel* collisionLabel() const { return m_collisionLabel; }
+    QDockWidget* dock(const QString& objectName) const;
+    /// The run shown in the view and the animation, or -1.
+    int shownRun() const { return m_shownRun; }
+    /// Shows a run: its traces, the animation and the joint plot.
+    void showRun(int id);
+    /// Exports the shown run to `file` in `format` (json, csv, ros-yaml, urscript); the message says what was written.
+    bool exportShownRun(const QString& file, const QString& format, QString* message);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void buildDocks();
+    void buildMenus();
+    void connectWorkbench();
+    void connectPlanning();
+    void connectAnalysis();
+    void refreshSynergyViews();
+    void refreshJointPanel();
+    void startRun();
+    bool confirmDiscard();
+    void saveAs();
+    void exportDialog();
+    void openDialog();
+    void updateTitle();
+    void updateRecentMenu();
+
+    const planning::PlannerRegistry& m_registry;
+    Workbench* m_workbench = nullptr;
+    SessionController* m_session = nullptr;
+    PlanController* m_plan = nullptr;
+    AnalysisController* m_analysis = nullptr;
+
+    widgets::SceneView* m_view = nullptr;
+    widgets::AnimationBar* m_animation = nullptr;
+    widgets::SceneTreeModel* m_tree = nullptr;
+    QTreeView* m_treeView = nullptr;
+    widgets::JointPanel* m_joints = nullptr;
+    widgets::PlannerPanel* m_plannerPanel = nullptr;
+    widgets::SynergyPanel* m_synergy = nullptr;
+    widgets::TasksPanel* m_tasks = nullptr;
+    widgets::ResultsModel* m_results = nullptr;
+    QSortFilterProxyModel* m_resultsSort = nullptr;
+    QTableView* m_resultsView = nullptr;
+    widgets::PlotWidget* m_heatmap = nullptr;
+    widgets::PlotWidget* m_taskMap = nullptr;
+    widgets::PlotWidget* m_jointPlot = nullptr;
+    widgets::LogView* m_log = nullptr;
+    QLabel* m_collisionLabel = nullptr;
+    QMenu* m_recentMenu = nullptr;
+    std::unique_ptr<OmplLogRouter> m_omplLog;
+
+    int m_shownRun = -1;
+    PathPreview m_preview;
+};
+
+}  // namespace sinergia::app

@@ -1,0 +1,141 @@
+// QtTest for the widgets on their own: the parameter editor built from declarations, the item
+// models (checked by QAbstractItemModelTester), the joint panel and the animation bar.
+
+#include "core/planning/planner_registry.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_loader.h"
+#include "widgets/animation_bar.h"
+#include "widgets/joint_panel.h"
+#include "widgets/parameter_editor.h"
+#include "widgets/results_model.h"
+#include "widgets/scene_tree_model.h"
+
+#include <QAbstractItemModelTester>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QSortFilterProxyModel>
+#include <QSpinBox>
+#include <QTest>
+
+using namespace sinergia;
+
+class TestWidgets : public QObject {
+    Q_OBJECT
+private slots:
+    void parameterEditorFollowsDeclarations()
+    {
+        const std::vector<planning::ParamDecl> decls = {
+            {"range", planning::ParamType::Real, 0.0, 10.0, 0.0, "extension length"},
+            {"max_nodes", planning::ParamType::Integer, 1, 1000, 50, "cap"},
+            {"intermediate_states", planning::ParamType::Bool, 0, 1, 0, "keep states"}};
+        widgets::ParameterEditor editor;
+        editor.setDeclarations(decls);
+        QCOMPARE(editor.count(), 3);
+        auto* range = qobject_cast<QDoubleSpinBox*>(editor.field("range"));
+        auto* nodes = qobject_cast<QSpinBox*>(editor.field("max_nodes"));
+        auto* flag = qobject_cast<QCheckBox*>(editor.field("intermediate_states"));
+        QVERIFY(range && nodes && flag);
+        QCOMPARE(range->maximum(), 10.0);
+        QCOMPARE(nodes->value(), 50);
+        QVERIFY(range->toolTip().contains("extension length"));
+        // defaults are not listed: the registry supplies them
+        QVERIFY(editor.values().empty());
+        range->setValue(20.0);  // clamped to the declared range
+        nodes->setValue(7);
+        flag->setChecked(true);
+        const auto values = editor.values();
+        QCOMPARE(QString::fromStdString(values.at("range")), QString("10"));
+        QCOMPARE(QString::fromStdString(values.at("max_nodes")), QString("7"));
+        QCOMPARE(QString::fromStdString(values.at("intermediate_states")), QString("true"));
+        // what the editor gives, the registry takes
+        const auto registry = planning::PlannerRegistry::withOmplPlanners();
+        widgets::ParameterEditor real;
+        real.setDeclarations(registry.find("RRTConnect")->params);
+        real.setValues({{"range", "0.5"}});
+        QCOMPARE(QString::fromStdString(real.values().at("range")), QString("0.5"));
+        QCOMPARE(registry.resolveParams("RRTConnect", real.values()).at("range"), 0.5);
+        real.resetToDefaults();
+        QVERIFY(real.values().empty());
+    }
+
+    void sceneTreeModelIsConsistent()
+    {
+        auto scene = scene::loadScene(SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml");
+        widgets::SceneTreeModel model;
+        QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+        model.setScene(scene.get());
+        QCOMPARE(model.rowCount(), 4);  // robots, obstacles, objects, tasks
+        const QModelIndex robots = model.index(0, 0);
+        QCOMPARE(model.rowCount(robots), int(scene->robots().size()));
+        const QModelIndex left = model.index(0, 0, robots);
+        QCOMPARE(left.data(Qt::UserRole).toString(), QString::fromStdString(scene->robots()[0].name));
+        const QModelIndex tasks = model.index(3, 0);
+        QCOMPARE(model.rowCount(tasks), int(scene->tasks().size()));
+        model.setScene(nullptr);
+        QCOMPARE(model.rowCount(), 0);
+    }
+
+    void resultsModelSortsByValue()
+    {
+        widgets::ResultsModel model;
+        QSortFilterProxyModel sorted;
+        sorted.setSourceModel(&model);
+        sorted.setSortRole(Qt::UserRole);
+        QAbstractItemModelTester tester(&sorted, QAbstractItemModelTester::FailureReportingMode::QtTest);
+        for (double t : {0.5, 12.0, 3.0}) {
+            widgets::ResultRow row;
+            row.id = model.rowCount() + 1;
+            row.status = "exact";
+            row.timeSeconds = t;
+            model.addRow(row);
+        }
+        sorted.sort(widgets::ResultsModel::Time, Qt::AscendingOrder);
+        // numeric, not text order ("12" < "3" as text)
+        QCOMPARE(sorted.index(0, widgets::ResultsModel::Time).data(Qt::UserRole).toDouble(), 0.5);
+        QCOMPARE(sorted.index(2, widgets::ResultsModel::Time).data(Qt::UserRole).toDouble(), 12.0);
+        QCOMPARE(model.rowOfId(2), 1);
+        model.setRows({});
+        QCOMPARE(sorted.rowCount(), 0);
+    }
+
+    void jointPanelEditsInChosenUnits()
+    {
+        widgets::JointPanel panel;
+        panel.setJoints({"a", "b"}, {-3.14, -1.0}, {3.14, 1.0});
+        QSignalSpy edited(&panel, &widgets::JointPanel::valuesEdited);
+        panel.setValues({0.5, -0.25});
+        QCOMPARE(edited.count(), 0);  // programmatic updates are not edits
+        QVERIFY(panel.degrees());
+        QVERIFY(std::abs(panel.spinBox(0)->value() - 0.5 * 180 / M_PI) < 1e-3);
+        panel.spinBox(1)->setValue(30.0);  // degrees, clamped to 1 rad = 57.3 deg
+        QCOMPARE(edited.count(), 1);
+        QVERIFY(std::abs(panel.values()[1] - 30.0 * M_PI / 180) < 1e-6);
+        panel.setDegrees(false);
+        QVERIFY(std::abs(panel.spinBox(1)->value() - 30.0 * M_PI / 180) < 1e-3);
+        panel.slider(0)->setValue(panel.slider(0)->maximum());
+        QVERIFY(std::abs(panel.values()[0] - 3.14) < 1e-9);
+    }
+
+    void animationBarScrubsAndLoops()
+    {
+        widgets::AnimationBar bar;
+        QSignalSpy times(&bar, &widgets::AnimationBar::timeChanged);
+        bar.setDuration(2.0, 0.1);
+        QVERIFY(bar.isEnabled());
+        bar.scrubber()->setValue(bar.scrubber()->maximum() / 2);
+        QVERIFY(std::abs(bar.time() - 1.0) < 1e-2);
+        bar.setSpeed(4.0);
+        bar.setLoop(true);
+        bar.play();
+        QTRY_VERIFY_WITH_TIMEOUT(times.count() > 10, 3000);
+        QVERIFY(bar.playing());  // looping keeps playing past the end
+        bar.pause();
+        QVERIFY(!bar.playing());
+        QVERIFY(bar.time() >= 0.0 && bar.time() <= 2.0);
+    }
+};
+
+QTEST_MAIN(TestWidgets)
+#include "test_widgets.moc"

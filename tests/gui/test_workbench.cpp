@@ -1,0 +1,314 @@
+// QtTest of the workbench window under xvfb-run: open the default scene, edit joints (and undo),
+// see a collision reported, plan, cancel, animate, export, compute bases and their likeness,
+// save and reopen a session, recover an autosave; screenshots go to the test output folder.
+
+#include "app/controllers/analysis_controller.h"
+#include "app/controllers/plan_controller.h"
+#include "app/controllers/session_controller.h"
+#include "app/controllers/workbench.h"
+#include "app/gui/main_window.h"
+#include "core/planning/planner_registry.h"
+#include "core/scene/scene.h"
+#include "core/trajectory/exporters.h"
+#include "tests/support/temp_dir.h"
+#include "widgets/animation_bar.h"
+#include "widgets/joint_panel.h"
+#include "widgets/plot_widget.h"
+#include "widgets/planner_panel.h"
+#include "widgets/results_model.h"
+#include "widgets/scene_view.h"
+#include "widgets/synergy_panel.h"
+
+#include <QDir>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTableView>
+#include <QTest>
+#include <QApplication>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QUndoStack>
+
+#include <random>
+
+using namespace sinergia;
+
+namespace {
+
+const QString kScene = SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml";
+
+void saveScreenshot(QWidget& widget, const QString& name)
+{
+    QDir().mkpath(SINERGIA_SCREENSHOT_DIR);
+    const QString file = QString(SINERGIA_SCREENSHOT_DIR) + "/" + name + ".png";
+    QVERIFY2(widget.grab().save(file), qPrintable("cannot write " + file));
+    qInfo("screenshot: %s", qPrintable(file));
+}
+
+}  // namespace
+
+class TestWorkbench : public QObject {
+    Q_OBJECT
+private:
+    planning::PlannerRegistry m_registry = planning::PlannerRegistry::withOmplPlanners();
+    test::TempDir m_dir;
+
+    std::unique_ptr<app::MainWindow> openWindow(const QString& file = kScene, const QString& recovery = {})
+    {
+        auto window = std::make_unique<app::MainWindow>(m_registry, recovery);
+        window->show();
+        QSignalSpy opened(&window->session(), &app::SessionController::opened);
+        window->session().open(file);
+        if (!opened.wait(20000)) qWarning("the file did not open");
+        return window;
+    }
+
+    /// Runs a plan through the panel and waits for the result.
+    app::PlanRun runPlan(app::MainWindow& window, int timeoutMs = 60000)
+    {
+        QSignalSpy finished(&window.planner(), &app::PlanController::finished);
+        QTest::mouseClick(window.plannerPanel()->runButton(), Qt::LeftButton);
+        if (!finished.wait(timeoutMs)) return {};
+        return finished.takeFirst().at(0).value<app::PlanRun>();
+    }
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void opensTheDefaultScene()
+    {
+        auto window = openWindow();
+        const auto scene = window->workbench().scene();
+        QVERIFY(scene);
+        QCOMPARE(QString::fromStdString(scene->sourcePath()), kScene);
+        QTRY_VERIFY(window->sceneView()->framesRendered() > 0);
+        QCOMPARE(window->collisionLabel()->text(), QString("collision-free"));
+        QVERIFY(window->windowTitle().contains(QString::fromStdString(scene->name())));
+        saveScreenshot(*window, "01-default-scene");
+    }
+
+    void jointSliderMovesTheRobotAndUndoRestores()
+    {
+        auto window = openWindow();
+        app::Workbench& w = window->workbench();
+        const Eigen::VectorXd before = w.configuration(app::ConfigSlot::Current);
+        QSlider* slider = window->jointPanel()->slider(0);
+        slider->setValue(slider->value() + 100);
+        const Eigen::VectorXd after = w.configuration(app::ConfigSlot::Current);
+        QVERIFY(std::abs(after[0] - before[0]) > 0.1);
+        QCOMPARE((after.tail(after.size() - 1) - before.tail(before.size() - 1)).norm(), 0.0);
+        QVERIFY(w.modified());
+        w.undoStack()->undo();
+        QCOMPARE((w.configuration(app::ConfigSlot::Current) - before).norm(), 0.0);
+        QCOMPARE(window->jointPanel()->values()[0], before[0]);
+        w.undoStack()->redo();
+        QCOMPARE(w.configuration(app::ConfigSlot::Current)[0], after[0]);
+    }
+
+    void aCollidingPoseIsReported()
+    {
+        auto window = openWindow();
+        app::Workbench& w = window->workbench();
+        const auto scene = w.scene();
+        std::mt19937 rng(7);
+        for (int i = 0; i < 200 && w.collidingPairs().isEmpty(); ++i) {
+            Eigen::VectorXd q(scene->dofCount());
+            for (int j = 0; j < q.size(); ++j)
+                q[j] = std::uniform_real_distribution<double>(scene->lowerLimits()[j], scene->upperLimits()[j])(rng);
+            w.setConfiguration(app::ConfigSlot::Current, q);
+        }
+        QVERIFY(!w.collidingPairs().isEmpty());
+        QVERIFY(window->collisionLabel()->text().startsWith("in collision: "));
+        QVERIFY(window->collisionLabel()->text().contains(w.collidingPairs().first()));
+        QVERIFY(!window->sceneView()->highlighted().isEmpty());
+        saveScreenshot(*window->sceneView(), "02-colliding-pose");
+        // back to home: free again
+        w.setConfiguration(app::ConfigSlot::Current, *scene->namedConfiguration("home"));
+        QCOMPARE(window->collisionLabel()->text(), QString("collision-free"));
+        QVERIFY(window->sceneView()->highlighted().isEmpty());
+    }
+
+    void plansAnimatesAndExports()
+    {
+        auto window = openWindow();
+        window->plannerPanel()->setTimeLimit(20);
+        window->plannerPanel()->setSeed(3);
+        const app::PlanRun run = runPlan(*window);
+        QCOMPARE(QString::fromStdString(run.status), QString("exact"));
+        QVERIFY(run.path.waypoints.size() >= 2);
+        QVERIFY(std::isfinite(run.humanLikeness));  // the scene names a Free-movement partition
+        QCOMPARE(window->resultsModel()->rowCount(), 1);
+        QCOMPARE(window->shownRun(), window->workbench().runs().back().id);
+
+        // animate: the view follows the time cursor
+        widgets::AnimationBar* bar = window->animationBar();
+        QVERIFY(bar->duration() > 0);
+        bar->setTime(bar->duration() / 2);
+        QSignalSpy ticks(bar, &widgets::AnimationBar::timeChanged);
+        bar->setSpeed(4.0);
+        bar->play();
+        QTRY_VERIFY_WITH_TIMEOUT(ticks.count() > 5, 5000);
+        bar->pause();
+        bar->setTime(bar->duration() * 0.4);
+        saveScreenshot(*window, "03-plan-animated");
+
+        // the same seed gives the same path
+        const app::PlanRun again = runPlan(*window);
+        QCOMPARE(again.path.waypoints.size(), run.path.waypoints.size());
+        QCOMPARE((again.path.waypoints.back() - run.path.waypoints.back()).norm(), 0.0);
+        QCOMPARE((again.path.waypoints[1] - run.path.waypoints[1]).norm(), 0.0);
+
+        // export the shown run with the CLI's code, and read it back
+        QString message;
+        const QString json = QString::fromStdString(m_dir.path("run.json"));
+        QVERIFY2(window->exportShownRun(json, "json", &message), qPrintable(message));
+        const trajectory::Trajectory t = trajectory::readTrajectoryJson(json.toStdString());
+        QVERIFY(t.times.size() > 2);
+        QCOMPARE((t.positions.back() - run.path.waypoints.back()).norm() < 1e-9, true);
+        const QString yaml = QString::fromStdString(m_dir.path("run.yaml"));
+        QVERIFY2(window->exportShownRun(yaml, "ros-yaml", &message), qPrintable(message));
+        QCOMPARE(trajectory::readRosJointTrajectoryYaml(yaml.toStdString()).positions.size(), t.positions.size());
+        QVERIFY(!window->exportShownRun(QString::fromStdString(m_dir.path("x.txt")), "pdf", &message));
+        QVERIFY(message.contains("unknown format"));
+    }
+
+    void cancelStopsARunningPlan()
+    {
+        auto window = openWindow();
+        // RRT* with tiny steps: far from a solution when the user cancels
+        window->plannerPanel()->setPlanner("RRTstar");
+        window->plannerPanel()->setParams({{"range", "0.002"}});
+        window->plannerPanel()->setTimeLimit(60);
+        QSignalSpy progress(&window->planner(), &app::PlanController::progress);
+        QSignalSpy finished(&window->planner(), &app::PlanController::finished);
+        QTest::mouseClick(window->plannerPanel()->runButton(), Qt::LeftButton);
+        QVERIFY(window->planner().running());
+        QVERIFY(!window->plannerPanel()->runButton()->isEnabled());
+        QVERIFY(progress.wait(5000));
+        QVERIFY(progress.last().at(0).toDouble() >= 0.0);
+        // the window stays responsive while planning: events are processed
+        QTest::qWait(300);
+        QElapsedTimer clock;
+        clock.start();
+        QTest::mouseClick(window->plannerPanel()->cancelButton(), Qt::LeftButton);
+        QVERIFY(finished.wait(10000));
+        qInfo("cancel took %lld ms", clock.elapsed());
+        const auto run = finished.takeFirst().at(0).value<app::PlanRun>();
+        QCOMPARE(QString::fromStdString(run.status), QString("cancelled"));
+        QVERIFY(!window->planner().running());
+        QVERIFY(window->plannerPanel()->runButton()->isEnabled());
+    }
+
+    void badParametersAreReportedNotThrown()
+    {
+        auto window = openWindow();
+        app::PlanJob job;
+        job.scene = window->workbench().scene();
+        job.settings.params = {{"no_such_parameter", "1"}};
+        job.start = job.goal = window->workbench().configuration(app::ConfigSlot::Current);
+        const app::PlanRun run = app::PlanController::run(job, m_registry, StopToken());
+        QCOMPARE(QString::fromStdString(run.status), QString("error"));
+        QVERIFY(QString::fromStdString(run.message).contains("no_such_parameter"));
+    }
+
+    void basesLikenessAndSessionRoundTrip()
+    {
+        auto window = openWindow();
+        QSignalSpy done(&window->analysis(), &app::AnalysisController::finished);
+        QVERIFY(window->analysis().computeBases(window->workbench().scene(), {"assembly", "pouring", "box"}, 1, 2, 3));
+        QVERIFY(done.wait(180000));
+        // the window adds them on the same signal
+        QTRY_COMPARE(int(window->workbench().bases().size()), 3);
+        QVERIFY(window->workbench().likeness().has_value());
+        QVERIFY(window->heatmap()->hasFigure());
+        window->synergyPanel()->setBasisName("pouring");
+        QVERIFY(window->synergyPanel()->spectrum()->hasFigure());
+        // a PMD slider moves the robot inside B_q
+        app::Workbench& w = window->workbench();
+        const Eigen::VectorXd before = w.configuration(app::ConfigSlot::Current);
+        window->synergyPanel()->slider(0)->setValue(100);
+        QVERIFY((w.configuration(app::ConfigSlot::Current) - before).norm() > 1e-3);
+        window->dock("synergyDock")->raise();
+        saveScreenshot(*window, "04-synergy-panel");
+        window->dock("likenessDock")->raise();
+        saveScreenshot(*window, "05-likeness-heatmap");
+        // clicking a cell shows the two bases side by side
+        const QSize size = window->heatmap()->size();
+        QTest::mouseClick(window->heatmap(), Qt::LeftButton, {}, QPoint(165, 75));
+        QWidget* pair = window->findChild<QWidget*>("basesSideBySide");
+        QVERIFY2(pair, "no side-by-side dialog");
+        Q_UNUSED(size);
+
+        // a task run in the subspace of a basis
+        window->plannerPanel()->setTask("pouring");
+        window->plannerPanel()->setBasis("pouring");
+        window->plannerPanel()->setTimeLimit(20);
+        const app::PlanRun run = runPlan(*window);
+        QVERIFY2(run.status == "exact" || run.status == "no_query", run.status.c_str());
+        QCOMPARE(run.settings.basis, std::string("pouring"));
+
+        // save, reopen, compare
+        const QString file = QString::fromStdString(m_dir.path("session.json"));
+        QString error;
+        QVERIFY2(window->session().save(file, &error), qPrintable(error));
+        QVERIFY(!w.modified());
+        const nlohmann::json saved = w.toJson();
+        auto reopened = openWindow(file);
+        QCOMPARE(QString::fromStdString(reopened->workbench().toJson().dump()), QString::fromStdString(saved.dump()));
+        QCOMPARE(reopened->resultsModel()->rowCount(), int(saved["runs"].size()));
+        QVERIFY(!reopened->workbench().modified());
+    }
+
+    void autosaveRecoversAfterACrash()
+    {
+        const QString recovery = QString::fromStdString(m_dir.path("recovery/autosave.json"));
+        Eigen::VectorXd edited;
+        {
+            auto window = openWindow(kScene, recovery);
+            app::Workbench& w = window->workbench();
+            edited = w.configuration(app::ConfigSlot::Goal);
+            edited[3] += 0.3;
+            w.setConfiguration(app::ConfigSlot::Goal, edited);
+            window->session().autosave();
+            QVERIFY(window->session().hasRecovery());
+            // a crash: the window goes away without closing
+            window.release()->deleteLater();
+        }
+        auto window = std::make_unique<app::MainWindow>(m_registry, recovery);
+        QVERIFY(window->session().hasRecovery());
+        QSignalSpy opened(&window->session(), &app::SessionController::opened);
+        window->session().recover();
+        QVERIFY(opened.wait(20000));
+        QCOMPARE((window->workbench().configuration(app::ConfigSlot::Goal) - edited).norm(), 0.0);
+        QVERIFY(window->workbench().modified());  // recovered work is unsaved until the user saves it
+        window->session().discardRecovery();
+        QVERIFY(!window->session().hasRecovery());
+    }
+
+    void aBadFileIsReported()
+    {
+        auto window = std::make_unique<app::MainWindow>(m_registry, QString());
+        QSignalSpy failed(&window->session(), &app::SessionController::failed);
+        window->session().open(QString::fromStdString(m_dir.path("missing.yaml")));
+        QVERIFY(failed.wait(10000));
+        QVERIFY(failed.first().at(0).toString().contains("missing.yaml"));
+    }
+};
+
+int main(int argc, char** argv)
+{
+    // the 3-D view needs OpenGL 3.3 core, chosen before the application starts
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    QSurfaceFormat::setDefaultFormat(format);
+    QApplication app(argc, argv);
+    TestWorkbench test;
+    return QTest::qExec(&test, argc, argv);
+}
+#include "test_workbench.moc"

@@ -1,0 +1,137 @@
+#include "widgets/joint_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSlider>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace sinergia::widgets {
+namespace {
+constexpr int kSliderSteps = 2000;
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+}  // namespace
+
+JointPanel::JointPanel(QWidget* parent) : QWidget(parent)
+{
+    auto* layout = new QVBoxLayout(this);
+    auto* top = new QHBoxLayout;
+    m_slot = new QComboBox;
+    m_slot->addItems({tr("Current"), tr("Start"), tr("Goal")});
+    m_slot->setToolTip(tr("Which configuration the sliders edit"));
+    m_degrees = new QCheckBox(tr("degrees"));
+    m_degrees->setChecked(true);
+    top->addWidget(m_slot);
+    top->addWidget(m_degrees);
+    top->addStretch();
+    layout->addLayout(top);
+
+    auto* named = new QHBoxLayout;
+    m_named = new QComboBox;
+    m_named->setToolTip(tr("Named configurations of the scene"));
+    auto* apply = new QPushButton(tr("Apply"));
+    named->addWidget(m_named, 1);
+    named->addWidget(apply);
+    layout->addLayout(named);
+
+    auto* scroll = new QScrollArea;
+    scroll->setWidgetResizable(true);
+    m_rows = new QWidget;
+    new QGridLayout(m_rows);
+    scroll->setWidget(m_rows);
+    layout->addWidget(scroll, 1);
+
+    connect(m_slot, qOverload<int>(&QComboBox::currentIndexChanged), this, &JointPanel::slotChanged);
+    connect(m_degrees, &QCheckBox::toggled, this, [this] { refresh(); });
+    connect(apply, &QPushButton::clicked, this, [this] {
+        if (m_named->currentIndex() >= 0) emit namedConfigurationChosen(m_named->currentText());
+    });
+}
+
+void JointPanel::setJoints(const std::vector<std::string>& names, const std::vector<double>& lower, const std::vector<double>& upper)
+{
+    auto* grid = static_cast<QGridLayout*>(m_rows->layout());
+    while (QLayoutItem* item = grid->takeAt(0)) {
+        delete item->widget();
+        delete item;
+    }
+    m_sliders.clear();
+    m_spins.clear();
+    m_lower = lower;
+    m_upper = upper;
+    m_values.assign(names.size(), 0.0);
+    for (int i = 0; i < int(names.size()); ++i) {
+        auto* label = new QLabel(QString::fromStdString(names[size_t(i)]));
+        auto* slider = new QSlider(Qt::Horizontal);
+        slider->setRange(0, kSliderSteps);
+        slider->setMinimumWidth(120);
+        auto* spin = new QDoubleSpinBox;
+        spin->setDecimals(3);
+        spin->setKeyboardTracking(false);
+        grid->addWidget(label, i, 0);
+        grid->addWidget(slider, i, 1);
+        grid->addWidget(spin, i, 2);
+        m_sliders.push_back(slider);
+        m_spins.push_back(spin);
+        connect(slider, &QSlider::valueChanged, this, [this, i](int step) {
+            if (!m_updating) edit(i, m_lower[size_t(i)] + (m_upper[size_t(i)] - m_lower[size_t(i)]) * step / kSliderSteps);
+        });
+        connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, i](double shown) {
+            if (!m_updating) edit(i, degrees() ? shown / kRadToDeg : shown);
+        });
+    }
+    refresh();
+}
+
+void JointPanel::setValues(const std::vector<double>& values)
+{
+    if (values.size() != m_values.size()) return;
+    m_values = values;
+    refresh();
+}
+
+void JointPanel::setNamedConfigurations(const QStringList& names)
+{
+    m_named->clear();
+    m_named->addItems(names);
+}
+
+int JointPanel::slot() const { return m_slot->currentIndex(); }
+void JointPanel::setSlot(int slot) { m_slot->setCurrentIndex(slot); }
+bool JointPanel::degrees() const { return m_degrees->isChecked(); }
+void JointPanel::setDegrees(bool degrees) { m_degrees->setChecked(degrees); }
+
+double JointPanel::toShown(double radians) const
+{
+    return degrees() ? radians * kRadToDeg : radians;
+}
+
+void JointPanel::refresh()
+{
+    m_updating = true;
+    for (size_t i = 0; i < m_values.size(); ++i) {
+        const double lo = m_lower[i], hi = m_upper[i];
+        m_spins[i]->setRange(toShown(lo), toShown(hi));
+        m_spins[i]->setSuffix(degrees() ? QStringLiteral("°") : QStringLiteral(" rad"));
+        m_spins[i]->setSingleStep(degrees() ? 1.0 : 0.02);
+        m_spins[i]->setValue(toShown(m_values[i]));
+        m_sliders[i]->setValue(hi > lo ? int(std::lround((m_values[i] - lo) / (hi - lo) * kSliderSteps)) : 0);
+    }
+    m_updating = false;
+}
+
+void JointPanel::edit(int joint, double radians)
+{
+    m_values[size_t(joint)] = std::clamp(radians, m_lower[size_t(joint)], m_upper[size_t(joint)]);
+    refresh();
+    emit valuesEdited(m_values);
+}
+
+}  // namespace sinergia::widgets

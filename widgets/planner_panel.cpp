@@ -1,0 +1,179 @@
+#include "widgets/planner_panel.h"
+
+#include "core/planning/planner_registry.h"
+#include "widgets/parameter_editor.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QThread>
+#include <QVBoxLayout>
+
+namespace sinergia::widgets {
+namespace {
+const QString kPointToPoint = QObject::tr("start → goal");
+const QString kNoBasis = QObject::tr("(none: full space)");
+}  // namespace
+
+PlannerPanel::PlannerPanel(const planning::PlannerRegistry& registry, QWidget* parent) : QWidget(parent), m_registry(registry)
+{
+    auto* layout = new QVBoxLayout(this);
+    auto* form = new QFormLayout;
+    m_planner = new QComboBox;
+    for (const auto& name : registry.names()) m_planner->addItem(QString::fromStdString(name));
+    form->addRow(tr("Planner"), m_planner);
+    m_description = new QLabel;
+    m_description->setWordWrap(true);
+    m_description->setStyleSheet("color: gray");
+    form->addRow(m_description);
+    m_task = new QComboBox;
+    m_task->addItem(kPointToPoint);
+    m_task->setToolTip(tr("Plan from the start to the goal configuration, or a task's sampled queries"));
+    form->addRow(tr("Plan"), m_task);
+    m_basis = new QComboBox;
+    m_basis->addItem(kNoBasis);
+    m_basis->setToolTip(tr("Task runs plan in the subspace of this basis"));
+    form->addRow(tr("Basis"), m_basis);
+    m_seed = new QSpinBox;
+    m_seed->setRange(0, 2147483647);
+    m_seed->setValue(1);
+    form->addRow(tr("Seed"), m_seed);
+    m_timeLimit = new QDoubleSpinBox;
+    m_timeLimit->setRange(0.01, 3600);
+    m_timeLimit->setValue(10);
+    m_timeLimit->setSuffix(" s");
+    form->addRow(tr("Time limit"), m_timeLimit);
+    m_threads = new QSpinBox;
+    m_threads->setRange(1, 256);
+    m_threads->setValue(1);
+    m_threads->setToolTip(tr("Planner threads for task runs; 1 gives the same path for the same seed"));
+    form->addRow(tr("Threads"), m_threads);
+    m_queries = new QSpinBox;
+    m_queries->setRange(1, 100000);
+    m_queries->setValue(100);
+    form->addRow(tr("Queries sampled"), m_queries);
+    m_select = new QSpinBox;
+    m_select->setRange(1, 1000);
+    m_select->setValue(10);
+    form->addRow(tr("Queries planned"), m_select);
+    layout->addLayout(form);
+
+    auto* group = new QGroupBox(tr("Parameters"));
+    auto* groupLayout = new QVBoxLayout(group);
+    m_params = new ParameterEditor;
+    groupLayout->addWidget(m_params);
+    layout->addWidget(group);
+
+    auto* buttons = new QHBoxLayout;
+    m_run = new QPushButton(tr("Run"));
+    m_run->setDefault(true);
+    m_cancel = new QPushButton(tr("Cancel"));
+    m_cancel->setEnabled(false);
+    buttons->addWidget(m_run);
+    buttons->addWidget(m_cancel);
+    layout->addLayout(buttons);
+    m_progress = new QLabel(tr("idle"));
+    m_progress->setWordWrap(true);
+    layout->addWidget(m_progress);
+    layout->addStretch();
+
+    auto plannerChanged = [this] {
+        const auto* info = m_registry.find(planner());
+        m_params->setDeclarations(info ? info->params : std::vector<planning::ParamDecl>());
+        m_description->setText(info ? QString::fromStdString(info->description) : QString());
+    };
+    connect(m_planner, &QComboBox::currentTextChanged, this, plannerChanged);
+    connect(m_task, &QComboBox::currentTextChanged, this, [this] { updateModeWidgets(); });
+    connect(m_run, &QPushButton::clicked, this, &PlannerPanel::runRequested);
+    connect(m_cancel, &QPushButton::clicked, this, &PlannerPanel::cancelRequested);
+    setPlanner("RRTConnect");
+    plannerChanged();
+    updateModeWidgets();
+}
+
+void PlannerPanel::updateModeWidgets()
+{
+    const bool taskRun = !task().empty();
+    for (QWidget* w : {static_cast<QWidget*>(m_basis), static_cast<QWidget*>(m_threads), static_cast<QWidget*>(m_queries),
+                       static_cast<QWidget*>(m_select)})
+        w->setEnabled(taskRun);
+}
+
+void PlannerPanel::setTasks(const QStringList& tasks)
+{
+    const QString current = m_task->currentText();
+    m_task->clear();
+    m_task->addItem(kPointToPoint);
+    m_task->addItems(tasks);
+    m_task->setCurrentText(current);
+}
+
+void PlannerPanel::setBases(const QStringList& bases)
+{
+    const QString current = m_basis->currentText();
+    m_basis->clear();
+    m_basis->addItem(kNoBasis);
+    m_basis->addItems(bases);
+    m_basis->setCurrentText(current);
+}
+
+std::string PlannerPanel::planner() const { return m_planner->currentText().toStdString(); }
+void PlannerPanel::setPlanner(const std::string& name) { m_planner->setCurrentText(QString::fromStdString(name)); }
+std::map<std::string, std::string> PlannerPanel::params() const { return m_params->values(); }
+void PlannerPanel::setParams(const std::map<std::string, std::string>& params) { m_params->setValues(params); }
+
+std::string PlannerPanel::task() const
+{
+    return m_task->currentIndex() <= 0 ? std::string() : m_task->currentText().toStdString();
+}
+
+void PlannerPanel::setTask(const std::string& task)
+{
+    if (task.empty()) m_task->setCurrentIndex(0);
+    else m_task->setCurrentText(QString::fromStdString(task));
+}
+
+std::string PlannerPanel::basis() const
+{
+    return m_basis->currentIndex() <= 0 ? std::string() : m_basis->currentText().toStdString();
+}
+
+void PlannerPanel::setBasis(const std::string& basis)
+{
+    if (basis.empty()) m_basis->setCurrentIndex(0);
+    else m_basis->setCurrentText(QString::fromStdString(basis));
+}
+
+std::uint32_t PlannerPanel::seed() const { return std::uint32_t(m_seed->value()); }
+void PlannerPanel::setSeed(std::uint32_t seed) { m_seed->setValue(int(seed)); }
+double PlannerPanel::timeLimit() const { return m_timeLimit->value(); }
+void PlannerPanel::setTimeLimit(double seconds) { m_timeLimit->setValue(seconds); }
+int PlannerPanel::threads() const { return m_threads->value(); }
+void PlannerPanel::setThreads(int threads) { m_threads->setValue(threads); }
+int PlannerPanel::queries() const { return m_queries->value(); }
+int PlannerPanel::select() const { return m_select->value(); }
+
+void PlannerPanel::setRunning(bool running)
+{
+    m_run->setEnabled(!running);
+    m_cancel->setEnabled(running);
+    if (running) m_progress->setText(tr("starting…"));
+}
+
+void PlannerPanel::showProgress(double elapsedSeconds, quint64 iterations, quint64 treeGrowth, quint64 checks)
+{
+    if (iterations == 0 && checks == 0)
+        m_progress->setText(tr("running: %1 s").arg(elapsedSeconds, 0, 'f', 1));
+    else
+        m_progress->setText(tr("running: %1 s, %2 samples, tree +%3, %4 checks")
+                                .arg(elapsedSeconds, 0, 'f', 1).arg(iterations).arg(treeGrowth).arg(checks));
+}
+
+void PlannerPanel::showStatus(const QString& text) { m_progress->setText(text); }
+
+}  // namespace sinergia::widgets

@@ -1,0 +1,82 @@
+#pragma once
+
+#include <QWidget>
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+
+namespace sinergia::planning {
+class PlannerRegistry;
+}
+
+namespace sinergia::widgets {
+
+class ParameterEditor;
+
+/// The planner from the registry with its parameter editor, what to plan (start -> goal or a
+/// task's queries), the basis, seed, time limit, threads; Run and Cancel with live progress.
+class PlannerPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit PlannerPanel(const planning::PlannerRegistry& registry, QWidget* parent = nullptr);
+
+    void setTasks(const QStringList& tasks);
+    /// Bases offered for task runs ("(none)" = full space is always first).
+    void setBases(const QStringList& bases);
+
+    std::string planner() const;
+    void setPlanner(const std::string& name);
+    std::map<std::string, std::string> params() const;
+    void setParams(const std::map<std::string, std::string>& params);
+    std::string task() const;  ///< empty: start -> goal
+    void setTask(const std::string& task);
+    std::string basis() const;  ///< empty: full space
+    void setBasis(const std::string& basis);
+    std::uint32_t seed() const;
+    void setSeed(std::uint32_t seed);
+    double timeLimit() const;
+    void setTimeLimit(double seconds);
+    int threads() const;
+    void setThreads(int threads);
+    int queries() const;
+    int select() const;
+
+    /// Running: Run disabled, Cancel enabled, progress shown.
+    void setRunning(bool running);
+    void showProgress(double elapsedSeconds, quint64 iterations, quint64 treeGrowth, quint64 checks);
+    void showStatus(const QString& text);
+    ParameterEditor* parameterEditor() const { return m_params; }
+    QPushButton* runButton() const { return m_run; }
+    QPushButton* cancelButton() const { return m_cancel; }
+
+signals:
+    void runRequested();
+    void cancelRequested();
+
+private:
+    void updateModeWidgets();
+
+    const planning::PlannerRegistry& m_registry;
+    QComboBox* m_planner = nullptr;
+    ParameterEditor* m_params = nullptr;
+    QComboBox* m_task = nullptr;
+    QComboBox* m_basis = nullptr;
+    QSpinBox* m_seed = nullptr;
+    QDoubleSpinBox* m_timeLimit = nullptr;
+    QSpinBox* m_threads = nullptr;
+    QSpinBox* m_queries = nullptr;
+    QSpinBox* m_select = nullptr;
+    QPushButton* m_run = nullptr;
+    QPushButton* m_cancel = nullptr;
+    QLabel* m_progress = nullptr;
+    QLabel* m_description = nullptr;
+};
+
+}  // namespace sinergia::widgets

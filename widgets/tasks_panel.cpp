@@ -1,0 +1,102 @@
+#include "widgets/tasks_panel.h"
+
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace sinergia::widgets {
+
+TasksPanel::TasksPanel(QWidget* parent) : QWidget(parent)
+{
+    auto* layout = new QVBoxLayout(this);
+    m_list = new QListWidget;
+    m_list->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    layout->addWidget(m_list, 1);
+    auto* form = new QFormLayout;
+    m_seed = new QSpinBox;
+    m_seed->setRange(0, 2147483647);
+    m_seed->setValue(1);
+    m_operators = new QSpinBox;
+    m_operators->setRange(1, 50);
+    m_operators->setValue(3);
+    m_executions = new QSpinBox;
+    m_executions->setRange(1, 200);
+    m_executions->setValue(10);
+    form->addRow(tr("Seed"), m_seed);
+    form->addRow(tr("Operators"), m_operators);
+    form->addRow(tr("Executions each"), m_executions);
+    layout->addLayout(form);
+    auto* buttons = new QHBoxLayout;
+    m_compute = new QPushButton(tr("Demonstrate + basis"));
+    m_compute->setToolTip(tr("Virtual demonstrations of the selected tasks, mapped onto the robot, and their synergy bases"));
+    m_all = new QPushButton(tr("All tasks"));
+    m_open = new QPushButton(tr("Open basis…"));
+    m_cancel = new QPushButton(tr("Cancel"));
+    m_cancel->setEnabled(false);
+    buttons->addWidget(m_compute);
+    buttons->addWidget(m_all);
+    layout->addLayout(buttons);
+    auto* buttons2 = new QHBoxLayout;
+    buttons2->addWidget(m_open);
+    buttons2->addWidget(m_cancel);
+    layout->addLayout(buttons2);
+    m_progress = new QProgressBar;
+    m_progress->setVisible(false);
+    layout->addWidget(m_progress);
+    m_status = new QLabel;
+    m_status->setWordWrap(true);
+    layout->addWidget(m_status);
+    connect(m_compute, &QPushButton::clicked, this, [this] {
+        if (!selectedTasks().isEmpty()) emit computeRequested(selectedTasks());
+    });
+    connect(m_all, &QPushButton::clicked, this, [this] {
+        QStringList all;
+        for (int i = 0; i < m_list->count(); ++i) all << m_list->item(i)->text();
+        emit computeRequested(all);
+    });
+    connect(m_open, &QPushButton::clicked, this, &TasksPanel::openBasesRequested);
+    connect(m_cancel, &QPushButton::clicked, this, &TasksPanel::cancelRequested);
+}
+
+void TasksPanel::setTasks(const QStringList& tasks)
+{
+    m_list->clear();
+    m_list->addItems(tasks);
+    if (m_list->count() > 0) m_list->setCurrentRow(0);
+}
+
+QStringList TasksPanel::selectedTasks() const
+{
+    QStringList tasks;
+    for (auto* item : m_list->selectedItems()) tasks << item->text();
+    return tasks;
+}
+
+quint32 TasksPanel::seed() const { return quint32(m_seed->value()); }
+int TasksPanel::operators() const { return m_operators->value(); }
+int TasksPanel::executions() const { return m_executions->value(); }
+
+void TasksPanel::setBusy(bool busy)
+{
+    m_compute->setEnabled(!busy);
+    m_all->setEnabled(!busy);
+    m_open->setEnabled(!busy);
+    m_cancel->setEnabled(busy);
+    m_progress->setVisible(busy);
+}
+
+void TasksPanel::showProgress(int done, int total, const QString& current)
+{
+    m_progress->setRange(0, total);
+    m_progress->setValue(done);
+    m_status->setText(tr("demonstrating and computing: %1 (%2 of %3)").arg(current).arg(done + 1).arg(total));
+}
+
+void TasksPanel::showStatus(const QString& text) { m_status->setText(text); }
+
+}  // namespace sinergia::widgets
