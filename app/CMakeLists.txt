@@ -16,7 +16,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(sinergia_controllers STATIC
   controllers/workbench.cpp controllers/plan_run.cpp controllers/plan_controller.cpp
   controllers/analysis_controller.cpp controllers/session_controller.cpp controllers/path_preview.cpp
-  controllers/ompl_log.cpp
+  controllers/ompl_log.cpp controllers/hand_ik.cpp
   controllers/workbench.h controllers/plan_controller.h controllers/analysis_controller.h
   controllers/session_controller.h)
 target_include_directories(sinergia_controllers PUBLIC ${PROJECT_SOURCE_DIR})
@@ -24,7 +24,7 @@ target_link_libraries(sinergia_controllers PUBLIC sinergia_widgets sinergia::tra
   sinergia::collision sinergia::synergy Qt6::Widgets PRIVATE ${OMPL_LIBRARIES} sinergia::warnings)
 target_include_directories(sinergia_controllers SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 
-add_library(sinergia_window STATIC gui/main_window.cpp gui/main_window.h)
+add_library(sinergia_window STATIC gui/main_window.cpp gui/main_window_panels.cpp gui/main_window.h)
 target_link_libraries(sinergia_window PUBLIC sinergia_controllers PRIVATE sinergia::warnings)
 
 add_executable(sinergia gui/main.cpp)

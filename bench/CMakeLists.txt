@@ -13,3 +13,9 @@ target_compile_definitions(bench_planning PRIVATE SINERGIA_SOURCE_DIR="${PROJECT
 # The human-likeness index of a long path against a velocity partition.
 add_executable(bench_human_likeness bench_human_likeness.cpp)
 target_link_libraries(bench_human_likeness PRIVATE sinergia::synergy benchmark::benchmark sinergia::warnings)
+
+# Frame rate of the 3-D view (needs a display: run under xvfb-run), grid alone as the baseline.
+add_executable(bench_scene_view bench_scene_view.cpp)
+target_link_libraries(bench_scene_view PRIVATE sinergia_widgets sinergia::scene sinergia::warnings)
+target_include_directories(bench_scene_view PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_scene_view PRIVATE SINERGIA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,6 +6,8 @@
 #include "core/collision/collision_context.h"
 #include "core/scene/scene_loader.h"
 
+#include "bench/bench_scenes.h"
+
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -15,25 +17,8 @@
 namespace {
 using namespace sinergia;
 
-const std::string kScene = SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml";
-
-/// The dual-arm scene with the real UR5 (COLLADA/STL meshes) in place of the bundled arm,
-/// or "" without shared/data.
-std::string meshScene()
-{
-    namespace fs = std::filesystem;
-    const std::string urdf = SINERGIA_SOURCE_DIR "/../shared/data/ur5/ur5.urdf";
-    if (!fs::exists(urdf)) return {};
-    std::ifstream in(kScene);
-    std::string text((std::istreambuf_iterator<char>(in)), {});
-    const std::string from = "../robots/ur5_hand.urdf";
-    for (size_t at; (at = text.find(from)) != std::string::npos;) text.replace(at, from.size(), fs::canonical(urdf).string());
-    // same mount, table and objects; the real UR5 has no hand, and its root frame is turned
-    // by pi from the DH base, so the named configurations are other poses there
-    const std::string path = (fs::temp_directory_path() / "sinergia_bench_mesh_scene.yaml").string();
-    std::ofstream(path) << text;
-    return path;
-}
+const std::string kScene = bench::kDualArmScene;
+using bench::meshScene;
 
 std::vector<Eigen::VectorXd> configurations(const scene::Scene& scene, int count)
 {

@@ -5,18 +5,12 @@
 #include "core/model/robot_model.h"
 #include "core/scene/scene.h"
 #include "core/trajectory/scene_limits.h"
+#include "widgets/plots/partition_plot.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace sinergia::app {
-
-QColor etaColor(double eta)
-{
-    // bright yellow (eta = 0) -> orange -> dark red (eta = 1)
-    const double e = std::clamp(eta, 0.0, 1.0);
-    return QColor::fromRgbF(float(1.0 - 0.55 * e), float(0.95 * (1.0 - e)), float(0.15 * (1.0 - e)));
-}
 
 std::vector<double> sampleAt(const trajectory::Trajectory& timed, double t)
 {
@@ -49,7 +43,7 @@ PathPreview makePathPreview(const scene::Scene& scene, const PlanRun& run, doubl
             const Eigen::VectorXd& a = run.path.waypoints[w];
             const Eigen::VectorXd& b = run.path.waypoints[w + 1];
             const int steps = std::max(1, int(std::ceil((b - a).lpNorm<Eigen::Infinity>() / 0.05)));
-            const QColor color = coloured ? etaColor(run.eta[w]) : QColor(40, 110, 220);
+            const QColor color = coloured ? plots::etaColor(run.eta[w]) : QColor(40, 110, 220);
             for (int k = (w == 0 ? 0 : 1); k <= steps; ++k) {
                 const Eigen::VectorXd q = a + (b - a) * (double(k) / steps);
                 model::computeLinkPoses(*robot.model, robot.base, q.data() + robot.dofOffset, poses);

@@ -24,9 +24,6 @@ struct PathPreview {
 /// @param period sample period of the animation [s]
 PathPreview makePathPreview(const scene::Scene& scene, const PlanRun& run, double period = 0.02);
 
-/// The colour of a misalignment eta in [0, 1] (the legend's scale).
-QColor etaColor(double eta);
-
 /// The configuration of `timed` at time t [s] (linear between samples), size == joints.
 std::vector<double> sampleAt(const trajectory::Trajectory& timed, double t);
 

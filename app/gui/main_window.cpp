@@ -1,5 +1,6 @@
 #include "app/gui/main_window.h"
 
+#include "app/gui/vectors.h"
 #include "app/controllers/analysis_controller.h"
 #include "app/controllers/ompl_log.h"
 #include "app/controllers/plan_controller.h"
@@ -11,10 +12,13 @@
 #include "core/synergy/task_map.h"
 #include "core/trajectory/path_export.h"
 #include "widgets/animation_bar.h"
+#include "widgets/ik_panel.h"
 #include "widgets/joint_panel.h"
 #include "widgets/log_view.h"
+#include "widgets/partition_panel.h"
 #include "widgets/planner_panel.h"
 #include "widgets/plot_widget.h"
+#include "widgets/plots/partition_plot.h"
 #include "widgets/plots/path_plot.h"
 #include "widgets/plots/synergy_plots.h"
 #include "widgets/results_model.h"
@@ -46,10 +50,6 @@
 
 namespace sinergia::app {
 namespace {
-
-std::vector<double> toStd(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
-
-Eigen::VectorXd toEigen(const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size())); }
 
 widgets::ResultRow rowOf(const PlanRun& run)
 {
@@ -95,6 +95,11 @@ MainWindow::MainWindow(const planning::PlannerRegistry& registry, const QString&
     auto* layout = new QVBoxLayout(central);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_view, 1);
+    m_legend = new widgets::PlotWidget;
+    m_legend->setMinimumSize(200, 24);
+    m_legend->setMaximumHeight(24);
+    m_legend->setVisible(false);
+    layout->addWidget(m_legend);
     layout->addWidget(m_animation);
     setCentralWidget(central);
     m_collisionLabel = new QLabel;
@@ -106,6 +111,7 @@ MainWindow::MainWindow(const planning::PlannerRegistry& registry, const QString&
     connectWorkbench();
     connectPlanning();
     connectAnalysis();
+    connectKinematics();
     updateTitle();
     resize(1500, 950);
 }
@@ -147,11 +153,15 @@ void MainWindow::buildDocks()
     m_jointPlot = new widgets::PlotWidget;
     m_jointPlot->setPlaceholder(tr("Select a run to see its joints over time"));
     m_log = new widgets::LogView;
+    m_partition = new widgets::PartitionPanel;
 
     QDockWidget* tree = addDock(this, tr("Scene"), "sceneDock", m_treeView, Qt::LeftDockWidgetArea);
     m_joints->setMinimumWidth(400);
     QDockWidget* joints = addDock(this, tr("Joints"), "jointsDock", m_joints, Qt::LeftDockWidgetArea);
+    m_ik = new widgets::IkPanel;
+    QDockWidget* ik = addDock(this, tr("Hand IK"), "ikDock", m_ik, Qt::LeftDockWidgetArea);
     tabifyDockWidget(tree, joints);
+    tabifyDockWidget(joints, ik);
     joints->raise();
     QDockWidget* planner = addDock(this, tr("Planner"), "plannerDock", m_plannerPanel, Qt::RightDockWidgetArea);
     QDockWidget* synergy = addDock(this, tr("Synergies"), "synergyDock", m_synergy, Qt::RightDockWidgetArea);
@@ -163,11 +173,13 @@ void MainWindow::buildDocks()
     QDockWidget* plot = addDock(this, tr("Joint plot"), "jointPlotDock", m_jointPlot, Qt::BottomDockWidgetArea);
     QDockWidget* heatmap = addDock(this, tr("Likeness"), "likenessDock", m_heatmap, Qt::BottomDockWidgetArea);
     QDockWidget* map = addDock(this, tr("Task map"), "taskMapDock", m_taskMap, Qt::BottomDockWidgetArea);
+    QDockWidget* partition = addDock(this, tr("Velocity partition"), "partitionDock", m_partition, Qt::BottomDockWidgetArea);
     QDockWidget* log = addDock(this, tr("Log"), "logDock", m_log, Qt::BottomDockWidgetArea);
     tabifyDockWidget(results, plot);
     tabifyDockWidget(plot, heatmap);
     tabifyDockWidget(heatmap, map);
-    tabifyDockWidget(map, log);
+    tabifyDockWidget(map, partition);
+    tabifyDockWidget(partition, log);
     results->raise();
     resizeDocks({results}, {330}, Qt::Vertical);
     resizeDocks({planner}, {380}, Qt::Horizontal);
@@ -243,6 +255,8 @@ void MainWindow::connectWorkbench()
         m_treeView->expandToDepth(0);
         m_shownRun = -1;
         m_preview = {};
+        m_legend->setVisible(false);
+        m_partition->setPartition(w->partition());
         m_animation->setDuration(0, 0.02);
         QStringList tasks, named;
         if (scene) {
@@ -252,6 +266,9 @@ void MainWindow::connectWorkbench()
             m_log->append(widgets::LogView::Level::Info, tr("scene %1: %2 joints, %3 tasks").arg(QString::fromStdString(scene->sourcePath())).arg(scene->dofCount()).arg(tasks.size()));
         }
         m_joints->setNamedConfigurations(named);
+        QStringList robots;
+        for (const auto& r : scene ? scene->robots() : std::vector<scene::SceneRobot>()) robots << QString::fromStdString(r.name);
+        m_ik->setRobots(robots);
         m_plannerPanel->setTasks(tasks);
         m_tasks->setTasks(tasks);
         for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) emit w->configurationChanged(slot);
@@ -387,9 +404,13 @@ void MainWindow::showRun(int id)
     }
     m_view->setTraces(m_preview.traces);
     m_animation->setDuration(m_preview.timed.duration(), 0.1);
+    std::vector<std::vector<double>> configurations;
+    for (const auto& q : run->path.waypoints) configurations.push_back(toStd(q));
+    m_partition->setPath(std::move(configurations), run->eta);
+    m_legend->setVisible(!run->eta.empty());
     if (!run->eta.empty())
-        statusBar()->showMessage(tr("run %1: trace coloured by η (yellow aligned → dark red misaligned), Q_P = %2")
-                                     .arg(id).arg(run->humanLikeness, 0, 'f', 3), 15000);
+        m_legend->setPainter([caption = tr("run %1: hand traces coloured by η per segment, Q_P = %2").arg(id).arg(run->humanLikeness, 0, 'f', 3)](
+                                 QPaintDevice& d) { plots::paintEtaLegend(d, caption); });
 }
 
 bool MainWindow::exportShownRun(const QString& file, const QString& format, QString* message)
@@ -430,89 +451,6 @@ void MainWindow::exportDialog()
     QString message;
     const bool ok = exportShownRun(file, format, &message);
     m_log->append(ok ? widgets::LogView::Level::Info : widgets::LogView::Level::Warning, tr("export: %1").arg(message));
-}
-
-void MainWindow::connectAnalysis()
-{
-    connect(m_tasks, &widgets::TasksPanel::computeRequested, this, [this](const QStringList& tasks) {
-        if (m_analysis->computeBases(m_workbench->scene(), tasks, m_tasks->seed(), m_tasks->operators(), m_tasks->executions()))
-            m_tasks->setBusy(true);
-    });
-    connect(m_tasks, &widgets::TasksPanel::openBasesRequested, this, [this] {
-        const QStringList files = QFileDialog::getOpenFileNames(this, tr("Open synergy bases"), QString(), tr("Basis (*.json)"));
-        if (!files.isEmpty() && m_analysis->loadBases(files)) m_tasks->setBusy(true);
-    });
-    connect(m_tasks, &widgets::TasksPanel::cancelRequested, m_analysis, &AnalysisController::cancel);
-    connect(m_analysis, &AnalysisController::progress, m_tasks, &widgets::TasksPanel::showProgress);
-    connect(m_analysis, &AnalysisController::finished, this,
-            [this](const std::vector<synergy::SynergyBasis>& bases, const QStringList& errors) {
-                m_tasks->setBusy(false);
-                QStringList added;
-                for (const auto& b : bases) {
-                    try {
-                        m_workbench->addBasis(b);
-                        added << QString::fromStdString(b.name);
-                    } catch (const std::exception& e) {
-                        m_log->append(widgets::LogView::Level::Error, QString::fromUtf8(e.what()));
-                    }
-                }
-                for (const QString& e : errors) m_log->append(widgets::LogView::Level::Warning, e);
-                m_tasks->showStatus(tr("bases: %1").arg(added.join(", ")));
-                if (!added.isEmpty()) m_synergy->setBasisName(added.back());
-            });
-    connect(m_synergy, &widgets::SynergyPanel::basisChosen, this, [this](const QString& name) {
-        m_synergy->showBasis(m_workbench->basis(name.toStdString()));
-    });
-    connect(m_synergy, &widgets::SynergyPanel::coordinatesEdited, this, [this](const std::vector<double>& z) {
-        const synergy::SynergyBasis* basis = m_workbench->basis(m_synergy->basisName().toStdString());
-        if (!basis) return;
-        const synergy::SubspaceBox box(*basis);
-        m_workbench->setConfiguration(ConfigSlot::Current, box.lift(toEigen(z)));
-    });
-    connect(m_heatmap, &widgets::PlotWidget::clicked, this, [this](QPointF position, QSize size) {
-        const auto& likeness = m_workbench->likeness();
-        if (!likeness) return;
-        const auto [row, column] = plots::heatmapCellAt(size, int(likeness->tasks.size()), position);
-        if (row < 0) return;
-        const synergy::SynergyBasis* a = m_workbench->basis(likeness->tasks[size_t(row)]);
-        const synergy::SynergyBasis* b = m_workbench->basis(likeness->tasks[size_t(column)]);
-        if (!a || !b) return;
-        auto* dialog = new QDialog(this);
-        dialog->setAttribute(Qt::WA_DeleteOnClose);
-        dialog->setObjectName("basesSideBySide");
-        dialog->setWindowTitle(tr("%1 and %2: L = %3").arg(QString::fromStdString(a->name), QString::fromStdString(b->name))
-                                   .arg(likeness->values(row, column), 0, 'g', 4));
-        auto* layout = new QHBoxLayout(dialog);
-        for (const synergy::SynergyBasis* basis : {a, b}) {
-            auto* plot = new widgets::PlotWidget;
-            plot->setPainter([copy = *basis](QPaintDevice& d) { plots::paintVarianceSpectrum(d, copy); });
-            plot->setMinimumSize(480, 320);
-            layout->addWidget(plot);
-        }
-        dialog->show();
-    });
-}
-
-void MainWindow::refreshSynergyViews()
-{
-    QStringList names;
-    for (const auto& b : m_workbench->bases()) names << QString::fromStdString(b.name);
-    m_synergy->setBasisNames(names);
-    m_synergy->showBasis(m_workbench->basis(m_synergy->basisName().toStdString()));
-    m_plannerPanel->setBases(names);
-    const auto& likeness = m_workbench->likeness();
-    if (likeness) m_heatmap->setPainter([copy = *likeness](QPaintDevice& d) { plots::paintLikenessHeatmap(d, copy); });
-    else m_heatmap->setPainter({});
-    if (likeness && likeness->tasks.size() >= 3) {
-        try {
-            const synergy::TaskMap map = synergy::computeTaskMap(*likeness, 3, "");
-            m_taskMap->setPainter([map](QPaintDevice& d) { plots::paintTaskMap(d, map); });
-        } catch (const std::exception& e) {
-            m_log->append(widgets::LogView::Level::Warning, tr("task map: %1").arg(QString::fromUtf8(e.what())));
-        }
-    } else {
-        m_taskMap->setPainter({});
-    }
 }
 
 void MainWindow::openDialog()

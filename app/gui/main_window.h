@@ -1,5 +1,6 @@
 #pragma once
 
+#include "app/controllers/hand_ik.h"
 #include "app/controllers/path_preview.h"
 
 #include <QMainWindow>
@@ -20,8 +21,10 @@ class PlannerRegistry;
 }
 namespace sinergia::widgets {
 class AnimationBar;
+class IkPanel;
 class JointPanel;
 class LogView;
+class PartitionPanel;
 class PlannerPanel;
 class PlotWidget;
 class ResultsModel;
@@ -54,12 +57,15 @@ public:
     AnalysisController& analysis() const { return *m_analysis; }
     widgets::SceneView* sceneView() const { return m_view; }
     widgets::JointPanel* jointPanel() const { return m_joints; }
+    widgets::IkPanel* ikPanel() const { return m_ik; }
     widgets::PlannerPanel* plannerPanel() const { return m_plannerPanel; }
     widgets::SynergyPanel* synergyPanel() const { return m_synergy; }
     widgets::AnimationBar* animationBar() const { return m_animation; }
     widgets::ResultsModel* resultsModel() const { return m_results; }
     QTableView* resultsView() const { return m_resultsView; }
     widgets::PlotWidget* heatmap() const { return m_heatmap; }
+    widgets::PlotWidget* etaLegend() const { return m_legend; }
+    widgets::PartitionPanel* partitionPanel() const { return m_partition; }
     widgets::LogView* log() const { return m_log; }
     QLabel* collisionLabel() const { return m_collisionLabel; }
     QDockWidget* dock(const QString& objectName) const;
@@ -79,6 +85,7 @@ private:
     void connectWorkbench();
     void connectPlanning();
     void connectAnalysis();
+    void connectKinematics();
     void refreshSynergyViews();
     void refreshJointPanel();
     void startRun();
@@ -100,6 +107,8 @@ private:
     widgets::SceneTreeModel* m_tree = nullptr;
     QTreeView* m_treeView = nullptr;
     widgets::JointPanel* m_joints = nullptr;
+    widgets::IkPanel* m_ik = nullptr;
+    std::vector<HandIkSolution> m_ikSolutions;
     widgets::PlannerPanel* m_plannerPanel = nullptr;
     widgets::SynergyPanel* m_synergy = nullptr;
     widgets::TasksPanel* m_tasks = nullptr;
@@ -109,6 +118,8 @@ private:
     widgets::PlotWidget* m_heatmap = nullptr;
     widgets::PlotWidget* m_taskMap = nullptr;
     widgets::PlotWidget* m_jointPlot = nullptr;
+    widgets::PlotWidget* m_legend = nullptr;
+    widgets::PartitionPanel* m_partition = nullptr;
     widgets::LogView* m_log = nullptr;
     QLabel* m_collisionLabel = nullptr;
     QMenu* m_recentMenu = nullptr;

@@ -3,6 +3,7 @@
 // save and reopen a session, recover an autosave; screenshots go to the test output folder.
 
 #include "app/controllers/analysis_controller.h"
+#include "app/controllers/hand_ik.h"
 #include "app/controllers/plan_controller.h"
 #include "app/controllers/session_controller.h"
 #include "app/controllers/workbench.h"
@@ -12,7 +13,9 @@
 #include "core/trajectory/exporters.h"
 #include "tests/support/temp_dir.h"
 #include "widgets/animation_bar.h"
+#include "widgets/ik_panel.h"
 #include "widgets/joint_panel.h"
+#include "widgets/partition_panel.h"
 #include "widgets/plot_widget.h"
 #include "widgets/planner_panel.h"
 #include "widgets/results_model.h"
@@ -23,6 +26,7 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QLabel>
+#include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
@@ -144,6 +148,10 @@ private slots:
         QCOMPARE(window->resultsModel()->rowCount(), 1);
         QCOMPARE(window->shownRun(), window->workbench().runs().back().id);
 
+        // eta: the legend is shown and the partition panel draws the path over the cells
+        QVERIFY(window->etaLegend()->isVisibleTo(window.get()));
+        QVERIFY(window->partitionPanel()->plot()->hasFigure());
+
         // animate: the view follows the time cursor
         widgets::AnimationBar* bar = window->animationBar();
         QVERIFY(bar->duration() > 0);
@@ -201,6 +209,28 @@ private slots:
         QCOMPARE(QString::fromStdString(run.status), QString("cancelled"));
         QVERIFY(!window->planner().running());
         QVERIFY(window->plannerPanel()->runButton()->isEnabled());
+    }
+
+    void handIkOffersEverySolution()
+    {
+        auto window = openWindow();
+        app::Workbench& w = window->workbench();
+        widgets::IkPanel* ik = window->ikPanel();
+        const Eigen::VectorXd current = w.configuration(app::ConfigSlot::Current);
+        emit ik->fromCurrentRequested(0);
+        QTest::mouseClick(ik->solveButton(), Qt::LeftButton);
+        QVERIFY(ik->solutions()->count() >= 2);
+        QVERIFY(ik->solutions()->item(0)->text().contains("0.00 rad away"));  // the current one comes first
+        const Eigen::Isometry3d hand = app::handPose(*w.scene(), 0, current);
+        emit ik->solutionChosen(1);
+        const Eigen::VectorXd other = w.configuration(app::ConfigSlot::Current);
+        QVERIFY((other - current).norm() > 1e-3);
+        // the same hand pose, up to the fields' rounding (0.1 mm, 0.01 deg)
+        QVERIFY((app::handPose(*w.scene(), 0, other).matrix() - hand.matrix()).norm() < 1e-3);
+        // out of reach: said so
+        ik->setTarget({5, 5, 5, 0, 0, 0});
+        QTest::mouseClick(ik->solveButton(), Qt::LeftButton);
+        QVERIFY(ik->solutions()->item(0)->text().contains("out of reach"));
     }
 
     void badParametersAreReportedNotThrown()
