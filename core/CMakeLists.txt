@@ -60,7 +60,8 @@ target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS}
 target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES} yaml-cpp)
 
 sinergia_core_module(trajectory
-  SOURCES trajectory/trajectory.cpp trajectory/exporters.cpp trajectory/kautham_controls.cpp
+  SOURCES trajectory/trajectory.cpp trajectory/blended_path.cpp
+          trajectory/exporters.cpp trajectory/kautham_controls.cpp
   DEPS sinergia::planning sinergia::synergy sinergia::scene)
 target_link_libraries(sinergia_trajectory PRIVATE yaml-cpp)
 
