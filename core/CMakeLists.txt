@@ -60,7 +60,8 @@ target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS}
 target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES} yaml-cpp)
 
 sinergia_core_module(trajectory
-  SOURCES trajectory/trajectory.cpp trajectory/blended_path.cpp
+  SOURCES trajectory/trajectory.cpp trajectory/blended_path.cpp trajectory/phase_plane.cpp
+          trajectory/phase_integration.cpp trajectory/time_optimal.cpp
           trajectory/exporters.cpp trajectory/kautham_controls.cpp
   DEPS sinergia::planning sinergia::synergy sinergia::scene)
 target_link_libraries(sinergia_trajectory PRIVATE yaml-cpp)

@@ -33,7 +33,7 @@ Corner cornerAt(const Eigen::VectorXd& before, const Eigen::VectorXd& middle, co
     const Eigen::VectorXd d1 = in.normalized(), d2 = out.normalized();
     c.angle = angleBetween(d1, d2);
     if (c.angle < kStraightOn) return c;
-    // Kunz & Stilman eq. (2)-(4): the tangent points lie `reach` from the waypoint, the
+    // as Kunz & Stilman: the tangent points lie `reach` from the waypoint, the
     // arc's midpoint maxDeviation from it; neither arc takes more than half a segment
     // (1 - cos(h) written as 2 sin^2(h/2), exact for small angles)
     const double half = 0.5 * c.angle;

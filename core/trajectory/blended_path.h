@@ -7,8 +7,8 @@ namespace sinergia::trajectory {
 
 /// A waypoint polyline in joint space made differentiable: straight segments joined at each
 /// interior waypoint by a circular arc tangent to both segments, no farther than
-/// `maxDeviation` [rad, Euclidean in joint space] from the waypoint (Kunz & Stilman 2012,
-/// section IV). Parameterised by arc length s in [0, length()]; the tangent is a unit vector.
+/// `maxDeviation` [rad, Euclidean in joint space] from the waypoint (Kunz & Stilman 2012).
+/// Parameterised by arc length s in [0, length()]; the tangent is a unit vector.
 /// Arcs never overlap: each uses at most half of either neighbouring segment. A waypoint where
 /// the path runs straight on (collinear) gets no arc.
 class BlendedPath {
