@@ -8,6 +8,7 @@
 #include "core/scene/scene_loader.h"
 #include "core/trajectory/exporters.h"
 #include "core/trajectory/kautham_controls.h"
+#include "core/trajectory/time_optimal.h"
 #include "core/synergy/synergy_basis.h"
 
 #include <iostream>
@@ -33,19 +34,23 @@ trajectory::JointLimits limitsOf(const scene::Scene& scene, double velocityScale
 
 int runExport(const std::vector<std::string>& args, const Services&)
 {
-    CliArgs cli(args, {{"format", "out", "arm", "period", "vel-scale", "acc-scale", "acc-limit", "scene", "lookahead", "gain", "blend"},
+    CliArgs cli(args, {{"format", "out", "arm", "period", "vel-scale", "acc-scale", "acc-limit", "scene", "lookahead", "gain", "blend", "method",
+                        "max-deviation"},
                        {},
                        {"allow-approximate", "movej", "derivatives"},
                        1,
                        1,
                        "sinergia-cli export path.json --format csv|json|ros-yaml|urscript --out FILE [--period S] [--arm NAME] "
-                       "[--vel-scale F] [--acc-scale F] [--acc-limit RAD/S2] [--scene SCENE] [--movej] [--lookahead S] "
-                       "[--gain G] [--derivatives] [--allow-approximate]"});
+                       "[--vel-scale F] [--acc-scale F] [--acc-limit RAD/S2] [--method optimal|trapezoid] [--max-deviation RAD] "
+                       "[--scene SCENE] [--movej] [--lookahead S] [--gain G] [--blend M] [--derivatives] [--allow-approximate]"});
     const std::string input = cli.positionals()[0];
     const std::string format = cli.required("format");
     const std::string out = cli.required("out");
     if (format != "csv" && format != "json" && format != "ros-yaml" && format != "urscript")
         throw InputError("", 0, "--format", "unknown format '" + format + "' (csv, json, ros-yaml, urscript)");
+    const std::string method = cli.option("method").value_or("optimal");
+    if (method != "optimal" && method != "trapezoid")
+        throw InputError("", 0, "--method", "unknown timing '" + method + "' (optimal, trapezoid)");
     const planning::PathFile file = planning::readPathJson(input);
     if (file.path.waypoints.empty()) throw InputError(input, 0, "waypoints", "the path has no waypoints");
     const std::string status = file.metadata.value("status", std::string("unknown"));
@@ -73,7 +78,10 @@ int runExport(const std::vector<std::string>& args, const Services&)
     const double acceleration = cli.number("acc-limit", 2.0, 1e-3, 1000.0);
     const trajectory::JointLimits limits = limitsOf(*scene, velocityScale, acceleration, accelerationScale);
     const double period = cli.number("period", 0.008, 1e-4, 10.0);
-    const trajectory::Trajectory t = trajectory::timeWithTrapezoids(file.path, limits, period);
+    // time-optimal along the blended path (trapezoids when it cannot), or trapezoids on request
+    const double maxDeviation = cli.number("max-deviation", 0.05, 1e-4, 1.0);
+    const trajectory::Trajectory t = method == "optimal" ? trajectory::timeParameterise(file.path, limits, period, maxDeviation)
+                                                         : trajectory::timeWithTrapezoids(file.path, limits, period);
 
     // the samples stay on the path: check them at the scene's resolution
     planning::JointPath sampled;

@@ -29,9 +29,11 @@ Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
   validate SCENE path.json                  re-check a path at the scene's resolution
         [--resolution RAD]
   export path.json --format csv|json|ros-yaml|urscript --out FILE [--period S] [--arm NAME]
-        [--vel-scale F] [--acc-scale F] [--allow-approximate]
-                                            the path, or (with --period, ros-yaml, urscript) a timed
-                                            trajectory within the joints' limits
+        [--vel-scale F] [--acc-scale F] [--method optimal|trapezoid] [--max-deviation RAD]
+        [--allow-approximate]               the path, or (with --period, ros-yaml, urscript) a timed
+                                            trajectory within the joints' limits: time-optimal
+                                            through blends of at most RAD (0.05) at the waypoints,
+                                            or trapezoids stopping at each
   export-basis basis.json --format cntr --scene SCENE --out FILE.cntr
                                             a synergy basis as a Kautham control file
   simulate SCENE trajectory.json [--planned object,...]

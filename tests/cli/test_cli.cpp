@@ -241,7 +241,8 @@ TEST(CliExport, CsvAndJson)
     EXPECT_EQ(runCli("export " + dir + "/path.json --format urdf --out " + dir + "/x").exitCode, 2);
 }
 
-// Timed exports: within the joints' limits, collision-free, per arm for URScript.
+// Timed exports: within the joints' limits, collision-free, time-optimal unless asked for
+// trapezoids, per arm for URScript.
 TEST(CliExport, TimedTrajectories)
 {
     const std::string dir = scratchDir("timed");
@@ -254,6 +255,19 @@ TEST(CliExport, TimedTrajectories)
         EXPECT_LE(run.json()["acceleration_limit_ratio"].get<double>(), 1.0 + 1e-9);
         EXPECT_TRUE(run.json()["collision_free"].get<bool>());
     }
+    // time-optimal by default, no slower than the trapezoids (beyond its 1% planning margin)
+    CliRun optimal = runCli("export " + dir + "/p.json --format json --period 0.008 --out " + dir + "/o.json");
+    CliRun trapezoid = runCli("export " + dir + "/p.json --format json --period 0.008 --method trapezoid --out " + dir + "/z.json");
+    ASSERT_EQ(optimal.exitCode, 0) << optimal.err;
+    ASSERT_EQ(trapezoid.exitCode, 0) << trapezoid.err;
+    EXPECT_EQ(optimal.json()["method"].get<std::string>(), "time-optimal (blend 0.05 rad)");
+    EXPECT_EQ(trapezoid.json()["method"].get<std::string>(), "synchronised trapezoidal profiles, rest at every waypoint");
+    EXPECT_LE(optimal.json()["duration_s"].get<double>(), trapezoid.json()["duration_s"].get<double>() / 0.99 + 0.01);
+    CliRun wide = runCli("export " + dir + "/p.json --format json --period 0.008 --max-deviation 0.2 --out " + dir + "/w.json");
+    ASSERT_EQ(wide.exitCode, 0) << wide.err;
+    EXPECT_EQ(wide.json()["method"].get<std::string>(), "time-optimal (blend 0.2 rad)");
+    EXPECT_EQ(runCli("export " + dir + "/p.json --format json --period 0.008 --method fastest --out " + dir + "/x.json").exitCode, 2);
+    EXPECT_EQ(runCli("export " + dir + "/p.json --format json --period 0.008 --max-deviation 0 --out " + dir + "/x.json").exitCode, 2);
     CliRun script = runCli("export " + dir + "/p.json --format urscript --arm right --out " + dir + "/right.script");
     ASSERT_EQ(script.exitCode, 0) << script.err;
     std::ifstream in(dir + "/right.script");
