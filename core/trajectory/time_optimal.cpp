@@ -42,7 +42,7 @@ TimedPiece timePiece(const std::vector<Eigen::VectorXd>& waypoints, const JointL
                      std::size_t& budget)
 {
     TimedPiece piece{BlendedPath(waypoints, options.maxDeviation), {}, {}};
-    const PhasePlane plane(piece.path, limits.velocity * options.limitMargin, limits.acceleration * options.limitMargin);
+    const PhasePlane plane(piece.path, limits.velocity * options.velocityMargin, limits.acceleration * options.accelerationMargin);
     std::vector<PhaseStep> profile = integratePhasePlane(plane, options.integrationStep, budget);
     // time of each step from constant acceleration between steps
     for (const PhaseStep& step : profile) {

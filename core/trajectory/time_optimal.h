@@ -22,9 +22,11 @@ struct TimeOptimalOptions {
     double maxDeviation = 0.05;
     /// Time step of the phase-plane integration [s] (independent of the sampling period).
     double integrationStep = 1e-3;
-    /// The limits the integration plans with, as a fraction of the given ones: room for the
-    /// discretisation, so that sampled velocities and accelerations stay within the limits.
-    double limitMargin = 0.99;
+    /// The limits the integration plans with, as fractions of the given ones: room for the
+    /// discretisation, so that sampled velocities and accelerations stay within the limits
+    /// (sampled velocities come within 1e-4 of the planned limit, accelerations within 1%).
+    double velocityMargin = 0.999;
+    double accelerationMargin = 0.99;
     /// Guard on forward plus backward integration steps; exceeding it is a TimingFailure.
     std::size_t maxIntegrationSteps = 5'000'000;
 };
@@ -38,7 +40,7 @@ struct TimeOptimalOptions {
 /// velocities q'(s) ds/dt and accelerations q'(s) d2s/dt2 + q''(s) (ds/dt)^2.
 /// Starts and ends at rest. Where the path reverses (turning angle above about 174 degrees) or
 /// a blend would be tinier than 1e-4 rad, it comes to rest at the waypoint instead of blending.
-/// Velocities and accelerations keep the limits (planned at `limitMargin` of them).
+/// Velocities and accelerations keep the limits (planned at 99.9% and 99% of them).
 /// @throws InputError for an empty path, a non-positive period, a non-positive limit or a
 ///         non-positive maxDeviation.
 /// @throws TimingFailure when the integration fails.

@@ -160,7 +160,7 @@ TEST(TimeOptimal, TwelveJointsTwoArms)
 }
 
 // On one straight segment both timings are the same bang-coast-bang profile; the optimal one
-// plans at 0.99 of the limits, so it is at most 1/0.99 slower.
+// plans at 99.9% of the velocity and 99% of the acceleration limits, so it is at most 1/0.99 slower.
 TEST(TimeOptimal, StraightSegmentAgreesWithTrapezoid)
 {
     const JointLimits l = limits(3);
