@@ -113,8 +113,9 @@ TEST(TimeOptimal, LimitsMonotonicTimesRestAtEndsOnThePath)
     const std::vector<planning::JointPath> paths = {
         path({{0, 0, 0}, {1.5, -0.5, 0.2}}),
         path({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}),                  // a right angle
-        path({{0, 0, 0}, {1, 1, 1}, {1e-3, 0, 0}}),               // back near the start
-        path({{0, 0, 0}, {1, 1, 1}, {0.05, 0.1, 0}}),             // nearly back (about 170 degrees)
+        path({{0, 0, 0}, {1, 1, 1}, {1e-3, 0, 0}}),               // back near the start (180 degrees): rest
+        path({{0, 0, 0}, {1, 1, 1}, {0.05, 0.1, 0}}),             // 177.5 degrees: rest
+        path({{0, 0, 0}, {1, 1, 1}, {0.25, 0.05, 0.4}}),          // 169.4 degrees: a tight blend
         path({{0, 0, 0}, {0.5, 0.25, 0}, {1, 0.5, 0}, {2, 1, 0}}),  // collinear
         path({{0, 0, 0}, {0, 0, 0}, {0.5, 0, 0}, {0.5, 0, 0}, {0.5, 1e-9, 0}, {0.5, 0.5, 0.5}}),  // duplicates
         path({{0, 0, 0}, {0.3, 0, 0}, {0.3, 0.3, 0}, {0, 0.3, 0}, {0, 0, 0.1}, {0.2, 0.1, 0.3}}),  // many short turns
@@ -133,6 +134,8 @@ TEST(TimeOptimal, LimitsMonotonicTimesRestAtEndsOnThePath)
     ASSERT_EQ(single.times.size(), 1u);
     EXPECT_TRUE(single.velocities.front().isZero());
     EXPECT_EQ(timeOptimal(paths[2], l, 0.008).method, "time-optimal (blend 0.05 rad, rest at 1 reversal(s))");
+    EXPECT_EQ(timeOptimal(paths[3], l, 0.008).method, "time-optimal (blend 0.05 rad, rest at 1 reversal(s))");
+    EXPECT_EQ(timeOptimal(paths[4], l, 0.008).method, "time-optimal (blend 0.05 rad)");
 }
 
 // Two arms, twelve joints, a planner-like path with turns in every direction.
