@@ -15,14 +15,15 @@ namespace sinergia::cli {
 
 int runExport(const std::vector<std::string>& args, const Services&)
 {
-    CliArgs cli(args, {{"format", "out", "arm", "period", "vel-scale", "acc-scale", "acc-limit", "scene", "lookahead", "gain", "blend"},
+    CliArgs cli(args, {{"format", "out", "arm", "period", "vel-scale", "acc-scale", "acc-limit", "scene", "lookahead", "gain", "blend", "method",
+                        "max-deviation"},
                        {},
                        {"allow-approximate", "movej", "derivatives"},
                        1,
                        1,
                        "sinergia-cli export path.json --format csv|json|ros-yaml|urscript --out FILE [--period S] [--arm NAME] "
-                       "[--vel-scale F] [--acc-scale F] [--acc-limit RAD/S2] [--scene SCENE] [--movej] [--lookahead S] "
-                       "[--gain G] [--derivatives] [--allow-approximate]"});
+                       "[--vel-scale F] [--acc-scale F] [--acc-limit RAD/S2] [--method optimal|trapezoid] [--max-deviation RAD] "
+                       "[--scene SCENE] [--movej] [--lookahead S] [--gain G] [--blend M] [--derivatives] [--allow-approximate]"});
     const std::string input = cli.positionals()[0];
     const planning::PathFile file = planning::readPathJson(input);
     trajectory::PathExportOptions options;
@@ -33,6 +34,11 @@ int runExport(const std::vector<std::string>& args, const Services&)
     options.accelerationScale = cli.number("acc-scale", 1.0, 1e-3, 1.0);
     options.acceleration = cli.number("acc-limit", 2.0, 1e-3, 1000.0);
     options.arm = cli.option("arm").value_or("");
+    const std::string method = cli.option("method").value_or("optimal");
+    if (method != "optimal" && method != "trapezoid")
+        throw InputError("", 0, "--method", "unknown timing '" + method + "' (optimal, trapezoid)");
+    options.timeOptimal = method == "optimal";
+    options.maxDeviation = cli.number("max-deviation", 0.05, 1e-4, 1.0);
     options.derivatives = cli.flag("derivatives");
     options.allowApproximate = cli.flag("allow-approximate");
     options.urscript.servo = !cli.flag("movej");

@@ -5,6 +5,7 @@
 #include "core/model/robot_model.h"
 #include "core/scene/scene.h"
 #include "core/trajectory/scene_limits.h"
+#include "core/trajectory/time_optimal.h"
 #include "widgets/plots/partition_plot.h"
 
 #include <algorithm>
@@ -29,7 +30,7 @@ PathPreview makePathPreview(const scene::Scene& scene, const PlanRun& run, doubl
 {
     PathPreview preview;
     if (run.path.waypoints.empty()) return preview;
-    preview.timed = trajectory::timeWithTrapezoids(run.path, trajectory::sceneJointLimits(scene), period);
+    preview.timed = trajectory::timeParameterise(run.path, trajectory::sceneJointLimits(scene), period);
 
     // each robot's hand: its "tcp" link, or its last link
     const bool coloured = run.eta.size() + 1 == run.path.waypoints.size();

@@ -5,6 +5,7 @@
 #include "core/planning/path_validator.h"
 #include "core/scene/scene.h"
 #include "core/trajectory/scene_limits.h"
+#include "core/trajectory/time_optimal.h"
 
 namespace sinergia::trajectory {
 
@@ -34,7 +35,9 @@ nlohmann::json exportPath(const planning::PathFile& file, const scene::Scene* sc
     if (format == "urscript" && options.arm.empty())
         throw InputError("", 0, "arm", "URScript is per arm: name the robot (e.g. --arm left)");
     const JointLimits limits = sceneJointLimits(scene, options.velocityScale, options.acceleration, options.accelerationScale);
-    const Trajectory t = timeWithTrapezoids(file.path, limits, options.period);
+    // time-optimal along the blended path (trapezoids when it cannot), or trapezoids on request
+    const Trajectory t = options.timeOptimal ? timeParameterise(file.path, limits, options.period, options.maxDeviation)
+                                             : timeWithTrapezoids(file.path, limits, options.period);
 
     // the samples stay on the path: check them at the scene's resolution
     planning::JointPath sampled;

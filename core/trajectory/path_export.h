@@ -20,6 +20,8 @@ struct PathExportOptions {
     double velocityScale = 1.0;      ///< of the URDF velocity limits, in (0, 1]
     double acceleration = 2.0;       ///< [rad/s^2]
     double accelerationScale = 1.0;  ///< in (0, 1]
+    bool timeOptimal = true;         ///< time-optimal through blends (trapezoids when it fails); false: trapezoids
+    double maxDeviation = 0.05;      ///< [rad] of the blends at the waypoints
     std::string arm;                 ///< ros-yaml: one robot's joints (empty: all); urscript: required
     bool derivatives = false;        ///< csv: velocities and accelerations too
     bool allowApproximate = false;
