@@ -18,6 +18,7 @@ namespace sinergia::widgets {
 namespace {
 const QString kPointToPoint = QObject::tr("start → goal");
 const QString kNoBasis = QObject::tr("(none: full space)");
+const QString kMostAlikeBasis = QStringLiteral("(most alike)");
 }  // namespace
 
 PlannerPanel::PlannerPanel(const planning::PlannerRegistry& registry, QWidget* parent) : QWidget(parent), m_registry(registry)
@@ -118,6 +119,9 @@ void PlannerPanel::setBases(const QStringList& bases)
     const QString current = m_basis->currentText();
     m_basis->clear();
     m_basis->addItem(kNoBasis);
+    m_basis->addItem(kMostAlikeBasis);
+    m_basis->setItemData(1, tr("New-task procedure: plan with the 'free' basis, then with the basis most alike to that path"),
+                         Qt::ToolTipRole);
     m_basis->addItems(bases);
     m_basis->setCurrentText(current);
 }

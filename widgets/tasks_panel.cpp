@@ -36,6 +36,8 @@ TasksPanel::TasksPanel(QWidget* parent) : QWidget(parent)
     m_compute->setToolTip(tr("Virtual demonstrations of the selected tasks, mapped onto the robot, and their synergy bases"));
     m_all = new QPushButton(tr("All tasks"));
     m_open = new QPushButton(tr("Open basis…"));
+    m_import = new QPushButton(tr("Import recording…"));
+    m_import->setToolTip(tr("A recording (CSV) or motion capture (BVH): mapped onto the robot, then its basis"));
     m_cancel = new QPushButton(tr("Cancel"));
     m_cancel->setEnabled(false);
     buttons->addWidget(m_compute);
@@ -43,6 +45,7 @@ TasksPanel::TasksPanel(QWidget* parent) : QWidget(parent)
     layout->addLayout(buttons);
     auto* buttons2 = new QHBoxLayout;
     buttons2->addWidget(m_open);
+    buttons2->addWidget(m_import);
     buttons2->addWidget(m_cancel);
     layout->addLayout(buttons2);
     m_progress = new QProgressBar;
@@ -60,6 +63,7 @@ TasksPanel::TasksPanel(QWidget* parent) : QWidget(parent)
         emit computeRequested(all);
     });
     connect(m_open, &QPushButton::clicked, this, &TasksPanel::openBasesRequested);
+    connect(m_import, &QPushButton::clicked, this, &TasksPanel::importRequested);
     connect(m_cancel, &QPushButton::clicked, this, &TasksPanel::cancelRequested);
 }
 
@@ -86,6 +90,7 @@ void TasksPanel::setBusy(bool busy)
     m_compute->setEnabled(!busy);
     m_all->setEnabled(!busy);
     m_open->setEnabled(!busy);
+    m_import->setEnabled(!busy);
     m_cancel->setEnabled(busy);
     m_progress->setVisible(busy);
 }

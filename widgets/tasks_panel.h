@@ -30,6 +30,7 @@ public:
 signals:
     void computeRequested(const QStringList& tasks);
     void openBasesRequested();
+    void importRequested();
     void cancelRequested();
 
 private:
@@ -40,6 +41,7 @@ private:
     QPushButton* m_compute = nullptr;
     QPushButton* m_all = nullptr;
     QPushButton* m_open = nullptr;
+    QPushButton* m_import = nullptr;
     QPushButton* m_cancel = nullptr;
     QProgressBar* m_progress = nullptr;
     QLabel* m_status = nullptr;

@@ -1,5 +1,9 @@
 #include "app/controllers/analysis_controller.h"
 
+#include "core/collision/collision_world.h"
+#include "core/demos/bvh.h"
+#include "core/demos/mapping.h"
+#include "core/demos/recording.h"
 #include "core/demos/task_basis.h"
 #include "core/demos/virtual_demonstrator.h"
 #include "core/scene/scene.h"
@@ -13,7 +17,7 @@ namespace sinergia::app {
 
 AnalysisController::AnalysisController(QObject* parent) : QObject(parent)
 {
-    qRegisterMetaType<std::vector<sinergia::synergy::SynergyBasis>>();
+    qRegisterMetaType<std::vector<sinergia::app::BasisSource>>();
 }
 
 AnalysisController::~AnalysisController()
@@ -39,11 +43,22 @@ bool AnalysisController::launch(std::function<void(const StopToken&)> work)
     return true;
 }
 
+void AnalysisController::deliver(std::vector<BasisSource> bases, QStringList errors)
+{
+    // back on the GUI thread, by value
+    QMetaObject::invokeMethod(this, [this, bases = std::move(bases), errors = std::move(errors)] {
+        m_thread->wait();
+        delete m_thread;
+        m_thread = nullptr;
+        emit finished(bases, errors);
+    }, Qt::QueuedConnection);
+}
+
 bool AnalysisController::computeBases(std::shared_ptr<const scene::Scene> scene, const QStringList& tasks, std::uint32_t seed,
                                       int operators, int executions)
 {
     return launch([this, scene, tasks, seed, operators, executions](const StopToken& stop) {
-        std::vector<synergy::SynergyBasis> bases;
+        std::vector<BasisSource> bases;
         QStringList errors;
         for (int i = 0; i < tasks.size() && !stop.stopRequested(); ++i) {
             QMetaObject::invokeMethod(this, [this, i, n = tasks.size(), t = tasks[i]] { emit progress(i, int(n), t); }, Qt::QueuedConnection);
@@ -54,44 +69,82 @@ bool AnalysisController::computeBases(std::shared_ptr<const scene::Scene> scene,
                 options.seed = seed;
                 options.operators = operators;
                 options.executions = executions;
-                synergy::SynergyBasis basis = demos::demonstratedBasis(*scene, *task, options, true);
-                basis.name = task->name;
-                bases.push_back(std::move(basis));
+                BasisSource source;
+                source.basis = demos::demonstratedBasis(*scene, *task, options, true);
+                source.basis.name = task->name;
+                source.demonstrations = {{"source", "virtual demonstrator"}, {"task", task->name}, {"seed", seed},
+                                         {"operators", operators}, {"executions", executions}, {"mapping", "collision-aware"}};
+                bases.push_back(std::move(source));
             } catch (const std::exception& e) {
                 errors << tasks[i] + ": " + e.what();
             }
         }
         if (stop.stopRequested()) errors << tr("cancelled");
-        QMetaObject::invokeMethod(this, [this, bases = std::move(bases), errors] {
-            m_thread->wait();
-            delete m_thread;
-            m_thread = nullptr;
-            emit finished(bases, errors);
-        }, Qt::QueuedConnection);
+        deliver(std::move(bases), errors);
     });
 }
 
 bool AnalysisController::loadBases(const QStringList& files)
 {
     return launch([this, files](const StopToken& stop) {
-        std::vector<synergy::SynergyBasis> bases;
+        std::vector<BasisSource> bases;
         QStringList errors;
         for (const QString& file : files) {
             if (stop.stopRequested()) break;
             try {
-                synergy::SynergyBasis basis = synergy::readBasisJson(file.toStdString());
-                if (basis.name.empty()) basis.name = QFileInfo(file).baseName().toStdString();
-                bases.push_back(std::move(basis));
+                BasisSource source;
+                source.basis = synergy::readBasisJson(file.toStdString());
+                if (source.basis.name.empty()) source.basis.name = QFileInfo(file).baseName().toStdString();
+                source.demonstrations = {{"source", "basis file"}, {"file", file.toStdString()}};
+                bases.push_back(std::move(source));
             } catch (const std::exception& e) {
                 errors << e.what();
             }
         }
-        QMetaObject::invokeMethod(this, [this, bases = std::move(bases), errors] {
-            m_thread->wait();
-            delete m_thread;
-            m_thread = nullptr;
-            emit finished(bases, errors);
-        }, Qt::QueuedConnection);
+        deliver(std::move(bases), errors);
+    });
+}
+
+}  // namespace sinergia::app
+
+namespace sinergia::app {
+
+bool AnalysisController::importRecordings(std::shared_ptr<const scene::Scene> scene, const QStringList& files)
+{
+    return launch([this, scene, files](const StopToken& stop) {
+        std::vector<BasisSource> bases;
+        QStringList errors;
+        for (int i = 0; i < files.size() && !stop.stopRequested(); ++i) {
+            const QString& file = files[i];
+            QMetaObject::invokeMethod(this, [this, i, n = files.size(), file] { emit progress(i, int(n), QFileInfo(file).fileName()); },
+                                      Qt::QueuedConnection);
+            try {
+                const bool bvh = file.endsWith(".bvh", Qt::CaseInsensitive);
+                const demos::Recording recording =
+                    bvh ? demos::importBvh(*scene, file.toStdString()) : demos::readRecordingCsv(file.toStdString());
+                // the person's rest posture: the scene's home, or its first named configuration
+                Eigen::VectorXd reference = scene->namedConfiguration("home").value_or(
+                    scene->namedConfigurations().empty() ? Eigen::VectorXd::Zero(scene->dofCount()) : scene->namedConfigurations().front().second);
+                const scene::TaskDefinition* task = scene->task(recording.task);
+                const collision::CollisionWorld world(task ? scene->forTask(*task) : scene);
+                demos::MappingOptions options;
+                options.world = &world;
+                options.dropColliding = true;
+                const demos::MappingResult mapped = demos::mapRecording(*scene, recording, reference, options);
+                if (mapped.joints.samples.rows() < 2) throw std::runtime_error(file.toStdString() + ": no sample could be mapped onto the robot");
+                BasisSource source;
+                source.basis = synergy::computeSynergyBasis(mapped.joints);
+                source.basis.name = task ? task->name : QFileInfo(file).baseName().toStdString();
+                source.demonstrations = {{"source", bvh ? "BVH" : "recording"}, {"file", file.toStdString()},
+                                         {"samples", mapped.samples}, {"mapped", mapped.mapped},
+                                         {"in_collision_dropped", mapped.inCollision}, {"unreachable", mapped.unreachable}};
+                bases.push_back(std::move(source));
+            } catch (const std::exception& e) {
+                errors << QString::fromUtf8(e.what());
+            }
+        }
+        if (stop.stopRequested()) errors << tr("cancelled");
+        deliver(std::move(bases), errors);
     });
 }
 

@@ -3,6 +3,8 @@
 #include "core/common/stop_token.h"
 #include "core/synergy/synergy_basis.h"
 
+#include <nlohmann/json.hpp>
+
 #include <QObject>
 #include <QStringList>
 
@@ -16,6 +18,13 @@ class Scene;
 }
 
 namespace sinergia::app {
+
+/// A basis and how it was made (the session keeps this with the basis): the virtual
+/// demonstrator's task, seed, operators and executions, or the recording / basis file it came from.
+struct BasisSource {
+    synergy::SynergyBasis basis;
+    nlohmann::json demonstrations = nlohmann::json::object();
+};
 
 /// Demonstrations and synergy bases off the GUI thread: for each task, the virtual
 /// demonstrator records executions, they are mapped onto the robot (collision-aware IK
@@ -32,16 +41,21 @@ public:
                       int executions);
     /// Reads basis files. False while a job runs.
     bool loadBases(const QStringList& files);
+    /// Imports recordings (a recording CSV, or a BVH file), maps them onto the robot (IK branches
+    /// that collide least in the recorded task's scene, colliding samples left out) and computes
+    /// each one's basis, named after its task (or the file). False while a job runs.
+    bool importRecordings(std::shared_ptr<const scene::Scene> scene, const QStringList& files);
     void cancel();
     bool running() const { return m_thread != nullptr; }
 
 signals:
     void progress(int done, int total, const QString& current);
     /// The bases made, and one message per failure (empty when all went well).
-    void finished(const std::vector<sinergia::synergy::SynergyBasis>& bases, const QStringList& errors);
+    void finished(const std::vector<sinergia::app::BasisSource>& bases, const QStringList& errors);
 
 private:
     bool launch(std::function<void(const StopToken&)> work);
+    void deliver(std::vector<BasisSource> bases, QStringList errors);
 
     QThread* m_thread = nullptr;
     std::unique_ptr<StopSource> m_stop;
@@ -49,4 +63,4 @@ private:
 
 }  // namespace sinergia::app
 
-Q_DECLARE_METATYPE(std::vector<sinergia::synergy::SynergyBasis>)
+Q_DECLARE_METATYPE(std::vector<sinergia::app::BasisSource>)

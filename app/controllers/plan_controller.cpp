@@ -1,7 +1,9 @@
 #include "app/controllers/plan_controller.h"
 
 #include "core/collision/collision_world.h"
+#include "core/common/error.h"
 #include "core/planning/motion_planner.h"
+#include "core/planning/new_task.h"
 #include "core/planning/plan_report.h"
 #include "core/planning/planner_registry.h"
 #include "core/planning/planning_space.h"
@@ -26,6 +28,42 @@ void addHumanLikeness(PlanRun& run, const synergy::VelocityPartition* partition)
     run.humanLikeness = h.index;
     run.eta.assign(run.path.waypoints.size() - 1, 0.0);
     for (const auto& segment : h.segments) run.eta[size_t(segment.segment)] = segment.eta;
+}
+
+/// The new-task procedure: with the Free-movement basis, then with the most alike library basis.
+void runMostAlike(PlanRun& run, const PlanJob& job, const planning::PlanRequest& request, const planning::PlannerRegistry& registry,
+                  const StopToken& stop)
+{
+    const scene::TaskDefinition* task = job.scene->task(job.settings.task);
+    if (!task) throw InputError("", 0, "task", "no task '" + job.settings.task + "' in the scene");
+    const synergy::SynergyBasis* free = nullptr;
+    std::vector<synergy::SynergyBasis> library;
+    std::vector<std::string> names;
+    for (const auto& b : job.library) {
+        if (b.name == "free") free = &b;
+        library.push_back(b);
+        names.push_back(b.name);
+    }
+    if (!free) throw InputError("", 0, "basis", "the most alike basis needs a 'free' basis (Free-movement demonstrations) in the session");
+    planning::NewTaskRequest newTask;
+    newTask.plan.plan = request;
+    newTask.plan.threads = job.settings.threads;
+    newTask.queries.sampled = job.settings.queries;
+    newTask.queries.selected = job.settings.select;
+    newTask.queries.seed = request.seed;
+    const planning::NewTaskResult result = planning::planNewTask(*job.scene, *task, registry, *free, "free", library, names, newTask, stop);
+    const bool chosen = !result.chosen.empty();
+    const planning::TaskPlanResult& final = chosen ? result.withChosen : result.withFree;
+    run.status = stop.stopRequested() && !final.result.solved() ? "cancelled" : planning::planStatusName(final.result.status);
+    run.metrics = planning::taskPlanJson(final);
+    run.metrics["space"] = "synergy subspace";
+    run.metrics["chosen_basis"] = result.chosen;
+    run.metrics["with_free"] = planning::taskPlanJson(result.withFree);
+    nlohmann::json ranking = nlohmann::json::array();
+    for (const auto& r : result.ranking) ranking.push_back({{"basis", r.name}, {"likeness", r.likeness}});
+    run.metrics["ranking"] = ranking;
+    run.message = chosen ? "most alike: " + result.chosen : "the Free-movement plan did not succeed; no basis chosen";
+    run.path = final.result.path;
 }
 
 }  // namespace
@@ -112,6 +150,8 @@ PlanRun PlanController::run(const PlanJob& job, const planning::PlannerRegistry&
             run.metrics = planning::metricsJson(result);
             run.metrics["space"] = space.kind();
             run.path = result.path;
+        } else if (job.settings.basis == kMostAlike) {
+            runMostAlike(run, job, request, registry, stop);
         } else {
             planning::TaskPlanRequest taskRequest;
             taskRequest.plan = request;

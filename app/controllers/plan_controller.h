@@ -32,6 +32,7 @@ struct PlanJob {
     PlanSettings settings;
     Eigen::VectorXd start, goal;                  ///< point-to-point runs
     std::optional<synergy::SynergyBasis> basis;   ///< the subspace to plan in, if any
+    std::vector<synergy::SynergyBasis> library;   ///< every session basis (for kMostAlike)
     std::shared_ptr<const synergy::VelocityPartition> partition;  ///< for Q_P, may be null
 };
 

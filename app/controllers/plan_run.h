@@ -21,10 +21,14 @@ struct PlanSettings {
     double timeLimit = 10.0;  ///< [s]
     int threads = 1;          ///< task runs: planner threads (1 = deterministic round robin)
     std::string task;         ///< empty: point to point between the start and goal configurations
-    std::string basis;        ///< name of a session basis to plan in its subspace; empty: full space
+    std::string basis;        ///< name of a session basis to plan in its subspace, kMostAlike, or empty: full space
     int queries = 100;        ///< task runs: N_c
     int select = 10;          ///< task runs: n_c
 };
+
+/// PlanSettings::basis for the new-task procedure: plan with the "free" basis, then with the
+/// library basis most alike to that path's virtual basis (seed 001, section VI-B).
+inline const char* const kMostAlike = "(most alike)";
 
 /// One run of this session, with its result.
 struct PlanRun {

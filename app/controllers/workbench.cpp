@@ -69,6 +69,7 @@ void Workbench::setScene(std::shared_ptr<const scene::Scene> scene)
     m_partition.reset();
     m_scene = std::move(scene);
     m_bases.clear();
+    m_demonstrations.clear();
     m_likeness.reset();
     m_runs.clear();
     m_undo->clear();
@@ -129,14 +130,19 @@ QStringList Workbench::collidingBodies() const
     return bodies;
 }
 
-void Workbench::addBasis(synergy::SynergyBasis basis)
+void Workbench::addBasis(synergy::SynergyBasis basis, nlohmann::json demonstrations)
 {
     if (!m_scene) return;
     if (basis.jointNames != m_scene->jointNames())
         throw InputError(basis.name, 0, "joint_names", "the basis is for other joints than the scene's");
     auto it = std::find_if(m_bases.begin(), m_bases.end(), [&](const auto& b) { return b.name == basis.name; });
-    if (it != m_bases.end()) *it = std::move(basis);
-    else m_bases.push_back(std::move(basis));
+    if (it != m_bases.end()) {
+        m_demonstrations[size_t(it - m_bases.begin())] = std::move(demonstrations);
+        *it = std::move(basis);
+    } else {
+        m_bases.push_back(std::move(basis));
+        m_demonstrations.push_back(std::move(demonstrations));
+    }
     recomputeLikeness();
     setModified(true);
     emit basesChanged();
@@ -147,6 +153,13 @@ const synergy::SynergyBasis* Workbench::basis(const std::string& name) const
     for (const auto& b : m_bases)
         if (b.name == name) return &b;
     return nullptr;
+}
+
+nlohmann::json Workbench::demonstrations(const std::string& name) const
+{
+    for (size_t i = 0; i < m_bases.size(); ++i)
+        if (m_bases[i].name == name) return m_demonstrations[i];
+    return nlohmann::json::object();
 }
 
 void Workbench::recomputeLikeness()
@@ -190,7 +203,8 @@ nlohmann::json Workbench::toJson() const
     for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal})
         j["configurations"][configSlotName(slot)] = toStd(m_configs[size_t(slot)]);
     j["bases"] = nlohmann::json::array();
-    for (const auto& b : m_bases) j["bases"].push_back(synergy::basisToJson(b));
+    for (size_t i = 0; i < m_bases.size(); ++i)
+        j["bases"].push_back({{"basis", synergy::basisToJson(m_bases[i])}, {"demonstrations", m_demonstrations[i]}});
     if (m_likeness) {
         j["likeness"]["tasks"] = m_likeness->tasks;
         for (Eigen::Index r = 0; r < m_likeness->values.rows(); ++r)
@@ -218,13 +232,21 @@ void Workbench::fromJson(const nlohmann::json& j, const std::string& source)
         configs[size_t(slot)] = Eigen::Map<const Eigen::VectorXd>(values.data(), n);
     }
     std::vector<synergy::SynergyBasis> bases;
-    for (const auto& b : j.value("bases", nlohmann::json::array())) bases.push_back(synergy::basisFromJson(b, source));
+    std::vector<nlohmann::json> demonstrations;
+    for (const auto& b : j.value("bases", nlohmann::json::array())) {
+        if (!b.is_object() || !b.contains("basis")) throw InputError(source, 0, "bases", "each entry needs a basis");
+        bases.push_back(synergy::basisFromJson(b["basis"], source));
+        if (bases.back().jointNames != m_scene->jointNames())
+            throw InputError(source, 0, "bases", "basis '" + bases.back().name + "' is for other joints than the scene's");
+        demonstrations.push_back(b.value("demonstrations", nlohmann::json::object()));
+    }
     std::vector<PlanRun> runs;
     for (const auto& r : j.value("runs", nlohmann::json::array())) runs.push_back(planRunFromJson(r, source));
 
     // everything parsed: apply
     m_configs = configs;
     m_bases = std::move(bases);
+    m_demonstrations = std::move(demonstrations);
     recomputeLikeness();
     m_runs = std::move(runs);
     m_nextRunId = j.value("next_run_id", int(m_runs.size()) + 1);

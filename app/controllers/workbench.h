@@ -56,8 +56,12 @@ public:
     QStringList collidingBodies() const;
 
     const std::vector<synergy::SynergyBasis>& bases() const { return m_bases; }
-    /// Adds or replaces (same name) a basis; recomputes the likeness matrix.
-    void addBasis(synergy::SynergyBasis basis);
+    /// Adds or replaces (same name) a basis, with how it was made (demonstrations: source, task,
+    /// seed, files); recomputes the likeness matrix.
+    /// @throws InputError for a basis of other joints than the scene's.
+    void addBasis(synergy::SynergyBasis basis, nlohmann::json demonstrations = nlohmann::json::object());
+    /// How the named basis was made (an empty object when unknown).
+    nlohmann::json demonstrations(const std::string& basis) const;
     const synergy::SynergyBasis* basis(const std::string& name) const;
     const std::optional<synergy::LikenessMatrix>& likeness() const { return m_likeness; }
 
@@ -97,6 +101,7 @@ private:
     QStringList m_colliding;
     QUndoStack* m_undo = nullptr;
     std::vector<synergy::SynergyBasis> m_bases;
+    std::vector<nlohmann::json> m_demonstrations;  ///< per basis
     std::optional<synergy::LikenessMatrix> m_likeness;
     std::vector<PlanRun> m_runs;
     int m_nextRunId = 1;

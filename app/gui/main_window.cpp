@@ -384,6 +384,7 @@ void MainWindow::startRun()
     job.settings.select = m_plannerPanel->select();
     if (!job.settings.task.empty()) job.settings.basis = m_plannerPanel->basis();
     if (const auto* basis = m_workbench->basis(job.settings.basis)) job.basis = *basis;
+    if (job.settings.basis == kMostAlike) job.library = m_workbench->bases();
     job.start = m_workbench->configuration(ConfigSlot::Start);
     job.goal = m_workbench->configuration(ConfigSlot::Goal);
     job.partition = m_workbench->partition();

@@ -35,16 +35,21 @@ void MainWindow::connectAnalysis()
         const QStringList files = QFileDialog::getOpenFileNames(this, tr("Open synergy bases"), QString(), tr("Basis (*.json)"));
         if (!files.isEmpty() && m_analysis->loadBases(files)) m_tasks->setBusy(true);
     });
+    connect(m_tasks, &widgets::TasksPanel::importRequested, this, [this] {
+        const QStringList files = QFileDialog::getOpenFileNames(this, tr("Import demonstrations"), QString(),
+                                                                tr("Recordings and motion capture (*.csv *.bvh)"));
+        if (!files.isEmpty() && m_analysis->importRecordings(m_workbench->scene(), files)) m_tasks->setBusy(true);
+    });
     connect(m_tasks, &widgets::TasksPanel::cancelRequested, m_analysis, &AnalysisController::cancel);
     connect(m_analysis, &AnalysisController::progress, m_tasks, &widgets::TasksPanel::showProgress);
     connect(m_analysis, &AnalysisController::finished, this,
-            [this](const std::vector<synergy::SynergyBasis>& bases, const QStringList& errors) {
+            [this](const std::vector<BasisSource>& bases, const QStringList& errors) {
                 m_tasks->setBusy(false);
                 QStringList added;
                 for (const auto& b : bases) {
                     try {
-                        m_workbench->addBasis(b);
-                        added << QString::fromStdString(b.name);
+                        m_workbench->addBasis(b.basis, b.demonstrations);
+                        added << QString::fromStdString(b.basis.name);
                     } catch (const std::exception& e) {
                         m_log->append(widgets::LogView::Level::Error, QString::fromUtf8(e.what()));
                     }

@@ -9,7 +9,7 @@ namespace {
 
 TaskPlanResult planWith(const collision::CollisionWorld& world, const scene::TaskDefinition& task,
                         const PlannerRegistry& registry, const synergy::SynergyBasis& basis, const NewTaskRequest& request,
-                        int& kept)
+                        int& kept, const StopToken& stop)
 {
     const SynergySpace space(world.scene(), basis);
     const TaskQuerySet queries = sampleTaskQueries(world, task, &space.box(), request.queries);
@@ -22,7 +22,7 @@ TaskPlanResult planWith(const collision::CollisionWorld& world, const scene::Tas
         none.pmds = space.dimension();
         return none;
     }
-    return planTask(world, space, registry, queries, request.plan);
+    return planTask(world, space, registry, queries, request.plan, stop);
 }
 
 }  // namespace
@@ -30,11 +30,11 @@ TaskPlanResult planWith(const collision::CollisionWorld& world, const scene::Tas
 NewTaskResult planNewTask(const scene::Scene& scene, const scene::TaskDefinition& task, const PlannerRegistry& registry,
                           const synergy::SynergyBasis& free, const std::string& freeName,
                           const std::vector<synergy::SynergyBasis>& library, const std::vector<std::string>& names,
-                          const NewTaskRequest& request)
+                          const NewTaskRequest& request, const StopToken& stop)
 {
     const collision::CollisionWorld world(scene.forTask(task));
     NewTaskResult out;
-    out.withFree = planWith(world, task, registry, free, request, out.queriesFree);
+    out.withFree = planWith(world, task, registry, free, request, out.queriesFree, stop);
     if (!out.withFree.result.solved()) return out;
     out.virtualBasis = synergy::virtualBasis(out.withFree.result.path.waypoints, scene.jointNames(), 0.01, free.alpha, free.beta);
     out.virtualBasisComputed = true;
@@ -42,7 +42,7 @@ NewTaskResult planNewTask(const scene::Scene& scene, const scene::TaskDefinition
     if (out.ranking.empty()) return out;
     out.chosen = out.ranking.front().name;
     for (size_t i = 0; i < names.size(); ++i)
-        if (names[i] == out.chosen) out.withChosen = planWith(world, task, registry, library[i], request, out.queriesChosen);
+        if (names[i] == out.chosen) out.withChosen = planWith(world, task, registry, library[i], request, out.queriesChosen, stop);
     return out;
 }
 

@@ -35,6 +35,6 @@ struct NewTaskResult {
 NewTaskResult planNewTask(const scene::Scene& scene, const scene::TaskDefinition& task, const PlannerRegistry& registry,
                           const synergy::SynergyBasis& free, const std::string& freeName,
                           const std::vector<synergy::SynergyBasis>& library, const std::vector<std::string>& names,
-                          const NewTaskRequest& request);
+                          const NewTaskRequest& request, const StopToken& stop = {});
 
 }  // namespace sinergia::planning

@@ -8,6 +8,8 @@
 #include "app/controllers/session_controller.h"
 #include "app/controllers/workbench.h"
 #include "app/gui/main_window.h"
+#include "core/demos/recording.h"
+#include "core/demos/virtual_demonstrator.h"
 #include "core/planning/planner_registry.h"
 #include "core/scene/scene.h"
 #include "core/trajectory/exporters.h"
@@ -249,10 +251,12 @@ private slots:
     {
         auto window = openWindow();
         QSignalSpy done(&window->analysis(), &app::AnalysisController::finished);
-        QVERIFY(window->analysis().computeBases(window->workbench().scene(), {"assembly", "pouring", "box"}, 1, 2, 3));
+        QVERIFY(window->analysis().computeBases(window->workbench().scene(), {"assembly", "pouring", "box", "free"}, 1, 2, 3));
+        QVERIFY(!window->analysis().computeBases(window->workbench().scene(), {"box"}, 1, 2, 3));  // one job at a time
         QVERIFY(done.wait(180000));
         // the window adds them on the same signal
-        QTRY_COMPARE(int(window->workbench().bases().size()), 3);
+        QTRY_COMPARE(int(window->workbench().bases().size()), 4);
+        QCOMPARE(QString::fromStdString(window->workbench().demonstrations("pouring").value("source", "")), QString("virtual demonstrator"));
         QVERIFY(window->workbench().likeness().has_value());
         QVERIFY(window->heatmap()->hasFigure());
         window->synergyPanel()->setBasisName("pouring");
@@ -281,6 +285,15 @@ private slots:
         QVERIFY2(run.status == "exact" || run.status == "no_query", run.status.c_str());
         QCOMPARE(run.settings.basis, std::string("pouring"));
 
+        // the new-task procedure: plan with "free", then with the most alike basis
+        window->plannerPanel()->setTask("bottle");
+        window->plannerPanel()->setBasis(app::kMostAlike);
+        const app::PlanRun alike = runPlan(*window);
+        QVERIFY2(alike.status != "error", alike.message.c_str());
+        QVERIFY(alike.metrics.contains("ranking"));
+        qInfo("most alike: %s, %s", alike.status.c_str(), alike.message.c_str());
+        if (alike.status == "exact") QVERIFY(!alike.metrics.value("chosen_basis", "").empty());
+
         // save, reopen, compare
         const QString file = QString::fromStdString(m_dir.path("session.json"));
         QString error;
@@ -291,6 +304,25 @@ private slots:
         QCOMPARE(QString::fromStdString(reopened->workbench().toJson().dump()), QString::fromStdString(saved.dump()));
         QCOMPARE(reopened->resultsModel()->rowCount(), int(saved["runs"].size()));
         QVERIFY(!reopened->workbench().modified());
+    }
+
+    void importsARecording()
+    {
+        auto window = openWindow();
+        const auto scene = window->workbench().scene();
+        demos::DemonstratorOptions options;
+        options.operators = 1;
+        options.executions = 3;
+        const std::string file = m_dir.path("box.recording.csv");
+        demos::writeRecordingCsv(file, demos::recordDemonstrations(*scene, *scene->task("box"), options));
+        QSignalSpy done(&window->analysis(), &app::AnalysisController::finished);
+        QVERIFY(window->analysis().importRecordings(scene, {QString::fromStdString(file), QString::fromStdString(m_dir.path("none.bvh"))}));
+        QVERIFY(done.wait(60000));
+        const auto errors = done.first().at(1).toStringList();
+        QCOMPARE(errors.size(), 1);  // the missing BVH file, named
+        QVERIFY(errors.first().contains("none.bvh"));
+        QTRY_VERIFY(window->workbench().basis("box") != nullptr);
+        QCOMPARE(QString::fromStdString(window->workbench().demonstrations("box").value("source", "")), QString("recording"));
     }
 
     void autosaveRecoversAfterACrash()
