@@ -13,7 +13,6 @@
 #include <QElapsedTimer>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
-#include <QSurfaceFormat>
 
 #include <cmath>
 #include <cstdio>
@@ -50,11 +49,7 @@ double measure(widgets::SceneView& view, double seconds)
 
 int main(int argc, char** argv)
 {
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(format);
+    sinergia::widgets::setDefaultSurfaceFormat();  // OpenGL 3.3 core, before the application exists
     QApplication app(argc, argv);
 
     std::vector<Case> cases;

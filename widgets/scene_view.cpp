@@ -7,6 +7,7 @@
 
 #include <QMouseEvent>
 #include <QOpenGLShaderProgram>
+#include <QSurfaceFormat>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -82,6 +83,16 @@ void pushLine(std::vector<float>& data, const QVector3D& a, const QVector3D& b, 
 }
 
 }  // namespace
+
+void setDefaultSurfaceFormat()
+{
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setSwapInterval(0);
+    QSurfaceFormat::setDefaultFormat(format);
+}
 
 SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent)
 {

@@ -23,6 +23,10 @@ namespace sinergia::widgets {
 
 struct RenderMesh;
 
+/// Sets the application's default OpenGL format for the view (3.3 core, 24-bit depth, no
+/// multisampling, no vertical sync); call before the QApplication is created.
+void setDefaultSurfaceFormat();
+
 /// A polyline drawn in the view, one colour per point (e.g. an end-effector trace coloured by eta).
 struct ViewTrace {
     std::vector<QVector3D> points;  ///< world frame [m]

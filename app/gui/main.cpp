@@ -5,6 +5,7 @@
 #include "app/controllers/session_controller.h"
 #include "app/controllers/workbench.h"
 #include "app/gui/main_window.h"
+#include "widgets/scene_view.h"
 #include "core/common/version.h"
 #include "core/planning/planner_registry.h"
 
@@ -13,19 +14,13 @@
 #include <QDir>
 #include <QMessageBox>
 #include <QStandardPaths>
-#include <QSurfaceFormat>
 #include <QTimer>
 
 #include <iostream>
 
 int main(int argc, char** argv)
 {
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    format.setSamples(4);
-    QSurfaceFormat::setDefaultFormat(format);
+    sinergia::widgets::setDefaultSurfaceFormat();  // OpenGL 3.3 core, before the application exists
 
     QApplication app(argc, argv);
     QApplication::setApplicationName("sinergia");

@@ -28,6 +28,7 @@
 #include "widgets/tasks_panel.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QCloseEvent>
 #include <QDialog>
 #include <QDockWidget>
@@ -172,7 +173,13 @@ void MainWindow::buildDocks()
     QDockWidget* results = addDock(this, tr("Results"), "resultsDock", m_resultsView, Qt::BottomDockWidgetArea);
     QDockWidget* plot = addDock(this, tr("Joint plot"), "jointPlotDock", m_jointPlot, Qt::BottomDockWidgetArea);
     QDockWidget* heatmap = addDock(this, tr("Likeness"), "likenessDock", m_heatmap, Qt::BottomDockWidgetArea);
-    QDockWidget* map = addDock(this, tr("Task map"), "taskMapDock", m_taskMap, Qt::BottomDockWidgetArea);
+    auto* mapPanel = new QWidget;
+    auto* mapLayout = new QVBoxLayout(mapPanel);
+    m_taskMap3d = new QCheckBox(tr("3-D points"));
+    connect(m_taskMap3d, &QCheckBox::toggled, m_taskMap, qOverload<>(&QWidget::update));
+    mapLayout->addWidget(m_taskMap3d);
+    mapLayout->addWidget(m_taskMap, 1);
+    QDockWidget* map = addDock(this, tr("Task map"), "taskMapDock", mapPanel, Qt::BottomDockWidgetArea);
     QDockWidget* partition = addDock(this, tr("Velocity partition"), "partitionDock", m_partition, Qt::BottomDockWidgetArea);
     QDockWidget* log = addDock(this, tr("Log"), "logDock", m_log, Qt::BottomDockWidgetArea);
     tabifyDockWidget(results, plot);

@@ -9,6 +9,7 @@
 #include <optional>
 
 class QAction;
+class QCheckBox;
 class QDockWidget;
 class QLabel;
 class QMenu;
@@ -64,6 +65,8 @@ public:
     widgets::ResultsModel* resultsModel() const { return m_results; }
     QTableView* resultsView() const { return m_resultsView; }
     widgets::PlotWidget* heatmap() const { return m_heatmap; }
+    widgets::PlotWidget* taskMap() const { return m_taskMap; }
+    QCheckBox* taskMap3d() const { return m_taskMap3d; }
     widgets::PlotWidget* etaLegend() const { return m_legend; }
     widgets::PartitionPanel* partitionPanel() const { return m_partition; }
     widgets::LogView* log() const { return m_log; }
@@ -117,6 +120,7 @@ private:
     QTableView* m_resultsView = nullptr;
     widgets::PlotWidget* m_heatmap = nullptr;
     widgets::PlotWidget* m_taskMap = nullptr;
+    QCheckBox* m_taskMap3d = nullptr;
     widgets::PlotWidget* m_jointPlot = nullptr;
     widgets::PlotWidget* m_legend = nullptr;
     widgets::PartitionPanel* m_partition = nullptr;

@@ -17,6 +17,7 @@
 #include "widgets/synergy_panel.h"
 #include "widgets/tasks_panel.h"
 
+#include <QCheckBox>
 #include <QDialog>
 #include <QFileDialog>
 #include <QHBoxLayout>
@@ -103,8 +104,12 @@ void MainWindow::refreshSynergyViews()
     else m_heatmap->setPainter({});
     if (likeness && likeness->tasks.size() >= 3) {
         try {
-            const synergy::TaskMap map = synergy::computeTaskMap(*likeness, 3, "");
-            m_taskMap->setPainter([map](QPaintDevice& d) { plots::paintTaskMap(d, map); });
+            const std::string origin = m_workbench->basis("free") ? "free" : "";
+            const synergy::TaskMap map = synergy::computeTaskMap(*likeness, 3, origin);
+            m_taskMap->setPainter([map, threeD = m_taskMap3d](QPaintDevice& d) {
+                if (threeD->isChecked()) plots::paintTaskMap3d(d, map);
+                else plots::paintTaskMap(d, map);
+            });
         } catch (const std::exception& e) {
             m_log->append(widgets::LogView::Level::Warning, tr("task map: %1").arg(QString::fromUtf8(e.what())));
         }

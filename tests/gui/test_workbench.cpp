@@ -24,6 +24,7 @@
 #include "widgets/scene_view.h"
 #include "widgets/synergy_panel.h"
 
+#include <QCheckBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
@@ -36,7 +37,6 @@
 #include <QTest>
 #include <QApplication>
 #include <QStandardPaths>
-#include <QSurfaceFormat>
 #include <QUndoStack>
 
 #include <random>
@@ -270,6 +270,10 @@ private slots:
         saveScreenshot(*window, "04-synergy-panel");
         window->dock("likenessDock")->raise();
         saveScreenshot(*window, "05-likeness-heatmap");
+        QVERIFY(window->taskMap()->hasFigure());
+        window->dock("taskMapDock")->raise();
+        window->taskMap3d()->setChecked(true);
+        saveScreenshot(*window->dock("taskMapDock"), "06-task-map-3d");
         // clicking a cell shows the two bases side by side
         const QSize size = window->heatmap()->size();
         QTest::mouseClick(window->heatmap(), Qt::LeftButton, {}, QPoint(165, 75));
@@ -363,12 +367,7 @@ private slots:
 
 int main(int argc, char** argv)
 {
-    // the 3-D view needs OpenGL 3.3 core, chosen before the application starts
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(format);
+    sinergia::widgets::setDefaultSurfaceFormat();  // OpenGL 3.3 core, before the application exists
     QApplication app(argc, argv);
     TestWorkbench test;
     return QTest::qExec(&test, argc, argv);

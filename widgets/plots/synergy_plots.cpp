@@ -160,6 +160,51 @@ void paintTimeFit(QPaintDevice& device, const synergy::TimeFit& fit)
                    .arg(fit.rSquared, 0, 'f', 3));
 }
 
+void paintTaskMap3d(QPaintDevice& device, const synergy::TaskMap& map)
+{
+    PlotCanvas canvas(device, QString("Task map in 3-D (max relative error %1)").arg(map.maxRelativeError, 0, 'g', 3));
+    // an oblique projection: x to the right, y up, z receding at 30 degrees, half length
+    const double c = 0.5 * std::cos(0.5236), s = 0.5 * std::sin(0.5236);
+    auto project = [&](double x, double y, double z) { return QPointF(x + c * z, y + s * z); };
+    double lo = 0.0, hi = 0.0;
+    for (Eigen::Index i = 0; i < map.points.rows(); ++i)
+        for (Eigen::Index k = 0; k < std::min<Eigen::Index>(3, map.points.cols()); ++k) {
+            lo = std::min(lo, map.points(i, k));
+            hi = std::max(hi, map.points(i, k));
+        }
+    const double pad = 0.2 * std::max(hi - lo, 1e-6);
+    const QPointF a = project(lo - pad, lo - pad, lo - pad), b = project(hi + pad, hi + pad, hi + pad);
+    canvas.setAxes(a.x(), b.x(), a.y(), b.y(), "", "", 0, 0);
+    auto& p = canvas.painter();
+    auto coordinate = [&](Eigen::Index i, Eigen::Index k) { return k < map.points.cols() ? map.points(i, k) : 0.0; };
+    // the axes through the origin
+    const char* names[3] = {"1", "2", "3"};
+    for (int k = 0; k < 3; ++k) {
+        double e[3] = {0, 0, 0};
+        e[k] = hi + pad * 0.5;
+        p.setPen(QPen(Qt::darkGray, 1.2));
+        p.drawLine(canvas.map(0, 0), canvas.map(project(e[0], e[1], e[2]).x(), project(e[0], e[1], e[2]).y()));
+        p.drawText(canvas.map(project(e[0], e[1], e[2]).x(), project(e[0], e[1], e[2]).y()) + QPointF(4, -4), QString("axis %1").arg(names[k]));
+    }
+    std::map<std::string, int> family;
+    for (size_t f = 0; f < map.families.size(); ++f)
+        for (const auto& t : map.families[f]) family[t] = int(f);
+    for (size_t i = 0; i < map.tasks.size(); ++i) {
+        const auto I = Eigen::Index(i);
+        const QPointF top = project(coordinate(I, 0), coordinate(I, 1), coordinate(I, 2));
+        const QPointF floor = project(coordinate(I, 0), 0.0, coordinate(I, 2));
+        p.setPen(QPen(Qt::gray, 1, Qt::DotLine));
+        p.drawLine(canvas.map(floor.x(), floor.y()), canvas.map(top.x(), top.y()));
+        p.setPen(QPen(Qt::black, 1));
+        p.setBrush(paletteColor(family[map.tasks[i]]));
+        const QPointF point = canvas.map(top.x(), top.y());
+        p.drawEllipse(point, 8, 8);
+        p.drawText(point + QPointF(11, -9),
+                   QString("%1 (%2, %3, %4)").arg(qs(map.tasks[i])).arg(coordinate(I, 0), 0, 'f', 2).arg(coordinate(I, 1), 0, 'f', 2).arg(coordinate(I, 2), 0, 'f', 2));
+    }
+    p.setBrush(Qt::NoBrush);
+}
+
 int heatmapCellSize(QSize size, int n)
 {
     return std::max(8, std::min((size.width() - 170) / std::max(n, 1), (size.height() - 100) / std::max(n, 1)));

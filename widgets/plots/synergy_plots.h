@@ -29,6 +29,8 @@ void plotTimeFit(const synergy::TimeFit& fit, const std::string& path);
 void paintVarianceSpectrum(QPaintDevice& device, const synergy::SynergyBasis& basis);
 void paintLikenessHeatmap(QPaintDevice& device, const synergy::LikenessMatrix& matrix);
 void paintTaskMap(QPaintDevice& device, const synergy::TaskMap& map);
+/// The task map's 3-D points in an oblique projection, with their coordinates.
+void paintTaskMap3d(QPaintDevice& device, const synergy::TaskMap& map);
 void paintTimeFit(QPaintDevice& device, const synergy::TimeFit& fit);
 
 /// The heatmap's layout on a device of `size` for n tasks: the cell (row, column) under a point, or (-1, -1).
