@@ -10,7 +10,7 @@ PACKAGES=(
   libeigen3-dev libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libfcl-dev libassimp-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev
   libyaml-cpp-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth
+  xvfb xauth libgl1-mesa-dri libglx-mesa0 fonts-dejavu-core
 )
 
 missing=()

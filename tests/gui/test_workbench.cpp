@@ -39,7 +39,9 @@
 #include <QStandardPaths>
 #include <QUndoStack>
 
+#include <chrono>
 #include <random>
+#include <thread>
 
 using namespace sinergia;
 
@@ -211,6 +213,30 @@ private slots:
         QCOMPARE(QString::fromStdString(run.status), QString("cancelled"));
         QVERIFY(!window->planner().running());
         QVERIFY(window->plannerPanel()->runButton()->isEnabled());
+
+        // the job itself, without the event loop: from the stop request to its return
+        app::PlanJob job;
+        job.scene = window->workbench().scene();
+        job.settings.planner = "RRTstar";
+        job.settings.params = {{"range", "0.002"}};
+        job.settings.timeLimit = 60;
+        job.start = window->workbench().configuration(app::ConfigSlot::Start);
+        job.goal = window->workbench().configuration(app::ConfigSlot::Goal);
+        StopSource source;
+        std::chrono::steady_clock::time_point returned;
+        app::PlanRun direct;
+        std::thread worker([&] {
+            direct = app::PlanController::run(job, m_registry, source.token());
+            returned = std::chrono::steady_clock::now();
+        });
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        const auto requested = std::chrono::steady_clock::now();
+        source.requestStop();
+        worker.join();
+        qInfo("the job returned %lld ms after the stop request (%s, %llu tree nodes)",
+              (long long)std::chrono::duration_cast<std::chrono::milliseconds>(returned - requested).count(), direct.status.c_str(),
+              (unsigned long long)direct.metrics.value("tree_nodes", 0ull));
+        QCOMPARE(QString::fromStdString(direct.status), QString("cancelled"));
     }
 
     void handIkOffersEverySolution()
