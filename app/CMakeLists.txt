@@ -21,8 +21,7 @@ add_library(sinergia_controllers STATIC
   controllers/session_controller.h)
 target_include_directories(sinergia_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sinergia_controllers PUBLIC sinergia_widgets sinergia::trajectory sinergia::demos sinergia::planning
-  sinergia::collision sinergia::synergy Qt6::Widgets PRIVATE ${OMPL_LIBRARIES} sinergia::warnings)
-target_include_directories(sinergia_controllers SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  sinergia::collision sinergia::synergy Qt6::Widgets PRIVATE sinergia::warnings)
 
 add_library(sinergia_window STATIC gui/main_window.cpp gui/main_window_panels.cpp gui/main_window.h)
 target_link_libraries(sinergia_window PUBLIC sinergia_controllers PRIVATE sinergia::warnings)

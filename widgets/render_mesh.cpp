@@ -2,6 +2,8 @@
 
 #include "core/geometry/mesh_loader.h"
 #include "core/geometry/shape.h"
+#include "core/model/robot_model.h"
+#include "core/scene/scene.h"
 
 #include <Eigen/Geometry>
 
@@ -136,6 +138,23 @@ std::string shapeKey(const geometry::Shape& shape)
     key << geometry::shapeKindName(shape.kind) << ' ' << shape.size.transpose() << ' ' << shape.radius << ' ' << shape.length
         << ' ' << shape.meshPath << ' ' << shape.meshScale.transpose();
     return key.str();
+}
+
+MeshLibrary tessellateScene(const scene::Scene& scene)
+{
+    MeshLibrary library;
+    auto add = [&](const geometry::PlacedShape& shape) {
+        auto& mesh = library[shapeKey(shape.shape)];
+        if (!mesh) mesh = tessellate(shape.shape);
+    };
+    for (const auto& robot : scene.robots())
+        for (const auto& link : robot.model->links()) {
+            for (const auto& s : link.visuals) add(s);
+            for (const auto& s : link.collisions) add(s);
+        }
+    for (const auto* bodies : {&scene.obstacles(), &scene.objects()})
+        for (const auto& b : *bodies) add(b.shape);
+    return library;
 }
 
 }  // namespace sinergia::widgets

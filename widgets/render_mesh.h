@@ -1,11 +1,15 @@
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace sinergia::geometry {
 struct Shape;
+}
+namespace sinergia::scene {
+class Scene;
 }
 
 namespace sinergia::widgets {
@@ -24,5 +28,13 @@ std::shared_ptr<const RenderMesh> tessellate(const geometry::Shape& shape);
 
 /// A key that is equal for shapes that tessellate to the same triangles.
 std::string shapeKey(const geometry::Shape& shape);
+
+/// Every shape of a scene, tessellated once per shapeKey.
+using MeshLibrary = std::map<std::string, std::shared_ptr<const RenderMesh>>;
+
+/// Tessellates (and reads the mesh files of) every visual and collision shape of a scene. No
+/// OpenGL: it runs on any thread, so a controller prepares it off the GUI thread.
+/// @throws InputError when a mesh file cannot be read.
+MeshLibrary tessellateScene(const scene::Scene& scene);
 
 }  // namespace sinergia::widgets

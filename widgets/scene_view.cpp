@@ -115,9 +115,11 @@ SceneView::~SceneView()
     doneCurrent();
 }
 
-void SceneView::setScene(std::shared_ptr<const scene::Scene> scene)
+void SceneView::setScene(std::shared_ptr<const scene::Scene> scene, std::shared_ptr<const MeshLibrary> meshes)
 {
     m_scene = std::move(scene);
+    if (meshes)
+        for (const auto& [key, mesh] : *meshes) m_meshes.emplace(key, mesh);
     m_q.assign(m_scene ? size_t(m_scene->dofCount()) : 0u, 0.0);
     m_ghostVisible = {false, false};
     m_traces.clear();

@@ -22,6 +22,7 @@ class Scene;
 namespace sinergia::widgets {
 
 struct RenderMesh;
+using MeshLibrary = std::map<std::string, std::shared_ptr<const RenderMesh>>;
 
 /// Sets the application's default OpenGL format for the view (3.3 core, 24-bit depth, no
 /// multisampling, no vertical sync); call before the QApplication is created.
@@ -45,8 +46,9 @@ public:
     explicit SceneView(QWidget* parent = nullptr);
     ~SceneView() override;
 
-    /// Shows a scene; meshes are tessellated here (primitives) or read through assimp.
-    void setScene(std::shared_ptr<const scene::Scene> scene);
+    /// Shows a scene with its tessellated shapes (see tessellateScene, prepared off the GUI
+    /// thread); shapes missing from `meshes` are tessellated here.
+    void setScene(std::shared_ptr<const scene::Scene> scene, std::shared_ptr<const MeshLibrary> meshes = {});
     /// Joint values [rad] of the whole scene, size == scene.dofCount().
     void setConfiguration(const std::vector<double>& q);
     void setGhost(Ghost ghost, const std::vector<double>& q, bool visible);
@@ -65,6 +67,7 @@ public:
     /// Frames drawn since construction (for tests and the frame-rate benchmark).
     int framesRendered() const { return m_frames; }
     QStringList highlighted() const { return m_highlighted; }
+    QString selected() const { return m_selected; }
 
 protected:
     void initializeGL() override;

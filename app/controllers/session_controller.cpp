@@ -2,6 +2,7 @@
 
 #include "app/controllers/workbench.h"
 #include "core/common/atomic_file.h"
+#include "core/collision/collision_world.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_loader.h"
 
@@ -14,6 +15,14 @@
 #include <filesystem>
 
 namespace sinergia::app {
+
+/// What the background part of opening prepares: the scene, its collision world (FCL
+/// geometry, meshes read) and its tessellated shapes.
+struct SessionController::Opened {
+    std::shared_ptr<const scene::Scene> scene;
+    std::shared_ptr<const collision::CollisionWorld> world;
+    std::shared_ptr<const widgets::MeshLibrary> meshes;
+};
 
 SessionController::SessionController(Workbench& workbench, QString recoveryFile, QObject* parent)
     : QObject(parent), m_workbench(workbench), m_recoveryFile(std::move(recoveryFile)), m_autosave(new QTimer(this))
@@ -52,7 +61,7 @@ void SessionController::openFile(const QString& path, bool recovered)
         return;
     }
     m_thread = QThread::create([this, path, recovered] {
-        std::shared_ptr<const scene::Scene> scene;
+        auto opened = std::make_shared<Opened>();
         QString sessionText, error;
         try {
             std::string scenePath = path.toStdString();
@@ -63,16 +72,18 @@ void SessionController::openFile(const QString& path, bool recovered)
                 scenePath = json.value("scene", std::string());
                 if (scenePath.empty()) throw std::runtime_error(path.toStdString() + ": the session names no scene");
             }
-            scene = scene::loadScene(scenePath);
+            opened->scene = scene::loadScene(scenePath);
+            opened->world = std::make_shared<const collision::CollisionWorld>(opened->scene);
+            opened->meshes = std::make_shared<const widgets::MeshLibrary>(widgets::tessellateScene(*opened->scene));
         } catch (const std::exception& e) {
             error = QString::fromUtf8(e.what());
         }
-        QMetaObject::invokeMethod(this, [=] { finishOpen(path, scene, sessionText, error, recovered); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(this, [=] { finishOpen(path, opened, sessionText, error, recovered); }, Qt::QueuedConnection);
     });
     m_thread->start();
 }
 
-void SessionController::finishOpen(const QString& path, std::shared_ptr<const scene::Scene> scene, const QString& sessionText,
+void SessionController::finishOpen(const QString& path, std::shared_ptr<const Opened> prepared, const QString& sessionText,
                                    const QString& error, bool recovered)
 {
     m_thread->wait();
@@ -83,7 +94,7 @@ void SessionController::finishOpen(const QString& path, std::shared_ptr<const sc
         return;
     }
     try {
-        m_workbench.setScene(scene);
+        m_workbench.setScene(prepared->scene, prepared->world, prepared->meshes);
         if (!sessionText.isEmpty()) m_workbench.fromJson(nlohmann::json::parse(sessionText.toStdString()), path.toStdString());
     } catch (const std::exception& e) {
         emit failed(QString::fromUtf8(e.what()));

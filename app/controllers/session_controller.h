@@ -53,8 +53,9 @@ signals:
 
 private:
     void addRecent(const QString& path);
-    void finishOpen(const QString& path, std::shared_ptr<const scene::Scene> scene, const QString& sessionText,
-                    const QString& error, bool recovered);
+    struct Opened;
+    void finishOpen(const QString& path, std::shared_ptr<const Opened> prepared, const QString& sessionText, const QString& error,
+                    bool recovered);
     void openFile(const QString& path, bool recovered);
 
     Workbench& m_workbench;

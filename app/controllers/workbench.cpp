@@ -62,19 +62,21 @@ Workbench::Workbench(QObject* parent) : QObject(parent), m_undo(new QUndoStack(t
 
 Workbench::~Workbench() = default;
 
-void Workbench::setScene(std::shared_ptr<const scene::Scene> scene)
+void Workbench::setScene(std::shared_ptr<const scene::Scene> scene, std::shared_ptr<const collision::CollisionWorld> world,
+                         std::shared_ptr<const widgets::MeshLibrary> meshes)
 {
     m_context.reset();
     m_world.reset();
     m_partition.reset();
     m_scene = std::move(scene);
+    m_meshes = std::move(meshes);
     m_bases.clear();
     m_demonstrations.clear();
     m_likeness.reset();
     m_runs.clear();
     m_undo->clear();
     if (m_scene) {
-        m_world = std::make_unique<collision::CollisionWorld>(m_scene);
+        m_world = world && &world->scene() == m_scene.get() ? std::move(world) : std::make_shared<const collision::CollisionWorld>(m_scene);
         m_context = std::make_unique<collision::CollisionContext>(*m_world);
         if (!m_scene->velocityPartitionPath().empty())
             m_partition = std::make_shared<const synergy::VelocityPartition>(synergy::readPartitionJson(m_scene->velocityPartitionPath()));

@@ -257,7 +257,7 @@ void MainWindow::connectWorkbench()
     Workbench* w = m_workbench;
     connect(w, &Workbench::sceneChanged, this, [this, w] {
         const auto scene = w->scene();
-        m_view->setScene(scene);
+        m_view->setScene(scene, w->meshes());
         m_tree->setScene(scene.get());
         m_treeView->expandToDepth(0);
         m_shownRun = -1;

@@ -17,6 +17,7 @@
 #include "widgets/animation_bar.h"
 #include "widgets/ik_panel.h"
 #include "widgets/joint_panel.h"
+#include "widgets/log_view.h"
 #include "widgets/partition_panel.h"
 #include "widgets/plot_widget.h"
 #include "widgets/planner_panel.h"
@@ -34,6 +35,7 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTableView>
+#include <QTreeView>
 #include <QTest>
 #include <QApplication>
 #include <QStandardPaths>
@@ -96,6 +98,12 @@ private slots:
         QTRY_VERIFY(window->sceneView()->framesRendered() > 0);
         QCOMPARE(window->collisionLabel()->text(), QString("collision-free"));
         QVERIFY(window->windowTitle().contains(QString::fromStdString(scene->name())));
+        // selecting a robot in the scene tree highlights it in the view
+        auto* tree = window->findChild<QTreeView*>();
+        QVERIFY(tree);
+        const QModelIndex robots = tree->model()->index(0, 0);
+        tree->setCurrentIndex(tree->model()->index(0, 0, robots));
+        QCOMPARE(window->sceneView()->selected(), QString::fromStdString(scene->robots()[0].name));
         saveScreenshot(*window, "01-default-scene");
     }
 
@@ -152,6 +160,8 @@ private slots:
         QCOMPARE(window->resultsModel()->rowCount(), 1);
         QCOMPARE(window->shownRun(), window->workbench().runs().back().id);
 
+        // OMPL's messages reach the log dock
+        QTRY_VERIFY(window->log()->toPlainText().contains("OMPL: RRTConnect"));
         // eta: the legend is shown and the partition panel draws the path over the cells
         QVERIFY(window->etaLegend()->isVisibleTo(window.get()));
         QVERIFY(window->partitionPanel()->plot()->hasFigure());
