@@ -3,6 +3,9 @@
 #include "core/planning/ompl_log.h"
 
 namespace sinergia::app {
+namespace {
+const OmplLogRouter* g_current = nullptr;  ///< the router OMPL's sink points to (GUI thread only)
+}  // namespace
 
 struct OmplLogRouter::Handler {
     QPointer<widgets::LogView> view;
@@ -22,11 +25,14 @@ OmplLogRouter::OmplLogRouter(widgets::LogView* view) : m_handler(std::make_uniqu
             QMetaObject::invokeMethod(target, [target, l, message] { if (target) target->append(l, message); }, Qt::QueuedConnection);
         },
         planning::LogLevel::Info);
+    g_current = this;
 }
 
 OmplLogRouter::~OmplLogRouter()
 {
+    if (g_current != this) return;  // a newer window took the sink over
     planning::setOmplLogSink({});  // back to standard error
+    g_current = nullptr;
 }
 
 }  // namespace sinergia::app
