@@ -421,7 +421,7 @@ void MainWindow::showRun(int id)
                                  QPaintDevice& d) { plots::paintEtaLegend(d, caption); });
 }
 
-bool MainWindow::exportShownRun(const QString& file, const QString& format, QString* message)
+bool MainWindow::exportShownRun(const QString& file, const QString& format, QString* message, const QString& arm)
 {
     const PlanRun* run = m_workbench->run(m_shownRun);
     if (!run || run->path.empty()) {
@@ -438,7 +438,7 @@ bool MainWindow::exportShownRun(const QString& file, const QString& format, QStr
         trajectory::PathExportOptions options;
         options.format = format.toStdString();
         options.timed = true;
-        if (format == "urscript") options.arm = m_workbench->scene()->robots().front().name;
+        options.arm = arm.toStdString();
         const nlohmann::json report = trajectory::exportPath(path, m_workbench->scene().get(), "session run " + std::to_string(run->id),
                                                              file.toStdString(), options);
         if (message) *message = QString::fromStdString(report.dump());
@@ -451,13 +451,20 @@ bool MainWindow::exportShownRun(const QString& file, const QString& format, QStr
 
 void MainWindow::exportDialog()
 {
-    const QString filter = tr("Trajectory JSON (*.json);;Trajectory CSV (*.csv);;ROS JointTrajectory YAML (*.yaml);;URScript, first arm (*.script)");
+    if (!m_workbench->scene()) return;
+    QStringList filters = {tr("Trajectory JSON (*.json)"), tr("Trajectory CSV (*.csv)"), tr("ROS JointTrajectory YAML, all joints (*.yaml)")};
+    QStringList robots;
+    for (const auto& r : m_workbench->scene()->robots()) robots << QString::fromStdString(r.name);
+    for (const QString& r : robots) filters << tr("ROS JointTrajectory YAML, %1 (*.yaml)").arg(r) << tr("URScript, %1 (*.script)").arg(r);
     QString chosen;
-    const QString file = QFileDialog::getSaveFileName(this, tr("Export path"), QString(), filter, &chosen);
+    const QString file = QFileDialog::getSaveFileName(this, tr("Export path"), QString(), filters.join(";;"), &chosen);
     if (file.isEmpty()) return;
     const QString format = chosen.contains("CSV") ? "csv" : chosen.contains("ROS") ? "ros-yaml" : chosen.contains("URScript") ? "urscript" : "json";
+    QString arm;
+    for (const QString& r : robots)
+        if (chosen.contains(", " + r + " (")) arm = r;
     QString message;
-    const bool ok = exportShownRun(file, format, &message);
+    const bool ok = exportShownRun(file, format, &message, arm);
     m_log->append(ok ? widgets::LogView::Level::Info : widgets::LogView::Level::Warning, tr("export: %1").arg(message));
 }
 

@@ -76,8 +76,10 @@ public:
     int shownRun() const { return m_shownRun; }
     /// Shows a run: its traces, the animation and the joint plot.
     void showRun(int id);
-    /// Exports the shown run to `file` in `format` (json, csv, ros-yaml, urscript); the message says what was written.
-    bool exportShownRun(const QString& file, const QString& format, QString* message);
+    /// Exports the shown run to `file` in `format` (json, csv, ros-yaml, urscript) with the CLI's
+    /// code; `arm` selects one robot's joints (ros-yaml; required for urscript). The message is
+    /// the export's report or the error.
+    bool exportShownRun(const QString& file, const QString& format, QString* message, const QString& arm = {});
 
 protected:
     void closeEvent(QCloseEvent* event) override;

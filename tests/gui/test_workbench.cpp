@@ -27,6 +27,7 @@
 
 #include <QCheckBox>
 #include <QDir>
+#include <QFileInfo>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QLabel>
@@ -194,6 +195,11 @@ private slots:
         const QString yaml = QString::fromStdString(m_dir.path("run.yaml"));
         QVERIFY2(window->exportShownRun(yaml, "ros-yaml", &message), qPrintable(message));
         QCOMPARE(trajectory::readRosJointTrajectoryYaml(yaml.toStdString()).positions.size(), t.positions.size());
+        const QString script = QString::fromStdString(m_dir.path("left.script"));
+        QVERIFY(!window->exportShownRun(script, "urscript", &message));  // URScript is per arm
+        QVERIFY(message.contains("per arm"));
+        QVERIFY2(window->exportShownRun(script, "urscript", &message, "left"), qPrintable(message));
+        QVERIFY(QFileInfo(script).size() > 100);
         QVERIFY(!window->exportShownRun(QString::fromStdString(m_dir.path("x.txt")), "pdf", &message));
         QVERIFY(message.contains("unknown format"));
     }
