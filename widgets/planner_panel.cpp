@@ -3,6 +3,7 @@
 #include "core/planning/planner_registry.h"
 #include "widgets/parameter_editor.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -49,6 +50,9 @@ PlannerPanel::PlannerPanel(const planning::PlannerRegistry& registry, QWidget* p
     m_timeLimit->setValue(10);
     m_timeLimit->setSuffix(" s");
     form->addRow(tr("Time limit"), m_timeLimit);
+    m_simplify = new QCheckBox(tr("shortcut the path"));
+    m_simplify->setToolTip(tr("Shortcut the solution after planning; kept only when it does not lengthen the path"));
+    form->addRow(QString(), m_simplify);
     m_threads = new QSpinBox;
     m_threads->setRange(1, 256);
     m_threads->setValue(1);
@@ -103,6 +107,7 @@ void PlannerPanel::updateModeWidgets()
     for (QWidget* w : {static_cast<QWidget*>(m_basis), static_cast<QWidget*>(m_threads), static_cast<QWidget*>(m_queries),
                        static_cast<QWidget*>(m_select)})
         w->setEnabled(taskRun);
+    m_simplify->setEnabled(!taskRun);  // task runs return the planned path as it is
 }
 
 void PlannerPanel::setTasks(const QStringList& tasks)
@@ -158,6 +163,8 @@ void PlannerPanel::setSeed(std::uint32_t seed) { m_seed->setValue(int(seed)); }
 double PlannerPanel::timeLimit() const { return m_timeLimit->value(); }
 void PlannerPanel::setTimeLimit(double seconds) { m_timeLimit->setValue(seconds); }
 int PlannerPanel::threads() const { return m_threads->value(); }
+bool PlannerPanel::simplify() const { return m_simplify->isChecked(); }
+void PlannerPanel::setSimplify(bool simplify) { m_simplify->setChecked(simplify); }
 void PlannerPanel::setThreads(int threads) { m_threads->setValue(threads); }
 int PlannerPanel::queries() const { return m_queries->value(); }
 int PlannerPanel::select() const { return m_select->value(); }

@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -43,6 +44,8 @@ public:
     void setSeed(std::uint32_t seed);
     double timeLimit() const;
     void setTimeLimit(double seconds);
+    bool simplify() const;
+    void setSimplify(bool simplify);
     int threads() const;
     void setThreads(int threads);
     int queries() const;
@@ -71,6 +74,7 @@ private:
     QSpinBox* m_seed = nullptr;
     QDoubleSpinBox* m_timeLimit = nullptr;
     QSpinBox* m_threads = nullptr;
+    QCheckBox* m_simplify = nullptr;
     QSpinBox* m_queries = nullptr;
     QSpinBox* m_select = nullptr;
     QPushButton* m_run = nullptr;

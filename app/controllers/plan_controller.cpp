@@ -137,6 +137,7 @@ PlanRun PlanController::run(const PlanJob& job, const planning::PlannerRegistry&
         request.params = job.settings.params;
         request.seed = job.settings.seed;
         request.timeLimit = job.settings.timeLimit;
+        request.simplify = job.settings.simplify;
         registry.resolveParams(request.planner, request.params);  // bad parameters before any work
         if (job.settings.task.empty()) {
             const collision::CollisionWorld world(job.scene);

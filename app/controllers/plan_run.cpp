@@ -7,7 +7,7 @@ namespace sinergia::app {
 
 nlohmann::json planSettingsToJson(const PlanSettings& s)
 {
-    return {{"planner", s.planner}, {"params", s.params},  {"seed", s.seed},       {"time_limit_s", s.timeLimit},
+    return {{"planner", s.planner}, {"params", s.params},  {"seed", s.seed},       {"time_limit_s", s.timeLimit}, {"simplify", s.simplify},
             {"threads", s.threads}, {"task", s.task},      {"basis", s.basis},     {"queries", s.queries},
             {"select", s.select}};
 }
@@ -19,6 +19,7 @@ PlanSettings planSettingsFromJson(const nlohmann::json& j)
     s.params = j.value("params", s.params);
     s.seed = j.value("seed", s.seed);
     s.timeLimit = j.value("time_limit_s", s.timeLimit);
+    s.simplify = j.value("simplify", s.simplify);
     s.threads = j.value("threads", s.threads);
     s.task = j.value("task", s.task);
     s.basis = j.value("basis", s.basis);

@@ -19,6 +19,7 @@ struct PlanSettings {
     std::map<std::string, std::string> params;  ///< as edited; checked by the registry
     std::uint32_t seed = 1;
     double timeLimit = 10.0;  ///< [s]
+    bool simplify = false;    ///< shortcut the path after planning (kept only when not longer)
     int threads = 1;          ///< task runs: planner threads (1 = deterministic round robin)
     std::string task;         ///< empty: point to point between the start and goal configurations
     std::string basis;        ///< name of a session basis to plan in its subspace, kMostAlike, or empty: full space

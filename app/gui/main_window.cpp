@@ -344,6 +344,16 @@ void MainWindow::connectWorkbench()
 
     connect(m_session, &SessionController::opened, this, [this](const QString& path) {
         m_log->append(widgets::LogView::Level::Info, tr("opened %1").arg(path));
+        // the session's planner settings back in the panel
+        const PlanSettings& s = m_workbench->planSettings();
+        m_plannerPanel->setPlanner(s.planner);
+        m_plannerPanel->setParams(s.params);
+        m_plannerPanel->setSeed(s.seed);
+        m_plannerPanel->setTimeLimit(s.timeLimit);
+        m_plannerPanel->setSimplify(s.simplify);
+        m_plannerPanel->setThreads(s.threads);
+        m_plannerPanel->setTask(s.task);
+        m_plannerPanel->setBasis(s.basis);
         updateRecentMenu();
         updateTitle();
     });
@@ -385,6 +395,7 @@ void MainWindow::startRun()
     job.settings.params = m_plannerPanel->params();
     job.settings.seed = m_plannerPanel->seed();
     job.settings.timeLimit = m_plannerPanel->timeLimit();
+    job.settings.simplify = m_plannerPanel->simplify();
     job.settings.threads = m_plannerPanel->threads();
     job.settings.task = m_plannerPanel->task();
     job.settings.queries = m_plannerPanel->queries();

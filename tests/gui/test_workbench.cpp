@@ -154,7 +154,9 @@ private slots:
         auto window = openWindow();
         window->plannerPanel()->setTimeLimit(20);
         window->plannerPanel()->setSeed(3);
+        window->plannerPanel()->setSimplify(true);
         const app::PlanRun run = runPlan(*window);
+        QVERIFY(run.metrics.value("length_rad", 0.0) <= run.metrics.value("length_before_simplify_rad", 0.0) + 1e-9);
         QCOMPARE(QString::fromStdString(run.status), QString("exact"));
         QVERIFY(run.path.waypoints.size() >= 2);
         QVERIFY(std::isfinite(run.humanLikeness));  // the scene names a Free-movement partition
@@ -349,6 +351,7 @@ private slots:
         auto reopened = openWindow(file);
         QCOMPARE(QString::fromStdString(reopened->workbench().toJson().dump()), QString::fromStdString(saved.dump()));
         QCOMPARE(reopened->resultsModel()->rowCount(), int(saved["runs"].size()));
+        QCOMPARE(reopened->plannerPanel()->task(), std::string("bottle"));  // the planner settings come back too
         QVERIFY(!reopened->workbench().modified());
     }
 
