@@ -64,17 +64,17 @@ void ParameterEditor::setDeclarations(const std::vector<planning::ParamDecl>& de
 
 double ParameterEditor::valueOf(const Field& field) const
 {
-    if (auto* s = qobject_cast<QDoubleSpinBox*>(field.widget)) return s->value();
-    if (auto* s = qobject_cast<QSpinBox*>(field.widget)) return s->value();
-    if (auto* c = qobject_cast<QCheckBox*>(field.widget)) return c->isChecked() ? 1.0 : 0.0;
+    if (auto* real = qobject_cast<QDoubleSpinBox*>(field.widget)) return real->value();
+    if (auto* integer = qobject_cast<QSpinBox*>(field.widget)) return integer->value();
+    if (auto* check = qobject_cast<QCheckBox*>(field.widget)) return check->isChecked() ? 1.0 : 0.0;
     return field.defaultValue;
 }
 
 void ParameterEditor::setValueOf(const Field& field, double value)
 {
-    if (auto* s = qobject_cast<QDoubleSpinBox*>(field.widget)) s->setValue(value);
-    else if (auto* s = qobject_cast<QSpinBox*>(field.widget)) s->setValue(int(std::lround(value)));
-    else if (auto* c = qobject_cast<QCheckBox*>(field.widget)) c->setChecked(value != 0.0);
+    if (auto* real = qobject_cast<QDoubleSpinBox*>(field.widget)) real->setValue(value);
+    else if (auto* integer = qobject_cast<QSpinBox*>(field.widget)) integer->setValue(int(std::lround(value)));
+    else if (auto* check = qobject_cast<QCheckBox*>(field.widget)) check->setChecked(value != 0.0);
 }
 
 std::map<std::string, std::string> ParameterEditor::values() const

@@ -78,8 +78,14 @@ void Workbench::setScene(std::shared_ptr<const scene::Scene> scene, std::shared_
     if (m_scene) {
         m_world = world && &world->scene() == m_scene.get() ? std::move(world) : std::make_shared<const collision::CollisionWorld>(m_scene);
         m_context = std::make_unique<collision::CollisionContext>(*m_world);
-        if (!m_scene->velocityPartitionPath().empty())
-            m_partition = std::make_shared<const synergy::VelocityPartition>(synergy::readPartitionJson(m_scene->velocityPartitionPath()));
+        if (!m_scene->velocityPartitionPath().empty()) {
+            // without its partition the scene still opens; runs then report no Q_P
+            try {
+                m_partition = std::make_shared<const synergy::VelocityPartition>(synergy::readPartitionJson(m_scene->velocityPartitionPath()));
+            } catch (const std::exception& e) {
+                emit warning(tr("the scene's velocity partition was not read, so runs get no Q_P: %1").arg(QString::fromUtf8(e.what())));
+            }
+        }
         const Eigen::VectorXd home = m_scene->namedConfiguration("home").value_or(Eigen::VectorXd::Zero(m_scene->dofCount()));
         for (auto& q : m_configs) q = home;
         for (const auto& [name, q] : m_scene->namedConfigurations()) {

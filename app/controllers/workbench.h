@@ -94,6 +94,8 @@ signals:
     void runAdded(int id);
     void runsReset();
     void modifiedChanged(bool modified);
+    /// Something the user should know that did not stop the operation.
+    void warning(const QString& message);
 
 private:
     void updateCollision();

@@ -316,6 +316,7 @@ void MainWindow::connectWorkbench()
         m_results->setRows(std::move(rows));
     });
     connect(w, &Workbench::modifiedChanged, this, [this] { updateTitle(); });
+    connect(w, &Workbench::warning, this, [this](const QString& message) { m_log->append(widgets::LogView::Level::Warning, message); });
 
     connect(m_joints, &widgets::JointPanel::valuesEdited, this,
             [this, w](const std::vector<double>& q) { w->setConfiguration(ConfigSlot(m_joints->slot()), toEigen(q)); });
