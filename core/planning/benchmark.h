@@ -63,10 +63,14 @@ struct RunRecord {
     int run = 0;
     std::uint32_t seed = 0;
     std::string status;
-    double timeSeconds = 0.0;
+    double timeSeconds = 0.0;   ///< wall clock of the planning
+    double cpuSeconds = 0.0;    ///< CPU time of the planner threads (see TaskPlanResult)
     double iterations = 0, treeNodes = 0, collisionChecks = 0, totalCollisionChecks = 0;
     double validSegments = 0.0, lengthRad = 0.0, pathInSubspace = 0.0, peakMemoryMb = 0.0;
     int dimension = 0, pmds = 0, winner = -1, threads = 1, jobs = 1, queriesKept = 0;
+    /// Of the N_c sampled queries: with collision-free IK at start and goal; rejected as
+    /// farther than the threshold, with c'_s or c'_g in collision, with a colliding c -> c' segment.
+    int queriesValid = 0, queriesTooFar = 0, queriesProjectionInCollision = 0, queriesSegmentInCollision = 0;
     bool valid = false;
     double humanLikeness = -1.0;  ///< Q_P against the scene's Free-movement partition; -1 when none
 
@@ -110,7 +114,7 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
 struct CaseSummary {
     BenchmarkCase benchCase;
     int runs = 0, solved = 0, pmds = 0, dimension = 0;
-    std::map<std::string, double> mean, median;  ///< time_ms, tree_nodes, length_rad, valid_segments, collision_checks, path_in_subspace, human_likeness
+    std::map<std::string, double> mean, median;  ///< time_ms, cpu_ms, tree_nodes, length_rad, valid_segments, collision_checks, path_in_subspace, human_likeness
 };
 std::vector<CaseSummary> summarize(const std::vector<RunRecord>& records);
 

@@ -189,6 +189,10 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
                     q.goalProjected = q.zGoal = q.goal;
                 }
             record.queriesKept = queries.kept;
+            record.queriesValid = queries.valid;
+            record.queriesTooFar = queries.tooFar;
+            record.queriesProjectionInCollision = queries.projectionInCollision;
+            record.queriesSegmentInCollision = queries.segmentInCollision;
             record.dimension = synergy ? synergy->dimension() : scene->dofCount();
             record.pmds = synergy ? synergy->dimension() : 0;
             if (queries.queries.empty()) {
@@ -206,6 +210,7 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
                 const auto& m = result.result.metrics;
                 record.status = planStatusName(result.result.status);
                 record.timeSeconds = m.timeSeconds;
+                record.cpuSeconds = result.cpuSeconds;
                 record.iterations = double(m.iterations);
                 record.treeNodes = double(m.treeNodes);
                 record.collisionChecks = double(m.collisionChecks);

@@ -64,11 +64,14 @@ std::string now()
 nlohmann::json RunRecord::toJson() const
 {
     return {{"index", index}, {"task", benchCase.task}, {"basis", benchCase.basis}, {"planner", benchCase.planner},
-            {"params", benchCase.params}, {"run", run}, {"seed", seed}, {"status", status}, {"time_s", timeSeconds},
+            {"params", benchCase.params}, {"run", run}, {"seed", seed}, {"status", status}, {"time_s", timeSeconds}, {"cpu_s", cpuSeconds},
             {"iterations", iterations}, {"tree_nodes", treeNodes}, {"collision_checks", collisionChecks},
             {"total_collision_checks", totalCollisionChecks}, {"valid_segments", validSegments}, {"length_rad", lengthRad},
             {"path_in_subspace", pathInSubspace}, {"peak_memory_mb", peakMemoryMb}, {"dimension", dimension},
             {"pmds", pmds}, {"winner", winner}, {"threads", threads}, {"jobs", jobs}, {"queries_kept", queriesKept},
+            {"queries_valid", queriesValid}, {"queries_too_far", queriesTooFar},
+            {"queries_projection_in_collision", queriesProjectionInCollision},
+            {"queries_segment_in_collision", queriesSegmentInCollision},
             {"valid", valid}, {"human_likeness", humanLikeness}};
 }
 
@@ -85,6 +88,7 @@ RunRecord RunRecord::fromJson(const nlohmann::json& j, const std::string& file)
         r.seed = j.at("seed");
         r.status = j.at("status");
         r.timeSeconds = j.at("time_s");
+        r.cpuSeconds = j.value("cpu_s", 0.0);
         r.iterations = j.at("iterations");
         r.treeNodes = j.at("tree_nodes");
         r.collisionChecks = j.at("collision_checks");
@@ -99,6 +103,10 @@ RunRecord RunRecord::fromJson(const nlohmann::json& j, const std::string& file)
         r.threads = j.at("threads");
         r.jobs = j.at("jobs");
         r.queriesKept = j.at("queries_kept");
+        r.queriesValid = j.value("queries_valid", 0);
+        r.queriesTooFar = j.value("queries_too_far", 0);
+        r.queriesProjectionInCollision = j.value("queries_projection_in_collision", 0);
+        r.queriesSegmentInCollision = j.value("queries_segment_in_collision", 0);
         r.valid = j.at("valid");
         r.humanLikeness = j.value("human_likeness", -1.0);
         return r;
@@ -125,6 +133,7 @@ std::vector<CaseSummary> summarize(const std::vector<RunRecord>& records)
         if (r.status != "exact") continue;
         ++found->solved;
         v["time_ms"].push_back(1e3 * r.timeSeconds);
+        v["cpu_ms"].push_back(1e3 * r.cpuSeconds);
         v["tree_nodes"].push_back(r.treeNodes);
         v["length_rad"].push_back(r.lengthRad);
         v["valid_segments"].push_back(r.validSegments);
@@ -181,6 +190,7 @@ void writeBenchmarkResults(const std::string& directory, const Experiment& exper
              return t.str();
          }},
         {"Used time [ms]", metric("time_ms", 2)},
+        {"CPU time [ms]", metric("cpu_ms", 2)},
         {"# of tree nodes", metric("tree_nodes", 2)},
         {"Solution length [rad]", metric("length_rad", 3)},
         {"Valid segments [%]", metric("valid_segments", 2)},

@@ -12,8 +12,20 @@
 #include <chrono>
 #include <memory>
 #include <thread>
+#include <time.h>
 
 namespace sinergia::planning {
+namespace {
+
+/// [s] CPU time of the calling thread.
+double threadCpuSeconds()
+{
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+}  // namespace
 
 TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSpace& space, const PlannerRegistry& registry,
                         const TaskQuerySet& queries, const TaskPlanRequest& request, const StopToken& stop)
@@ -39,9 +51,11 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     const StopToken solved = solvedSource.token();
     const StopToken limited = stop.withTimeLimit(request.plan.timeLimit);
     std::atomic<int> winner{-1};
+    std::vector<double> cpu(size_t(out.threads), 0.0);
     resetPeakResidentMemory();
     const auto begin = std::chrono::steady_clock::now();
     auto work = [&](int worker) {
+        const double cpuBegin = threadCpuSeconds();
         std::vector<std::uint64_t> target(size_t(n), 0);
         while (!solved.stopRequested() && !limited.stopRequested()) {
             for (int i = worker; i < n && !solved.stopRequested() && !limited.stopRequested(); i += out.threads) {
@@ -57,12 +71,14 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
                 }
             }
         }
+        cpu[size_t(worker)] = threadCpuSeconds() - cpuBegin;
     };
     std::vector<std::thread> workers;
     for (int w = 1; w < out.threads; ++w) workers.emplace_back(work, w);
     work(0);
     for (auto& t : workers) t.join();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    for (double c : cpu) out.cpuSeconds += c;
 
     for (const auto& instance : instances) {
         out.totalIterations += instance->iterations();

@@ -23,6 +23,9 @@ struct TaskPlanResult {
     double pathInSubspace = 0.0;  ///< [%] of the path length inside B_q (0 in the full space)
     std::uint64_t totalCollisionChecks = 0;  ///< over all instances
     std::uint64_t totalIterations = 0;
+    /// [s] CPU time of the planner threads, summed: unlike the wall clock, not stretched when
+    /// other processes share the cores (with one thread, the time the run needed).
+    double cpuSeconds = 0.0;
     PathValidation validation;  ///< of the whole path c_s -> c'_s -> ... -> c'_g -> c_g
 };
 
