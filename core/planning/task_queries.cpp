@@ -12,11 +12,18 @@
 namespace sinergia::planning {
 namespace {
 
-/// The collision-free combination of both hands' IK solutions for the hand poses, nearest
-/// to B_q (with a box) or to `reference`; false when there is none.
-bool bestConfiguration(const scene::Scene& scene, const demos::HandChains& chains, collision::CollisionContext& context,
-                       const std::array<Eigen::Isometry3d, 2>& hands, const Eigen::VectorXd& reference,
-                       const synergy::SubspaceBox* box, Eigen::VectorXd& best, double& bestScore)
+/// A collision-free combination of both hands' IK solutions and its score: its distance to
+/// B_q (with a box) or to `reference`.
+struct Candidate {
+    Eigen::VectorXd q;
+    double score = 0.0;
+};
+
+/// Every collision-free combination of both hands' IK solutions for the hand poses, nearest
+/// to B_q (with a box) or to `reference` first; empty when there is none.
+std::vector<Candidate> configurations(const scene::Scene& scene, const demos::HandChains& chains,
+                                      collision::CollisionContext& context, const std::array<Eigen::Isometry3d, 2>& hands,
+                                      const Eigen::VectorXd& reference, const synergy::SubspaceBox* box)
 {
     std::array<std::vector<model::Ur5Joints>, 2> solutions;
     for (int h = 0; h < 2; ++h) {
@@ -25,10 +32,9 @@ bool bestConfiguration(const scene::Scene& scene, const demos::HandChains& chain
         model::Ur5Joints ref;
         for (int i = 0; i < 6; ++i) ref[size_t(i)] = reference[robot.dofOffset + arm.dofIndices()[size_t(i)]];
         solutions[size_t(h)] = arm.solve(robot.base.inverse() * hands[size_t(h)], ref);
-        if (solutions[size_t(h)].empty()) return false;
+        if (solutions[size_t(h)].empty()) return {};
     }
-    bool found = false;
-    bestScore = std::numeric_limits<double>::infinity();
+    std::vector<Candidate> out;
     for (const auto& left : solutions[0]) {
         for (const auto& right : solutions[1]) {
             Eigen::VectorXd q = reference;
@@ -37,14 +43,13 @@ bool bestConfiguration(const scene::Scene& scene, const demos::HandChains& chain
                 const auto& s = h == 0 ? left : right;
                 for (int i = 0; i < 6; ++i) q[robot.dofOffset + chains.arm(h).dofIndices()[size_t(i)]] = s[size_t(i)];
             }
+            if (!scene.withinLimits(q) || context.inCollision(q)) continue;
             const double score = box ? box->project(q).distance : (q - reference).norm();
-            if (score >= bestScore || !scene.withinLimits(q) || context.inCollision(q)) continue;
-            best = q;
-            bestScore = score;
-            found = true;
+            out.push_back({std::move(q), score});
         }
     }
-    return found;
+    std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+    return out;
 }
 
 bool segmentFree(const collision::CollisionWorld& world, const Eigen::VectorXd& a, const Eigen::VectorXd& b)
@@ -85,35 +90,58 @@ TaskQuerySet sampleTaskQueries(const collision::CollisionWorld& world, const sce
         }
         TaskQuery query;
         query.index = i;
-        double ds = 0.0, dg = 0.0;
-        if (!bestConfiguration(scene, chains, context, start, startReference, box, query.start, ds) ||
-            !bestConfiguration(scene, chains, context, goal, goalReference, box, query.goal, dg))
-            continue;
+        const std::vector<Candidate> starts = configurations(scene, chains, context, start, startReference, box);
+        const std::vector<Candidate> goals = configurations(scene, chains, context, goal, goalReference, box);
+        if (starts.empty() || goals.empty()) continue;
         ++set.valid;
-        if (box) {
-            const synergy::SubspaceProjection ps = box->project(query.start), pg = box->project(query.goal);
+        if (!box) {
+            // full space: the combination nearest the task's named configuration
+            query.start = starts.front().q;
+            query.goal = goals.front().q;
+            query.startProjected = query.zStart = query.start;
+            query.goalProjected = query.zGoal = query.goal;
+        } else {
+            // c_s and c_g are any members of the task's start and goal sets (every IK
+            // combination): take the one nearest B_q whose projection and connecting segment
+            // are free, and count the query by the first check its best candidate fails
+            set.meanDistance += starts.front().score + goals.front().score;
+            enum class Fail { None, Projection, Segment };
+            auto firstUsable = [&](const std::vector<Candidate>& candidates, bool isStart, Fail& fail,
+                                   synergy::SubspaceProjection& projection) -> const Candidate* {
+                fail = Fail::Projection;
+                for (const auto& c : candidates) {
+                    const synergy::SubspaceProjection p = box->project(c.q);
+                    if (!scene.withinLimits(p.point) || context.inCollision(p.point)) continue;
+                    if (isStart ? !segmentFree(world, c.q, p.point) : !segmentFree(world, p.point, c.q)) {
+                        fail = Fail::Segment;
+                        continue;
+                    }
+                    fail = Fail::None;
+                    projection = p;
+                    return &c;
+                }
+                return nullptr;
+            };
+            Fail startFail = Fail::None, goalFail = Fail::None;
+            synergy::SubspaceProjection ps, pg;
+            const Candidate* s = firstUsable(starts, true, startFail, ps);
+            const Candidate* g = s ? firstUsable(goals, false, goalFail, pg) : nullptr;
+            if (!s || !g) {
+                const Fail fail = !s ? startFail : goalFail;
+                ++(fail == Fail::Segment ? set.segmentInCollision : set.projectionInCollision);
+                continue;
+            }
+            query.start = s->q;
+            query.goal = g->q;
             query.startProjected = ps.point;
             query.goalProjected = pg.point;
             query.zStart = ps.z;
             query.zGoal = pg.z;
             query.distance = ps.distance + pg.distance;
-            set.meanDistance += query.distance;
             if (query.distance > options.maxDistance) {
                 ++set.tooFar;
                 continue;
             }
-            if (!scene.withinLimits(ps.point) || !scene.withinLimits(pg.point) || context.inCollision(ps.point) ||
-                context.inCollision(pg.point)) {
-                ++set.projectionInCollision;
-                continue;
-            }
-            if (!segmentFree(world, query.start, ps.point) || !segmentFree(world, pg.point, query.goal)) {
-                ++set.segmentInCollision;
-                continue;
-            }
-        } else {
-            query.startProjected = query.zStart = query.start;
-            query.goalProjected = query.zGoal = query.goal;
         }
         ++set.kept;
         kept.push_back(std::move(query));

@@ -41,15 +41,17 @@ struct TaskQuerySet {
     int tooFar = 0;               ///< rejected: farther from B_q than maxDistance
     int projectionInCollision = 0;  ///< rejected: c'_s or c'_g outside limits or in collision
     int segmentInCollision = 0;   ///< rejected: c_s -> c'_s or c'_g -> c_g collides
-    double meanDistance = 0.0;    ///< mean d(c_s, B_q) + d(c_g, B_q) of the valid queries [rad]
+    double meanDistance = 0.0;    ///< mean d(c_s, B_q) + d(c_g, B_q) of the valid queries, nearest members [rad]
 };
 
 /// Samples task queries (seed 001, §III-B): object poses drawn in the task's start and goal
 /// areas move the hands of its start and goal configurations; each hand is solved with the
 /// analytic UR5 IK (every solution within limits), and every combination of the two hands
-/// is checked for collisions. With a subspace box, the combination nearest B_q is taken and
-/// the query is kept when c'_s, c'_g and the straight segments c_s -> c'_s, c'_g -> c_g are
-/// collision-free (at the scene's motion resolution); the `selected` nearest are returned.
+/// is checked for collisions: the collision-free ones are the members of the start (goal)
+/// set for that object pose. With a subspace box, c_s (c_g) is the member nearest B_q whose
+/// projection c'_s (c'_g) and straight segment c_s -> c'_s (c'_g -> c_g) are collision-free
+/// (at the scene's motion resolution); a query without one is rejected and counted by the
+/// check its nearest member failed. The `selected` nearest queries are returned.
 /// Without one (full space), the combination nearest the task's named configuration is
 /// taken (its human-like elbow) and the first `selected` valid queries are returned.
 /// Seeded: the same seed gives the same queries.
