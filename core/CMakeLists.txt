@@ -46,7 +46,8 @@ sinergia_core_module(synergy
   DEPS sinergia::common nlohmann_json::nlohmann_json)
 
 sinergia_core_module(demos
-  SOURCES demos/recording.cpp demos/hand_chains.cpp demos/virtual_demonstrator.cpp demos/mapping.cpp demos/bvh.cpp
+  SOURCES demos/recording.cpp demos/hand_chains.cpp demos/demonstrator_body.cpp demos/virtual_demonstrator.cpp
+          demos/mapping.cpp demos/bvh.cpp
           demos/task_basis.cpp
   DEPS sinergia::scene sinergia::synergy sinergia::collision)
 

@@ -16,6 +16,9 @@ namespace {
 
 using Track = std::vector<std::optional<model::Ur5Joints>>;
 
+/// Share of an execution's checked samples a branch may collide in and still be taken.
+constexpr double kGrazingShare = 0.1;
+
 double squaredDistance(const model::Ur5Joints& a, const model::Ur5Joints& b)
 {
     double d = 0.0;
@@ -119,22 +122,30 @@ MappingResult mapRecording(const scene::Scene& scene, const Recording& recording
                         collisions += context->inCollision(q) ? 1 : 0;
                     }
                 } else {
+                    // contacts of this arm with the scene; not with the other arm, which is not
+                    // at rest meanwhile (its branch is chosen next, against this one's track)
+                    const std::string own = robot.name + "/";
+                    const std::string other = scene.robots()[size_t(chains.robot(1))].name + "/";
+                    auto is = [](const std::string& body, const std::string& prefix) { return body.rfind(prefix, 0) == 0; };
                     for (size_t k = 0; k < track.size(); k += 4) {
                         if (!track[k]) continue;
                         place(scene, chains, h, *track[k], q);
                         const auto report = context->check(q);
                         for (const auto& [a, b] : report.pairs)
-                            if (a.rfind(robot.name + "/", 0) == 0 || b.rfind(robot.name + "/", 0) == 0) {
+                            if ((is(a, own) || is(b, own)) && !is(a, other) && !is(b, other)) {
                                 ++collisions;
                                 break;
                             }
                     }
                 }
+                const double checked = double(track.size() / 4 + 1);
                 if (collisions < bestCollisions) {
                     bestCollisions = collisions;
                     tracks[size_t(h)] = std::move(track);
                 }
-                if (collisions == 0) break;
+                // a branch that grazes something in a few samples is kept (those samples are
+                // counted, or dropped, below): a person does not flip the arm for a brush
+                if (collisions <= kGrazingShare * checked) break;
             }
         }
         for (size_t k = begin; k < end; ++k) {

@@ -38,8 +38,9 @@ struct MappingResult {
 /// with the analytic IK (all solutions within limits). In each execution each arm follows
 /// one branch continuously (every sample takes the solution nearest the previous one); the
 /// branch starts from the first sample's solution nearest `reference` (the rest posture,
-/// "home"), or, with a world, from the one whose samples collide least (a person's arm
-/// goes around the table, not through it), nearest `reference` on ties. Then, per joint,
+/// "home"), or, with a world, from the nearest one whose samples collide in at most a tenth
+/// of the checked ones (contacts with the other arm count for the right arm only), else the
+/// one that collides least (a person's arm goes around the table, not through it). Then, per joint,
 /// theta_bar = atan2(sum sin, sum cos) and each value with |theta - theta_bar| > pi is shifted
 /// by -+2 pi when the shifted value is within the joint's limits.
 /// Samples that cannot be mapped are counted and listed, never invented; the rows of the

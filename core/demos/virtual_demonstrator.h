@@ -12,6 +12,9 @@ struct DemonstratorOptions {
     int executions = 10;     ///< per operator
     std::uint32_t seed = 1;
     double rate = 50.0;      ///< [Hz], the rig's
+    /// The person's arms are the scene's: motions that would put an arm through the table,
+    /// the torso, an object or the other arm are drawn again (see DemonstratorBody).
+    bool avoidCollisions = true;
 };
 
 /// A virtual demonstrator: records executions of a scene task as people make them, so that
@@ -22,6 +25,9 @@ struct DemonstratorOptions {
 /// minimum-jerk timing (bell-shaped speed) along a curved path, holding briefly at both ends.
 /// Free movement sweeps random points of each hand's workspace box instead, with the wrist
 /// postures the hands take in the scene's named configurations.
+/// With `avoidCollisions`, each execution (each free-movement stroke) is drawn again until
+/// the arms, following one IK branch from rest, make it without touching the task's scene;
+/// after a few dozen draws the last is kept (a free-movement hand then rests instead).
 /// Same seed, same recording. Wrist poses are those of the `tool0` frames, in the world.
 /// @throws InputError when the task is not demonstrated or the scene lacks left/right UR5s.
 Recording recordDemonstrations(const scene::Scene& scene, const scene::TaskDefinition& task,
