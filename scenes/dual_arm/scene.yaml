@@ -26,17 +26,23 @@ robots:
 obstacles:
   - {name: torso, shape: box, size: [0.30, 0.24, 0.90], pose: {position: [0.0, -0.03, 0.12]}, color: [0.55, 0.57, 0.6, 1]}
   - {name: head, shape: sphere, radius: 0.10, pose: {position: [0.0, 0.0, 0.80]}, color: [0.55, 0.57, 0.6, 1]}
-  - {name: table, shape: box, size: [1.20, 0.70, 0.04], pose: {position: [0.0, 0.65, 0.20]}, color: [0.76, 0.6, 0.42, 1]}
+# The table top is 0.49 m below the shoulders: for the UR5's 0.425 m upper arm what a seated
+# person's table is for a 0.30 m one. Higher (0.39 m below, as before), the elbow hung at the
+# table top and the forearm crossed it whenever a hand reached forward with the arm posture of
+# `home`, so demonstrations switched IK branch and the tasks could not be done with one.
+  - {name: table, shape: box, size: [1.20, 0.70, 0.04], pose: {position: [0.0, 0.65, 0.10]}, color: [0.76, 0.6, 0.42, 1]}
 
-# On the table top (z = 0.22). Cylinders stand on their base: centre at half height.
+# On the table top (z = 0.12). Cylinders stand on their base: centre at half height. The open
+# box stands in front of the body, the bottle at the back right: out of the way of the other
+# tasks' hands (the box task's cube passed right over it).
 objects:
-  - {name: cylindrical_box, shape: cylinder, radius: 0.045, length: 0.12, pose: {position: [-0.22, 0.52, 0.28]}, color: [0.8, 0.2, 0.2, 1]}
-  - {name: soda_can, shape: cylinder, radius: 0.033, length: 0.122, pose: {position: [0.22, 0.52, 0.281]}, color: [0.85, 0.85, 0.9, 1]}
-  - {name: glass, shape: cylinder, radius: 0.035, length: 0.11, pose: {position: [0.0, 0.46, 0.275]}, color: [0.7, 0.85, 0.95, 0.5]}
-  - {name: cube, shape: box, size: [0.05, 0.05, 0.05], pose: {position: [0.20, 0.64, 0.245]}, color: [0.2, 0.6, 0.3, 1]}
-  - {name: open_box, shape: box, size: [0.16, 0.12, 0.08], pose: {position: [-0.25, 0.70, 0.26]}, color: [0.6, 0.45, 0.3, 1]}
-  - {name: bottle, shape: cylinder, radius: 0.035, length: 0.22, pose: {position: [0.06, 0.56, 0.33]}, color: [0.2, 0.5, 0.3, 0.8]}
-  - {name: cap, shape: cylinder, radius: 0.016, length: 0.02, pose: {position: [0.06, 0.56, 0.45]}, color: [0.9, 0.9, 0.2, 1]}
+  - {name: cylindrical_box, shape: cylinder, radius: 0.045, length: 0.12, pose: {position: [-0.22, 0.52, 0.18]}, color: [0.8, 0.2, 0.2, 1]}
+  - {name: soda_can, shape: cylinder, radius: 0.033, length: 0.122, pose: {position: [0.22, 0.52, 0.181]}, color: [0.85, 0.85, 0.9, 1]}
+  - {name: glass, shape: cylinder, radius: 0.035, length: 0.11, pose: {position: [0.0, 0.46, 0.175]}, color: [0.7, 0.85, 0.95, 0.5]}
+  - {name: cube, shape: box, size: [0.05, 0.05, 0.05], pose: {position: [0.20, 0.64, 0.145]}, color: [0.2, 0.6, 0.3, 1]}
+  - {name: open_box, shape: box, size: [0.16, 0.12, 0.08], pose: {position: [-0.12, 0.70, 0.16]}, color: [0.6, 0.45, 0.3, 1]}
+  - {name: bottle, shape: cylinder, radius: 0.035, length: 0.22, pose: {position: [0.36, 0.78, 0.23]}, color: [0.2, 0.5, 0.3, 0.8]}
+  - {name: cap, shape: cylinder, radius: 0.016, length: 0.02, pose: {position: [0.36, 0.78, 0.35]}, color: [0.9, 0.9, 0.2, 1]}
 
 # The cap sits on the bottle; neither moves, so they are never checked against each other.
 allowed_collisions:
@@ -44,20 +50,24 @@ allowed_collisions:
 
 # Found with scripts/find_configurations.py: this project's UR5 IK, collision-free, reachable
 # from home by a short plan, the elbow nearest to where a relaxed human elbow hangs. Hands: approach forward, thumbs inward.
+# The tasks' start and goal configurations are on the IK branch of `home` for both arms (the
+# solution nearest home): a person does not flip an elbow or wrist within a task. Each grasp is
+# the seed-001 grasp with the smallest tilt or turn (<= 0.4 rad) that keeps that branch free of
+# collisions over the task's whole start/goal area.
 configurations:
   home: {left: [2.4386, -1.6908, -2.5076, -1.8221, -0.9351, -2.5374], right: [-2.4386, -1.4508, 2.5076, -1.3195, 0.9351, 2.5374]}
   # Assembly: grasp the cylindrical box and the soda can, bring them to a pre-assembly pose
-  assembly_start: {left: [2.2673, -1.9296, -2.3242, 1.1122, 0.8743, 0.7854], right: [-2.2871, -1.1828, 2.3183, 2.0061, -0.8545, -0.7854]}
+  assembly_start: {left: [2.3707, -1.4940, -2.0119, -2.6399, -0.8820, -2.4494], right: [-2.3874, -1.6295, 2.0186, -0.5284, 0.8654, 2.4524]}
   assembly_goal: {left: [2.3368, -1.7424, -2.5089, -2.2896, -1.3923, -2.1711], right: [-2.2649, -1.2184, 2.5476, -1.0741, 1.4619, 2.1896]}
   # Pouring: grasp the glass and the can, pour from above the glass
-  pouring_start: {left: [2.6181, -1.9799, -2.3490, -1.6471, -0.7628, -2.6045], right: [-2.1665, -1.0474, 2.2816, 1.6812, -1.1993, -0.6792]}
-  pouring_goal: {left: [-0.9653, -1.0320, 2.2670, -1.5388, 2.3682, -2.5540], right: [-2.1288, -1.0514, 2.3697, -0.7853, 1.6322, 2.2155]}
+  pouring_start: {left: [2.6583, -1.9007, -2.2355, -1.7282, -0.8574, -2.6920], right: [-2.3316, -1.6381, 2.0903, -0.6971, 1.0388, 2.5052]}
+  pouring_goal: {left: [2.7896, -1.9421, -1.9301, -2.9112, -0.3592, -1.9377], right: [-2.3348, -1.2391, 2.2988, -0.5238, 1.4547, 2.1107]}
   # Box: the left hand holds the box cover, the right the cube; the cube goes into the box
-  box_start: {left: [2.1367, -1.7922, -2.2316, -2.2594, -1.0048, -2.3562], right: [-2.2041, -1.4219, 2.1675, -0.7456, 0.9375, 2.3562]}
-  box_goal: {left: [1.6471, -2.1264, -2.2421, -1.2180, -2.1001, -2.1857], right: [-2.2462, -0.1978, 1.3847, -1.6310, 1.7339, 2.3356]}
+  box_start: {left: [2.2959, -1.7044, -2.0915, -2.4872, -0.8456, -2.3562], right: [-2.3511, -1.4705, 1.9995, -0.5290, 0.7905, 2.3562]}
+  box_goal: {left: [1.8161, -1.9227, -2.2347, -1.4817, -1.9675, -2.3030], right: [-2.2183, -0.5557, 1.6138, -1.5044, 1.7591, 2.3234]}
   # Bottle (no demonstration in seed 001, Section VI-B): hold the bottle, reach for the cap
-  bottle_start: {left: [-1.1761, -0.9091, 2.1738, -1.4786, 1.7462, -2.4169], right: [-1.8774, -1.0223, 2.3860, -1.2446, 1.8286, 2.2760]}
-  bottle_goal: {left: [-1.6655, -0.6687, 2.4324, -2.6540, 0.8718, -1.9745], right: [-1.7965, -0.1732, 2.1715, -2.5727, 2.2814, 1.9204]}
+  bottle_start: {left: [2.4624, -3.0195, -0.8329, -2.0657, -1.0386, -2.6000], right: [-1.5257, -1.1845, 1.5949, -0.4209, 2.0368, 2.3077]}
+  bottle_goal: {left: [2.2212, -3.0284, -1.3128, -1.2966, -1.7177, -2.5363], right: [-1.3715, -0.8444, 1.8775, -1.3350, 2.3727, 1.8553]}
   # Free movement: from rest to the hands raised wide
   free_start: {left: [2.4386, -1.6908, -2.5076, -1.8221, -0.9351, -2.5374], right: [-2.4386, -1.4508, 2.5076, -1.3195, 0.9351, 2.5374]}
   free_goal: {left: [-2.8374, -1.6778, 2.7616, -1.4902, 0.5569, -1.9831], right: [2.8374, -1.4638, -2.7616, -1.6514, -0.5569, 1.9831]}
@@ -99,7 +109,7 @@ tasks:
     description: both hands move freely over the natural workspace in front of the body
     free_movement: true
     start: free_start
-    workspace_centre: {left: [-0.22, 0.45, 0.52], right: [0.22, 0.45, 0.52]}
+    workspace_centre: {left: [-0.22, 0.45, 0.42], right: [0.22, 0.45, 0.42]}
     workspace_size: {left: [0.36, 0.26, 0.24], right: [0.36, 0.26, 0.24]}
     duration: [30.0, 40.0]
   - name: bottle

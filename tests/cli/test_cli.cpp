@@ -184,10 +184,13 @@ TEST(CliPlan, InvalidStartIsAStatus)
     EXPECT_NE(run.json()["message"].get<std::string>().find("collision"), std::string::npos);
 }
 
-// A slow query (extensions of 0.1 mrad) with a small time limit ends as a timeout.
+// A slow query (extensions of 0.1 mrad, the left arm changing IK branch: the straight line is
+// blocked near both ends) with a small time limit ends as a timeout.
 TEST(CliPlan, TimeLimitGivesTimeout)
 {
-    CliRun run = runCli("plan " + kDual + " --start pouring_start --goal pouring_goal --param range=0.0001 --time-limit 0.05");
+    const std::string start = "2.6181,-1.9799,-2.3490,-1.6471,-0.7628,-2.6045,-2.1665,-1.0474,2.2816,1.6812,-1.1993,-0.6792";
+    const std::string goal = "-0.9653,-1.0320,2.2670,-1.5388,2.3682,-2.5540,-2.1288,-1.0514,2.3697,-0.7853,1.6322,2.2155";
+    CliRun run = runCli("plan " + kDual + " --start " + start + " --goal " + goal + " --param range=0.0001 --time-limit 0.05");
     EXPECT_EQ(run.exitCode, 1);
     const std::string status = run.json()["status"];
     EXPECT_TRUE(status == "timeout" || status == "approximate") << status;

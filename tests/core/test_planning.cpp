@@ -187,8 +187,25 @@ protected:
         return r;
     }
 
-    /// A query that takes long: pouring with extensions of 0.1 mrad (a ~30 rad path would
-    /// need some 300 000 of them).
+    /// The ends of a slow query: the left arm changes IK branch (shoulder pan 2.62 -> -0.97),
+    /// so the straight line is blocked close to both ends and each RRT-Connect connect step
+    /// stops early; with extensions of 0.1 mrad the ~30 rad path needs some 300 000 of them.
+    /// (RRT-Connect checks its time limit only between connect steps: on a free straight line
+    /// one step could run for seconds.)
+    static Eigen::VectorXd slowStart()
+    {
+        Eigen::VectorXd q(12);
+        q << 2.6181, -1.9799, -2.3490, -1.6471, -0.7628, -2.6045, -2.1665, -1.0474, 2.2816, 1.6812, -1.1993, -0.6792;
+        return q;
+    }
+    static Eigen::VectorXd slowGoal()
+    {
+        Eigen::VectorXd q(12);
+        q << -0.9653, -1.0320, 2.2670, -1.5388, 2.3682, -2.5540, -2.1288, -1.0514, 2.3697, -0.7853, 1.6322, 2.2155;
+        return q;
+    }
+
+    /// A query that takes long: slowStart() -> slowGoal() with extensions of 0.1 mrad.
     static PlanRequest slowRequest(std::uint32_t seed, double timeLimit)
     {
         PlanRequest r = request(seed, timeLimit);
@@ -309,7 +326,7 @@ TEST_F(DualArmPlanning, ParamsReachThePlanner)
 TEST_F(DualArmPlanning, TinyTimeLimitTimesOut)
 {
     const auto begin = Clock::now();
-    const PlanResult result = plan(named("pouring_start"), named("pouring_goal"), slowRequest(5, 1e-3));
+    const PlanResult result = plan(slowStart(), slowGoal(), slowRequest(5, 1e-3));
     const double wall = std::chrono::duration<double>(Clock::now() - begin).count();
     EXPECT_TRUE(result.status == PlanStatus::Timeout || result.status == PlanStatus::Approximate)
         << planning::planStatusName(result.status);
@@ -330,7 +347,7 @@ TEST_F(DualArmPlanning, CancelFromAnotherThread)
         requested = Clock::now();
         source.requestStop();
     });
-    const PlanResult result = plan(named("pouring_start"), named("pouring_goal"), slowRequest(5, 30.0), source.token());
+    const PlanResult result = plan(slowStart(), slowGoal(), slowRequest(5, 30.0), source.token());
     const Clock::time_point returned = Clock::now();
     canceller.join();
     const double latency = std::chrono::duration<double>(returned - requested).count();
@@ -346,7 +363,7 @@ TEST_F(DualArmPlanning, AlreadyCancelled)
 {
     StopSource source;
     source.requestStop();
-    const PlanResult result = plan(named("pouring_start"), named("pouring_goal"), slowRequest(5, 30.0), source.token());
+    const PlanResult result = plan(slowStart(), slowGoal(), slowRequest(5, 30.0), source.token());
     EXPECT_EQ(result.status, PlanStatus::Cancelled);
 }
 
@@ -358,7 +375,7 @@ TEST_F(DualArmPlanning, ProgressIsReported)
     const std::thread::id caller = std::this_thread::get_id();
     bool sameThread = true;
     const PlanResult result =
-        plan(named("pouring_start"), named("pouring_goal"), slowRequest(5, 0.5), {}, [&](const planning::PlanProgress& p) {
+        plan(slowStart(), slowGoal(), slowRequest(5, 0.5), {}, [&](const planning::PlanProgress& p) {
             reports.push_back(p);
             sameThread = sameThread && std::this_thread::get_id() == caller;
         });
