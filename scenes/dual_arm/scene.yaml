@@ -52,8 +52,8 @@ allowed_collisions:
 # from home by a short plan, the elbow nearest to where a relaxed human elbow hangs. Hands: approach forward, thumbs inward.
 # The tasks' start and goal configurations are on the IK branch of `home` for both arms (the
 # solution nearest home): a person does not flip an elbow or wrist within a task. Each grasp is
-# the seed-001 grasp with the smallest tilt or turn (<= 0.4 rad) that keeps that branch free of
-# collisions over the task's whole start/goal area.
+# the seed-001 grasp with the smallest tilt or turn (<= 0.45 rad) that keeps that branch free of
+# collisions over the task's whole start/goal area (scripts/home_branch_configurations.cpp).
 configurations:
   home: {left: [2.4386, -1.6908, -2.5076, -1.8221, -0.9351, -2.5374], right: [-2.4386, -1.4508, 2.5076, -1.3195, 0.9351, 2.5374]}
   # Assembly: grasp the cylindrical box and the soda can, bring them to a pre-assembly pose
