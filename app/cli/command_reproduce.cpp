@@ -204,12 +204,12 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
             if (s.solved == 0) continue;
             if (s.benchCase.basis == "none") {
                 // the full space only sets the task's time range (eq. 8)
-                rows.push_back({s.benchCase.task, "none", 0.0, 0, s.mean.at("time_ms"), 0.0, false});
+                rows.push_back({s.benchCase.task, "none", 0.0, 0, s.mean.at("cpu_ms"), 0.0, false});
                 continue;
             }
             const auto ia = std::find(all.begin(), all.end(), s.benchCase.task) - all.begin();
             const auto ib = std::find(all.begin(), all.end(), s.benchCase.basis) - all.begin();
-            rows.push_back({s.benchCase.task, s.benchCase.basis, likeness.values(ia, ib), s.pmds, s.mean.at("time_ms"), 0.0, true});
+            rows.push_back({s.benchCase.task, s.benchCase.basis, likeness.values(ia, ib), s.pmds, s.mean.at("cpu_ms"), 0.0, true});
         }
         report << "## Fig. 7: normalised time against likeness and PMDs\n\n";
         try {
@@ -219,7 +219,7 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
             report << "t-hat = " << fixed(fit.kappa0, 3) << " + (" << fixed(fit.kappaL, 3) << ") L + (" << fixed(fit.kappaQ, 3)
                    << ") q, R^2 = " << fixed(fit.rSquared, 3) << " over "
                    << std::count_if(fit.rows.begin(), fit.rows.end(), [](const auto& r) { return r.inFit; })
-                   << " solved cases with PMDs, times normalised per task over all its cases (the seed's claim: kappa_L < 0).\n\n![fit](fig7_fit.png)\n\n";
+                   << " solved cases with PMDs, mean CPU times of the planner threads normalised per task over all its cases (the seed's claim: kappa_L < 0).\n\n![fit](fig7_fit.png)\n\n";
         } catch (const InputError& e) {
             report << "No fit: " << e.message() << ".\n\n";
         }
