@@ -33,16 +33,16 @@ obstacles:
   - {name: table, shape: box, size: [1.20, 0.70, 0.04], pose: {position: [0.0, 0.65, 0.10]}, color: [0.76, 0.6, 0.42, 1]}
 
 # On the table top (z = 0.12). Cylinders stand on their base: centre at half height. The open
-# box stands in front of the body, the bottle at the back right: out of the way of the other
-# tasks' hands (the box task's cube passed right over it).
+# box stands in front of the body, the bottle at the left behind the cylindrical box: out of
+# the way of the other tasks' hands (in the middle, the box task's cube passed right over it).
 objects:
   - {name: cylindrical_box, shape: cylinder, radius: 0.045, length: 0.12, pose: {position: [-0.22, 0.52, 0.18]}, color: [0.8, 0.2, 0.2, 1]}
   - {name: soda_can, shape: cylinder, radius: 0.033, length: 0.122, pose: {position: [0.22, 0.52, 0.181]}, color: [0.85, 0.85, 0.9, 1]}
   - {name: glass, shape: cylinder, radius: 0.035, length: 0.11, pose: {position: [0.0, 0.46, 0.175]}, color: [0.7, 0.85, 0.95, 0.5]}
   - {name: cube, shape: box, size: [0.05, 0.05, 0.05], pose: {position: [0.20, 0.64, 0.145]}, color: [0.2, 0.6, 0.3, 1]}
   - {name: open_box, shape: box, size: [0.16, 0.12, 0.08], pose: {position: [-0.12, 0.70, 0.16]}, color: [0.6, 0.45, 0.3, 1]}
-  - {name: bottle, shape: cylinder, radius: 0.035, length: 0.22, pose: {position: [0.36, 0.78, 0.23]}, color: [0.2, 0.5, 0.3, 0.8]}
-  - {name: cap, shape: cylinder, radius: 0.016, length: 0.02, pose: {position: [0.36, 0.78, 0.35]}, color: [0.9, 0.9, 0.2, 1]}
+  - {name: bottle, shape: cylinder, radius: 0.035, length: 0.22, pose: {position: [-0.40, 0.64, 0.23]}, color: [0.2, 0.5, 0.3, 0.8]}
+  - {name: cap, shape: cylinder, radius: 0.016, length: 0.02, pose: {position: [-0.40, 0.64, 0.35]}, color: [0.9, 0.9, 0.2, 1]}
 
 # The cap sits on the bottle; neither moves, so they are never checked against each other.
 allowed_collisions:
@@ -66,8 +66,8 @@ configurations:
   box_start: {left: [2.2959, -1.7044, -2.0915, -2.4872, -0.8456, -2.3562], right: [-2.3511, -1.4705, 1.9995, -0.5290, 0.7905, 2.3562]}
   box_goal: {left: [1.8161, -1.9227, -2.2347, -1.4817, -1.9675, -2.3030], right: [-2.2183, -0.5557, 1.6138, -1.5044, 1.7591, 2.3234]}
   # Bottle (no demonstration in seed 001, Section VI-B): hold the bottle, reach for the cap
-  bottle_start: {left: [2.4624, -3.0195, -0.8329, -2.0657, -1.0386, -2.6000], right: [-1.5257, -1.1845, 1.5949, -0.4209, 2.0368, 2.3077]}
-  bottle_goal: {left: [2.2212, -3.0284, -1.3128, -1.2966, -1.7177, -2.5363], right: [-1.3715, -0.8444, 1.8775, -1.3350, 2.3727, 1.8553]}
+  bottle_start: {left: [1.8420, -1.5369, -1.7774, -2.7579, -1.5162, -2.3907], right: [-2.5442, -0.2228, 1.4534, -1.1053, 1.1664, 2.1960]}
+  bottle_goal: {left: [2.1117, -2.4104, -2.4103, -0.8043, -1.8048, -2.4687], right: [-1.9301, -0.2309, 2.2980, -2.3794, 1.9434, 2.0279]}
   # Free movement: from rest to the hands raised wide
   free_start: {left: [2.4386, -1.6908, -2.5076, -1.8221, -0.9351, -2.5374], right: [-2.4386, -1.4508, 2.5076, -1.3195, 0.9351, 2.5374]}
   free_goal: {left: [-2.8374, -1.6778, 2.7616, -1.4902, 0.5569, -1.9831], right: [2.8374, -1.4638, -2.7616, -1.6514, -0.5569, 1.9831]}
