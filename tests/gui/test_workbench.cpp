@@ -175,6 +175,7 @@ private slots:
         bar->setTime(bar->duration() / 2);
         QSignalSpy ticks(bar, &widgets::AnimationBar::timeChanged);
         bar->setSpeed(4.0);
+        bar->setLoop(true);  // short paths end in a fraction of a second at 4x
         bar->play();
         QTRY_VERIFY_WITH_TIMEOUT(ticks.count() > 5, 5000);
         bar->pause();
