@@ -374,14 +374,6 @@ void SceneView::paintGL()
         }
     }
     drawLines(lines, viewProjection, 1.f);
-    lines.clear();
-    for (const ViewTrace& trace : m_traces)
-        for (size_t i = 1; i < trace.points.size(); ++i)
-            pushLine(lines, trace.points[i - 1], trace.points[i], trace.colors[i - 1], trace.colors[i]);
-    glDisable(GL_DEPTH_TEST);  // traces stay visible through the robot
-    drawLines(lines, viewProjection, 3.f);
-    glEnable(GL_DEPTH_TEST);
-
     if (!m_scene) return;
     m_meshProgram->bind();
     drawRobotItems(linkPoses(m_q), viewProjection, 1.f, false, nullptr);
@@ -397,6 +389,15 @@ void SceneView::paintGL()
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     m_meshProgram->release();
+
+    // path traces last, without depth test, so they stay visible through the robot
+    lines.clear();
+    for (const ViewTrace& trace : m_traces)
+        for (size_t i = 1; i < trace.points.size(); ++i)
+            pushLine(lines, trace.points[i - 1], trace.points[i], trace.colors[i - 1], trace.colors[i]);
+    glDisable(GL_DEPTH_TEST);
+    drawLines(lines, viewProjection, 3.f);
+    glEnable(GL_DEPTH_TEST);
 }
 
 void SceneView::mousePressEvent(QMouseEvent* event)
