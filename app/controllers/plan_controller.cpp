@@ -32,7 +32,7 @@ void addHumanLikeness(PlanRun& run, const synergy::VelocityPartition* partition)
 
 /// The new-task procedure: with the Free-movement basis, then with the most alike library basis.
 void runMostAlike(PlanRun& run, const PlanJob& job, const planning::PlanRequest& request, const planning::PlannerRegistry& registry,
-                  const StopToken& stop)
+                  const StopToken& stop, const std::function<void(double, std::uint64_t, std::uint64_t, std::uint64_t)>& progress)
 {
     const scene::TaskDefinition* task = job.scene->task(job.settings.task);
     if (!task) throw InputError("", 0, "task", "no task '" + job.settings.task + "' in the scene");
@@ -48,6 +48,9 @@ void runMostAlike(PlanRun& run, const PlanJob& job, const planning::PlanRequest&
     planning::NewTaskRequest newTask;
     newTask.plan.plan = request;
     newTask.plan.threads = job.settings.threads;
+    newTask.plan.progress = [&](const planning::PlanProgress& p) {
+        if (progress) progress(p.elapsedSeconds, p.iterations, p.validMotions, p.collisionChecks);
+    };
     newTask.queries.sampled = job.settings.queries;
     newTask.queries.selected = job.settings.select;
     newTask.queries.seed = request.seed;
@@ -152,11 +155,14 @@ PlanRun PlanController::run(const PlanJob& job, const planning::PlannerRegistry&
             run.metrics["space"] = space.kind();
             run.path = result.path;
         } else if (job.settings.basis == kMostAlike) {
-            runMostAlike(run, job, request, registry, stop);
+            runMostAlike(run, job, request, registry, stop, progress);
         } else {
             planning::TaskPlanRequest taskRequest;
             taskRequest.plan = request;
             taskRequest.threads = job.settings.threads;
+            taskRequest.progress = [&](const planning::PlanProgress& p) {
+                if (progress) progress(p.elapsedSeconds, p.iterations, p.validMotions, p.collisionChecks);
+            };
             planning::TaskQueryOptions options;
             options.sampled = job.settings.queries;
             options.selected = job.settings.select;

@@ -54,6 +54,20 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     std::vector<double> cpu(size_t(out.threads), 0.0);
     resetPeakResidentMemory();
     const auto begin = std::chrono::steady_clock::now();
+    // progress: totals over the instances (their counters are atomic), from worker 0 only
+    auto lastReport = begin;
+    auto report = [&] {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - lastReport < std::chrono::milliseconds(100)) return;
+        lastReport = now;
+        PlanProgress p;
+        p.elapsedSeconds = std::chrono::duration<double>(now - begin).count();
+        for (const auto& instance : instances) {
+            p.iterations += instance->iterations();
+            p.collisionChecks += instance->collisionChecks();
+        }
+        request.progress(p);
+    };
     auto work = [&](int worker) {
         const double cpuBegin = threadCpuSeconds();
         std::vector<std::uint64_t> target(size_t(n), 0);
@@ -69,6 +83,7 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
                     int none = -1;
                     if (winner.compare_exchange_strong(none, i)) solvedSource.requestStop();
                 }
+                if (worker == 0 && request.progress) report();
             }
         }
         cpu[size_t(worker)] = threadCpuSeconds() - cpuBegin;

@@ -12,6 +12,9 @@ struct TaskPlanRequest {
     PlanRequest plan;          ///< planner, parameters, seed, time limit (for the whole run)
     int threads = 0;           ///< planner threads; 0 = the machine's hardware threads
     std::uint64_t slice = 64;  ///< samples an instance draws per turn of its thread's round robin
+    /// Called about every 100 ms from the first worker thread with the totals over all
+    /// instances (elapsed wall time, samples, collision checks); may be empty.
+    PlanProgressCallback progress;
 };
 
 struct TaskPlanResult {
