@@ -7,6 +7,7 @@
 
 #include <QMouseEvent>
 #include <QOpenGLShaderProgram>
+#include <QVector2D>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 
@@ -43,10 +44,32 @@ const char* kLineVertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 color;
 uniform mat4 viewProjection;
+out vec3 vertexColor;
+void main() {
+    vertexColor = color;
+    gl_Position = viewProjection * vec4(position, 1.0);
+})";
+
+// core profiles draw lines one pixel wide: each segment becomes a screen-space quad of `width` pixels
+const char* kLineGeometry = R"(#version 330 core
+layout(lines) in;
+layout(triangle_strip, max_vertices = 4) out;
+uniform vec2 viewport;
+uniform float width;
+in vec3 vertexColor[];
 out vec3 lineColor;
 void main() {
-    lineColor = color;
-    gl_Position = viewProjection * vec4(position, 1.0);
+    vec4 a = gl_in[0].gl_Position, b = gl_in[1].gl_Position;
+    if (a.w <= 0.0 || b.w <= 0.0) return;  // behind the camera
+    vec2 sa = a.xy / a.w * viewport, sb = b.xy / b.w * viewport;
+    vec2 d = sb - sa;
+    if (dot(d, d) < 1e-12) d = vec2(1.0, 0.0);
+    vec2 n = normalize(vec2(-d.y, d.x)) * width / viewport;
+    lineColor = vertexColor[0]; gl_Position = vec4((a.xy / a.w + n) * a.w, a.zw); EmitVertex();
+    lineColor = vertexColor[0]; gl_Position = vec4((a.xy / a.w - n) * a.w, a.zw); EmitVertex();
+    lineColor = vertexColor[1]; gl_Position = vec4((b.xy / b.w + n) * b.w, b.zw); EmitVertex();
+    lineColor = vertexColor[1]; gl_Position = vec4((b.xy / b.w - n) * b.w, b.zw); EmitVertex();
+    EndPrimitive();
 })";
 
 const char* kLineFragment = R"(#version 330 core
@@ -288,6 +311,7 @@ void SceneView::initializeGL()
     m_meshProgram->link();
     m_lineProgram = std::make_unique<QOpenGLShaderProgram>();
     m_lineProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, kLineVertex);
+    m_lineProgram->addShaderFromSourceCode(QOpenGLShader::Geometry, kLineGeometry);
     m_lineProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, kLineFragment);
     m_lineProgram->link();
     glGenVertexArrays(1, &m_lineVao);
@@ -339,11 +363,15 @@ void SceneView::drawRobotItems(const std::vector<std::vector<QMatrix4x4>>& poses
     glBindVertexArray(0);
 }
 
-void SceneView::drawLines(const std::vector<float>& data, const QMatrix4x4& viewProjection, float width)
+void SceneView::drawLines(const std::vector<float>& data, const QMatrix4x4& viewProjection, float lineWidth)
 {
     if (data.empty()) return;
     m_lineProgram->bind();
     m_lineProgram->setUniformValue("viewProjection", viewProjection);
+    // half sizes in pixels: NDC spans 2 units over the viewport
+    const float ratio = float(devicePixelRatioF());
+    m_lineProgram->setUniformValue("viewport", QVector2D(0.5f * float(width()) * ratio, 0.5f * float(height()) * ratio));
+    m_lineProgram->setUniformValue("width", 0.5f * lineWidth * ratio);
     glBindVertexArray(m_lineVao);
     glBindBuffer(GL_ARRAY_BUFFER, m_lineVbo);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STREAM_DRAW);
@@ -351,7 +379,6 @@ void SceneView::drawLines(const std::vector<float>& data, const QMatrix4x4& view
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
-    glLineWidth(width);  // core profiles may clamp wide lines to 1 pixel
     glDrawArrays(GL_LINES, 0, GLsizei(data.size() / 6));
     glBindVertexArray(0);
 }
@@ -396,7 +423,7 @@ void SceneView::paintGL()
         for (size_t i = 1; i < trace.points.size(); ++i)
             pushLine(lines, trace.points[i - 1], trace.points[i], trace.colors[i - 1], trace.colors[i]);
     glDisable(GL_DEPTH_TEST);
-    drawLines(lines, viewProjection, 3.f);
+    drawLines(lines, viewProjection, 4.f);
     glEnable(GL_DEPTH_TEST);
 }
 

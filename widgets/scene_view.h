@@ -99,7 +99,8 @@ private:
     std::vector<std::vector<QMatrix4x4>> linkPoses(const std::vector<double>& q) const;
     void drawRobotItems(const std::vector<std::vector<QMatrix4x4>>& poses, const QMatrix4x4& viewProjection,
                         float alpha, bool robotsOnly, const QColor* tint);
-    void drawLines(const std::vector<float>& data, const QMatrix4x4& viewProjection, float width);
+    /// Line segments (pairs of position + colour) `lineWidth` pixels wide.
+    void drawLines(const std::vector<float>& data, const QMatrix4x4& viewProjection, float lineWidth);
     QMatrix4x4 viewMatrix() const;
     QMatrix4x4 projectionMatrix() const;
     QVector3D eye() const;
