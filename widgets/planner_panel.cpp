@@ -19,7 +19,7 @@ namespace sinergia::widgets {
 namespace {
 const QString kPointToPoint = QObject::tr("start → goal");
 const QString kNoBasis = QObject::tr("(none: full space)");
-const QString kMostAlikeBasis = QStringLiteral("(most alike)");
+const QString kMostAlikeBasis = QObject::tr("(most alike)");
 }  // namespace
 
 PlannerPanel::PlannerPanel(const planning::PlannerRegistry& registry, QWidget* parent) : QWidget(parent), m_registry(registry)
@@ -39,6 +39,7 @@ PlannerPanel::PlannerPanel(const planning::PlannerRegistry& registry, QWidget* p
     form->addRow(tr("Plan"), m_task);
     m_basis = new QComboBox;
     m_basis->addItem(kNoBasis);
+    m_basis->addItem(kMostAlikeBasis);
     m_basis->setToolTip(tr("Task runs plan in the subspace of this basis"));
     form->addRow(tr("Basis"), m_basis);
     m_seed = new QSpinBox;
@@ -149,12 +150,15 @@ void PlannerPanel::setTask(const std::string& task)
 
 std::string PlannerPanel::basis() const
 {
-    return m_basis->currentIndex() <= 0 ? std::string() : m_basis->currentText().toStdString();
+    return m_basis->currentIndex() <= 1 ? std::string() : m_basis->currentText().toStdString();
 }
 
-void PlannerPanel::setBasis(const std::string& basis)
+bool PlannerPanel::mostAlike() const { return m_basis->currentIndex() == 1; }
+
+void PlannerPanel::setBasis(const std::string& basis, bool mostAlike)
 {
-    if (basis.empty()) m_basis->setCurrentIndex(0);
+    if (mostAlike) m_basis->setCurrentIndex(1);
+    else if (basis.empty()) m_basis->setCurrentIndex(0);
     else m_basis->setCurrentText(QString::fromStdString(basis));
 }
 

@@ -38,8 +38,10 @@ public:
     void setParams(const std::map<std::string, std::string>& params);
     std::string task() const;  ///< empty: start -> goal
     void setTask(const std::string& task);
-    std::string basis() const;  ///< empty: full space
-    void setBasis(const std::string& basis);
+    std::string basis() const;  ///< the chosen session basis; empty: full space or most alike
+    /// The new-task procedure chosen: plan with the "free" basis, then with the most alike one.
+    bool mostAlike() const;
+    void setBasis(const std::string& basis, bool mostAlike = false);
     std::uint32_t seed() const;
     void setSeed(std::uint32_t seed);
     double timeLimit() const;

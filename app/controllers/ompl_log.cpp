@@ -7,16 +7,11 @@ namespace {
 const OmplLogRouter* g_current = nullptr;  ///< the router OMPL's sink points to (GUI thread only)
 }  // namespace
 
-struct OmplLogRouter::Handler {
-    QPointer<widgets::LogView> view;
-};
-
-OmplLogRouter::OmplLogRouter(widgets::LogView* view) : m_handler(std::make_unique<Handler>())
+OmplLogRouter::OmplLogRouter(widgets::LogView* view) : m_view(view)
 {
-    m_handler->view = view;
     // OMPL speaks from planner threads: the message crosses to the GUI thread queued
     planning::setOmplLogSink(
-        [target = m_handler->view](planning::LogLevel level, const std::string& text) {
+        [target = m_view](planning::LogLevel level, const std::string& text) {
             widgets::LogView::Level l = level == planning::LogLevel::Error     ? widgets::LogView::Level::Error
                                         : level == planning::LogLevel::Warning ? widgets::LogView::Level::Warning
                                         : level == planning::LogLevel::Info    ? widgets::LogView::Level::Info

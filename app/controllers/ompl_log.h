@@ -5,7 +5,6 @@
 #include <QObject>
 #include <QPointer>
 
-#include <memory>
 
 namespace sinergia::app {
 
@@ -18,8 +17,7 @@ public:
     OmplLogRouter& operator=(const OmplLogRouter&) = delete;
 
 private:
-    struct Handler;
-    std::unique_ptr<Handler> m_handler;
+    QPointer<widgets::LogView> m_view;
 };
 
 }  // namespace sinergia::app

@@ -31,6 +31,9 @@ PathPreview makePathPreview(const scene::Scene& scene, const PlanRun& run, doubl
     PathPreview preview;
     if (run.path.waypoints.empty()) return preview;
     preview.timed = trajectory::timeParameterise(run.path, trajectory::sceneJointLimits(scene), period);
+    preview.jointSeries.assign(preview.timed.jointNames.size(), {});
+    for (size_t j = 0; j < preview.jointSeries.size(); ++j)
+        for (const auto& q : preview.timed.positions) preview.jointSeries[j].push_back(q[Eigen::Index(j)]);
 
     // each robot's hand: its "tcp" link, or its last link
     const bool coloured = run.eta.size() + 1 == run.path.waypoints.size();

@@ -18,6 +18,7 @@ struct PlanRun;
 /// (bright yellow: aligned with the free-movement synergies, dark red: misaligned) or blue.
 struct PathPreview {
     trajectory::Trajectory timed;
+    std::vector<std::vector<double>> jointSeries;  ///< [joint][sample] of `timed`, for the joint plot
     std::vector<widgets::ViewTrace> traces;
 };
 

@@ -83,7 +83,7 @@ QDockWidget* addDock(QMainWindow* window, const QString& title, const QString& n
 }  // namespace
 
 MainWindow::MainWindow(const planning::PlannerRegistry& registry, const QString& recoveryFile, QWidget* parent)
-    : QMainWindow(parent), m_registry(registry)
+    : QMainWindow(parent), m_registry(registry), m_preview(std::make_shared<const PathPreview>())
 {
     m_workbench = new Workbench(this);
     m_session = new SessionController(*m_workbench, recoveryFile, this);
@@ -261,7 +261,7 @@ void MainWindow::connectWorkbench()
         m_tree->setScene(scene.get());
         m_treeView->expandToDepth(0);
         m_shownRun = -1;
-        m_preview = {};
+        m_preview = std::make_shared<const PathPreview>();
         m_legend->setVisible(false);
         m_partition->setPartition(w->partition());
         m_animation->setDuration(0, 0.02);
@@ -332,14 +332,11 @@ void MainWindow::connectWorkbench()
         showRun(m_results->row(m_resultsSort->mapToSource(index).row()).id);
     });
     connect(m_animation, &widgets::AnimationBar::timeChanged, this, [this](double t) {
-        if (m_preview.timed.positions.empty()) return;
-        m_view->setConfiguration(sampleAt(m_preview.timed, t));
-        const auto& timed = m_preview.timed;
-        std::vector<std::vector<double>> series(timed.jointNames.size());
-        for (size_t j = 0; j < series.size(); ++j)
-            for (const auto& p : timed.positions) series[j].push_back(p[Eigen::Index(j)]);
-        m_jointPlot->setPainter([times = timed.times, series, names = timed.jointNames, t](QPaintDevice& d) {
-            plots::paintJointPlot(d, times, series, names, "rad", t);
+        if (m_preview->timed.positions.empty()) return;
+        m_view->setConfiguration(sampleAt(m_preview->timed, t));
+        // the series were made once with the preview; each tick only moves the cursor
+        m_jointPlot->setPainter([preview = m_preview, t](QPaintDevice& d) {
+            plots::paintJointPlot(d, preview->timed.times, preview->jointSeries, preview->timed.jointNames, "rad", t);
         });
     });
 
@@ -354,7 +351,7 @@ void MainWindow::connectWorkbench()
         m_plannerPanel->setSimplify(s.simplify);
         m_plannerPanel->setThreads(s.threads);
         m_plannerPanel->setTask(s.task);
-        m_plannerPanel->setBasis(s.basis);
+        m_plannerPanel->setBasis(s.basis == kMostAlike ? std::string() : s.basis, s.basis == kMostAlike);
         updateRecentMenu();
         updateTitle();
     });
@@ -401,7 +398,7 @@ void MainWindow::startRun()
     job.settings.task = m_plannerPanel->task();
     job.settings.queries = m_plannerPanel->queries();
     job.settings.select = m_plannerPanel->select();
-    if (!job.settings.task.empty()) job.settings.basis = m_plannerPanel->basis();
+    if (!job.settings.task.empty()) job.settings.basis = m_plannerPanel->mostAlike() ? kMostAlike : m_plannerPanel->basis();
     if (const auto* basis = m_workbench->basis(job.settings.basis)) job.basis = *basis;
     if (job.settings.basis == kMostAlike) job.library = m_workbench->bases();
     job.start = m_workbench->configuration(ConfigSlot::Start);
@@ -417,13 +414,13 @@ void MainWindow::showRun(int id)
     if (!run || !m_workbench->scene()) return;
     m_shownRun = id;
     try {
-        m_preview = makePathPreview(*m_workbench->scene(), *run);
+        m_preview = std::make_shared<const PathPreview>(makePathPreview(*m_workbench->scene(), *run));
     } catch (const std::exception& e) {
         m_log->append(widgets::LogView::Level::Error, QString::fromUtf8(e.what()));
-        m_preview = {};
+        m_preview = std::make_shared<const PathPreview>();
     }
-    m_view->setTraces(m_preview.traces);
-    m_animation->setDuration(m_preview.timed.duration(), 0.1);
+    m_view->setTraces(m_preview->traces);
+    m_animation->setDuration(m_preview->timed.duration(), 0.1);
     std::vector<std::vector<double>> configurations;
     for (const auto& q : run->path.waypoints) configurations.push_back(toStd(q));
     m_partition->setPath(std::move(configurations), run->eta);

@@ -132,7 +132,7 @@ private:
     std::unique_ptr<OmplLogRouter> m_omplLog;
 
     int m_shownRun = -1;
-    PathPreview m_preview;
+    std::shared_ptr<const PathPreview> m_preview;  ///< of the shown run; never null
 };
 
 }  // namespace sinergia::app

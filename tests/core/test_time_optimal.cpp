@@ -4,6 +4,7 @@
 #include "core/common/error.h"
 #include "core/trajectory/blended_path.h"
 #include "core/trajectory/time_optimal.h"
+#include "tests/support/trajectory_fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -16,22 +17,11 @@ namespace {
 /// The tolerance on limit ratios that timeParameterise accepts (documented in time_optimal.h).
 constexpr double kLimitTolerance = 1e-6;
 
-JointLimits limits(int n)
-{
-    JointLimits l;
-    l.lower = Eigen::VectorXd::Constant(n, -M_PI);
-    l.upper = Eigen::VectorXd::Constant(n, M_PI);
-    l.velocity = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
-    l.acceleration = Eigen::VectorXd::LinSpaced(n, 3.0, 1.5);
-    return l;
-}
+JointLimits limits(int n) { return test::jointLimits(n); }
 
-planning::JointPath path(std::vector<std::vector<double>> rows, const std::string& robot = "arm")
+planning::JointPath path(const std::vector<std::vector<double>>& rows, const std::string& robot = "arm")
 {
-    planning::JointPath p;
-    for (size_t j = 0; j < rows.front().size(); ++j) p.jointNames.push_back(robot + "/j" + std::to_string(j));
-    for (const auto& r : rows) p.waypoints.push_back(Eigen::Map<const Eigen::VectorXd>(r.data(), Eigen::Index(r.size())));
-    return p;
+    return test::jointPath(rows, robot);
 }
 
 /// Euclidean distance from q to the waypoint polyline.

@@ -7,6 +7,7 @@
 #include "core/trajectory/kautham_controls.h"
 
 #include "tests/support/temp_dir.h"
+#include "tests/support/trajectory_fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -17,22 +18,11 @@
 namespace sinergia::trajectory {
 namespace {
 
-JointLimits limits(int n)
-{
-    JointLimits l;
-    l.lower = Eigen::VectorXd::Constant(n, -M_PI);
-    l.upper = Eigen::VectorXd::Constant(n, M_PI);
-    l.velocity = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
-    l.acceleration = Eigen::VectorXd::LinSpaced(n, 3.0, 1.5);
-    return l;
-}
+JointLimits limits(int n) { return test::jointLimits(n); }
 
-planning::JointPath path(std::vector<std::vector<double>> rows, const std::string& robot = "arm")
+planning::JointPath path(const std::vector<std::vector<double>>& rows, const std::string& robot = "arm")
 {
-    planning::JointPath p;
-    for (size_t j = 0; j < rows.front().size(); ++j) p.jointNames.push_back(robot + "/j" + std::to_string(j));
-    for (const auto& r : rows) p.waypoints.push_back(Eigen::Map<const Eigen::VectorXd>(r.data(), Eigen::Index(r.size())));
-    return p;
+    return test::jointPath(rows, robot);
 }
 
 /// Every sample within limits, times strictly increasing, at rest at both ends, on the path's end.

@@ -219,8 +219,10 @@ private slots:
         QTest::mouseClick(window->plannerPanel()->runButton(), Qt::LeftButton);
         QVERIFY(window->planner().running());
         QVERIFY(!window->plannerPanel()->runButton()->isEnabled());
-        QVERIFY(progress.wait(5000));
-        QVERIFY(progress.last().at(0).toDouble() >= 0.0);
+        // live progress: samples drawn and checks made grow while it runs
+        QTRY_VERIFY_WITH_TIMEOUT(!progress.isEmpty() && progress.last().at(1).toULongLong() > 0, 5000);
+        const quint64 checks = progress.last().at(3).toULongLong();
+        QTRY_VERIFY_WITH_TIMEOUT(progress.last().at(3).toULongLong() > checks, 5000);
         // the window stays responsive while planning: events are processed
         QTest::qWait(300);
         QElapsedTimer clock;
@@ -320,28 +322,32 @@ private slots:
         window->taskMap3d()->setChecked(true);
         saveScreenshot(*window->dock("taskMapDock"), "06-task-map-3d");
         // clicking a cell shows the two bases side by side
-        const QSize size = window->heatmap()->size();
         QTest::mouseClick(window->heatmap(), Qt::LeftButton, {}, QPoint(165, 75));
         QWidget* pair = window->findChild<QWidget*>("basesSideBySide");
         QVERIFY2(pair, "no side-by-side dialog");
-        Q_UNUSED(size);
+        QVERIFY(pair->windowTitle().startsWith("assembly and assembly"));  // the top-left cell
 
         // a task run in the subspace of a basis
         window->plannerPanel()->setTask("pouring");
         window->plannerPanel()->setBasis("pouring");
         window->plannerPanel()->setTimeLimit(20);
         const app::PlanRun run = runPlan(*window);
-        QVERIFY2(run.status == "exact" || run.status == "no_query", run.status.c_str());
+        QCOMPARE(QString::fromStdString(run.status), QString("exact"));
         QCOMPARE(run.settings.basis, std::string("pouring"));
+        QCOMPARE(run.metrics.value("pmds", 0), window->workbench().basis("pouring")->q);
+        QVERIFY(run.metrics.value("path_in_subspace", 0.0) > 0.0);
 
         // the new-task procedure: plan with "free", then with the most alike basis
         window->plannerPanel()->setTask("bottle");
-        window->plannerPanel()->setBasis(app::kMostAlike);
+        window->plannerPanel()->setBasis({}, true);
         const app::PlanRun alike = runPlan(*window);
-        QVERIFY2(alike.status != "error", alike.message.c_str());
-        QVERIFY(alike.metrics.contains("ranking"));
         qInfo("most alike: %s, %s", alike.status.c_str(), alike.message.c_str());
-        if (alike.status == "exact") QVERIFY(!alike.metrics.value("chosen_basis", "").empty());
+        QCOMPARE(QString::fromStdString(alike.status), QString("exact"));
+        QCOMPARE(alike.settings.basis, std::string(app::kMostAlike));
+        QCOMPARE(alike.metrics["ranking"].size(), size_t(3));  // the library without "free"
+        const std::string chosen = alike.metrics.value("chosen_basis", "");
+        QCOMPARE(chosen, alike.metrics["ranking"][0].value("basis", ""));  // the most alike one was planned with
+        QVERIFY(chosen != "free");
 
         // save, reopen, compare
         const QString file = QString::fromStdString(m_dir.path("session.json"));
@@ -353,6 +359,7 @@ private slots:
         QCOMPARE(QString::fromStdString(reopened->workbench().toJson().dump()), QString::fromStdString(saved.dump()));
         QCOMPARE(reopened->resultsModel()->rowCount(), int(saved["runs"].size()));
         QCOMPARE(reopened->plannerPanel()->task(), std::string("bottle"));  // the planner settings come back too
+        QVERIFY(reopened->plannerPanel()->mostAlike());
         QVERIFY(!reopened->workbench().modified());
     }
 
