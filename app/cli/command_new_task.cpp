@@ -54,7 +54,7 @@ int runPlanNewTask(const std::vector<std::string>& args, const Services& service
     json["with_free"]["basis"] = freeName;
     json["with_free"]["queries_kept"] = result.queriesFree;
     nlohmann::json ranking = nlohmann::json::array();
-    for (const auto& r : result.ranking) ranking.push_back({{"basis", r.name}, {"likeness", r.likeness}});
+    for (const auto& r : result.ranking) ranking.push_back({{"basis", r.name}, {"likeness", r.likeness}, {"log_likeness", r.logLikeness}});
     json["likeness_to_virtual_basis"] = ranking;
     if (!result.chosen.empty()) {
         json["chosen"] = result.chosen;

@@ -199,27 +199,39 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
     // Fig. 7: normalised time against likeness and q
     {
         Step step("likeness and planning time (Fig. 7)");
-        std::vector<synergy::TimeRow> rows;
-        for (const auto& s : planning::summarize(records)) {
-            if (s.solved == 0) continue;
-            if (s.benchCase.basis == "none") {
-                // the full space only sets the task's time range (eq. 8)
-                rows.push_back({s.benchCase.task, "none", 0.0, 0, s.mean.at("cpu_ms"), 0.0, false});
-                continue;
+        // one set of rows per time: the whole run (planners and the winner's connecting
+        // segments, the Table II figure) and the planner threads alone
+        auto timeRows = [&](const char* metric) {
+            std::vector<synergy::TimeRow> rows;
+            for (const auto& s : planning::summarize(records)) {
+                if (s.solved == 0) continue;
+                if (s.benchCase.basis == "none") {
+                    // the full space only sets the task's time range (eq. 8)
+                    rows.push_back({s.benchCase.task, "none", 0.0, 0, s.mean.at(metric), 0.0, false});
+                    continue;
+                }
+                const auto ia = std::find(all.begin(), all.end(), s.benchCase.task) - all.begin();
+                const auto ib = std::find(all.begin(), all.end(), s.benchCase.basis) - all.begin();
+                rows.push_back({s.benchCase.task, s.benchCase.basis, likeness.values(ia, ib), s.pmds, s.mean.at(metric), 0.0, true});
             }
-            const auto ia = std::find(all.begin(), all.end(), s.benchCase.task) - all.begin();
-            const auto ib = std::find(all.begin(), all.end(), s.benchCase.basis) - all.begin();
-            rows.push_back({s.benchCase.task, s.benchCase.basis, likeness.values(ia, ib), s.pmds, s.mean.at("cpu_ms"), 0.0, true});
-        }
+            return rows;
+        };
+        auto planeText = [](const synergy::TimeFit& fit) {
+            return "t-hat = " + fixed(fit.kappa0, 3) + " + (" + fixed(fit.kappaL, 3) + ") L + (" + fixed(fit.kappaQ, 3) +
+                   ") q, R^2 = " + fixed(fit.rSquared, 3) + " over " +
+                   std::to_string(std::count_if(fit.rows.begin(), fit.rows.end(), [](const auto& r) { return r.inFit; })) +
+                   " solved cases with PMDs";
+        };
         report << "## Fig. 7: normalised time against likeness and PMDs\n\n";
         try {
-            const synergy::TimeFit fit = synergy::fitPlanningTime(rows);
+            const synergy::TimeFit fit = synergy::fitPlanningTime(timeRows("cpu_ms"));
             synergy::writeTimeFitJson((fs::path(out) / "fig7_fit.json").string(), fit);
             plots::plotTimeFit(fit, (fs::path(out) / "fig7_fit.png").string());
-            report << "t-hat = " << fixed(fit.kappa0, 3) << " + (" << fixed(fit.kappaL, 3) << ") L + (" << fixed(fit.kappaQ, 3)
-                   << ") q, R^2 = " << fixed(fit.rSquared, 3) << " over "
-                   << std::count_if(fit.rows.begin(), fit.rows.end(), [](const auto& r) { return r.inFit; })
-                   << " solved cases with PMDs, mean CPU times of the planner threads normalised per task over all its cases (the seed's claim: kappa_L < 0).\n\n![fit](fig7_fit.png)\n\n";
+            report << planeText(fit)
+                   << ", mean CPU times of the runs (the planner threads and the check of the winner's connecting segments, "
+                      "as in Table II) normalised per task over all its cases (the seed's claim: kappa_L < 0).\n\n";
+            const synergy::TimeFit planners = synergy::fitPlanningTime(timeRows("planning_cpu_ms"));
+            report << "With the CPU times of the planner threads alone: " << planeText(planners) << ".\n\n![fit](fig7_fit.png)\n\n";
         } catch (const InputError& e) {
             report << "No fit: " << e.message() << ".\n\n";
         }
@@ -250,7 +262,7 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
             report << "| " << t << " |";
             for (const auto& name : tasks) {
                 auto found = std::find_if(r.ranking.begin(), r.ranking.end(), [&](const auto& x) { return x.name == name; });
-                report << " " << (found == r.ranking.end() ? std::string("-") : likenessText(found->likeness)) << " |";
+                report << " " << (found == r.ranking.end() ? std::string("-") : (found->likeness > 0.0 ? likenessText(found->likeness) : "exp(" + fixed(found->logLikeness, 0) + ")")) << " |";
             }
             report << " " << (r.chosen.empty() ? "-" : r.chosen) << " | ";
             if (!r.withFree.result.solved()) report << "no path with the Free-movement PMDs (" << r.queriesFree << " queries kept) |\n";

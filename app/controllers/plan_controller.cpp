@@ -63,7 +63,7 @@ void runMostAlike(PlanRun& run, const PlanJob& job, const planning::PlanRequest&
     run.metrics["chosen_basis"] = result.chosen;
     run.metrics["with_free"] = planning::taskPlanJson(result.withFree);
     nlohmann::json ranking = nlohmann::json::array();
-    for (const auto& r : result.ranking) ranking.push_back({{"basis", r.name}, {"likeness", r.likeness}});
+    for (const auto& r : result.ranking) ranking.push_back({{"basis", r.name}, {"likeness", r.likeness}, {"log_likeness", r.logLikeness}});
     run.metrics["ranking"] = ranking;
     run.message = chosen ? "most alike: " + result.chosen : "the Free-movement plan did not succeed; no basis chosen";
     run.path = final.result.path;

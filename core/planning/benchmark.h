@@ -63,8 +63,10 @@ struct RunRecord {
     int run = 0;
     std::uint32_t seed = 0;
     std::string status;
-    double timeSeconds = 0.0;   ///< wall clock of the planning
-    double cpuSeconds = 0.0;    ///< CPU time of the planner threads (see TaskPlanResult)
+    double timeSeconds = 0.0;   ///< wall clock of the run: planners and connecting segments (see TaskPlanResult)
+    double cpuSeconds = 0.0;    ///< CPU time of the run: planner threads and connecting segments
+    double planningCpuSeconds = 0.0;  ///< CPU time of the planner threads alone
+    double connectChecks = 0;   ///< checks of the connecting segments (included in collisionChecks)
     double iterations = 0, treeNodes = 0, collisionChecks = 0, totalCollisionChecks = 0;
     double validSegments = 0.0, lengthRad = 0.0, pathInSubspace = 0.0, peakMemoryMb = 0.0;
     int dimension = 0, pmds = 0, winner = -1, threads = 1, jobs = 1, queriesKept = 0;

@@ -211,6 +211,8 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
                 record.status = planStatusName(result.result.status);
                 record.timeSeconds = m.timeSeconds;
                 record.cpuSeconds = result.cpuSeconds;
+                record.planningCpuSeconds = result.planningCpuSeconds;
+                record.connectChecks = double(result.connectChecks);
                 record.iterations = double(m.iterations);
                 record.treeNodes = double(m.treeNodes);
                 record.collisionChecks = double(m.collisionChecks);

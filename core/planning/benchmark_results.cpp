@@ -65,6 +65,7 @@ nlohmann::json RunRecord::toJson() const
 {
     return {{"index", index}, {"task", benchCase.task}, {"basis", benchCase.basis}, {"planner", benchCase.planner},
             {"params", benchCase.params}, {"run", run}, {"seed", seed}, {"status", status}, {"time_s", timeSeconds}, {"cpu_s", cpuSeconds},
+            {"planning_cpu_s", planningCpuSeconds}, {"connect_checks", connectChecks},
             {"iterations", iterations}, {"tree_nodes", treeNodes}, {"collision_checks", collisionChecks},
             {"total_collision_checks", totalCollisionChecks}, {"valid_segments", validSegments}, {"length_rad", lengthRad},
             {"path_in_subspace", pathInSubspace}, {"peak_memory_mb", peakMemoryMb}, {"dimension", dimension},
@@ -89,6 +90,8 @@ RunRecord RunRecord::fromJson(const nlohmann::json& j, const std::string& file)
         r.status = j.at("status");
         r.timeSeconds = j.at("time_s");
         r.cpuSeconds = j.value("cpu_s", 0.0);
+        r.planningCpuSeconds = j.value("planning_cpu_s", r.cpuSeconds);
+        r.connectChecks = j.value("connect_checks", 0.0);
         r.iterations = j.at("iterations");
         r.treeNodes = j.at("tree_nodes");
         r.collisionChecks = j.at("collision_checks");
@@ -134,6 +137,8 @@ std::vector<CaseSummary> summarize(const std::vector<RunRecord>& records)
         ++found->solved;
         v["time_ms"].push_back(1e3 * r.timeSeconds);
         v["cpu_ms"].push_back(1e3 * r.cpuSeconds);
+        v["planning_cpu_ms"].push_back(1e3 * r.planningCpuSeconds);
+        v["connect_checks"].push_back(r.connectChecks);
         v["tree_nodes"].push_back(r.treeNodes);
         v["length_rad"].push_back(r.lengthRad);
         v["valid_segments"].push_back(r.validSegments);
@@ -191,10 +196,12 @@ void writeBenchmarkResults(const std::string& directory, const Experiment& exper
          }},
         {"Used time [ms]", metric("time_ms", 2)},
         {"CPU time [ms]", metric("cpu_ms", 2)},
+        {"CPU time of the planners alone [ms]", metric("planning_cpu_ms", 2)},
         {"# of tree nodes", metric("tree_nodes", 2)},
         {"Solution length [rad]", metric("length_rad", 3)},
         {"Valid segments [%]", metric("valid_segments", 2)},
         {"# of collision checks", metric("collision_checks", 2)},
+        {"of which on c_s -> c'_s, c'_g -> c_g", metric("connect_checks", 2)},
         {"Path in B_q [%]", metric("path_in_subspace", 2)},
         {"Human-likeness Q_P", [metric](const CaseSummary& s, bool median) {
              return (median ? s.median : s.mean).count("human_likeness") ? metric("human_likeness", 3)(s, median) : std::string("-");

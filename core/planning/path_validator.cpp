@@ -53,4 +53,19 @@ PathValidation validatePath(const collision::CollisionWorld& world, const JointP
     return result;
 }
 
+bool segmentFree(const collision::CollisionWorld& world, collision::CollisionContext& context, const Eigen::VectorXd& a,
+                 const Eigen::VectorXd& b, double resolution, std::uint64_t& checks)
+{
+    const auto& scene = world.scene();
+    const double largest = (b - a).cwiseAbs().maxCoeff();
+    if (largest <= 1e-12) return true;  // no motion
+    const int steps = std::max(1, static_cast<int>(std::ceil(largest / resolution - 1e-9)));
+    for (int i = 1; i <= steps; ++i) {
+        const Eigen::VectorXd q = a + (static_cast<double>(i) / steps) * (b - a);
+        ++checks;
+        if (!scene.withinLimits(q) || context.inCollision(q)) return false;
+    }
+    return true;
+}
+
 }  // namespace sinergia::planning

@@ -7,6 +7,7 @@
 #include <string>
 
 namespace sinergia::collision {
+class CollisionContext;
 class CollisionWorld;
 }
 
@@ -25,5 +26,11 @@ struct PathValidation {
 /// names must be the scene's, in order.
 /// @throws InputError when the joint names do not match the scene.
 PathValidation validatePath(const collision::CollisionWorld& world, const JointPath& path, double resolution);
+
+/// Whether the straight segment a -> b is within the scene's limits and collision-free, checked
+/// as a motion validator checks a motion: the states after `a` (taken as valid) up to and
+/// including `b`, at `resolution` [rad]. Adds the states it checked to `checks`.
+bool segmentFree(const collision::CollisionWorld& world, collision::CollisionContext& context, const Eigen::VectorXd& a,
+                 const Eigen::VectorXd& b, double resolution, std::uint64_t& checks);
 
 }  // namespace sinergia::planning

@@ -32,6 +32,9 @@ nlohmann::json taskPlanJson(const TaskPlanResult& result)
     json["threads"] = result.threads;
     json["total_collision_checks"] = result.totalCollisionChecks;
     json["total_iterations"] = result.totalIterations;
+    json["planning_time_s"] = result.planningSeconds;
+    json["connect_time_s"] = result.connectSeconds;
+    json["connect_collision_checks"] = result.connectChecks;
     json["waypoints"] = result.result.path.waypoints.size();
     if (result.result.solved()) json["valid"] = result.validation.valid;
     return json;

@@ -1,5 +1,6 @@
 #include "core/planning/task_planner.h"
 
+#include "core/collision/collision_context.h"
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
 #include "core/common/memory.h"
@@ -105,7 +106,8 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     else if (stop.reason() == StopReason::Cancelled) status = PlanStatus::Cancelled;
     const int reported = out.winner >= 0 ? out.winner : 0;
     out.result = instances[size_t(reported)]->result(status, stop);
-    out.result.metrics.timeSeconds = seconds;
+    out.result.metrics.timeSeconds = out.planningSeconds = seconds;
+    out.planningCpuSeconds = out.cpuSeconds;
     out.pmds = std::string(space.kind()) == "joint space" ? 0 : space.dimension();
     if (status != PlanStatus::Exact) {
         out.result.path = {};
@@ -131,6 +133,22 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     out.pathInSubspace = std::string(space.kind()) == "joint space" || full.lengthL1() <= 0
                              ? 0.0
                              : 100.0 * innerLength / full.lengthL1();
+    // the connecting segments, checked and counted as part of the run (see TaskPlanResult);
+    // the full space has none
+    if (query.start != query.startProjected || query.goal != query.goalProjected) {
+        collision::CollisionContext context(world);
+        const double cpuBegin = threadCpuSeconds();
+        const auto connectBegin = std::chrono::steady_clock::now();
+        const double resolution = world.scene().motionResolution();
+        const bool connected = segmentFree(world, context, query.start, query.startProjected, resolution, out.connectChecks) &&
+                               segmentFree(world, context, query.goalProjected, query.goal, resolution, out.connectChecks);
+        out.connectSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - connectBegin).count();
+        out.cpuSeconds += threadCpuSeconds() - cpuBegin;
+        out.result.metrics.timeSeconds += out.connectSeconds;
+        out.result.metrics.collisionChecks += out.connectChecks;
+        out.totalCollisionChecks += out.connectChecks;
+        if (!connected) out.result.message = "a connecting segment collides";
+    }
     out.validation = validatePath(world, full, world.scene().motionResolution());
     return out;
 }

@@ -30,6 +30,16 @@ struct TaskPlanResult {
     /// other processes share the cores (with one thread, the time the run needed).
     double cpuSeconds = 0.0;
     PathValidation validation;  ///< of the whole path c_s -> c'_s -> ... -> c'_g -> c_g
+    /// The winner's connecting segments c_s -> c'_s and c'_g -> c_g are part of the path the run
+    /// returns, so the run checks them as its last step and counts them: their time is in the
+    /// metrics' time and in cpuSeconds, their checks in the metrics' collision checks and in
+    /// totalCollisionChecks. (Query selection checked them already, as the seed's preparation
+    /// of the N_c queries does; counting them again here keeps a basis far from the task's
+    /// queries from looking free because most of its path is straight segments.)
+    std::uint64_t connectChecks = 0;
+    double connectSeconds = 0.0;       ///< [s] wall clock (and, on one thread, CPU time) of that check
+    double planningSeconds = 0.0;      ///< [s] wall clock of the parallel planners alone
+    double planningCpuSeconds = 0.0;   ///< [s] CPU time of the planner threads alone
 };
 
 /// Plans task queries in parallel (seed 001, §III-B): one planner instance per query, their

@@ -52,14 +52,6 @@ std::vector<Candidate> configurations(const scene::Scene& scene, const demos::Ha
     return out;
 }
 
-bool segmentFree(const collision::CollisionWorld& world, const Eigen::VectorXd& a, const Eigen::VectorXd& b)
-{
-    JointPath path;
-    path.jointNames = world.scene().jointNames();
-    path.waypoints = {a, b};
-    return validatePath(world, path, world.scene().motionResolution()).valid;
-}
-
 }  // namespace
 
 TaskQuerySet sampleTaskQueries(const collision::CollisionWorld& world, const scene::TaskDefinition& task,
@@ -112,7 +104,10 @@ TaskQuerySet sampleTaskQueries(const collision::CollisionWorld& world, const sce
                 for (const auto& c : candidates) {
                     const synergy::SubspaceProjection p = box->project(c.q);
                     if (!scene.withinLimits(p.point) || context.inCollision(p.point)) continue;
-                    if (isStart ? !segmentFree(world, c.q, p.point) : !segmentFree(world, p.point, c.q)) {
+                    const double resolution = scene.motionResolution();
+                    std::uint64_t checks = 0;
+                    if (isStart ? !segmentFree(world, context, c.q, p.point, resolution, checks)
+                                : !segmentFree(world, context, p.point, c.q, resolution, checks)) {
                         fail = Fail::Segment;
                         continue;
                     }

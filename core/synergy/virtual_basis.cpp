@@ -31,8 +31,13 @@ std::vector<RankedBasis> rankByLikeness(const SynergyBasis& basis, const std::ve
 {
     std::vector<RankedBasis> ranked;
     for (size_t i = 0; i < library.size(); ++i)
-        if (names[i] != exclude) ranked.push_back({names[i], likeness(basis, library[i], options)});
-    std::stable_sort(ranked.begin(), ranked.end(), [](const RankedBasis& a, const RankedBasis& b) { return a.likeness > b.likeness; });
+        if (names[i] != exclude) {
+            const double logL = logLikeness(basis, library[i], options);
+            ranked.push_back({names[i], std::exp(logL), logL});
+        }
+    // by ln L: bases unlike the virtual one all have L = 0 in double precision
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const RankedBasis& a, const RankedBasis& b) { return a.logLikeness > b.logLikeness; });
     return ranked;
 }
 

@@ -18,7 +18,8 @@ SynergyBasis virtualBasis(const std::vector<Eigen::VectorXd>& waypoints, const s
 
 struct RankedBasis {
     std::string name;
-    double likeness = 0.0;
+    double likeness = 0.0;     ///< L; 0 where it is below the smallest double
+    double logLikeness = 0.0;  ///< ln L, exact where L underflows: the ranking's key
 };
 
 /// The library ranked by likeness to `basis`, most alike first, leaving out the basis named

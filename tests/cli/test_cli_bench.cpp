@@ -72,7 +72,7 @@ TEST(CliBench, ShardsMergeToOneRun)
     while (std::getline(a, la) && std::getline(b, lb)) {
         auto ja = nlohmann::json::parse(la), jb = nlohmann::json::parse(lb);
         for (auto* j : {&ja, &jb})
-            for (const char* k : {"time_s", "cpu_s", "peak_memory_mb"}) j->erase(k);
+            for (const char* k : {"time_s", "cpu_s", "planning_cpu_s", "peak_memory_mb"}) j->erase(k);
         EXPECT_EQ(ja, jb);
         ++lines;
     }

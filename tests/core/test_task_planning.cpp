@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 
 namespace sinergia::planning {
 namespace {
@@ -139,6 +140,48 @@ TEST(TaskPlanner, OneThreadIsReproducibleAndValid)
     request.plan.seed = 4;
     const TaskPlanResult c = planTask(world, space, f.registry, queries, request);
     EXPECT_NE(a.result.path.waypoints, c.result.path.waypoints) << "another seed, another path";
+}
+
+// A subspace run counts the winner's connecting segments c_s -> c'_s and c'_g -> c_g as part of
+// its work: as many checks as their states at the motion resolution, in the collision checks
+// and the time; a full-space run has none.
+TEST(TaskPlanner, ConnectingSegmentsAreCounted)
+{
+    const auto& f = fixture();
+    const synergy::SynergyBasis basis = f.taskBasis("box");
+    const SynergySpace space(*f.scene, basis);
+    collision::CollisionWorld world(f.scene->forTask(*f.scene->task("box")));
+    TaskQueryOptions options;
+    options.sampled = 20;
+    options.selected = 3;
+    const TaskQuerySet queries = sampleTaskQueries(world, *f.scene->task("box"), &space.box(), options);
+    ASSERT_FALSE(queries.queries.empty());
+    TaskPlanRequest request;
+    request.threads = 1;
+    request.plan.timeLimit = 20.0;
+    const TaskPlanResult result = planTask(world, space, f.registry, queries, request);
+    ASSERT_EQ(result.result.status, PlanStatus::Exact);
+    const TaskQuery& query = queries.queries[size_t(result.winner)];
+    const double resolution = f.scene->motionResolution();
+    auto states = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+        const double largest = (b - a).cwiseAbs().maxCoeff();
+        return largest <= 1e-12 ? 0ull : static_cast<unsigned long long>(std::ceil(largest / resolution - 1e-9));
+    };
+    const unsigned long long expected = states(query.start, query.startProjected) + states(query.goalProjected, query.goal);
+    ASSERT_GT(expected, 0u) << "the box task's queries lie off B_q";
+    EXPECT_EQ(result.connectChecks, expected);
+    EXPECT_GE(result.result.metrics.collisionChecks, result.connectChecks);
+    EXPECT_GE(result.totalCollisionChecks, result.result.metrics.collisionChecks);
+    EXPECT_GT(result.connectSeconds, 0.0);
+    EXPECT_DOUBLE_EQ(result.result.metrics.timeSeconds, result.planningSeconds + result.connectSeconds);
+    EXPECT_GE(result.cpuSeconds, result.planningCpuSeconds);
+    EXPECT_TRUE(result.validation.valid) << result.validation.reason;
+
+    const JointSpace joints(*f.scene);
+    const TaskPlanResult full = planTask(world, joints, f.registry, sampleTaskQueries(world, *f.scene->task("box"), nullptr, options), request);
+    ASSERT_EQ(full.result.status, PlanStatus::Exact);
+    EXPECT_EQ(full.connectChecks, 0u);
+    EXPECT_DOUBLE_EQ(full.result.metrics.timeSeconds, full.planningSeconds);
 }
 
 // Several threads: the first solution stops the others; planTask returns with every worker
