@@ -35,6 +35,8 @@ obstacles:
 # On the table top (z = 0.12). Cylinders stand on their base: centre at half height. The open
 # box stands in front of the body, the bottle at the left behind the cylindrical box: out of
 # the way of the other tasks' hands (in the middle, the box task's cube passed right over it).
+# The bottle's cap lies apart at the right, as in seed 001's Bottle task: one hand takes the
+# bottle, the other the cap, and they meet in front of the body to put the cap on.
 objects:
   - {name: cylindrical_box, shape: cylinder, radius: 0.045, length: 0.12, pose: {position: [-0.22, 0.52, 0.18]}, color: [0.8, 0.2, 0.2, 1]}
   - {name: soda_can, shape: cylinder, radius: 0.033, length: 0.122, pose: {position: [0.22, 0.52, 0.181]}, color: [0.85, 0.85, 0.9, 1]}
@@ -42,9 +44,10 @@ objects:
   - {name: cube, shape: box, size: [0.05, 0.05, 0.05], pose: {position: [0.20, 0.64, 0.145]}, color: [0.2, 0.6, 0.3, 1]}
   - {name: open_box, shape: box, size: [0.16, 0.12, 0.08], pose: {position: [-0.12, 0.70, 0.16]}, color: [0.6, 0.45, 0.3, 1]}
   - {name: bottle, shape: cylinder, radius: 0.035, length: 0.22, pose: {position: [-0.40, 0.64, 0.23]}, color: [0.2, 0.5, 0.3, 0.8]}
-  - {name: cap, shape: cylinder, radius: 0.016, length: 0.02, pose: {position: [-0.40, 0.64, 0.35]}, color: [0.9, 0.9, 0.2, 1]}
+  - {name: cap, shape: cylinder, radius: 0.016, length: 0.02, pose: {position: [0.30, 0.60, 0.13]}, color: [0.9, 0.9, 0.2, 1]}
 
-# The cap sits on the bottle; neither moves, so they are never checked against each other.
+# The bottle and its cap meet only in the hands (the Bottle task's goal, whose checks leave both
+# out): they are never checked against each other.
 allowed_collisions:
   - [bottle, cap]
 
@@ -65,9 +68,10 @@ configurations:
   # Box: the left hand holds the box cover, the right the cube; the cube goes into the box
   box_start: {left: [2.2959, -1.7044, -2.0915, -2.4872, -0.8456, -2.3562], right: [-2.3511, -1.4705, 1.9995, -0.5290, 0.7905, 2.3562]}
   box_goal: {left: [1.8161, -1.9227, -2.2347, -1.4817, -1.9675, -2.3030], right: [-2.2183, -0.5557, 1.6138, -1.5044, 1.7591, 2.3234]}
-  # Bottle (no demonstration in seed 001, Section VI-B): hold the bottle, reach for the cap
-  bottle_start: {left: [1.8420, -1.5369, -1.7774, -2.7579, -1.5162, -2.3907], right: [-2.5442, -0.2228, 1.4534, -1.1053, 1.1664, 2.1960]}
-  bottle_goal: {left: [2.1117, -2.4104, -2.4103, -0.8043, -1.8048, -2.4687], right: [-1.9301, -0.2309, 2.2980, -2.3794, 1.9434, 2.0279]}
+  # Bottle (no demonstration in seed 001, Section VI-B): grasp the bottle (left) and its cap
+  # (right, from above), bring the cap onto the bottle's mouth at chest height
+  bottle_start: {left: [1.8420, -1.5369, -1.7774, -2.7579, -1.5162, -2.3907], right: [-2.0001, -1.6721, 1.7948, -0.0066, 1.7068, 2.2613]}
+  bottle_goal: {left: [2.3506, -2.0571, -2.3546, -1.2335, -1.6140, -2.6141], right: [-2.2776, -0.5890, 2.4389, -2.1404, 1.6113, 2.1328]}
   # Free movement: from rest to the hands raised wide
   free_start: {left: [2.4386, -1.6908, -2.5076, -1.8221, -0.9351, -2.5374], right: [-2.4386, -1.4508, 2.5076, -1.3195, 0.9351, 2.5374]}
   free_goal: {left: [-2.8374, -1.6778, 2.7616, -1.4902, 0.5569, -1.9831], right: [2.8374, -1.4638, -2.7616, -1.6514, -0.5569, 1.9831]}
@@ -114,7 +118,7 @@ tasks:
     duration: [30.0, 40.0]
   - name: bottle
     objects: [bottle, cap]
-    description: hold the bottle and reach for its cap (no demonstration)
+    description: grasp the bottle and its cap, put the cap on the bottle (no demonstration)
     start: bottle_start
     goal: bottle_goal
     start_area: {left: [0.06, 0.06, 0.0], right: [0.06, 0.06, 0.0]}

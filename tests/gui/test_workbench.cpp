@@ -298,7 +298,8 @@ private slots:
     {
         auto window = openWindow();
         QSignalSpy done(&window->analysis(), &app::AnalysisController::finished);
-        QVERIFY(window->analysis().computeBases(window->workbench().scene(), {"assembly", "pouring", "box", "free"}, 1, 2, 3));
+        // the Tasks panel's defaults: 3 operators x 10 executions
+        QVERIFY(window->analysis().computeBases(window->workbench().scene(), {"assembly", "pouring", "box", "free"}, 1, 3, 10));
         QVERIFY(!window->analysis().computeBases(window->workbench().scene(), {"box"}, 1, 2, 3));  // one job at a time
         QVERIFY(done.wait(180000));
         // the window adds them on the same signal
