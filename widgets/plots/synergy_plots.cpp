@@ -145,8 +145,10 @@ void paintTimeFit(QPaintDevice& device, const synergy::TimeFit& fit)
         p.setBrush(color);
         for (const auto& r : fit.rows)
             if (r.inFit && r.q == q) p.drawEllipse(canvas.map(r.likeness, r.normalisedTime), 6, 6);
-        p.drawText(QRectF(canvas.area().right() - 120, canvas.area().top() + 10 + 20 * index, 110, 18), Qt::AlignRight,
-                   QString("q = %1").arg(q));
+        // legend: the colour's marker, then its q
+        const QRectF label(canvas.area().right() - 80, canvas.area().top() + 10 + 20 * index, 70, 18);
+        p.drawEllipse(QPointF(label.left() - 4, label.center().y()), 5, 5);
+        p.drawText(label.adjusted(6, 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter, QString("q = %1").arg(q));
         ++index;
     }
     p.setBrush(Qt::NoBrush);
