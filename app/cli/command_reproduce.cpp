@@ -3,6 +3,8 @@
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
+#include "widgets/plots/path_plot.h"
+#include "widgets/plots/plot_canvas.h"
 #include "widgets/plots/synergy_plots.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -10,6 +12,8 @@
 #include "core/demos/task_basis.h"
 #include "core/planning/benchmark.h"
 #include "core/planning/new_task.h"
+#include "core/planning/path_io.h"
+#include "core/planning/plan_report.h"
 #include "core/planning/planner_registry.h"
 #include "core/scene/scene_loader.h"
 #include "core/synergy/human_likeness.h"
@@ -17,11 +21,14 @@
 #include "core/synergy/velocity_partition.h"
 #include "core/synergy/task_map.h"
 #include "core/synergy/time_fit.h"
+#include "core/trajectory/scene_limits.h"
+#include "core/trajectory/time_optimal.h"
 
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -37,6 +44,59 @@ std::string fixed(double v, int precision)
 }
 
 std::string likenessText(double v) { return v >= 1e-3 ? fixed(v, 4) : [&] { std::ostringstream t; t << std::scientific << std::setprecision(1) << v; return t.str(); }(); }
+
+/// The Bottle plan (seed 001, Fig. 8): both plans of the new-task procedure as path files, their
+/// metrics, and the joints of the plan with the most alike basis over its time-optimal timing.
+void writeBottlePlan(std::ostream& report, const std::string& out, const scene::Scene& scene, const planning::NewTaskResult& r,
+                     const synergy::VelocityPartition& partition)
+{
+    report << "## The Bottle plan (Fig. 8)\n\nThe new-task procedure on Bottle: a plan with the Free-movement PMDs, its "
+              "virtual basis, and a plan with the most alike demonstrated basis"
+           << (r.chosen.empty() ? "" : " (" + r.chosen + ")") << ".\n\n"
+           << "| PMDs of | status | time [ms] | collision checks | length [rad] | path in B_q [%] | valid | Q_P | path |\n"
+           << "|---|---|---|---|---|---|---|---|---|\n";
+    const std::vector<std::pair<std::string, const planning::TaskPlanResult*>> plans = {
+        {"free", &r.withFree}, {r.chosen, r.chosen.empty() ? nullptr : &r.withChosen}};
+    for (const auto& [basis, plan] : plans) {
+        if (!plan) continue;
+        const auto& m = plan->result.metrics;
+        const bool solved = plan->result.solved();
+        std::string file = "-";
+        std::string likeness = "-";
+        if (solved) {
+            file = "bottle_" + basis + ".path.json";
+            planning::PathFile path;
+            path.path = plan->result.path;
+            path.metadata = planning::taskPlanJson(*plan);
+            path.metadata["task"] = "bottle";
+            path.metadata["basis"] = basis;
+            planning::writePathJson((fs::path(out) / file).string(), path);
+            if (plan->result.path.lengthL1() > 0)
+                likeness = fixed(synergy::humanLikeness(partition, plan->result.path.waypoints, plan->result.path.jointNames).index, 3);
+            file = "`" + file + "`";
+        }
+        report << "| " << basis << " | " << planning::planStatusName(plan->result.status) << " | "
+               << (solved ? fixed(1e3 * m.timeSeconds, 2) : "-") << " | " << (solved ? std::to_string(m.collisionChecks) : "-")
+               << " | " << (solved ? fixed(m.lengthRad, 2) : "-") << " | " << (solved ? fixed(plan->pathInSubspace, 1) : "-")
+               << " | " << (solved ? (plan->validation.valid ? "yes" : "no") : "-") << " | " << likeness << " | " << file << " |\n";
+    }
+    const planning::TaskPlanResult* shown = r.withChosen.result.solved() ? &r.withChosen : r.withFree.result.solved() ? &r.withFree : nullptr;
+    if (!shown) {
+        report << "\nNo Bottle path to show.\n\n";
+        return;
+    }
+    const trajectory::Trajectory timed =
+        trajectory::timeParameterise(shown->result.path, trajectory::sceneJointLimits(scene), 0.01);
+    std::vector<std::vector<double>> values(timed.jointNames.size());
+    for (const auto& q : timed.positions)
+        for (size_t j = 0; j < values.size(); ++j) values[j].push_back(q[Eigen::Index(j)]);
+    plots::savePng(900, 520, QString::fromStdString((fs::path(out) / "bottle_path.png").string()), [&](QPaintDevice& device) {
+        plots::paintJointPlot(device, timed.times, values, timed.jointNames, "rad", -1.0);
+    });
+    report << "\nThe joints along the plan with the " << (shown == &r.withChosen ? r.chosen : std::string("free"))
+           << " PMDs, timed for the controllers (" << timed.method << ", " << fixed(timed.duration(), 2)
+           << " s; `sinergia-cli export` writes it for a robot):\n\n![bottle](bottle_path.png)\n\n";
+}
 
 class Step {
 public:
@@ -255,10 +315,12 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
         report << " chosen | re-planned |\n|---|";
         for (size_t i = 0; i < tasks.size() + 2; ++i) report << "---|";
         report << "\n";
+        std::optional<planning::NewTaskResult> bottle;
         for (const std::string t : {"assembly", "pouring", "box", "bottle"}) {
             if (!scene->task(t)) continue;
             const planning::NewTaskResult r =
                 planning::planNewTask(*scene, *scene->task(t), services.planners, bases["free"], "free", demonstrated, tasks, request);
+            if (t == "bottle") bottle = r;
             report << "| " << t << " |";
             for (const auto& name : tasks) {
                 auto found = std::find_if(r.ranking.begin(), r.ranking.end(), [&](const auto& x) { return x.name == name; });
@@ -273,6 +335,7 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
                        << fixed(r.withChosen.result.metrics.lengthRad, 2) << " rad |\n";
         }
         report << "\n";
+        if (bottle) writeBottlePlan(report, out, *scene, *bottle, partition);
     }
     writeFileAtomically((fs::path(out) / "README.md").string(), report.str());
     printJson({{"out", out}, {"report", (fs::path(out) / "README.md").string()}, {"runs", records.size()}});

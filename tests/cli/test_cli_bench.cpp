@@ -105,12 +105,20 @@ TEST(CliReproduce, WritesTheReport)
     CliRun run = runCli("reproduce --out " + dir + " --runs 1 --time-limit 1 --operators 1 --executions 2 --queries 10 --select 2");
     ASSERT_EQ(run.exitCode, 0) << run.err;
     const std::string report = readText(dir + "/README.md");
-    for (const char* heading : {"Table I", "Table III", "Fig. 6", "Table II", "Fig. 7", "Table IV"})
+    for (const char* heading : {"Table I", "Table III", "Fig. 6", "Table II", "Fig. 7", "Table IV", "The Bottle plan"})
         EXPECT_NE(report.find(heading), std::string::npos) << heading;
     for (const char* file : {"fig5_free.png", "table3_likeness.png", "fig6_taskmap.png", "likeness.json", "taskmap.json",
                              "table2/summary.csv"})
         EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
     EXPECT_NE(report.find("runs per case"), std::string::npos) << "tables say how they were made";
+    // the Bottle plans the report names are there, and valid in the task's scene
+    for (const std::string basis : {"free", "assembly", "pouring", "box"}) {
+        const std::string file = "bottle_" + basis + ".path.json";
+        if (report.find(file) == std::string::npos) continue;
+        CliRun check = runCli("validate " + kDual + " " + dir + "/" + file);
+        EXPECT_EQ(check.exitCode, 0) << file << ": " << check.out;
+        EXPECT_TRUE(std::filesystem::exists(dir + "/bottle_path.png"));
+    }
 }
 
 }  // namespace

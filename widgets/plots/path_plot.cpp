@@ -3,6 +3,7 @@
 #include "widgets/plots/plot_canvas.h"
 
 #include <QColor>
+#include <QFontMetricsF>
 
 #include <algorithm>
 
@@ -12,6 +13,14 @@ void paintJointPlot(QPaintDevice& device, const std::vector<double>& times, cons
                     const std::vector<std::string>& names, const QString& unit, double cursor)
 {
     PlotCanvas canvas(device, "Joint values along the path");
+    // a legend beside the plot, as wide as the longest name (up to 12 joints)
+    const bool legend = !names.empty() && values.size() <= 12;
+    double legendWidth = 0;
+    if (legend) {
+        const QFontMetricsF metrics(canvas.painter().font());
+        for (const auto& name : names) legendWidth = std::max(legendWidth, metrics.horizontalAdvance(QString::fromStdString(name)));
+        canvas.reserveRight(legendWidth + 36);
+    }
     double lo = 0, hi = 0;
     for (const auto& series : values)
         for (double v : series) {
@@ -26,9 +35,12 @@ void paintJointPlot(QPaintDevice& device, const std::vector<double>& times, cons
         p.setPen(QPen(color, 1.5));
         for (size_t i = 1; i < times.size() && i < values[j].size(); ++i)
             p.drawLine(canvas.map(times[i - 1], values[j][i - 1]), canvas.map(times[i], values[j][i]));
-        if (j < names.size() && values.size() <= 12) {
-            p.drawText(QRectF(canvas.area().right() - 150, canvas.area().top() + 4 + 15 * double(j), 146, 15),
-                       Qt::AlignRight, QString::fromStdString(names[j]));
+        if (legend && j < names.size()) {
+            const double x = canvas.area().right() + 12, y = canvas.area().top() + 4 + 16 * double(j);
+            p.setPen(QPen(color, 3));
+            p.drawLine(QPointF(x, y + 8), QPointF(x + 14, y + 8));
+            p.setPen(Qt::black);
+            p.drawText(QRectF(x + 20, y, legendWidth + 4, 16), Qt::AlignLeft | Qt::AlignVCenter, QString::fromStdString(names[j]));
         }
     }
     if (cursor >= 0) {

@@ -5,6 +5,7 @@
 #include <QRectF>
 #include <QString>
 
+#include <algorithm>
 #include <functional>
 
 namespace sinergia::plots {
@@ -15,6 +16,8 @@ class PlotCanvas {
 public:
     PlotCanvas(QPaintDevice& device, const QString& title);
 
+    /// Narrows the plotting area by `pixels` on the right, for a legend beside it; call before setAxes.
+    void reserveRight(double pixels) { m_area.setRight(std::max(m_area.left() + 50.0, m_area.right() - pixels)); }
     /// Sets the data ranges of the plotting area and draws the axes with ticks and labels.
     void setAxes(double xMin, double xMax, double yMin, double yMax, const QString& xLabel, const QString& yLabel,
                  int xTicks = 5, int yTicks = 5);
