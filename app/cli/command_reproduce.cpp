@@ -45,6 +45,12 @@ std::string fixed(double v, int precision)
 
 std::string likenessText(double v) { return v >= 1e-3 ? fixed(v, 4) : [&] { std::ostringstream t; t << std::scientific << std::setprecision(1) << v; return t.str(); }(); }
 
+/// A ranked likeness; where L is below the smallest double, as exp(ln L).
+std::string likenessText(const synergy::RankedBasis& r)
+{
+    return r.likeness > 0.0 ? likenessText(r.likeness) : "exp(" + fixed(r.logLikeness, 0) + ")";
+}
+
 /// The Bottle plan (seed 001, Fig. 8): both plans of the new-task procedure as path files, their
 /// metrics, and the joints of the plan with the most alike basis over its time-optimal timing.
 void writeBottlePlan(std::ostream& report, const std::string& out, const scene::Scene& scene, const planning::NewTaskResult& r,
@@ -62,7 +68,7 @@ void writeBottlePlan(std::ostream& report, const std::string& out, const scene::
         const auto& m = plan->result.metrics;
         const bool solved = plan->result.solved();
         std::string file = "-";
-        std::string likeness = "-";
+        std::string qp = "-";
         if (solved) {
             file = "bottle_" + basis + ".path.json";
             planning::PathFile path;
@@ -72,13 +78,13 @@ void writeBottlePlan(std::ostream& report, const std::string& out, const scene::
             path.metadata["basis"] = basis;
             planning::writePathJson((fs::path(out) / file).string(), path);
             if (plan->result.path.lengthL1() > 0)
-                likeness = fixed(synergy::humanLikeness(partition, plan->result.path.waypoints, plan->result.path.jointNames).index, 3);
+                qp = fixed(synergy::humanLikeness(partition, plan->result.path.waypoints, plan->result.path.jointNames).index, 3);
             file = "`" + file + "`";
         }
         report << "| " << basis << " | " << planning::planStatusName(plan->result.status) << " | "
                << (solved ? fixed(1e3 * m.timeSeconds, 2) : "-") << " | " << (solved ? std::to_string(m.collisionChecks) : "-")
                << " | " << (solved ? fixed(m.lengthRad, 2) : "-") << " | " << (solved ? fixed(plan->pathInSubspace, 1) : "-")
-               << " | " << (solved ? (plan->validation.valid ? "yes" : "no") : "-") << " | " << likeness << " | " << file << " |\n";
+               << " | " << (solved ? (plan->validation.valid ? "yes" : "no") : "-") << " | " << qp << " | " << file << " |\n";
     }
     const planning::TaskPlanResult* shown = r.withChosen.result.solved() ? &r.withChosen : r.withFree.result.solved() ? &r.withFree : nullptr;
     if (!shown) {
@@ -324,7 +330,7 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
             report << "| " << t << " |";
             for (const auto& name : tasks) {
                 auto found = std::find_if(r.ranking.begin(), r.ranking.end(), [&](const auto& x) { return x.name == name; });
-                report << " " << (found == r.ranking.end() ? std::string("-") : (found->likeness > 0.0 ? likenessText(found->likeness) : "exp(" + fixed(found->logLikeness, 0) + ")")) << " |";
+                report << " " << (found == r.ranking.end() ? std::string("-") : likenessText(*found)) << " |";
             }
             report << " " << (r.chosen.empty() ? "-" : r.chosen) << " | ";
             if (!r.withFree.result.solved()) report << "no path with the Free-movement PMDs (" << r.queriesFree << " queries kept) |\n";

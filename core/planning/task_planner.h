@@ -37,7 +37,7 @@ struct TaskPlanResult {
     /// of the N_c queries does; counting them again here keeps a basis far from the task's
     /// queries from looking free because most of its path is straight segments.)
     std::uint64_t connectChecks = 0;
-    double connectSeconds = 0.0;       ///< [s] wall clock (and, on one thread, CPU time) of that check
+    double connectSeconds = 0.0;       ///< [s] wall clock of that check (its CPU time is in cpuSeconds)
     double planningSeconds = 0.0;      ///< [s] wall clock of the parallel planners alone
     double planningCpuSeconds = 0.0;   ///< [s] CPU time of the planner threads alone
 };

@@ -111,7 +111,9 @@ TEST(CliReproduce, WritesTheReport)
                              "table2/summary.csv"})
         EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
     EXPECT_NE(report.find("runs per case"), std::string::npos) << "tables say how they were made";
-    // the Bottle plans the report names are there, and valid in the task's scene
+    // the Bottle plans the report names are there, and valid in the task's scene (with the
+    // Free-movement PMDs, Bottle plans in this configuration)
+    EXPECT_NE(report.find("bottle_free.path.json"), std::string::npos);
     for (const std::string basis : {"free", "assembly", "pouring", "box"}) {
         const std::string file = "bottle_" + basis + ".path.json";
         if (report.find(file) == std::string::npos) continue;
