@@ -40,11 +40,19 @@ int runRecord(const std::vector<std::string>& args)
     return kExitSuccess;
 }
 
+nlohmann::json splitReasonsJson(const demos::MappingResult& result)
+{
+    nlohmann::json reasons = nlohmann::json::object();
+    for (int r = 0; r < demos::kSplitReasons; ++r)
+        reasons[demos::splitReasonName(demos::SplitReason(r))] = result.splitsBy[size_t(r)];
+    return reasons;
+}
+
 int runMap(const std::vector<std::string>& args)
 {
-    CliArgs cli(args, {{"out", "reference", "task"}, {}, {"collision-aware", "drop-colliding"}, 2, 2,
+    CliArgs cli(args, {{"out", "reference", "task", "max-joint-speed"}, {}, {"collision-aware", "drop-colliding"}, 2, 2,
                        "sinergia-cli demo map SCENE rec.csv [--reference NAME|q] [--collision-aware [--task NAME] "
-                       "[--drop-colliding]] --out joints.csv"});
+                       "[--drop-colliding]] [--max-joint-speed 25] --out joints.csv"});
     auto scene = scene::loadScene(cli.positionals()[0]);
     const demos::Recording recording = demos::readRecordingCsv(cli.positionals()[1]);
     // the reference posture (the person's rest posture, whose IK branch every execution
@@ -57,6 +65,7 @@ int runMap(const std::vector<std::string>& args)
     const std::string out = cli.required("out");
     // optionally, IK solutions chosen collision-free in the task's scene (the recorded task, or --task)
     demos::MappingOptions options;
+    options.maxJointSpeed = cli.number("max-joint-speed", demos::kMaxJointSpeed, 1e-3, 1e6);
     std::unique_ptr<collision::CollisionWorld> world;
     if (cli.flag("collision-aware")) {
         const std::string taskName = cli.option("task").value_or(recording.task);
@@ -72,11 +81,29 @@ int runMap(const std::vector<std::string>& args)
     nlohmann::json json = {{"samples", result.samples}, {"mapped", result.mapped}, {"unreachable", result.unreachable},
                            {"adjusted_values", result.adjusted},
                            {"in_collision", result.inCollision}, {"collision_checked", options.world != nullptr},
-                           {"colliding_dropped", options.dropColliding}, {"out", out}};
+                           {"colliding_dropped", options.dropColliding}, {"dropped", result.dropped},
+                           {"runs", result.runs}, {"splits", result.splits}, {"split_reasons", splitReasonsJson(result)},
+                           {"max_joint_speed", options.maxJointSpeed}, {"largest_step_rad", result.largestStep},
+                           {"out", out}};
     if (!result.unreachableIds.empty()) {
         std::vector<long long> first(result.unreachableIds.begin(),
                                      result.unreachableIds.begin() + std::min<size_t>(20, result.unreachableIds.size()));
         json["first_unreachable_samples"] = first;
+    }
+    if (!result.splitList.empty()) {
+        nlohmann::json splits = nlohmann::json::array();
+        for (size_t i = 0; i < std::min<size_t>(20, result.splitList.size()); ++i) {
+            const demos::RunSplit& split = result.splitList[i];
+            nlohmann::json entry = {{"sample", split.sampleId}, {"operator", split.operatorId}, {"execution", split.execution},
+                                    {"reason", demos::splitReasonName(split.reason)}};
+            if (split.hand >= 0) entry["arm"] = split.hand == 0 ? "left" : "right";
+            if (!split.joint.empty()) {
+                entry["joint"] = split.joint;
+                entry["step_rad"] = split.step;
+            }
+            splits.push_back(entry);
+        }
+        json["first_splits"] = splits;
     }
     printJson(json);
     return kExitSuccess;

@@ -10,6 +10,8 @@
 #include "core/synergy/velocity_partition.h"
 
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
 
@@ -36,16 +38,48 @@ int runVelocitySynergies(const std::vector<std::string>& args)
     return kExitSuccess;
 }
 
+namespace {
+
+/// Q_P of `count` random walks with the table's step lengths (seeds seed, seed + 1, ...): mean and SD.
+nlohmann::json randomWalkBaseline(const synergy::VelocityPartition& partition, const synergy::JointTable& table, int count,
+                                  std::uint32_t seed)
+{
+    std::vector<double> values;
+    for (int i = 0; i < count; ++i)
+        values.push_back(synergy::tableHumanLikeness(partition, synergy::randomWalkLike(table, seed + std::uint32_t(i))).index);
+    double mean = 0.0, variance = 0.0;
+    for (double v : values) mean += v / double(values.size());
+    for (double v : values) variance += (v - mean) * (v - mean) / double(std::max<size_t>(1, values.size() - 1));
+    return {{"walks", count}, {"seed", seed}, {"mean", mean}, {"sd", std::sqrt(variance)}};
+}
+
+}  // namespace
+
 int runHumanLike(const std::vector<std::string>& args, const Services&)
 {
-    CliArgs cli(args, {{"partition", "out", "worst"}, {}, {}, 2, 2,
-                       "sinergia-cli humanlike SCENE path.json --partition partition.json [--worst 5] [--out segments.csv]"});
+    CliArgs cli(args, {{"partition", "out", "worst", "random-walks", "seed"}, {}, {}, 2, 2,
+                       "sinergia-cli humanlike SCENE path.json|joints.csv --partition partition.json [--worst 5] "
+                       "[--out segments.csv] [--random-walks N [--seed 1]]"});
     auto scene = scene::loadScene(cli.positionals()[0]);
-    const planning::PathFile file = planning::readPathJson(cli.positionals()[1]);
-    if (file.path.jointNames != scene->jointNames())
-        throw InputError(cli.positionals()[1], 0, "joint_names", "the path's joints are not the scene's");
+    const std::string input = cli.positionals()[1];
     const synergy::VelocityPartition partition = synergy::readPartitionJson(cli.required("partition"));
-    const synergy::HumanLikeness q = synergy::humanLikeness(partition, file.path.waypoints, file.path.jointNames);
+    // a planned path, or a joint-space recording scored run by run
+    const bool recording = std::filesystem::path(input).extension() == ".csv";
+    synergy::JointTable table;
+    synergy::HumanLikeness q;
+    if (recording) {
+        table = synergy::readJointCsv(input);
+        if (table.jointNames != scene->jointNames()) throw InputError(input, 0, "header", "the table's joints are not the scene's");
+        q = synergy::tableHumanLikeness(partition, table);
+    } else {
+        const planning::PathFile file = planning::readPathJson(input);
+        if (file.path.jointNames != scene->jointNames())
+            throw InputError(input, 0, "joint_names", "the path's joints are not the scene's");
+        q = synergy::humanLikeness(partition, file.path.waypoints, file.path.jointNames);
+        table.jointNames = file.path.jointNames;
+        table.samples.resize(Eigen::Index(file.path.waypoints.size()), Eigen::Index(table.jointNames.size()));
+        for (size_t i = 0; i < file.path.waypoints.size(); ++i) table.samples.row(Eigen::Index(i)) = file.path.waypoints[i].transpose();
+    }
     std::vector<synergy::SegmentHumanLikeness> worst = q.segments;
     std::stable_sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) { return a.eta * a.length > b.eta * b.length; });
     worst.resize(std::min<size_t>(worst.size(), size_t(cli.integer("worst", 5, 0, 100000))));
@@ -57,8 +91,12 @@ int runHumanLike(const std::vector<std::string>& args, const Services&)
         for (const auto& s : q.segments) csv << s.segment << ',' << s.length << ',' << s.eta << '\n';
         writeFileAtomically(*out, csv.str());
     }
-    printJson({{"human_likeness", q.index}, {"length_rad", q.length}, {"segments", q.segments.size()},
-               {"zero_length_steps", q.zeroLengthSteps}, {"worst_segments", worstJson}});
+    nlohmann::json json = {{"human_likeness", q.index}, {"length_rad", q.length}, {"segments", q.segments.size()},
+                           {"zero_length_steps", q.zeroLengthSteps}, {"worst_segments", worstJson}};
+    if (recording) json["runs"] = synergy::tableRuns(table).size();
+    if (const long long walks = cli.integer("random-walks", 0, 0, 10000))
+        json["random_walk"] = randomWalkBaseline(partition, table, int(walks), std::uint32_t(cli.integer("seed", 1, 0, 4294967295LL)));
+    printJson(json);
     return kExitSuccess;
 }
 

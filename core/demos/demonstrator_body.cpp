@@ -1,6 +1,5 @@
 #include "core/demos/demonstrator_body.h"
 
-#include <limits>
 
 namespace sinergia::demos {
 
@@ -12,25 +11,16 @@ DemonstratorBody::DemonstratorBody(const scene::Scene& scene, const scene::TaskD
 
 void DemonstratorBody::reset() { m_q = m_rest; }
 
-bool DemonstratorBody::follow(int hand, const Eigen::Isometry3d& pose)
+bool DemonstratorBody::follow(int hand, const Eigen::Isometry3d& pose, double maxStep)
 {
     const auto& robot = m_scene.robots()[size_t(m_chains.robot(hand))];
     const auto& arm = m_chains.arm(hand);
     model::Ur5Joints current;
     for (int i = 0; i < 6; ++i) current[size_t(i)] = m_q[robot.dofOffset + arm.dofIndices()[size_t(i)]];
+    // the solution nearest the current joints: the arm stays on its branch, or cannot follow
     const auto solutions = arm.solve(robot.base.inverse() * pose, current);
-    if (solutions.empty()) return false;
-    // the solution nearest the current joints: the arm stays on its branch
-    const model::Ur5Joints* best = nullptr;
-    double bestDistance = std::numeric_limits<double>::infinity();
-    for (const auto& s : solutions) {
-        double d = 0.0;
-        for (int i = 0; i < 6; ++i) d += (s[size_t(i)] - current[size_t(i)]) * (s[size_t(i)] - current[size_t(i)]);
-        if (d < bestDistance) {
-            bestDistance = d;
-            best = &s;
-        }
-    }
+    const model::Ur5Joints* best = model::nearestSolution(solutions, current);
+    if (!best || model::largestJointStep(*best, current) > maxStep) return false;
     for (int i = 0; i < 6; ++i) m_q[robot.dofOffset + arm.dofIndices()[size_t(i)]] = (*best)[size_t(i)];
     return true;
 }

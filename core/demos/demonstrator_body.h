@@ -6,6 +6,7 @@
 #include "core/scene/scene.h"
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <memory>
 
 namespace sinergia::demos {
@@ -23,8 +24,10 @@ public:
     /// Both arms back at rest.
     void reset();
     /// Moves `hand`'s tool0 to `pose` (world frame) on the IK solution nearest the arm's
-    /// current joints; false (the arm unchanged) when no solution within limits reaches it.
-    bool follow(int hand, const Eigen::Isometry3d& pose);
+    /// current joints; false (the arm unchanged) when no solution within limits reaches it, or
+    /// when that solution is more than `maxStep` [rad] away in some joint (the branch left the
+    /// limits: the arm would flip, which a person's arm does not).
+    bool follow(int hand, const Eigen::Isometry3d& pose, double maxStep = std::numeric_limits<double>::infinity());
     /// True when the current posture collides. With hand >= 0, only contacts of that arm with
     /// the scene count (the other arm is ignored: it may be elsewhere at that moment).
     bool collides(int hand = -1);

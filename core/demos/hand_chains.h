@@ -10,6 +10,11 @@
 
 namespace sinergia::demos {
 
+/// [rad/s] No joint of a person's arm, nor of an arm following one, moves faster within one
+/// continuous run: 0.5 rad between two samples at 50 Hz. Mapping splits a run where an arm
+/// would (demos::mapRecording); the virtual demonstrator draws such a motion again.
+constexpr double kMaxJointSpeed = 25.0;
+
 /// The two arms that carry the demonstrated wrists: the scene's robots named "left" and
 /// "right", each a UR5 from its root link to `link` (default tool0, the flange frame that the
 /// human wrist maps to).

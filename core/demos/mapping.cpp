@@ -14,7 +14,15 @@ namespace sinergia::demos {
 
 namespace {
 
-using Track = std::vector<std::optional<model::Ur5Joints>>;
+/// One sample of one arm: the solution it follows, and whether it had to leave its branch.
+struct ArmSample {
+    std::optional<model::Ur5Joints> joints;  ///< empty: unreachable within limits
+    bool breaks = false;                     ///< further than the bound from the previous solution
+    SplitReason reason = SplitReason::Jump;
+    int joint = -1;                          ///< when it breaks: the joint out of limits, or the one that jumps furthest
+    double step = 0.0;
+};
+using Track = std::vector<ArmSample>;
 
 /// Share of an execution's checked samples a branch may collide in and still be taken.
 constexpr double kGrazingShare = 0.1;
@@ -26,27 +34,53 @@ double squaredDistance(const model::Ur5Joints& a, const model::Ur5Joints& b)
     return d;
 }
 
+int largestJoint(const model::Ur5Joints& a, const model::Ur5Joints& b)
+{
+    int joint = 0;
+    for (int i = 1; i < 6; ++i)
+        if (std::abs(a[size_t(i)] - b[size_t(i)]) > std::abs(a[size_t(joint)] - b[size_t(joint)])) joint = i;
+    return joint;
+}
+
 /// One arm through the samples [begin, end) of an execution: from `initial` (a solution of the
-/// first reachable sample), each sample takes the solution nearest the previous one.
+/// first reachable sample), each sample takes the solution nearest the previous one; a step
+/// over maxJointSpeed * dt is marked as a break, with why.
 Track followArm(const scene::Scene& scene, const HandChains& chains, int hand, const Recording& recording, size_t begin,
-                size_t end, const model::Ur5Joints& initial)
+                size_t end, const model::Ur5Joints& initial, const MappingOptions& options)
 {
     const auto& robot = scene.robots()[size_t(chains.robot(hand))];
     const auto& arm = chains.arm(hand);
     Track track;
     model::Ur5Joints previous = initial;
     for (size_t k = begin; k < end; ++k) {
+        ArmSample sample;
         const Eigen::Isometry3d target = robot.base.inverse() * recording.samples[k].wrists[size_t(hand)].handPose();
         const auto solutions = arm.solve(target, previous);
-        if (solutions.empty()) {
-            track.emplace_back();
-            continue;
+        if (const model::Ur5Joints* best = model::nearestSolution(solutions, previous)) {
+            const double dt = k > begin ? recording.samples[k].time - recording.samples[k - 1].time : 0.0;
+            const double bound = options.maxJointSpeed * (dt > 0 ? dt : 1.0 / options.rate);
+            sample.step = model::largestJointStep(*best, previous);
+            if (sample.step > bound) {
+                // would the branch have gone on without the limits?
+                const auto unlimited = arm.solveUnlimited(target, previous);
+                const model::Ur5Joints* free = model::nearestSolution(unlimited, previous);
+                sample.breaks = true;
+                sample.reason = free && model::largestJointStep(*free, previous) <= bound ? SplitReason::Limits : SplitReason::Jump;
+                // the joint that would have left its limits, or the one that jumps furthest
+                sample.joint = largestJoint(*best, previous);
+                if (sample.reason == SplitReason::Limits)
+                    for (int i = 0; i < 6; ++i) {
+                        const int dof = robot.dofOffset + arm.dofIndices()[size_t(i)];
+                        if ((*free)[size_t(i)] < scene.lowerLimits()[dof] || (*free)[size_t(i)] > scene.upperLimits()[dof]) {
+                            sample.joint = i;
+                            break;
+                        }
+                    }
+            }
+            sample.joints = *best;
+            previous = *best;
         }
-        const model::Ur5Joints* best = &solutions.front();
-        for (const auto& s : solutions)
-            if (squaredDistance(s, previous) < squaredDistance(*best, previous)) best = &s;
-        track.emplace_back(*best);
-        previous = *best;
+        track.push_back(sample);
     }
     return track;
 }
@@ -67,133 +101,193 @@ model::Ur5Joints armOf(const scene::Scene& scene, const HandChains& chains, int 
 
 }  // namespace
 
+const char* splitReasonName(SplitReason reason)
+{
+    switch (reason) {
+    case SplitReason::Limits: return "limits";
+    case SplitReason::Jump: return "jump";
+    case SplitReason::Unreachable: return "unreachable";
+    case SplitReason::Collision: return "collision";
+    }
+    return "?";
+}
+
+namespace {
+
+/// Each arm's track through one execution [begin, end): the branch it starts on, chosen as
+/// mapRecording says, followed continuously.
+std::array<Track, 2> followExecution(const scene::Scene& scene, const HandChains& chains, const Recording& recording,
+                                     size_t begin, size_t end, const Eigen::VectorXd& reference,
+                                     const MappingOptions& options, collision::CollisionContext* context)
+{
+    std::array<Track, 2> tracks;
+    for (int h = 0; h < 2; ++h) {
+        const auto& robot = scene.robots()[size_t(chains.robot(h))];
+        const model::Ur5Joints rest = armOf(scene, chains, h, reference);
+        // the first sample this arm reaches, and its solutions: the candidate branches
+        std::vector<model::Ur5Joints> starts;
+        for (size_t first = begin; first < end && starts.empty(); ++first)
+            starts = chains.arm(h).solve(robot.base.inverse() * recording.samples[first].wrists[size_t(h)].handPose(), rest);
+        if (starts.empty()) {
+            tracks[size_t(h)] = Track(end - begin);
+            continue;
+        }
+        std::sort(starts.begin(), starts.end(),
+                  [&](const auto& a, const auto& b) { return squaredDistance(a, rest) < squaredDistance(b, rest); });
+        // without a world: the branch nearest the rest posture; with one, the branch whose
+        // samples collide least (every 4th checked, the other arm at rest), nearest on ties
+        int bestCollisions = std::numeric_limits<int>::max();
+        for (const auto& start : starts) {
+            Track track = followArm(scene, chains, h, recording, begin, end, start, options);
+            if (!context) {
+                tracks[size_t(h)] = std::move(track);
+                break;
+            }
+            int collisions = 0;
+            Eigen::VectorXd q = reference;
+            if (h == 1) {
+                // the left arm's chosen track is known
+                for (size_t k = 0; k < track.size(); k += 4) {
+                    if (!track[k].joints) continue;
+                    if (tracks[0][k].joints) place(scene, chains, 0, *tracks[0][k].joints, q);
+                    place(scene, chains, h, *track[k].joints, q);
+                    collisions += context->inCollision(q) ? 1 : 0;
+                }
+            } else {
+                // contacts of this arm with the scene; not with the other arm, which is not
+                // at rest meanwhile (its branch is chosen next, against this one's track)
+                const std::string own = robot.name + "/";
+                const std::string other = scene.robots()[size_t(chains.robot(1))].name + "/";
+                auto is = [](const std::string& body, const std::string& prefix) { return body.rfind(prefix, 0) == 0; };
+                for (size_t k = 0; k < track.size(); k += 4) {
+                    if (!track[k].joints) continue;
+                    place(scene, chains, h, *track[k].joints, q);
+                    const auto report = context->check(q);
+                    for (const auto& [a, b] : report.pairs)
+                        if ((is(a, own) || is(b, own)) && !is(a, other) && !is(b, other)) {
+                            ++collisions;
+                            break;
+                        }
+                }
+            }
+            const double checked = double(track.size() / 4 + 1);
+            if (collisions < bestCollisions) {
+                bestCollisions = collisions;
+                tracks[size_t(h)] = std::move(track);
+            }
+            // a branch that grazes something in a few samples is kept (those samples are
+            // counted, or dropped, below): a person does not flip the arm for a brush
+            if (collisions <= kGrazingShare * checked) break;
+        }
+    }
+    return tracks;
+}
+
+}  // namespace
+
 MappingResult mapRecording(const scene::Scene& scene, const Recording& recording, const Eigen::VectorXd& reference,
                            const MappingOptions& options)
 {
     if (reference.size() != scene.dofCount()) throw InputError("", 0, "reference", "has the wrong number of joints");
+    if (!(options.maxJointSpeed > 0)) throw InputError("", 0, "max joint speed", "must be positive");
+    if (!(options.rate > 0)) throw InputError("", 0, "rate", "must be positive");
     const HandChains chains(scene);
     std::unique_ptr<collision::CollisionContext> context;
     if (options.world) context = std::make_unique<collision::CollisionContext>(*options.world);
     MappingResult result;
     result.samples = static_cast<long long>(recording.samples.size());
-    result.joints.jointNames = scene.jointNames();
+    synergy::JointTable& table = result.joints;
+    table.jointNames = scene.jointNames();
     std::vector<Eigen::VectorXd> rows;
-    std::vector<double> times;
 
-    // execution by execution: each arm follows one IK branch continuously from its first sample
+    // execution by execution: each arm follows one IK branch continuously from its first
+    // sample; the execution's kept samples form runs, split where an arm could not go on
     for (size_t begin = 0; begin < recording.samples.size();) {
         size_t end = begin;
         while (end < recording.samples.size() && recording.samples[end].operatorId == recording.samples[begin].operatorId &&
                recording.samples[end].execution == recording.samples[begin].execution)
             ++end;
-        std::array<Track, 2> tracks;
-        for (int h = 0; h < 2; ++h) {
-            const auto& robot = scene.robots()[size_t(chains.robot(h))];
-            const model::Ur5Joints rest = armOf(scene, chains, h, reference);
-            // the first sample this arm reaches, and its solutions: the candidate branches
-            std::vector<model::Ur5Joints> starts;
-            size_t first = begin;
-            for (; first < end && starts.empty(); ++first)
-                starts = chains.arm(h).solve(robot.base.inverse() * recording.samples[first].wrists[size_t(h)].handPose(), rest);
-            if (starts.empty()) {
-                tracks[size_t(h)] = Track(end - begin);
-                continue;
-            }
-            std::sort(starts.begin(), starts.end(), [&](const auto& a, const auto& b) {
-                return squaredDistance(a, rest) < squaredDistance(b, rest);
-            });
-            // without a world: the branch nearest the rest posture; with one, the branch whose
-            // samples collide least (every 4th checked, the other arm at rest), nearest on ties
-            int bestCollisions = std::numeric_limits<int>::max();
-            for (const auto& start : starts) {
-                Track track = followArm(scene, chains, h, recording, begin, end, start);
-                if (!context) {
-                    tracks[size_t(h)] = std::move(track);
-                    break;
-                }
-                int collisions = 0;
-                Eigen::VectorXd q = reference;
-                if (h == 1) {
-                    // the left arm's chosen track is known
-                    for (size_t k = 0; k < track.size(); k += 4) {
-                        if (!track[k]) continue;
-                        if (tracks[0][k]) place(scene, chains, 0, *tracks[0][k], q);
-                        place(scene, chains, h, *track[k], q);
-                        collisions += context->inCollision(q) ? 1 : 0;
-                    }
-                } else {
-                    // contacts of this arm with the scene; not with the other arm, which is not
-                    // at rest meanwhile (its branch is chosen next, against this one's track)
-                    const std::string own = robot.name + "/";
-                    const std::string other = scene.robots()[size_t(chains.robot(1))].name + "/";
-                    auto is = [](const std::string& body, const std::string& prefix) { return body.rfind(prefix, 0) == 0; };
-                    for (size_t k = 0; k < track.size(); k += 4) {
-                        if (!track[k]) continue;
-                        place(scene, chains, h, *track[k], q);
-                        const auto report = context->check(q);
-                        for (const auto& [a, b] : report.pairs)
-                            if ((is(a, own) || is(b, own)) && !is(a, other) && !is(b, other)) {
-                                ++collisions;
-                                break;
-                            }
-                    }
-                }
-                const double checked = double(track.size() / 4 + 1);
-                if (collisions < bestCollisions) {
-                    bestCollisions = collisions;
-                    tracks[size_t(h)] = std::move(track);
-                }
-                // a branch that grazes something in a few samples is kept (those samples are
-                // counted, or dropped, below): a person does not flip the arm for a brush
-                if (collisions <= kGrazingShare * checked) break;
-            }
-        }
+        const std::array<Track, 2> tracks = followExecution(scene, chains, recording, begin, end, reference, options, context.get());
+        int run = -1;
+        bool gap = true;  // samples were left out since the last kept one (or none kept yet)
+        RunSplit pending;
         for (size_t k = begin; k < end; ++k) {
-            const auto& left = tracks[0][k - begin];
-            const auto& right = tracks[1][k - begin];
-            if (!left || !right) {
+            const RecordingSample& sample = recording.samples[k];
+            const ArmSample& left = tracks[0][k - begin];
+            const ArmSample& right = tracks[1][k - begin];
+            if (!left.joints || !right.joints) {
                 ++result.unreachable;
-                result.unreachableIds.push_back(recording.samples[k].id);
+                ++result.dropped;
+                result.unreachableIds.push_back(sample.id);
+                if (!gap) pending = {sample.id, 0, 0, SplitReason::Unreachable, left.joints ? 1 : right.joints ? 0 : -1, "", 0.0};
+                gap = true;
                 continue;
             }
             Eigen::VectorXd q = reference;
-            place(scene, chains, 0, *left, q);
-            place(scene, chains, 1, *right, q);
+            place(scene, chains, 0, *left.joints, q);
+            place(scene, chains, 1, *right.joints, q);
             if (context && context->inCollision(q)) {
                 ++result.inCollision;
-                if (options.dropColliding) continue;
+                if (options.dropColliding) {
+                    ++result.dropped;
+                    if (!gap) pending = {sample.id, 0, 0, SplitReason::Collision, -1, "", 0.0};
+                    gap = true;
+                    continue;
+                }
+            }
+            // a new run: the execution's first, after left-out samples, or where an arm jumps
+            if (gap || left.breaks || right.breaks) {
+                if (run >= 0) {
+                    RunSplit split = pending;
+                    if (!gap) {
+                        const int hand = left.breaks && right.breaks ? (left.step >= right.step ? 0 : 1) : left.breaks ? 0 : 1;
+                        const ArmSample& arm = hand == 0 ? left : right;
+                        const auto& robot = scene.robots()[size_t(chains.robot(hand))];
+                        split = {sample.id, 0, 0, arm.reason, left.breaks && right.breaks ? -1 : hand,
+                                 scene.jointNames()[size_t(robot.dofOffset + chains.arm(hand).dofIndices()[size_t(arm.joint)])], arm.step};
+                    }
+                    split.operatorId = sample.operatorId;
+                    split.execution = sample.execution;
+                    ++result.splitsBy[size_t(split.reason)];
+                    result.splitList.push_back(split);
+                }
+                ++run;
+                ++result.runs;
+                gap = false;
             }
             rows.push_back(q);
-            times.push_back(double(recording.samples[k].id) / options.rate);
+            table.times.push_back(sample.time);
+            table.runs.push_back({sample.operatorId, sample.execution, run});
         }
         begin = end;
     }
     result.mapped = static_cast<long long>(rows.size());
+    result.splits = static_cast<long long>(result.splitList.size());
+    table.samples.resize(static_cast<Eigen::Index>(rows.size()), scene.dofCount());
+    for (size_t r = 0; r < rows.size(); ++r) table.samples.row(Eigen::Index(r)) = rows[r].transpose();
 
     // seed 000, "joint angle adjustment": consistent angles around the circular mean
-    if (options.circularAdjust && !rows.empty()) {
-        for (int j = 0; j < scene.dofCount(); ++j) {
-            double s = 0.0, c = 0.0;
-            for (const auto& q : rows) {
-                s += std::sin(q[j]);
-                c += std::cos(q[j]);
-            }
-            const double mean = std::atan2(s, c);
-            for (auto& q : rows) {
-                double shifted = q[j];
-                if (q[j] - mean > M_PI) shifted -= 2.0 * M_PI;
-                else if (mean - q[j] > M_PI) shifted += 2.0 * M_PI;
-                if (shifted != q[j] && shifted >= scene.lowerLimits()[j] && shifted <= scene.upperLimits()[j]) {
-                    q[j] = shifted;
-                    ++result.adjusted;
-                }
-            }
+    if (options.circularAdjust && !rows.empty())
+        result.adjusted = adjustRunsAroundCircularMean(table, scene.lowerLimits(), scene.upperLimits());
+    result.largestStep = synergy::largestStepWithinRuns(table);
+    return result;
+}
+
+long long adjustRunsAroundCircularMean(synergy::JointTable& table, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper)
+{
+    long long adjusted = 0;
+    const auto runs = synergy::tableRuns(table);
+    for (Eigen::Index j = 0; j < table.samples.cols(); ++j) {
+        const double mean = std::atan2(table.samples.col(j).array().sin().sum(), table.samples.col(j).array().cos().sum());
+        for (const auto& run : runs) {
+            auto values = table.samples.col(j).segment(run.begin, run.size());
+            const double shift = -2.0 * M_PI * std::round((values.mean() - mean) / (2.0 * M_PI));
+            if (shift == 0.0 || values.minCoeff() + shift < lower[j] || values.maxCoeff() + shift > upper[j]) continue;
+            values.array() += shift;
+            adjusted += run.size();
         }
     }
-    result.joints.samples.resize(static_cast<Eigen::Index>(rows.size()), scene.dofCount());
-    for (size_t r = 0; r < rows.size(); ++r) result.joints.samples.row(Eigen::Index(r)) = rows[r].transpose();
-    result.joints.times = std::move(times);
-    return result;
+    return adjusted;
 }
 
 }  // namespace sinergia::demos

@@ -115,6 +115,9 @@ Recording recordDemonstrations(const scene::Scene& scene, const scene::TaskDefin
     long long id = 0;
     const double period = 1.0 / options.rate;
     const double hold = 0.3;
+    // the body is checked every other sample; an arm that would move a joint faster than a
+    // person's cannot follow (its branch left the limits)
+    const double checkStep = kMaxJointSpeed * 2.0 * period;
 
     for (int op = 0; op < options.operators; ++op) {
         OperatorStyle style;
@@ -155,7 +158,7 @@ Recording recordDemonstrations(const scene::Scene& scene, const scene::TaskDefin
                     int collisions = 0;
                     for (double t = 0.0; t <= end + 1e-9; t += 2.0 * period) {
                         bool reached = true;
-                        for (int h = 0; h < 2; ++h) reached = body->follow(h, strokeAt(strokes[size_t(h)], t).at(t)) && reached;
+                        for (int h = 0; h < 2; ++h) reached = body->follow(h, strokeAt(strokes[size_t(h)], t).at(t), checkStep) && reached;
                         collisions += !reached || body->collides();
                     }
                     if (collisions < bestCollisions) {
@@ -207,7 +210,7 @@ Recording recordDemonstrations(const scene::Scene& scene, const scene::TaskDefin
                             bool feasible = true;
                             std::vector<std::pair<long, Eigen::VectorXd>> visited;
                             for (double u = s.begin; u <= s.begin + s.duration + 1e-9 && feasible; u += 2.0 * period) {
-                                feasible = body->follow(h, s.at(u));
+                                feasible = body->follow(h, s.at(u), checkStep);
                                 if (!feasible) break;
                                 if (h == scene::kLeft) {
                                     feasible = !body->collides(h);  // the right arm is not drawn yet

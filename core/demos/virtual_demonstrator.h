@@ -26,7 +26,8 @@ struct DemonstratorOptions {
 /// Free movement sweeps random points of each hand's workspace box instead, with the wrist
 /// postures the hands take in the scene's named configurations.
 /// With `avoidCollisions`, each execution (each free-movement stroke) is drawn again until
-/// the arms, following one IK branch from rest, make it without touching the task's scene;
+/// the arms, following one IK branch from rest, make it without touching the task's scene and
+/// without a joint moving faster than kMaxJointSpeed (a branch that leaves the joint limits);
 /// after a few dozen draws the last is kept (a free-movement hand then rests instead).
 /// Same seed, same recording. Wrist poses are those of the `tool0` frames, in the world.
 /// @throws InputError when the task is not demonstrated or the scene lacks left/right UR5s.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace sinergia::model {
@@ -202,6 +203,37 @@ std::vector<Ur5Joints> Ur5Arm::solve(const Eigen::Isometry3d& baseToTip, const U
         if (ok) within.push_back(q);
     }
     return within;
+}
+
+std::vector<Ur5Joints> Ur5Arm::solveUnlimited(const Eigen::Isometry3d& baseToTip, const Ur5Joints& reference) const
+{
+    const Eigen::Isometry3d dhTarget = m_baseCorrection.inverse() * baseToTip * m_tipCorrection.inverse();
+    std::vector<Ur5Joints> out = ur5InverseKinematics(dhTarget);
+    for (Ur5Joints& q : out)
+        for (int i = 0; i < 6; ++i) q[size_t(i)] = reference[size_t(i)] + std::remainder(q[size_t(i)] - reference[size_t(i)], 2.0 * M_PI);
+    return out;
+}
+
+double largestJointStep(const Ur5Joints& a, const Ur5Joints& b)
+{
+    double largest = 0.0;
+    for (size_t i = 0; i < 6; ++i) largest = std::max(largest, std::abs(a[i] - b[i]));
+    return largest;
+}
+
+const Ur5Joints* nearestSolution(const std::vector<Ur5Joints>& solutions, const Ur5Joints& reference)
+{
+    const Ur5Joints* best = nullptr;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (const Ur5Joints& s : solutions) {
+        double d = 0.0;
+        for (size_t i = 0; i < 6; ++i) d += (s[i] - reference[i]) * (s[i] - reference[i]);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = &s;
+        }
+    }
+    return best;
 }
 
 }  // namespace sinergia::model

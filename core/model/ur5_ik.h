@@ -47,6 +47,10 @@ public:
     /// multiples of 2*pi to lie within the model's limits and as close as possible to the
     /// corresponding value of `reference` (the current configuration of the robot).
     std::vector<Ur5Joints> solve(const Eigen::Isometry3d& baseToTip, const Ur5Joints& reference) const;
+    /// The same solutions with each joint shifted by multiples of 2*pi as close as possible to
+    /// `reference`, whether or not that lies within the limits: where the branch an arm
+    /// follows would go on if its joints had no limits.
+    std::vector<Ur5Joints> solveUnlimited(const Eigen::Isometry3d& baseToTip, const Ur5Joints& reference) const;
 
 private:
     const RobotModel& m_model;
@@ -60,5 +64,12 @@ private:
 /// `value` shifted by a multiple of 2*pi into [lower, upper], choosing the shift closest
 /// to `reference`; returns false when no shift lands within the limits.
 bool wrapIntoLimits(double& value, double lower, double upper, double reference);
+
+/// The largest change of one joint from `a` to `b` [rad].
+double largestJointStep(const Ur5Joints& a, const Ur5Joints& b);
+
+/// The solution nearest `reference` (Euclidean over the six joints): the one that keeps an arm
+/// on its branch. nullptr when `solutions` is empty.
+const Ur5Joints* nearestSolution(const std::vector<Ur5Joints>& solutions, const Ur5Joints& reference);
 
 }  // namespace sinergia::model

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
 
 namespace sinergia::synergy {
 
@@ -56,33 +57,27 @@ Misalignment misalignment(const Eigen::VectorXd& mean, const Eigen::MatrixXd& co
     return misalignment(prepareSynergy(mean, covariance, varianceFloor), v);
 }
 
-HumanLikeness humanLikeness(const VelocityPartition& partition, const std::vector<Eigen::VectorXd>& waypoints,
-                            const std::vector<std::string>& jointNames)
-{
-    if (jointNames != partition.jointNames)
-        throw InputError("", 0, "joint_names", "the path's joints are not the partition's (another robot or another order)");
-    if (waypoints.size() < 2) throw InputError("", 0, "waypoints", "a human-likeness index needs at least 2 waypoints");
-    HumanLikeness out;
-    const auto& root = partition.nodes.front();
-    // each cell's synergy prepared once, on first use
-    std::vector<std::unique_ptr<PreparedSynergy>> prepared(partition.nodes.size());
-    double weighted = 0.0;
-    for (size_t s = 0; s + 1 < waypoints.size(); ++s) {
-        const Eigen::VectorXd a = waypoints[s], d = waypoints[s + 1] - waypoints[s];
+namespace {
+
+/// The eta of path segments against a partition, each cell's synergy prepared on first use.
+class SegmentScorer {
+public:
+    explicit SegmentScorer(const VelocityPartition& partition) : m_partition(partition), m_prepared(partition.nodes.size()) {}
+
+    /// The segment a -> b: its length and its eta, length-weighted over the cells it crosses.
+    SegmentHumanLikeness score(const Eigen::VectorXd& a, const Eigen::VectorXd& b)
+    {
+        const Eigen::VectorXd d = b - a;
+        const auto& root = m_partition.nodes.front();
         SegmentHumanLikeness segment;
-        segment.segment = int(s);
         segment.length = d.norm();
-        if (!(segment.length > 0)) {
-            ++out.zeroLengthSteps;
-            out.segments.push_back(segment);
-            continue;
-        }
+        if (!(segment.length > 0)) return segment;
         // walk through the cells along the segment: pieces end at split planes
         double t = 0.0, etaLength = 0.0;
         while (t < 1.0 - 1e-12) {
             const Eigen::VectorXd probe = a + std::min(1.0, t + 1e-9) * d;
-            const int leaf = partition.locate(probe);
-            const auto& cell = partition.nodes[size_t(leaf)];
+            const int leaf = m_partition.locate(probe);
+            const auto& cell = m_partition.nodes[size_t(leaf)];
             double exit = 1.0;
             for (Eigen::Index k = 0; k < d.size(); ++k) {
                 if (std::abs(d[k]) < 1e-15) continue;
@@ -94,19 +89,79 @@ HumanLikeness humanLikeness(const VelocityPartition& partition, const std::vecto
                 if (at > t + 1e-12) exit = std::min(exit, at);
             }
             const double piece = (exit - t) * segment.length;
-            if (!prepared[size_t(leaf)])
-                prepared[size_t(leaf)] = std::make_unique<PreparedSynergy>(prepareSynergy(cell.mean, cell.covariance));
-            etaLength += misalignment(*prepared[size_t(leaf)], d).eta * piece;
+            if (!m_prepared[size_t(leaf)])
+                m_prepared[size_t(leaf)] = std::make_unique<PreparedSynergy>(prepareSynergy(cell.mean, cell.covariance));
+            etaLength += misalignment(*m_prepared[size_t(leaf)], d).eta * piece;
             t = exit;
         }
         segment.eta = etaLength / segment.length;
-        weighted += etaLength;
-        out.length += segment.length;
-        out.segments.push_back(segment);
+        return segment;
     }
+
+private:
+    const VelocityPartition& m_partition;
+    std::vector<std::unique_ptr<PreparedSynergy>> m_prepared;
+};
+
+void checkJoints(const VelocityPartition& partition, const std::vector<std::string>& jointNames)
+{
+    if (jointNames != partition.jointNames)
+        throw InputError("", 0, "joint_names", "the path's joints are not the partition's (another robot or another order)");
+}
+
+/// Adds one segment to a running index; zero-length steps carry no weight.
+void accumulate(HumanLikeness& out, double& weighted, SegmentHumanLikeness segment, int index)
+{
+    segment.segment = index;
+    if (!(segment.length > 0)) ++out.zeroLengthSteps;
+    weighted += segment.eta * segment.length;
+    out.length += segment.length;
+    out.segments.push_back(segment);
+}
+
+}  // namespace
+
+HumanLikeness humanLikeness(const VelocityPartition& partition, const std::vector<Eigen::VectorXd>& waypoints,
+                            const std::vector<std::string>& jointNames)
+{
+    checkJoints(partition, jointNames);
+    if (waypoints.size() < 2) throw InputError("", 0, "waypoints", "a human-likeness index needs at least 2 waypoints");
+    HumanLikeness out;
+    SegmentScorer scorer(partition);
+    double weighted = 0.0;
+    for (size_t s = 0; s + 1 < waypoints.size(); ++s) accumulate(out, weighted, scorer.score(waypoints[s], waypoints[s + 1]), int(s));
     if (!(out.length > 0)) throw InputError("", 0, "waypoints", "the path has zero length");
     out.index = 1.0 - weighted / out.length;
     return out;
+}
+
+HumanLikeness tableHumanLikeness(const VelocityPartition& partition, const JointTable& table)
+{
+    checkJoints(partition, table.jointNames);
+    HumanLikeness out;
+    SegmentScorer scorer(partition);
+    double weighted = 0.0;
+    for (const RowRange& run : tableRuns(table))
+        for (Eigen::Index i = run.begin; i + 1 < run.end; ++i)
+            accumulate(out, weighted, scorer.score(table.samples.row(i).transpose(), table.samples.row(i + 1).transpose()), int(i));
+    if (!(out.length > 0)) throw InputError("", 0, "samples", "no run of the table moves: no human-likeness index");
+    out.index = 1.0 - weighted / out.length;
+    return out;
+}
+
+JointTable randomWalkLike(const JointTable& table, std::uint32_t seed)
+{
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> normal;
+    JointTable walk = table;
+    for (const RowRange& run : tableRuns(table))
+        for (Eigen::Index i = run.begin + 1; i < run.end; ++i) {
+            const double length = (table.samples.row(i) - table.samples.row(i - 1)).norm();
+            Eigen::RowVectorXd direction(table.samples.cols());
+            for (Eigen::Index k = 0; k < direction.size(); ++k) direction[k] = normal(rng);
+            walk.samples.row(i) = walk.samples.row(i - 1) + length * direction.normalized();
+        }
+    return walk;
 }
 
 }  // namespace sinergia::synergy

@@ -3,6 +3,7 @@
 #include "core/synergy/velocity_partition.h"
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -56,5 +57,16 @@ struct HumanLikeness {
 ///         names that are not the partition's.
 HumanLikeness humanLikeness(const VelocityPartition& partition, const std::vector<Eigen::VectorXd>& waypoints,
                             const std::vector<std::string>& jointNames);
+
+/// Q_P of a joint-space recording, run by run (synergy::tableRuns): each run is a path, and the
+/// steps of all runs are pooled, so runs weigh by their lengths; no step joins two runs.
+/// Segment indices are the rows the steps start from.
+/// @throws InputError for joint names that are not the partition's, or no run that moves.
+HumanLikeness tableHumanLikeness(const VelocityPartition& partition, const JointTable& table);
+
+/// The baseline a demonstration is compared with: a random walk with the same step lengths.
+/// Each run starts where the table's run starts; each step keeps the length of the table's
+/// step [rad, Euclidean] in a direction uniform on the sphere of joint space. Seeded.
+JointTable randomWalkLike(const JointTable& table, std::uint32_t seed);
 
 }  // namespace sinergia::synergy

@@ -68,17 +68,10 @@ VelocitySamples jointVelocities(const JointTable& table, double rate, int window
     out.jointNames = table.jointNames;
     out.positions.resize(n, m);
     out.velocities.resize(n, m);
-    // runs: a new execution where time goes back or jumps
-    std::vector<std::pair<Eigen::Index, Eigen::Index>> runs;
-    Eigen::Index begin = 0;
-    for (Eigen::Index i = 1; i <= n; ++i) {
-        if (i == n || timeOf(i) <= timeOf(i - 1) || timeOf(i) - timeOf(i - 1) > 3.0 * period) {
-            runs.emplace_back(begin, i);
-            begin = i;
-        }
-    }
+    // smoothing and differences stay within a run
     std::vector<Eigen::Index> kept;
-    for (const auto& [a, b] : runs) {
+    for (const RowRange& run : tableRuns(table)) {
+        const Eigen::Index a = run.begin, b = run.end;
         if (b - a < 2) {
             out.isolatedSamples += b - a;
             continue;

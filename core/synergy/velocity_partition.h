@@ -11,8 +11,8 @@ namespace sinergia::synergy {
 /// Joint velocities of a joint-space recording (seed 000, "first-order synergies"): the
 /// positions are smoothed by a centred moving average of `window` samples (5 = 0.1 s at
 /// 50 Hz; shorter at the ends), then differentiated by central differences (one-sided at the
-/// ends). Executions are told apart where the time goes back or jumps by more than three
-/// periods; without a time column the samples are `1/rate` apart. Positions are returned
+/// ends), run by run (synergy::tableRuns: the run columns, and a time that restarts or jumps);
+/// without a time column the samples are `1/rate` apart. Positions are returned
 /// alongside (the smoothed ones), row for row. A run of a single sample has no velocity: it is
 /// left out and counted. @throws InputError when no run has 2 samples.
 struct VelocitySamples {

@@ -1,6 +1,7 @@
 // End-to-end tests of the real sinergia-cli binary on the bundled scenes.
 
 #include "tests/cli/cli_runner.h"
+#include "tests/support/shared_data.h"
 
 #include <gtest/gtest.h>
 
@@ -58,7 +59,7 @@ TEST(CliInfo, BareUrdfIsAScene)
 // The real UR5 description with its meshes loads and checks (skipped without shared data).
 TEST(CliInfo, RealUr5WithMeshesLoadsAndChecks)
 {
-    if (sharedDataDir().empty()) GTEST_SKIP() << "shared/data not found beside the repository";
+    SINERGIA_REQUIRE_SHARED(sharedData("ur5/ur5.urdf"));
     CliRun run = runCli("check " + sharedDataDir() + "/ur5/ur5.urdf --config zero --distance");
     ASSERT_EQ(run.exitCode, 0) << run.err;
     EXPECT_TRUE(run.json()["valid"].get<bool>());

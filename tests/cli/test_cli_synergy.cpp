@@ -2,6 +2,7 @@
 // through the real sinergia-cli binary on the bundled dual-arm scene.
 
 #include "tests/cli/cli_runner.h"
+#include "tests/support/shared_data.h"
 
 #include <gtest/gtest.h>
 
@@ -77,7 +78,7 @@ TEST(CliSynergy, FromDemonstrationsToTaskMap)
 // The CMU BVH imports into the scene and maps (skipped without shared data).
 TEST(CliSynergy, ImportBvhAndMap)
 {
-    if (sharedDataDir().empty()) GTEST_SKIP() << "shared/data not found beside the repository";
+    SINERGIA_REQUIRE_SHARED(sharedData("mocap_cmu/14_37.bvh"));
     const std::string dir = scratchDir("bvh");
     CliRun import = runCli("demo import-bvh " + kDual + " " + sharedDataDir() + "/mocap_cmu/14_37.bvh --out " + dir + "/rec.csv");
     ASSERT_EQ(import.exitCode, 0) << import.err;

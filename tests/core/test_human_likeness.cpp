@@ -1,5 +1,6 @@
 // Velocity synergies, their partition and the human-likeness index (seed 000; DESIGN.md).
 
+#include "core/collision/collision_world.h"
 #include "core/common/error.h"
 #include "core/demos/mapping.h"
 #include "core/demos/virtual_demonstrator.h"
@@ -111,6 +112,96 @@ TEST(HumanLikeness, DemonstrationBeatsRandomWalkAndResamplingKeepsIt)
     }
     finer.push_back(walk.back());
     EXPECT_NEAR(humanLikeness(partition, finer, samples.jointNames).index, ofWalk.index, 1e-9);
+}
+
+/// A two-run table of constructed smooth motions, both runs' time starting at 0.
+JointTable twoRuns()
+{
+    JointTable table;
+    table.jointNames = {"a", "b", "c"};
+    table.samples.resize(150, 3);
+    for (int i = 0; i < 150; ++i) {
+        const bool second = i >= 80;
+        const double t = 0.02 * (second ? i - 80 : i);
+        table.times.push_back(t);
+        table.runs.push_back({0, second ? 1 : 0, 0});
+        table.samples.row(i) << (second ? 2.0 : 0.0) + std::sin(t), std::cos(2 * t) * (second ? -1 : 1), 0.3 * t;
+    }
+    return table;
+}
+
+// Velocity synergies of a two-run table equal those of the two runs computed apart: smoothing
+// and differences never reach across the boundary (where the positions jump by 2 rad).
+TEST(VelocitySynergies, TwoRunTableEqualsItsRunsComputedApart)
+{
+    const JointTable table = twoRuns();
+    const VelocitySamples together = jointVelocities(table);
+    const auto runs = tableRuns(table);
+    ASSERT_EQ(runs.size(), 2u);
+    Eigen::Index row = 0;
+    for (const auto& run : runs) {
+        const VelocitySamples apart = jointVelocities(tableRows(table, run));
+        EXPECT_TRUE(together.velocities.middleRows(row, apart.velocities.rows()).isApprox(apart.velocities, 1e-12));
+        EXPECT_TRUE(together.positions.middleRows(row, apart.positions.rows()).isApprox(apart.positions, 1e-12));
+        row += apart.velocities.rows();
+    }
+    EXPECT_EQ(row, together.velocities.rows());
+    EXPECT_LT(together.velocities.cwiseAbs().maxCoeff(), 2.5) << "no velocity spike at the boundary";
+    // the partition's root synergy is the pooled one of the runs' velocities
+    const VelocityPartition partition = buildVelocityPartition(together, 40);
+    const Eigen::VectorXd mean = together.velocities.colwise().mean().transpose();
+    EXPECT_TRUE(partition.nodes.front().mean.isApprox(mean, 1e-12));
+
+    // the same runs with a time column that runs on across the boundary: the run column still splits them
+    JointTable continuous = table;
+    for (size_t i = 0; i < continuous.times.size(); ++i) continuous.times[i] = 0.02 * double(i);
+    EXPECT_TRUE(jointVelocities(continuous).velocities.isApprox(together.velocities, 1e-12));
+    // without it, only the time tells the runs apart: a continuous time joins them, and the jump is a spike
+    continuous.runs.clear();
+    EXPECT_GT(jointVelocities(continuous).velocities.cwiseAbs().maxCoeff(), 5.0);
+}
+
+/// A demonstration of `task` (1 operator, `executions`, `seed`) mapped as the bases are.
+JointTable demonstration(const scene::Scene& scene, const std::string& task, int operators, int executions, std::uint32_t seed)
+{
+    demos::DemonstratorOptions options;
+    options.operators = operators;
+    options.executions = executions;
+    options.seed = seed;
+    const collision::CollisionWorld world(scene.forTask(*scene.task(task)));
+    demos::MappingOptions mapping;
+    mapping.world = &world;
+    mapping.dropColliding = true;
+    return demos::mapRecording(scene, demos::recordDemonstrations(scene, *scene.task(task), options),
+                               *scene.namedConfiguration("home"), mapping)
+        .joints;
+}
+
+// Against a partition built from free-movement demonstrations: a free-movement demonstration
+// of another seed scores at least 0.1 higher Q_P than random walks with its step lengths, and a
+// demonstration of each bundled task scores higher than such walks.
+TEST(HumanLikeness, DemonstrationsBeatRandomWalksAgainstADemonstratedPartition)
+{
+    const auto scene = scene::loadScene(SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml");
+    const JointTable free = demonstration(*scene, "free", 2, 5, 1);
+    const VelocityPartition partition = buildVelocityPartition(jointVelocities(free), 300);
+    auto walks = [&](const JointTable& table) {
+        double sum = 0.0;
+        for (std::uint32_t seed = 1; seed <= 3; ++seed) sum += tableHumanLikeness(partition, randomWalkLike(table, seed)).index;
+        return sum / 3.0;
+    };
+    const JointTable other = demonstration(*scene, "free", 1, 3, 2);
+    const double ofFree = tableHumanLikeness(partition, other).index;
+    EXPECT_GT(ofFree, walks(other) + 0.1) << "free movement, seed 2";
+    for (const char* task : {"assembly", "pouring", "box"}) {
+        const JointTable demo = demonstration(*scene, task, 1, 3, 2);
+        EXPECT_GT(tableHumanLikeness(partition, demo).index, walks(demo)) << task;
+    }
+    // the walk keeps each run's start and step lengths, and never joins two runs
+    const JointTable walk = randomWalkLike(other, 1);
+    EXPECT_EQ(walk.samples.rows(), other.samples.rows());
+    EXPECT_NEAR(tableHumanLikeness(partition, walk).length, tableHumanLikeness(partition, other).length, 1e-9);
+    for (const auto& run : tableRuns(other)) EXPECT_TRUE(walk.samples.row(run.begin).isApprox(other.samples.row(run.begin), 0.0));
 }
 
 // Bad inputs: one waypoint, zero-length steps, another robot's partition.

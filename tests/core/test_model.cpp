@@ -8,6 +8,7 @@
 #include "core/model/ur5_ik.h"
 #include "core/model/urdf_loader.h"
 
+#include "tests/support/shared_data.h"
 #include "tests/support/temp_dir.h"
 
 #include <gtest/gtest.h>
@@ -191,7 +192,7 @@ TEST(Ur5Ik, UnreachablePoseHasNoSolution)
 // The real UR5 description (shared data) loads with 6 dof and its collision meshes resolved.
 TEST(RealUr5, LoadsWithMeshes)
 {
-    if (!fs::is_directory(kSharedData)) GTEST_SKIP() << "shared data not found at " << kSharedData;
+    SINERGIA_REQUIRE_SHARED(kSharedData);
     const std::string urdf = kSharedData + "/ur5/ur5.urdf";
     auto robot = model::loadUrdf(urdf);
     EXPECT_EQ(robot->dofCount(), 6);
@@ -213,7 +214,7 @@ TEST(RealUr5, LoadsWithMeshes)
 // unwrapped to the reference within the +-2pi limits.
 TEST(RealUr5, Ur5ArmSolveReturnsOriginal)
 {
-    if (!fs::is_directory(kSharedData)) GTEST_SKIP() << "shared data not found at " << kSharedData;
+    SINERGIA_REQUIRE_SHARED(kSharedData);
     const std::string urdf = kSharedData + "/ur5/ur5.urdf";
     auto robot = model::loadUrdf(urdf);
     model::Ur5Arm arm(*robot, "base_link", "tool0");

@@ -344,9 +344,50 @@ TEST(JointTable, ReadsAndRejectsWithLines)
     };
     EXPECT_EQ(lineOf("a,b\n1,2\n3\n"), 3) << "ragged";
     EXPECT_EQ(lineOf("a,b\n1,2\n3,nan\n"), 3) << "NaN";
-    EXPECT_EQ(lineOf("time,a\n1,2\n0.5,2\n"), 3) << "time backwards";
+    EXPECT_EQ(lineOf("time,run,a\n1,0,2\n0.5,0,2\n"), 3) << "time backwards within a run";
+    EXPECT_EQ(lineOf("time,run,a\n1,0.5,2\n"), 2) << "a run that is not an integer";
     EXPECT_EQ(lineOf("a,b\n"), 1) << "no samples";
     EXPECT_EQ(lineOf(""), 0) << "empty file";
+}
+
+// The run identity survives the CSV; tables without run columns still load, and a time that
+// restarts or jumps splits their runs; with run columns, the run column splits even a time
+// that runs on.
+TEST(JointTable, RunsSurviveTheCsvAndOldTablesStillSplit)
+{
+    JointTable table;
+    table.jointNames = {"a", "b"};
+    table.samples.resize(6, 2);
+    for (int i = 0; i < 6; ++i) {
+        table.samples.row(i) << 0.1 * i, -0.2 * i;
+        table.times.push_back(0.02 * i);  // continuous across the two runs
+        table.runs.push_back({1, 4, i < 4 ? 0 : 1});
+    }
+    const std::string file = test::scratchFile("runs.csv");
+    writeJointCsv(file, table);
+    const JointTable back = readJointCsv(file);
+    ASSERT_EQ(back.runs.size(), 6u);
+    EXPECT_EQ(back.runs[5].operatorId, 1);
+    EXPECT_EQ(back.runs[5].execution, 4);
+    EXPECT_EQ(back.runs[5].run, 1);
+    EXPECT_TRUE(back.samples.isApprox(table.samples, 1e-12));
+    const auto runs = tableRuns(back);
+    ASSERT_EQ(runs.size(), 2u);
+    EXPECT_EQ(runs[0].end, 4);
+    EXPECT_NEAR(largestStepWithinRuns(back), 0.2, 1e-12);
+
+    // an old table: time restarts (a new execution), then jumps (samples were left out)
+    std::ofstream(file) << "time,a\n0,0\n0.02,0.1\n0.04,0.2\n0,5\n0.02,5.1\n0.2,5.2\n0.22,5.3\n";
+    const JointTable old = readJointCsv(file);
+    EXPECT_TRUE(old.runs.empty());
+    const auto oldRuns = tableRuns(old);
+    ASSERT_EQ(oldRuns.size(), 3u);
+    EXPECT_EQ(oldRuns[1].begin, 3);
+    EXPECT_EQ(oldRuns[2].begin, 5);
+    EXPECT_NEAR(largestStepWithinRuns(old), 0.1, 1e-12);
+    // neither time nor runs: one run
+    std::ofstream(file) << "a\n0\n1\n";
+    EXPECT_EQ(tableRuns(readJointCsv(file)).size(), 1u);
 }
 
 }  // namespace
