@@ -47,7 +47,7 @@ sinergia_core_module(synergy
 
 sinergia_core_module(demos
   SOURCES demos/recording.cpp demos/hand_chains.cpp demos/demonstrator_body.cpp demos/virtual_demonstrator.cpp
-          demos/mapping.cpp demos/bvh.cpp
+          demos/mapping.cpp demos/mapping_report.cpp demos/bvh.cpp
           demos/task_basis.cpp
   DEPS sinergia::scene sinergia::synergy sinergia::collision)
 

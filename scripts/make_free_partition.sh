@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Writes scenes/dual_arm/free.partition.json, the scene's reference velocity partition for the
 # human-likeness index: the virtual demonstrator's free movement (3 operators x 10 executions,
-# seed 1), mapped with collision-aware IK branches (colliding samples left out), velocity
-# synergies in a k-d partition of cells of at least 1400 samples.
+# seed 1), mapped with collision-aware IK branches (colliding samples left out; each execution
+# in continuous runs, split where samples are left out or an arm would leave its branch),
+# velocity synergies computed run by run, in a k-d partition of cells of at least 1400 samples.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CLI=build/app/sinergia-cli

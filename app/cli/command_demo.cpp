@@ -5,6 +5,7 @@
 #include "core/common/error.h"
 #include "core/demos/bvh.h"
 #include "core/demos/mapping.h"
+#include "core/demos/mapping_report.h"
 #include "core/demos/recording.h"
 #include "core/demos/virtual_demonstrator.h"
 #include "core/scene/scene_loader.h"
@@ -40,14 +41,6 @@ int runRecord(const std::vector<std::string>& args)
     return kExitSuccess;
 }
 
-nlohmann::json splitReasonsJson(const demos::MappingResult& result)
-{
-    nlohmann::json reasons = nlohmann::json::object();
-    for (int r = 0; r < demos::kSplitReasons; ++r)
-        reasons[demos::splitReasonName(demos::SplitReason(r))] = result.splitsBy[size_t(r)];
-    return reasons;
-}
-
 int runMap(const std::vector<std::string>& args)
 {
     CliArgs cli(args, {{"out", "reference", "task", "max-joint-speed"}, {}, {"collision-aware", "drop-colliding"}, 2, 2,
@@ -78,33 +71,11 @@ int runMap(const std::vector<std::string>& args)
     const demos::MappingResult result = demos::mapRecording(*scene, recording, reference, options);
     if (result.mapped == 0) throw InputError(cli.positionals()[1], 0, "", "no sample could be mapped onto the robot");
     synergy::writeJointCsv(out, result.joints);
-    nlohmann::json json = {{"samples", result.samples}, {"mapped", result.mapped}, {"unreachable", result.unreachable},
-                           {"adjusted_values", result.adjusted},
-                           {"in_collision", result.inCollision}, {"collision_checked", options.world != nullptr},
-                           {"colliding_dropped", options.dropColliding}, {"dropped", result.dropped},
-                           {"runs", result.runs}, {"splits", result.splits}, {"split_reasons", splitReasonsJson(result)},
-                           {"max_joint_speed", options.maxJointSpeed}, {"largest_step_rad", result.largestStep},
-                           {"out", out}};
-    if (!result.unreachableIds.empty()) {
-        std::vector<long long> first(result.unreachableIds.begin(),
-                                     result.unreachableIds.begin() + std::min<size_t>(20, result.unreachableIds.size()));
-        json["first_unreachable_samples"] = first;
-    }
-    if (!result.splitList.empty()) {
-        nlohmann::json splits = nlohmann::json::array();
-        for (size_t i = 0; i < std::min<size_t>(20, result.splitList.size()); ++i) {
-            const demos::RunSplit& split = result.splitList[i];
-            nlohmann::json entry = {{"sample", split.sampleId}, {"operator", split.operatorId}, {"execution", split.execution},
-                                    {"reason", demos::splitReasonName(split.reason)}};
-            if (split.hand >= 0) entry["arm"] = split.hand == 0 ? "left" : "right";
-            if (!split.joint.empty()) {
-                entry["joint"] = split.joint;
-                entry["step_rad"] = split.step;
-            }
-            splits.push_back(entry);
-        }
-        json["first_splits"] = splits;
-    }
+    nlohmann::json json = demos::mappingSummaryJson(result);
+    json["collision_checked"] = options.world != nullptr;
+    json["colliding_dropped"] = options.dropColliding;
+    json["max_joint_speed"] = options.maxJointSpeed;
+    json["out"] = out;
     printJson(json);
     return kExitSuccess;
 }

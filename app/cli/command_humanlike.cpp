@@ -10,7 +10,6 @@
 #include "core/synergy/velocity_partition.h"
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -33,27 +32,12 @@ int runVelocitySynergies(const std::vector<std::string>& args)
         const synergy::SynergyBasis positions = synergy::computeSynergyBasis(samples.positions, table.jointNames, 0.05, 0.05, "");
         synergy::writeKauthamSynergyTree(*xml, partition, positions.mean, positions.vectors, positions.sigma);
     }
-    printJson({{"samples", samples.positions.rows()}, {"cells", partition.leaves().size()}, {"nodes", partition.nodes.size()},
+    printJson({{"samples", samples.positions.rows()}, {"runs", synergy::tableRuns(table).size()},
+               {"single_sample_runs_left_out", samples.isolatedSamples},
+               {"cells", partition.leaves().size()}, {"nodes", partition.nodes.size()},
                {"min_samples", partition.minSamples}, {"out", out}});
     return kExitSuccess;
 }
-
-namespace {
-
-/// Q_P of `count` random walks with the table's step lengths (seeds seed, seed + 1, ...): mean and SD.
-nlohmann::json randomWalkBaseline(const synergy::VelocityPartition& partition, const synergy::JointTable& table, int count,
-                                  std::uint32_t seed)
-{
-    std::vector<double> values;
-    for (int i = 0; i < count; ++i)
-        values.push_back(synergy::tableHumanLikeness(partition, synergy::randomWalkLike(table, seed + std::uint32_t(i))).index);
-    double mean = 0.0, variance = 0.0;
-    for (double v : values) mean += v / double(values.size());
-    for (double v : values) variance += (v - mean) * (v - mean) / double(std::max<size_t>(1, values.size() - 1));
-    return {{"walks", count}, {"seed", seed}, {"mean", mean}, {"sd", std::sqrt(variance)}};
-}
-
-}  // namespace
 
 int runHumanLike(const std::vector<std::string>& args, const Services&)
 {
@@ -94,8 +78,11 @@ int runHumanLike(const std::vector<std::string>& args, const Services&)
     nlohmann::json json = {{"human_likeness", q.index}, {"length_rad", q.length}, {"segments", q.segments.size()},
                            {"zero_length_steps", q.zeroLengthSteps}, {"worst_segments", worstJson}};
     if (recording) json["runs"] = synergy::tableRuns(table).size();
-    if (const long long walks = cli.integer("random-walks", 0, 0, 10000))
-        json["random_walk"] = randomWalkBaseline(partition, table, int(walks), std::uint32_t(cli.integer("seed", 1, 0, 4294967295LL)));
+    if (const long long walks = cli.integer("random-walks", 0, 0, 10000)) {
+        const auto seed = std::uint32_t(cli.integer("seed", 1, 0, 4294967295LL));
+        const synergy::RandomWalkBaseline baseline = synergy::randomWalkBaseline(partition, table, int(walks), seed);
+        json["random_walk"] = {{"walks", baseline.walks}, {"seed", seed}, {"mean", baseline.mean}, {"sd", baseline.sd}};
+    }
     printJson(json);
     return kExitSuccess;
 }

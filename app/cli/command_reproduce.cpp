@@ -121,6 +121,28 @@ private:
     std::chrono::steady_clock::time_point m_begin;
 };
 
+/// How human-like the demonstrations are against the Free-movement partition, next to random
+/// walks with their step lengths (free movement from demonstrations of another seed than the
+/// partition's).
+void writeDemonstrationLikeness(std::ostream& report, const scene::Scene& scene, const demos::DemonstratorOptions& demo,
+                                const synergy::VelocityPartition& partition, const std::map<std::string, demos::MappingResult>& mappings)
+{
+    demos::DemonstratorOptions heldOut = demo;
+    heldOut.seed = demo.seed + 1;
+    demos::MappingResult free;
+    demos::demonstratedBasis(scene, *scene.task("free"), heldOut, true, &free);
+    report << "Q_P of the demonstrations against the Free-movement velocity partition, and of random walks with the same "
+              "step lengths (mean of 5): ";
+    for (const auto& [task, mapping] : mappings) {
+        const synergy::JointTable& table = task == "free" ? free.joints : mapping.joints;
+        const double q = synergy::tableHumanLikeness(partition, table).index;
+        const synergy::RandomWalkBaseline walks = synergy::randomWalkBaseline(partition, table, 5, demo.seed);
+        report << task << (task == "free" ? " (seed " + std::to_string(heldOut.seed) + ")" : std::string()) << " " << fixed(q, 3)
+               << " against " << fixed(walks.mean, 3) << "; ";
+    }
+    report << "\n\n";
+}
+
 }  // namespace
 
 int runReproduce(const std::vector<std::string>& args, const Services& services)
@@ -150,13 +172,14 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
 
     // Table I and Fig. 5
     std::map<std::string, synergy::SynergyBasis> bases;
+    std::map<std::string, demos::MappingResult> mappings;
     synergy::VelocityPartition partition;
     {
         Step step("demonstrations and synergy bases (Table I, Fig. 5)");
         report << "## Table I: variance along each PMD\n\nEach execution is mapped with the IK branches that collide least; "
                   "samples still in collision are left out.\n\n| PMD |";
         for (const auto& t : all) {
-            demos::MappingResult mapping;
+            demos::MappingResult& mapping = mappings[t];
             bases[t] = demos::demonstratedBasis(*scene, *scene->task(t), demo, true, &mapping);
             if (t == "free") {
                 // the reference of the human-likeness index: velocity synergies of free movement
@@ -183,7 +206,10 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
         for (const auto& t : all) report << " " << bases[t].q << " | |";
         report << "\n| samples |";
         for (const auto& t : all) report << " " << bases[t].samples << " | |";
+        report << "\n| continuous runs (splits) |";
+        for (const auto& t : all) report << " " << mappings[t].runs << " (" << mappings[t].splits << ") | |";
         report << "\n\n";
+        writeDemonstrationLikeness(report, *scene, demo, partition, mappings);
         for (const auto& t : all) report << "![" << t << "](fig5_" << t << ".png) ";
         report << "\n\n";
     }

@@ -28,7 +28,8 @@ int runCompute(const std::vector<std::string>& args)
     const std::string out = cli.required("out");
     synergy::writeBasisJson(out, basis);
     if (auto plot = cli.option("plot")) plots::plotVarianceSpectrum(basis, *plot);
-    printJson({{"name", basis.name}, {"samples", basis.samples}, {"dimension", basis.dimension()}, {"q", basis.q},
+    printJson({{"name", basis.name}, {"samples", basis.samples}, {"runs", synergy::tableRuns(table).size()},
+               {"largest_step_rad", synergy::largestStepWithinRuns(table)}, {"dimension", basis.dimension()}, {"q", basis.q},
                {"lambda", basis.lambda}, {"total_variance", basis.totalVariance()}, {"data_hash", basis.dataHash},
                {"out", out}});
     return kExitSuccess;

@@ -2,7 +2,10 @@
 
 #include "core/collision/collision_world.h"
 #include "core/demos/bvh.h"
+#include "core/common/csv.h"
+#include "core/common/error.h"
 #include "core/demos/mapping.h"
+#include "core/demos/mapping_report.h"
 #include "core/demos/recording.h"
 #include "core/demos/task_basis.h"
 #include "core/demos/virtual_demonstrator.h"
@@ -11,7 +14,9 @@
 #include <QFileInfo>
 #include <QThread>
 
+#include <algorithm>
 #include <exception>
+#include <fstream>
 
 namespace sinergia::app {
 
@@ -70,10 +75,13 @@ bool AnalysisController::computeBases(std::shared_ptr<const scene::Scene> scene,
                 options.operators = operators;
                 options.executions = executions;
                 BasisSource source;
-                source.basis = demos::demonstratedBasis(*scene, *task, options, true);
+                demos::MappingResult mapped;
+                source.basis = demos::demonstratedBasis(*scene, *task, options, true, &mapped);
                 source.basis.name = task->name;
                 source.demonstrations = {{"source", "virtual demonstrator"}, {"task", task->name}, {"seed", seed},
-                                         {"operators", operators}, {"executions", executions}, {"mapping", "collision-aware"}};
+                                         {"operators", operators}, {"executions", executions}, {"mapping", "collision-aware"},
+                                         {"mapped", demos::mappingSummaryJson(mapped, 5)}};
+                source.summary = QString::fromStdString(task->name + ": " + demos::mappingSummaryText(mapped));
                 bases.push_back(std::move(source));
             } catch (const std::exception& e) {
                 errors << tasks[i] + ": " + e.what();
@@ -108,6 +116,22 @@ bool AnalysisController::loadBases(const QStringList& files)
 }  // namespace sinergia::app
 
 namespace sinergia::app {
+namespace {
+
+/// A joint-space table (`time`, run columns, joint names), not a recording of wrist poses: its
+/// header (the first line that is not a comment) has no `left_x` column.
+bool isJointTable(const QString& file)
+{
+    std::ifstream in(file.toStdString());
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        const auto header = splitCsvLine(line);
+        return std::find(header.begin(), header.end(), "left_x") == header.end();
+    }
+    return false;
+}
+
+}  // namespace
 
 bool AnalysisController::importRecordings(std::shared_ptr<const scene::Scene> scene, const QStringList& files)
 {
@@ -120,6 +144,22 @@ bool AnalysisController::importRecordings(std::shared_ptr<const scene::Scene> sc
                                       Qt::QueuedConnection);
             try {
                 const bool bvh = file.endsWith(".bvh", Qt::CaseInsensitive);
+                BasisSource source;
+                if (!bvh && isJointTable(file)) {
+                    // already in joint space (demo map's output): the basis of its samples
+                    const synergy::JointTable table = synergy::readJointCsv(file.toStdString());
+                    if (table.jointNames != scene->jointNames())
+                        throw InputError(file.toStdString(), 0, "header", "the table's joints are not the scene's");
+                    source.basis = synergy::computeSynergyBasis(table);
+                    source.basis.name = QFileInfo(file).completeBaseName().toStdString();
+                    const auto runs = synergy::tableRuns(table);
+                    source.demonstrations = {{"source", "joint table"}, {"file", file.toStdString()},
+                                             {"samples", table.samples.rows()}, {"runs", runs.size()},
+                                             {"largest_step_rad", synergy::largestStepWithinRuns(table)}};
+                    source.summary = QString("%1: %2 samples in %3 runs").arg(QFileInfo(file).fileName()).arg(table.samples.rows()).arg(runs.size());
+                    bases.push_back(std::move(source));
+                    continue;
+                }
                 const demos::Recording recording =
                     bvh ? demos::importBvh(*scene, file.toStdString()) : demos::readRecordingCsv(file.toStdString());
                 // the person's rest posture: the scene's home, or its first named configuration
@@ -132,12 +172,11 @@ bool AnalysisController::importRecordings(std::shared_ptr<const scene::Scene> sc
                 options.dropColliding = true;
                 const demos::MappingResult mapped = demos::mapRecording(*scene, recording, reference, options);
                 if (mapped.joints.samples.rows() < 2) throw std::runtime_error(file.toStdString() + ": no sample could be mapped onto the robot");
-                BasisSource source;
                 source.basis = synergy::computeSynergyBasis(mapped.joints);
                 source.basis.name = task ? task->name : QFileInfo(file).baseName().toStdString();
                 source.demonstrations = {{"source", bvh ? "BVH" : "recording"}, {"file", file.toStdString()},
-                                         {"samples", mapped.samples}, {"mapped", mapped.mapped},
-                                         {"in_collision_dropped", mapped.inCollision}, {"unreachable", mapped.unreachable}};
+                                         {"mapping", "collision-aware"}, {"mapped", demos::mappingSummaryJson(mapped, 5)}};
+                source.summary = QFileInfo(file).fileName() + ": " + QString::fromStdString(demos::mappingSummaryText(mapped));
                 bases.push_back(std::move(source));
             } catch (const std::exception& e) {
                 errors << QString::fromUtf8(e.what());

@@ -23,7 +23,8 @@ namespace sinergia::app {
 /// demonstrator's task, seed, operators and executions, or the recording / basis file it came from.
 struct BasisSource {
     synergy::SynergyBasis basis;
-    nlohmann::json demonstrations = nlohmann::json::object();
+    nlohmann::json demonstrations = nlohmann::json::object();  ///< how it was made, kept in the session
+    QString summary;  ///< one line for the log: what the mapping kept, in how many runs, and why it split
 };
 
 /// Demonstrations and synergy bases off the GUI thread: for each task, the virtual
@@ -43,7 +44,8 @@ public:
     bool loadBases(const QStringList& files);
     /// Imports recordings (a recording CSV, or a BVH file), maps them onto the robot (IK branches
     /// that collide least in the recorded task's scene, colliding samples left out) and computes
-    /// each one's basis, named after its task (or the file). False while a job runs.
+    /// each one's basis, named after its task (or the file); a joint-space table (`demo map`'s
+    /// CSV) gives its basis directly. False while a job runs.
     bool importRecordings(std::shared_ptr<const scene::Scene> scene, const QStringList& files);
     void cancel();
     bool running() const { return m_thread != nullptr; }

@@ -38,7 +38,7 @@ void MainWindow::connectAnalysis()
     });
     connect(m_tasks, &widgets::TasksPanel::importRequested, this, [this] {
         const QStringList files = QFileDialog::getOpenFileNames(this, tr("Import demonstrations"), QString(),
-                                                                tr("Recordings and motion capture (*.csv *.bvh)"));
+                                                                tr("Recordings, joint tables and motion capture (*.csv *.bvh)"));
         if (!files.isEmpty() && m_analysis->importRecordings(m_workbench->scene(), files)) m_tasks->setBusy(true);
     });
     connect(m_tasks, &widgets::TasksPanel::cancelRequested, m_analysis, &AnalysisController::cancel);
@@ -48,6 +48,7 @@ void MainWindow::connectAnalysis()
                 m_tasks->setBusy(false);
                 QStringList added;
                 for (const auto& b : bases) {
+                    if (!b.summary.isEmpty()) m_log->append(widgets::LogView::Level::Info, b.summary);
                     try {
                         m_workbench->addBasis(b.basis, b.demonstrations);
                         added << QString::fromStdString(b.basis.name);

@@ -164,4 +164,18 @@ JointTable randomWalkLike(const JointTable& table, std::uint32_t seed)
     return walk;
 }
 
+RandomWalkBaseline randomWalkBaseline(const VelocityPartition& partition, const JointTable& table, int walks, std::uint32_t seed)
+{
+    if (walks < 1) throw InputError("", 0, "walks", "at least one random walk is needed");
+    std::vector<double> values;
+    for (int i = 0; i < walks; ++i) values.push_back(tableHumanLikeness(partition, randomWalkLike(table, seed + std::uint32_t(i))).index);
+    RandomWalkBaseline out;
+    out.walks = walks;
+    for (double v : values) out.mean += v / double(walks);
+    double variance = 0.0;
+    for (double v : values) variance += (v - out.mean) * (v - out.mean);
+    out.sd = walks > 1 ? std::sqrt(variance / double(walks - 1)) : 0.0;
+    return out;
+}
+
 }  // namespace sinergia::synergy

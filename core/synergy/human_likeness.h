@@ -69,4 +69,13 @@ HumanLikeness tableHumanLikeness(const VelocityPartition& partition, const Joint
 /// step [rad, Euclidean] in a direction uniform on the sphere of joint space. Seeded.
 JointTable randomWalkLike(const JointTable& table, std::uint32_t seed);
 
+/// Q_P of `walks` random walks like `table` (seeds seed, seed + 1, ...): mean and sample SD.
+struct RandomWalkBaseline {
+    int walks = 0;
+    double mean = 0.0;
+    double sd = 0.0;
+};
+/// @throws InputError as tableHumanLikeness, or for walks < 1.
+RandomWalkBaseline randomWalkBaseline(const VelocityPartition& partition, const JointTable& table, int walks, std::uint32_t seed);
+
 }  // namespace sinergia::synergy

@@ -34,12 +34,28 @@ TEST(CliSynergy, FromDemonstrationsToTaskMap)
         CliRun map = runCli("demo map " + kDual + " " + dir + "/" + t + ".rec.csv --out " + dir + "/" + t + ".joints.csv");
         ASSERT_EQ(map.exitCode, 0) << map.err;
         EXPECT_EQ(map.json()["mapped"].get<long>() + map.json()["unreachable"].get<long>(), map.json()["samples"].get<long>());
+        // 6 executions, each one run or split with its reasons counted; no step above the bound
+        EXPECT_EQ(map.json()["runs"].get<long>() - map.json()["splits"].get<long>(), 6) << t;
+        EXPECT_LE(map.json()["largest_step_rad"].get<double>(), 0.5);
+        EXPECT_TRUE(map.json()["split_reasons"].contains("limits"));
         CliRun compute = runCli("synergies compute " + dir + "/" + t + ".joints.csv --name " + t + " --out " + dir + "/" + t +
                                 ".basis.json --plot " + dir + "/" + t + ".png");
         ASSERT_EQ(compute.exitCode, 0) << compute.err;
+        EXPECT_EQ(compute.json()["runs"], map.json()["runs"]) << "the table keeps the runs";
         EXPECT_TRUE(isPng(dir + "/" + t + ".png"));
         bases.push_back(dir + "/" + t + ".basis.json");
     }
+    // velocity synergies of free movement, then a demonstration scored against them, run by run,
+    // next to random walks with its step lengths
+    CliRun velocity = runCli("synergies velocity " + dir + "/free.joints.csv --min-samples 300 --out " + dir + "/free.partition.json");
+    ASSERT_EQ(velocity.exitCode, 0) << velocity.err;
+    EXPECT_EQ(velocity.json()["runs"].get<long>(), 6);
+    CliRun scored = runCli("humanlike " + kDual + " " + dir + "/box.joints.csv --partition " + dir + "/free.partition.json --random-walks 3");
+    ASSERT_EQ(scored.exitCode, 0) << scored.err;
+    EXPECT_EQ(scored.json()["runs"].get<long>(), 6);
+    EXPECT_GT(scored.json()["human_likeness"].get<double>(), scored.json()["random_walk"]["mean"].get<double>());
+    EXPECT_EQ(scored.json()["random_walk"]["walks"], 3);
+
     CliRun show = runCli("synergies show " + bases[0] + " --json");
     ASSERT_EQ(show.exitCode, 0) << show.err;
     EXPECT_EQ(show.json()["rows"].size(), 12u);

@@ -8,6 +8,7 @@
 #include "app/controllers/session_controller.h"
 #include "app/controllers/workbench.h"
 #include "app/gui/main_window.h"
+#include "core/demos/mapping.h"
 #include "core/demos/recording.h"
 #include "core/demos/virtual_demonstrator.h"
 #include "core/planning/planner_registry.h"
@@ -305,6 +306,10 @@ private slots:
         // the window adds them on the same signal
         QTRY_COMPARE(int(window->workbench().bases().size()), 4);
         QCOMPARE(QString::fromStdString(window->workbench().demonstrations("pouring").value("source", "")), QString("virtual demonstrator"));
+        // how the demonstrations were mapped: 30 executions, at least one continuous run each
+        const nlohmann::json mapped = window->workbench().demonstrations("pouring").value("mapped", nlohmann::json::object());
+        QCOMPARE(mapped.value("runs", 0) - mapped.value("splits", 0), 30);
+        QVERIFY(mapped.value("largest_step_rad", 1.0) <= 0.5);
         QVERIFY(window->workbench().likeness().has_value());
         QVERIFY(window->heatmap()->hasFigure());
         window->synergyPanel()->setBasisName("pouring");
@@ -381,6 +386,24 @@ private slots:
         QVERIFY(errors.first().contains("none.bvh"));
         QTRY_VERIFY(window->workbench().basis("box") != nullptr);
         QCOMPARE(QString::fromStdString(window->workbench().demonstrations("box").value("source", "")), QString("recording"));
+        QCOMPARE(window->workbench().demonstrations("box")["mapped"].value("runs", 0), 3);
+
+        // a joint-space table (demo map's CSV) gives its basis directly, its runs kept
+        demos::DemonstratorOptions two;
+        two.operators = 1;
+        two.executions = 2;
+        const std::string table = m_dir.path("pouring.joints.csv");
+        synergy::writeJointCsv(table, demos::mapRecording(*scene, demos::recordDemonstrations(*scene, *scene->task("pouring"), two),
+                                                          *scene->namedConfiguration("home"))
+                                          .joints);
+        QSignalSpy again(&window->analysis(), &app::AnalysisController::finished);
+        QVERIFY(window->analysis().importRecordings(scene, {QString::fromStdString(table)}));
+        QVERIFY(again.wait(60000));
+        QCOMPARE(again.first().at(1).toStringList().size(), 0);
+        QTRY_VERIFY(window->workbench().basis("pouring.joints") != nullptr);
+        const nlohmann::json made = window->workbench().demonstrations("pouring.joints");
+        QCOMPARE(QString::fromStdString(made.value("source", "")), QString("joint table"));
+        QCOMPARE(made.value("runs", 0), 2);
     }
 
     void autosaveRecoversAfterACrash()
