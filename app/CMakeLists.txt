@@ -5,7 +5,7 @@ add_executable(sinergia-cli
   cli/command_info.cpp cli/command_check.cpp cli/command_plan.cpp
   cli/command_validate.cpp cli/command_export.cpp cli/command_kinematics.cpp
   cli/command_demo.cpp cli/command_synergy.cpp cli/command_bench.cpp cli/command_new_task.cpp cli/command_reproduce.cpp cli/command_humanlike.cpp cli/command_simulate.cpp)
-target_link_libraries(sinergia-cli PRIVATE sinergia_plots sinergia::sim sinergia::trajectory sinergia::demos sinergia::synergy sinergia::planning sinergia::collision sinergia::scene
+target_link_libraries(sinergia-cli PRIVATE sinergia_plots sinergia::sim sinergia::trajectory sinergia::experiments sinergia::demos sinergia::synergy sinergia::planning sinergia::collision sinergia::scene
   sinergia::model nlohmann_json::nlohmann_json sinergia::warnings)
 target_include_directories(sinergia-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sinergia-cli PRIVATE SINERGIA_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scenes/dual_arm/scene.yaml")
@@ -20,7 +20,7 @@ add_library(sinergia_controllers STATIC
   controllers/workbench.h controllers/plan_controller.h controllers/analysis_controller.h
   controllers/session_controller.h)
 target_include_directories(sinergia_controllers PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sinergia_controllers PUBLIC sinergia_widgets sinergia::trajectory sinergia::demos sinergia::planning
+target_link_libraries(sinergia_controllers PUBLIC sinergia_widgets sinergia::trajectory sinergia::experiments sinergia::demos sinergia::planning
   sinergia::collision sinergia::synergy Qt6::Widgets PRIVATE sinergia::warnings)
 
 add_library(sinergia_window STATIC gui/main_window.cpp gui/main_window_panels.cpp gui/main_window.h)

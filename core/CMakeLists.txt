@@ -28,7 +28,7 @@ target_link_libraries(sinergia_model PRIVATE ${urdfdom_LIBRARIES})
 target_include_directories(sinergia_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 sinergia_core_module(scene
-  SOURCES scene/scene.cpp scene/scene_loader.cpp scene/yaml_reader.cpp
+  SOURCES scene/scene.cpp scene/scene_loader.cpp scene/yaml_reader.cpp scene/hand_chains.cpp
   DEPS sinergia::model)
 target_link_libraries(sinergia_scene PRIVATE yaml-cpp)
 
@@ -46,7 +46,7 @@ sinergia_core_module(synergy
   DEPS sinergia::common nlohmann_json::nlohmann_json)
 
 sinergia_core_module(demos
-  SOURCES demos/recording.cpp demos/hand_chains.cpp demos/demonstrator_body.cpp demos/virtual_demonstrator.cpp
+  SOURCES demos/recording.cpp demos/demonstrator_body.cpp demos/virtual_demonstrator.cpp
           demos/mapping.cpp demos/mapping_report.cpp demos/bvh.cpp
           demos/task_basis.cpp
   DEPS sinergia::scene sinergia::synergy sinergia::collision)
@@ -55,10 +55,16 @@ sinergia_core_module(planning
   SOURCES planning/planner_registry.cpp planning/joint_path.cpp planning/path_io.cpp
           planning/motion_planner.cpp planning/planner_instance.cpp planning/ompl_setup.cpp planning/path_validator.cpp
           planning/synergy_space.cpp planning/task_queries.cpp planning/task_planner.cpp planning/scene_task_plan.cpp planning/plan_report.cpp
-          planning/benchmark_experiment.cpp planning/benchmark_results.cpp planning/new_task.cpp
-  DEPS sinergia::collision sinergia::synergy sinergia::demos nlohmann_json::nlohmann_json)
+  DEPS sinergia::collision sinergia::synergy nlohmann_json::nlohmann_json)
 target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES} yaml-cpp)
+target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})
+
+# Above planning and demonstrations: what a user asks for. The planning entry point (a query of
+# any kind, its outcome), benchmarks (Table II), the new-task procedure.
+sinergia_core_module(experiments
+  SOURCES experiments/benchmark_experiment.cpp experiments/benchmark_results.cpp experiments/new_task.cpp
+  DEPS sinergia::planning sinergia::demos nlohmann_json::nlohmann_json)
+target_link_libraries(sinergia_experiments PRIVATE yaml-cpp)
 
 sinergia_core_module(trajectory
   SOURCES trajectory/trajectory.cpp trajectory/blended_path.cpp trajectory/phase_plane.cpp

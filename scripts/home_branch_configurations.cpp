@@ -20,12 +20,12 @@
 
 #include "core/collision/collision_context.h"
 #include "core/collision/collision_world.h"
-#include "core/demos/hand_chains.h"
+#include "core/scene/hand_chains.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_loader.h"
 using namespace sinergia;
 const scene::Scene* S;
-demos::HandChains* C;
+scene::HandChains* C;
 Eigen::VectorXd HOME;
 model::Ur5Joints armOf(int h, const Eigen::VectorXd& q) {
     const auto& r = S->robots()[size_t(C->robot(h))];
@@ -55,7 +55,7 @@ bool homeBranch(int h, const Eigen::Isometry3d& tcp, model::Ur5Joints& out) {
 int main(int argc, char** argv) {
     auto scene = scene::loadScene(argv[1]);
     S = scene.get();
-    demos::HandChains chains(*scene, "tcp");
+    scene::HandChains chains(*scene, "tcp");
     C = &chains;
     HOME = *scene->namedConfiguration("home");
     double clearance = argc > 2 ? atof(argv[2]) : 0.01;
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
                         double minD = 1e9;
                         for (int k = 0; k < 24 && ok; ++k) {
                             Eigen::Isometry3d t =
-                                k == 0 ? p : demos::perturbPose(p, area[size_t(h)], task.rotationSpread, rng);
+                                k == 0 ? p : scene::perturbPose(p, area[size_t(h)], task.rotationSpread, rng);
                             model::Ur5Joints j;
                             if (!homeBranch(h, t, j)) {
                                 ok = false;

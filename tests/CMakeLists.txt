@@ -25,7 +25,7 @@ sinergia_test(test_collision SOURCES core/test_collision.cpp DEPS sinergia::coll
 sinergia_test(test_planning SOURCES core/test_planning.cpp DEPS sinergia::planning ${OMPL_LIBRARIES})
 target_include_directories(test_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 sinergia_test(test_task_planning SOURCES core/test_task_planning.cpp DEPS sinergia::planning sinergia::demos)
-sinergia_test(test_benchmark SOURCES core/test_benchmark.cpp DEPS sinergia::planning)
+sinergia_test(test_benchmark SOURCES core/test_benchmark.cpp DEPS sinergia::experiments)
 sinergia_test(test_human_likeness SOURCES core/test_human_likeness.cpp DEPS sinergia::synergy sinergia::demos)
 sinergia_test(test_trajectory SOURCES core/test_trajectory.cpp DEPS sinergia::trajectory sinergia::synergy sinergia::scene)
 sinergia_test(test_time_optimal SOURCES core/test_time_optimal.cpp DEPS sinergia::trajectory)

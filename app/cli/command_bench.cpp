@@ -4,7 +4,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/version.h"
-#include "core/planning/benchmark.h"
+#include "core/experiments/benchmark.h"
 
 #include <filesystem>
 #include <iomanip>
@@ -18,9 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-planning::Shard parseShard(const std::string& text)
+experiments::Shard parseShard(const std::string& text)
 {
-    planning::Shard shard;
+    experiments::Shard shard;
     char slash = 0;
     std::istringstream in(text);
     if (!(in >> shard.index >> slash >> shard.count) || slash != '/' || !in.eof() || shard.count < 1 || shard.index < 0 ||
@@ -29,7 +29,7 @@ planning::Shard parseShard(const std::string& text)
     return shard;
 }
 
-nlohmann::json experimentJson(const planning::Experiment& e)
+nlohmann::json experimentJson(const experiments::Experiment& e)
 {
     nlohmann::json cases = nlohmann::json::array();
     for (const auto& c : e.cases) cases.push_back(c.name());
@@ -38,7 +38,7 @@ nlohmann::json experimentJson(const planning::Experiment& e)
             {"cases", cases}};
 }
 
-std::string provenance(const planning::Experiment& e, const std::string& shard)
+std::string provenance(const experiments::Experiment& e, const std::string& shard)
 {
     std::ostringstream text;
     text << "Made by sinergia-cli " << kVersion << " from " << e.path << " (scene " << e.scenePath << "): " << e.runs
@@ -48,7 +48,7 @@ std::string provenance(const planning::Experiment& e, const std::string& shard)
     return text.str();
 }
 
-void printProgress(const planning::BenchmarkProgress& p)
+void printProgress(const experiments::BenchmarkProgress& p)
 {
     const double remaining = p.done > 0 ? p.elapsedSeconds / p.done * (p.total - p.done) : 0.0;
     std::cerr << "\r[" << std::setw(5) << p.done << "/" << p.total << "] " << std::setw(3) << 100 * p.done / std::max(1, p.total)
@@ -62,7 +62,7 @@ int runMerge(const std::vector<std::string>& args)
     CliArgs cli(args, {{"out"}, {}, {}, 1, 10000, "sinergia-cli bench merge DIR... --out DIR"});
     const std::string out = cli.required("out");
     nlohmann::json experiment;
-    std::vector<planning::RunRecord> records;
+    std::vector<experiments::RunRecord> records;
     std::set<int> seen;
     for (const auto& dir : cli.positionals()) {
         const std::string file = (fs::path(dir) / "experiment.json").string();
@@ -75,10 +75,10 @@ int runMerge(const std::vector<std::string>& args)
         e.erase("shard");
         if (experiment.is_null()) experiment = e;
         else if (e != experiment) throw InputError(file, 0, "", "a shard of another experiment (settings differ)");
-        for (auto& r : planning::readRunRecords(dir))
+        for (auto& r : experiments::readRunRecords(dir))
             if (seen.insert(r.index).second) records.push_back(std::move(r));
     }
-    planning::Experiment e;
+    experiments::Experiment e;
     e.name = experiment["name"];
     e.path = experiment["path"];
     e.scenePath = experiment["scene"];
@@ -89,7 +89,7 @@ int runMerge(const std::vector<std::string>& args)
     e.jobs = experiment["jobs"];
     e.queries = experiment["queries"];
     e.select = experiment["select"];
-    planning::writeBenchmarkResults(out, e, records, provenance(e, ""));
+    experiments::writeBenchmarkResults(out, e, records, provenance(e, ""));
     writeFileAtomically((fs::path(out) / "experiment.json").string(), experiment.dump(2) + "\n");
     const size_t expected = experiment["cases"].size() * size_t(e.runs);
     printJson({{"out", out}, {"runs", records.size()}, {"expected_runs", expected}, {"complete", records.size() == expected}});
@@ -104,19 +104,19 @@ int runBench(const std::vector<std::string>& args, const Services& services)
     CliArgs cli(args, {{"out", "shard", "threads", "jobs", "runs", "time-limit"}, {}, {"quiet"}, 1, 1,
                        "sinergia-cli bench EXPERIMENT.yaml --out DIR [--shard K/N] [--threads N] [--jobs N] [--runs N] "
                        "[--time-limit S] [--quiet]\n   or: sinergia-cli bench merge DIR... --out DIR"});
-    planning::Experiment experiment = planning::readExperiment(cli.positionals()[0]);
+    experiments::Experiment experiment = experiments::readExperiment(cli.positionals()[0]);
     experiment.threads = static_cast<int>(cli.integer("threads", experiment.threads, 0, 1024));
     experiment.jobs = static_cast<int>(cli.integer("jobs", experiment.jobs, 1, 1024));
     experiment.runs = static_cast<int>(cli.integer("runs", experiment.runs, 1, 1000000));
     experiment.timeLimit = cli.number("time-limit", experiment.timeLimit, 1e-3, 1e6);
     const std::string shardText = cli.option("shard").value_or("");
-    const planning::Shard shard = shardText.empty() ? planning::Shard{} : parseShard(shardText);
+    const experiments::Shard shard = shardText.empty() ? experiments::Shard{} : parseShard(shardText);
     const std::string out = cli.required("out");
 
-    const auto records = planning::runExperiment(experiment, services.planners, shard,
-                                                 cli.flag("quiet") ? std::function<void(const planning::BenchmarkProgress&)>()
+    const auto records = experiments::runExperiment(experiment, services.planners, shard,
+                                                 cli.flag("quiet") ? std::function<void(const experiments::BenchmarkProgress&)>()
                                                                    : printProgress);
-    planning::writeBenchmarkResults(out, experiment, records, provenance(experiment, shardText));
+    experiments::writeBenchmarkResults(out, experiment, records, provenance(experiment, shardText));
     nlohmann::json e = experimentJson(experiment);
     if (!shardText.empty()) e["shard"] = shardText;
     writeFileAtomically((fs::path(out) / "experiment.json").string(), e.dump(2) + "\n");

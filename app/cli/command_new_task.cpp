@@ -3,7 +3,7 @@
 #include "app/cli/commands.h"
 #include "core/planning/plan_report.h"
 #include "core/common/error.h"
-#include "core/planning/new_task.h"
+#include "core/experiments/new_task.h"
 #include "core/planning/path_io.h"
 #include "core/planning/planner_registry.h"
 #include "core/scene/scene_loader.h"
@@ -36,7 +36,7 @@ int runPlanNewTask(const std::vector<std::string>& args, const Services& service
     }
     if (library.empty()) throw InputError("", 0, "--library", "give at least one demonstrated basis");
 
-    planning::NewTaskRequest request;
+    experiments::NewTaskRequest request;
     request.plan.plan.planner = cli.option("planner").value_or("RRTConnect");
     request.plan.plan.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, 4294967295LL));
     request.plan.plan.timeLimit = cli.number("time-limit", 10.0, 1e-3, 1e6);
@@ -46,8 +46,8 @@ int runPlanNewTask(const std::vector<std::string>& args, const Services& service
     request.queries.seed = request.plan.plan.seed;
     services.planners.resolveParams(request.plan.plan.planner, {});
 
-    const planning::NewTaskResult result =
-        planning::planNewTask(*scene, *task, services.planners, free, freeName, library, names, request);
+    const experiments::NewTaskResult result =
+        experiments::planNewTask(*scene, *task, services.planners, free, freeName, library, names, request);
     nlohmann::json json;
     json["task"] = task->name;
     json["with_free"] = planning::taskPlanJson(result.withFree);

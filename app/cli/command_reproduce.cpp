@@ -10,8 +10,8 @@
 #include "core/common/error.h"
 #include "core/common/version.h"
 #include "core/demos/task_basis.h"
-#include "core/planning/benchmark.h"
-#include "core/planning/new_task.h"
+#include "core/experiments/benchmark.h"
+#include "core/experiments/new_task.h"
 #include "core/planning/path_io.h"
 #include "core/planning/plan_report.h"
 #include "core/planning/planner_registry.h"
@@ -53,7 +53,7 @@ std::string likenessText(const synergy::RankedBasis& r)
 
 /// The Bottle plan (seed 001, Fig. 8): both plans of the new-task procedure as path files, their
 /// metrics, and the joints of the plan with the most alike basis over its time-optimal timing.
-void writeBottlePlan(std::ostream& report, const std::string& out, const scene::Scene& scene, const planning::NewTaskResult& r,
+void writeBottlePlan(std::ostream& report, const std::string& out, const scene::Scene& scene, const experiments::NewTaskResult& r,
                      const synergy::VelocityPartition& partition)
 {
     report << "## The Bottle plan (Fig. 8)\n\nThe new-task procedure on Bottle: a plan with the Free-movement PMDs, its "
@@ -242,7 +242,7 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
     }
 
     // Table II
-    planning::Experiment experiment;
+    experiments::Experiment experiment;
     experiment.name = "reproduce";
     experiment.path = "(reproduce)";
     experiment.scenePath = scenePath;
@@ -256,13 +256,13 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
         experiment.cases.push_back({t, "none", "RRTConnect", {}});
         for (const auto& b : all) experiment.cases.push_back({t, b, "RRTConnect", {}});
     }
-    std::vector<planning::RunRecord> records;
+    std::vector<experiments::RunRecord> records;
     {
         Step step("benchmark (Table II)");
         std::cerr << "\n";
-        records = planning::runExperimentWithBases(
+        records = experiments::runExperimentWithBases(
             experiment, services.planners, bases, {},
-            [](const planning::BenchmarkProgress& p) {
+            [](const experiments::BenchmarkProgress& p) {
                 std::cerr << "\r  [" << p.done << "/" << p.total << "] " << fixed(p.elapsedSeconds, 1) << " s, remaining ~"
                           << fixed(p.done ? p.elapsedSeconds / p.done * (p.total - p.done) : 0.0, 1) << " s   " << std::flush;
             },
@@ -272,14 +272,14 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
                                        fixed(experiment.timeLimit, 1) + " s, seed " + std::to_string(experiment.seed) + ", " +
                                        std::to_string(experiment.select) + " of " + std::to_string(experiment.queries) +
                                        " task queries, planner threads " + std::to_string(experiment.threads) + ".";
-        planning::writeBenchmarkResults((fs::path(out) / "table2").string(), experiment, records, provenance);
+        experiments::writeBenchmarkResults((fs::path(out) / "table2").string(), experiment, records, provenance);
         const std::string table = readTextFile((fs::path(out) / "table2" / "summary.md").string());
         report << "## Table II: planning without PMDs, with the task's PMDs and with other tasks' PMDs\n\n"
                << table.substr(table.find('\n') + 1) << "\nPer-run records, CSV and OMPL logs: `table2/`.\n\n";
         // how human-like: full space against the task's own PMDs
         report << "Human-likeness Q_P against the Free-movement velocity partition (" << partition.leaves().size()
                << " cells, `free.partition.json`), median over solved runs:";
-        for (const auto& s : planning::summarize(records)) {
+        for (const auto& s : experiments::summarize(records)) {
             if (s.benchCase.basis != "none" && s.benchCase.basis != s.benchCase.task) continue;
             auto q = s.median.find("human_likeness");
             report << " " << s.benchCase.task << (s.benchCase.basis == "none" ? " full space " : " own PMDs ")
@@ -295,7 +295,7 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
         // segments, the Table II figure) and the planner threads alone
         auto timeRows = [&](const char* metric) {
             std::vector<synergy::TimeRow> rows;
-            for (const auto& s : planning::summarize(records)) {
+            for (const auto& s : experiments::summarize(records)) {
                 if (s.solved == 0) continue;
                 if (s.benchCase.basis == "none") {
                     // the full space only sets the task's time range (eq. 8)
@@ -332,7 +332,7 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
     // Table IV and the Bottle task
     {
         Step step("new tasks (Table IV, Bottle)");
-        planning::NewTaskRequest request;
+        experiments::NewTaskRequest request;
         request.plan.plan.seed = experiment.seed;
         request.plan.plan.timeLimit = experiment.timeLimit;
         request.plan.threads = experiment.threads;
@@ -347,11 +347,11 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
         report << " chosen | re-planned |\n|---|";
         for (size_t i = 0; i < tasks.size() + 2; ++i) report << "---|";
         report << "\n";
-        std::optional<planning::NewTaskResult> bottle;
+        std::optional<experiments::NewTaskResult> bottle;
         for (const std::string t : {"assembly", "pouring", "box", "bottle"}) {
             if (!scene->task(t)) continue;
-            const planning::NewTaskResult r =
-                planning::planNewTask(*scene, *scene->task(t), services.planners, bases["free"], "free", demonstrated, tasks, request);
+            const experiments::NewTaskResult r =
+                experiments::planNewTask(*scene, *scene->task(t), services.planners, bases["free"], "free", demonstrated, tasks, request);
             if (t == "bottle") bottle = r;
             report << "| " << t << " |";
             for (const auto& name : tasks) {

@@ -3,7 +3,7 @@
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
 #include "core/planning/motion_planner.h"
-#include "core/planning/new_task.h"
+#include "core/experiments/new_task.h"
 #include "core/planning/plan_report.h"
 #include "core/planning/planner_registry.h"
 #include "core/planning/planning_space.h"
@@ -45,7 +45,7 @@ void runMostAlike(PlanRun& run, const PlanJob& job, const planning::PlanRequest&
         names.push_back(b.name);
     }
     if (!free) throw InputError("", 0, "basis", "the most alike basis needs a 'free' basis (Free-movement demonstrations) in the session");
-    planning::NewTaskRequest newTask;
+    experiments::NewTaskRequest newTask;
     newTask.plan.plan = request;
     newTask.plan.threads = job.settings.threads;
     newTask.plan.progress = [&](const planning::PlanProgress& p) {
@@ -54,7 +54,7 @@ void runMostAlike(PlanRun& run, const PlanJob& job, const planning::PlanRequest&
     newTask.queries.sampled = job.settings.queries;
     newTask.queries.selected = job.settings.select;
     newTask.queries.seed = request.seed;
-    const planning::NewTaskResult result = planning::planNewTask(*job.scene, *task, registry, *free, "free", library, names, newTask, stop);
+    const experiments::NewTaskResult result = experiments::planNewTask(*job.scene, *task, registry, *free, "free", library, names, newTask, stop);
     const bool chosen = !result.chosen.empty();
     const planning::TaskPlanResult& final = chosen ? result.withChosen : result.withFree;
     run.status = stop.stopRequested() && !final.result.solved() ? "cancelled" : planning::planStatusName(final.result.status);

@@ -1,7 +1,7 @@
 #include "core/demos/bvh.h"
 
 #include "core/common/error.h"
-#include "core/demos/hand_chains.h"
+#include "core/scene/hand_chains.h"
 #include "core/model/kinematics.h"
 
 #include <algorithm>
@@ -195,7 +195,7 @@ BvhMotion readBvh(const std::string& path)
 Recording importBvh(const scene::Scene& scene, const std::string& path, const BvhImportOptions& options)
 {
     const BvhMotion motion = readBvh(path);
-    const HandChains chains(scene);
+    const scene::HandChains chains(scene);
     // BVH (x left, y up, z forward) -> scene (x right, y forward, z up)
     Eigen::Matrix3d axes;
     axes << -1, 0, 0, 0, 0, 1, 0, 1, 0;

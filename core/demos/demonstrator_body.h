@@ -2,7 +2,7 @@
 
 #include "core/collision/collision_context.h"
 #include "core/collision/collision_world.h"
-#include "core/demos/hand_chains.h"
+#include "core/scene/hand_chains.h"
 #include "core/scene/scene.h"
 
 #include <Eigen/Geometry>
@@ -39,7 +39,7 @@ public:
 
 private:
     const scene::Scene& m_scene;
-    HandChains m_chains;
+    scene::HandChains m_chains;
     collision::CollisionWorld m_world;
     std::unique_ptr<collision::CollisionContext> m_context;
     Eigen::VectorXd m_rest, m_q;

@@ -2,7 +2,7 @@
 
 #include "core/common/error.h"
 #include "core/collision/collision_context.h"
-#include "core/demos/hand_chains.h"
+#include "core/scene/hand_chains.h"
 
 #include <cmath>
 #include <algorithm>
@@ -45,7 +45,7 @@ int largestJoint(const model::Ur5Joints& a, const model::Ur5Joints& b)
 /// One arm through the samples [begin, end) of an execution: from `initial` (a solution of the
 /// first reachable sample), each sample takes the solution nearest the previous one; a step
 /// over maxJointSpeed * dt is marked as a break, with why.
-Track followArm(const scene::Scene& scene, const HandChains& chains, int hand, const Recording& recording, size_t begin,
+Track followArm(const scene::Scene& scene, const scene::HandChains& chains, int hand, const Recording& recording, size_t begin,
                 size_t end, const model::Ur5Joints& initial, const MappingOptions& options)
 {
     const auto& robot = scene.robots()[size_t(chains.robot(hand))];
@@ -85,13 +85,13 @@ Track followArm(const scene::Scene& scene, const HandChains& chains, int hand, c
     return track;
 }
 
-void place(const scene::Scene& scene, const HandChains& chains, int hand, const model::Ur5Joints& joints, Eigen::VectorXd& q)
+void place(const scene::Scene& scene, const scene::HandChains& chains, int hand, const model::Ur5Joints& joints, Eigen::VectorXd& q)
 {
     const auto& robot = scene.robots()[size_t(chains.robot(hand))];
     for (int i = 0; i < 6; ++i) q[robot.dofOffset + chains.arm(hand).dofIndices()[size_t(i)]] = joints[size_t(i)];
 }
 
-model::Ur5Joints armOf(const scene::Scene& scene, const HandChains& chains, int hand, const Eigen::VectorXd& q)
+model::Ur5Joints armOf(const scene::Scene& scene, const scene::HandChains& chains, int hand, const Eigen::VectorXd& q)
 {
     const auto& robot = scene.robots()[size_t(chains.robot(hand))];
     model::Ur5Joints joints;
@@ -116,7 +116,7 @@ namespace {
 
 /// Each arm's track through one execution [begin, end): the branch it starts on, chosen as
 /// mapRecording says, followed continuously.
-std::array<Track, 2> followExecution(const scene::Scene& scene, const HandChains& chains, const Recording& recording,
+std::array<Track, 2> followExecution(const scene::Scene& scene, const scene::HandChains& chains, const Recording& recording,
                                      size_t begin, size_t end, const Eigen::VectorXd& reference,
                                      const MappingOptions& options, collision::CollisionContext* context)
 {
@@ -191,7 +191,7 @@ MappingResult mapRecording(const scene::Scene& scene, const Recording& recording
     if (reference.size() != scene.dofCount()) throw InputError("", 0, "reference", "has the wrong number of joints");
     if (!(options.maxJointSpeed > 0)) throw InputError("", 0, "max joint speed", "must be positive");
     if (!(options.rate > 0)) throw InputError("", 0, "rate", "must be positive");
-    const HandChains chains(scene);
+    const scene::HandChains chains(scene);
     std::unique_ptr<collision::CollisionContext> context;
     if (options.world) context = std::make_unique<collision::CollisionContext>(*options.world);
     MappingResult result;

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/demos/hand_chains.h"
+#include "core/scene/hand_chains.h"
 #include "core/demos/recording.h"
 #include "core/scene/scene.h"
 #include "core/synergy/joint_table.h"

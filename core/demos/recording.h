@@ -7,6 +7,11 @@
 
 namespace sinergia::demos {
 
+/// [rad/s] No joint of a person's arm, nor of an arm following one, moves faster within one
+/// continuous run: 0.5 rad between two samples at 50 Hz. Mapping splits a run where an arm
+/// would (demos::mapRecording); the virtual demonstrator draws such a motion again.
+constexpr double kMaxJointSpeed = 25.0;
+
 /// One wrist at one instant, as the rig measures it (seed 001, §V-C): the tracker's position
 /// and orientation in the world frame, and the glove's two wrist angles.
 struct WristSample {

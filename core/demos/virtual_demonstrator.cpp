@@ -2,7 +2,7 @@
 
 #include "core/common/error.h"
 #include "core/demos/demonstrator_body.h"
-#include "core/demos/hand_chains.h"
+#include "core/scene/hand_chains.h"
 
 #include <cmath>
 #include <limits>
@@ -90,7 +90,7 @@ Recording recordDemonstrations(const scene::Scene& scene, const scene::TaskDefin
     if (!task.demonstrated) throw InputError(scene.sourcePath(), 0, "tasks." + task.name, "the task has no demonstrations");
     if (options.operators < 1 || options.executions < 1) throw InputError("", 0, "operators", "need at least 1 operator and 1 execution");
     if (!(options.rate > 0)) throw InputError("", 0, "rate", "must be positive");
-    const HandChains chains(scene);
+    const scene::HandChains chains(scene);
     const Eigen::VectorXd rest = scene.namedConfiguration("home").value_or(*scene.namedConfiguration(task.startConfiguration));
     std::unique_ptr<DemonstratorBody> body;
     if (options.avoidCollisions) body = std::make_unique<DemonstratorBody>(scene, task, rest);
@@ -141,8 +141,8 @@ Recording recordDemonstrations(const scene::Scene& scene, const scene::TaskDefin
                     const double duration = style.pace * between(task.minDuration, task.maxDuration);
                     for (int h = 0; h < 2; ++h) {
                         Stroke s;
-                        s.from = perturbPose(startPose[size_t(h)], task.startArea[size_t(h)], task.rotationSpread, rng);
-                        s.to = perturbPose(goalPose[size_t(h)], task.goalArea[size_t(h)], task.rotationSpread, rng);
+                        s.from = scene::perturbPose(startPose[size_t(h)], task.startArea[size_t(h)], task.rotationSpread, rng);
+                        s.to = scene::perturbPose(goalPose[size_t(h)], task.goalArea[size_t(h)], task.rotationSpread, rng);
                         // a path that met something is drawn again higher: people lift a hand over
                         // what is in its way
                         s.bulge = style.bulge * between(0.7, 1.3) * (1.0 + 0.15 * attempt) *

@@ -2,7 +2,7 @@
 
 #include "core/collision/collision_context.h"
 #include "core/common/error.h"
-#include "core/demos/hand_chains.h"
+#include "core/scene/hand_chains.h"
 #include "core/planning/path_validator.h"
 #include "core/synergy/subspace.h"
 
@@ -21,7 +21,7 @@ struct Candidate {
 
 /// Every collision-free combination of both hands' IK solutions for the hand poses, nearest
 /// to B_q (with a box) or to `reference` first; empty when there is none.
-std::vector<Candidate> configurations(const scene::Scene& scene, const demos::HandChains& chains,
+std::vector<Candidate> configurations(const scene::Scene& scene, const scene::HandChains& chains,
                                       collision::CollisionContext& context, const std::array<Eigen::Isometry3d, 2>& hands,
                                       const Eigen::VectorXd& reference, const synergy::SubspaceBox* box)
 {
@@ -60,7 +60,7 @@ TaskQuerySet sampleTaskQueries(const collision::CollisionWorld& world, const sce
     if (task.freeMovement) throw InputError("", 0, "--task", "'" + task.name + "' is free movement: it has no goal to plan to");
     if (options.sampled < 1 || options.selected < 1) throw InputError("", 0, "--queries", "need at least one query");
     const scene::Scene& scene = world.scene();
-    const demos::HandChains chains(scene);
+    const scene::HandChains chains(scene);
     collision::CollisionContext context(world);
     const Eigen::VectorXd startReference = *scene.namedConfiguration(task.startConfiguration);
     const Eigen::VectorXd goalReference = *scene.namedConfiguration(task.goalConfiguration);
@@ -77,8 +77,8 @@ TaskQuerySet sampleTaskQueries(const collision::CollisionWorld& world, const sce
         ++set.sampled;
         std::array<Eigen::Isometry3d, 2> start, goal;
         for (int h = 0; h < 2; ++h) {
-            start[size_t(h)] = demos::perturbPose(startHands[size_t(h)], task.startArea[size_t(h)], task.rotationSpread, rng);
-            goal[size_t(h)] = demos::perturbPose(goalHands[size_t(h)], task.goalArea[size_t(h)], task.rotationSpread, rng);
+            start[size_t(h)] = scene::perturbPose(startHands[size_t(h)], task.startArea[size_t(h)], task.rotationSpread, rng);
+            goal[size_t(h)] = scene::perturbPose(goalHands[size_t(h)], task.goalArea[size_t(h)], task.rotationSpread, rng);
         }
         TaskQuery query;
         query.index = i;

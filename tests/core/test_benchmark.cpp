@@ -1,7 +1,7 @@
 // The benchmark runner: Table II from the run records, shards, OMPL logs.
 
 #include "core/common/error.h"
-#include "core/planning/benchmark.h"
+#include "core/experiments/benchmark.h"
 #include "core/planning/planner_registry.h"
 
 #include "tests/support/temp_dir.h"
@@ -13,7 +13,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace sinergia::planning {
+namespace sinergia::experiments {
 namespace {
 
 namespace fs = std::filesystem;
@@ -30,7 +30,7 @@ Experiment smallExperiment()
 
 const std::vector<RunRecord>& fullRun()
 {
-    static const std::vector<RunRecord> records = runExperiment(smallExperiment(), PlannerRegistry::withOmplPlanners());
+    static const std::vector<RunRecord> records = runExperiment(smallExperiment(), planning::PlannerRegistry::withOmplPlanners());
     return records;
 }
 
@@ -82,7 +82,7 @@ TEST(Benchmark, SummaryRecomputedFromRecords)
 TEST(Benchmark, ShardsTogetherEqualOneRun)
 {
     const Experiment e = smallExperiment();
-    const auto registry = PlannerRegistry::withOmplPlanners();
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
     auto a = runExperiment(e, registry, {0, 2});
     auto b = runExperiment(e, registry, {1, 2});
     EXPECT_EQ(a.size() + b.size(), fullRun().size());
@@ -106,7 +106,7 @@ TEST(Benchmark, JobsSideBySideGiveTheSameRecords)
 {
     Experiment e = smallExperiment();
     e.jobs = 2;
-    const auto records = runExperiment(e, PlannerRegistry::withOmplPlanners());
+    const auto records = runExperiment(e, planning::PlannerRegistry::withOmplPlanners());
     ASSERT_EQ(records.size(), fullRun().size());
     for (size_t i = 0; i < records.size(); ++i) {
         EXPECT_EQ(records[i].index, fullRun()[i].index);
@@ -188,4 +188,4 @@ TEST(Benchmark, ResultsFilesAndOmplLogGrammar)
 }
 
 }  // namespace
-}  // namespace sinergia::planning
+}  // namespace sinergia::experiments

@@ -4,7 +4,7 @@
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
 #include "core/demos/bvh.h"
-#include "core/demos/hand_chains.h"
+#include "core/scene/hand_chains.h"
 #include "core/demos/mapping.h"
 #include "core/demos/virtual_demonstrator.h"
 #include "core/scene/scene_loader.h"
@@ -128,7 +128,7 @@ TEST(Mapping, MappedSamplesReproduceTheRecordedPoses)
     EXPECT_EQ(result.mapped + result.unreachable, result.samples);
     EXPECT_EQ(result.unreachable, 0);
     ASSERT_EQ(result.joints.jointNames, scene->jointNames());
-    const HandChains chains(*scene);
+    const scene::HandChains chains(*scene);
     for (Eigen::Index r = 0; r < result.joints.samples.rows(); r += 17) {
         const Eigen::VectorXd q = result.joints.samples.row(r).transpose();
         for (int h = 0; h < 2; ++h) {
@@ -201,7 +201,7 @@ TEST(Mapping, RunsAreContinuousForEveryTaskAndSeed)
 /// so one of the two turns takes it past -pi, out of the bundled UR5's limits.
 Recording turningLeftWrist(const scene::Scene& scene)
 {
-    const HandChains chains(scene);
+    const scene::HandChains chains(scene);
     const Eigen::VectorXd home = *scene.namedConfiguration("home");
     Recording recording;
     long long id = 0;

@@ -1,33 +1,33 @@
-#include "core/planning/new_task.h"
+#include "core/experiments/new_task.h"
 
 #include "core/collision/collision_world.h"
 #include "core/planning/synergy_space.h"
 #include "core/scene/scene.h"
 
-namespace sinergia::planning {
+namespace sinergia::experiments {
 namespace {
 
-TaskPlanResult planWith(const collision::CollisionWorld& world, const scene::TaskDefinition& task,
-                        const PlannerRegistry& registry, const synergy::SynergyBasis& basis, const NewTaskRequest& request,
+planning::TaskPlanResult planWith(const collision::CollisionWorld& world, const scene::TaskDefinition& task,
+                        const planning::PlannerRegistry& registry, const synergy::SynergyBasis& basis, const NewTaskRequest& request,
                         int& kept, const StopToken& stop)
 {
-    const SynergySpace space(world.scene(), basis);
-    const TaskQuerySet queries = sampleTaskQueries(world, task, &space.box(), request.queries);
+    const planning::SynergySpace space(world.scene(), basis);
+    const planning::TaskQuerySet queries = planning::sampleTaskQueries(world, task, &space.box(), request.queries);
     kept = queries.kept;
     if (queries.queries.empty()) {
-        TaskPlanResult none;
-        none.result.status = PlanStatus::Timeout;
+        planning::TaskPlanResult none;
+        none.result.status = planning::PlanStatus::Timeout;
         none.result.message = "no task query near the subspace";
         none.dimension = space.dimension();
         none.pmds = space.dimension();
         return none;
     }
-    return planTask(world, space, registry, queries, request.plan, stop);
+    return planning::planTask(world, space, registry, queries, request.plan, stop);
 }
 
 }  // namespace
 
-NewTaskResult planNewTask(const scene::Scene& scene, const scene::TaskDefinition& task, const PlannerRegistry& registry,
+NewTaskResult planNewTask(const scene::Scene& scene, const scene::TaskDefinition& task, const planning::PlannerRegistry& registry,
                           const synergy::SynergyBasis& free, const std::string& freeName,
                           const std::vector<synergy::SynergyBasis>& library, const std::vector<std::string>& names,
                           const NewTaskRequest& request, const StopToken& stop)
@@ -46,4 +46,4 @@ NewTaskResult planNewTask(const scene::Scene& scene, const scene::TaskDefinition
     return out;
 }
 
-}  // namespace sinergia::planning
+}  // namespace sinergia::experiments

@@ -1,11 +1,11 @@
-#include "core/demos/hand_chains.h"
+#include "core/scene/hand_chains.h"
 
 #include "core/common/error.h"
 #include "core/model/kinematics.h"
 
-namespace sinergia::demos {
+namespace sinergia::scene {
 
-HandChains::HandChains(const scene::Scene& scene, const std::string& link) : m_scene(scene), m_link(link)
+HandChains::HandChains(const Scene& scene, const std::string& link) : m_scene(scene), m_link(link)
 {
     const char* names[2] = {"left", "right"};
     for (int h = 0; h < 2; ++h) {
@@ -34,4 +34,4 @@ Eigen::Isometry3d perturbPose(const Eigen::Isometry3d& pose, const Eigen::Vector
     return out;
 }
 
-}  // namespace sinergia::demos
+}  // namespace sinergia::scene

@@ -8,12 +8,7 @@
 #include <random>
 #include <string>
 
-namespace sinergia::demos {
-
-/// [rad/s] No joint of a person's arm, nor of an arm following one, moves faster within one
-/// continuous run: 0.5 rad between two samples at 50 Hz. Mapping splits a run where an arm
-/// would (demos::mapRecording); the virtual demonstrator draws such a motion again.
-constexpr double kMaxJointSpeed = 25.0;
+namespace sinergia::scene {
 
 /// The two arms that carry the demonstrated wrists: the scene's robots named "left" and
 /// "right", each a UR5 from its root link to `link` (default tool0, the flange frame that the
@@ -21,7 +16,7 @@ constexpr double kMaxJointSpeed = 25.0;
 class HandChains {
 public:
     /// @throws InputError when the scene has no robot "left"/"right" or they are not UR5 chains.
-    explicit HandChains(const scene::Scene& scene, const std::string& link = "tool0");
+    explicit HandChains(const Scene& scene, const std::string& link = "tool0");
 
     int robot(int hand) const { return m_robots[size_t(hand)]; }
     const model::Ur5Arm& arm(int hand) const { return *m_arms[size_t(hand)]; }
@@ -31,7 +26,7 @@ public:
     Eigen::Isometry3d handPose(int hand, const Eigen::VectorXd& q) const;
 
 private:
-    const scene::Scene& m_scene;
+    const Scene& m_scene;
     std::string m_link;
     std::array<int, 2> m_robots{-1, -1};
     std::array<std::unique_ptr<model::Ur5Arm>, 2> m_arms;
@@ -41,4 +36,4 @@ private:
 /// about the world's vertical by an angle uniform in [-spread/2, spread/2] [rad].
 Eigen::Isometry3d perturbPose(const Eigen::Isometry3d& pose, const Eigen::Vector3d& area, double spread, std::mt19937& rng);
 
-}  // namespace sinergia::demos
+}  // namespace sinergia::scene

@@ -1,4 +1,4 @@
-#include "core/planning/benchmark.h"
+#include "core/experiments/benchmark.h"
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -16,7 +16,7 @@
 #include <thread>
 #include <unistd.h>
 
-namespace sinergia::planning {
+namespace sinergia::experiments {
 namespace fs = std::filesystem;
 namespace {
 
@@ -295,4 +295,4 @@ std::vector<RunRecord> readRunRecords(const std::string& directory)
     return records;
 }
 
-}  // namespace sinergia::planning
+}  // namespace sinergia::experiments

@@ -1,4 +1,4 @@
-#include "core/planning/benchmark.h"
+#include "core/experiments/benchmark.h"
 
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
@@ -22,7 +22,7 @@
 #include <mutex>
 #include <thread>
 
-namespace sinergia::planning {
+namespace sinergia::experiments {
 namespace fs = std::filesystem;
 
 std::string BenchmarkCase::name() const { return task + "/" + basis + "/" + planner; }
@@ -100,7 +100,7 @@ Experiment readExperiment(const std::string& path)
     return e;
 }
 
-std::vector<RunRecord> runExperiment(const Experiment& experiment, const PlannerRegistry& registry, const Shard& shard,
+std::vector<RunRecord> runExperiment(const Experiment& experiment, const planning::PlannerRegistry& registry, const Shard& shard,
                                      const std::function<void(const BenchmarkProgress&)>& progress, const StopToken& stop)
 {
     if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
@@ -127,7 +127,7 @@ std::vector<RunRecord> runExperiment(const Experiment& experiment, const Planner
     return runExperimentWithBases(experiment, registry, bases, shard, progress, stop, partition.get());
 }
 
-std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, const PlannerRegistry& registry,
+std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, const planning::PlannerRegistry& registry,
                                               const std::map<std::string, synergy::SynergyBasis>& bases, const Shard& shard,
                                               const std::function<void(const BenchmarkProgress&)>& progress,
                                               const StopToken& stop, const synergy::VelocityPartition* partition)
@@ -163,13 +163,13 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
             const BenchmarkCase& c = experiment.cases[jobs[j].caseIndex];
             const scene::TaskDefinition& task = *scene->task(c.task);
             collision::CollisionWorld world(scene->forTask(task));
-            std::unique_ptr<PlanningSpace> space;
-            std::unique_ptr<SynergySpace> synergy;
+            std::unique_ptr<planning::PlanningSpace> space;
+            std::unique_ptr<planning::SynergySpace> synergy;
             // the task's own basis chooses the IK combinations of the full-space queries too
             const auto own = bases.find(c.task);
-            std::unique_ptr<SynergySpace> chooser;
-            if (c.basis != "none") synergy = std::make_unique<SynergySpace>(*scene, bases.at(c.basis));
-            else if (own != bases.end()) chooser = std::make_unique<SynergySpace>(*scene, own->second);
+            std::unique_ptr<planning::SynergySpace> chooser;
+            if (c.basis != "none") synergy = std::make_unique<planning::SynergySpace>(*scene, bases.at(c.basis));
+            else if (own != bases.end()) chooser = std::make_unique<planning::SynergySpace>(*scene, own->second);
             RunRecord record;
             record.index = jobs[j].index;
             record.benchCase = c;
@@ -177,12 +177,12 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
             record.seed = experiment.seed * 1000u + std::uint32_t(jobs[j].run);
             record.threads = experiment.threads;
             record.jobs = experiment.jobs;
-            TaskQueryOptions options;
+            planning::TaskQueryOptions options;
             options.sampled = experiment.queries;
             options.selected = experiment.select;
             options.seed = record.seed;
             const synergy::SubspaceBox* box = synergy ? &synergy->box() : chooser ? &chooser->box() : nullptr;
-            TaskQuerySet queries = sampleTaskQueries(world, task, box, options);
+            planning::TaskQuerySet queries = planning::sampleTaskQueries(world, task, box, options);
             if (!synergy)
                 for (auto& q : queries.queries) {  // full space: from c_s to c_g themselves
                     q.startProjected = q.zStart = q.start;
@@ -198,17 +198,17 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
             if (queries.queries.empty()) {
                 record.status = "no_query";
             } else {
-                TaskPlanRequest request;
+                planning::TaskPlanRequest request;
                 request.threads = experiment.threads;
                 request.plan.planner = c.planner;
                 request.plan.params = c.params;
                 request.plan.seed = record.seed;
                 request.plan.timeLimit = experiment.timeLimit;
-                const JointSpace joints(*scene);
-                const PlanningSpace& planningSpace = synergy ? static_cast<const PlanningSpace&>(*synergy) : joints;
-                const TaskPlanResult result = planTask(world, planningSpace, registry, queries, request, stop);
+                const planning::JointSpace joints(*scene);
+                const planning::PlanningSpace& planningSpace = synergy ? static_cast<const planning::PlanningSpace&>(*synergy) : joints;
+                const planning::TaskPlanResult result = planning::planTask(world, planningSpace, registry, queries, request, stop);
                 const auto& m = result.result.metrics;
-                record.status = planStatusName(result.result.status);
+                record.status = planning::planStatusName(result.result.status);
                 record.timeSeconds = m.timeSeconds;
                 record.cpuSeconds = result.cpuSeconds;
                 record.planningCpuSeconds = result.planningCpuSeconds;
@@ -249,4 +249,4 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
     return records;
 }
 
-}  // namespace sinergia::planning
+}  // namespace sinergia::experiments

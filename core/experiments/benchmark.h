@@ -17,8 +17,10 @@ struct VelocityPartition;
 }
 
 namespace sinergia::planning {
-
 class PlannerRegistry;
+}
+
+namespace sinergia::experiments {
 
 /// One column of seed 001's Table II: a task solved in the full space ("none") or with the
 /// PMDs of a basis.
@@ -63,7 +65,7 @@ struct RunRecord {
     int run = 0;
     std::uint32_t seed = 0;
     std::string status;
-    double timeSeconds = 0.0;   ///< wall clock of the run: planners and connecting segments (see TaskPlanResult)
+    double timeSeconds = 0.0;   ///< wall clock of the run: planners and connecting segments (see planning::TaskPlanResult)
     double cpuSeconds = 0.0;    ///< CPU time of the run: planner threads and connecting segments
     double planningCpuSeconds = 0.0;  ///< CPU time of the planner threads alone
     double connectChecks = 0;   ///< checks of the connecting segments (included in collisionChecks)
@@ -95,17 +97,17 @@ struct BenchmarkProgress {
 
 /// Runs the experiment's runs that the shard owns (all by default): bases loaded or
 /// demonstrated once, then per case and run the task queries (seeded by the run) planned
-/// with planTask. The full-space case plans the same kind of queries as the task's own basis
+/// with planning::planTask. The full-space case plans the same kind of queries as the task's own basis
 /// would (IK combinations nearest its B_q when the task has a basis) from c_s to c_g, so that
 /// the cases differ only in the space planned in. `progress` is called after every run.
 /// When the scene names a velocity partition, solved paths get their human-likeness Q_P.
-std::vector<RunRecord> runExperiment(const Experiment& experiment, const PlannerRegistry& registry, const Shard& shard = {},
+std::vector<RunRecord> runExperiment(const Experiment& experiment, const planning::PlannerRegistry& registry, const Shard& shard = {},
                                      const std::function<void(const BenchmarkProgress&)>& progress = {},
                                      const StopToken& stop = {});
 
 /// Same, with the bases given (by name) instead of read or demonstrated.
 /// Solved paths get Q_P against `partition` (when given).
-std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, const PlannerRegistry& registry,
+std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, const planning::PlannerRegistry& registry,
                                               const std::map<std::string, synergy::SynergyBasis>& bases,
                                               const Shard& shard = {},
                                               const std::function<void(const BenchmarkProgress&)>& progress = {},
@@ -129,4 +131,4 @@ void writeBenchmarkResults(const std::string& directory, const Experiment& exper
 /// Reads the run records of a results directory (records.jsonl).
 std::vector<RunRecord> readRunRecords(const std::string& directory);
 
-}  // namespace sinergia::planning
+}  // namespace sinergia::experiments
