@@ -53,7 +53,7 @@ sinergia_core_module(demos
 
 sinergia_core_module(planning
   SOURCES planning/planner_registry.cpp planning/joint_path.cpp planning/path_io.cpp
-          planning/motion_planner.cpp planning/planner_instance.cpp planning/ompl_setup.cpp planning/path_validator.cpp
+          planning/planning_space.cpp planning/motion_planner.cpp planning/planner_instance.cpp planning/ompl_setup.cpp planning/path_validator.cpp
           planning/synergy_space.cpp planning/task_queries.cpp planning/task_planner.cpp planning/scene_task_plan.cpp planning/plan_report.cpp
   DEPS sinergia::collision sinergia::synergy nlohmann_json::nlohmann_json)
 target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
@@ -62,7 +62,7 @@ target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})
 # Above planning and demonstrations: what a user asks for. The planning entry point (a query of
 # any kind, its outcome), benchmarks (Table II), the new-task procedure.
 sinergia_core_module(experiments
-  SOURCES experiments/benchmark_experiment.cpp experiments/benchmark_results.cpp experiments/new_task.cpp
+  SOURCES experiments/plan_query.cpp experiments/benchmark_experiment.cpp experiments/benchmark_results.cpp experiments/new_task.cpp
   DEPS sinergia::planning sinergia::demos nlohmann_json::nlohmann_json)
 target_link_libraries(sinergia_experiments PRIVATE yaml-cpp)
 

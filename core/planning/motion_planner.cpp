@@ -19,32 +19,41 @@ const char* planStatusName(PlanStatus status)
     case PlanStatus::Cancelled: return "cancelled";
     case PlanStatus::InvalidStart: return "invalid_start";
     case PlanStatus::InvalidGoal: return "invalid_goal";
+    case PlanStatus::NoQuery: return "no_query";
+    case PlanStatus::InvalidPath: return "invalid";
+    case PlanStatus::Error: return "error";
     }
     return "unknown";
 }
 
-JointSpace::JointSpace(const scene::Scene& scene) : m_lower(scene.lowerLimits()), m_upper(scene.upperLimits()) {}
+PlanStatus planStatusFromName(const std::string& name)
+{
+    for (PlanStatus s : {PlanStatus::Exact, PlanStatus::Approximate, PlanStatus::Timeout, PlanStatus::Cancelled,
+                         PlanStatus::InvalidStart, PlanStatus::InvalidGoal, PlanStatus::NoQuery, PlanStatus::InvalidPath,
+                         PlanStatus::Error})
+        if (name == planStatusName(s)) return s;
+    throw InputError("", 0, "status", "unknown plan status '" + name + "'");
+}
 
 PlanResult planMotion(const collision::CollisionWorld& world, const PlanningSpace& space,
                       const PlannerRegistry& registry, const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
                       const PlanRequest& request, const StopToken& stop, const PlanProgressCallback& progress)
 {
     if (!(request.timeLimit > 0.0)) throw InputError("", 0, "time-limit", "must be positive");
+    const ResolvedPlanner planner = registry.resolve(request.planner, request.params);  // bad input first
     PlanResult invalid;
     invalid.motionResolution = world.scene().motionResolution();
     if (std::string why = whyInvalid(world, space, start); !why.empty()) {
-        registry.resolveParams(request.planner, request.params);  // bad input first
         invalid.status = PlanStatus::InvalidStart;
         invalid.message = "start " + why;
         return invalid;
     }
     if (std::string why = whyInvalid(world, space, goal); !why.empty()) {
-        registry.resolveParams(request.planner, request.params);
         invalid.status = PlanStatus::InvalidGoal;
         invalid.message = "goal " + why;
         return invalid;
     }
-    PlannerInstance instance(world, space, registry, start, goal, request);
+    PlannerInstance instance(world, space, planner, start, goal, request);
     if (progress) instance.setProgress(progress);
     const StopToken limited = stop.withTimeLimit(request.timeLimit);
     resetPeakResidentMemory();

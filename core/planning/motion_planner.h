@@ -17,11 +17,25 @@ namespace sinergia::planning {
 
 class PlannerRegistry;
 class PlanningSpace;
+struct ResolvedPlanner;
 
 /// How a planning run ended. Expected outcomes are statuses, never exceptions.
-enum class PlanStatus { Exact, Approximate, Timeout, Cancelled, InvalidStart, InvalidGoal };
-/// "exact", "approximate", "timeout", "cancelled", "invalid_start", "invalid_goal".
+enum class PlanStatus {
+    Exact,
+    Approximate,
+    Timeout,
+    Cancelled,
+    InvalidStart,
+    InvalidGoal,
+    NoQuery,      ///< a task run: no sampled query survived (collision-free, near the subspace)
+    InvalidPath,  ///< solved, but the whole path fails validation (a connecting segment collides)
+    Error,        ///< the run could not be made (bad input in a window's job); the message says why
+};
+/// "exact", "approximate", "timeout", "cancelled", "invalid_start", "invalid_goal", "no_query",
+/// "invalid", "error".
 const char* planStatusName(PlanStatus status);
+/// The status of a name planStatusName gives. @throws InputError for any other text.
+PlanStatus planStatusFromName(const std::string& name);
 
 struct PlanRequest {
     std::string planner = "RRTConnect";

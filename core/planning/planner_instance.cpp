@@ -77,12 +77,12 @@ struct PlannerInstance::Impl {
 };
 
 PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const PlanningSpace& space,
-                                 const PlannerRegistry& registry, const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                 const ResolvedPlanner& planner, const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
                                  const PlanRequest& request)
     : m_impl(std::make_unique<Impl>(world, space, request))
 {
-    const PlannerInfo* info = registry.find(request.planner);
-    const std::map<std::string, double> params = registry.resolveParams(request.planner, request.params);
+    const PlannerInfo* info = planner.info;
+    const std::map<std::string, double>& params = planner.params;
     Impl& d = *m_impl;
     const int dim = space.dimension();
     d.stateSpace = std::make_shared<ob::RealVectorStateSpace>(dim);
@@ -122,6 +122,11 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
     d.planner->setup();
     if (request.simplify) d.simplifier = std::make_unique<og::PathSimplifier>(d.si);
     d.planner->params().getParams(d.usedParams);
+    // what set-up sampled and checked is not the run's
+    d.counters.samples = 0;
+    d.counters.states = 0;
+    d.counters.motions = 0;
+    d.counters.validMotions = 0;
 }
 
 PlannerInstance::~PlannerInstance() = default;

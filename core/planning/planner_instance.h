@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/planning/motion_planner.h"
+#include "core/planning/planner_registry.h"
 
 #include <Eigen/Core>
 #include <functional>
@@ -15,8 +16,11 @@ namespace sinergia::planning {
 /// time may run it, any thread may build it).
 class PlannerInstance {
 public:
-    /// @throws InputError for an unknown planner or bad parameter.
-    PlannerInstance(const collision::CollisionWorld& world, const PlanningSpace& space, const PlannerRegistry& registry,
+    /// `planner` from PlannerRegistry::resolve for `request`'s planner and parameters. The
+    /// counters (samples, checks) start at zero once the planner is set up: they count what
+    /// solving draws and checks, not OMPL's set-up.
+    /// @throws InputError for a parameter the planner rejects.
+    PlannerInstance(const collision::CollisionWorld& world, const PlanningSpace& space, const ResolvedPlanner& planner,
                     const Eigen::VectorXd& start, const Eigen::VectorXd& goal, const PlanRequest& request);
     ~PlannerInstance();
     PlannerInstance(const PlannerInstance&) = delete;

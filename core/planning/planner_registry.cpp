@@ -171,4 +171,12 @@ std::map<std::string, double> PlannerRegistry::resolveParams(const std::string& 
     return values;
 }
 
+ResolvedPlanner PlannerRegistry::resolve(const std::string& planner, const std::map<std::string, std::string>& given) const
+{
+    ResolvedPlanner out;
+    out.params = resolveParams(planner, given);
+    out.info = find(planner);
+    return out;
+}
+
 }  // namespace sinergia::planning

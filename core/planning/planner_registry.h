@@ -37,6 +37,13 @@ struct PlannerInfo {
     Factory factory;
 };
 
+/// A planner and its parameters checked against its declarations: what a run builds its
+/// instances from (resolved once per run, however many instances it has).
+struct ResolvedPlanner {
+    const PlannerInfo* info = nullptr;
+    std::map<std::string, double> params;  ///< every declared parameter, defaults filled in
+};
+
 /// Planners by name. Built in main() and passed to whoever plans; no global instance.
 class PlannerRegistry {
 public:
@@ -56,6 +63,8 @@ public:
     ///         or outside its range.
     std::map<std::string, double> resolveParams(const std::string& planner,
                                                 const std::map<std::string, std::string>& given) const;
+    /// The planner and its resolved parameters. @throws InputError as resolveParams.
+    ResolvedPlanner resolve(const std::string& planner, const std::map<std::string, std::string>& given) const;
 
 private:
     std::vector<PlannerInfo> m_planners;

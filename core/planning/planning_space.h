@@ -20,8 +20,11 @@ public:
     virtual const Eigen::VectorXd& upperBounds() const = 0;
     /// q = lift(z); q has the scene's dofCount().
     virtual void lift(const Eigen::VectorXd& z, Eigen::VectorXd& q) const = 0;
-    /// Short description for results ("joint space (12-D)").
+    /// Short description for results ("joint space", "synergy subspace").
     virtual const char* kind() const = 0;
+    /// True for a subspace of the joint space (B_q): its paths need connecting segments to
+    /// configurations outside it, and its dimension is a number of PMDs.
+    virtual bool isSubspace() const = 0;
 };
 
 /// The scene's full joint space: z = q, bounds = joint limits.
@@ -33,6 +36,7 @@ public:
     const Eigen::VectorXd& upperBounds() const override { return m_upper; }
     void lift(const Eigen::VectorXd& z, Eigen::VectorXd& q) const override { q = z; }
     const char* kind() const override { return "joint space"; }
+    bool isSubspace() const override { return false; }
 
 private:
     Eigen::VectorXd m_lower, m_upper;

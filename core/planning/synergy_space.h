@@ -18,6 +18,7 @@ public:
     const Eigen::VectorXd& upperBounds() const override { return m_upper; }
     void lift(const Eigen::VectorXd& z, Eigen::VectorXd& q) const override { q = m_box.lift(z); }
     const char* kind() const override { return "synergy subspace"; }
+    bool isSubspace() const override { return true; }
     const synergy::SubspaceBox& box() const { return m_box; }
 
 private:

@@ -38,12 +38,13 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     out.dimension = space.dimension();
     out.threads = std::clamp(request.threads > 0 ? request.threads : int(std::max(1u, std::thread::hardware_concurrency())), 1, n);
 
-    // one seeded instance per query, built in order
+    // one seeded instance per query, built in order, from the parameters resolved once
+    const ResolvedPlanner planner = registry.resolve(request.plan.planner, request.plan.params);
     std::vector<std::unique_ptr<PlannerInstance>> instances;
     for (int i = 0; i < n; ++i) {
         PlanRequest r = request.plan;
         r.seed = request.plan.seed * 1000003u + static_cast<std::uint32_t>(i) * 7919u + 1u;
-        instances.push_back(std::make_unique<PlannerInstance>(world, space, registry, queries.queries[size_t(i)].zStart,
+        instances.push_back(std::make_unique<PlannerInstance>(world, space, planner, queries.queries[size_t(i)].zStart,
                                                               queries.queries[size_t(i)].zGoal, r));
     }
 
@@ -108,7 +109,7 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     out.result = instances[size_t(reported)]->result(status, stop);
     out.result.metrics.timeSeconds = out.planningSeconds = seconds;
     out.planningCpuSeconds = out.cpuSeconds;
-    out.pmds = std::string(space.kind()) == "joint space" ? 0 : space.dimension();
+    out.pmds = space.isSubspace() ? space.dimension() : 0;
     if (status != PlanStatus::Exact) {
         out.result.path = {};
         out.result.metrics.lengthRad = 0.0;
@@ -130,9 +131,7 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     out.result.path = full;
     out.result.metrics.lengthRad = full.lengthL1();
     const double innerLength = inner.lengthL1();
-    out.pathInSubspace = std::string(space.kind()) == "joint space" || full.lengthL1() <= 0
-                             ? 0.0
-                             : 100.0 * innerLength / full.lengthL1();
+    out.pathInSubspace = !space.isSubspace() || full.lengthL1() <= 0 ? 0.0 : 100.0 * innerLength / full.lengthL1();
     // the connecting segments, checked and counted as part of the run (see TaskPlanResult);
     // the full space has none
     if (query.start != query.startProjected || query.goal != query.goalProjected) {

@@ -81,6 +81,14 @@ std::shared_ptr<const Scene> Scene::forTask(const TaskDefinition& task) const
     return std::make_shared<const Scene>(std::move(d));
 }
 
+std::shared_ptr<const Scene> Scene::withMotionResolution(double resolution) const
+{
+    if (resolution == m_d.motionResolution) return shared_from_this();
+    Description d = m_d;
+    d.motionResolution = resolution;
+    return std::make_shared<const Scene>(std::move(d));
+}
+
 int Scene::robotIndex(const std::string& name) const
 {
     for (size_t i = 0; i < m_d.robots.size(); ++i)

@@ -79,6 +79,9 @@ public:
 
     /// Largest change of any joint between two states checked along a motion [rad or m].
     double motionResolution() const { return m_d.motionResolution; }
+    /// The same scene with motions checked at `resolution` [rad or m] (this one when it is already).
+    /// @throws InputError for a resolution that is not positive.
+    std::shared_ptr<const Scene> withMotionResolution(double resolution) const;
 
     int dofCount() const { return m_dofCount; }
     const std::vector<std::string>& jointNames() const { return m_jointNames; }

@@ -1,0 +1,224 @@
+#include "core/experiments/plan_query.h"
+
+#include "core/collision/collision_context.h"
+#include "core/collision/collision_world.h"
+#include "core/common/error.h"
+#include "core/planning/path_validator.h"
+#include "core/planning/plan_report.h"
+#include "core/planning/planner_registry.h"
+#include "core/planning/planning_space.h"
+#include "core/planning/synergy_space.h"
+#include "core/scene/scene.h"
+
+#include <memory>
+
+namespace sinergia::experiments {
+namespace {
+
+using planning::PlanStatus;
+
+nlohmann::json queriesJson(const planning::TaskQuerySet& queries)
+{
+    return {{"queries_sampled", queries.sampled},
+            {"queries_valid", queries.valid},
+            {"queries_kept", queries.kept},
+            {"queries_planned", queries.queries.size()},
+            {"queries_rejected",
+             {{"too_far", queries.tooFar},
+              {"projection_in_collision", queries.projectionInCollision},
+              {"segment_in_collision", queries.segmentInCollision}}},
+            {"mean_distance_to_subspace", queries.meanDistance}};
+}
+
+/// The outcome of a run of the parallel task planner.
+void takeTaskResult(PlanOutcome& out, planning::TaskPlanResult result)
+{
+    out.status = result.result.status;
+    out.message = result.result.message;
+    out.motionResolution = result.result.motionResolution;
+    out.usedParams = result.result.usedParams;
+    out.metrics.update(planning::taskPlanJson(result));
+    if (result.result.solved() && !result.validation.valid) {
+        out.status = PlanStatus::InvalidPath;
+        out.message = result.validation.reason;
+        out.metrics["invalid_reason"] = result.validation.reason;
+    }
+    out.path = result.result.path;
+    out.task = std::move(result);
+}
+
+/// Why `q` cannot be joined to its projection onto B_q, or "".
+std::string whyNotJoined(const collision::CollisionWorld& world, collision::CollisionContext& context, const scene::Scene& scene,
+                         const Eigen::VectorXd& q, const synergy::SubspaceProjection& projection, bool fromQ)
+{
+    if (!scene.withinLimits(q)) return "is outside the joint limits";
+    if (context.inCollision(q)) return "is in collision";
+    if (!scene.withinLimits(projection.point)) return "projects onto B_q outside the joint limits";
+    if (context.inCollision(projection.point)) return "projects onto B_q in collision";
+    std::uint64_t checks = 0;
+    const bool free = fromQ ? planning::segmentFree(world, context, q, projection.point, scene.motionResolution(), checks)
+                            : planning::segmentFree(world, context, projection.point, q, scene.motionResolution(), checks);
+    return free ? "" : "cannot be joined to its projection onto B_q (the segment collides)";
+}
+
+planning::TaskPlanRequest taskRequest(const PlanQuery& query)
+{
+    planning::TaskPlanRequest request;
+    request.plan = query.plan;
+    request.threads = query.threads;
+    request.progress = query.progress;
+    return request;
+}
+
+void planPointToPoint(PlanOutcome& out, const scene::Scene& scene, const planning::PlannerRegistry& registry,
+                      const PlanQuery& query, const StopToken& stop)
+{
+    for (const auto* q : {&query.start, &query.goal})
+        if (q->size() != scene.dofCount())
+            throw InputError("", 0, q == &query.start ? "start" : "goal",
+                             "has " + std::to_string(q->size()) + " values; the scene has " + std::to_string(scene.dofCount()) + " joints");
+    const collision::CollisionWorld world(scene.shared_from_this());
+    if (!query.basis) {
+        const planning::JointSpace space(scene);
+        out.space = space.kind();
+        planning::PlanResult result =
+            planning::planMotion(world, space, registry, query.start, query.goal, query.plan, stop, query.progress);
+        out.status = result.status;
+        out.message = result.message;
+        out.motionResolution = result.motionResolution;
+        out.usedParams = result.usedParams;
+        out.metrics.update(planning::metricsJson(result));
+        out.path = result.path;
+        out.direct = std::move(result);
+        return;
+    }
+    // in B_q: one query whose members are the start and the goal themselves
+    const planning::SynergySpace space(scene, *query.basis, query.pmds);
+    out.space = space.kind();
+    out.motionResolution = scene.motionResolution();
+    registry.resolve(query.plan.planner, query.plan.params);  // bad input before any check
+    collision::CollisionContext context(world);
+    planning::TaskQuery member;
+    member.start = query.start;
+    member.goal = query.goal;
+    const synergy::SubspaceProjection ps = space.box().project(query.start), pg = space.box().project(query.goal);
+    if (std::string why = whyNotJoined(world, context, scene, query.start, ps, true); !why.empty()) {
+        out.status = PlanStatus::InvalidStart;
+        out.message = "start " + why;
+        return;
+    }
+    if (std::string why = whyNotJoined(world, context, scene, query.goal, pg, false); !why.empty()) {
+        out.status = PlanStatus::InvalidGoal;
+        out.message = "goal " + why;
+        return;
+    }
+    member.startProjected = ps.point;
+    member.goalProjected = pg.point;
+    member.zStart = ps.z;
+    member.zGoal = pg.z;
+    member.distance = ps.distance + pg.distance;
+    planning::TaskQuerySet queries;
+    queries.sampled = queries.valid = queries.kept = 1;
+    queries.meanDistance = member.distance;
+    queries.queries.push_back(member);
+    takeTaskResult(out, planning::planTask(world, space, registry, queries, taskRequest(query), stop));
+    out.queries = std::move(queries);
+}
+
+const scene::TaskDefinition& findTask(const scene::Scene& scene, const std::string& name)
+{
+    if (const scene::TaskDefinition* task = scene.task(name)) return *task;
+    std::string known;
+    for (const auto& t : scene.tasks()) known += (known.empty() ? "" : ", ") + t.name;
+    throw InputError("", 0, "task", "no task '" + name + "' in the scene (tasks: " + (known.empty() ? "none" : known) + ")");
+}
+
+void planTaskQueries(PlanOutcome& out, const scene::Scene& scene, const planning::PlannerRegistry& registry,
+                     const PlanQuery& query, const StopToken& stop)
+{
+    const scene::TaskDefinition& task = findTask(scene, query.task);
+    registry.resolve(query.plan.planner, query.plan.params);  // bad input before the queries are sampled
+    const collision::CollisionWorld world(scene.forTask(task));
+    std::unique_ptr<planning::SynergySpace> subspace, chooser;
+    if (query.basis) subspace = std::make_unique<planning::SynergySpace>(scene, *query.basis, query.pmds);
+    else if (query.queryBasis) chooser = std::make_unique<planning::SynergySpace>(scene, *query.queryBasis);
+    const planning::JointSpace joints(scene);
+    const planning::PlanningSpace& space = subspace ? static_cast<const planning::PlanningSpace&>(*subspace) : joints;
+    out.space = space.kind();
+    out.motionResolution = scene.motionResolution();
+    planning::TaskQueryOptions options = query.queries;
+    options.seed = query.plan.seed;
+    const synergy::SubspaceBox* box = subspace ? &subspace->box() : chooser ? &chooser->box() : nullptr;
+    planning::TaskQuerySet queries = planning::sampleTaskQueries(world, task, box, options);
+    if (!subspace)
+        for (auto& q : queries.queries) {  // the full space plans from c_s to c_g themselves
+            q.startProjected = q.zStart = q.start;
+            q.goalProjected = q.zGoal = q.goal;
+        }
+    out.metrics.update(queriesJson(queries));
+    if (queries.queries.empty() || stop.stopRequested()) {
+        out.status = stop.stopRequested() ? PlanStatus::Cancelled : PlanStatus::NoQuery;
+        out.message = stop.stopRequested() ? "cancelled while sampling the task queries"
+                                           : "no sampled query was collision-free (with its projections) near the subspace";
+        out.queries = std::move(queries);
+        return;
+    }
+    takeTaskResult(out, planning::planTask(world, space, registry, queries, taskRequest(query), stop));
+    out.queries = std::move(queries);
+}
+
+void planNewTaskQuery(PlanOutcome& out, const scene::Scene& scene, const planning::PlannerRegistry& registry,
+                      const PlanQuery& query, const StopToken& stop)
+{
+    const scene::TaskDefinition& task = findTask(scene, query.task);
+    if (!query.free) throw InputError("", 0, "free", "the new-task procedure needs a Free-movement basis");
+    if (query.library.empty()) throw InputError("", 0, "library", "the new-task procedure needs demonstrated bases to choose from");
+    registry.resolve(query.plan.planner, query.plan.params);
+    std::vector<std::string> names;
+    for (const auto& b : query.library) names.push_back(b.name);
+    NewTaskRequest request;
+    request.plan = taskRequest(query);
+    request.queries = query.queries;
+    request.queries.seed = query.plan.seed;
+    NewTaskResult result = planNewTask(scene, task, registry, *query.free, query.freeName, query.library, names, request, stop);
+    const bool chosen = !result.chosen.empty();
+    takeTaskResult(out, chosen ? result.withChosen : result.withFree);
+    out.space = "synergy subspace";
+    if (stop.stopRequested() && !out.solved()) out.status = PlanStatus::Cancelled;
+    out.metrics["chosen_basis"] = result.chosen;
+    out.metrics["with_free"] = planning::taskPlanJson(result.withFree);
+    out.metrics["with_free"]["queries_kept"] = result.queriesFree;
+    if (chosen) out.metrics["queries_kept"] = result.queriesChosen;
+    nlohmann::json ranking = nlohmann::json::array();
+    for (const auto& r : result.ranking) ranking.push_back({{"basis", r.name}, {"likeness", r.likeness}, {"log_likeness", r.logLikeness}});
+    out.metrics["ranking"] = ranking;
+    out.message = chosen ? "most alike: " + result.chosen : "the Free-movement plan did not succeed; no basis chosen";
+    out.newTask = std::move(result);
+}
+
+}  // namespace
+
+PlanOutcome runPlanQuery(const scene::Scene& scene, const planning::PlannerRegistry& registry, const PlanQuery& query,
+                         const StopToken& stop)
+{
+    if (!(query.plan.timeLimit > 0.0)) throw InputError("", 0, "time-limit", "must be positive");
+    if (query.motionResolution < 0.0) throw InputError("", 0, "resolution", "must be positive");
+    const std::shared_ptr<const scene::Scene> checked =
+        query.motionResolution > 0.0 ? scene.withMotionResolution(query.motionResolution) : scene.shared_from_this();
+    PlanOutcome out;
+    switch (query.kind) {
+    case PlanQuery::Kind::PointToPoint: planPointToPoint(out, *checked, registry, query, stop); break;
+    case PlanQuery::Kind::Task: planTaskQueries(out, *checked, registry, query, stop); break;
+    case PlanQuery::Kind::NewTask: planNewTaskQuery(out, *checked, registry, query, stop); break;
+    }
+    out.metrics["space"] = out.space;
+    out.metrics["motion_resolution"] = out.motionResolution;
+    if (out.status != PlanStatus::Exact && out.status != PlanStatus::Approximate) out.path = {};
+    if (query.partition && out.solved() && out.path.waypoints.size() >= 2 && out.path.lengthL1() > 0) {
+        out.humanLikeness = synergy::humanLikeness(*query.partition, out.path.waypoints, out.path.jointNames);
+        out.metrics["human_likeness"] = out.humanLikeness->index;
+    }
+    return out;
+}
+
+}  // namespace sinergia::experiments
