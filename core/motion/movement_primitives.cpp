@@ -118,7 +118,7 @@ Primitive nearestPrimitive(const std::array<bool, kArmDof>& moving)
     return best;
 }
 
-std::vector<std::array<bool, kArmDof>> movingJoints(const std::vector<ArmVector>& joints, double threshold)
+std::vector<std::array<bool, kArmDof>> movingJoints(const std::vector<ArmVector>& joints, double threshold, int span)
 {
     // speed groups: {theta1, theta2} (they move the elbow: SR with EP), {theta3} (SR alone),
     // {theta4} (ER), {theta5} (WR)
@@ -127,8 +127,8 @@ std::vector<std::array<bool, kArmDof>> movingJoints(const std::vector<ArmVector>
     std::vector<std::array<double, 4>> speed(n, {0.0, 0.0, 0.0, 0.0});
     std::array<double, 4> peak = {0.0, 0.0, 0.0, 0.0};
     for (size_t k = 0; k < n && n > 1; ++k) {
-        // central differences (one-sided at the ends); the time step cancels in the ratio to the peak
-        const size_t a = k == 0 ? 0 : k - 1, b = std::min(k + 1, n - 1);
+        // central differences over +-span frames (shorter at the ends); the time step cancels in the ratio
+        const size_t a = k < size_t(span) ? 0 : k - size_t(span), b = std::min(k + size_t(span), n - 1);
         const ArmVector v = (joints[b] - joints[a]) / double(b - a);
         speed[k] = {v.head<2>().norm(), std::abs(v[2]), std::abs(v[3]), std::abs(v[4])};
         for (size_t g = 0; g < 4; ++g) peak[g] = std::max(peak[g], speed[k][g]);

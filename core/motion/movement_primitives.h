@@ -54,9 +54,11 @@ Primitive nearestPrimitive(const std::array<bool, kArmDof>& moving, PlanningLeve
 Primitive nearestPrimitive(const std::array<bool, kArmDof>& moving);
 
 /// Labels of one demonstration (S6.5): a speed group is moving at frame k when its speed (the
-/// norm of its joint velocities, central differences) exceeds `threshold` times the group's peak
+/// norm of its joint velocities, central differences over +-span frames: 0.1 s at 100 Hz, which
+/// averages out physiological tremor of 8-12 Hz) exceeds `threshold` times the group's peak
 /// speed over the trial. Groups: {theta1, theta2} (the shoulder moving the elbow, SR with EP),
 /// {theta3} (SR alone), {theta4} (ER), {theta5} (WR). Returns one moving-joint mask per frame.
-std::vector<std::array<bool, kArmDof>> movingJoints(const std::vector<ArmVector>& joints, double threshold = 0.05);
+std::vector<std::array<bool, kArmDof>> movingJoints(const std::vector<ArmVector>& joints, double threshold = 0.05,
+                                                   int span = 5);
 
 }  // namespace sinergia::motion
