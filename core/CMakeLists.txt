@@ -89,5 +89,12 @@ sinergia_core_module(motion
   SOURCES motion/arm_model.cpp motion/arm_targets.cpp motion/similarity.cpp motion/movement_primitives.cpp
           motion/planning_levels.cpp motion/motion_features.cpp motion/least_norm_ik.cpp motion/potential_energy_ik.cpp
           motion/arm_scene.cpp motion/virtual_human.cpp motion/exponential_density.cpp motion/demonstration_labels.cpp
-          motion/decision_model.cpp motion/coupling_layout.cpp motion/coupling_network.cpp motion/ihmp.cpp motion/human_like_study.cpp
+          motion/decision_model.cpp motion/coupling_layout.cpp motion/coupling_network.cpp motion/ihmp.cpp motion/human_like_study.cpp motion/opensim_motion.cpp
+          motion/arm_csv.cpp
   DEPS sinergia::common)
+
+# The arm's scene and robot files (YAML, through the scene module's typed reader).
+sinergia_core_module(motion_scene
+  SOURCES motion/arm_scene_loader.cpp
+  DEPS sinergia::motion sinergia::scene)
+target_link_libraries(sinergia_motion_scene PRIVATE yaml-cpp)

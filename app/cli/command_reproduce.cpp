@@ -123,8 +123,21 @@ private:
 
 }  // namespace
 
-int runReproduce(const std::vector<std::string>& args, const Services& services)
+int runReproduce(const std::vector<std::string>& allArgs, const Services& services)
 {
+    // --study picks the study: dual-arm (seed 001, the default) or human-like-ik (seed 002)
+    std::vector<std::string> args;
+    std::string study = "dual-arm";
+    for (size_t i = 0; i < allArgs.size(); ++i) {
+        if (allArgs[i] != "--study") {
+            args.push_back(allArgs[i]);
+            continue;
+        }
+        if (i + 1 >= allArgs.size()) throw InputError("", 0, "--study", "missing value (dual-arm, human-like-ik)");
+        study = allArgs[++i];
+    }
+    if (study == "human-like-ik") return runReproduceHumanLikeIk(args);
+    if (study != "dual-arm") throw InputError("", 0, "--study", "unknown study '" + study + "' (dual-arm, human-like-ik)");
     CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "operators", "executions", "threads", "queries", "select"}, {}, {},
                        0, 1,
                        "sinergia-cli reproduce [SCENE] --out DIR [--runs 3] [--time-limit 5] [--seed 1] [--operators 3] "

@@ -61,8 +61,14 @@ Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
   bench EXPERIMENT.yaml --out DIR [--shard K/N] [--threads N] [--jobs N] [--runs N]
                                             Table II: per-run records, summary (md, csv), OMPL logs
   bench merge DIR... --out DIR              combine shards into the tables one run gives
-  reproduce [SCENE] --out DIR [--runs 3] [--time-limit 5] [--seed 1]
+  reproduce [SCENE] --out DIR [--runs 3] [--time-limit 5] [--seed 1] [--study dual-arm]
                                             seed 001's tables and figures as a report folder
+  reproduce [ARM_SCENE] --study human-like-ik --out DIR [--subjects 5] [--trials 5] [--seed 1] [--epochs 5000]
+                                            seed 002's circle experiment: Tables 5-6, Figs. 10-11, summary.json
+  arm ik ARM_SCENE --method IHMP|CMMP|TPE|LNA --targets poses.csv --out joints.csv [--start q1,...,q5]
+        [--tolerance 0.005] [--seed 1]      human-like IK for the 5-DOF arm along hand targets
+  arm import-mot FILE.mot --out joints.csv [--scene ARM_SCENE]
+                                            OpenSim upper-limb angles mapped onto the 5-DOF arm
   version
 
 Exit codes: 0 success, 1 the operation ran but failed (no path, invalid), 2 bad input.
@@ -95,7 +101,7 @@ int main(int argc, char** argv)
         {"synergies", cli::runSynergies}, {"likeness", cli::runLikeness}, {"taskmap", cli::runTaskMap},
         {"fit-time", cli::runFitTime},  {"bench", cli::runBench},
         {"plan-new-task", cli::runPlanNewTask}, {"reproduce", cli::runReproduce},
-        {"humanlike", cli::runHumanLike},
+        {"humanlike", cli::runHumanLike}, {"arm", cli::runArm},
     };
     auto found = commands.find(command);
     if (found == commands.end()) {

@@ -6,8 +6,8 @@ CircleTask defaultCircleTask(const ArmModel& model)
 {
     const double l = model.armLength();
     CircleTask c;
-    c.wallDistance = 0.6 * l;
-    c.centre = Eigen::Vector3d(c.wallDistance, 0.05, 0.0);
+    c.wallDistance = kWallDistanceFactor * l;
+    c.centre = Eigen::Vector3d(c.wallDistance, -0.05, 0.0);
     c.radius = 0.25 * l;
     return c;
 }

@@ -7,9 +7,16 @@
 namespace sinergia::motion {
 
 /// The circle-drawing task of seed 002 S5.2 in the arm's world frame (at the shoulder, x forward,
-/// y left, z up): a circle on a vertical wall x = wallDistance, in its y-z plane. SEED_SPECS
-/// S6.8's scaling to Pepper: wall 0.6 L ahead (the subjects' 40 cm), centre level with the
-/// shoulder and 0.05 m medial, radius 0.25 L, one revolution in 4 s, after a reach from hanging.
+/// y left, z up): a circle on a vertical wall x = wallDistance, in its y-z plane; radius 0.25 L
+/// (L the arm's length), centre level with the shoulder, one revolution in 4 s after a reach
+/// from hanging (SEED_SPECS S6.8). Two of S6.8's values changed, measured on Pepper's limits:
+/// - the wall is 0.75 L ahead, not 0.6 L: the elbow bends at most 89.5 deg (RElbowRoll <= 1.562
+///   rad), so the hand stays at least 0.252 m from the shoulder, and a circle on a wall 0.6 L =
+///   0.214 m ahead passes 0.218-0.255 m from it, mostly out of reach;
+/// - the centre is 0.05 m lateral, not medial: RShoulderRoll cannot bring the upper arm past the
+///   sagittal plane, and the virtual subjects' hands then miss a medial circle by 12.7 mm on
+///   average (89 mm at worst), against 1.7 mm (13.5 mm) for the lateral one.
+inline constexpr double kWallDistanceFactor = 0.75;
 struct CircleTask {
     double wallDistance = 0.0;                         ///< x of the wall plane [m]
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< [m], on the wall

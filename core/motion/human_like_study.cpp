@@ -37,6 +37,7 @@ HumanLikeStudyResult runHumanLikeStudy(const ArmScene& scene, const HumanLikeStu
     r.trials = recordCircleStudy(scene, r.subjects, options.human);
     say("recorded " + std::to_string(r.trials.size()) + " trials of " + std::to_string(r.subjects.size()) + " virtual subjects");
     r.runs.assign(kStudyMethods.size(), std::vector<StudyRun>(r.trials.size()));
+    std::vector<std::vector<std::vector<double>>> labelledRuns(2, std::vector<std::vector<double>>(r.trials.size()));
     PotentialEnergyOptions energy = options.energy;
     energy.rest = scene.hanging;
     energy.tolerance = options.tolerance;
@@ -72,6 +73,14 @@ HumanLikeStudyResult runHumanLikeStudy(const ArmScene& scene, const HumanLikeStu
                                                       solveCmmp(arm, model.pooledDecision, t.targets, start, energy),
                                                       solvePotentialEnergy(arm, t.targets, start, energy),
                                                       solveLeastNorm(arm, t.targets, start, leastNorm)};
+            // diagnostics: the same IHMP and CMMP with the subject's own labels as their decisions
+            const Demonstration demonstration{t.joints, t.targets};
+            const auto labelsPerLevel = labelledDecisions(arm, demonstration, training, false);
+            const auto labelsPooled = labelledDecisions(arm, demonstration, training, true);
+            labelledRuns[0][i] = similarityCurve(
+                jointsOf(solveIhmp(arm, model, t.targets, start, options.tolerance, &labelsPerLevel)), t.joints, arm.ranges());
+            labelledRuns[1][i] = similarityCurve(
+                jointsOf(solveCmmp(arm, model.pooledDecision, t.targets, start, energy, &labelsPooled)), t.joints, arm.ranges());
             for (size_t m = 0; m < results.size(); ++m) {
                 r.runs[m][i].result = results[m];
                 r.runs[m][i].similarity = similarityCurve(jointsOf(results[m]), t.joints, arm.ranges());
@@ -110,6 +119,14 @@ HumanLikeStudyResult runHumanLikeStudy(const ArmScene& scene, const HumanLikeStu
             distances.push_back(curveDistancePerJoint(robot, human, arm.ranges()));
         }
         r.similarity.push_back(sims);
+        std::vector<MeanSd> labelled;
+        for (const auto& runs : labelledRuns) {
+            std::vector<double> all;
+            for (size_t i = 0; i < r.trials.size(); ++i)
+                if (r.trials[i].subject == int(s)) all.insert(all.end(), runs[i].begin(), runs[i].end());
+            labelled.push_back(meanSd(all));
+        }
+        r.labelledSimilarity.push_back(labelled);
         r.curveDistance.push_back(distances);
     }
     return r;

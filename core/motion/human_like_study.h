@@ -47,6 +47,8 @@ struct HumanLikeStudyResult {
     std::vector<StudyFold> folds;
     /// [subject][method]: mean and SD of the per-frame S over the subject's trials (Table 6).
     std::vector<std::vector<MeanSd>> similarity;
+    /// Diagnostics, [subject][0: IHMP, 1: CMMP]: S with the human's own labels as the decisions.
+    std::vector<std::vector<MeanSd>> labelledSimilarity;
     /// [subject][method]: D_E per joint over the subject's frames (Table 5 is IHMP's).
     std::vector<std::vector<ArmVector>> curveDistance;
     double trainingSeconds = 0.0;  ///< all folds

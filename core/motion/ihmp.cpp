@@ -52,16 +52,29 @@ IhmpModel trainIhmp(const ArmModel& arm, const std::vector<Demonstration>& demon
     return result;
 }
 
+std::vector<ForcedDecision> labelledDecisions(const ArmModel& arm, const Demonstration& demonstration,
+                                              const IhmpTrainOptions& options, bool pooled)
+{
+    const auto labels =
+        labelDemonstration(arm, 0, demonstration.joints, demonstration.targets, options.hps, options.movingThreshold);
+    std::vector<ForcedDecision> decisions;
+    for (const auto& l : labels) decisions.push_back({l.level, pooled ? l.pooledPrimitive : l.primitive});
+    if (!decisions.empty()) decisions.insert(decisions.begin(), decisions.front());
+    return decisions;
+}
+
 ArmIkResult solveIhmp(const ArmModel& arm, const IhmpModel& model, const std::vector<ArmTarget>& targets,
-                      const ArmVector& start, double tolerance)
+                      const ArmVector& start, double tolerance, const std::vector<ForcedDecision>* forced)
 {
     ArmIkResult result;
     result.method = "IHMP";
     const HpsGoal goal = pathGoal(targets);
     ArmVector previous = arm.clamped(start);
-    for (const auto& target : targets) {
-        const PlanningLevel level = planningLevel(arm.toolPose(previous), goal, model.hps);
-        const Primitive p = model.decision.decide(level, motionFeatures(arm, previous, target.pose));
+    for (size_t k = 0; k < targets.size(); ++k) {
+        const ArmTarget& target = targets[k];
+        const bool given = forced && k < forced->size();
+        const PlanningLevel level = given ? (*forced)[k].level : planningLevel(arm.toolPose(previous), goal, model.hps);
+        const Primitive p = given ? (*forced)[k].primitive : model.decision.decide(level, motionFeatures(arm, previous, target.pose));
         ArmIkFrame frame;
         frame.q = model.network->predict(modelIndex(level, p), target.pose, previous);
         frame.level = int(level);
@@ -74,13 +87,16 @@ ArmIkResult solveIhmp(const ArmModel& arm, const IhmpModel& model, const std::ve
 }
 
 ArmIkResult solveCmmp(const ArmModel& arm, const DecisionModel& pooled, const std::vector<ArmTarget>& targets,
-                      const ArmVector& start, const PotentialEnergyOptions& options)
+                      const ArmVector& start, const PotentialEnergyOptions& options, const std::vector<ForcedDecision>* forced)
 {
     ArmIkResult result;
     result.method = "CMMP";
     ArmVector previous = arm.clamped(start);
-    for (const auto& target : targets) {
-        const Primitive p = pooled.decide(PlanningLevel::Reaching, motionFeatures(arm, previous, target.pose));
+    for (size_t k = 0; k < targets.size(); ++k) {
+        const ArmTarget& target = targets[k];
+        const Primitive p = forced && k < forced->size()
+                                ? (*forced)[k].primitive
+                                : pooled.decide(PlanningLevel::Reaching, motionFeatures(arm, previous, target.pose));
         ArmIkFrame frame = solvePotentialEnergyFrame(arm, target, previous, activeJoints(p), options);
         frame.primitive = int(p);
         result.frames.push_back(frame);

@@ -47,14 +47,28 @@ bool isSimpleModel(int model);
 IhmpModel trainIhmp(const ArmModel& arm, const std::vector<Demonstration>& demonstrations, const IhmpTrainOptions& options,
                     const std::function<void(int epoch, double loss)>& progress = {});
 
+/// A decision given from outside, for diagnostics (the demonstrator's own labels).
+struct ForcedDecision {
+    PlanningLevel level = PlanningLevel::Reaching;
+    Primitive primitive = Primitive::SREPWP;
+};
+
+/// The demonstrator's labels of one demonstration as decisions, one per frame (the first frame
+/// takes the second's): (level, primitive) for IHMP and the eight-primitive label for CMMP.
+std::vector<ForcedDecision> labelledDecisions(const ArmModel& arm, const Demonstration& demonstration,
+                                              const IhmpTrainOptions& options, bool pooled);
+
 /// IHMP along a path (S6.1): at each point the level by the HPS, the primitive of maximal g
 /// under that level's network, the joints by the coupling network for (level, primitive).
+/// With `forced`, its decisions replace the HPS and the decision model (diagnostics).
 ArmIkResult solveIhmp(const ArmModel& arm, const IhmpModel& model, const std::vector<ArmTarget>& targets,
-                      const ArmVector& start, double tolerance = 1e-3);
+                      const ArmVector& start, double tolerance = 1e-3, const std::vector<ForcedDecision>* forced = nullptr);
 
 /// CMMP (S6.10): the primitive by the pooled network, then the TPE index minimised over that
 /// primitive's active joints, the others frozen at theta(t-1).
+/// With `forced`, its primitives replace the pooled network's (diagnostics).
 ArmIkResult solveCmmp(const ArmModel& arm, const DecisionModel& pooled, const std::vector<ArmTarget>& targets,
-                      const ArmVector& start, const PotentialEnergyOptions& options);
+                      const ArmVector& start, const PotentialEnergyOptions& options,
+                      const std::vector<ForcedDecision>* forced = nullptr);
 
 }  // namespace sinergia::motion

@@ -63,6 +63,21 @@ double smoothStep(double s)
 
 }  // namespace
 
+double HumanTrial::meanDrawingError() const
+{
+    double sum = 0.0;
+    for (size_t k = 0; k < intended.size() && k < targets.size(); ++k) sum += (targets[k].pose.translation() - intended[k]).norm();
+    return intended.empty() ? 0.0 : sum / double(intended.size());
+}
+
+double HumanTrial::maxDrawingError() const
+{
+    double worst = 0.0;
+    for (size_t k = 0; k < intended.size() && k < targets.size(); ++k)
+        worst = std::max(worst, (targets[k].pose.translation() - intended[k]).norm());
+    return worst;
+}
+
 std::vector<VirtualSubject> makeVirtualSubjects(const VirtualHumanOptions& o)
 {
     SeededRandom rng(o.seed);
@@ -134,6 +149,7 @@ HumanTrial recordCircleTrial(const ArmScene& scene, const VirtualSubject& subjec
         w.jointWeights = (1.0 - near) * kReachWeights + near * kNearWeights;
         q = humanSolve(model, p, held, subject.comfort, q, w, 6);
         clean.push_back(q);
+        trial.intended.push_back(p);
     }
     trial.reachFrames = clean.size();
 
@@ -147,6 +163,7 @@ HumanTrial recordCircleTrial(const ArmScene& scene, const VirtualSubject& subjec
         const double phase = -kPi / 2 + 2.0 * kPi * minimumJerk(double(k) / circleFrames);
         q = humanSolve(model, circlePoint(phase), held, subject.comfort, q, w, 6);
         clean.push_back(q);
+        trial.intended.push_back(circlePoint(phase));
     }
 
     // what the capture measures: tremor on every joint, then the hand poses by FK

@@ -42,6 +42,10 @@ struct HumanTrial {
     size_t reachFrames = 0;    ///< frames of the reach before the circle
     std::vector<ArmVector> joints;
     std::vector<ArmTarget> targets;
+    std::vector<Eigen::Vector3d> intended;  ///< where the subject aimed its hand (the reach path, the circle) [m]
+    /// Mean and largest distance of the measured hand from where it aimed [m].
+    double meanDrawingError() const;
+    double maxDrawingError() const;
 };
 
 /// The subjects of a study, drawn from the seed.
