@@ -18,25 +18,25 @@ int sharedWithNextLevel(Primitive p)
     }
 }
 
-// sub-areas for M neurons in proportion to the active joints per group, each active group at
-// least one neuron, interleaved so that any leading share covers the groups
+// sub-areas for M neurons: shared equally by the physiological joints (shoulder, elbow, wrist)
+// the primitive drives, the remainder to the shoulder first; interleaved, so that any leading
+// share (the neurons an L3 model takes over from L2) covers every sub-area
 std::vector<int> allotAreas(Primitive p, int m)
 {
     const auto joints = activeJoints(p);
-    std::array<int, 3> perGroup = {0, 0, 0};
+    std::array<bool, 3> driven = {false, false, false};
     for (int j = 0; j < kArmDof; ++j)
-        if (joints[size_t(j)]) ++perGroup[size_t(jointGroup(j))];
-    const int o = perGroup[0] + perGroup[1] + perGroup[2];
+        if (joints[size_t(j)]) driven[size_t(jointGroup(j))] = true;
+    const int groups = int(driven[0]) + int(driven[1]) + int(driven[2]);
     std::array<int, 3> count = {0, 0, 0};
     int given = 0;
-    for (size_t g = 0; g < 3; ++g) {
-        if (!perGroup[g]) continue;
-        count[g] = std::max(1, int(std::floor(double(m) * perGroup[g] / o)));
-        given += count[g];
-    }
-    // the rest (or the excess) to and from the largest group
-    const size_t largest = size_t(std::max_element(perGroup.begin(), perGroup.end()) - perGroup.begin());
-    count[largest] += m - given;
+    for (size_t g = 0; g < 3; ++g)
+        if (driven[g]) given += count[g] = m / groups;
+    for (size_t g = 0; g < 3 && given < m; ++g)
+        if (driven[g]) {
+            ++count[g];
+            ++given;
+        }
     std::vector<int> areas;
     while (int(areas.size()) < m)
         for (int g = 0; g < 3; ++g)

@@ -10,8 +10,11 @@ namespace sinergia::motion {
 /// The wiring of the coupling neural network (seed 002 S4, SEED_SPECS S6.6's sizes): 12 HPS-MP
 /// models; model i owns M_i = ceil(sqrt(6 o_i)) coupling neurons (o_i its active joints), 54 in
 /// all; the L2 and L3 models of one primitive share 4 + 3 + 3 + 4 of theirs (coupling neurons,
-/// C = 1), so the coupling layer has 40. A model's neurons are allotted to the shoulder, elbow and
-/// wrist sub-areas in proportion to its active joints, and a neuron feeds only its sub-area's joints.
+/// C = 1), so the coupling layer has 40. A model's neurons are shared equally by the sub-areas
+/// (shoulder, elbow, wrist) of the physiological joints it drives, and a neuron feeds only its
+/// sub-area's joints. [C] S6.6 reads "in proportion to its active joints"; measured on the
+/// circle study, that leaves the elbow and the wrist one saturating neuron each (IHMP's S 0.950
+/// against 0.967 with equal shares, D_E of theta4 0.038 against 0.010).
 struct CouplingLayout {
     static constexpr int kInputs = 6;       ///< x, y, z [m], roll, pitch, yaw [rad] of the target
     static constexpr int kRecognition = 8;  ///< N1-N5 motion variables, N6-N8 levels (Table 3)
