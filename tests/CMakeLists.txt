@@ -59,3 +59,6 @@ sinergia_gui_test(test_gui_workbench SOURCES gui/test_workbench.cpp DEPS sinergi
 
 # seed 002: the 5-DOF arm, its IK methods and the study
 sinergia_test(test_motion_arm SOURCES core/test_motion_arm.cpp DEPS sinergia::motion sinergia::model)
+sinergia_test(test_motion_ik SOURCES core/test_motion_ik.cpp DEPS sinergia::motion)
+sinergia_test(test_motion_learning SOURCES core/test_motion_learning.cpp DEPS sinergia::motion)
+sinergia_test(test_motion_io SOURCES core/test_motion_io.cpp DEPS sinergia::motion_scene sinergia::motion)
