@@ -19,3 +19,7 @@ add_executable(bench_scene_view bench_scene_view.cpp)
 target_link_libraries(bench_scene_view PRIVATE sinergia_widgets sinergia::scene sinergia::warnings)
 target_include_directories(bench_scene_view PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_scene_view PRIVATE SINERGIA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# One IK query of each method of seed 002 on the circle study's targets (the issue: under 1 ms).
+add_executable(bench_arm_ik bench_arm_ik.cpp)
+target_link_libraries(bench_arm_ik PRIVATE sinergia::motion benchmark::benchmark sinergia::warnings)
