@@ -134,6 +134,11 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
         if (r.trials[i].subject == int(shownSubject) && r.trials[i].trial == 0) shownTrial = i;
     writeFigures(out, arm, r, shownTrial);
 
+    double drawingMean = 0.0, drawingMax = 0.0;
+    for (const auto& t : r.trials) {
+        drawingMean += t.meanDrawingError() / double(r.trials.size());
+        drawingMax = std::max(drawingMax, t.maxDrawingError());
+    }
     std::ostringstream md;
     md << "# Seed 002 reproduced: human-like motion of a 5-DOF arm\n\n"
        << "Made by sinergia-cli " << kVersion << " on `" << scenePath << "`: " << nSubjects << " virtual subjects x "
@@ -142,7 +147,10 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
        << " targets per method at " << fixed(scene.circle.rate, 0) << " Hz. IHMP and CMMP are trained leave-one-trial-out: "
        << "trial k of every subject is solved by the models trained on the other trials. Training: "
        << fixed(r.trainingSeconds, 1) << " s for " << r.folds.size() << " folds; the four methods: "
-       << fixed(1e3 * r.ikSeconds / double(std::max<size_t>(r.frames, 1)) / 4.0, 3) << " ms per target on average.\n\n";
+       << fixed(1e3 * r.ikSeconds / double(std::max<size_t>(r.frames, 1)) / 4.0, 3) << " ms per target on average. "
+       << "The subjects' hands are " << fixed(1e3 * drawingMean, 1) << " mm from where they aim on average ("
+       << fixed(1e3 * drawingMax, 1) << " mm at worst); every method is given the hand poses they reached (FK of their "
+       << "measured joints, tremor included).\n\n";
 
     // Table 6
     md << "## Table 6: posture similarity S (mean / SD over each subject's frames)\n\n| method |";
@@ -293,6 +301,7 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
         {"with_labelled_decisions", labelled},
         {"folds", folds},
         {"training_seconds", r.trainingSeconds},
+        {"drawing_error_m", {{"mean", drawingMean}, {"max", drawingMax}}},
         {"ik_ms_per_target", 1e3 * r.ikSeconds / double(std::max<size_t>(r.frames, 1)) / 4.0},
         {"table7", "not reproduced"}};
     writeFileAtomically((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
