@@ -257,6 +257,15 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
         labelled[kStudyMethods[k]] = values;
         md << "\n";
     }
+    // what the labelled runs say about a broken ordering
+    md << "\nCMMP with the labels against TPE:";
+    for (size_t s = 0; s < nSubjects; ++s)
+        md << " " << r.subjects[s].name << " " << (r.labelledSimilarity[s][1].mean >= r.similarity[s][2].mean ? "+" : "")
+           << fixed(r.labelledSimilarity[s][1].mean - r.similarity[s][2].mean, 4) << (s + 1 < nSubjects ? ";" : ".");
+    md << " IHMP with the labels against IHMP:";
+    for (size_t s = 0; s < nSubjects; ++s)
+        md << " " << r.subjects[s].name << " " << (r.labelledSimilarity[s][0].mean >= r.similarity[s][0].mean ? "+" : "")
+           << fixed(r.labelledSimilarity[s][0].mean - r.similarity[s][0].mean, 4) << (s + 1 < nSubjects ? ";" : ".\n");
     md << "\n| fold (test trial) | IHMP (level, primitive) = label | CMMP primitive = label | epochs (best) | train loss first -> last | "
           "test loss | test hand error [mm] | training [s] |\n|---|---|---|---|---|---|---|---|\n";
     nlohmann::json folds = nlohmann::json::array();
