@@ -281,9 +281,13 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
                          {"test_samples", t.testSamples}, {"first_loss", t.trainLoss.empty() ? 0.0 : t.trainLoss.front()},
                          {"last_loss", t.trainLoss.empty() ? 0.0 : t.trainLoss.back()}, {"test_loss", t.testLoss},
                          {"test_hand_error_m", t.testPoseError}, {"seconds", t.seconds},
-                         {"labelled_frames", f.labelledFrames}, {"frames_per_model", f.framesPerModel},
+                         {"labelled_frames", f.labelledFrames}, {"loo_rate_spread", f.looRateSpread}, {"frames_per_model", f.framesPerModel},
                          {"sets_per_model", f.setsPerModel}});
     }
+    md << "\nThe decision model's exponential densities (maximum likelihood), checked by leave-one-out: leaving one "
+          "frame out moves a rate by at most "
+       << fixed(100 * r.folds.front().looRateSpread, 2) << "% in fold 1 (smallest fit: " << r.folds.front().smallestFit
+       << " frames).\n";
     md << "\nSets per HPS-MP model in fold 1 (frames labelled with it in brackets):";
     for (int m = 0; m < motion::kModelCount; ++m)
         md << " " << motion::levelName(motion::modelLevel(m)) << "-" << motion::primitiveName(motion::modelPrimitive(m)) << " "

@@ -3,7 +3,9 @@
 #include "core/common/error.h"
 #include "core/motion/demonstration_labels.h"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 
 namespace sinergia::motion {
 namespace {
@@ -60,6 +62,14 @@ HumanLikeStudyResult runHumanLikeStudy(const ArmScene& scene, const HumanLikeStu
         f.labelledFrames = model.labelledFrames;
         f.framesPerModel = model.framesPerModel;
         f.setsPerModel = model.setsPerModel;
+        f.smallestFit = std::numeric_limits<size_t>::max();
+        for (const DecisionModel* d : {&model.decision, &model.pooledDecision})
+            for (int level = 1; level <= kLevelCount; ++level)
+                for (const auto& n : d->networks(PlanningLevel(level)))
+                    for (const auto& m : n.marginals) {
+                        f.looRateSpread = std::max(f.looRateSpread, m.looRateSpread);
+                        f.smallestFit = std::min(f.smallestFit, m.samples);
+                    }
         say("fold " + std::to_string(fold + 1) + ": trained on " + std::to_string(demonstrations.size()) + " trials, " +
             std::to_string(model.training.epochs) + " epochs, " + std::to_string(model.training.seconds).substr(0, 5) + " s");
 

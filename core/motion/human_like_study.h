@@ -38,6 +38,10 @@ struct StudyFold {
     std::array<int, kModelCount> setsPerModel{};
     double decisionAgreement = 0.0;  ///< share of test frames where IHMP's (level, primitive) is the human's label
     double pooledAgreement = 0.0;    ///< the same for CMMP's primitive against the eight-primitive label
+    /// The leave-one-out check of the decision model's marginals: the largest relative change of a
+    /// rate when one frame is left out, and the smallest sample a marginal was fitted on.
+    double looRateSpread = 0.0;
+    size_t smallestFit = 0;
 };
 
 struct HumanLikeStudyResult {
