@@ -97,13 +97,13 @@ TEST(CliArm, IkLearningMethodsTrainOnTheVirtualHuman)
 TEST(CliArm, IkBadInputIsExit2)
 {
     const std::string targets = writeTargets("arm_targets_bad.csv");
-    EXPECT_EQ(runCli("arm ik " + kArm + " --method XYZ --targets " + targets + " --out /tmp/x.csv").exitCode, 2);
-    CliRun start = runCli("arm ik " + kArm + " --method TPE --targets " + targets + " --out /tmp/x.csv --start 0,0,0,0,0");
+    EXPECT_EQ(runCli("arm ik " + kArm + " --method XYZ --targets " + targets + " --out " + scratchFile("x.csv")).exitCode, 2);
+    CliRun start = runCli("arm ik " + kArm + " --method TPE --targets " + targets + " --out " + scratchFile("x.csv") + " --start 0,0,0,0,0");
     EXPECT_EQ(start.exitCode, 2);
     EXPECT_NE(start.err.find("--start"), std::string::npos);
     const std::string bad = scratchFile("arm_bad.csv");
     std::ofstream(bad) << "x,y,z\n0.2,0,0\n0.2,oops,0\n";
-    CliRun run = runCli("arm ik " + kArm + " --method TPE --targets " + bad + " --out /tmp/x.csv");
+    CliRun run = runCli("arm ik " + kArm + " --method TPE --targets " + bad + " --out " + scratchFile("x.csv"));
     EXPECT_EQ(run.exitCode, 2);
     EXPECT_NE(run.err.find(bad + ":3: 'y'"), std::string::npos) << run.err;
     EXPECT_EQ(runCli("arm fly").exitCode, 2);
