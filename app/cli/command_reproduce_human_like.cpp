@@ -146,7 +146,8 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
        << fixed(scene.circle.wallDistance, 3) << " m, radius " << fixed(scene.circle.radius, 3) << " m, " << r.frames
        << " targets per method at " << fixed(scene.circle.rate, 0) << " Hz. IHMP and CMMP are trained leave-one-trial-out: "
        << "trial k of every subject is solved by the models trained on the other trials. Training: "
-       << fixed(r.trainingSeconds, 1) << " s for " << r.folds.size() << " folds; the four methods: "
+       << fixed(r.trainingSeconds, 1) << " s for " << r.folds.size() << " folds (the networks: "
+       << fixed(r.trainingCpuSeconds, 1) << " s of processor time on one core); the four methods: "
        << fixed(1e3 * r.ikSeconds / double(std::max<size_t>(r.frames, 1)) / 4.0, 3) << " ms per target on average. "
        << "The subjects' hands are " << fixed(1e3 * drawingMean, 1) << " mm from where they aim on average ("
        << fixed(1e3 * drawingMax, 1) << " mm at worst); every method is given the hand poses they reached (FK of their "
@@ -274,13 +275,13 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
         md << "| " << f.trial + 1 << " | " << fixed(100 * f.decisionAgreement, 1) << "% | " << fixed(100 * f.pooledAgreement, 1)
            << "% | " << t.epochs << " (" << t.bestEpoch << ") | " << fixed(t.trainLoss.empty() ? 0.0 : t.trainLoss.front(), 4)
            << " -> " << fixed(t.trainLoss.empty() ? 0.0 : t.trainLoss.back(), 5) << " | " << fixed(t.testLoss, 5) << " | "
-           << fixed(1e3 * t.testPoseError, 1) << " | " << fixed(t.seconds, 1) << " |\n";
+           << fixed(1e3 * t.testPoseError, 1) << " | " << fixed(t.seconds, 1) << " (CPU " << fixed(t.cpuSeconds, 1) << ") |\n";
         folds.push_back({{"test_trial", f.trial + 1}, {"decision_agreement", f.decisionAgreement},
                          {"pooled_decision_agreement", f.pooledAgreement}, {"epochs", t.epochs}, {"best_epoch", t.bestEpoch},
                          {"train_samples", t.trainSamples}, {"validation_samples", t.validationSamples},
                          {"test_samples", t.testSamples}, {"first_loss", t.trainLoss.empty() ? 0.0 : t.trainLoss.front()},
                          {"last_loss", t.trainLoss.empty() ? 0.0 : t.trainLoss.back()}, {"test_loss", t.testLoss},
-                         {"test_hand_error_m", t.testPoseError}, {"seconds", t.seconds},
+                         {"test_hand_error_m", t.testPoseError}, {"seconds", t.seconds}, {"cpu_seconds", t.cpuSeconds},
                          {"labelled_frames", f.labelledFrames}, {"loo_rate_spread", f.looRateSpread}, {"frames_per_model", f.framesPerModel},
                          {"sets_per_model", f.setsPerModel}});
     }
@@ -314,12 +315,13 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
         {"with_labelled_decisions", labelled},
         {"folds", folds},
         {"training_seconds", r.trainingSeconds},
+        {"training_cpu_seconds", r.trainingCpuSeconds},
         {"drawing_error_m", {{"mean", drawingMean}, {"max", drawingMax}}},
         {"ik_ms_per_target", 1e3 * r.ikSeconds / double(std::max<size_t>(r.frames, 1)) / 4.0},
         {"table7", "not reproduced"}};
     writeFileAtomically((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
     printJson({{"out", out}, {"report", (fs::path(out) / "README.md").string()}, {"summary", (fs::path(out) / "summary.json").string()},
-               {"training_seconds", r.trainingSeconds}});
+               {"training_seconds", r.trainingSeconds}, {"training_cpu_seconds", r.trainingCpuSeconds}});
     return kExitSuccess;
 }
 

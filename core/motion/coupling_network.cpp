@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <numeric>
 
@@ -164,6 +165,7 @@ CouplingTrainReport CouplingNetwork::train(const std::vector<CouplingSample>& sa
                                            const std::function<void(int, double)>& progress)
 {
     const auto begin = std::chrono::steady_clock::now();
+    const std::clock_t cpuBegin = std::clock();
     CouplingTrainReport report;
     // the 70/15/15 split, shuffled by the seed
     std::vector<size_t> order(samples.size());
@@ -239,6 +241,7 @@ CouplingTrainReport CouplingNetwork::train(const std::vector<CouplingSample>& sa
     for (const auto& s : test) report.testPoseError += (m_arm.toolPose(predict(s.model, s.target, s.previous)).translation() - s.target.translation()).norm();
     if (!test.empty()) report.testPoseError /= double(test.size());
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    report.cpuSeconds = double(std::clock() - cpuBegin) / CLOCKS_PER_SEC;
     return report;
 }
 

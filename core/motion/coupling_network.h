@@ -38,7 +38,8 @@ struct CouplingTrainReport {
     std::vector<double> validationLoss; ///< per epoch
     double testLoss = 0.0;              ///< with the kept weights
     double testPoseError = 0.0;         ///< mean |p - p_d| on the test split [m]
-    double seconds = 0.0;
+    double seconds = 0.0;               ///< wall clock
+    double cpuSeconds = 0.0;            ///< processor time of this process (training is single-threaded)
 };
 
 /// The coupling neural network of seed 002 S4 (eqs. 14-19), in Eigen: the target's 6 pose

@@ -56,6 +56,7 @@ HumanLikeStudyResult runHumanLikeStudy(const ArmScene& scene, const HumanLikeStu
         training.network.seed = options.training.network.seed + std::uint32_t(fold);
         const IhmpModel model = trainIhmp(arm, demonstrations, training);
         r.trainingSeconds += secondsSince(begin);
+        r.trainingCpuSeconds += model.training.cpuSeconds;
         StudyFold f;
         f.trial = fold;
         f.training = model.training;

@@ -55,7 +55,8 @@ struct HumanLikeStudyResult {
     std::vector<std::vector<MeanSd>> labelledSimilarity;
     /// [subject][method]: D_E per joint over the subject's frames (Table 5 is IHMP's).
     std::vector<std::vector<ArmVector>> curveDistance;
-    double trainingSeconds = 0.0;  ///< all folds
+    double trainingSeconds = 0.0;     ///< all folds, wall clock (labels, decision models, network)
+    double trainingCpuSeconds = 0.0;  ///< the networks' training, processor time
     double ikSeconds = 0.0;        ///< all methods on all trials
     size_t frames = 0;             ///< targets solved per method
 };
