@@ -12,8 +12,8 @@ function(sinergia_test name)
 endfunction()
 
 sinergia_test(test_cli
-  SOURCES cli/test_cli.cpp cli/test_cli_synergy.cpp cli/test_cli_bench.cpp cli/cli_runner.cpp
-  DEPS nlohmann_json::nlohmann_json)
+  SOURCES cli/test_cli.cpp cli/test_cli_synergy.cpp cli/test_cli_bench.cpp cli/test_cli_arm.cpp cli/cli_runner.cpp
+  DEPS nlohmann_json::nlohmann_json sinergia::motion)
 target_compile_definitions(test_cli PRIVATE SINERGIA_CLI="$<TARGET_FILE:sinergia-cli>")
 add_dependencies(test_cli sinergia-cli)
 
@@ -56,3 +56,9 @@ endfunction()
 
 sinergia_gui_test(test_gui_widgets SOURCES gui/test_widgets.cpp DEPS sinergia_widgets sinergia::scene)
 sinergia_gui_test(test_gui_workbench SOURCES gui/test_workbench.cpp DEPS sinergia_window sinergia::demos)
+
+# seed 002: the 5-DOF arm, its IK methods and the study
+sinergia_test(test_motion_arm SOURCES core/test_motion_arm.cpp DEPS sinergia::motion sinergia::model)
+sinergia_test(test_motion_ik SOURCES core/test_motion_ik.cpp DEPS sinergia::motion)
+sinergia_test(test_motion_learning SOURCES core/test_motion_learning.cpp DEPS sinergia::motion)
+sinergia_test(test_motion_io SOURCES core/test_motion_io.cpp DEPS sinergia::motion_scene sinergia::motion)
