@@ -12,61 +12,54 @@
 #include "core/scene/scene.h"
 
 #include <QFileInfo>
-#include <QThread>
 
 #include <algorithm>
 #include <exception>
 #include <fstream>
 
 namespace sinergia::app {
+namespace {
 
-AnalysisController::AnalysisController(QObject* parent) : QObject(parent)
+JobProgress step(int done, int total, const QString& current)
+{
+    JobProgress p;
+    p.done = done;
+    p.total = total;
+    p.current = current;
+    return p;
+}
+
+}  // namespace
+
+AnalysisController::AnalysisController(QObject* parent) : QObject(parent), m_runner(this)
 {
     qRegisterMetaType<std::vector<sinergia::app::BasisSource>>();
+    connect(&m_runner, &JobRunner::progress, this, &AnalysisController::progress);
 }
 
-AnalysisController::~AnalysisController()
+bool AnalysisController::launch(
+    std::function<void(const StopToken&, const JobRunner::Report&, std::vector<BasisSource>&, QStringList&)> work)
 {
-    if (!m_thread) return;
-    m_stop->requestStop();
-    m_thread->wait();
-    delete m_thread;
-}
-
-void AnalysisController::cancel()
-{
-    if (m_stop) m_stop->requestStop();
-}
-
-bool AnalysisController::launch(std::function<void(const StopToken&)> work)
-{
-    if (m_thread) return false;
-    m_stop = std::make_unique<StopSource>();
-    const StopToken token = m_stop->token();
-    m_thread = QThread::create([work = std::move(work), token] { work(token); });
-    m_thread->start();
-    return true;
-}
-
-void AnalysisController::deliver(std::vector<BasisSource> bases, QStringList errors)
-{
-    // back on the GUI thread, by value
-    QMetaObject::invokeMethod(this, [this, bases = std::move(bases), errors = std::move(errors)] {
-        m_thread->wait();
-        delete m_thread;
-        m_thread = nullptr;
-        emit finished(bases, errors);
-    }, Qt::QueuedConnection);
+    struct Made {
+        std::vector<BasisSource> bases;
+        QStringList errors;
+    };
+    auto made = std::make_shared<Made>();
+    return m_runner.start(
+        [work = std::move(work), made](const StopToken& stop, const JobRunner::Report& report) {
+            work(stop, report, made->bases, made->errors);
+            if (stop.stopRequested()) made->errors << tr("cancelled");
+        },
+        [this, made] { emit finished(made->bases, made->errors); });
 }
 
 bool AnalysisController::computeBases(std::shared_ptr<const scene::Scene> scene, const QStringList& tasks, std::uint32_t seed,
                                       int operators, int executions)
 {
-    return launch([this, scene, tasks, seed, operators, executions](const StopToken& stop) {
-        std::vector<BasisSource> bases;
-        QStringList errors;
+    return launch([scene, tasks, seed, operators, executions](const StopToken& stop, const JobRunner::Report& report,
+                                                             std::vector<BasisSource>& bases, QStringList& errors) {
         for (int i = 0; i < tasks.size() && !stop.stopRequested(); ++i) {
-            QMetaObject::invokeMethod(this, [this, i, n = tasks.size(), t = tasks[i]] { emit progress(i, int(n), t); }, Qt::QueuedConnection);
+            report(step(i, int(tasks.size()), tasks[i]));
             try {
                 const scene::TaskDefinition* task = scene->task(tasks[i].toStdString());
                 if (!task) throw std::runtime_error("no task '" + tasks[i].toStdString() + "' in the scene");
@@ -87,16 +80,12 @@ bool AnalysisController::computeBases(std::shared_ptr<const scene::Scene> scene,
                 errors << tasks[i] + ": " + e.what();
             }
         }
-        if (stop.stopRequested()) errors << tr("cancelled");
-        deliver(std::move(bases), errors);
     });
 }
 
 bool AnalysisController::loadBases(const QStringList& files)
 {
-    return launch([this, files](const StopToken& stop) {
-        std::vector<BasisSource> bases;
-        QStringList errors;
+    return launch([files](const StopToken& stop, const JobRunner::Report&, std::vector<BasisSource>& bases, QStringList& errors) {
         for (const QString& file : files) {
             if (stop.stopRequested()) break;
             try {
@@ -109,7 +98,6 @@ bool AnalysisController::loadBases(const QStringList& files)
                 errors << e.what();
             }
         }
-        deliver(std::move(bases), errors);
     });
 }
 
@@ -135,13 +123,11 @@ bool isJointTable(const QString& file)
 
 bool AnalysisController::importRecordings(std::shared_ptr<const scene::Scene> scene, const QStringList& files)
 {
-    return launch([this, scene, files](const StopToken& stop) {
-        std::vector<BasisSource> bases;
-        QStringList errors;
+    return launch([scene, files](const StopToken& stop, const JobRunner::Report& report, std::vector<BasisSource>& bases,
+                                 QStringList& errors) {
         for (int i = 0; i < files.size() && !stop.stopRequested(); ++i) {
             const QString& file = files[i];
-            QMetaObject::invokeMethod(this, [this, i, n = files.size(), file] { emit progress(i, int(n), QFileInfo(file).fileName()); },
-                                      Qt::QueuedConnection);
+            report(step(i, int(files.size()), QFileInfo(file).fileName()));
             try {
                 const bool bvh = file.endsWith(".bvh", Qt::CaseInsensitive);
                 BasisSource source;
@@ -182,8 +168,6 @@ bool AnalysisController::importRecordings(std::shared_ptr<const scene::Scene> sc
                 errors << QString::fromUtf8(e.what());
             }
         }
-        if (stop.stopRequested()) errors << tr("cancelled");
-        deliver(std::move(bases), errors);
     });
 }
 

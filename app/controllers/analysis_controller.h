@@ -1,5 +1,6 @@
 #pragma once
 
+#include "app/controllers/job_runner.h"
 #include "core/common/stop_token.h"
 #include "core/synergy/synergy_basis.h"
 
@@ -11,7 +12,6 @@
 #include <memory>
 #include <vector>
 
-class QThread;
 
 namespace sinergia::scene {
 class Scene;
@@ -35,7 +35,6 @@ class AnalysisController : public QObject {
     Q_OBJECT
 public:
     explicit AnalysisController(QObject* parent = nullptr);
-    ~AnalysisController() override;
 
     /// Demonstrates and computes the bases of `tasks` (seeded). False while a job runs.
     bool computeBases(std::shared_ptr<const scene::Scene> scene, const QStringList& tasks, std::uint32_t seed, int operators,
@@ -47,20 +46,20 @@ public:
     /// each one's basis, named after its task (or the file); a joint-space table (`demo map`'s
     /// CSV) gives its basis directly. False while a job runs.
     bool importRecordings(std::shared_ptr<const scene::Scene> scene, const QStringList& files);
-    void cancel();
-    bool running() const { return m_thread != nullptr; }
+    void cancel() { m_runner.cancel(); }
+    bool running() const { return m_runner.running(); }
 
 signals:
-    void progress(int done, int total, const QString& current);
+    /// done of total steps (tasks or files) and the one under way.
+    void progress(const sinergia::app::JobProgress& progress);
     /// The bases made, and one message per failure (empty when all went well).
     void finished(const std::vector<sinergia::app::BasisSource>& bases, const QStringList& errors);
 
 private:
-    bool launch(std::function<void(const StopToken&)> work);
-    void deliver(std::vector<BasisSource> bases, QStringList errors);
+    /// Runs `work` in the background; its bases and errors are delivered by `finished`.
+    bool launch(std::function<void(const StopToken&, const JobRunner::Report&, std::vector<BasisSource>&, QStringList&)> work);
 
-    QThread* m_thread = nullptr;
-    std::unique_ptr<StopSource> m_stop;
+    JobRunner m_runner;
 };
 
 }  // namespace sinergia::app

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "app/controllers/job_runner.h"
 #include "app/controllers/plan_run.h"
 #include "core/common/stop_token.h"
 #include "core/synergy/synergy_basis.h"
@@ -7,12 +8,9 @@
 #include <Eigen/Core>
 #include <QObject>
 
-#include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
-
-class QThread;
-class QTimer;
 
 namespace sinergia::scene {
 class Scene;
@@ -36,40 +34,31 @@ struct PlanJob {
     std::shared_ptr<const synergy::VelocityPartition> partition;  ///< for Q_P, may be null
 };
 
-/// Runs one planning job at a time off the GUI thread; reports progress every 100 ms; Cancel
-/// stops the planner through its stop token. Results come back by value on the GUI thread.
+/// Runs one planning job at a time off the GUI thread (through the core's one planning entry
+/// point, experiments::runPlanQuery); reports progress every 100 ms; Cancel stops the planner
+/// through its stop token. Results come back by value on the GUI thread.
 class PlanController : public QObject {
     Q_OBJECT
 public:
     explicit PlanController(const planning::PlannerRegistry& registry, QObject* parent = nullptr);
-    ~PlanController() override;  ///< cancels a running job and waits for it
 
     /// Starts the job; false (nothing started) while another one runs.
     bool start(PlanJob job);
-    void cancel();
-    bool running() const { return m_thread != nullptr; }
+    void cancel() { m_runner.cancel(); }
+    bool running() const { return m_runner.running(); }
 
     /// The work itself, on the calling thread (the controller's thread calls it; tests may too).
     static PlanRun run(const PlanJob& job, const planning::PlannerRegistry& registry, const StopToken& stop,
-                       const std::function<void(double, std::uint64_t, std::uint64_t, std::uint64_t)>& progress = {});
+                       const JobRunner::Report& report = {});
 
 signals:
     void started();
-    /// Elapsed [s], samples drawn, tree growth (valid extensions), collision checks (0 when unknown).
-    void progress(double elapsedSeconds, quint64 iterations, quint64 treeGrowth, quint64 collisionChecks);
+    void progress(const sinergia::app::JobProgress& progress);
     void finished(const sinergia::app::PlanRun& run);
 
 private:
     const planning::PlannerRegistry& m_registry;
-    QThread* m_thread = nullptr;
-    QTimer* m_timer = nullptr;
-    std::unique_ptr<StopSource> m_stop;
-    struct Live {
-        std::atomic<double> elapsed{0.0};
-        std::atomic<std::uint64_t> iterations{0}, tree{0}, checks{0};
-    };
-    std::shared_ptr<Live> m_live;
-    qint64 m_startedMs = 0;
+    JobRunner m_runner;
 };
 
 }  // namespace sinergia::app

@@ -31,7 +31,7 @@ PlanSettings planSettingsFromJson(const nlohmann::json& j)
 nlohmann::json planRunToJson(const PlanRun& run)
 {
     nlohmann::json j = {{"id", run.id},           {"settings", planSettingsToJson(run.settings)},
-                        {"status", run.status},   {"message", run.message},
+                        {"status", planning::planStatusName(run.status)}, {"message", run.message},
                         {"metrics", run.metrics}, {"eta", run.eta}};
     j["human_likeness"] = std::isfinite(run.humanLikeness) ? nlohmann::json(run.humanLikeness) : nlohmann::json(nullptr);
     if (!run.path.empty()) j["path"] = planning::pathToJson({run.path, {}});
@@ -45,7 +45,12 @@ PlanRun planRunFromJson(const nlohmann::json& j, const std::string& source)
     PlanRun run;
     run.id = j.at("id").get<int>();
     run.settings = planSettingsFromJson(j.value("settings", nlohmann::json::object()));
-    run.status = j.at("status").get<std::string>();
+    if (!j.at("status").is_string()) throw InputError(source, 0, "runs.status", "must be a status name");
+    try {
+        run.status = planning::planStatusFromName(j.at("status").get<std::string>());
+    } catch (const InputError& e) {
+        throw InputError(source, 0, "runs.status", e.message());
+    }
     run.message = j.value("message", std::string());
     run.metrics = j.value("metrics", nlohmann::json::object());
     run.eta = j.value("eta", std::vector<double>());

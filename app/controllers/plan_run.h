@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/planning/joint_path.h"
+#include "core/planning/motion_planner.h"
 
 #include <nlohmann/json.hpp>
 
@@ -35,13 +36,13 @@ inline const char* const kMostAlike = "(most alike)";
 struct PlanRun {
     int id = 0;
     PlanSettings settings;
-    std::string status;             ///< exact, approximate, timeout, cancelled, invalid_start, ..., no_query, error
+    planning::PlanStatus status = planning::PlanStatus::Error;
     std::string message;
     nlohmann::json metrics = nlohmann::json::object();  ///< as `sinergia-cli plan` prints them
     planning::JointPath path;       ///< empty unless solved
     double humanLikeness = std::numeric_limits<double>::quiet_NaN();  ///< Q_P, NaN without a partition
     std::vector<double> eta;        ///< per path segment, empty without a partition
-    bool solved() const { return status == "exact" && !path.empty(); }
+    bool solved() const { return status == planning::PlanStatus::Exact && !path.empty(); }
 };
 
 nlohmann::json planSettingsToJson(const PlanSettings& settings);

@@ -8,7 +8,6 @@
 
 #include <QFileInfo>
 #include <QSettings>
-#include <QThread>
 #include <QTimer>
 
 #include <exception>
@@ -25,17 +24,10 @@ struct SessionController::Opened {
 };
 
 SessionController::SessionController(Workbench& workbench, QString recoveryFile, QObject* parent)
-    : QObject(parent), m_workbench(workbench), m_recoveryFile(std::move(recoveryFile)), m_autosave(new QTimer(this))
+    : QObject(parent), m_workbench(workbench), m_recoveryFile(std::move(recoveryFile)), m_autosave(new QTimer(this)), m_runner(this)
 {
     connect(m_autosave, &QTimer::timeout, this, &SessionController::autosave);
     setAutosaveInterval(60);
-}
-
-SessionController::~SessionController()
-{
-    if (!m_thread) return;
-    m_thread->wait();
-    delete m_thread;
 }
 
 void SessionController::setAutosaveInterval(int seconds)
@@ -56,39 +48,36 @@ void SessionController::recover()
 
 void SessionController::openFile(const QString& path, bool recovered)
 {
-    if (m_thread) {
-        emit failed(tr("still opening another file"));
-        return;
-    }
-    m_thread = QThread::create([this, path, recovered] {
-        auto opened = std::make_shared<Opened>();
+    struct Read {
+        std::shared_ptr<Opened> opened = std::make_shared<Opened>();
         QString sessionText, error;
-        try {
-            std::string scenePath = path.toStdString();
-            if (path.endsWith(".json", Qt::CaseInsensitive)) {
-                const std::string text = readTextFile(path.toStdString());
-                sessionText = QString::fromStdString(text);
-                const nlohmann::json json = nlohmann::json::parse(text);
-                scenePath = json.value("scene", std::string());
-                if (scenePath.empty()) throw std::runtime_error(path.toStdString() + ": the session names no scene");
+    };
+    auto read = std::make_shared<Read>();
+    const bool started = m_runner.start(
+        [path, read](const StopToken&, const JobRunner::Report&) {
+            try {
+                std::string scenePath = path.toStdString();
+                if (path.endsWith(".json", Qt::CaseInsensitive)) {
+                    const std::string text = readTextFile(path.toStdString());
+                    read->sessionText = QString::fromStdString(text);
+                    const nlohmann::json json = nlohmann::json::parse(text);
+                    scenePath = json.value("scene", std::string());
+                    if (scenePath.empty()) throw std::runtime_error(path.toStdString() + ": the session names no scene");
+                }
+                read->opened->scene = scene::loadScene(scenePath);
+                read->opened->world = std::make_shared<const collision::CollisionWorld>(read->opened->scene);
+                read->opened->meshes = std::make_shared<const widgets::MeshLibrary>(widgets::tessellateScene(*read->opened->scene));
+            } catch (const std::exception& e) {
+                read->error = QString::fromUtf8(e.what());
             }
-            opened->scene = scene::loadScene(scenePath);
-            opened->world = std::make_shared<const collision::CollisionWorld>(opened->scene);
-            opened->meshes = std::make_shared<const widgets::MeshLibrary>(widgets::tessellateScene(*opened->scene));
-        } catch (const std::exception& e) {
-            error = QString::fromUtf8(e.what());
-        }
-        QMetaObject::invokeMethod(this, [=] { finishOpen(path, opened, sessionText, error, recovered); }, Qt::QueuedConnection);
-    });
-    m_thread->start();
+        },
+        [this, path, read, recovered] { finishOpen(path, read->opened, read->sessionText, read->error, recovered); });
+    if (!started) emit failed(tr("still opening another file"));
 }
 
 void SessionController::finishOpen(const QString& path, std::shared_ptr<const Opened> prepared, const QString& sessionText,
                                    const QString& error, bool recovered)
 {
-    m_thread->wait();
-    delete m_thread;
-    m_thread = nullptr;
     if (!error.isEmpty()) {
         emit failed(error);
         return;

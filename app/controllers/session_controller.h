@@ -1,5 +1,7 @@
 #pragma once
 
+#include "app/controllers/job_runner.h"
+
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -7,7 +9,6 @@
 #include <memory>
 
 class QTimer;
-class QThread;
 
 namespace sinergia::scene {
 class Scene;
@@ -24,14 +25,13 @@ class SessionController : public QObject {
 public:
     /// @param recoveryFile where autosave writes; empty: autosave is off.
     SessionController(Workbench& workbench, QString recoveryFile, QObject* parent = nullptr);
-    ~SessionController() override;
 
     /// Opens a scene (.yaml) or a session (.json) in the background; `opened` or `failed` follows.
     void open(const QString& path);
     /// Saves the session atomically. Returns false and sets `error` on failure.
     bool save(const QString& path, QString* error = nullptr);
     const QString& sessionPath() const { return m_sessionPath; }
-    bool busy() const { return m_thread != nullptr; }
+    bool busy() const { return m_runner.running(); }
 
     /// Autosave every `seconds` while the session is modified (0: off).
     void setAutosaveInterval(int seconds);
@@ -62,7 +62,7 @@ private:
     QString m_recoveryFile;
     QString m_sessionPath;
     QTimer* m_autosave = nullptr;
-    QThread* m_thread = nullptr;
+    JobRunner m_runner;
 };
 
 }  // namespace sinergia::app

@@ -56,7 +56,7 @@ widgets::ResultRow rowOf(const PlanRun& run)
 {
     widgets::ResultRow row;
     row.id = run.id;
-    row.status = QString::fromStdString(run.status);
+    row.status = QString::fromUtf8(planning::planStatusName(run.status));
     row.query = run.settings.task.empty() ? QObject::tr("start → goal") : QString::fromStdString(run.settings.task);
     row.planner = QString::fromStdString(run.settings.planner);
     row.basis = run.settings.basis.empty() ? QObject::tr("full space") : QString::fromStdString(run.settings.basis);
@@ -304,7 +304,7 @@ void MainWindow::connectWorkbench()
         m_results->addRow(rowOf(*run));
         const QString qp = std::isfinite(run->humanLikeness) ? QString(", Q_P %1").arg(run->humanLikeness, 0, 'f', 3) : QString();
         m_log->append(run->solved() ? widgets::LogView::Level::Info : widgets::LogView::Level::Warning,
-                      tr("run %1: %2 %3%4").arg(id).arg(QString::fromStdString(run->status)).arg(QString::fromStdString(run->message)).arg(qp));
+                      tr("run %1: %2 %3%4").arg(id).arg(QString::fromUtf8(planning::planStatusName(run->status))).arg(QString::fromStdString(run->message)).arg(qp));
         if (run->solved()) {
             const int row = m_resultsSort->mapFromSource(m_results->index(m_results->rowOfId(id), 0)).row();
             m_resultsView->selectRow(row);
@@ -376,10 +376,12 @@ void MainWindow::connectPlanning()
     connect(m_plannerPanel, &widgets::PlannerPanel::runRequested, this, [this] { startRun(); });
     connect(m_plannerPanel, &widgets::PlannerPanel::cancelRequested, m_plan, &PlanController::cancel);
     connect(m_plan, &PlanController::started, this, [this] { m_plannerPanel->setRunning(true); });
-    connect(m_plan, &PlanController::progress, m_plannerPanel, &widgets::PlannerPanel::showProgress);
+    connect(m_plan, &PlanController::progress, this, [this](const JobProgress& p) {
+        m_plannerPanel->showProgress(p.elapsedSeconds, p.samples, p.treeGrowth, p.collisionChecks);
+    });
     connect(m_plan, &PlanController::finished, this, [this](const PlanRun& run) {
         m_plannerPanel->setRunning(false);
-        m_plannerPanel->showStatus(tr("%1 in %2 s").arg(QString::fromStdString(run.status)).arg(run.metrics.value("time_s", 0.0), 0, 'f', 3));
+        m_plannerPanel->showStatus(tr("%1 in %2 s").arg(QString::fromUtf8(planning::planStatusName(run.status))).arg(run.metrics.value("time_s", 0.0), 0, 'f', 3));
         m_workbench->addRun(run);
     });
 }
@@ -439,7 +441,7 @@ bool MainWindow::exportShownRun(const QString& file, const QString& format, QStr
     }
     try {
         planning::PathFile path{run->path, nlohmann::json::object()};
-        path.metadata["status"] = run->status;
+        path.metadata["status"] = planning::planStatusName(run->status);
         path.metadata["planner"] = run->settings.planner;
         path.metadata["seed"] = run->settings.seed;
         path.metadata["scene"] = m_workbench->scene()->sourcePath();

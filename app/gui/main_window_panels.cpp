@@ -42,7 +42,8 @@ void MainWindow::connectAnalysis()
         if (!files.isEmpty() && m_analysis->importRecordings(m_workbench->scene(), files)) m_tasks->setBusy(true);
     });
     connect(m_tasks, &widgets::TasksPanel::cancelRequested, m_analysis, &AnalysisController::cancel);
-    connect(m_analysis, &AnalysisController::progress, m_tasks, &widgets::TasksPanel::showProgress);
+    connect(m_analysis, &AnalysisController::progress, this,
+            [this](const JobProgress& p) { m_tasks->showProgress(p.done, p.total, p.current); });
     connect(m_analysis, &AnalysisController::finished, this,
             [this](const std::vector<BasisSource>& bases, const QStringList& errors) {
                 m_tasks->setBusy(false);

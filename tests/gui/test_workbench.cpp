@@ -158,7 +158,7 @@ private slots:
         window->plannerPanel()->setSimplify(true);
         const app::PlanRun run = runPlan(*window);
         QVERIFY(run.metrics.value("length_rad", 0.0) <= run.metrics.value("length_before_simplify_rad", 0.0) + 1e-9);
-        QCOMPARE(QString::fromStdString(run.status), QString("exact"));
+        QCOMPARE(run.status, planning::PlanStatus::Exact);
         QVERIFY(run.path.waypoints.size() >= 2);
         QVERIFY(std::isfinite(run.humanLikeness));  // the scene names a Free-movement partition
         QCOMPARE(window->resultsModel()->rowCount(), 1);
@@ -221,9 +221,10 @@ private slots:
         QVERIFY(window->planner().running());
         QVERIFY(!window->plannerPanel()->runButton()->isEnabled());
         // live progress: samples drawn and checks made grow while it runs
-        QTRY_VERIFY_WITH_TIMEOUT(!progress.isEmpty() && progress.last().at(1).toULongLong() > 0, 5000);
-        const quint64 checks = progress.last().at(3).toULongLong();
-        QTRY_VERIFY_WITH_TIMEOUT(progress.last().at(3).toULongLong() > checks, 5000);
+        auto live = [&] { return progress.last().at(0).value<app::JobProgress>(); };
+        QTRY_VERIFY_WITH_TIMEOUT(!progress.isEmpty() && live().samples > 0, 5000);
+        const quint64 checks = live().collisionChecks;
+        QTRY_VERIFY_WITH_TIMEOUT(live().collisionChecks > checks, 5000);
         // the window stays responsive while planning: events are processed
         QTest::qWait(300);
         QElapsedTimer clock;
@@ -232,11 +233,12 @@ private slots:
         QVERIFY(finished.wait(10000));
         qInfo("cancel took %lld ms", clock.elapsed());
         const auto run = finished.takeFirst().at(0).value<app::PlanRun>();
-        QCOMPARE(QString::fromStdString(run.status), QString("cancelled"));
+        QCOMPARE(run.status, planning::PlanStatus::Cancelled);
         QVERIFY(!window->planner().running());
         QVERIFY(window->plannerPanel()->runButton()->isEnabled());
 
-        // the job itself, without the event loop: from the stop request to its return
+        // the job itself, without the event loop: stopped from its own progress report, it
+        // returns within a few samples of the request (counted, not timed)
         app::PlanJob job;
         job.scene = window->workbench().scene();
         job.settings.planner = "RRTstar";
@@ -245,20 +247,20 @@ private slots:
         job.start = window->workbench().configuration(app::ConfigSlot::Start);
         job.goal = window->workbench().configuration(app::ConfigSlot::Goal);
         StopSource source;
-        std::chrono::steady_clock::time_point returned;
-        app::PlanRun direct;
-        std::thread worker([&] {
-            direct = app::PlanController::run(job, m_registry, source.token());
-            returned = std::chrono::steady_clock::now();
+        std::uint64_t atRequest = 0;
+        const app::PlanRun direct = app::PlanController::run(job, m_registry, source.token(), [&](const app::JobProgress& p) {
+            if (atRequest == 0 && p.samples >= 200) {
+                atRequest = p.samples;
+                source.requestStop();
+            }
         });
-        std::this_thread::sleep_for(std::chrono::milliseconds(300));
-        const auto requested = std::chrono::steady_clock::now();
-        source.requestStop();
-        worker.join();
-        qInfo("the job returned %lld ms after the stop request (%s, %llu tree nodes)",
-              (long long)std::chrono::duration_cast<std::chrono::milliseconds>(returned - requested).count(), direct.status.c_str(),
-              (unsigned long long)direct.metrics.value("tree_nodes", 0ull));
-        QCOMPARE(QString::fromStdString(direct.status), QString("cancelled"));
+        QCOMPARE(direct.status, planning::PlanStatus::Cancelled);
+        QVERIFY(atRequest >= 200);
+        const std::uint64_t drawn = direct.metrics.value("iterations", std::uint64_t(0));
+        qInfo("stop requested at %llu samples, the planner returned after %llu", (unsigned long long)atRequest,
+              (unsigned long long)drawn);
+        QVERIFY(drawn >= atRequest);
+        QVERIFY(drawn - atRequest <= 10);
     }
 
     void handIkOffersEverySolution()
@@ -291,7 +293,7 @@ private slots:
         job.settings.params = {{"no_such_parameter", "1"}};
         job.start = job.goal = window->workbench().configuration(app::ConfigSlot::Current);
         const app::PlanRun run = app::PlanController::run(job, m_registry, StopToken());
-        QCOMPARE(QString::fromStdString(run.status), QString("error"));
+        QCOMPARE(run.status, planning::PlanStatus::Error);
         QVERIFY(QString::fromStdString(run.message).contains("no_such_parameter"));
     }
 
@@ -338,7 +340,7 @@ private slots:
         window->plannerPanel()->setBasis("pouring");
         window->plannerPanel()->setTimeLimit(20);
         const app::PlanRun run = runPlan(*window);
-        QCOMPARE(QString::fromStdString(run.status), QString("exact"));
+        QCOMPARE(run.status, planning::PlanStatus::Exact);
         QCOMPARE(run.settings.basis, std::string("pouring"));
         QCOMPARE(run.metrics.value("pmds", 0), window->workbench().basis("pouring")->q);
         QVERIFY(run.metrics.value("path_in_subspace", 0.0) > 0.0);
@@ -347,8 +349,8 @@ private slots:
         window->plannerPanel()->setTask("bottle");
         window->plannerPanel()->setBasis({}, true);
         const app::PlanRun alike = runPlan(*window);
-        qInfo("most alike: %s, %s", alike.status.c_str(), alike.message.c_str());
-        QCOMPARE(QString::fromStdString(alike.status), QString("exact"));
+        qInfo("most alike: %s, %s", planning::planStatusName(alike.status), alike.message.c_str());
+        QCOMPARE(alike.status, planning::PlanStatus::Exact);
         QCOMPARE(alike.settings.basis, std::string(app::kMostAlike));
         QCOMPARE(alike.metrics["ranking"].size(), size_t(3));  // the library without "free"
         const std::string chosen = alike.metrics.value("chosen_basis", "");
