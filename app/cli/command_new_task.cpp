@@ -3,7 +3,7 @@
 #include "app/cli/commands.h"
 #include "core/planning/plan_report.h"
 #include "core/common/error.h"
-#include "core/experiments/new_task.h"
+#include "core/experiments/plan_query.h"
 #include "core/planning/path_io.h"
 #include "core/planning/planner_registry.h"
 #include "core/scene/scene_loader.h"
@@ -36,18 +36,21 @@ int runPlanNewTask(const std::vector<std::string>& args, const Services& service
     }
     if (library.empty()) throw InputError("", 0, "--library", "give at least one demonstrated basis");
 
-    experiments::NewTaskRequest request;
-    request.plan.plan.planner = cli.option("planner").value_or("RRTConnect");
-    request.plan.plan.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, 4294967295LL));
-    request.plan.plan.timeLimit = cli.number("time-limit", 10.0, 1e-3, 1e6);
-    request.plan.threads = static_cast<int>(cli.integer("threads", 0, 0, 1024));
-    request.queries.sampled = static_cast<int>(cli.integer("queries", 100, 1, 100000));
-    request.queries.selected = static_cast<int>(cli.integer("select", 10, 1, 100000));
-    request.queries.seed = request.plan.plan.seed;
-    services.planners.resolveParams(request.plan.plan.planner, {});
-
-    const experiments::NewTaskResult result =
-        experiments::planNewTask(*scene, *task, services.planners, free, freeName, library, names, request);
+    experiments::PlanQuery query;
+    query.kind = experiments::PlanQuery::Kind::NewTask;
+    query.task = taskName;
+    query.free = &free;
+    query.freeName = freeName;
+    for (size_t i = 0; i < library.size(); ++i) library[i].name = names[i];
+    query.library = library;
+    query.plan.planner = cli.option("planner").value_or("RRTConnect");
+    query.plan.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, 4294967295LL));
+    query.plan.timeLimit = cli.number("time-limit", 10.0, 1e-3, 1e6);
+    query.threads = static_cast<int>(cli.integer("threads", 0, 0, 1024));
+    query.queries.sampled = static_cast<int>(cli.integer("queries", 100, 1, 100000));
+    query.queries.selected = static_cast<int>(cli.integer("select", 10, 1, 100000));
+    const experiments::PlanOutcome outcome = experiments::runPlanQuery(*scene, services.planners, query);
+    const experiments::NewTaskResult& result = *outcome.newTask;
     nlohmann::json json;
     json["task"] = task->name;
     json["with_free"] = planning::taskPlanJson(result.withFree);
@@ -65,8 +68,8 @@ int runPlanNewTask(const std::vector<std::string>& args, const Services& service
         planning::PathFile file;
         file.path = result.withChosen.result.path;
         file.metadata = {{"scene", scene->sourcePath()}, {"task", task->name}, {"basis", result.chosen},
-                         {"procedure", "new task (seed 001, VI-B)"}, {"seed", request.plan.plan.seed},
-                         {"planner", request.plan.plan.planner}, {"status", "exact"},
+                         {"procedure", "new task (seed 001, VI-B)"}, {"seed", query.plan.seed},
+                         {"planner", query.plan.planner}, {"status", "exact"},
                          {"metrics", planning::metricsJson(result.withChosen.result)}};
         planning::writePathJson(*out, file);
         json["out"] = *out;

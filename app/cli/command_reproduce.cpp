@@ -11,7 +11,7 @@
 #include "core/common/version.h"
 #include "core/demos/task_basis.h"
 #include "core/experiments/benchmark.h"
-#include "core/experiments/new_task.h"
+#include "core/experiments/plan_query.h"
 #include "core/planning/path_io.h"
 #include "core/planning/plan_report.h"
 #include "core/planning/planner_registry.h"
@@ -345,15 +345,18 @@ int runReproduce(const std::vector<std::string>& allArgs, const Services& servic
     // Table IV and the Bottle task
     {
         Step step("new tasks (Table IV, Bottle)");
-        experiments::NewTaskRequest request;
-        request.plan.plan.seed = experiment.seed;
-        request.plan.plan.timeLimit = experiment.timeLimit;
-        request.plan.threads = experiment.threads;
-        request.queries.sampled = experiment.queries;
-        request.queries.selected = experiment.select;
-        request.queries.seed = experiment.seed;
-        std::vector<synergy::SynergyBasis> demonstrated;
-        for (const auto& t : tasks) demonstrated.push_back(bases[t]);
+        experiments::PlanQuery query;
+        query.kind = experiments::PlanQuery::Kind::NewTask;
+        query.plan.seed = experiment.seed;
+        query.plan.timeLimit = experiment.timeLimit;
+        query.threads = experiment.threads;
+        query.queries.sampled = experiment.queries;
+        query.queries.selected = experiment.select;
+        query.free = &bases["free"];
+        for (const auto& t : tasks) {
+            query.library.push_back(bases[t]);
+            query.library.back().name = t;
+        }
         report << "## Table IV: likeness between virtual and demonstrated bases\n\nEach task planned with the "
                   "Free-movement PMDs; the virtual basis is the PCA of that path.\n\n| task |";
         for (const auto& t : tasks) report << " " << t << " |";
@@ -363,8 +366,8 @@ int runReproduce(const std::vector<std::string>& allArgs, const Services& servic
         std::optional<experiments::NewTaskResult> bottle;
         for (const std::string t : {"assembly", "pouring", "box", "bottle"}) {
             if (!scene->task(t)) continue;
-            const experiments::NewTaskResult r =
-                experiments::planNewTask(*scene, *scene->task(t), services.planners, bases["free"], "free", demonstrated, tasks, request);
+            query.task = t;
+            const experiments::NewTaskResult r = *experiments::runPlanQuery(*scene, services.planners, query).newTask;
             if (t == "bottle") bottle = r;
             report << "| " << t << " |";
             for (const auto& name : tasks) {

@@ -44,6 +44,7 @@ struct Experiment {
     int jobs = 1;      ///< runs side by side
     int queries = 100;
     int select = 10;
+    double motionResolution = 0.0;  ///< [rad] motions checked at this in every case; 0: the scene's
     /// Bases by name: a basis file, or "" for one computed from the virtual demonstrator.
     std::map<std::string, std::string> basisFiles;
     demos::DemonstratorOptions demonstrations;
@@ -51,7 +52,7 @@ struct Experiment {
 };
 
 /// Reads an experiment file:
-///   name, scene, runs, time_limit, seed, threads, jobs, queries, select,
+///   name, scene, runs, time_limit, seed, threads, jobs, queries, select, motion_resolution,
 ///   planners: [{name: RRTConnect, params: {range: 1.0}}],
 ///   bases: {assembly: file.json | demonstrate, ...}, demonstrations: {operators, executions, seed},
 ///   tasks: [assembly, pouring, box]   (each task x (none + every basis) x every planner)

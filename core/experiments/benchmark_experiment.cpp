@@ -1,4 +1,5 @@
 #include "core/experiments/benchmark.h"
+#include "core/experiments/plan_query.h"
 
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
@@ -32,7 +33,7 @@ Experiment readExperiment(const std::string& path)
     const YAML::Node root = scene::loadYamlFile(path);
     const scene::YamlReader reader(path);
     reader.rejectUnknownKeys(root, {"name", "scene", "runs", "time_limit", "seed", "threads", "jobs", "queries", "select",
-                                    "planners", "bases", "demonstrations", "tasks"},
+                                    "motion_resolution", "planners", "bases", "demonstrations", "tasks"},
                              "");
     Experiment e;
     e.path = path;
@@ -54,6 +55,11 @@ Experiment readExperiment(const std::string& path)
     e.select = integer("select", 10, 1, 1000000);
     if (root["time_limit"]) e.timeLimit = reader.number(root["time_limit"], "time_limit");
     if (!(e.timeLimit > 0)) reader.fail(root["time_limit"], "time_limit", "must be positive");
+    if (root["motion_resolution"]) {
+        e.motionResolution = reader.number(root["motion_resolution"], "motion_resolution");
+        if (!(e.motionResolution >= 1e-4 && e.motionResolution <= 10.0))
+            reader.fail(root["motion_resolution"], "motion_resolution", "expected a resolution in [1e-4, 10] rad");
+    }
     if (const YAML::Node d = root["demonstrations"]) {
         reader.rejectUnknownKeys(d, {"operators", "executions", "seed"}, "demonstrations");
         if (d["operators"]) e.demonstrations.operators = int(reader.number(d["operators"], "demonstrations.operators"));
@@ -161,15 +167,6 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
     auto work = [&] {
         for (size_t j; (j = next.fetch_add(1)) < jobs.size() && !stop.stopRequested();) {
             const BenchmarkCase& c = experiment.cases[jobs[j].caseIndex];
-            const scene::TaskDefinition& task = *scene->task(c.task);
-            collision::CollisionWorld world(scene->forTask(task));
-            std::unique_ptr<planning::PlanningSpace> space;
-            std::unique_ptr<planning::SynergySpace> synergy;
-            // the task's own basis chooses the IK combinations of the full-space queries too
-            const auto own = bases.find(c.task);
-            std::unique_ptr<planning::SynergySpace> chooser;
-            if (c.basis != "none") synergy = std::make_unique<planning::SynergySpace>(*scene, bases.at(c.basis));
-            else if (own != bases.end()) chooser = std::make_unique<planning::SynergySpace>(*scene, own->second);
             RunRecord record;
             record.index = jobs[j].index;
             record.benchCase = c;
@@ -177,37 +174,38 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
             record.seed = experiment.seed * 1000u + std::uint32_t(jobs[j].run);
             record.threads = experiment.threads;
             record.jobs = experiment.jobs;
-            planning::TaskQueryOptions options;
-            options.sampled = experiment.queries;
-            options.selected = experiment.select;
-            options.seed = record.seed;
-            const synergy::SubspaceBox* box = synergy ? &synergy->box() : chooser ? &chooser->box() : nullptr;
-            planning::TaskQuerySet queries = planning::sampleTaskQueries(world, task, box, options);
-            if (!synergy)
-                for (auto& q : queries.queries) {  // full space: from c_s to c_g themselves
-                    q.startProjected = q.zStart = q.start;
-                    q.goalProjected = q.zGoal = q.goal;
-                }
+            // the task's queries through the one planning entry point; in the full space the
+            // task's own basis picks the IK combinations, so every case starts comparably
+            PlanQuery query;
+            query.kind = PlanQuery::Kind::Task;
+            query.task = c.task;
+            const auto own = bases.find(c.task);
+            query.basis = c.basis != "none" ? &bases.at(c.basis) : nullptr;
+            query.queryBasis = c.basis == "none" && own != bases.end() ? &own->second : nullptr;
+            query.plan.planner = c.planner;
+            query.plan.params = c.params;
+            query.plan.seed = record.seed;
+            query.plan.timeLimit = experiment.timeLimit;
+            query.threads = experiment.threads;
+            query.queries.sampled = experiment.queries;
+            query.queries.selected = experiment.select;
+            query.motionResolution = experiment.motionResolution;
+            query.partition = partition;
+            const PlanOutcome outcome = runPlanQuery(*scene, registry, query, stop);
+            const planning::TaskQuerySet& queries = *outcome.queries;
             record.queriesKept = queries.kept;
             record.queriesValid = queries.valid;
             record.queriesTooFar = queries.tooFar;
             record.queriesProjectionInCollision = queries.projectionInCollision;
             record.queriesSegmentInCollision = queries.segmentInCollision;
-            record.dimension = synergy ? synergy->dimension() : scene->dofCount();
-            record.pmds = synergy ? synergy->dimension() : 0;
-            if (queries.queries.empty()) {
-                record.status = "no_query";
+            record.dimension = query.basis ? planning::SynergySpace(*scene, *query.basis).dimension() : scene->dofCount();
+            record.pmds = query.basis ? record.dimension : 0;
+            if (!outcome.task) {
+                record.status = planning::planStatusName(outcome.status);
             } else {
-                planning::TaskPlanRequest request;
-                request.threads = experiment.threads;
-                request.plan.planner = c.planner;
-                request.plan.params = c.params;
-                request.plan.seed = record.seed;
-                request.plan.timeLimit = experiment.timeLimit;
-                const planning::JointSpace joints(*scene);
-                const planning::PlanningSpace& planningSpace = synergy ? static_cast<const planning::PlanningSpace&>(*synergy) : joints;
-                const planning::TaskPlanResult result = planning::planTask(world, planningSpace, registry, queries, request, stop);
+                const planning::TaskPlanResult& result = *outcome.task;
                 const auto& m = result.result.metrics;
+                // the planners' verdict; a path that fails validation is a solved run that is not valid
                 record.status = planning::planStatusName(result.result.status);
                 record.timeSeconds = m.timeSeconds;
                 record.cpuSeconds = result.cpuSeconds;
@@ -226,9 +224,7 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
                 record.winner = result.winner;
                 record.threads = result.threads;
                 record.valid = result.result.solved() && result.validation.valid;
-                if (partition && result.result.solved() && result.result.path.lengthL1() > 0)
-                    record.humanLikeness =
-                        synergy::humanLikeness(*partition, result.result.path.waypoints, result.result.path.jointNames).index;
+                if (outcome.humanLikeness) record.humanLikeness = outcome.humanLikeness->index;
             }
             records[j] = record;
             const int finished = ++done;
