@@ -69,9 +69,14 @@ target_link_libraries(sinergia_experiments PRIVATE yaml-cpp)
 sinergia_core_module(trajectory
   SOURCES trajectory/trajectory.cpp trajectory/blended_path.cpp trajectory/phase_plane.cpp
           trajectory/phase_integration.cpp trajectory/time_optimal.cpp
-          trajectory/exporters.cpp trajectory/kautham_controls.cpp trajectory/scene_limits.cpp trajectory/path_export.cpp
+          trajectory/exporters.cpp trajectory/scene_limits.cpp trajectory/path_export.cpp
   DEPS sinergia::planning sinergia::synergy sinergia::scene)
 target_link_libraries(sinergia_trajectory PRIVATE yaml-cpp)
+
+# Kautham's formats, in and out: control files (.cntr) and synergy trees.
+sinergia_core_module(interop
+  SOURCES interop/kautham_controls.cpp interop/kautham_synergy_tree.cpp
+  DEPS sinergia::synergy sinergia::scene)
 
 # A second collision backend on Bullet, for cross-checks of FCL (double precision build).
 sinergia_core_module(collision_bullet

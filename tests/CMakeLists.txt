@@ -12,7 +12,7 @@ function(sinergia_test name)
 endfunction()
 
 sinergia_test(test_cli
-  SOURCES cli/test_cli.cpp cli/test_cli_synergy.cpp cli/test_cli_bench.cpp cli/test_cli_arm.cpp cli/cli_runner.cpp
+  SOURCES cli/test_cli.cpp cli/test_cli_synergy.cpp cli/test_cli_bench.cpp cli/test_cli_arm.cpp cli/test_cli_usage.cpp cli/cli_runner.cpp
   DEPS nlohmann_json::nlohmann_json sinergia::motion)
 target_compile_definitions(test_cli PRIVATE SINERGIA_CLI="$<TARGET_FILE:sinergia-cli>")
 add_dependencies(test_cli sinergia-cli)
@@ -28,6 +28,7 @@ sinergia_test(test_task_planning SOURCES core/test_task_planning.cpp DEPS sinerg
 sinergia_test(test_benchmark SOURCES core/test_benchmark.cpp DEPS sinergia::experiments)
 sinergia_test(test_human_likeness SOURCES core/test_human_likeness.cpp DEPS sinergia::synergy sinergia::demos)
 sinergia_test(test_trajectory SOURCES core/test_trajectory.cpp DEPS sinergia::trajectory sinergia::synergy sinergia::scene)
+sinergia_test(test_interop SOURCES core/test_interop.cpp DEPS sinergia::interop)
 sinergia_test(test_time_optimal SOURCES core/test_time_optimal.cpp DEPS sinergia::trajectory)
 sinergia_test(test_bullet_cross_check SOURCES core/test_bullet_cross_check.cpp DEPS sinergia::collision_bullet sinergia::scene)
 sinergia_test(test_sim SOURCES core/test_sim.cpp DEPS sinergia::sim sinergia::planning)

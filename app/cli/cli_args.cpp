@@ -10,6 +10,16 @@ namespace sinergia::cli {
 
 CliArgs::CliArgs(const std::vector<std::string>& args, const Spec& spec)
 {
+    for (const auto& arg : args)
+        if (arg == "--help" || arg == "-h") {
+            std::string text = "usage: " + spec.usage + "\n";
+            std::string missing;
+            for (const auto* names : {&spec.options, &spec.repeatable, &spec.flags})
+                for (const auto& name : *names)
+                    if (spec.usage.find("--" + name) == std::string::npos) missing += " --" + name;
+            if (!missing.empty()) text += "undocumented options:" + missing + "\n";
+            throw HelpRequested(text);
+        }
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
         if (arg.rfind("--", 0) != 0 || arg == "--") {

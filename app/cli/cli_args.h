@@ -1,5 +1,6 @@
 #pragma once
 
+#include <exception>
 #include <map>
 #include <optional>
 #include <set>
@@ -7,6 +8,18 @@
 #include <vector>
 
 namespace sinergia::cli {
+
+/// Thrown by CliArgs for `--help` or `-h`: the command's usage, to print on standard output
+/// (exit 0). The usage is the spec's own text, followed by a line naming any option the spec
+/// accepts that the text does not mention (the tests require there be none).
+class HelpRequested : public std::exception {
+public:
+    explicit HelpRequested(std::string text) : m_text(std::move(text)) {}
+    const char* what() const noexcept override { return m_text.c_str(); }
+
+private:
+    std::string m_text;
+};
 
 /// Command-line arguments of one subcommand: positionals, `--name value` options (some
 /// repeatable) and `--flag`s. Anything not declared is an error naming it.
@@ -21,7 +34,8 @@ public:
         std::string usage;
     };
 
-    /// @throws InputError for an unknown option, a missing value or a wrong count of positionals.
+    /// @throws InputError for an unknown option, a missing value or a wrong count of positionals;
+    ///         HelpRequested when the arguments ask for help.
     CliArgs(const std::vector<std::string>& args, const Spec& spec);
 
     const std::vector<std::string>& positionals() const { return m_positionals; }

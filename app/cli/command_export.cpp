@@ -5,7 +5,7 @@
 #include "core/planning/path_io.h"
 #include "core/scene/scene_loader.h"
 #include "core/trajectory/path_export.h"
-#include "core/trajectory/kautham_controls.h"
+#include "core/interop/kautham_controls.h"
 #include "core/synergy/synergy_basis.h"
 
 #include <iostream>
@@ -71,7 +71,7 @@ int runExportBasis(const std::vector<std::string>& args, const Services&)
     const synergy::SynergyBasis basis = synergy::readBasisJson(cli.positionals()[0]);
     auto scene = scene::loadScene(cli.required("scene"));
     const std::string out = cli.required("out");
-    trajectory::writeKauthamControls(out, basis, *scene);
+    interop::writeKauthamControls(out, basis, *scene);
     printJson({{"out", out}, {"format", format}, {"controls", basis.q}, {"dofs", basis.dimension()}});
     return kExitSuccess;
 }

@@ -6,7 +6,6 @@
 #include "core/planning/path_io.h"
 #include "core/scene/scene_loader.h"
 #include "core/synergy/human_likeness.h"
-#include "core/synergy/synergy_basis.h"
 #include "core/synergy/velocity_partition.h"
 
 #include <algorithm>
@@ -15,29 +14,6 @@
 #include <sstream>
 
 namespace sinergia::cli {
-
-int runVelocitySynergies(const std::vector<std::string>& args)
-{
-    CliArgs cli(args, {{"min-samples", "rate", "window", "max-depth", "out", "kautham-xml"}, {}, {}, 1, 1,
-                       "sinergia-cli synergies velocity joints.csv [--min-samples 500] [--rate 50] [--window 5] "
-                       "[--max-depth 12] --out partition.json [--kautham-xml tree.xml]"});
-    const synergy::JointTable table = synergy::readJointCsv(cli.positionals()[0]);
-    const synergy::VelocitySamples samples = synergy::jointVelocities(
-        table, cli.number("rate", 50.0, 1e-3, 1e6), static_cast<int>(cli.integer("window", 5, 1, 1000)));
-    const synergy::VelocityPartition partition = synergy::buildVelocityPartition(
-        samples, static_cast<int>(cli.integer("min-samples", 500, 2, 100000000)), static_cast<int>(cli.integer("max-depth", 12, 0, 64)));
-    const std::string out = cli.required("out");
-    synergy::writePartitionJson(out, partition);
-    if (auto xml = cli.option("kautham-xml")) {
-        const synergy::SynergyBasis positions = synergy::computeSynergyBasis(samples.positions, table.jointNames, 0.05, 0.05, "");
-        synergy::writeKauthamSynergyTree(*xml, partition, positions.mean, positions.vectors, positions.sigma);
-    }
-    printJson({{"samples", samples.positions.rows()}, {"runs", synergy::tableRuns(table).size()},
-               {"single_sample_runs_left_out", samples.isolatedSamples},
-               {"cells", partition.leaves().size()}, {"nodes", partition.nodes.size()},
-               {"min_samples", partition.minSamples}, {"out", out}});
-    return kExitSuccess;
-}
 
 int runHumanLike(const std::vector<std::string>& args, const Services&)
 {

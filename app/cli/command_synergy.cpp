@@ -3,10 +3,12 @@
 #include "app/cli/commands.h"
 #include "widgets/plots/synergy_plots.h"
 #include "core/common/error.h"
+#include "core/interop/kautham_synergy_tree.h"
 #include "core/synergy/likeness.h"
 #include "core/synergy/synergy_basis.h"
 #include "core/synergy/task_map.h"
 #include "core/synergy/time_fit.h"
+#include "core/synergy/velocity_partition.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -32,6 +34,29 @@ int runCompute(const std::vector<std::string>& args)
                {"largest_step_rad", synergy::largestStepWithinRuns(table)}, {"dimension", basis.dimension()}, {"q", basis.q},
                {"lambda", basis.lambda}, {"total_variance", basis.totalVariance()}, {"data_hash", basis.dataHash},
                {"out", out}});
+    return kExitSuccess;
+}
+
+int runVelocity(const std::vector<std::string>& args)
+{
+    CliArgs cli(args, {{"min-samples", "rate", "window", "max-depth", "out", "kautham-xml"}, {}, {}, 1, 1,
+                       "sinergia-cli synergies velocity joints.csv [--min-samples 500] [--rate 50] [--window 5] "
+                       "[--max-depth 12] --out partition.json [--kautham-xml tree.xml]"});
+    const synergy::JointTable table = synergy::readJointCsv(cli.positionals()[0]);
+    const synergy::VelocitySamples samples = synergy::jointVelocities(
+        table, cli.number("rate", 50.0, 1e-3, 1e6), static_cast<int>(cli.integer("window", 5, 1, 1000)));
+    const synergy::VelocityPartition partition = synergy::buildVelocityPartition(
+        samples, static_cast<int>(cli.integer("min-samples", 500, 2, 100000000)), static_cast<int>(cli.integer("max-depth", 12, 0, 64)));
+    const std::string out = cli.required("out");
+    synergy::writePartitionJson(out, partition);
+    if (auto xml = cli.option("kautham-xml")) {
+        const synergy::SynergyBasis positions = synergy::computeSynergyBasis(samples.positions, table.jointNames, 0.05, 0.05, "");
+        interop::writeKauthamSynergyTree(*xml, partition, positions.mean, positions.vectors, positions.sigma);
+    }
+    printJson({{"samples", samples.positions.rows()}, {"runs", synergy::tableRuns(table).size()},
+               {"single_sample_runs_left_out", samples.isolatedSamples},
+               {"cells", partition.leaves().size()}, {"nodes", partition.nodes.size()},
+               {"min_samples", partition.minSamples}, {"out", out}});
     return kExitSuccess;
 }
 
@@ -73,7 +98,7 @@ int runSynergies(const std::vector<std::string>& args, const Services&)
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (args[0] == "compute") return runCompute(rest);
     if (args[0] == "show") return runShow(rest);
-    if (args[0] == "velocity") return runVelocitySynergies(rest);
+    if (args[0] == "velocity") return runVelocity(rest);
     throw InputError("", 0, args[0], "unknown synergies command (compute, show, velocity)");
 }
 

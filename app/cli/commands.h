@@ -34,7 +34,6 @@ int runBench(const std::vector<std::string>& args, const Services& services);
 int runPlanNewTask(const std::vector<std::string>& args, const Services& services);
 int runReproduce(const std::vector<std::string>& args, const Services& services);
 int runHumanLike(const std::vector<std::string>& args, const Services& services);
-int runVelocitySynergies(const std::vector<std::string>& args);
 /// `arm ik` and `arm import-mot`: the 5-DOF arm of seed 002.
 int runArm(const std::vector<std::string>& args, const Services& services);
 /// `reproduce --study human-like-ik` (the arguments without --study).

@@ -1,5 +1,6 @@
 // sinergia-cli: every step of the workbench, headless.
 
+#include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
 #include "core/common/error.h"
@@ -12,63 +13,31 @@
 
 namespace {
 
-const char* kUsage = R"(usage: sinergia-cli COMMAND [ARGS]
+const char* kUsage = R"(usage: sinergia-cli COMMAND [ARGS]    (sinergia-cli COMMAND --help: its options)
 
 Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
 
-  info SCENE [--json]                       robots, joints, obstacles, named configurations
-  check SCENE --config NAME|q1,...          limits and collisions of one configuration
-        [--distance]
-  plan SCENE --start NAME|q --goal NAME|q   plan a path (prints metrics as JSON)
-        [--planner RRTConnect] [--param key=value]... [--seed N]
-        [--time-limit S] [--simplify] [--out path.json]
-  plan SCENE --task NAME [--basis basis.json] [--queries 100] [--select 10]
-        [--threads N] [--planner NAME] [--seed N] [--time-limit S] [--out path.json]
-                                            task queries planned in parallel, in B_q of the basis
-                                            (or in the full space without --basis)
-  validate SCENE path.json                  re-check a path at the scene's resolution
-        [--resolution RAD]
-  export path.json --format csv|json|ros-yaml|urscript --out FILE [--period S] [--arm NAME]
-        [--vel-scale F] [--acc-scale F] [--method optimal|trapezoid] [--max-deviation RAD]
-        [--allow-approximate]               the path, or (with --period, ros-yaml, urscript) a timed
-                                            trajectory within the joints' limits: time-optimal
-                                            through blends of at most RAD (0.05) at the waypoints,
-                                            or trapezoids stopping at each
-  export-basis basis.json --format cntr --scene SCENE --out FILE.cntr
-                                            a synergy basis as a Kautham control file
-  simulate SCENE trajectory.json [--planned object,...]
-                                            replay a timed trajectory in Bullet: unplanned contacts,
-                                            moved objects, peak joint velocity and acceleration
-  planners [--json]                         the planners and their parameters
-  fk SCENE --config NAME|q --link ROBOT/LINK   pose of a link
-  ik SCENE --link ROBOT/LINK --pose x,y,z,qw,qx,qy,qz [--config NAME|q]
-                                            every IK solution for a link pose
-  demo record SCENE --task NAME [--operators 3] [--executions 10] [--seed N] --out rec.csv
-  demo import-bvh SCENE FILE.bvh [--rate 50] --out rec.csv
-  demo map SCENE rec.csv [--reference NAME|q] --out joints.csv
-  synergies compute joints.csv [--alpha 0.05] [--beta 0.05] [--name TASK] --out basis.json
-  synergies show basis.json [--json]        Table I rows: variance per PMD, total, q, lambda
-  synergies velocity joints.csv [--min-samples 500] --out partition.json [--kautham-xml tree.xml]
-                                            velocity synergies in a k-d partition (seed 000)
-  humanlike SCENE path.json --partition partition.json [--out segments.csv]
-                                            the human-likeness index Q_P of a path
-  likeness basis.json... [--names a,b,...] --out likeness.json
-  taskmap likeness.json [--dims 3] [--origin NAME] --out map.json
-  fit-time table.csv [--likeness likeness.json] --out fit.json
-  plan-new-task SCENE --task NAME --free BASIS --library BASIS...
-                                            seed 001 VI-B: plan with free movement, rank the library
-                                            by likeness to the path's virtual basis, plan again
-  bench EXPERIMENT.yaml --out DIR [--shard K/N] [--threads N] [--jobs N] [--runs N]
-                                            Table II: per-run records, summary (md, csv), OMPL logs
-  bench merge DIR... --out DIR              combine shards into the tables one run gives
-  reproduce [SCENE] --out DIR [--runs 3] [--time-limit 5] [--seed 1] [--study dual-arm]
-                                            seed 001's tables and figures as a report folder
-  reproduce [ARM_SCENE] --study human-like-ik --out DIR [--subjects 5] [--trials 5] [--seed 1] [--epochs 5000]
-                                            seed 002's circle experiment: Tables 5-6, Figs. 10-11, summary.json
-  arm ik ARM_SCENE --method IHMP|CMMP|TPE|LNA --targets poses.csv --out joints.csv [--start q1,...,q5]
-        [--tolerance 0.005] [--seed 1]      human-like IK for the 5-DOF arm along hand targets
-  arm import-mot FILE.mot --out joints.csv [--scene ARM_SCENE]
-                                            OpenSim upper-limb angles mapped onto the 5-DOF arm
+  info SCENE                 robots, joints, obstacles, named configurations
+  check SCENE                limits and collisions of one configuration
+  plan SCENE                 a path start -> goal or a task's queries, in the full space or a basis's B_q
+  validate SCENE path.json   re-check a path at the scene's (or a given) resolution
+  export path.json           the path, or a timed trajectory: CSV, JSON, ROS JointTrajectory YAML, URScript
+  export-basis basis.json    a synergy basis as a Kautham control file
+  simulate SCENE traj.json   replay a timed trajectory in Bullet: contacts, moved objects, peaks
+  planners                   the planners and their declared parameters
+  fk SCENE                   the pose of a link
+  ik SCENE                   every IK solution for a link pose
+  demo record|import-bvh|map demonstrations: virtual demonstrator, BVH motion capture, mapping onto the arms
+  synergies compute|show|velocity
+                             synergy bases (Table I), velocity synergies in a k-d partition (seed 000)
+  humanlike SCENE FILE       the human-likeness index Q_P of a path or a joint table
+  likeness basis.json...     Table III: likeness between bases
+  taskmap likeness.json      Fig. 6: the task map
+  fit-time table.csv         Fig. 7: planning time against likeness and PMDs
+  plan-new-task SCENE        seed 001 VI-B: free movement, the most alike basis, plan again
+  bench EXPERIMENT.yaml      Table II: records, summaries, OMPL logs (bench merge DIR...: shards into one)
+  reproduce                  a seed's study as a report folder (--study dual-arm | human-like-ik)
+  arm ik|import-mot          human-like IK for the 5-DOF arm; OpenSim motions onto it
   version
 
 Exit codes: 0 success, 1 the operation ran but failed (no path, invalid), 2 bad input.
@@ -110,6 +79,9 @@ int main(int argc, char** argv)
     }
     try {
         return found->second(args, services);
+    } catch (const cli::HelpRequested& help) {
+        std::cout << help.what();
+        return cli::kExitSuccess;
     } catch (const InputError& e) {
         std::cerr << "sinergia-cli " << command << ": " << e.what() << "\n";
         return cli::kExitBadInput;

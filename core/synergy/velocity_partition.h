@@ -62,10 +62,4 @@ void writePartitionJson(const std::string& path, const VelocityPartition& partit
 /// @throws InputError naming the file and field.
 VelocityPartition readPartitionJson(const std::string& path);
 
-/// Kautham's synergy-tree XML: the position control set (offset and PMDs of the positions)
-/// and the velocity k-d tree, each leaf a control set of its velocity PMDs. DOFs are named
-/// by the joint names given.
-void writeKauthamSynergyTree(const std::string& path, const VelocityPartition& partition, const Eigen::VectorXd& positionMean,
-                             const Eigen::MatrixXd& positionVectors, const Eigen::VectorXd& positionSigma);
-
 }  // namespace sinergia::synergy

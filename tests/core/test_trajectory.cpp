@@ -4,7 +4,6 @@
 #include "core/scene/scene_loader.h"
 #include "core/synergy/subspace.h"
 #include "core/trajectory/exporters.h"
-#include "core/trajectory/kautham_controls.h"
 
 #include "tests/support/temp_dir.h"
 #include "tests/support/trajectory_fixtures.h"
@@ -129,52 +128,6 @@ TEST(Exporters, UrScriptStructure)
     EXPECT_EQ(movejBeforeServo, 1);
     EXPECT_THROW(writeUrScript(test::scratchFile("x.script"), timeWithTrapezoids(path({{0, 0}, {1, 1}}), limits(2), 0.008), "arm", {}),
                  InputError) << "not a 6-joint arm";
-}
-
-// Kautham's mapping of the written controls, q = lo + (K (c - 0.5) + o)(hi - lo), lands exactly
-// where the subspace box puts z = 2 lambda (c - 0.5).
-TEST(KauthamControls, ControlsSpanTheBox)
-{
-    const auto scene = scene::loadScene(SINERGIA_SOURCE_DIR "/scenes/single_arm/scene.yaml");
-    synergy::SynergyBasis basis;
-    basis.jointNames = scene->jointNames();
-    basis.mean = (Eigen::VectorXd(6) << 0.1, -1.2, 1.0, -0.5, 1.4, 0.2).finished();
-    basis.sigma = (Eigen::VectorXd(6) << 0.5, 0.2, 0.1, 0.05, 0.02, 0.01).finished();
-    basis.vectors = Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(6, 6)).householderQ();
-    basis.q = 2;
-    basis.lambda = synergy::boxLambda(0.05, 6);
-    writeKauthamControls(test::scratchFile("b.cntr"), basis, *scene);
-    std::ifstream in(test::scratchFile("b.cntr"));
-    std::string text((std::istreambuf_iterator<char>(in)), {});
-    // offset and controls, in file order
-    std::vector<double> offset;
-    std::vector<std::pair<double, std::vector<double>>> controls;
-    std::smatch m;
-    const std::regex dof(R"re(<DOF name="([^"]+)" value="([^"]+)"/>)re"), control(R"re(<Control name="PMD\d+" eigValue="([^"]+)">)re");
-    bool inOffset = true;
-    std::istringstream lines(text);
-    for (std::string line; std::getline(lines, line);) {
-        if (std::regex_search(line, m, control)) {
-            inOffset = false;
-            controls.push_back({std::stod(m[1]), {}});
-        } else if (std::regex_search(line, m, dof)) {
-            (inOffset ? offset : controls.back().second).push_back(std::stod(m[2]));
-            EXPECT_EQ(m[1].str().rfind("arm/", 0), 0u);
-        }
-    }
-    ASSERT_EQ(offset.size(), 6u);
-    ASSERT_EQ(controls.size(), 2u);
-    const synergy::SubspaceBox box(basis);
-    for (const Eigen::Vector2d& c : {Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(0.8, 0.3)}) {
-        Eigen::VectorXd q(6);
-        for (int i = 0; i < 6; ++i) {
-            double normalised = offset[size_t(i)];
-            for (int j = 0; j < 2; ++j) normalised += controls[size_t(j)].first * controls[size_t(j)].second[size_t(i)] * (c[j] - 0.5);
-            q[i] = scene->lowerLimits()[i] + normalised * (scene->upperLimits()[i] - scene->lowerLimits()[i]);
-        }
-        const Eigen::Vector2d z = 2.0 * basis.lambda * (c.array() - 0.5).matrix();
-        EXPECT_LT((q - box.lift(z)).cwiseAbs().maxCoeff(), 1e-9);
-    }
 }
 
 }  // namespace

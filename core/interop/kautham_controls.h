@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace sinergia::trajectory {
+namespace sinergia::interop {
 
 /// Writes a synergy basis as a Kautham control file (.cntr): a <ControlSet> with one <Offset>
 /// and a <Control name="PMDj" eigValue="e_j"> per kept PMD, each with <DOF name="robot/link"
@@ -17,4 +17,4 @@ namespace sinergia::trajectory {
 /// @throws InputError when the basis's joints are not the scene's.
 void writeKauthamControls(const std::string& file, const synergy::SynergyBasis& basis, const scene::Scene& scene);
 
-}  // namespace sinergia::trajectory
+}  // namespace sinergia::interop

@@ -1,4 +1,4 @@
-#include "core/trajectory/kautham_controls.h"
+#include "core/interop/kautham_controls.h"
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -6,7 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
-namespace sinergia::trajectory {
+namespace sinergia::interop {
 
 void writeKauthamControls(const std::string& file, const synergy::SynergyBasis& basis, const scene::Scene& scene)
 {
@@ -39,4 +39,4 @@ void writeKauthamControls(const std::string& file, const synergy::SynergyBasis& 
     writeFileAtomically(file, xml.str());
 }
 
-}  // namespace sinergia::trajectory
+}  // namespace sinergia::interop

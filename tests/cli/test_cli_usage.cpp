@@ -1,0 +1,41 @@
+// Every command's usage is its own spec's text (one source), and it names every option the
+// command accepts.
+
+#include "tests/cli/cli_runner.h"
+
+#include <gtest/gtest.h>
+
+namespace sinergia::test {
+namespace {
+
+const char* const kCommands[] = {
+    "info",          "check",         "plan",          "validate",         "export",        "export-basis",
+    "simulate",      "planners",      "fk",            "ik",               "demo record",   "demo import-bvh",
+    "demo map",      "synergies compute", "synergies show", "synergies velocity", "humanlike", "likeness",
+    "taskmap",       "fit-time",      "plan-new-task", "bench",            "bench merge",   "reproduce",
+    "arm ik",        "arm import-mot",
+};
+
+TEST(CliUsage, EveryCommandDocumentsEveryOption)
+{
+    for (const char* command : kCommands) {
+        const CliRun help = runCli(std::string(command) + " --help");
+        EXPECT_EQ(help.exitCode, 0) << command << ": " << help.err;
+        EXPECT_EQ(help.out.rfind("usage: sinergia-cli " + std::string(command).substr(0, std::string(command).find(' ')), 0), 0u)
+            << command << ": " << help.out;
+        EXPECT_EQ(help.out.find("undocumented options"), std::string::npos) << command << ": " << help.out;
+    }
+}
+
+TEST(CliUsage, TheOverviewNamesEveryCommand)
+{
+    const CliRun overview = runCli("help");
+    ASSERT_EQ(overview.exitCode, 0);
+    for (const char* command : kCommands) {
+        const std::string name = std::string(command).substr(0, std::string(command).find(' '));
+        EXPECT_NE(overview.out.find("  " + name + " "), std::string::npos) << name;
+    }
+}
+
+}  // namespace
+}  // namespace sinergia::test
