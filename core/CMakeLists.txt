@@ -16,7 +16,7 @@ sinergia_core_module(common
 target_include_directories(sinergia_common PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 sinergia_core_module(geometry
-  SOURCES geometry/mesh_loader.cpp geometry/pose.cpp
+  SOURCES geometry/mesh_loader.cpp geometry/pose.cpp geometry/tessellation.cpp
   DEPS sinergia::common)
 target_link_libraries(sinergia_geometry PRIVATE assimp::assimp)
 
@@ -28,7 +28,7 @@ target_link_libraries(sinergia_model PRIVATE ${urdfdom_LIBRARIES})
 target_include_directories(sinergia_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 sinergia_core_module(scene
-  SOURCES scene/scene.cpp scene/scene_loader.cpp scene/yaml_reader.cpp scene/hand_chains.cpp
+  SOURCES scene/scene.cpp scene/scene_loader.cpp scene/yaml_reader.cpp scene/hand_chains.cpp scene/scene_meshes.cpp
   DEPS sinergia::model)
 target_link_libraries(sinergia_scene PRIVATE yaml-cpp)
 

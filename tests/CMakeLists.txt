@@ -17,6 +17,8 @@ sinergia_test(test_cli
 target_compile_definitions(test_cli PRIVATE SINERGIA_CLI="$<TARGET_FILE:sinergia-cli>")
 add_dependencies(test_cli sinergia-cli)
 
+sinergia_test(test_common SOURCES core/test_common.cpp DEPS sinergia::common)
+sinergia_test(test_geometry SOURCES core/test_geometry.cpp DEPS sinergia::geometry)
 sinergia_test(test_synergy SOURCES core/test_synergy.cpp DEPS sinergia::synergy)
 sinergia_test(test_demos SOURCES core/test_demos.cpp DEPS sinergia::demos sinergia::synergy sinergia::scene)
 sinergia_test(test_model SOURCES core/test_model.cpp DEPS sinergia::model)
@@ -55,7 +57,7 @@ function(sinergia_gui_test name)
   set_tests_properties(${name} PROPERTIES TIMEOUT 600 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
-sinergia_gui_test(test_gui_widgets SOURCES gui/test_widgets.cpp DEPS sinergia_widgets sinergia::scene)
+sinergia_gui_test(test_gui_widgets SOURCES gui/test_widgets.cpp DEPS sinergia_widgets sinergia_plots sinergia::scene)
 sinergia_gui_test(test_gui_workbench SOURCES gui/test_workbench.cpp DEPS sinergia_window sinergia::demos)
 
 # seed 002: the 5-DOF arm, its IK methods and the study

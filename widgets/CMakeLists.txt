@@ -9,7 +9,7 @@ target_link_libraries(sinergia_plots PUBLIC Qt6::Gui PRIVATE sinergia::synergy s
 
 set(CMAKE_AUTOMOC ON)
 add_library(sinergia_widgets STATIC
-  render_mesh.cpp scene_view.cpp scene_view.h joint_panel.cpp joint_panel.h parameter_editor.cpp parameter_editor.h
+  scene_view.cpp scene_view.h joint_panel.cpp joint_panel.h parameter_editor.cpp parameter_editor.h
   planner_panel.cpp planner_panel.h results_model.cpp results_model.h animation_bar.cpp animation_bar.h
   plot_widget.cpp plot_widget.h scene_tree_model.cpp scene_tree_model.h log_view.cpp log_view.h
   synergy_panel.cpp synergy_panel.h tasks_panel.cpp tasks_panel.h ik_panel.cpp ik_panel.h partition_panel.cpp partition_panel.h)

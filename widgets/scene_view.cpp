@@ -3,7 +3,7 @@
 #include "core/model/kinematics.h"
 #include "core/model/robot_model.h"
 #include "core/scene/scene.h"
-#include "widgets/render_mesh.h"
+#include "core/scene/scene_meshes.h"
 
 #include <QMouseEvent>
 #include <QOpenGLShaderProgram>
@@ -165,9 +165,9 @@ void SceneView::rebuildItems()
         item.body = body;
         item.robotName = robotName;
         item.collision = collision;
-        item.meshKey = shapeKey(shape.shape);
+        item.meshKey = geometry::shapeKey(shape.shape);
         auto& mesh = m_meshes[item.meshKey];
-        if (!mesh) mesh = tessellate(shape.shape);
+        if (!mesh) mesh = geometry::tessellate(shape.shape);
         item.radius = boundingRadius(*mesh);
         m_items.push_back(std::move(item));
     };

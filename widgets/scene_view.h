@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/scene/scene_meshes.h"
+
 #include <QColor>
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLWidget>
@@ -21,8 +23,8 @@ class Scene;
 
 namespace sinergia::widgets {
 
-struct RenderMesh;
-using MeshLibrary = std::map<std::string, std::shared_ptr<const RenderMesh>>;
+using MeshLibrary = scene::MeshLibrary;
+using geometry::RenderMesh;
 
 /// Sets the application's default OpenGL format for the view (3.3 core, 24-bit depth, no
 /// multisampling, no vertical sync); call before the QApplication is created.

@@ -20,7 +20,7 @@ namespace sinergia::app {
 struct SessionController::Opened {
     std::shared_ptr<const scene::Scene> scene;
     std::shared_ptr<const collision::CollisionWorld> world;
-    std::shared_ptr<const widgets::MeshLibrary> meshes;
+    std::shared_ptr<const scene::MeshLibrary> meshes;
 };
 
 SessionController::SessionController(Workbench& workbench, QString recoveryFile, QObject* parent)
@@ -66,7 +66,7 @@ void SessionController::openFile(const QString& path, bool recovered)
                 }
                 read->opened->scene = scene::loadScene(scenePath);
                 read->opened->world = std::make_shared<const collision::CollisionWorld>(read->opened->scene);
-                read->opened->meshes = std::make_shared<const widgets::MeshLibrary>(widgets::tessellateScene(*read->opened->scene));
+                read->opened->meshes = std::make_shared<const scene::MeshLibrary>(scene::tessellateScene(*read->opened->scene));
             } catch (const std::exception& e) {
                 read->error = QString::fromUtf8(e.what());
             }

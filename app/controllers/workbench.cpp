@@ -63,7 +63,7 @@ Workbench::Workbench(QObject* parent) : QObject(parent), m_undo(new QUndoStack(t
 Workbench::~Workbench() = default;
 
 void Workbench::setScene(std::shared_ptr<const scene::Scene> scene, std::shared_ptr<const collision::CollisionWorld> world,
-                         std::shared_ptr<const widgets::MeshLibrary> meshes)
+                         std::shared_ptr<const scene::MeshLibrary> meshes)
 {
     m_context.reset();
     m_world.reset();

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "app/controllers/plan_run.h"
-#include "widgets/render_mesh.h"
+#include "core/scene/scene_meshes.h"
 #include "core/synergy/likeness.h"
 #include "core/synergy/synergy_basis.h"
 
@@ -45,9 +45,9 @@ public:
     /// collision world and the tessellated shapes may come prepared (SessionController builds
     /// them off the GUI thread); when null they are built here.
     void setScene(std::shared_ptr<const scene::Scene> scene, std::shared_ptr<const collision::CollisionWorld> world = {},
-                  std::shared_ptr<const widgets::MeshLibrary> meshes = {});
+                  std::shared_ptr<const scene::MeshLibrary> meshes = {});
     /// The scene's tessellated shapes, when prepared (else null).
-    std::shared_ptr<const widgets::MeshLibrary> meshes() const { return m_meshes; }
+    std::shared_ptr<const scene::MeshLibrary> meshes() const { return m_meshes; }
     std::shared_ptr<const scene::Scene> scene() const { return m_scene; }
     const collision::CollisionWorld* world() const { return m_world.get(); }
     /// The Free-movement velocity partition the scene names, or nullptr.
@@ -103,7 +103,7 @@ private:
 
     std::shared_ptr<const scene::Scene> m_scene;
     std::shared_ptr<const collision::CollisionWorld> m_world;
-    std::shared_ptr<const widgets::MeshLibrary> m_meshes;
+    std::shared_ptr<const scene::MeshLibrary> m_meshes;
     std::unique_ptr<collision::CollisionContext> m_context;
     std::shared_ptr<const synergy::VelocityPartition> m_partition;
     std::array<Eigen::VectorXd, 3> m_configs;

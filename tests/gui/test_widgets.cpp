@@ -4,6 +4,7 @@
 #include "core/planning/planner_registry.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_loader.h"
+#include "widgets/plots/synergy_plots.h"
 #include "widgets/animation_bar.h"
 #include "widgets/joint_panel.h"
 #include "widgets/parameter_editor.h"
@@ -75,6 +76,21 @@ private slots:
         QCOMPARE(model.rowCount(tasks), int(scene->tasks().size()));
         model.setScene(nullptr);
         QCOMPARE(model.rowCount(), 0);
+    }
+
+    void heatmapCellLookupMatchesTheDrawing()
+    {
+        // cells start at the heatmap's origin, one cell size apart; outside is (-1, -1)
+        const QSize size(900, 700);
+        const int n = 4;
+        const QPointF origin = plots::heatmapOrigin();
+        const int cell = plots::heatmapCellSize(size, n);
+        QVERIFY(cell >= 8);
+        QCOMPARE(plots::heatmapCellAt(size, n, origin + QPointF(1, 1)), std::make_pair(0, 0));
+        QCOMPARE(plots::heatmapCellAt(size, n, origin + QPointF(2.5 * cell, 0.5 * cell)), std::make_pair(0, 2));
+        QCOMPARE(plots::heatmapCellAt(size, n, origin + QPointF(0.5 * cell, 3.5 * cell)), std::make_pair(3, 0));
+        QCOMPARE(plots::heatmapCellAt(size, n, origin + QPointF(4.5 * cell, 0.5 * cell)), std::make_pair(-1, -1));
+        QCOMPARE(plots::heatmapCellAt(size, n, origin - QPointF(1, 1)), std::make_pair(-1, -1));
     }
 
     void resultsModelSortsByValue()

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -8,11 +7,8 @@
 namespace sinergia::geometry {
 struct Shape;
 }
-namespace sinergia::scene {
-class Scene;
-}
 
-namespace sinergia::widgets {
+namespace sinergia::geometry {
 
 /// Triangles ready for the GPU: interleaved position (3 floats) and normal (3 floats) per
 /// vertex, three vertices per triangle, in the shape's own frame [m].
@@ -24,17 +20,9 @@ struct RenderMesh {
 /// Tessellates a primitive (box, cylinder and capsule along z, sphere) or loads a mesh file
 /// (scale applied) into triangles with outward normals.
 /// @throws InputError when a mesh file cannot be read.
-std::shared_ptr<const RenderMesh> tessellate(const geometry::Shape& shape);
+std::shared_ptr<const RenderMesh> tessellate(const Shape& shape);
 
 /// A key that is equal for shapes that tessellate to the same triangles.
-std::string shapeKey(const geometry::Shape& shape);
+std::string shapeKey(const Shape& shape);
 
-/// Every shape of a scene, tessellated once per shapeKey.
-using MeshLibrary = std::map<std::string, std::shared_ptr<const RenderMesh>>;
-
-/// Tessellates (and reads the mesh files of) every visual and collision shape of a scene. No
-/// OpenGL: it runs on any thread, so a controller prepares it off the GUI thread.
-/// @throws InputError when a mesh file cannot be read.
-MeshLibrary tessellateScene(const scene::Scene& scene);
-
-}  // namespace sinergia::widgets
+}  // namespace sinergia::geometry

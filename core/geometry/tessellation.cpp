@@ -1,16 +1,14 @@
-#include "widgets/render_mesh.h"
+#include "core/geometry/tessellation.h"
 
 #include "core/geometry/mesh_loader.h"
 #include "core/geometry/shape.h"
-#include "core/model/robot_model.h"
-#include "core/scene/scene.h"
 
 #include <Eigen/Geometry>
 
 #include <cmath>
 #include <sstream>
 
-namespace sinergia::widgets {
+namespace sinergia::geometry {
 namespace {
 
 constexpr int kSegments = 24;
@@ -140,21 +138,4 @@ std::string shapeKey(const geometry::Shape& shape)
     return key.str();
 }
 
-MeshLibrary tessellateScene(const scene::Scene& scene)
-{
-    MeshLibrary library;
-    auto add = [&](const geometry::PlacedShape& shape) {
-        auto& mesh = library[shapeKey(shape.shape)];
-        if (!mesh) mesh = tessellate(shape.shape);
-    };
-    for (const auto& robot : scene.robots())
-        for (const auto& link : robot.model->links()) {
-            for (const auto& s : link.visuals) add(s);
-            for (const auto& s : link.collisions) add(s);
-        }
-    for (const auto* bodies : {&scene.obstacles(), &scene.objects()})
-        for (const auto& b : *bodies) add(b.shape);
-    return library;
-}
-
-}  // namespace sinergia::widgets
+}  // namespace sinergia::geometry
