@@ -18,7 +18,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(sinergia_controllers STATIC
   controllers/workbench.cpp controllers/plan_run.cpp controllers/plan_controller.cpp
   controllers/analysis_controller.cpp controllers/session_controller.cpp controllers/path_preview.cpp
-  controllers/ompl_log.cpp controllers/hand_ik.cpp controllers/job_runner.cpp
+  controllers/ompl_log.cpp controllers/hand_ik.cpp controllers/job_runner.cpp controllers/run_export.cpp
   controllers/workbench.h controllers/plan_controller.h controllers/analysis_controller.h
   controllers/session_controller.h controllers/job_runner.h)
 target_include_directories(sinergia_controllers PUBLIC ${PROJECT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
 #include "core/scene/scene.h"
+#include "core/synergy/subspace.h"
 #include "core/synergy/velocity_partition.h"
 
 #include <QDateTime>
@@ -73,6 +74,7 @@ void Workbench::setScene(std::shared_ptr<const scene::Scene> scene, std::shared_
     m_bases.clear();
     m_demonstrations.clear();
     m_likeness.reset();
+    m_taskMap.reset();
     m_runs.clear();
     m_undo->clear();
     if (m_scene) {
@@ -98,6 +100,8 @@ void Workbench::setScene(std::shared_ptr<const scene::Scene> scene, std::shared_
     }
     updateCollision();
     emit sceneChanged();
+    for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) emit configurationChanged(slot);
+    emit collisionChanged(m_colliding);
     emit basesChanged();
     emit runsReset();
     setModified(false);
@@ -173,10 +177,28 @@ nlohmann::json Workbench::demonstrations(const std::string& name) const
 void Workbench::recomputeLikeness()
 {
     m_likeness.reset();
+    m_taskMap.reset();
     if (m_bases.size() < 2) return;
     std::vector<std::string> names;
     for (const auto& b : m_bases) names.push_back(b.name);
     m_likeness = synergy::likenessMatrix(m_bases, names);
+    if (m_bases.size() < 3) return;
+    try {
+        m_taskMap = synergy::computeTaskMap(*m_likeness, 3, basis("free") ? "free" : "");
+    } catch (const std::exception& e) {
+        emit warning(tr("task map: %1").arg(QString::fromUtf8(e.what())));
+    }
+}
+
+void Workbench::moveInSubspace(const std::string& name, const Eigen::VectorXd& z)
+{
+    if (const synergy::SynergyBasis* b = basis(name)) setConfiguration(ConfigSlot::Current, synergy::SubspaceBox(*b).lift(z));
+}
+
+double Workbench::distanceToSubspace(const std::string& name, const Eigen::VectorXd& q) const
+{
+    const synergy::SynergyBasis* b = basis(name);
+    return b && q.size() == b->dimension() ? synergy::SubspaceBox(*b).project(q).distance : -1.0;
 }
 
 int Workbench::addRun(PlanRun run)

@@ -4,6 +4,7 @@
 #include "core/scene/scene_meshes.h"
 #include "core/synergy/likeness.h"
 #include "core/synergy/synergy_basis.h"
+#include "core/synergy/task_map.h"
 
 #include <Eigen/Core>
 #include <QObject>
@@ -43,7 +44,9 @@ public:
 
     /// Replaces the scene (and clears everything that belonged to the previous one). The
     /// collision world and the tessellated shapes may come prepared (SessionController builds
-    /// them off the GUI thread); when null they are built here.
+    /// them off the GUI thread); when null they are built here. Then every view-relevant
+    /// signal follows: sceneChanged, configurationChanged for each slot, collisionChanged,
+    /// basesChanged, runsReset.
     void setScene(std::shared_ptr<const scene::Scene> scene, std::shared_ptr<const collision::CollisionWorld> world = {},
                   std::shared_ptr<const scene::MeshLibrary> meshes = {});
     /// The scene's tessellated shapes, when prepared (else null).
@@ -70,6 +73,14 @@ public:
     nlohmann::json demonstrations(const std::string& basis) const;
     const synergy::SynergyBasis* basis(const std::string& name) const;
     const std::optional<synergy::LikenessMatrix>& likeness() const { return m_likeness; }
+    /// The task map of the likeness (3-D, origin at "free" when the session has it), once there
+    /// are three bases or more; empty otherwise or when it cannot be made (the warning says why).
+    const std::optional<synergy::TaskMap>& taskMap() const { return m_taskMap; }
+    /// Distance [rad] of `q` from B_q of the named basis, or -1 when there is no such basis.
+    double distanceToSubspace(const std::string& basis, const Eigen::VectorXd& q) const;
+    /// Sets the current configuration to the point of B_q of the named basis at coordinates z
+    /// (mu + sum z_j sigma_j u_j, z of the PMDs kept); does nothing for an unknown basis.
+    void moveInSubspace(const std::string& basis, const Eigen::VectorXd& z);
 
     const std::vector<PlanRun>& runs() const { return m_runs; }
     /// Adds a run, numbering it; returns its id.
@@ -112,6 +123,7 @@ private:
     std::vector<synergy::SynergyBasis> m_bases;
     std::vector<nlohmann::json> m_demonstrations;  ///< per basis
     std::optional<synergy::LikenessMatrix> m_likeness;
+    std::optional<synergy::TaskMap> m_taskMap;
     std::vector<PlanRun> m_runs;
     int m_nextRunId = 1;
     PlanSettings m_planSettings;

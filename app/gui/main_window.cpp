@@ -4,13 +4,11 @@
 #include "app/controllers/analysis_controller.h"
 #include "app/controllers/ompl_log.h"
 #include "app/controllers/plan_controller.h"
+#include "app/controllers/run_export.h"
 #include "app/controllers/session_controller.h"
 #include "app/controllers/workbench.h"
-#include "core/planning/path_io.h"
+#include "core/common/error.h"
 #include "core/scene/scene.h"
-#include "core/synergy/subspace.h"
-#include "core/synergy/task_map.h"
-#include "core/trajectory/path_export.h"
 #include "widgets/animation_bar.h"
 #include "widgets/ik_panel.h"
 #include "widgets/joint_panel.h"
@@ -278,15 +276,12 @@ void MainWindow::connectWorkbench()
         m_ik->setRobots(robots);
         m_plannerPanel->setTasks(tasks);
         m_tasks->setTasks(tasks);
-        for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) emit w->configurationChanged(slot);
-        emit w->collisionChanged(w->collidingPairs());
         updateTitle();
     });
     connect(w, &Workbench::configurationChanged, this, [this, w](ConfigSlot slot) {
         if (slot == ConfigSlot::Current) {
             m_view->setConfiguration(toStd(w->configuration(slot)));
-            const synergy::SynergyBasis* basis = w->basis(m_synergy->basisName().toStdString());
-            m_synergy->setDistance(basis ? synergy::SubspaceBox(*basis).project(w->configuration(slot)).distance : -1.0);
+            m_synergy->setDistance(w->distanceToSubspace(m_synergy->basisName().toStdString(), w->configuration(slot)));
         } else {
             m_view->setGhost(slot == ConfigSlot::Start ? widgets::SceneView::Ghost::Start : widgets::SceneView::Ghost::Goal,
                              toStd(w->configuration(slot)), true);
@@ -435,23 +430,9 @@ void MainWindow::showRun(int id)
 bool MainWindow::exportShownRun(const QString& file, const QString& format, QString* message, const QString& arm)
 {
     const PlanRun* run = m_workbench->run(m_shownRun);
-    if (!run || run->path.empty()) {
-        if (message) *message = tr("select a solved run first");
-        return false;
-    }
     try {
-        planning::PathFile path{run->path, nlohmann::json::object()};
-        path.metadata["status"] = planning::planStatusName(run->status);
-        path.metadata["planner"] = run->settings.planner;
-        path.metadata["seed"] = run->settings.seed;
-        path.metadata["scene"] = m_workbench->scene()->sourcePath();
-        if (!run->settings.task.empty()) path.metadata["task"] = run->settings.task;
-        trajectory::PathExportOptions options;
-        options.format = format.toStdString();
-        options.timed = true;
-        options.arm = arm.toStdString();
-        const nlohmann::json report = trajectory::exportPath(path, m_workbench->scene().get(), "session run " + std::to_string(run->id),
-                                                             file.toStdString(), options);
+        if (!run) throw InputError("", 0, "run", "select a solved run first");
+        const nlohmann::json report = exportRun(*m_workbench, *run, file.toStdString(), format.toStdString(), arm.toStdString());
         if (message) *message = QString::fromStdString(report.dump());
         return report.value("collision_free", true);
     } catch (const std::exception& e) {

@@ -6,8 +6,6 @@
 #include "app/controllers/workbench.h"
 #include "core/geometry/pose.h"
 #include "core/scene/scene.h"
-#include "core/synergy/subspace.h"
-#include "core/synergy/task_map.h"
 #include "widgets/ik_panel.h"
 #include "widgets/joint_panel.h"
 #include "widgets/log_view.h"
@@ -65,10 +63,7 @@ void MainWindow::connectAnalysis()
         m_synergy->showBasis(m_workbench->basis(name.toStdString()));
     });
     connect(m_synergy, &widgets::SynergyPanel::coordinatesEdited, this, [this](const std::vector<double>& z) {
-        const synergy::SynergyBasis* basis = m_workbench->basis(m_synergy->basisName().toStdString());
-        if (!basis) return;
-        const synergy::SubspaceBox box(*basis);
-        m_workbench->setConfiguration(ConfigSlot::Current, box.lift(toEigen(z)));
+        m_workbench->moveInSubspace(m_synergy->basisName().toStdString(), toEigen(z));
     });
     connect(m_heatmap, &widgets::PlotWidget::clicked, this, [this](QPointF position, QSize size) {
         const auto& likeness = m_workbench->likeness();
@@ -104,20 +99,12 @@ void MainWindow::refreshSynergyViews()
     const auto& likeness = m_workbench->likeness();
     if (likeness) m_heatmap->setPainter([copy = *likeness](QPaintDevice& d) { plots::paintLikenessHeatmap(d, copy); });
     else m_heatmap->setPainter({});
-    if (likeness && likeness->tasks.size() >= 3) {
-        try {
-            const std::string origin = m_workbench->basis("free") ? "free" : "";
-            const synergy::TaskMap map = synergy::computeTaskMap(*likeness, 3, origin);
-            m_taskMap->setPainter([map, threeD = m_taskMap3d](QPaintDevice& d) {
-                if (threeD->isChecked()) plots::paintTaskMap3d(d, map);
-                else plots::paintTaskMap(d, map);
-            });
-        } catch (const std::exception& e) {
-            m_log->append(widgets::LogView::Level::Warning, tr("task map: %1").arg(QString::fromUtf8(e.what())));
-        }
-    } else {
-        m_taskMap->setPainter({});
-    }
+    if (const auto& map = m_workbench->taskMap())
+        m_taskMap->setPainter([map = *map, threeD = m_taskMap3d](QPaintDevice& d) {
+            if (threeD->isChecked()) plots::paintTaskMap3d(d, map);
+            else plots::paintTaskMap(d, map);
+        });
+    else m_taskMap->setPainter({});
 }
 
 void MainWindow::connectKinematics()
