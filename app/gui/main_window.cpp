@@ -105,6 +105,17 @@ MainWindow::MainWindow(const planning::PlannerRegistry& registry, const QString&
     statusBar()->addPermanentWidget(m_collisionLabel);
 
     buildDocks();
+    // the parts by name (tests and scripts find them so; the window exposes only its controllers)
+    const std::pair<QObject*, const char*> names[] = {
+        {m_view, "sceneView"},           {m_animation, "animationBar"},   {m_legend, "etaLegend"},
+        {m_collisionLabel, "collisionLabel"}, {m_treeView, "sceneTree"}, {m_joints, "jointPanel"},
+        {m_ik, "ikPanel"},               {m_plannerPanel, "plannerPanel"}, {m_synergy, "synergyPanel"},
+        {m_tasks, "tasksPanel"},         {m_results, "resultsModel"},     {m_resultsView, "resultsView"},
+        {m_heatmap, "likenessHeatmap"},  {m_taskMap, "taskMapPlot"},      {m_taskMap3d, "taskMap3d"},
+        {m_jointPlot, "jointPlot"},      {m_partition, "partitionPanel"}, {m_log, "logView"},
+        {m_plan, "planController"},      {m_analysis, "analysisController"}, {m_session, "sessionController"},
+        {m_workbench, "workbench"}};
+    for (const auto& [object, name] : names) object->setObjectName(name);
     buildMenus();
     m_omplLog = std::make_unique<OmplLogRouter>(m_log);
     connectWorkbench();
@@ -122,8 +133,6 @@ MainWindow::~MainWindow()
     delete m_analysis;
     m_omplLog.reset();
 }
-
-QDockWidget* MainWindow::dock(const QString& objectName) const { return findChild<QDockWidget*>(objectName); }
 
 void MainWindow::buildDocks()
 {

@@ -56,22 +56,6 @@ public:
     SessionController& session() const { return *m_session; }
     PlanController& planner() const { return *m_plan; }
     AnalysisController& analysis() const { return *m_analysis; }
-    widgets::SceneView* sceneView() const { return m_view; }
-    widgets::JointPanel* jointPanel() const { return m_joints; }
-    widgets::IkPanel* ikPanel() const { return m_ik; }
-    widgets::PlannerPanel* plannerPanel() const { return m_plannerPanel; }
-    widgets::SynergyPanel* synergyPanel() const { return m_synergy; }
-    widgets::AnimationBar* animationBar() const { return m_animation; }
-    widgets::ResultsModel* resultsModel() const { return m_results; }
-    QTableView* resultsView() const { return m_resultsView; }
-    widgets::PlotWidget* heatmap() const { return m_heatmap; }
-    widgets::PlotWidget* taskMap() const { return m_taskMap; }
-    QCheckBox* taskMap3d() const { return m_taskMap3d; }
-    widgets::PlotWidget* etaLegend() const { return m_legend; }
-    widgets::PartitionPanel* partitionPanel() const { return m_partition; }
-    widgets::LogView* log() const { return m_log; }
-    QLabel* collisionLabel() const { return m_collisionLabel; }
-    QDockWidget* dock(const QString& objectName) const;
     /// The run shown in the view and the animation, or -1.
     int shownRun() const { return m_shownRun; }
     /// Shows a run: its traces, the animation and the joint plot.

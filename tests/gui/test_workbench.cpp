@@ -61,6 +61,15 @@ void saveScreenshot(QWidget& widget, const QString& name)
     qInfo("screenshot: %s", qPrintable(file));
 }
 
+/// A part of the window, found by its object name (the window exposes its controllers only).
+template <typename T>
+T* part(const QWidget& window, const char* name)
+{
+    T* found = window.findChild<T*>(QString::fromLatin1(name));
+    if (!found) qFatal("the window has no %s named %s", T::staticMetaObject.className(), name);
+    return found;
+}
+
 }  // namespace
 
 class TestWorkbench : public QObject {
@@ -83,7 +92,7 @@ private:
     app::PlanRun runPlan(app::MainWindow& window, int timeoutMs = 60000)
     {
         QSignalSpy finished(&window.planner(), &app::PlanController::finished);
-        QTest::mouseClick(window.plannerPanel()->runButton(), Qt::LeftButton);
+        QTest::mouseClick(part<widgets::PlannerPanel>(window, "plannerPanel")->runButton(), Qt::LeftButton);
         if (!finished.wait(timeoutMs)) return {};
         return finished.takeFirst().at(0).value<app::PlanRun>();
     }
@@ -97,15 +106,15 @@ private slots:
         const auto scene = window->workbench().scene();
         QVERIFY(scene);
         QCOMPARE(QString::fromStdString(scene->sourcePath()), kScene);
-        QTRY_VERIFY(window->sceneView()->framesRendered() > 0);
-        QCOMPARE(window->collisionLabel()->text(), QString("collision-free"));
+        QTRY_VERIFY(part<widgets::SceneView>(*window, "sceneView")->framesRendered() > 0);
+        QCOMPARE(part<QLabel>(*window, "collisionLabel")->text(), QString("collision-free"));
         QVERIFY(window->windowTitle().contains(QString::fromStdString(scene->name())));
         // selecting a robot in the scene tree highlights it in the view
         auto* tree = window->findChild<QTreeView*>();
         QVERIFY(tree);
         const QModelIndex robots = tree->model()->index(0, 0);
         tree->setCurrentIndex(tree->model()->index(0, 0, robots));
-        QCOMPARE(window->sceneView()->selected(), QString::fromStdString(scene->robots()[0].name));
+        QCOMPARE(part<widgets::SceneView>(*window, "sceneView")->selected(), QString::fromStdString(scene->robots()[0].name));
         saveScreenshot(*window, "01-default-scene");
     }
 
@@ -114,7 +123,7 @@ private slots:
         auto window = openWindow();
         app::Workbench& w = window->workbench();
         const Eigen::VectorXd before = w.configuration(app::ConfigSlot::Current);
-        QSlider* slider = window->jointPanel()->slider(0);
+        QSlider* slider = part<widgets::JointPanel>(*window, "jointPanel")->slider(0);
         slider->setValue(slider->value() + 100);
         const Eigen::VectorXd after = w.configuration(app::ConfigSlot::Current);
         QVERIFY(std::abs(after[0] - before[0]) > 0.1);
@@ -122,7 +131,7 @@ private slots:
         QVERIFY(w.modified());
         w.undoStack()->undo();
         QCOMPARE((w.configuration(app::ConfigSlot::Current) - before).norm(), 0.0);
-        QCOMPARE(window->jointPanel()->values()[0], before[0]);
+        QCOMPARE(part<widgets::JointPanel>(*window, "jointPanel")->values()[0], before[0]);
         w.undoStack()->redo();
         QCOMPARE(w.configuration(app::ConfigSlot::Current)[0], after[0]);
     }
@@ -140,38 +149,38 @@ private slots:
             w.setConfiguration(app::ConfigSlot::Current, q);
         }
         QVERIFY(!w.collidingPairs().isEmpty());
-        QVERIFY(window->collisionLabel()->text().startsWith("in collision: "));
-        QVERIFY(window->collisionLabel()->text().contains(w.collidingPairs().first()));
-        QVERIFY(!window->sceneView()->highlighted().isEmpty());
-        saveScreenshot(*window->sceneView(), "02-colliding-pose");
+        QVERIFY(part<QLabel>(*window, "collisionLabel")->text().startsWith("in collision: "));
+        QVERIFY(part<QLabel>(*window, "collisionLabel")->text().contains(w.collidingPairs().first()));
+        QVERIFY(!part<widgets::SceneView>(*window, "sceneView")->highlighted().isEmpty());
+        saveScreenshot(*part<widgets::SceneView>(*window, "sceneView"), "02-colliding-pose");
         // back to home: free again
         w.setConfiguration(app::ConfigSlot::Current, *scene->namedConfiguration("home"));
-        QCOMPARE(window->collisionLabel()->text(), QString("collision-free"));
-        QVERIFY(window->sceneView()->highlighted().isEmpty());
+        QCOMPARE(part<QLabel>(*window, "collisionLabel")->text(), QString("collision-free"));
+        QVERIFY(part<widgets::SceneView>(*window, "sceneView")->highlighted().isEmpty());
     }
 
     void plansAnimatesAndExports()
     {
         auto window = openWindow();
-        window->plannerPanel()->setTimeLimit(20);
-        window->plannerPanel()->setSeed(3);
-        window->plannerPanel()->setSimplify(true);
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setTimeLimit(20);
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setSeed(3);
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setSimplify(true);
         const app::PlanRun run = runPlan(*window);
         QVERIFY(run.metrics.value("length_rad", 0.0) <= run.metrics.value("length_before_simplify_rad", 0.0) + 1e-9);
         QCOMPARE(run.status, planning::PlanStatus::Exact);
         QVERIFY(run.path.waypoints.size() >= 2);
         QVERIFY(std::isfinite(run.humanLikeness));  // the scene names a Free-movement partition
-        QCOMPARE(window->resultsModel()->rowCount(), 1);
+        QCOMPARE(part<widgets::ResultsModel>(*window, "resultsModel")->rowCount(), 1);
         QCOMPARE(window->shownRun(), window->workbench().runs().back().id);
 
         // OMPL's messages reach the log dock
-        QTRY_VERIFY(window->log()->toPlainText().contains("OMPL: RRTConnect"));
+        QTRY_VERIFY(part<widgets::LogView>(*window, "logView")->toPlainText().contains("OMPL: RRTConnect"));
         // eta: the legend is shown and the partition panel draws the path over the cells
-        QVERIFY(window->etaLegend()->isVisibleTo(window.get()));
-        QVERIFY(window->partitionPanel()->plot()->hasFigure());
+        QVERIFY(part<widgets::PlotWidget>(*window, "etaLegend")->isVisibleTo(window.get()));
+        QVERIFY(part<widgets::PartitionPanel>(*window, "partitionPanel")->plot()->hasFigure());
 
         // animate: the view follows the time cursor
-        widgets::AnimationBar* bar = window->animationBar();
+        widgets::AnimationBar* bar = part<widgets::AnimationBar>(*window, "animationBar");
         QVERIFY(bar->duration() > 0);
         bar->setTime(bar->duration() / 2);
         QSignalSpy ticks(bar, &widgets::AnimationBar::timeChanged);
@@ -212,14 +221,14 @@ private slots:
     {
         auto window = openWindow();
         // RRT* with tiny steps: far from a solution when the user cancels
-        window->plannerPanel()->setPlanner("RRTstar");
-        window->plannerPanel()->setParams({{"range", "0.002"}});
-        window->plannerPanel()->setTimeLimit(60);
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setPlanner("RRTstar");
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setParams({{"range", "0.002"}});
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setTimeLimit(60);
         QSignalSpy progress(&window->planner(), &app::PlanController::progress);
         QSignalSpy finished(&window->planner(), &app::PlanController::finished);
-        QTest::mouseClick(window->plannerPanel()->runButton(), Qt::LeftButton);
+        QTest::mouseClick(part<widgets::PlannerPanel>(*window, "plannerPanel")->runButton(), Qt::LeftButton);
         QVERIFY(window->planner().running());
-        QVERIFY(!window->plannerPanel()->runButton()->isEnabled());
+        QVERIFY(!part<widgets::PlannerPanel>(*window, "plannerPanel")->runButton()->isEnabled());
         // live progress: samples drawn and checks made grow while it runs
         auto live = [&] { return progress.last().at(0).value<app::JobProgress>(); };
         QTRY_VERIFY_WITH_TIMEOUT(!progress.isEmpty() && live().samples > 0, 5000);
@@ -229,13 +238,13 @@ private slots:
         QTest::qWait(300);
         QElapsedTimer clock;
         clock.start();
-        QTest::mouseClick(window->plannerPanel()->cancelButton(), Qt::LeftButton);
+        QTest::mouseClick(part<widgets::PlannerPanel>(*window, "plannerPanel")->cancelButton(), Qt::LeftButton);
         QVERIFY(finished.wait(10000));
         qInfo("cancel took %lld ms", clock.elapsed());
         const auto run = finished.takeFirst().at(0).value<app::PlanRun>();
         QCOMPARE(run.status, planning::PlanStatus::Cancelled);
         QVERIFY(!window->planner().running());
-        QVERIFY(window->plannerPanel()->runButton()->isEnabled());
+        QVERIFY(part<widgets::PlannerPanel>(*window, "plannerPanel")->runButton()->isEnabled());
 
         // the job itself, without the event loop: stopped from its own progress report, it
         // returns within a few samples of the request (counted, not timed)
@@ -267,7 +276,7 @@ private slots:
     {
         auto window = openWindow();
         app::Workbench& w = window->workbench();
-        widgets::IkPanel* ik = window->ikPanel();
+        widgets::IkPanel* ik = part<widgets::IkPanel>(*window, "ikPanel");
         const Eigen::VectorXd current = w.configuration(app::ConfigSlot::Current);
         emit ik->fromCurrentRequested(0);
         QTest::mouseClick(ik->solveButton(), Qt::LeftButton);
@@ -313,32 +322,32 @@ private slots:
         QCOMPARE(mapped.value("runs", 0) - mapped.value("splits", 0), 30);
         QVERIFY(mapped.value("largest_step_rad", 1.0) <= 0.5);
         QVERIFY(window->workbench().likeness().has_value());
-        QVERIFY(window->heatmap()->hasFigure());
-        window->synergyPanel()->setBasisName("pouring");
-        QVERIFY(window->synergyPanel()->spectrum()->hasFigure());
+        QVERIFY(part<widgets::PlotWidget>(*window, "likenessHeatmap")->hasFigure());
+        part<widgets::SynergyPanel>(*window, "synergyPanel")->setBasisName("pouring");
+        QVERIFY(part<widgets::SynergyPanel>(*window, "synergyPanel")->spectrum()->hasFigure());
         // a PMD slider moves the robot inside B_q
         app::Workbench& w = window->workbench();
         const Eigen::VectorXd before = w.configuration(app::ConfigSlot::Current);
-        window->synergyPanel()->slider(0)->setValue(100);
+        part<widgets::SynergyPanel>(*window, "synergyPanel")->slider(0)->setValue(100);
         QVERIFY((w.configuration(app::ConfigSlot::Current) - before).norm() > 1e-3);
-        window->dock("synergyDock")->raise();
+        part<QDockWidget>(*window, "synergyDock")->raise();
         saveScreenshot(*window, "04-synergy-panel");
-        window->dock("likenessDock")->raise();
+        part<QDockWidget>(*window, "likenessDock")->raise();
         saveScreenshot(*window, "05-likeness-heatmap");
-        QVERIFY(window->taskMap()->hasFigure());
-        window->dock("taskMapDock")->raise();
-        window->taskMap3d()->setChecked(true);
-        saveScreenshot(*window->dock("taskMapDock"), "06-task-map-3d");
+        QVERIFY(part<widgets::PlotWidget>(*window, "taskMapPlot")->hasFigure());
+        part<QDockWidget>(*window, "taskMapDock")->raise();
+        part<QCheckBox>(*window, "taskMap3d")->setChecked(true);
+        saveScreenshot(*part<QDockWidget>(*window, "taskMapDock"), "06-task-map-3d");
         // clicking a cell shows the two bases side by side
-        QTest::mouseClick(window->heatmap(), Qt::LeftButton, {}, QPoint(165, 75));
+        QTest::mouseClick(part<widgets::PlotWidget>(*window, "likenessHeatmap"), Qt::LeftButton, {}, QPoint(165, 75));
         QWidget* pair = window->findChild<QWidget*>("basesSideBySide");
         QVERIFY2(pair, "no side-by-side dialog");
         QVERIFY(pair->windowTitle().startsWith("assembly and assembly"));  // the top-left cell
 
         // a task run in the subspace of a basis
-        window->plannerPanel()->setTask("pouring");
-        window->plannerPanel()->setBasis("pouring");
-        window->plannerPanel()->setTimeLimit(20);
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setTask("pouring");
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setBasis("pouring");
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setTimeLimit(20);
         const app::PlanRun run = runPlan(*window);
         QCOMPARE(run.status, planning::PlanStatus::Exact);
         QCOMPARE(run.settings.basis, std::string("pouring"));
@@ -346,8 +355,8 @@ private slots:
         QVERIFY(run.metrics.value("path_in_subspace", 0.0) > 0.0);
 
         // the new-task procedure: plan with "free", then with the most alike basis
-        window->plannerPanel()->setTask("bottle");
-        window->plannerPanel()->setBasis({}, true);
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setTask("bottle");
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setBasis({}, true);
         const app::PlanRun alike = runPlan(*window);
         qInfo("most alike: %s, %s", planning::planStatusName(alike.status), alike.message.c_str());
         QCOMPARE(alike.status, planning::PlanStatus::Exact);
@@ -365,9 +374,9 @@ private slots:
         const nlohmann::json saved = w.toJson();
         auto reopened = openWindow(file);
         QCOMPARE(QString::fromStdString(reopened->workbench().toJson().dump()), QString::fromStdString(saved.dump()));
-        QCOMPARE(reopened->resultsModel()->rowCount(), int(saved["runs"].size()));
-        QCOMPARE(reopened->plannerPanel()->task(), std::string("bottle"));  // the planner settings come back too
-        QVERIFY(reopened->plannerPanel()->mostAlike());
+        QCOMPARE(part<widgets::ResultsModel>(*reopened, "resultsModel")->rowCount(), int(saved["runs"].size()));
+        QCOMPARE(part<widgets::PlannerPanel>(*reopened, "plannerPanel")->task(), std::string("bottle"));  // the planner settings come back too
+        QVERIFY(part<widgets::PlannerPanel>(*reopened, "plannerPanel")->mostAlike());
         QVERIFY(!reopened->workbench().modified());
     }
 
