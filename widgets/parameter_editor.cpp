@@ -33,6 +33,8 @@ void ParameterEditor::setDeclarations(const std::vector<planning::ParamDecl>& de
             spin->setRange(d.minimum, d.maximum);
             spin->setSingleStep((d.maximum - d.minimum) / 100.0);
             spin->setValue(d.defaultValue);
+            // the minimum may stand for a choice left to the planner: say so instead of "0.00000"
+            if (!d.minimumMeans.empty()) spin->setSpecialValueText(QString::fromStdString(d.minimumMeans));
             connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ParameterEditor::edited);
             field.widget = spin;
             break;

@@ -110,9 +110,11 @@ int runPlanners(const std::vector<std::string>& args, const Services& services)
     nlohmann::json json = nlohmann::json::array();
     for (const auto& planner : services.planners.planners()) {
         nlohmann::json params = nlohmann::json::array();
-        for (const auto& p : planner.params)
+        for (const auto& p : planner.params) {
             params.push_back({{"name", p.name}, {"type", planning::paramTypeName(p.type)}, {"min", p.minimum},
                               {"max", p.maximum}, {"default", p.defaultValue}, {"help", p.help}});
+            if (!p.minimumMeans.empty()) params.back()["min_means"] = p.minimumMeans;
+        }
         json.push_back({{"name", planner.name}, {"description", planner.description}, {"params", params}});
     }
     if (cli.flag("json")) {

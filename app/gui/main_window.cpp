@@ -164,7 +164,7 @@ void MainWindow::buildDocks()
     m_partition = new widgets::PartitionPanel;
 
     QDockWidget* tree = addDock(this, tr("Scene"), "sceneDock", m_treeView, Qt::LeftDockWidgetArea);
-    m_joints->setMinimumWidth(400);
+    m_joints->setMinimumWidth(390);
     QDockWidget* joints = addDock(this, tr("Joints"), "jointsDock", m_joints, Qt::LeftDockWidgetArea);
     m_ik = new widgets::IkPanel;
     QDockWidget* ik = addDock(this, tr("Hand IK"), "ikDock", m_ik, Qt::LeftDockWidgetArea);
@@ -195,8 +195,9 @@ void MainWindow::buildDocks()
     tabifyDockWidget(map, partition);
     tabifyDockWidget(partition, log);
     results->raise();
-    resizeDocks({results}, {330}, Qt::Vertical);
-    resizeDocks({planner}, {380}, Qt::Horizontal);
+    // the 3-D view gets most of the window; the bottom docks (empty at start) stay low
+    resizeDocks({results}, {220}, Qt::Vertical);
+    resizeDocks({planner}, {350}, Qt::Horizontal);
 }
 
 void MainWindow::buildMenus()

@@ -39,7 +39,7 @@ namespace {
 ParamDecl rangeParam()
 {
     return {"range", ParamType::Real, 0.0, 100.0, 0.0,
-            "longest tree extension [rad, Euclidean in joint space]; 0 = OMPL's default from the space extent"};
+            "longest tree extension [rad, Euclidean in joint space]; 0 = OMPL's default from the space extent", "auto"};
 }
 
 ParamDecl goalBiasParam(double value)

@@ -25,6 +25,9 @@ struct ParamDecl {
     double maximum = 1.0;
     double defaultValue = 0.0;
     std::string help;
+    /// What the minimum means when it is not a value but a choice left to the planner ("auto":
+    /// OMPL picks the value itself); empty when the minimum is an ordinary value.
+    std::string minimumMeans = {};
 };
 
 /// A planner that the registry can build.

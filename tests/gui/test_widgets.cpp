@@ -84,12 +84,13 @@ private slots:
         const QSize size(900, 700);
         const int n = 4;
         const QPointF origin = plots::heatmapOrigin();
-        const int cell = plots::heatmapCellSize(size, n);
-        QVERIFY(cell >= 8);
+        const QSize cell = plots::heatmapCellSize(size, n);
+        QVERIFY(cell.width() >= 8 && cell.height() >= 8);
+        const double w = cell.width(), h = cell.height();
         QCOMPARE(plots::heatmapCellAt(size, n, origin + QPointF(1, 1)), std::make_pair(0, 0));
-        QCOMPARE(plots::heatmapCellAt(size, n, origin + QPointF(2.5 * cell, 0.5 * cell)), std::make_pair(0, 2));
-        QCOMPARE(plots::heatmapCellAt(size, n, origin + QPointF(0.5 * cell, 3.5 * cell)), std::make_pair(3, 0));
-        QCOMPARE(plots::heatmapCellAt(size, n, origin + QPointF(4.5 * cell, 0.5 * cell)), std::make_pair(-1, -1));
+        QCOMPARE(plots::heatmapCellAt(size, n, origin + QPointF(2.5 * w, 0.5 * h)), std::make_pair(0, 2));
+        QCOMPARE(plots::heatmapCellAt(size, n, origin + QPointF(0.5 * w, 3.5 * h)), std::make_pair(3, 0));
+        QCOMPARE(plots::heatmapCellAt(size, n, origin + QPointF(4.5 * w, 0.5 * h)), std::make_pair(-1, -1));
         QCOMPARE(plots::heatmapCellAt(size, n, origin - QPointF(1, 1)), std::make_pair(-1, -1));
     }
 

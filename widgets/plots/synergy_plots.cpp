@@ -7,6 +7,7 @@
 #include "core/synergy/time_fit.h"
 
 #include <QColor>
+#include <QFontMetrics>
 
 #include <algorithm>
 #include <cmath>
@@ -73,27 +74,37 @@ void paintVarianceSpectrum(QPaintDevice& device, const synergy::SynergyBasis& ba
 void paintLikenessHeatmap(QPaintDevice& device, const synergy::LikenessMatrix& matrix)
 {
     const int n = static_cast<int>(matrix.tasks.size());
-    const int cell = heatmapCellSize(QSize(device.width(), device.height()), n);
+    const QSize cell = heatmapCellSize(QSize(device.width(), device.height()), n);
     PlotCanvas canvas(device, "Task likeness L(S_A, S_B)");
     auto& p = canvas.painter();
     const QPointF origin = heatmapOrigin();
+    const QFont labels = p.font();
+    // values in a font that fits the cell ("6.4e-12" is the widest)
+    QFont values = labels;
+    values.setPixelSize(std::clamp(std::min(cell.height() * 2 / 5, cell.width() * 2 / 9), 6, 14));
     for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
             const double v = matrix.values(i, j);
             // colour by log10 L so that small likeness values stay distinguishable
             const double shade = std::clamp(1.0 + std::log10(std::max(v, 1e-12)) / 12.0, 0.0, 1.0);
             const QColor color = QColor::fromHsvF(0.6 - 0.6 * shade, 0.75, 0.95);
-            const QRectF rect(origin.x() + j * cell, origin.y() + i * cell, cell, cell);
+            const QRectF rect(origin.x() + j * cell.width(), origin.y() + i * cell.height(), cell.width(), cell.height());
             p.fillRect(rect, color);
             p.setPen(QPen(Qt::white, 1));
             p.drawRect(rect);
             p.setPen(Qt::black);
+            p.setFont(values);
             p.drawText(rect, Qt::AlignCenter, v >= 1e-3 ? QString::number(v, 'f', 4) : QString::number(v, 'e', 1));
         }
-        p.drawText(QRectF(4, origin.y() + i * cell, origin.x() - 10, cell), Qt::AlignRight | Qt::AlignVCenter, qs(matrix.tasks[size_t(i)]));
-        p.drawText(QRectF(origin.x() + i * cell, origin.y() + n * cell + 4, cell, 20), Qt::AlignCenter, qs(matrix.tasks[size_t(i)]));
+        p.setFont(labels);
+        const QFontMetrics metrics(labels);
+        const QString name = qs(matrix.tasks[size_t(i)]);
+        p.drawText(QRectF(4, origin.y() + i * cell.height(), origin.x() - 10, cell.height()), Qt::AlignRight | Qt::AlignVCenter,
+                   metrics.elidedText(name, Qt::ElideRight, int(origin.x()) - 14));
+        p.drawText(QRectF(origin.x() + i * cell.width(), origin.y() + n * cell.height() + 4, cell.width(), 20), Qt::AlignCenter,
+                   metrics.elidedText(name, Qt::ElideRight, cell.width() - 2));
     }
-    p.drawText(QRectF(origin.x(), origin.y() + n * cell + 30, std::max(n * cell, 420), 20), Qt::AlignLeft,
+    p.drawText(QRectF(origin.x(), origin.y() + n * cell.height() + 26, std::max(n * cell.width(), 420), 20), Qt::AlignLeft,
                "colour: log10 L from -12 (blue) to 0 (red)");
 }
 
@@ -207,18 +218,19 @@ void paintTaskMap3d(QPaintDevice& device, const synergy::TaskMap& map)
     p.setBrush(Qt::NoBrush);
 }
 
-int heatmapCellSize(QSize size, int n)
+QSize heatmapCellSize(QSize size, int n)
 {
-    return std::max(8, std::min((size.width() - 170) / std::max(n, 1), (size.height() - 100) / std::max(n, 1)));
+    const int count = std::max(n, 1);
+    return {std::clamp((size.width() - 170) / count, 8, 160), std::clamp((size.height() - 100) / count, 8, 90)};
 }
 
 QPointF heatmapOrigin() { return {150, 45}; }
 
 std::pair<int, int> heatmapCellAt(QSize size, int n, QPointF point)
 {
-    const int cell = heatmapCellSize(size, n);
+    const QSize cell = heatmapCellSize(size, n);
     const QPointF local = point - heatmapOrigin();
-    const int row = int(std::floor(local.y() / cell)), column = int(std::floor(local.x() / cell));
+    const int row = int(std::floor(local.y() / cell.height())), column = int(std::floor(local.x() / cell.width()));
     if (row < 0 || column < 0 || row >= n || column >= n) return {-1, -1};
     return {row, column};
 }

@@ -34,7 +34,7 @@ void paintTaskMap3d(QPaintDevice& device, const synergy::TaskMap& map);
 void paintTimeFit(QPaintDevice& device, const synergy::TimeFit& fit);
 
 /// The heatmap's layout on a device of `size` for n tasks: the cell (row, column) under a point, or (-1, -1).
-int heatmapCellSize(QSize size, int n);
+QSize heatmapCellSize(QSize size, int n);
 QPointF heatmapOrigin();
 std::pair<int, int> heatmapCellAt(QSize size, int n, QPointF point);
 
