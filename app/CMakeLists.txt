@@ -25,7 +25,7 @@ target_include_directories(sinergia_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sinergia_controllers PUBLIC sinergia_widgets sinergia::trajectory sinergia::experiments sinergia::demos sinergia::planning
   sinergia::collision sinergia::synergy Qt6::Widgets PRIVATE sinergia::warnings)
 
-add_library(sinergia_window STATIC gui/main_window.cpp gui/main_window_panels.cpp gui/main_window.h)
+add_library(sinergia_window STATIC gui/main_window.cpp gui/main_window_panels.cpp gui/main_window_runs.cpp gui/main_window.h)
 target_link_libraries(sinergia_window PUBLIC sinergia_controllers PRIVATE sinergia::warnings)
 
 add_executable(sinergia gui/main.cpp)
