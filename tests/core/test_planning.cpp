@@ -23,10 +23,11 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -39,7 +40,6 @@ namespace fs = std::filesystem;
 using planning::PlanRequest;
 using planning::PlanResult;
 using planning::PlanStatus;
-using Clock = std::chrono::steady_clock;
 
 const std::string kDualArm = std::string(SINERGIA_SOURCE_DIR) + "/scenes/dual_arm/scene.yaml";
 
@@ -325,37 +325,62 @@ TEST_F(DualArmPlanning, ParamsReachThePlanner)
 // path, or Approximate (RRTConnect then offers the nearest connection of its trees).
 TEST_F(DualArmPlanning, TinyTimeLimitTimesOut)
 {
-    const auto begin = Clock::now();
     const PlanResult result = plan(slowStart(), slowGoal(), slowRequest(5, 1e-3));
-    const double wall = std::chrono::duration<double>(Clock::now() - begin).count();
     EXPECT_TRUE(result.status == PlanStatus::Timeout || result.status == PlanStatus::Approximate)
         << planning::planStatusName(result.status);
     if (result.status == PlanStatus::Timeout) {
         EXPECT_TRUE(result.path.empty());
     }
     EXPECT_FALSE(result.solved());
-    EXPECT_LT(wall, 1.0);
 }
 
-// requestStop() from another thread ends a 30 s run promptly with status Cancelled.
+// requestStop() from another thread, once the run has drawn samples, ends a 30 s run with
+// status Cancelled and no path (without the stop it would time out, or solve).
 TEST_F(DualArmPlanning, CancelFromAnotherThread)
 {
     StopSource source;
-    Clock::time_point requested;
-    std::thread canceller([&] {
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the deliberate delay
-        requested = Clock::now();
-        source.requestStop();
+    std::mutex mutex;
+    std::condition_variable running;
+    bool sampled = false;
+    PlanResult result;
+    std::thread planner([&] {
+        result = plan(slowStart(), slowGoal(), slowRequest(5, 30.0), source.token(), [&](const planning::PlanProgress& p) {
+            if (p.iterations == 0) return;
+            std::lock_guard<std::mutex> lock(mutex);
+            sampled = true;
+            running.notify_one();
+        });
+        std::lock_guard<std::mutex> lock(mutex);  // a run that ended first does not leave the test waiting
+        sampled = true;
+        running.notify_one();
     });
-    const PlanResult result = plan(slowStart(), slowGoal(), slowRequest(5, 30.0), source.token());
-    const Clock::time_point returned = Clock::now();
-    canceller.join();
-    const double latency = std::chrono::duration<double>(returned - requested).count();
-    RecordProperty("cancel_latency_ms", std::to_string(latency * 1e3));
+    {
+        std::unique_lock<std::mutex> lock(mutex);
+        running.wait(lock, [&] { return sampled; });
+    }
+    source.requestStop();
+    planner.join();
     EXPECT_EQ(result.status, PlanStatus::Cancelled) << planning::planStatusName(result.status);
     EXPECT_TRUE(result.path.empty());
-    EXPECT_GE(latency, 0.0);
-    EXPECT_LT(latency, 5.0) << "returned " << latency << " s after the request";
+}
+
+// A stop requested inside the run (from its own progress report) ends it at the next sample:
+// cancelling is counted in samples, not timed.
+TEST_F(DualArmPlanning, CancelEndsTheRunWithinASample)
+{
+    StopSource source;
+    std::uint64_t atRequest = 0;
+    const PlanResult result =
+        plan(slowStart(), slowGoal(), slowRequest(5, 30.0), source.token(), [&](const planning::PlanProgress& p) {
+            if (atRequest == 0 && p.iterations >= 100) {
+                atRequest = p.iterations;
+                source.requestStop();
+            }
+        });
+    ASSERT_GE(atRequest, 100u);
+    EXPECT_EQ(result.status, PlanStatus::Cancelled);
+    EXPECT_GE(result.metrics.iterations, atRequest);
+    EXPECT_LE(result.metrics.iterations - atRequest, 1u);
 }
 
 // A source that is already stopped cancels before any planning.

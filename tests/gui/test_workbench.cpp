@@ -30,7 +30,6 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QDockWidget>
-#include <QElapsedTimer>
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
@@ -43,7 +42,6 @@
 #include <QStandardPaths>
 #include <QUndoStack>
 
-#include <chrono>
 #include <random>
 #include <thread>
 
@@ -234,13 +232,8 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!progress.isEmpty() && live().samples > 0, 5000);
         const quint64 checks = live().collisionChecks;
         QTRY_VERIFY_WITH_TIMEOUT(live().collisionChecks > checks, 5000);
-        // the window stays responsive while planning: events are processed
-        QTest::qWait(300);
-        QElapsedTimer clock;
-        clock.start();
         QTest::mouseClick(part<widgets::PlannerPanel>(*window, "plannerPanel")->cancelButton(), Qt::LeftButton);
         QVERIFY(finished.wait(10000));
-        qInfo("cancel took %lld ms", clock.elapsed());
         const auto run = finished.takeFirst().at(0).value<app::PlanRun>();
         QCOMPARE(run.status, planning::PlanStatus::Cancelled);
         QVERIFY(!window->planner().running());
