@@ -90,12 +90,12 @@ target_compile_definitions(sinergia_sim PUBLIC BT_USE_DOUBLE_PRECISION)
 target_link_libraries(sinergia_sim PUBLIC BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
 
 # Human-like IK for the 5-DOF arm of seed 002 (Eigen only): the DH arm, movement primitives,
-# the decision model, the coupling network, the baselines, metrics, the virtual human and the study.
+# the decision model, the coupling network (and their model files), the baselines, metrics, the virtual human and the study.
 sinergia_core_module(motion
   SOURCES motion/arm_model.cpp motion/arm_targets.cpp motion/similarity.cpp motion/movement_primitives.cpp
           motion/planning_levels.cpp motion/motion_features.cpp motion/least_norm_ik.cpp motion/potential_energy_ik.cpp
           motion/arm_scene.cpp motion/virtual_human.cpp motion/exponential_density.cpp motion/demonstration_labels.cpp
-          motion/decision_model.cpp motion/coupling_layout.cpp motion/coupling_network.cpp motion/ihmp.cpp motion/human_like_study.cpp motion/opensim_motion.cpp
+          motion/decision_model.cpp motion/coupling_layout.cpp motion/coupling_network.cpp motion/ihmp.cpp motion/ihmp_model_file.cpp motion/human_like_study.cpp motion/opensim_motion.cpp
           motion/arm_csv.cpp
   DEPS sinergia::common)
 

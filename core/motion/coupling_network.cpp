@@ -95,6 +95,16 @@ void CouplingNetwork::forward(int model, const Eigen::Isometry3d& target, const 
     }
 }
 
+bool CouplingNetwork::setWeights(const Eigen::VectorXd& parameters, const Eigen::Matrix<double, 6, 1>& inputMean,
+                                  const Eigen::Matrix<double, 6, 1>& inputScale)
+{
+    if (parameters.size() != m_params.size() || !(inputScale.array() > 0.0).all()) return false;
+    m_params = parameters;
+    m_inputMean = inputMean;
+    m_inputScale = inputScale;
+    return true;
+}
+
 ArmVector CouplingNetwork::predict(int model, const Eigen::Isometry3d& target, const ArmVector& previous) const
 {
     Forward f;
@@ -162,7 +172,7 @@ double CouplingNetwork::loss(const CouplingSample& sample, double jointWeight) c
 }
 
 CouplingTrainReport CouplingNetwork::train(const std::vector<CouplingSample>& samples, const CouplingTrainOptions& o,
-                                           const std::function<void(int, double)>& progress)
+                                           const std::function<void(int, double)>& progress, const StopToken& stop)
 {
     const auto begin = std::chrono::steady_clock::now();
     const std::clock_t cpuBegin = std::clock();
@@ -209,6 +219,10 @@ CouplingTrainReport CouplingNetwork::train(const std::vector<CouplingSample>& sa
     const double beta1 = 0.9, beta2 = 0.999, epsilon = 1e-8;
     int sinceBest = 0;
     for (int epoch = 1; epoch <= o.maxEpochs; ++epoch) {
+        if (stop.stopRequested()) {
+            report.stopped = true;
+            break;
+        }
         gradient.setZero();
         double total = 0.0;
         for (const auto& s : train) total += lossAndGradient(s, o.jointWeight, &gradient);

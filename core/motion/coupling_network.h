@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/motion/arm_model.h"
+#include "core/common/stop_token.h"
 #include "core/motion/coupling_layout.h"
 
 #include <Eigen/Core>
@@ -40,6 +41,7 @@ struct CouplingTrainReport {
     double testPoseError = 0.0;         ///< mean |p - p_d| on the test split [m]
     double seconds = 0.0;               ///< wall clock
     double cpuSeconds = 0.0;            ///< processor time of this process (training is single-threaded)
+    bool stopped = false;               ///< asked to stop before it converged or ran its epochs
 };
 
 /// The coupling neural network of seed 002 S4 (eqs. 14-19), in Eigen: the target's 6 pose
@@ -59,11 +61,20 @@ public:
     double loss(const CouplingSample& sample, double jointWeight) const;
 
     /// Trains on `samples` (split 70/15/15 by the seed); keeps the weights of the best validation
-    /// epoch. Deterministic for a seed. `progress` (optional) is called after every epoch.
+    /// epoch. Deterministic for a seed. `progress` (optional) is called after every epoch; a stop
+    /// request ends training after the epoch under way (the report says `stopped`).
     CouplingTrainReport train(const std::vector<CouplingSample>& samples, const CouplingTrainOptions& options,
-                              const std::function<void(int epoch, double trainLoss)>& progress = {});
+                              const std::function<void(int epoch, double trainLoss)>& progress = {},
+                              const StopToken& stop = {});
 
     const Eigen::VectorXd& parameters() const { return m_params; }
+    /// The standardisation of the six inputs, set by training: x' = (x - mean) / scale.
+    const Eigen::Matrix<double, 6, 1>& inputMean() const { return m_inputMean; }
+    const Eigen::Matrix<double, 6, 1>& inputScale() const { return m_inputScale; }
+    /// Trained weights from a model file. False (nothing changed) when `parameters` is not
+    /// parameters().size() long or a scale is not positive.
+    bool setWeights(const Eigen::VectorXd& parameters, const Eigen::Matrix<double, 6, 1>& inputMean,
+                    const Eigen::Matrix<double, 6, 1>& inputScale);
 
 private:
     struct Forward;

@@ -138,6 +138,23 @@ DecisionModel DecisionModel::fit(const std::vector<LabelledFrame>& frames, bool 
     return m;
 }
 
+DecisionModel::Parts DecisionModel::parts() const
+{
+    return {m_pooled, m_reading, m_scale, m_priors, m_levels, m_fallback};
+}
+
+DecisionModel DecisionModel::fromParts(Parts parts)
+{
+    DecisionModel m;
+    m.m_pooled = parts.pooled;
+    m.m_reading = parts.reading;
+    m.m_scale = parts.scale;
+    m.m_priors = std::move(parts.priors);
+    m.m_levels = std::move(parts.levels);
+    m.m_fallback = parts.fallback;
+    return m;
+}
+
 const std::vector<PrimitiveNetwork>& DecisionModel::networks(PlanningLevel level) const
 {
     return m_levels[m_pooled ? 0 : size_t(int(level) - 1)];

@@ -44,6 +44,18 @@ public:
     /// `pooledPrimitive`), else one per level (labels `level`, `primitive`).
     static DecisionModel fit(const std::vector<LabelledFrame>& frames, bool pooled, const DecisionOptions& options = {});
 
+    /// Everything a fitted model holds, as a model file stores it.
+    struct Parts {
+        bool pooled = false;
+        DecisionOptions::Reading reading = DecisionOptions::Reading::LevelPriors;
+        MotionFeatures scale{};                                  ///< the features' means over the fit
+        std::array<PrimitiveNetwork, kLevelCount> priors{};      ///< per level (pooled: index 0)
+        std::array<std::vector<PrimitiveNetwork>, kLevelCount> levels;  ///< the candidates' networks
+        std::array<Primitive, kLevelCount> fallback{};          ///< when a level has no candidate
+    };
+    Parts parts() const;
+    static DecisionModel fromParts(Parts parts);
+
     bool pooled() const { return m_pooled; }
     /// g of eq. (9) for `p` at features x under the network of `level` (ignored when pooled).
     /// nullopt when p is not a candidate there (too few frames).

@@ -56,6 +56,14 @@ BinnedConditional::BinnedConditional(const std::vector<double>& parent, const st
     for (const auto& g : groups) m_bins.push_back(int(g.size()) >= minSamples ? fitExponential(g) : all);
 }
 
+BinnedConditional BinnedConditional::fromParts(std::vector<double> edges, std::vector<ExponentialDensity> bins)
+{
+    BinnedConditional c;
+    c.m_edges = std::move(edges);
+    c.m_bins = std::move(bins);
+    return c;
+}
+
 double BinnedConditional::density(double child, double parent) const
 {
     return m_bins.empty() ? 1.0 : m_bins[binOf(m_edges, parent)].density(child);
@@ -70,6 +78,17 @@ BinnedConditional2::BinnedConditional2(const std::vector<double>& x, const std::
     for (size_t i = 0; i < z.size(); ++i) groups[binOf(m_xEdges, x[i]) * ny + binOf(m_yEdges, y[i])].push_back(z[i]);
     const ExponentialDensity all = fitExponential(z);
     for (const auto& g : groups) m_cells.push_back(int(g.size()) >= minSamples ? fitExponential(g) : all);
+}
+
+BinnedConditional2 BinnedConditional2::fromParts(int bins, std::vector<double> xEdges, std::vector<double> yEdges,
+                                                 std::vector<ExponentialDensity> cells)
+{
+    BinnedConditional2 c;
+    c.m_bins = bins;
+    c.m_xEdges = std::move(xEdges);
+    c.m_yEdges = std::move(yEdges);
+    c.m_cells = std::move(cells);
+    return c;
 }
 
 double BinnedConditional2::density(double z, double x, double y) const

@@ -26,6 +26,8 @@ class BinnedConditional {
 public:
     BinnedConditional() = default;
     BinnedConditional(const std::vector<double>& parent, const std::vector<double>& child, int bins, int minSamples = 5);
+    /// A fitted conditional as a model file holds it: `bins.size() == edges.size() + 1` (or both empty).
+    static BinnedConditional fromParts(std::vector<double> edges, std::vector<ExponentialDensity> bins);
     double density(double child, double parent) const;
     const std::vector<double>& edges() const { return m_edges; }
     const std::vector<ExponentialDensity>& bins() const { return m_bins; }
@@ -41,7 +43,15 @@ public:
     BinnedConditional2() = default;
     BinnedConditional2(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& z, int bins,
                        int minSamples = 5);
+    /// A fitted conditional as a model file holds it:
+    /// `cells.size() == (xEdges.size() + 1) * (yEdges.size() + 1)` (or no cells).
+    static BinnedConditional2 fromParts(int bins, std::vector<double> xEdges, std::vector<double> yEdges,
+                                        std::vector<ExponentialDensity> cells);
     double density(double z, double x, double y) const;
+    int binCount() const { return m_bins; }
+    const std::vector<double>& xEdges() const { return m_xEdges; }
+    const std::vector<double>& yEdges() const { return m_yEdges; }
+    const std::vector<ExponentialDensity>& cells() const { return m_cells; }
 
 private:
     int m_bins = 1;

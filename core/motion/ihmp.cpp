@@ -11,7 +11,7 @@ bool isSimpleModel(int model)
 }
 
 IhmpModel trainIhmp(const ArmModel& arm, const std::vector<Demonstration>& demonstrations, const IhmpTrainOptions& o,
-                    const std::function<void(int, double)>& progress)
+                    const std::function<void(int, double)>& progress, const StopToken& stop)
 {
     IhmpModel result;
     result.hps = o.hps;
@@ -47,7 +47,7 @@ IhmpModel trainIhmp(const ArmModel& arm, const std::vector<Demonstration>& demon
         for (size_t i : chosen) samples.push_back({m, frames[i].target.pose, frames[i].previous, frames[i].joints});
     }
     auto network = std::make_shared<CouplingNetwork>(arm, CouplingLayout::standard(), o.network.seed);
-    result.training = network->train(samples, o.network, progress);
+    result.training = network->train(samples, o.network, progress, stop);
     result.network = network;
     return result;
 }

@@ -43,9 +43,10 @@ struct IhmpModel {
 bool isSimpleModel(int model);
 
 /// Labels the demonstrations, fits both decision models, draws the training sets of each model
-/// from its labelled frames (with replacement when it has fewer), trains the network.
+/// from its labelled frames (with replacement when it has fewer), trains the network. A stop
+/// request ends the network's training early (`training.stopped`).
 IhmpModel trainIhmp(const ArmModel& arm, const std::vector<Demonstration>& demonstrations, const IhmpTrainOptions& options,
-                    const std::function<void(int epoch, double loss)>& progress = {});
+                    const std::function<void(int epoch, double loss)>& progress = {}, const StopToken& stop = {});
 
 /// A decision given from outside, for diagnostics (the demonstrator's own labels).
 struct ForcedDecision {

@@ -1,12 +1,17 @@
 // Seed 002's decision model and coupling network.
 
+#include "core/common/error.h"
+#include "core/common/stop_token.h"
 #include "core/motion/coupling_layout.h"
 #include "core/motion/decision_model.h"
 #include "core/motion/ihmp.h"
+#include "core/motion/ihmp_model_file.h"
 #include "core/motion/seeded_random.h"
 #include "core/motion/virtual_human.h"
+#include "tests/support/temp_dir.h"
 
 #include <gtest/gtest.h>
+#include <fstream>
 
 #include <algorithm>
 #include <cmath>
@@ -191,6 +196,104 @@ TEST(MotionIhmp, FollowsAnUnseenTrialWithLevelsAndPrimitives)
         similarity += 1.0 / (1.0 + (f.q - trials[0].joints[k]).cwiseQuotient(scene.model.ranges()).norm()) / double(r.frames.size());
     }
     EXPECT_GT(similarity, 0.9);
+}
+
+// A stop request ends training after the epoch under way; the report says so.
+TEST(MotionNetwork, StopsWhenAskedTo)
+{
+    const ArmModel arm = pepperRightArm();
+    const auto demonstrations = smallDemonstrations();
+    IhmpTrainOptions options;
+    options.network.maxEpochs = 100000;
+    StopSource source;
+    const IhmpModel model = trainIhmp(arm, demonstrations, options, [&](int epoch, double) {
+        if (epoch == 7) source.requestStop();
+    }, source.token());
+    EXPECT_TRUE(model.training.stopped);
+    EXPECT_EQ(model.training.epochs, 7);
+    options.network.maxEpochs = 20;
+    EXPECT_FALSE(trainIhmp(arm, demonstrations, options).training.stopped);
+}
+
+// A model file reads back to models that decide and solve as the trained ones, to the last digit.
+TEST(MotionModelFile, ReadsBackTheSameModels)
+{
+    const ArmScene scene = pepperArmScene();
+    VirtualHumanOptions human;
+    human.subjects = 1;
+    human.trials = 3;
+    const auto trials = recordCircleStudy(scene, makeVirtualSubjects(human), human);
+    const std::vector<Demonstration> train = {{trials[1].joints, trials[1].targets}, {trials[2].joints, trials[2].targets}};
+    IhmpTrainOptions options;
+    options.network.maxEpochs = 200;
+    const IhmpModel trained = trainIhmp(scene.model, train, options);
+    test::TempDir dir;
+    const std::string path = dir.path("model.json");
+    writeIhmpModel(path, scene.model, trained, {{"seed", 1}});
+    const IhmpModelFile file = readIhmpModel(path, scene.model);
+    EXPECT_EQ(file.provenance["seed"], 1);
+    EXPECT_EQ(file.model.network->parameters(), trained.network->parameters());
+    EXPECT_EQ(file.model.labelledFrames, trained.labelledFrames);
+    EXPECT_EQ(file.model.setsPerModel, trained.setsPerModel);
+    const auto a = solveIhmp(scene.model, trained, trials[0].targets, trials[0].joints[0]);
+    const auto b = solveIhmp(scene.model, file.model, trials[0].targets, trials[0].joints[0]);
+    PotentialEnergyOptions energy;
+    energy.rest = scene.hanging;
+    const auto c = solveCmmp(scene.model, trained.pooledDecision, trials[0].targets, trials[0].joints[0], energy);
+    const auto d = solveCmmp(scene.model, file.model.pooledDecision, trials[0].targets, trials[0].joints[0], energy);
+    ASSERT_EQ(a.frames.size(), b.frames.size());
+    for (size_t k = 0; k < a.frames.size(); ++k) {
+        EXPECT_EQ(a.frames[k].q, b.frames[k].q) << k;
+        EXPECT_EQ(a.frames[k].level, b.frames[k].level);
+        EXPECT_EQ(a.frames[k].primitive, b.frames[k].primitive);
+        EXPECT_EQ(c.frames[k].q, d.frames[k].q) << k;
+        EXPECT_EQ(c.frames[k].primitive, d.frames[k].primitive);
+    }
+}
+
+// Bad model files: the error names the file and the field at fault.
+TEST(MotionModelFile, BadFilesNameTheFileAndField)
+{
+    const ArmScene scene = pepperArmScene();
+    IhmpTrainOptions options;
+    options.network.maxEpochs = 5;
+    const nlohmann::json good = ihmpModelToJson(scene.model, trainIhmp(scene.model, smallDemonstrations(), options), {});
+    test::TempDir dir;
+    auto expectError = [&](const std::string& name, const nlohmann::json& document, const std::string& field) {
+        const std::string path = dir.write(name, document.dump());
+        try {
+            readIhmpModel(path, scene.model);
+            ADD_FAILURE() << "no error for " << name;
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.file(), path) << e.what();
+            EXPECT_EQ(e.field(), field) << e.what();
+        }
+    };
+    nlohmann::json j = good;
+    j["format"] = "sinergia-basis";
+    expectError("format.json", j, "format");
+    j = good;
+    j["ihmp"]["decision"]["priors"][1]["marginals"][2]["rate"] = -1.0;
+    expectError("rate.json", j, "ihmp.decision.priors[1].marginals[2].rate");
+    j = good;
+    ASSERT_FALSE(j["ihmp"]["decision"]["levels"][0].empty());
+    j["ihmp"]["decision"]["levels"][0][0]["pairs"][0].erase("edges");
+    expectError("edges.json", j, "ihmp.decision.levels[0][0].pairs[0].edges");
+    j = good;
+    j["ihmp"]["network"]["parameters"].erase(j["ihmp"]["network"]["parameters"].begin());
+    expectError("parameters.json", j, "ihmp.network.parameters");
+    j = good;
+    j["cmmp"]["decision"]["priors"][0]["primitive"] = "WAVE";
+    expectError("primitive.json", j, "cmmp.decision.priors[0].primitive");
+    j = good;
+    j["arm"]["joints"][3]["upper"] = 2.0;
+    expectError("arm.json", j, "arm.joints[3]");
+    j = good;
+    j["hps"].erase("fitts_b");
+    expectError("hps.json", j, "hps.fitts_b");
+    // not JSON at all
+    const std::string broken = dir.write("broken.json", "{\"format\": ");
+    EXPECT_THROW(readIhmpModel(broken, scene.model), InputError);
 }
 
 }  // namespace
