@@ -101,6 +101,6 @@ sinergia_core_module(motion
 
 # The arm's scene and robot files (YAML, through the scene module's typed reader).
 sinergia_core_module(motion_scene
-  SOURCES motion/arm_scene_loader.cpp
+  SOURCES motion/arm_scene_loader.cpp motion/arm_display_scene.cpp
   DEPS sinergia::motion sinergia::scene)
 target_link_libraries(sinergia_motion_scene PRIVATE yaml-cpp)

@@ -1,7 +1,11 @@
 // Files of the 5-DOF arm: OpenSim motions, target CSVs, the arm scene.
 
 #include "core/common/error.h"
+#include "core/model/kinematics.h"
+#include "core/model/robot_model.h"
 #include "core/motion/arm_csv.h"
+#include "core/motion/arm_display_scene.h"
+#include "core/scene/scene.h"
 #include "core/motion/arm_scene_loader.h"
 #include "core/motion/opensim_motion.h"
 #include "tests/support/temp_dir.h"
@@ -216,6 +220,42 @@ TEST(MotionScene, BadArmFileNamesTheField)
         EXPECT_EQ(e.field(), "colour");
         EXPECT_EQ(e.line(), 8);
     }
+}
+
+// The arms of a display scene move as the DH arm: the robot model's hand link is the arm's tool
+// at every posture, placed where the placement puts the shoulder; the wall's near face is the wall.
+TEST(MotionDisplayScene, ArmsMoveAsTheDhArm)
+{
+    const ArmScene arm = loadArmScene(SINERGIA_SOURCE_DIR "/scenes/pepper_arm/scene.yaml");
+    const Eigen::Vector4f grey(0.5f, 0.5f, 0.5f, 1.0f);
+    const ArmDisplayScene display = makeArmDisplayScene(arm, {{"human", grey}, {"IHMP", grey}, {"TPE", grey}});
+    ASSERT_EQ(display.scene->robots().size(), 3u);
+    EXPECT_EQ(display.scene->dofCount(), 15);
+    EXPECT_EQ(display.scene->jointNames()[5], "IHMP/RShoulderPitch");
+    ArmVector a, b, c;
+    a << 0.9, -0.3, 1.2, 1.2, 0.0;
+    b << -0.5, -1.2, -1.0, 0.4, 1.3;
+    c = arm.hanging;
+    const std::vector<double> q = display.configuration({a, b, c});
+    ASSERT_EQ(q.size(), 15u);
+    const std::vector<ArmVector> postures = {a, b, c};
+    for (size_t r = 0; r < 3; ++r) {
+        const auto& robot = display.scene->robots()[r];
+        std::vector<Eigen::Isometry3d> poses;
+        model::computeLinkPoses(*robot.model, robot.base, q.data() + robot.dofOffset, poses);
+        const Eigen::Isometry3d expected = display.placements[r] * arm.model.toolPose(postures[r]);
+        EXPECT_LT((poses.back().translation() - expected.translation()).norm(), 1e-12) << r;
+        EXPECT_LT((poses.back().linear() - expected.linear()).norm(), 1e-12) << r;
+        EXPECT_EQ(display.toWorld(r, Eigen::Vector3d::Zero()), display.placements[r].translation());
+    }
+    // side by side along y, the first on the left seen from behind (+y)
+    EXPECT_GT(display.placements[0].translation().y(), display.placements[1].translation().y());
+    EXPECT_NEAR(display.placements[0].translation().z(), 0.9, 1e-12);
+    const scene::SceneBody* wall = nullptr;
+    for (const auto& o : display.scene->obstacles())
+        if (o.name == "wall") wall = &o;
+    ASSERT_NE(wall, nullptr);
+    EXPECT_NEAR(wall->shape.origin.translation().x() - wall->shape.shape.size.x() / 2.0, arm.circle.wallDistance, 1e-12);
 }
 
 }  // namespace
