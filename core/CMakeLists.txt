@@ -59,11 +59,13 @@ sinergia_core_module(planning
 target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})
 
-# Above planning and demonstrations: what a user asks for. The planning entry point (a query of
-# any kind, its outcome), benchmarks (Table II), the new-task procedure.
+# Above planning, demonstrations and the arm's motion: what a user asks for. The planning entry
+# point (a query of any kind, its outcome), benchmarks (Table II), the new-task procedure, the
+# human-like IK study of seed 002 (the studies compute here; the CLI writes their reports).
 sinergia_core_module(experiments
   SOURCES experiments/plan_query.cpp experiments/benchmark_experiment.cpp experiments/benchmark_results.cpp experiments/new_task.cpp
-  DEPS sinergia::planning sinergia::demos nlohmann_json::nlohmann_json)
+          experiments/human_like_ik_study.cpp
+  DEPS sinergia::planning sinergia::demos sinergia::motion nlohmann_json::nlohmann_json)
 target_link_libraries(sinergia_experiments PRIVATE yaml-cpp)
 
 sinergia_core_module(trajectory
@@ -90,12 +92,12 @@ target_compile_definitions(sinergia_sim PUBLIC BT_USE_DOUBLE_PRECISION)
 target_link_libraries(sinergia_sim PUBLIC BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
 
 # Human-like IK for the 5-DOF arm of seed 002 (Eigen only): the DH arm, movement primitives,
-# the decision model, the coupling network (and their model files), the baselines, metrics, the virtual human and the study.
+# the decision model, the coupling network (and their model files), the baselines, metrics, the virtual human.
 sinergia_core_module(motion
   SOURCES motion/arm_model.cpp motion/arm_targets.cpp motion/similarity.cpp motion/movement_primitives.cpp
           motion/planning_levels.cpp motion/motion_features.cpp motion/least_norm_ik.cpp motion/potential_energy_ik.cpp
           motion/arm_scene.cpp motion/virtual_human.cpp motion/exponential_density.cpp motion/demonstration_labels.cpp
-          motion/decision_model.cpp motion/coupling_layout.cpp motion/coupling_network.cpp motion/ihmp.cpp motion/ihmp_model_file.cpp motion/human_like_study.cpp motion/opensim_motion.cpp
+          motion/decision_model.cpp motion/coupling_layout.cpp motion/coupling_network.cpp motion/ihmp.cpp motion/ihmp_model_file.cpp motion/opensim_motion.cpp
           motion/arm_csv.cpp
   DEPS sinergia::common)
 

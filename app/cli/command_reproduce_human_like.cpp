@@ -8,7 +8,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/version.h"
 #include "core/motion/arm_scene_loader.h"
-#include "core/motion/human_like_study.h"
+#include "core/experiments/human_like_ik_study.h"
 
 #include <filesystem>
 #include <iomanip>
@@ -18,7 +18,7 @@
 namespace sinergia::cli {
 namespace {
 namespace fs = std::filesystem;
-using motion::kStudyMethods;
+using experiments::kHumanLikeIkMethods;
 
 std::string fixed(double v, int precision)
 {
@@ -33,23 +33,14 @@ const std::vector<std::vector<double>> kSeedTable6 = {{0.9763, 0.9725, 0.9821, 0
                                                       {0.9067, 0.9105, 0.9136, 0.9161, 0.9089},
                                                       {0.8623, 0.6823, 0.6845, 0.6851, 0.6739}};
 
-// the methods of one subject that break IHMP > CMMP > TPE > LNA, as "A <= B" pairs
-std::vector<std::string> orderingBreaks(const std::vector<motion::MeanSd>& s)
-{
-    std::vector<std::string> breaks;
-    for (size_t m = 0; m + 1 < s.size(); ++m)
-        if (!(s[m].mean > s[m + 1].mean)) breaks.push_back(kStudyMethods[m] + " <= " + kStudyMethods[m + 1]);
-    return breaks;
-}
-
-void writeFigures(const std::string& out, const motion::ArmModel& arm, const motion::HumanLikeStudyResult& r, size_t shownTrial)
+void writeFigures(const std::string& out, const motion::ArmModel& arm, const experiments::HumanLikeIkStudyResult& r, size_t shownTrial)
 {
     // Fig. 10: mean similarity per subject and method, SD whiskers
     std::vector<std::string> names;
     for (const auto& s : r.subjects) names.push_back(s.name);
-    std::vector<std::vector<double>> means(kStudyMethods.size()), sds(kStudyMethods.size());
+    std::vector<std::vector<double>> means(kHumanLikeIkMethods.size()), sds(kHumanLikeIkMethods.size());
     double lowest = 1.0;
-    for (size_t m = 0; m < kStudyMethods.size(); ++m)
+    for (size_t m = 0; m < kHumanLikeIkMethods.size(); ++m)
         for (size_t s = 0; s < r.subjects.size(); ++s) {
             means[m].push_back(r.similarity[s][m].mean);
             sds[m].push_back(r.similarity[s][m].sd);
@@ -57,7 +48,7 @@ void writeFigures(const std::string& out, const motion::ArmModel& arm, const mot
         }
     const double yMin = std::max(0.0, std::floor(lowest * 20.0) / 20.0);
     plots::savePng(1000, 520, QString::fromStdString((fs::path(out) / "fig10_similarity.png").string()), [&](QPaintDevice& d) {
-        plots::paintGroupedBars(d, "Posture similarity per subject (mean, SD whiskers)", names, kStudyMethods, means, sds,
+        plots::paintGroupedBars(d, "Posture similarity per subject (mean, SD whiskers)", names, kHumanLikeIkMethods, means, sds,
                                 "similarity S", yMin, 1.0);
     });
     // Fig. 11: one trial, the similarity over the motion and each joint against the human
@@ -65,20 +56,20 @@ void writeFigures(const std::string& out, const motion::ArmModel& arm, const mot
     std::vector<double> times;
     for (const auto& t : trial.targets) times.push_back(t.time);
     std::vector<std::vector<double>> similarity;
-    for (size_t m = 0; m < kStudyMethods.size(); ++m) similarity.push_back(r.runs[m][shownTrial].similarity);
+    for (size_t m = 0; m < kHumanLikeIkMethods.size(); ++m) similarity.push_back(r.runs[m][shownTrial].similarity);
     const std::string label = r.subjects[size_t(trial.subject)].name + ", trial " + std::to_string(trial.trial + 1);
     plots::savePng(1000, 520, QString::fromStdString((fs::path(out) / "fig11_similarity.png").string()), [&](QPaintDevice& d) {
-        plots::paintLineChart(d, QString::fromStdString("Similarity over the motion: " + label), times, similarity, kStudyMethods,
+        plots::paintLineChart(d, QString::fromStdString("Similarity over the motion: " + label), times, similarity, kHumanLikeIkMethods,
                               "time [s]", "similarity S");
     });
     for (int j = 0; j < motion::kArmDof; ++j) {
         std::vector<std::vector<double>> curves(1);
         for (const auto& q : trial.joints) curves[0].push_back(q[j]);
         std::vector<std::string> legend = {"human"};
-        for (size_t m = 0; m < kStudyMethods.size(); ++m) {
+        for (size_t m = 0; m < kHumanLikeIkMethods.size(); ++m) {
             curves.emplace_back();
             for (const auto& f : r.runs[m][shownTrial].result.frames) curves.back().push_back(f.q[j]);
-            legend.push_back(kStudyMethods[m]);
+            legend.push_back(kHumanLikeIkMethods[m]);
         }
         const std::string file = "fig11_theta" + std::to_string(j + 1) + ".png";
         plots::savePng(1000, 420, QString::fromStdString((fs::path(out) / file).string()), [&](QPaintDevice& d) {
@@ -89,18 +80,18 @@ void writeFigures(const std::string& out, const motion::ArmModel& arm, const mot
     // the shown trial as numbers
     std::ostringstream csv;
     csv << std::setprecision(8) << "time";
-    for (const auto& m : kStudyMethods) csv << ",S_" << m;
+    for (const auto& m : kHumanLikeIkMethods) csv << ",S_" << m;
     for (int j = 0; j < motion::kArmDof; ++j) {
         csv << ",human_theta" << j + 1;
-        for (const auto& m : kStudyMethods) csv << "," << m << "_theta" << j + 1;
+        for (const auto& m : kHumanLikeIkMethods) csv << "," << m << "_theta" << j + 1;
     }
     csv << "\n";
     for (size_t k = 0; k < times.size(); ++k) {
         csv << times[k];
-        for (size_t m = 0; m < kStudyMethods.size(); ++m) csv << "," << similarity[m][k];
+        for (size_t m = 0; m < kHumanLikeIkMethods.size(); ++m) csv << "," << similarity[m][k];
         for (int j = 0; j < motion::kArmDof; ++j) {
             csv << "," << trial.joints[k][j];
-            for (size_t m = 0; m < kStudyMethods.size(); ++m) csv << "," << r.runs[m][shownTrial].result.frames[k].q[j];
+            for (size_t m = 0; m < kHumanLikeIkMethods.size(); ++m) csv << "," << r.runs[m][shownTrial].result.frames[k].q[j];
         }
         csv << "\n";
     }
@@ -117,28 +108,21 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
     const std::string scenePath = cli.positionals().empty() ? std::string(SINERGIA_ARM_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
     const motion::ArmScene scene = motion::loadArmScene(scenePath);
-    motion::HumanLikeStudyOptions options;
+    experiments::HumanLikeIkStudyOptions options;
     options.human.subjects = int(cli.integer("subjects", 5, 1, 100));
     options.human.trials = int(cli.integer("trials", 5, 2, 100));
     options.human.seed = std::uint32_t(cli.integer("seed", 1, 0, 4294967295LL));
     options.training.network.seed = options.human.seed;
     options.training.network.maxEpochs = int(cli.integer("epochs", options.training.network.maxEpochs, 1, 1000000));
     fs::create_directories(out);
-    const motion::HumanLikeStudyResult r =
-        motion::runHumanLikeStudy(scene, options, [](const std::string& s) { std::cerr << "reproduce: " << s << "\n"; });
+    const experiments::HumanLikeIkStudyResult r =
+        experiments::runHumanLikeIkStudy(scene, options, [](const std::string& s) { std::cerr << "reproduce: " << s << "\n"; });
+    const experiments::HumanLikeIkSummary summary = experiments::summariseHumanLikeIkStudy(r);
     const motion::ArmModel& arm = scene.model;
     const size_t nSubjects = r.subjects.size();
-    const size_t shownSubject = nSubjects > 1 ? 1 : 0;  // the seed's Fig. 11 shows subject 2
-    size_t shownTrial = 0;
-    for (size_t i = 0; i < r.trials.size(); ++i)
-        if (r.trials[i].subject == int(shownSubject) && r.trials[i].trial == 0) shownTrial = i;
-    writeFigures(out, arm, r, shownTrial);
-
-    double drawingMean = 0.0, drawingMax = 0.0;
-    for (const auto& t : r.trials) {
-        drawingMean += t.meanDrawingError() / double(r.trials.size());
-        drawingMax = std::max(drawingMax, t.maxDrawingError());
-    }
+    const size_t shownSubject = summary.shownSubject;
+    writeFigures(out, arm, r, summary.shownTrial);
+    const double drawingMean = summary.drawingMean, drawingMax = summary.drawingMax;
     std::ostringstream md;
     md << "# Seed 002 reproduced: human-like motion of a 5-DOF arm\n\n"
        << "Made by sinergia-cli " << kVersion << " on `" << scenePath << "`: " << nSubjects << " virtual subjects x "
@@ -148,7 +132,7 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
        << "trial k of every subject is solved by the models trained on the other trials. Training: "
        << fixed(r.trainingSeconds, 1) << " s for " << r.folds.size() << " folds (the networks: "
        << fixed(r.trainingCpuSeconds, 1) << " s of processor time on one core); the four methods: "
-       << fixed(1e3 * r.ikSeconds / double(std::max<size_t>(r.frames, 1)) / 4.0, 3) << " ms per target on average. "
+       << fixed(summary.ikMsPerTarget, 3) << " ms per target on average. "
        << "The subjects' hands are " << fixed(1e3 * drawingMean, 1) << " mm from where they aim on average ("
        << fixed(1e3 * drawingMax, 1) << " mm at worst); every method is given the hand poses they reached (FK of their "
        << "measured joints, tremor included).\n\n";
@@ -161,37 +145,35 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
     md << "\n";
     std::ostringstream csv6;
     csv6 << "method,subject,mean,sd,frames\n";
-    for (size_t m = 0; m < kStudyMethods.size(); ++m) {
-        md << "| " << kStudyMethods[m] << " |";
-        std::vector<double> subjectMeans;
+    for (size_t m = 0; m < kHumanLikeIkMethods.size(); ++m) {
+        md << "| " << kHumanLikeIkMethods[m] << " |";
         for (size_t s = 0; s < nSubjects; ++s) {
             md << " " << fixed(r.similarity[s][m].mean, 4) << " / " << fixed(r.similarity[s][m].sd, 4) << " |";
-            subjectMeans.push_back(r.similarity[s][m].mean);
-            csv6 << kStudyMethods[m] << "," << r.subjects[s].name << "," << r.similarity[s][m].mean << "," << r.similarity[s][m].sd
+            csv6 << kHumanLikeIkMethods[m] << "," << r.subjects[s].name << "," << r.similarity[s][m].mean << "," << r.similarity[s][m].sd
                  << "," << r.similarity[s][m].count << "\n";
         }
-        const motion::MeanSd across = motion::meanSd(subjectMeans);
+        const motion::MeanSd& across = summary.acrossSubjects[m];
         md << " " << fixed(across.mean, 4) << " (SD " << fixed(across.sd, 4) << ") |\n";
     }
     writeFileAtomically((fs::path(out) / "table6_similarity.csv").string(), csv6.str());
     md << "\nThe seed's means (subjects 1-5): ";
-    for (size_t m = 0; m < kStudyMethods.size(); ++m) {
-        md << kStudyMethods[m] << " ";
+    for (size_t m = 0; m < kHumanLikeIkMethods.size(); ++m) {
+        md << kHumanLikeIkMethods[m] << " ";
         for (size_t s = 0; s < 5; ++s) md << fixed(kSeedTable6[m][s], 4) << (s < 4 ? ", " : "");
-        md << (m + 1 < kStudyMethods.size() ? "; " : ".\n\n");
+        md << (m + 1 < kHumanLikeIkMethods.size() ? "; " : ".\n\n");
     }
     md << "Ordering IHMP > CMMP > TPE > LNA per subject:";
     nlohmann::json subjects = nlohmann::json::array();
     for (size_t s = 0; s < nSubjects; ++s) {
-        const auto breaks = orderingBreaks(r.similarity[s]);
+        const auto& breaks = summary.orderingBreaks[s];
         md << " " << r.subjects[s].name << " " << (breaks.empty() ? "holds" : "breaks (" + [&] {
             std::string t;
             for (const auto& b : breaks) t += (t.empty() ? "" : ", ") + b;
             return t;
         }() + ")") << (s + 1 < nSubjects ? ";" : ".\n\n");
         nlohmann::json similarity = nlohmann::json::object();
-        for (size_t m = 0; m < kStudyMethods.size(); ++m)
-            similarity[kStudyMethods[m]] = {{"mean", r.similarity[s][m].mean}, {"sd", r.similarity[s][m].sd}};
+        for (size_t m = 0; m < kHumanLikeIkMethods.size(); ++m)
+            similarity[kHumanLikeIkMethods[m]] = {{"mean", r.similarity[s][m].mean}, {"sd", r.similarity[s][m].sd}};
         subjects.push_back({{"name", r.subjects[s].name}, {"similarity", similarity}, {"ordering_holds", breaks.empty()},
                             {"ordering_breaks", breaks}});
     }
@@ -207,18 +189,15 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
     for (int j = 0; j < motion::kArmDof; ++j) csv5 << ",theta" << j + 1;
     csv5 << "\n";
     nlohmann::json deSubjects = nlohmann::json::array();
-    std::vector<double> jointMeans(motion::kArmDof, 0.0);
+    const std::vector<double>& jointMeans = summary.curveDistanceMean[0];
     for (int j = 0; j < motion::kArmDof; ++j) {
         md << "| theta" << j + 1 << " (" << arm.joints()[size_t(j)].name << ") |";
-        for (size_t s = 0; s < nSubjects; ++s) {
-            md << " " << fixed(r.curveDistance[s][0][j], 4) << " |";
-            jointMeans[size_t(j)] += r.curveDistance[s][0][j] / double(nSubjects);
-        }
+        for (size_t s = 0; s < nSubjects; ++s) md << " " << fixed(r.curveDistance[s][0][j], 4) << " |";
         md << " " << fixed(jointMeans[size_t(j)], 4) << " |\n";
     }
-    for (size_t m = 0; m < kStudyMethods.size(); ++m)
+    for (size_t m = 0; m < kHumanLikeIkMethods.size(); ++m)
         for (size_t s = 0; s < nSubjects; ++s) {
-            csv5 << kStudyMethods[m] << "," << r.subjects[s].name;
+            csv5 << kHumanLikeIkMethods[m] << "," << r.subjects[s].name;
             for (int j = 0; j < motion::kArmDof; ++j) csv5 << "," << r.curveDistance[s][m][j];
             csv5 << "\n";
         }
@@ -228,15 +207,13 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
                               {"values", std::vector<double>(r.curveDistance[s][0].data(), r.curveDistance[s][0].data() + motion::kArmDof)}});
     md << "\nThe other methods' D_E, mean over the subjects:";
     nlohmann::json deMethods = nlohmann::json::object();
-    for (size_t m = 0; m < kStudyMethods.size(); ++m) {
-        std::vector<double> mean(motion::kArmDof, 0.0);
-        for (size_t s = 0; s < nSubjects; ++s)
-            for (int j = 0; j < motion::kArmDof; ++j) mean[size_t(j)] += r.curveDistance[s][m][j] / double(nSubjects);
-        deMethods[kStudyMethods[m]] = mean;
+    for (size_t m = 0; m < kHumanLikeIkMethods.size(); ++m) {
+        const std::vector<double>& mean = summary.curveDistanceMean[m];
+        deMethods[kHumanLikeIkMethods[m]] = mean;
         if (m == 0) continue;
-        md << " " << kStudyMethods[m];
+        md << " " << kHumanLikeIkMethods[m];
         for (double v : mean) md << " " << fixed(v, 4);
-        md << (m + 1 < kStudyMethods.size() ? ";" : ".\n\n");
+        md << (m + 1 < kHumanLikeIkMethods.size() ? ";" : ".\n\n");
     }
 
     // diagnostics: the decisions
@@ -249,13 +226,13 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
     md << "\n";
     nlohmann::json labelled = nlohmann::json::object();
     for (size_t k = 0; k < 2; ++k) {
-        md << "| " << kStudyMethods[k] << " with the labels |";
+        md << "| " << kHumanLikeIkMethods[k] << " with the labels |";
         nlohmann::json values = nlohmann::json::array();
         for (size_t s = 0; s < nSubjects; ++s) {
             md << " " << fixed(r.labelledSimilarity[s][k].mean, 4) << " / " << fixed(r.labelledSimilarity[s][k].sd, 4) << " |";
             values.push_back({{"mean", r.labelledSimilarity[s][k].mean}, {"sd", r.labelledSimilarity[s][k].sd}});
         }
-        labelled[kStudyMethods[k]] = values;
+        labelled[kHumanLikeIkMethods[k]] = values;
         md << "\n";
     }
     // what the labelled runs say about a broken ordering
@@ -302,13 +279,13 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
     md << "\n## Table 7\n\nThe subjects' ratings of Pepper's motion: not reproduced (no people here).\n";
     writeFileAtomically((fs::path(out) / "README.md").string(), md.str());
 
-    nlohmann::json summary = {
+    nlohmann::json summaryJson = {
         {"study", "human-like-ik"},
         {"version", kVersion},
         {"scene", scenePath},
         {"config", {{"subjects", nSubjects}, {"trials", options.human.trials}, {"seed", options.human.seed},
                     {"max_epochs", options.training.network.maxEpochs}, {"tolerance_m", options.tolerance}}},
-        {"methods", kStudyMethods},
+        {"methods", kHumanLikeIkMethods},
         {"subjects", subjects},
         {"d_e", {{"method", "IHMP"}, {"joints", arm.jointNames()}, {"subjects", deSubjects}, {"mean", jointMeans},
                  {"mean_by_method", deMethods}}},
@@ -317,9 +294,9 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
         {"training_seconds", r.trainingSeconds},
         {"training_cpu_seconds", r.trainingCpuSeconds},
         {"drawing_error_m", {{"mean", drawingMean}, {"max", drawingMax}}},
-        {"ik_ms_per_target", 1e3 * r.ikSeconds / double(std::max<size_t>(r.frames, 1)) / 4.0},
+        {"ik_ms_per_target", summary.ikMsPerTarget},
         {"table7", "not reproduced"}};
-    writeFileAtomically((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
+    writeFileAtomically((fs::path(out) / "summary.json").string(), summaryJson.dump(2) + "\n");
     printJson({{"out", out}, {"report", (fs::path(out) / "README.md").string()}, {"summary", (fs::path(out) / "summary.json").string()},
                {"training_seconds", r.trainingSeconds}, {"training_cpu_seconds", r.trainingCpuSeconds}});
     return kExitSuccess;
