@@ -66,7 +66,10 @@ Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
   reproduce [ARM_SCENE] --study human-like-ik --out DIR [--subjects 5] [--trials 5] [--seed 1] [--epochs 5000]
                                             seed 002's circle experiment: Tables 5-6, Figs. 10-11, summary.json
   arm ik ARM_SCENE --method IHMP|CMMP|TPE|LNA --targets poses.csv --out joints.csv [--start q1,...,q5]
-        [--tolerance 0.005] [--seed 1]      human-like IK for the 5-DOF arm along hand targets
+        [--tolerance 0.005] [--seed 1] [--model model.json]
+                                            human-like IK for the 5-DOF arm along hand targets
+  arm train ARM_SCENE --out model.json [--seed 1] [--subjects 5] [--trials 5] [--epochs 5000] [--hold-out K]
+                                            IHMP's and CMMP's models trained on the virtual human, as a file
   arm import-mot FILE.mot --out joints.csv [--scene ARM_SCENE]
                                             OpenSim upper-limb angles mapped onto the 5-DOF arm
   version

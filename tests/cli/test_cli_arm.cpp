@@ -93,6 +93,64 @@ TEST(CliArm, IkLearningMethodsTrainOnTheVirtualHuman)
     EXPECT_EQ(cmmp.json()["method"], "CMMP");
 }
 
+// arm train writes the models; arm ik --model solves with them exactly as arm ik after the same
+// training, without training; --hold-out leaves a trial out.
+TEST(CliArm, TrainWritesAModelThatIkUses)
+{
+    const std::string targets = writeTargets("arm_targets_model.csv");
+    const std::string model = scratchFile("arm_model.json");
+    CliRun train = runCli("arm train " + kArm + " --out " + model + " --subjects 1 --trials 2 --epochs 150 --seed 4");
+    ASSERT_EQ(train.exitCode, 0) << train.err;
+    const auto json = train.json();
+    EXPECT_EQ(json["demonstrations"], 2);
+    EXPECT_TRUE(json["held_out_trial"].is_null());
+    EXPECT_EQ(json["epochs"], 150);
+    EXPECT_LT(json["last_loss"].get<double>(), json["first_loss"].get<double>());
+    const auto file = nlohmann::json::parse(readText(model));
+    EXPECT_EQ(file["format"], "sinergia-ihmp-model");
+    EXPECT_EQ(file["provenance"]["seed"], 4);
+    EXPECT_EQ(file["provenance"]["subjects"], 1);
+    for (const std::string method : {"IHMP", "CMMP"}) {
+        const std::string retrained = scratchFile("arm_retrained_" + method + ".csv");
+        const std::string loaded = scratchFile("arm_loaded_" + method + ".csv");
+        CliRun a = runCli("arm ik " + kArm + " --method " + method + " --targets " + targets + " --out " + retrained +
+                          " --subjects 1 --trials 2 --epochs 150 --seed 4 --tolerance 0.05");
+        CliRun b = runCli("arm ik " + kArm + " --method " + method + " --targets " + targets + " --out " + loaded +
+                          " --model " + model + " --tolerance 0.05");
+        ASSERT_LE(a.exitCode, 1) << a.err;
+        ASSERT_LE(b.exitCode, 1) << b.err;
+        EXPECT_EQ(b.err.find("trained on"), std::string::npos) << b.err;  // no training with a model
+        EXPECT_EQ(b.json()["model"], model);
+        EXPECT_EQ(readText(retrained), readText(loaded)) << method;
+    }
+    CliRun held = runCli("arm train " + kArm + " --out " + scratchFile("arm_model_held.json") +
+                         " --subjects 1 --trials 3 --epochs 5 --hold-out 2");
+    ASSERT_EQ(held.exitCode, 0) << held.err;
+    EXPECT_EQ(held.json()["demonstrations"], 2);
+    EXPECT_EQ(held.json()["held_out_trial"], 2);
+}
+
+// Bad model files and options: exit 2, the message names the file and the field.
+TEST(CliArm, BadModelFilesAreExit2)
+{
+    const std::string targets = writeTargets("arm_targets_badmodel.csv");
+    const std::string bad = scratchFile("arm_bad_model.json");
+    std::ofstream(bad) << "{\"format\": \"sinergia-ihmp-model\", \"version\": 1}";
+    CliRun run = runCli("arm ik " + kArm + " --method IHMP --targets " + targets + " --out " + scratchFile("x.csv") + " --model " + bad);
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.err.find(bad + ": 'arm': missing field"), std::string::npos) << run.err;
+    const std::string notJson = scratchFile("arm_not_json.json");
+    std::ofstream(notJson) << "model";
+    EXPECT_EQ(runCli("arm ik " + kArm + " --method IHMP --targets " + targets + " --out " + scratchFile("x.csv") + " --model " + notJson)
+                  .exitCode,
+              2);
+    CliRun both = runCli("arm ik " + kArm + " --method IHMP --targets " + targets + " --out " + scratchFile("x.csv") + " --model " +
+                         bad + " --epochs 5");
+    EXPECT_EQ(both.exitCode, 2);
+    EXPECT_NE(both.err.find("--epochs"), std::string::npos) << both.err;
+    EXPECT_EQ(runCli("arm train " + kArm + " --out " + scratchFile("y.json") + " --trials 2 --hold-out 3").exitCode, 2);
+}
+
 // Bad input: an unknown method, a bad start, a malformed targets file (its line and column).
 TEST(CliArm, IkBadInputIsExit2)
 {
