@@ -62,3 +62,4 @@ sinergia_test(test_motion_arm SOURCES core/test_motion_arm.cpp DEPS sinergia::mo
 sinergia_test(test_motion_ik SOURCES core/test_motion_ik.cpp DEPS sinergia::motion)
 sinergia_test(test_motion_learning SOURCES core/test_motion_learning.cpp DEPS sinergia::motion)
 sinergia_test(test_motion_io SOURCES core/test_motion_io.cpp DEPS sinergia::motion_scene sinergia::motion)
+sinergia_gui_test(test_gui_arm_workspace SOURCES gui/test_arm_workspace.cpp DEPS sinergia_window sinergia::experiments sinergia::motion_scene)

@@ -267,6 +267,13 @@ void SceneView::setPreset(Preset preset)
     update();
 }
 
+void SceneView::setViewAngles(float yawDegrees, float pitchDegrees)
+{
+    m_yaw = yawDegrees;
+    m_pitch = std::clamp(pitchDegrees, -89.f, 89.f);
+    update();
+}
+
 std::vector<std::vector<QMatrix4x4>> SceneView::linkPoses(const std::vector<double>& q) const
 {
     std::vector<std::vector<QMatrix4x4>> out;

@@ -63,6 +63,9 @@ public:
 
     void fitToScene();
     void setPreset(Preset preset);
+    /// Looks at the target from `yawDegrees` about the world's z (0: from +x, 90: from +y) and
+    /// `pitchDegrees` above the horizon (clamped to +-89).
+    void setViewAngles(float yawDegrees, float pitchDegrees);
 
     /// Frames drawn since construction (for tests and the frame-rate benchmark).
     int framesRendered() const { return m_frames; }

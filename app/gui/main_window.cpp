@@ -107,6 +107,7 @@ MainWindow::MainWindow(const planning::PlannerRegistry& registry, const QString&
     statusBar()->addPermanentWidget(m_collisionLabel);
 
     buildDocks();
+    createArmWorkspace();
     buildMenus();
     m_omplLog = std::make_unique<OmplLogRouter>(m_log);
     connectWorkbench();

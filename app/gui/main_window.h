@@ -22,6 +22,7 @@ class PlannerRegistry;
 }
 namespace sinergia::widgets {
 class AnimationBar;
+class ArmPanel;
 class IkPanel;
 class JointPanel;
 class LogView;
@@ -38,6 +39,7 @@ class TasksPanel;
 namespace sinergia::app {
 
 class AnalysisController;
+class ArmController;
 class OmplLogRouter;
 class PlanController;
 class SessionController;
@@ -86,6 +88,7 @@ protected:
 
 private:
     void buildDocks();
+    void createArmWorkspace();  ///< main_window_arm.cpp
     void buildMenus();
     void connectWorkbench();
     void connectPlanning();
@@ -106,6 +109,8 @@ private:
     SessionController* m_session = nullptr;
     PlanController* m_plan = nullptr;
     AnalysisController* m_analysis = nullptr;
+    ArmController* m_arm = nullptr;
+    widgets::ArmPanel* m_armPanel = nullptr;
 
     widgets::SceneView* m_view = nullptr;
     widgets::AnimationBar* m_animation = nullptr;
