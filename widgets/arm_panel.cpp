@@ -147,12 +147,12 @@ ArmPanel::ArmPanel(QWidget* parent) : QWidget(parent)
     workLayout->addWidget(m_status);
     m_similarity = new PlotWidget;
     m_similarity->setObjectName("armSimilarityPlot");
-    m_similarity->setMinimumSize(300, 200);
+    m_similarity->setMinimumSize(300, 150);
     m_similarity->setPlaceholder(tr("The similarity S of each method to the subject appears here after training"));
     workLayout->addWidget(m_similarity, 3);
     m_decisions = new PlotWidget;
     m_decisions->setObjectName("armDecisionPlot");
-    m_decisions->setMinimumSize(300, 120);
+    m_decisions->setMinimumSize(300, 100);
     m_decisions->setPlaceholder(tr("IHMP's planning level and the primitives IHMP and CMMP choose per frame"));
     workLayout->addWidget(m_decisions, 2);
 
