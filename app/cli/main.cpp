@@ -37,7 +37,7 @@ Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
   plan-new-task SCENE        seed 001 VI-B: free movement, the most alike basis, plan again
   bench EXPERIMENT.yaml      Table II: records, summaries, OMPL logs (bench merge DIR...: shards into one)
   reproduce                  a seed's study as a report folder (--study dual-arm | human-like-ik)
-  arm ik|import-mot          human-like IK for the 5-DOF arm; OpenSim motions onto it
+  arm ik|train|import-mot    human-like IK for the 5-DOF arm, its trained models as files, OpenSim motions onto it
   version
 
 Exit codes: 0 success, 1 the operation ran but failed (no path, invalid), 2 bad input.

@@ -105,6 +105,7 @@ MainWindow::MainWindow(const planning::PlannerRegistry& registry, const QString&
     statusBar()->addPermanentWidget(m_collisionLabel);
 
     buildDocks();
+    createArmWorkspace();
     // the parts by name (tests and scripts find them so; the window exposes only its controllers)
     const std::pair<QObject*, const char*> names[] = {
         {m_view, "sceneView"},           {m_animation, "animationBar"},   {m_legend, "etaLegend"},
