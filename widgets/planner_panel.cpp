@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QStandardItemModel>
 #include <QThread>
 #include <QVBoxLayout>
 
@@ -40,8 +41,9 @@ PlannerPanel::PlannerPanel(const planning::PlannerRegistry& registry, QWidget* p
     m_basis = new QComboBox;
     m_basis->addItem(kNoBasis);
     m_basis->addItem(kMostAlikeBasis);
-    m_basis->setToolTip(tr("Task runs plan in the subspace of this basis"));
+    m_basis->setToolTip(tr("Plan in the subspace B_q of this basis (start -> goal: from their projections onto it)"));
     form->addRow(tr("Basis"), m_basis);
+    connect(m_basis, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { updateModeWidgets(); });
     m_seed = new QSpinBox;
     m_seed->setRange(0, 2147483647);
     m_seed->setValue(1);
@@ -105,10 +107,13 @@ PlannerPanel::PlannerPanel(const planning::PlannerRegistry& registry, QWidget* p
 void PlannerPanel::updateModeWidgets()
 {
     const bool taskRun = !task().empty();
-    for (QWidget* w : {static_cast<QWidget*>(m_basis), static_cast<QWidget*>(m_threads), static_cast<QWidget*>(m_queries),
-                       static_cast<QWidget*>(m_select)})
+    for (QWidget* w : {static_cast<QWidget*>(m_threads), static_cast<QWidget*>(m_queries), static_cast<QWidget*>(m_select)})
         w->setEnabled(taskRun);
-    m_simplify->setEnabled(!taskRun);  // task runs return the planned path as it is
+    // start -> goal plans in a basis too; the new-task procedure needs a task
+    if (auto* items = qobject_cast<QStandardItemModel*>(m_basis->model()); items && items->rowCount() > 1)
+        items->item(1)->setEnabled(taskRun);
+    if (!taskRun && m_basis->currentIndex() == 1) m_basis->setCurrentIndex(0);
+    m_simplify->setEnabled(!taskRun && m_basis->currentIndex() == 0);  // runs in B_q return the planned path as it is
 }
 
 void PlannerPanel::setTasks(const QStringList& tasks)

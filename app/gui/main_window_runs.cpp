@@ -51,7 +51,7 @@ void MainWindow::startRun()
     job.settings.task = m_plannerPanel->task();
     job.settings.queries = m_plannerPanel->queries();
     job.settings.select = m_plannerPanel->select();
-    if (!job.settings.task.empty()) job.settings.basis = m_plannerPanel->mostAlike() ? kMostAlike : m_plannerPanel->basis();
+    job.settings.basis = !job.settings.task.empty() && m_plannerPanel->mostAlike() ? kMostAlike : m_plannerPanel->basis();
     if (const auto* basis = m_workbench->basis(job.settings.basis)) job.basis = *basis;
     if (job.settings.basis == kMostAlike) job.library = m_workbench->bases();
     job.start = m_workbench->configuration(ConfigSlot::Start);

@@ -136,6 +136,33 @@ TEST(CliPlan, PlansAndWritesPathWithMetadata)
 }
 
 // The same seed gives the same path; another seed may not.
+// Start to goal in a basis's B_q: from the start's projection to the goal's, the connecting
+// segments part of the path; and --resolution checks every motion finer.
+TEST(CliPlan, StartToGoalInABasisAndAResolution)
+{
+    const std::string dir = scratchDir("plan-basis");
+    ASSERT_EQ(runCli("demo record " + kDual + " --task assembly --operators 1 --executions 4 --seed 2 --out " + dir + "/a.rec.csv").exitCode, 0);
+    ASSERT_EQ(runCli("demo map " + kDual + " " + dir + "/a.rec.csv --collision-aware --drop-colliding --out " + dir + "/a.joints.csv").exitCode, 0);
+    ASSERT_EQ(runCli("synergies compute " + dir + "/a.joints.csv --out " + dir + "/a.json").exitCode, 0);
+    CliRun inBasis = runCli("plan " + kDual + " --start assembly_start --goal assembly_goal --basis " + dir + "/a.json --out " + dir + "/p.json");
+    ASSERT_EQ(inBasis.exitCode, 0) << inBasis.out << inBasis.err;
+    const auto j = inBasis.json();
+    EXPECT_EQ(j["status"], "exact");
+    EXPECT_EQ(j["space"], "synergy subspace");
+    EXPECT_GT(j["pmds"].get<int>(), 0);
+    EXPECT_LT(j["pmds"].get<int>(), 12);
+    EXPECT_GT(j["path_in_subspace"].get<double>(), 0.0);
+    EXPECT_EQ(runCli("validate " + kDual + " " + dir + "/p.json").exitCode, 0) << "the whole path, segments included";
+
+    CliRun coarse = runCli("plan " + kDual + " --start home --goal assembly_goal --seed 3 --resolution 0.04");
+    CliRun fine = runCli("plan " + kDual + " --start home --goal assembly_goal --seed 3 --resolution 0.01");
+    ASSERT_EQ(coarse.exitCode, 0) << coarse.err;
+    ASSERT_EQ(fine.exitCode, 0) << fine.err;
+    EXPECT_DOUBLE_EQ(fine.json()["motion_resolution"].get<double>(), 0.01);
+    EXPECT_GT(fine.json()["collision_checks"].get<double>(), coarse.json()["collision_checks"].get<double>());
+    EXPECT_EQ(runCli("plan " + kDual + " --start home --goal assembly_goal --resolution 0").exitCode, 2);
+}
+
 TEST(CliPlan, SameSeedSamePath)
 {
     const std::string dir = scratchDir("seed");

@@ -337,6 +337,17 @@ private slots:
         QVERIFY2(pair, "no side-by-side dialog");
         QVERIFY(pair->windowTitle().startsWith("assembly and assembly"));  // the top-left cell
 
+        // start -> goal in the subspace of a basis: the run reports the space and its PMDs
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setTask({});
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setBasis("assembly");
+        w.setConfiguration(app::ConfigSlot::Start, *w.scene()->namedConfiguration("assembly_start"));
+        w.setConfiguration(app::ConfigSlot::Goal, *w.scene()->namedConfiguration("assembly_goal"));
+        const app::PlanRun inBasis = runPlan(*window);
+        QCOMPARE(inBasis.status, planning::PlanStatus::Exact);
+        QCOMPARE(inBasis.settings.basis, std::string("assembly"));
+        QCOMPARE(QString::fromStdString(inBasis.metrics.value("space", "")), QString("synergy subspace"));
+        QCOMPARE(inBasis.metrics.value("pmds", 0), w.basis("assembly")->q);
+
         // a task run in the subspace of a basis
         part<widgets::PlannerPanel>(*window, "plannerPanel")->setTask("pouring");
         part<widgets::PlannerPanel>(*window, "plannerPanel")->setBasis("pouring");
