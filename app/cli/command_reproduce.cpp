@@ -143,23 +143,9 @@ void writeDemonstrationLikeness(std::ostream& report, const scene::Scene& scene,
     report << "\n\n";
 }
 
-}  // namespace
-
-int runReproduce(const std::vector<std::string>& allArgs, const Services& services)
+/// seed 001's study on the dual-arm scene (`reproduce`, `reproduce --study dual-arm`).
+int runDualArmStudy(const std::vector<std::string>& args, const Services& services)
 {
-    // --study picks the study: dual-arm (seed 001, the default) or human-like-ik (seed 002)
-    std::vector<std::string> args;
-    std::string study = "dual-arm";
-    for (size_t i = 0; i < allArgs.size(); ++i) {
-        if (allArgs[i] != "--study") {
-            args.push_back(allArgs[i]);
-            continue;
-        }
-        if (i + 1 >= allArgs.size()) throw InputError("", 0, "--study", "missing value (dual-arm, human-like-ik)");
-        study = allArgs[++i];
-    }
-    if (study == "human-like-ik") return runReproduceHumanLikeIk(args);
-    if (study != "dual-arm") throw InputError("", 0, "--study", "unknown study '" + study + "' (dual-arm, human-like-ik)");
     CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "operators", "executions", "threads", "queries", "select"}, {}, {},
                        0, 1,
                        "sinergia-cli reproduce [SCENE] --out DIR [--runs 3] [--time-limit 5] [--seed 1] [--operators 3] "
@@ -388,6 +374,40 @@ int runReproduce(const std::vector<std::string>& allArgs, const Services& servic
     writeFileAtomically((fs::path(out) / "README.md").string(), report.str());
     printJson({{"out", out}, {"report", (fs::path(out) / "README.md").string()}, {"runs", records.size()}});
     return kExitSuccess;
+}
+
+}  // namespace
+
+/// The studies `reproduce --study NAME` runs; a new study adds one line here.
+const std::vector<Study>& studies()
+{
+    static const std::vector<Study> all = {
+        {"dual-arm", "seed 001: Tables I-IV, Figs. 5-8 on the dual-arm scene (the default)", runDualArmStudy},
+        {"human-like-ik", "seed 002: the circle experiment on Pepper's arm, Tables 5-6, Figs. 10-11",
+         [](const std::vector<std::string>& args, const Services&) { return runReproduceHumanLikeIk(args); }},
+    };
+    return all;
+}
+
+int runReproduce(const std::vector<std::string>& allArgs, const Services& services)
+{
+    // --study picks the study (dual-arm by default); the rest are the study's own arguments
+    std::vector<std::string> args;
+    std::string name = "dual-arm";
+    for (size_t i = 0; i < allArgs.size(); ++i) {
+        if (allArgs[i] != "--study") {
+            args.push_back(allArgs[i]);
+            continue;
+        }
+        if (i + 1 >= allArgs.size()) throw InputError("", 0, "--study", "missing value");
+        name = allArgs[++i];
+    }
+    std::string known;
+    for (const Study& study : studies()) {
+        if (study.name == name) return study.run(args, services);
+        known += (known.empty() ? "" : ", ") + study.name;
+    }
+    throw InputError("", 0, "--study", "unknown study '" + name + "' (" + known + ")");
 }
 
 }  // namespace sinergia::cli

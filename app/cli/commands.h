@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,16 @@ int runFitTime(const std::vector<std::string>& args, const Services& services);
 int runBench(const std::vector<std::string>& args, const Services& services);
 int runPlanNewTask(const std::vector<std::string>& args, const Services& services);
 int runReproduce(const std::vector<std::string>& args, const Services& services);
+
+/// A study `reproduce --study NAME` runs: it computes in core/experiments and writes its report
+/// folder (README.md, figures, summary.json) from the arguments that follow.
+struct Study {
+    std::string name;
+    std::string summary;
+    std::function<int(const std::vector<std::string>& args, const Services& services)> run;
+};
+/// Every study, the default (dual-arm) first.
+const std::vector<Study>& studies();
 int runHumanLike(const std::vector<std::string>& args, const Services& services);
 /// `arm ik` and `arm import-mot`: the 5-DOF arm of seed 002.
 int runArm(const std::vector<std::string>& args, const Services& services);
