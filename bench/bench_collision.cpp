@@ -1,6 +1,9 @@
 // One full collision check of the dual-arm scene (every checked pair, stop at the first
 // contact), with the bundled primitive robots and with the real UR5 meshes in the same mount;
 // the listed-pairs search against FCL's broadphase trees as the baseline, in the same run.
+// The hands (issue 14): the same dual-arm scene with a 16-joint Allegro hand on each arm, and the
+// right arm-hand alone at its table (scenes/hand_arm); the issue bounds the dual-arm check with
+// hands at well under 3x the check without them (the ratio of BM_DualArmHands to BM_DualArmPrimitives).
 // Run: build/bench/bench_collision   (Release; the binary says which build it is)
 
 #include "core/collision/collision_context.h"
@@ -62,6 +65,12 @@ void BM_DualArmRealMeshes(benchmark::State& state) { runChecks(state, meshScene(
 void BM_DualArmPrimitivesAllPairs(benchmark::State& state) { runChecks(state, kScene, true); }
 void BM_DualArmRealMeshesAllPairs(benchmark::State& state) { runChecks(state, meshScene(), true); }
 
+const std::string kDualArmHands = SINERGIA_SOURCE_DIR "/scenes/dual_arm_hands/scene.yaml";
+const std::string kHandArm = SINERGIA_SOURCE_DIR "/scenes/hand_arm/scene.yaml";
+void BM_DualArmHands(benchmark::State& state) { runChecks(state, kDualArmHands, false); }
+void BM_DualArmHandsAllPairs(benchmark::State& state) { runChecks(state, kDualArmHands, true); }
+void BM_HandArm(benchmark::State& state) { runChecks(state, kHandArm, false); }
+
 // the baseline: FCL's broadphase trees instead of the listed pairs
 void BM_DualArmPrimitivesBroadphase(benchmark::State& state) { runChecks(state, kScene, false, collision::PairSearch::Broadphase); }
 void BM_DualArmRealMeshesBroadphase(benchmark::State& state) { runChecks(state, meshScene(), false, collision::PairSearch::Broadphase); }
@@ -72,6 +81,9 @@ BENCHMARK(BM_DualArmPrimitives)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DualArmRealMeshes)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DualArmPrimitivesAllPairs)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DualArmRealMeshesAllPairs)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DualArmHands)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DualArmHandsAllPairs)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HandArm)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -51,6 +51,12 @@ sinergia_core_module(demos
           demos/task_basis.cpp
   DEPS sinergia::scene sinergia::synergy sinergia::collision)
 
+# Hands (seed 000, "Including hand movements"): the Allegro hand, data-glove recordings and the
+# virtual glove demonstrator, the glove -> Allegro mapping, grasp phases and families.
+sinergia_core_module(hands
+  SOURCES hands/allegro_hand.cpp
+  DEPS sinergia::demos sinergia::synergy)
+
 sinergia_core_module(planning
   SOURCES planning/planner_registry.cpp planning/joint_path.cpp planning/path_io.cpp
           planning/planning_space.cpp planning/motion_planner.cpp planning/planner_instance.cpp planning/ompl_setup.cpp planning/path_validator.cpp

@@ -24,6 +24,7 @@ sinergia_test(test_demos SOURCES core/test_demos.cpp DEPS sinergia::demos sinerg
 sinergia_test(test_model SOURCES core/test_model.cpp DEPS sinergia::model)
 sinergia_test(test_scene SOURCES core/test_scene.cpp DEPS sinergia::scene)
 sinergia_test(test_collision SOURCES core/test_collision.cpp DEPS sinergia::collision fcl)
+sinergia_test(test_hands_model SOURCES core/test_hands_model.cpp DEPS sinergia::hands sinergia::collision)
 sinergia_test(test_planning SOURCES core/test_planning.cpp DEPS sinergia::planning ${OMPL_LIBRARIES})
 target_include_directories(test_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 sinergia_test(test_task_planning SOURCES core/test_task_planning.cpp DEPS sinergia::planning sinergia::demos)

@@ -91,6 +91,9 @@ std::vector<geometry::PlacedShape> toShapes(const std::vector<std::shared_ptr<El
         if (!element || !element->geometry) continue;
         geometry::PlacedShape placed;
         placed.shape = toShape(*element->geometry, path, sp, link);
+        // URDF has no capsule: a cylinder named "sinergia:capsule" is one (its length between the cap centres)
+        if (element->name == "sinergia:capsule" && placed.shape.kind == geometry::ShapeKind::Cylinder)
+            placed.shape.kind = geometry::ShapeKind::Capsule;
         placed.origin = toIsometry(element->origin);
         if constexpr (std::is_same_v<Element, urdf::Visual>) {
             if (element->material)

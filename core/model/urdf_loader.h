@@ -17,7 +17,9 @@ struct MeshSearchPaths {
 };
 
 /// Loads a URDF file with urdfdom. Links are ordered depth-first from the root, children
-/// in the order urdfdom lists them (by joint name), which fixes the joint order.
+/// in the order urdfdom lists them (by joint name), which fixes the joint order. URDF has no
+/// capsule: a <visual> or <collision> named "sinergia:capsule" whose geometry is a cylinder is
+/// read as a capsule of that radius, its length the distance between the cap centres.
 /// @throws InputError naming the file when it cannot be parsed, a mesh cannot be found,
 ///         or a movable joint has inconsistent limits.
 std::shared_ptr<const RobotModel> loadUrdf(const std::string& path,
