@@ -38,8 +38,18 @@ std::vector<Eigen::VectorXd> configurations(const scene::Scene& scene, int count
     return qs;
 }
 
+// only collision-free configurations: every checked pair is tested (no early exit)
+std::vector<Eigen::VectorXd> freeConfigurations(const scene::Scene& scene, const collision::CollisionWorld& world, int count)
+{
+    collision::CollisionContext context(world);
+    std::vector<Eigen::VectorXd> qs;
+    for (const auto& q : configurations(scene, 20000))
+        if (static_cast<int>(qs.size()) < count && !context.inCollision(q)) qs.push_back(q);
+    return qs;
+}
+
 void runChecks(benchmark::State& state, const std::string& path, bool fullReport,
-               collision::PairSearch search = collision::PairSearch::PairList)
+               collision::PairSearch search = collision::PairSearch::PairList, bool onlyFree = false)
 {
     if (path.empty()) {
         state.SkipWithError("shared/data not found: no real UR5 meshes");
@@ -48,7 +58,7 @@ void runChecks(benchmark::State& state, const std::string& path, bool fullReport
     auto scene = scene::loadScene(path);
     collision::CollisionWorld world(scene);
     collision::CollisionContext context(world, search);
-    const auto qs = configurations(*scene, 256);
+    const auto qs = onlyFree ? freeConfigurations(*scene, world, 256) : configurations(*scene, 256);
     size_t i = 0;
     int colliding = 0;
     for (auto _ : state) {
@@ -70,6 +80,10 @@ const std::string kHandArm = SINERGIA_SOURCE_DIR "/scenes/hand_arm/scene.yaml";
 void BM_DualArmHands(benchmark::State& state) { runChecks(state, kDualArmHands, false); }
 void BM_DualArmHandsAllPairs(benchmark::State& state) { runChecks(state, kDualArmHands, true); }
 void BM_HandArm(benchmark::State& state) { runChecks(state, kHandArm, false); }
+// the cost of a check that finds no contact: the one every free state of a plan pays
+void BM_DualArmFree(benchmark::State& state) { runChecks(state, kScene, false, collision::PairSearch::PairList, true); }
+void BM_DualArmHandsFree(benchmark::State& state) { runChecks(state, kDualArmHands, false, collision::PairSearch::PairList, true); }
+void BM_HandArmFree(benchmark::State& state) { runChecks(state, kHandArm, false, collision::PairSearch::PairList, true); }
 
 // the baseline: FCL's broadphase trees instead of the listed pairs
 void BM_DualArmPrimitivesBroadphase(benchmark::State& state) { runChecks(state, kScene, false, collision::PairSearch::Broadphase); }
@@ -84,6 +98,9 @@ BENCHMARK(BM_DualArmRealMeshesAllPairs)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DualArmHands)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DualArmHandsAllPairs)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_HandArm)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DualArmFree)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DualArmHandsFree)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HandArmFree)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

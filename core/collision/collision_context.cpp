@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cassert>
 #include <limits>
+#include <map>
+#include <tuple>
 
 namespace sinergia::collision {
 
@@ -86,9 +88,78 @@ struct CollisionContext::Impl {
     std::vector<fcl::CollisionObjectd*> moving, fixed, movingDistance, fixedDistance;
     fcl::DynamicAABBTreeCollisionManagerd movingManager, fixedManager;
     fcl::DynamicAABBTreeCollisionManagerd movingDistanceManager, fixedDistanceManager;
-    /// Object pairs (indices into `objects`) of the checked body pairs with a moving side.
+    /// Object pairs (indices into `objects`) of the checked body pairs with a moving side,
+    /// stored block by block (see Block).
     std::vector<std::pair<int, int>> pairs;
+    /// A run of pairs whose one side lies in a cluster (a hand: the bodies below a link where
+    /// several branches with collision geometry meet) and whose other side is one object or
+    /// another cluster: when the cluster's box misses the other side's, none of them is tested.
+    /// Blocks with clusterA < 0 are never skipped.
+    struct Block {
+        int clusterA = -1, clusterB = -1, object = -1;
+        size_t begin = 0, end = 0;
+    };
+    std::vector<Block> blocks;
+    std::vector<std::vector<int>> clusterObjects;  ///< object indices of each cluster
+    std::vector<fcl::AABBd> clusterBoxes;
+    /// Per object: the capsule's radius and half length [m] (radius < 0: not a capsule). Two
+    /// capsules are tested in closed form (segment distance), not by FCL's GJK.
+    std::vector<double> capsuleRadius, capsuleHalfLength;
+    /// Per object: a box's half sides [m] (negative: not a box). A capsule whose segment lies
+    /// beyond a face of a box by more than its radius is rejected before FCL is asked.
+    std::vector<Eigen::Vector3d> boxHalfSides;
 };
+
+namespace {
+
+/// Squared distance between segments p1-q1 and p2-q2 (Ericson, Real-Time Collision Detection, 5.1.9).
+double segmentDistanceSquared(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2, const Eigen::Vector3d& q2)
+{
+    const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+    const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+    double s = 0.0, t = 0.0;
+    if (a <= 1e-18 && e <= 1e-18) return r.squaredNorm();
+    if (a <= 1e-18) {
+        t = std::clamp(f / e, 0.0, 1.0);
+    } else {
+        const double c = d1.dot(r);
+        if (e <= 1e-18) {
+            s = std::clamp(-c / a, 0.0, 1.0);
+        } else {
+            const double b = d1.dot(d2), denom = a * e - b * b;
+            s = denom > 1e-18 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+            t = (b * s + f) / e;
+            if (t < 0.0) t = 0.0, s = std::clamp(-c / a, 0.0, 1.0);
+            else if (t > 1.0) t = 1.0, s = std::clamp((b - c) / a, 0.0, 1.0);
+        }
+    }
+    return ((p1 + d1 * s) - (p2 + d2 * t)).squaredNorm();
+}
+
+/// Per link of a model: the cluster root it lies under (the topmost link from which two or more
+/// child branches carry collision geometry), or -1.
+std::vector<int> clusterRoots(const model::RobotModel& model)
+{
+    const auto& links = model.links();
+    const auto& joints = model.joints();
+    std::vector<int> carries(links.size(), 0);  // the subtree has collision geometry
+    std::vector<int> branches(links.size(), 0);  // child subtrees that do
+    for (size_t i = links.size(); i-- > 0;) {
+        carries[i] = carries[i] || !links[i].collisions.empty();
+        if (i == 0) break;
+        const int parent = joints[size_t(links[i].parentJoint)].parentLink;
+        if (carries[i]) carries[size_t(parent)] = 1, ++branches[size_t(parent)];
+    }
+    std::vector<int> root(links.size(), -1);
+    for (size_t i = 0; i < links.size(); ++i) {
+        const int parent = i == 0 ? -1 : joints[size_t(links[i].parentJoint)].parentLink;
+        if (parent >= 0 && root[size_t(parent)] >= 0) root[i] = root[size_t(parent)];
+        else if (branches[i] >= 2) root[i] = int(i);
+    }
+    return root;
+}
+
+}  // namespace
 
 CollisionContext::CollisionContext(const CollisionWorld& world, PairSearch search)
     : m_world(world), m_search(search), m_impl(std::make_unique<Impl>())
@@ -130,6 +201,52 @@ CollisionContext::CollisionContext(const CollisionWorld& world, PairSearch searc
             if ((bodies[size_t(ta.body)].moving || bodies[size_t(tb.body)].moving) && world.checked(ta.body, tb.body))
                 m_impl->pairs.emplace_back(int(a), int(b));
         }
+    // capsules, for the closed-form test
+    for (const auto& object : m_impl->objects) {
+        const auto* capsule = dynamic_cast<const fcl::Capsuled*>(object->collisionGeometry().get());
+        m_impl->capsuleRadius.push_back(capsule ? capsule->radius : -1.0);
+        m_impl->capsuleHalfLength.push_back(capsule ? capsule->lz / 2.0 : 0.0);
+        const auto* box = dynamic_cast<const fcl::Boxd*>(object->collisionGeometry().get());
+        m_impl->boxHalfSides.push_back(box ? Eigen::Vector3d(box->side / 2.0) : Eigen::Vector3d::Constant(-1.0));
+    }
+    // clusters (the hands) and the pairs in blocks by (cluster, other side)
+    std::vector<int> objectCluster(m_impl->objects.size(), -1);
+    {
+        std::map<std::pair<int, int>, int> clusterOf;  // (robot, root link) -> cluster
+        std::vector<std::vector<int>> roots;
+        for (const auto& robot : robots) roots.push_back(clusterRoots(*robot.model));
+        for (size_t o = 0; o < m_impl->objects.size(); ++o) {
+            const auto& body = bodies[size_t(m_impl->tags[o].body)];
+            if (body.robot < 0 || !body.moving) continue;
+            const int root = roots[size_t(body.robot)][size_t(body.link)];
+            if (root < 0) continue;
+            auto [at, added] = clusterOf.try_emplace({body.robot, root}, int(m_impl->clusterObjects.size()));
+            if (added) m_impl->clusterObjects.emplace_back();
+            m_impl->clusterObjects[size_t(at->second)].push_back(int(o));
+            objectCluster[o] = at->second;
+        }
+        m_impl->clusterBoxes.resize(m_impl->clusterObjects.size());
+    }
+    std::map<std::tuple<int, int, int>, std::vector<std::pair<int, int>>> grouped;
+    std::vector<std::tuple<int, int, int>> order;
+    for (const auto& [a, b] : m_impl->pairs) {
+        const int ca = objectCluster[size_t(a)], cb = objectCluster[size_t(b)];
+        std::tuple<int, int, int> key{-1, -1, -1};
+        if (ca != cb && ca >= 0 && cb >= 0) key = {std::min(ca, cb), std::max(ca, cb), -1};
+        else if (ca != cb) key = ca >= 0 ? std::tuple{ca, -1, b} : std::tuple{cb, -1, a};
+        auto& list = grouped[key];
+        if (list.empty()) order.push_back(key);
+        list.emplace_back(a, b);
+    }
+    m_impl->pairs.clear();
+    for (const auto& key : order) {
+        Impl::Block block;
+        std::tie(block.clusterA, block.clusterB, block.object) = key;
+        block.begin = m_impl->pairs.size();
+        for (const auto& pair : grouped[key]) m_impl->pairs.push_back(pair);
+        block.end = m_impl->pairs.size();
+        m_impl->blocks.push_back(block);
+    }
     m_impl->movingManager.registerObjects(m_impl->moving);
     m_impl->fixedManager.registerObjects(m_impl->fixed);
     m_impl->movingDistanceManager.registerObjects(m_impl->movingDistance);
@@ -167,25 +284,64 @@ void CollisionContext::collideListed(CollisionReport& report, bool stopAtFirst)
     fcl::CollisionRequestd request;
     std::vector<std::pair<int, int>> reported;  // body pairs, each reported once
     auto& pairs = m_impl->pairs;
-    for (size_t k = 0; k < pairs.size(); ++k) {
-        const auto [a, b] = pairs[k];
-        const fcl::CollisionObjectd& oa = *m_impl->objects[size_t(a)];
-        const fcl::CollisionObjectd& ob = *m_impl->objects[size_t(b)];
-        if (!oa.getAABB().overlap(ob.getAABB())) continue;
-        const int ba = m_impl->tags[size_t(a)].body, bb = m_impl->tags[size_t(b)].body;
-        if (std::find(reported.begin(), reported.end(), std::pair{ba, bb}) != reported.end()) continue;
-        fcl::CollisionResultd result;
-        fcl::collide(&oa, &ob, request, result);
-        if (!result.isCollision()) continue;
-        report.inCollision = true;
-        report.pairs.emplace_back(bodies[size_t(ba)].name, bodies[size_t(bb)].name);
-        if (stopAtFirst) {
-            // the pair that collided is tried first next time: configurations a planner checks
-            // in a row tend to hit the same obstacle (results do not depend on the order)
-            std::rotate(pairs.begin(), pairs.begin() + long(k), pairs.begin() + long(k) + 1);
-            return;
+    auto& blocks = m_impl->blocks;
+    for (size_t c = 0; c < m_impl->clusterObjects.size(); ++c) {
+        const auto& members = m_impl->clusterObjects[c];
+        fcl::AABBd box = m_impl->objects[size_t(members.front())]->getAABB();
+        for (size_t i = 1; i < members.size(); ++i) box += m_impl->objects[size_t(members[i])]->getAABB();
+        m_impl->clusterBoxes[c] = box;
+    }
+    for (size_t bi = 0; bi < blocks.size(); ++bi) {
+        const Impl::Block& block = blocks[bi];
+        if (block.clusterA >= 0) {
+            const fcl::AABBd& other = block.clusterB >= 0 ? m_impl->clusterBoxes[size_t(block.clusterB)]
+                                                          : m_impl->objects[size_t(block.object)]->getAABB();
+            if (!m_impl->clusterBoxes[size_t(block.clusterA)].overlap(other)) continue;
         }
-        reported.emplace_back(ba, bb);
+        for (size_t k = block.begin; k < block.end; ++k) {
+            const auto [a, b] = pairs[k];
+            const fcl::CollisionObjectd& oa = *m_impl->objects[size_t(a)];
+            const fcl::CollisionObjectd& ob = *m_impl->objects[size_t(b)];
+            if (!oa.getAABB().overlap(ob.getAABB())) continue;
+            const int ba = m_impl->tags[size_t(a)].body, bb = m_impl->tags[size_t(b)].body;
+            if (std::find(reported.begin(), reported.end(), std::pair{ba, bb}) != reported.end()) continue;
+            const double ra = m_impl->capsuleRadius[size_t(a)], rb = m_impl->capsuleRadius[size_t(b)];
+            if (ra >= 0.0 && rb >= 0.0) {
+                const Eigen::Isometry3d& ta = oa.getTransform();
+                const Eigen::Isometry3d& tb = ob.getTransform();
+                const Eigen::Vector3d ha = ta.linear().col(2) * m_impl->capsuleHalfLength[size_t(a)];
+                const Eigen::Vector3d hb = tb.linear().col(2) * m_impl->capsuleHalfLength[size_t(b)];
+                const double d2 = segmentDistanceSquared(ta.translation() - ha, ta.translation() + ha, tb.translation() - hb,
+                                                         tb.translation() + hb);
+                if (d2 >= (ra + rb) * (ra + rb)) continue;
+            } else {
+                // a capsule beyond one face of a box (in the box's frame, the slab test)
+                const bool boxA = m_impl->boxHalfSides[size_t(a)].x() >= 0.0, boxB = m_impl->boxHalfSides[size_t(b)].x() >= 0.0;
+                if ((boxA && rb >= 0.0) || (boxB && ra >= 0.0)) {
+                    const int box = boxA ? a : b, capsule = boxA ? b : a;
+                    const fcl::CollisionObjectd& ox = *m_impl->objects[size_t(box)];
+                    const fcl::CollisionObjectd& oc = *m_impl->objects[size_t(capsule)];
+                    const Eigen::Isometry3d toBox = ox.getTransform().inverse() * oc.getTransform();
+                    const Eigen::Vector3d h = toBox.linear().col(2) * m_impl->capsuleHalfLength[size_t(capsule)];
+                    const Eigen::Vector3d p = toBox.translation() - h, q = toBox.translation() + h;
+                    const Eigen::Vector3d limit = m_impl->boxHalfSides[size_t(box)].array() + m_impl->capsuleRadius[size_t(capsule)];
+                    if ((p.cwiseMin(q).array() > limit.array()).any() || (p.cwiseMax(q).array() < -limit.array()).any()) continue;
+                }
+                fcl::CollisionResultd result;
+                fcl::collide(&oa, &ob, request, result);
+                if (!result.isCollision()) continue;
+            }
+            report.inCollision = true;
+            report.pairs.emplace_back(bodies[size_t(ba)].name, bodies[size_t(bb)].name);
+            if (stopAtFirst) {
+                // the pair that collided (and its block) is tried first next time: configurations a
+                // planner checks in a row tend to hit the same obstacle (results do not depend on the order)
+                std::rotate(pairs.begin() + long(block.begin), pairs.begin() + long(k), pairs.begin() + long(k) + 1);
+                std::rotate(blocks.begin(), blocks.begin() + long(bi), blocks.begin() + long(bi) + 1);
+                return;
+            }
+            reported.emplace_back(ba, bb);
+        }
     }
 }
 

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 #include <map>
 #include <random>
@@ -121,5 +122,40 @@ TEST(HandScenes, RandomHandPosturesRarelySelfCollide)
     for (const auto& [name, count] : pairs) std::cout << name << ": " << count << "\n";
     std::cout << "tcp " << context.linkPoses(0)[size_t(scene->robots()[0].model->linkIndex("tcp"))].translation().transpose() << "\n";
     EXPECT_LT(colliding, trials / 2);
+}
+}  // namespace
+
+namespace {
+// The listed-pairs search (hand clusters skipped by their boxes, capsules in closed form, the
+// slab test of capsules against boxes) finds what FCL's broadphase and narrowphase find.
+TEST(HandScenes, ListedPairsAgreeWithFclBroadphase)
+{
+    for (const std::string name : {"hand_arm", "dual_arm_hands"}) {
+        const auto scene = scene::loadScene(SINERGIA_SOURCE_DIR "/scenes/" + name + "/scene.yaml");
+        const collision::CollisionWorld world(scene);
+        collision::CollisionContext listed(world), broad(world, collision::PairSearch::Broadphase);
+        std::mt19937 rng(11);
+        const Eigen::VectorXd home = *scene->namedConfiguration("home");
+        int colliding = 0;
+        for (int t = 0; t < 1500; ++t) {
+            Eigen::VectorXd q = home;
+            // near home (hands in every posture, arms within 0.6 rad), where hands meet things
+            for (int i = 0; i < scene->dofCount(); ++i) {
+                const double lo = std::max(scene->lowerLimits()[i], home[i] - 0.6), hi = std::min(scene->upperLimits()[i], home[i] + 0.6);
+                q[i] = lo + (hi - lo) * std::uniform_real_distribution<double>(0, 1)(rng);
+            }
+            auto a = listed.check(q).pairs, b = broad.check(q).pairs;
+            for (auto* pairs : {&a, &b}) {
+                for (auto& [x, y] : *pairs)
+                    if (x > y) std::swap(x, y);
+                std::sort(pairs->begin(), pairs->end());
+            }
+            ASSERT_EQ(a, b) << name << " configuration " << t;
+            EXPECT_EQ(listed.inCollision(q), !b.empty());
+            colliding += !b.empty();
+        }
+        EXPECT_GT(colliding, 100) << name;
+        EXPECT_LT(colliding, 1400) << name;
+    }
 }
 }  // namespace
