@@ -54,7 +54,8 @@ sinergia_core_module(demos
 # Hands (seed 000, "Including hand movements"): the Allegro hand, data-glove recordings and the
 # virtual glove demonstrator, the glove -> Allegro mapping, grasp phases and families.
 sinergia_core_module(hands
-  SOURCES hands/allegro_hand.cpp
+  SOURCES hands/allegro_hand.cpp hands/grasp_taxonomy.cpp hands/glove_recording.cpp hands/human_hand.cpp hands/glove_mapping.cpp
+          hands/virtual_glove.cpp hands/grasp_phases.cpp hands/grasp_synergies.cpp
   DEPS sinergia::demos sinergia::synergy)
 
 sinergia_core_module(planning
