@@ -62,6 +62,7 @@ sinergia_core_module(planning
   SOURCES planning/planner_registry.cpp planning/joint_path.cpp planning/path_io.cpp
           planning/planning_space.cpp planning/motion_planner.cpp planning/planner_instance.cpp planning/ompl_setup.cpp planning/path_validator.cpp
           planning/synergy_space.cpp planning/task_queries.cpp planning/task_planner.cpp planning/scene_task_plan.cpp planning/plan_report.cpp
+          planning/synergy_rrt_connect.cpp
   DEPS sinergia::collision sinergia::synergy nlohmann_json::nlohmann_json)
 target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})
@@ -71,8 +72,8 @@ target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})
 # human-like IK study of seed 002 (the studies compute here; the CLI writes their reports).
 sinergia_core_module(experiments
   SOURCES experiments/plan_query.cpp experiments/benchmark_experiment.cpp experiments/benchmark_results.cpp experiments/new_task.cpp
-          experiments/human_like_ik_study.cpp
-  DEPS sinergia::planning sinergia::demos sinergia::motion nlohmann_json::nlohmann_json)
+          experiments/human_like_ik_study.cpp experiments/grasp_goals.cpp experiments/hand_arm_study.cpp
+  DEPS sinergia::planning sinergia::demos sinergia::motion sinergia::hands nlohmann_json::nlohmann_json)
 target_link_libraries(sinergia_experiments PRIVATE yaml-cpp)
 
 sinergia_core_module(trajectory

@@ -12,7 +12,7 @@ function(sinergia_test name)
 endfunction()
 
 sinergia_test(test_cli
-  SOURCES cli/test_cli.cpp cli/test_cli_synergy.cpp cli/test_cli_bench.cpp cli/test_cli_arm.cpp cli/test_cli_usage.cpp cli/cli_runner.cpp
+  SOURCES cli/test_cli.cpp cli/test_cli_synergy.cpp cli/test_cli_bench.cpp cli/test_cli_arm.cpp cli/test_cli_usage.cpp cli/test_cli_hand_arm.cpp cli/cli_runner.cpp
   DEPS nlohmann_json::nlohmann_json sinergia::motion)
 target_compile_definitions(test_cli PRIVATE SINERGIA_CLI="$<TARGET_FILE:sinergia-cli>")
 add_dependencies(test_cli sinergia-cli)
@@ -26,6 +26,8 @@ sinergia_test(test_scene SOURCES core/test_scene.cpp DEPS sinergia::scene)
 sinergia_test(test_collision SOURCES core/test_collision.cpp DEPS sinergia::collision fcl)
 sinergia_test(test_hands_model SOURCES core/test_hands_model.cpp DEPS sinergia::hands sinergia::collision)
 sinergia_test(test_hands_grasps SOURCES core/test_hands_grasps.cpp DEPS sinergia::hands)
+sinergia_test(test_synergy_planner SOURCES core/test_synergy_planner.cpp DEPS sinergia::planning)
+target_include_directories(test_synergy_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 sinergia_test(test_planning SOURCES core/test_planning.cpp DEPS sinergia::planning ${OMPL_LIBRARIES})
 target_include_directories(test_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 sinergia_test(test_task_planning SOURCES core/test_task_planning.cpp DEPS sinergia::planning sinergia::demos)

@@ -385,6 +385,7 @@ const std::vector<Study>& studies()
         {"dual-arm", "seed 001: Tables I-IV, Figs. 5-8 on the dual-arm scene (the default)", runDualArmStudy},
         {"human-like-ik", "seed 002: the circle experiment on Pepper's arm, Tables 5-6, Figs. 10-11",
          [](const std::vector<std::string>& args, const Services&) { return runReproduceHumanLikeIk(args); }},
+        {"hand-arm", "seed 000: hand-arm grasping, the variance table, phases, families and the synergy-guided RRT-Connect", runReproduceHandArm},
     };
     return all;
 }
@@ -402,7 +403,23 @@ int runReproduce(const std::vector<std::string>& allArgs, const Services& servic
         if (i + 1 >= allArgs.size()) throw InputError("", 0, "--study", "missing value");
         name = allArgs[++i];
     }
-    std::string known;
+    if (name == "all") {
+        // every study into DIR/<study>; --runs and --time-limit go to the studies that take them
+        CliArgs cli(args, {{"out", "runs", "time-limit"}, {}, {}, 0, 0,
+                           "sinergia-cli reproduce --study all --out DIR [--runs N] [--time-limit S]\n"
+                           "  every study, each into DIR/<study>; --runs and --time-limit go to dual-arm and hand-arm\n"});
+        const std::string out = cli.required("out");
+        int code = kExitSuccess;
+        for (const Study& study : studies()) {
+            std::vector<std::string> own = {"--out", (fs::path(out) / study.name).string()};
+            if (study.name != "human-like-ik")
+                for (const char* option : {"runs", "time-limit"})
+                    if (auto value = cli.option(option)) own.insert(own.end(), {std::string("--") + option, *value});
+            code = std::max(code, study.run(own, services));
+        }
+        return code;
+    }
+    std::string known = "all";
     for (const Study& study : studies()) {
         if (study.name == name) return study.run(args, services);
         known += (known.empty() ? "" : ", ") + study.name;

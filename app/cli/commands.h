@@ -49,5 +49,9 @@ int runHumanLike(const std::vector<std::string>& args, const Services& services)
 int runArm(const std::vector<std::string>& args, const Services& services);
 /// `reproduce --study human-like-ik` (the arguments without --study).
 int runReproduceHumanLikeIk(const std::vector<std::string>& args);
+/// `reproduce --study hand-arm` (the arguments without --study).
+int runReproduceHandArm(const std::vector<std::string>& args, const Services& services);
+/// `grasp record|analyse`: grasp demonstrations with the virtual glove, and their phases, families and synergies.
+int runGrasp(const std::vector<std::string>& args, const Services& services);
 
 }  // namespace sinergia::cli

@@ -125,6 +125,32 @@ void planPointToPoint(PlanOutcome& out, const scene::Scene& scene, const plannin
     out.queries = std::move(queries);
 }
 
+void planMultiGoal(PlanOutcome& out, const scene::Scene& scene, const planning::PlannerRegistry& registry, const PlanQuery& query,
+                   const StopToken& stop)
+{
+    if (query.start.size() != scene.dofCount())
+        throw InputError("", 0, "start", "has " + std::to_string(query.start.size()) + " values; the scene has " +
+                                             std::to_string(scene.dofCount()) + " joints");
+    if (query.goals.empty()) throw InputError("", 0, "goals", "a multi-goal query needs at least one goal");
+    for (size_t k = 0; k < query.goals.size(); ++k)
+        if (query.goals[k].size() != scene.dofCount())
+            throw InputError("", 0, "goals[" + std::to_string(k) + "]", "has " + std::to_string(query.goals[k].size()) + " values");
+    const collision::CollisionWorld world(scene.shared_from_this());
+    const planning::JointSpace space(scene);
+    out.space = space.kind();
+    planning::PlanResult result =
+        planning::planMotionToGoals(world, space, registry, query.start, query.goals, query.plan, stop, query.progress);
+    out.status = result.status;
+    out.message = result.message;
+    out.motionResolution = result.motionResolution;
+    out.usedParams = result.usedParams;
+    out.metrics.update(planning::metricsJson(result));
+    out.metrics["goals"] = query.goals.size();
+    out.metrics["goal_index"] = result.goalIndex;
+    out.path = result.path;
+    out.direct = std::move(result);
+}
+
 const scene::TaskDefinition& findTask(const scene::Scene& scene, const std::string& name)
 {
     if (const scene::TaskDefinition* task = scene.task(name)) return *task;
@@ -210,6 +236,7 @@ PlanOutcome runPlanQuery(const scene::Scene& scene, const planning::PlannerRegis
     case PlanQuery::Kind::PointToPoint: planPointToPoint(out, *checked, registry, query, stop); break;
     case PlanQuery::Kind::Task: planTaskQueries(out, *checked, registry, query, stop); break;
     case PlanQuery::Kind::NewTask: planNewTaskQuery(out, *checked, registry, query, stop); break;
+    case PlanQuery::Kind::MultiGoal: planMultiGoal(out, *checked, registry, query, stop); break;
     }
     out.metrics["space"] = out.space;
     out.metrics["motion_resolution"] = out.motionResolution;

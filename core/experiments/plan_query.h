@@ -28,9 +28,11 @@ struct PlanQuery {
         PointToPoint,  ///< start -> goal, in the full space or in B_q of `basis`
         Task,          ///< the task's queries (seed 001 §III-B), in the full space or in B_q of `basis`
         NewTask,       ///< seed 001 §VI-B: the task with `free`, then with the most alike basis of `library`
+        MultiGoal,     ///< start -> any of `goals`, in the full space (seed 000's grasps; plan.guidance for SynergyRRTConnect)
     };
     Kind kind = Kind::PointToPoint;
     Eigen::VectorXd start, goal;                    ///< PointToPoint: scene configurations [rad]
+    std::vector<Eigen::VectorXd> goals;             ///< MultiGoal: scene configurations [rad]
     std::string task;                               ///< Task, NewTask: a task of the scene
     const synergy::SynergyBasis* basis = nullptr;   ///< plan in its B_q; nullptr: the full joint space
     int pmds = 0;                                   ///< PMDs of `basis` (0: its q)

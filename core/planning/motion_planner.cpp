@@ -6,6 +6,7 @@
 #include "core/planning/planner_instance.h"
 #include "core/planning/planner_registry.h"
 #include "core/planning/planning_space.h"
+#include "core/planning/synergy_rrt_connect.h"
 #include "core/scene/scene.h"
 
 namespace sinergia::planning {
@@ -33,6 +34,69 @@ PlanStatus planStatusFromName(const std::string& name)
                          PlanStatus::Error})
         if (name == planStatusName(s)) return s;
     throw InputError("", 0, "status", "unknown plan status '" + name + "'");
+}
+
+PlanResult planMotionToGoals(const collision::CollisionWorld& world, const PlanningSpace& space,
+                             const PlannerRegistry& registry, const Eigen::VectorXd& start,
+                             const std::vector<Eigen::VectorXd>& goals, const PlanRequest& request, const StopToken& stop,
+                             const PlanProgressCallback& progress)
+{
+    if (!(request.timeLimit > 0.0)) throw InputError("", 0, "time-limit", "must be positive");
+    if (goals.empty()) throw InputError("", 0, "goals", "a multi-goal query needs at least one goal");
+    const ResolvedPlanner planner = registry.resolve(request.planner, request.params);
+    PlanResult invalid;
+    invalid.motionResolution = world.scene().motionResolution();
+    if (std::string why = whyInvalid(world, space, start); !why.empty()) {
+        invalid.status = PlanStatus::InvalidStart;
+        invalid.message = "start " + why;
+        return invalid;
+    }
+    // the valid goals, and their guidance boxes
+    std::vector<Eigen::VectorXd> valid;
+    std::vector<int> index;
+    std::string reasons;
+    for (size_t k = 0; k < goals.size(); ++k) {
+        if (std::string why = whyInvalid(world, space, goals[k]); !why.empty()) {
+            reasons += (reasons.empty() ? "" : "; ") + ("goal " + std::to_string(k) + " " + why);
+            continue;
+        }
+        valid.push_back(goals[k]);
+        index.push_back(int(k));
+    }
+    if (valid.empty()) {
+        invalid.status = PlanStatus::InvalidGoal;
+        invalid.message = reasons;
+        return invalid;
+    }
+    PlanRequest used = request;
+    if (request.guidance && valid.size() != goals.size()) {
+        auto guidance = std::make_shared<SynergyGuidance>(*request.guidance);
+        guidance->goals.clear();
+        for (int k : index)
+            if (size_t(k) < request.guidance->goals.size()) guidance->goals.push_back(request.guidance->goals[size_t(k)]);
+        used.guidance = guidance;
+    }
+    PlannerInstance instance(world, space, planner, start, valid, used);
+    if (progress) instance.setProgress(progress);
+    const StopToken limited = stop.withTimeLimit(request.timeLimit);
+    resetPeakResidentMemory();
+    PlanStatus status = instance.run([&limited] { return limited.stopRequested(); });
+    instance.setProgress({});
+    if (status != PlanStatus::Exact && stop.reason() == StopReason::Cancelled) status = PlanStatus::Cancelled;
+    PlanResult result = instance.result(status, stop);
+    if (status == PlanStatus::Cancelled) result.path = {};
+    if (!result.path.empty()) {
+        // the goal the path ends at
+        const Eigen::VectorXd& end = result.path.waypoints.back();
+        double best = 1e300;
+        for (size_t k = 0; k < valid.size(); ++k) {
+            Eigen::VectorXd q;
+            space.lift(valid[k], q);
+            if (const double d = (q - end).norm(); d < best) best = d, result.goalIndex = index[k];
+        }
+    }
+    if (!reasons.empty()) result.message = "left out: " + reasons;
+    return result;
 }
 
 PlanResult planMotion(const collision::CollisionWorld& world, const PlanningSpace& space,

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 
 namespace sinergia::collision {
@@ -37,6 +38,8 @@ const char* planStatusName(PlanStatus status);
 /// The status of a name planStatusName gives. @throws InputError for any other text.
 PlanStatus planStatusFromName(const std::string& name);
 
+struct SynergyGuidance;
+
 struct PlanRequest {
     std::string planner = "RRTConnect";
     std::map<std::string, std::string> params;  ///< as given by the user, checked by the registry
@@ -44,6 +47,9 @@ struct PlanRequest {
     double timeLimit = 10.0;                    ///< [s] of planning (simplification not included)
     bool simplify = false;                      ///< shortcut the path after planning
     double simplifyTimeLimit = 1.0;             ///< [s]
+    /// The synergies a SynergyRRTConnect steers along (one box for the start tree, one per goal);
+    /// other planners ignore it. nullptr: none.
+    std::shared_ptr<const SynergyGuidance> guidance;
 };
 
 /// Metrics of one run, as the seeds define them.
@@ -77,6 +83,7 @@ struct PlanResult {
     JointPath path;                          ///< empty unless exact or approximate
     std::map<std::string, std::string> usedParams;  ///< the planner's parameters as it ran
     double motionResolution = 0.0;           ///< [rad] used for motion checks
+    int goalIndex = -1;                      ///< a multi-goal run: the goal the path ends at (index into the goals given)
 
     bool solved() const { return status == PlanStatus::Exact; }
 };
@@ -90,5 +97,13 @@ PlanResult planMotion(const collision::CollisionWorld& world, const PlanningSpac
                       const PlannerRegistry& registry, const Eigen::VectorXd& start,
                       const Eigen::VectorXd& goal, const PlanRequest& request,
                       const StopToken& stop = {}, const PlanProgressCallback& progress = {});
+
+/// The same from `start` to any of `goals` (a multi-goal query: OMPL's GoalStates; the path ends
+/// at the goal reached, PlanResult::goalIndex). The status is InvalidGoal only when every goal is
+/// invalid; invalid goals are left out (and their guidance boxes with them).
+PlanResult planMotionToGoals(const collision::CollisionWorld& world, const PlanningSpace& space,
+                             const PlannerRegistry& registry, const Eigen::VectorXd& start,
+                             const std::vector<Eigen::VectorXd>& goals, const PlanRequest& request,
+                             const StopToken& stop = {}, const PlanProgressCallback& progress = {});
 
 }  // namespace sinergia::planning

@@ -5,11 +5,13 @@
 #include "core/common/memory.h"
 #include "core/planning/ompl_setup.h"
 #include "core/planning/planner_registry.h"
+#include "core/planning/synergy_rrt_connect.h"
 #include "core/scene/scene.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 
@@ -79,6 +81,13 @@ struct PlannerInstance::Impl {
 PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const PlanningSpace& space,
                                  const ResolvedPlanner& planner, const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
                                  const PlanRequest& request)
+    : PlannerInstance(world, space, planner, start, std::vector<Eigen::VectorXd>{goal}, request)
+{
+}
+
+PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const PlanningSpace& space,
+                                 const ResolvedPlanner& planner, const Eigen::VectorXd& start,
+                                 const std::vector<Eigen::VectorXd>& goals, const PlanRequest& request)
     : m_impl(std::make_unique<Impl>(world, space, request))
 {
     const PlannerInfo* info = planner.info;
@@ -102,11 +111,23 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
     d.si->setStateValidityChecker(d.checker);
     d.si->setMotionValidator(std::make_shared<detail::JointMotionValidator>(d.si, *d.checker,
                                                                              world.scene().motionResolution(), d.counters));
-    ob::ScopedState<> startState(d.stateSpace), goalState(d.stateSpace);
+    ob::ScopedState<> startState(d.stateSpace);
     detail::toState(start, startState.get());
-    detail::toState(goal, goalState.get());
     d.pdef = std::make_shared<ob::ProblemDefinition>(d.si);
-    d.pdef->setStartAndGoalStates(startState, goalState);
+    if (goals.size() == 1) {
+        ob::ScopedState<> goalState(d.stateSpace);
+        detail::toState(goals.front(), goalState.get());
+        d.pdef->setStartAndGoalStates(startState, goalState);
+    } else {
+        d.pdef->addStartState(startState);
+        auto region = std::make_shared<ob::GoalStates>(d.si);
+        for (const auto& goal : goals) {
+            ob::ScopedState<> goalState(d.stateSpace);
+            detail::toState(goal, goalState.get());
+            region->addState(goalState);
+        }
+        d.pdef->setGoal(region);
+    }
 
     // built under the seed lock so that every RNG inside is reproducible
     std::lock_guard<std::mutex> lock(detail::omplSeedMutex());
@@ -118,6 +139,7 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
         if (!d.planner->params().setParam(decl.name, formatParam(params.at(decl.name), decl.type)))
             throw InputError("", 0, "param " + decl.name, "rejected by " + request.planner);
     }
+    if (auto* guided = dynamic_cast<SynergyRRTConnect*>(d.planner.get())) guided->setGuidance(request.guidance);
     d.planner->setProblemDefinition(d.pdef);
     d.planner->setup();
     if (request.simplify) d.simplifier = std::make_unique<og::PathSimplifier>(d.si);

@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace sinergia::planning {
 
@@ -22,6 +23,10 @@ public:
     /// @throws InputError for a parameter the planner rejects.
     PlannerInstance(const collision::CollisionWorld& world, const PlanningSpace& space, const ResolvedPlanner& planner,
                     const Eigen::VectorXd& start, const Eigen::VectorXd& goal, const PlanRequest& request);
+    /// A multi-goal query: the goal region is every state of `goals` (OMPL's GoalStates); a
+    /// SynergyRRTConnect is given request.guidance.
+    PlannerInstance(const collision::CollisionWorld& world, const PlanningSpace& space, const ResolvedPlanner& planner,
+                    const Eigen::VectorXd& start, const std::vector<Eigen::VectorXd>& goals, const PlanRequest& request);
     ~PlannerInstance();
     PlannerInstance(const PlannerInstance&) = delete;
     PlannerInstance& operator=(const PlannerInstance&) = delete;

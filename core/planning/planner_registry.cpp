@@ -1,6 +1,7 @@
 #include "core/planning/planner_registry.h"
 
 #include "core/common/error.h"
+#include "core/planning/synergy_rrt_connect.h"
 
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
@@ -61,6 +62,15 @@ PlannerRegistry PlannerRegistry::withOmplPlanners()
     registry.add({"RRTConnect", "bidirectional RRT with greedy connection (Kuffner & LaValle); the seeds' planner",
                   {rangeParam(), {"intermediate_states", ParamType::Bool, 0, 1, 0, "add intermediate states to the trees"}},
                   make<og::RRTConnect>()});
+    registry.add({"SynergyRRTConnect",
+                  "seed 000's hand-arm planner: RRT-Connect steered along synergies, one tree per goal, trees that "
+                  "alternately extend towards each other (without synergies: a multi-goal alternating RRT-Connect)",
+                  {{"range", ParamType::Real, 0.01, 10.0, 0.2, "longest tree extension [rad, Euclidean in joint space] (epsilon)"},
+                   {"steer", ParamType::Real, 0.0, 1.0, 0.5,
+                    "share of the way an extension's hand is pulled to its projection on the tree's B_q (gamma; 0: plain)"},
+                   {"alternations", ParamType::Integer, 1, 10000, 100, "alternate extensions of a connection attempt (N_alt)"},
+                   {"synergy_sampling", ParamType::Bool, 0, 1, 1, "draw the hand of a sample inside the tree's B_q"}},
+                  make<SynergyRRTConnect>()});
     registry.add({"RRT", "rapidly-exploring random tree",
                   {rangeParam(), goalBiasParam(0.05), {"intermediate_states", ParamType::Bool, 0, 1, 0, "add intermediate states to the tree"}},
                   make<og::RRT>()});

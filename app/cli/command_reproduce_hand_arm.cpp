@@ -1,0 +1,272 @@
+// sinergia-cli reproduce --study hand-arm: seed 000's "Including hand movements" on the bundled
+// hand-arm scene, as a report folder (README.md, PNG figures, bases, summary.json).
+
+#include "app/cli/cli_args.h"
+#include "app/cli/cli_output.h"
+#include "app/cli/commands.h"
+#include "widgets/plots/motion_plots.h"
+#include "widgets/plots/plot_canvas.h"
+#include "core/common/atomic_file.h"
+#include "core/common/version.h"
+#include "core/experiments/hand_arm_study.h"
+#include "core/hands/glove_recording.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_loader.h"
+#include "core/synergy/synergy_basis.h"
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+namespace sinergia::cli {
+namespace {
+namespace fs = std::filesystem;
+using experiments::HandArmCase;
+
+std::string fixed(double v, int precision)
+{
+    std::ostringstream t;
+    t << std::fixed << std::setprecision(precision) << v;
+    return t.str();
+}
+
+// seed 000's "Accumulated variance" table (rows k = 1 ... 7) and results table, for the report
+const double kSeedVariance[7][5] = {{65.575, 79.474, 64.234, 63.280, 88.568}, {77.795, 86.125, 81.877, 84.238, 91.955},
+                                    {84.586, 91.442, 88.091, 91.428, 94.921}, {90.316, 94.015, 92.225, 94.377, 96.606},
+                                    {93.260, 96.229, 95.108, 96.394, 97.676}, {95.996, 97.665, 96.781, 97.664, 98.685},
+                                    {97.262, 98.315, 97.850, 98.569, 99.160}};
+
+nlohmann::json caseJson(const HandArmCase& c)
+{
+    return {{"planner", c.planner},
+            {"runs", c.runs},
+            {"solved", c.solved},
+            {"success_rate", c.successRate},
+            {"median_time_s", c.medianTime},
+            {"mean_time_s", c.meanTime},
+            {"median_iterations", c.medianIterations},
+            {"mean_iterations", c.meanIterations},
+            {"median_collision_checks", c.medianChecks},
+            {"mean_collision_checks", c.meanChecks},
+            {"valid_motion_rate", c.medianValidRate / 100.0},
+            {"mean_valid_motion_rate", c.meanValidRate / 100.0},
+            {"median_length_rad", c.medianLength},
+            {"mean_length_rad", c.meanLength},
+            {"median_human_likeness", c.medianHumanLikeness},
+            {"mean_human_likeness", c.meanHumanLikeness},
+            {"goals_reached", c.goalsReached}};
+}
+
+/// "b < c < a" style checks of the seed's shape; each entry names what failed.
+std::vector<std::string> shapeBreaks(const std::vector<HandArmCase>& cases)
+{
+    const HandArmCase &a = cases[0], &b = cases[1], &c = cases[2];
+    std::vector<std::string> breaks;
+    auto below = [&](const char* what, double pb, double pc, double pa) {
+        if (!(pb < pc && pc < pa)) breaks.push_back(std::string(what) + ": proper < mismatched < classic does not hold");
+    };
+    auto above = [&](const char* what, double pb, double pc, double pa) {
+        if (!(pb > pc && pc > pa)) breaks.push_back(std::string(what) + ": proper > mismatched > classic does not hold");
+    };
+    below("median time", b.medianTime, c.medianTime, a.medianTime);
+    below("median iterations", b.medianIterations, c.medianIterations, a.medianIterations);
+    below("median collision checks", b.medianChecks, c.medianChecks, a.medianChecks);
+    below("median length", b.medianLength, c.medianLength, a.medianLength);
+    above("valid motion rate", b.medianValidRate, c.medianValidRate, a.medianValidRate);
+    above("median Q_P", b.medianHumanLikeness, c.medianHumanLikeness, a.medianHumanLikeness);
+    if (b.successRate < 1.0 || c.successRate < 1.0) breaks.push_back("success: the proposed cases are not both 100%");
+    return breaks;
+}
+
+void writeFigures(const std::string& out, const experiments::HandArmStudyResult& r)
+{
+    // the variance table as curves
+    std::vector<double> k;
+    for (Eigen::Index i = 0; i < r.synergies.accumulatedVariance.rows(); ++i) k.push_back(double(i + 1));
+    std::vector<std::vector<double>> curves;
+    std::vector<std::string> names = {"pre-grasp"};
+    for (const auto& f : r.synergies.grouping.names) names.push_back(f);
+    for (Eigen::Index c = 0; c < r.synergies.accumulatedVariance.cols(); ++c) {
+        curves.emplace_back();
+        for (Eigen::Index i = 0; i < r.synergies.accumulatedVariance.rows(); ++i) curves.back().push_back(100 * r.synergies.accumulatedVariance(i, c));
+    }
+    plots::savePng(1000, 520, QString::fromStdString((fs::path(out) / "variance.png").string()), [&](QPaintDevice& d) {
+        plots::paintLineChart(d, "Accumulated variance of the hand synergies", k, curves, names, "synergies k", "accumulated variance [%]");
+    });
+    // the phase split: ln L against tau per type
+    std::vector<std::vector<double>> splits;
+    std::vector<std::string> types;
+    for (const auto& s : r.synergies.splits) {
+        splits.push_back(s.logLikenesses);
+        types.push_back(hands::graspTypes()[size_t(s.graspType)].name);
+    }
+    if (!r.synergies.splits.empty())
+        plots::savePng(1000, 520, QString::fromStdString((fs::path(out) / "phase_split.png").string()), [&](QPaintDevice& d) {
+            plots::paintLineChart(d, "Likeness of the two phases against the split", r.synergies.splits.front().taus, splits, types,
+                                  "split tau (normalised time)", "ln L(pre-grasp, grasp)");
+        });
+    // the medians of the three cases, each relative to classic RRT-Connect
+    const std::vector<std::string> groups = {"time", "iterations", "checks", "length", "valid rate", "Q_P"};
+    std::vector<std::vector<double>> means, sds;
+    std::vector<std::string> series;
+    const HandArmCase& a = r.cases[0];
+    auto ratio = [](double x, double y) { return y > 0 ? x / y : 0.0; };
+    for (const auto& c : r.cases) {
+        series.push_back(c.name);
+        means.push_back({ratio(c.medianTime, a.medianTime), ratio(c.medianIterations, a.medianIterations), ratio(c.medianChecks, a.medianChecks),
+                         ratio(c.medianLength, a.medianLength), ratio(c.medianValidRate, a.medianValidRate),
+                         ratio(c.medianHumanLikeness, a.medianHumanLikeness)});
+        sds.push_back(std::vector<double>(groups.size(), 0.0));
+    }
+    double top = 1.0;
+    for (const auto& m : means)
+        for (double v : m) top = std::max(top, v);
+    plots::savePng(1000, 520, QString::fromStdString((fs::path(out) / "planning.png").string()), [&](QPaintDevice& d) {
+        plots::paintGroupedBars(d, "Medians relative to classic RRT-Connect", groups, series, means, sds, "ratio to classic", 0.0, top * 1.1);
+    });
+}
+
+}  // namespace
+
+int runReproduceHandArm(const std::vector<std::string>& args, const Services& services)
+{
+    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "operators", "repetitions", "glove", "families", "steer", "range"}, {}, {},
+                       0, 1,
+                       "sinergia-cli reproduce [SCENE] --study hand-arm --out DIR [--runs 20] [--time-limit 60] [--seed 1] "
+                       "[--operators 3] [--repetitions 4] [--glove glove.csv] [--families families.csv] [--steer 0.5] [--range 0.2]\n"
+                       "  SCENE: a hand-arm scene (default scenes/hand_arm/scene.yaml); --glove: imported CyberGlove demonstrations\n"
+                       "  instead of the virtual glove (--seed, --operators, --repetitions); --families: grasp_type,family CSV\n"});
+    const std::string scenePath = cli.positionals().empty() ? std::string(SINERGIA_HAND_ARM_SCENE) : cli.positionals()[0];
+    const std::string out = cli.required("out");
+    const auto scene = scene::loadScene(scenePath);
+    experiments::HandArmStudyOptions options;
+    options.runs = int(cli.integer("runs", 20, 1, 10000));
+    options.timeLimit = cli.number("time-limit", 60.0, 1e-3, 1e6);
+    options.glove.seed = std::uint32_t(cli.integer("seed", 1, 0, 4294967295LL));
+    options.glove.operators = int(cli.integer("operators", 3, 1, 100));
+    options.glove.repetitions = int(cli.integer("repetitions", 4, 1, 1000));
+    options.steer = cli.number("steer", 0.5, 0.0, 1.0);
+    options.range = cli.number("range", 0.2, 0.01, 10.0);
+    if (auto glove = cli.option("glove")) options.recording = hands::readGloveCsv(*glove);
+    if (auto families = cli.option("families")) options.families = hands::readGraspFamilies(*families);
+    fs::create_directories(out);
+    const experiments::HandArmStudyResult r =
+        experiments::runHandArmStudy(*scene, services.planners, options, [](const std::string& s) { std::cerr << "reproduce: " << s << "\n"; });
+    writeFigures(out, r);
+    const auto& syn = r.synergies;
+    synergy::writeBasisJson((fs::path(out) / "pre_grasp.basis.json").string(), syn.preGrasp);
+    for (const auto& f : syn.families) synergy::writeBasisJson((fs::path(out) / (f.name + ".basis.json")).string(), f);
+    hands::writeGraspFamilies((fs::path(out) / "families.csv").string(), syn.grouping);
+
+    std::ostringstream md;
+    md << "# Seed 000 reproduced: hand-arm grasping with synergies\n\n"
+       << "Made by sinergia-cli " << kVersion << " on `" << scenePath << "` (" << std::thread::hardware_concurrency()
+       << " hardware threads; one run at a time, one planner thread). Demonstrations: "
+       << (options.recording ? "imported from --glove" : std::to_string(options.glove.operators) + " virtual operators x " +
+                                                             std::to_string(options.glove.repetitions) + " repetitions x 15 grasp types, seed " +
+                                                             std::to_string(options.glove.seed))
+       << ", " << r.recording.samples.size() << " glove samples at " << fixed(r.recording.rate, 0) << " Hz; mapped "
+       << r.mapping.mapped << " (" << r.mapping.unreachable << " unreachable), " << r.mapping.splits << " runs split inside a "
+       << "demonstration, largest joint step in a run " << fixed(r.mapping.largestStep, 3) << " rad; fingertip mapping error "
+       << "(mean / max, mm): ";
+    for (int d = 0; d < hands::kDigits; ++d)
+        md << hands::digitName(d) << " " << fixed(1e3 * r.mapping.tipErrorMean[size_t(d)], 1) << " / " << fixed(1e3 * r.mapping.tipErrorMax[size_t(d)], 1)
+           << (d + 1 < hands::kDigits ? ", " : ".");
+    md << " Demonstrations and synergies took " << fixed(r.demonstrationSeconds, 1) << " s, planning " << fixed(r.planningSeconds, 1) << " s.\n\n";
+
+    md << "## Accumulated variance (seed 000's \"Synergies\" table)\n\nThe 16 Allegro joints; pre-grasp pooled over every type, "
+          "grasp phase pooled per family. In brackets: seed 000's values.\n\n| k | pre-grasp |";
+    for (const auto& f : syn.grouping.names) md << " " << f << " |";
+    md << "\n|---|---|";
+    for (size_t f = 0; f < syn.grouping.names.size(); ++f) md << "---|";
+    md << "\n";
+    for (Eigen::Index k = 0; k < syn.accumulatedVariance.rows(); ++k) {
+        md << "| " << k + 1 << " |";
+        for (Eigen::Index c = 0; c < syn.accumulatedVariance.cols(); ++c) {
+            md << " " << fixed(100 * syn.accumulatedVariance(k, c), 3) << " %";
+            if (k < 7 && c < 5 && syn.grouping.names.size() == 4) md << " (" << fixed(kSeedVariance[k][c], 3) << " %)";
+            md << " |";
+        }
+        md << "\n";
+    }
+    md << "| q (95%) |";
+    for (int q : syn.q) md << " " << q << " |";
+    md << "\n\nSeed 000: q = 6 for pre-grasp, 5, 5, 5 and 4 for the families.\n\n";
+
+    md << "## Phase split per grasp type\n\nThe split tau minimises the likeness between z = [t^, h, dh/dt] before and after it "
+          "(each coordinate standardised per type; candidates 0.20 ... 0.80). Figure: `phase_split.png`.\n\n"
+          "| grasp type | family | tau | ln L at tau | samples |\n|---|---|---|---|---|\n";
+    for (const auto& s : syn.splits)
+        md << "| " << hands::graspTypes()[size_t(s.graspType)].label << " | " << syn.grouping.names[size_t(syn.grouping.familyOf[size_t(s.graspType)])]
+           << " | " << fixed(s.tau, 2) << " | " << fixed(s.logLikeness, 2) << " | " << s.samples << " |\n";
+    md << "\n## Clustering check\n\nThe types' grasp-phase bases clustered by D = 1 - L (average linkage, "
+       << syn.grouping.names.size() << " clusters): the clusters match the families for " << fixed(100 * syn.clustering.agreement, 0)
+       << "% of the types under the best matching (Rand index " << fixed(syn.clustering.randIndex, 2) << ").\n\n| grasp type | family | cluster |\n|---|---|---|\n";
+    for (size_t t = 0; t < syn.clustering.cluster.size(); ++t)
+        if (syn.clustering.cluster[t] >= 0)
+            md << "| " << hands::graspTypes()[t].label << " | " << syn.grouping.names[size_t(syn.grouping.familyOf[t])] << " | "
+               << syn.clustering.cluster[t] + 1 << " |\n";
+
+    md << "\n## Planning: classic RRT-Connect against the synergy-guided planner\n\nThe right arm-hand (22 joints) from home with "
+          "the hand at its mean of the first 5% of pre-grasp samples to any of the grasp goals on `" << options.object << "` (one per family "
+          "whose goal is collision-free: the palm as the demonstrations approach, the family's mean final posture). "
+       << options.runs << " runs per case (seeds 1 ... " << options.runs << "), " << fixed(options.timeLimit, 0)
+       << " s limit, extension " << fixed(options.range, 2) << " rad for every planner, motions checked every "
+       << fixed(scene->motionResolution(), 3) << " rad; the proposed planner pulls the hand " << fixed(options.steer, 2)
+       << " of the way to the tree's B_q. Mismatched: goal k's tree uses family (f(k) + 1) mod F's synergies. Q_P against the "
+          "velocity synergies of the mapped demonstrations (22-D, a k-d partition of " << r.partition.leaves().size() << " cells).\n\n"
+          "| goal | family | valid | backed off [cm] |\n|---|---|---|---|\n";
+    for (size_t g = 0; g < r.goals.size(); ++g)
+        md << "| " << g << " | " << syn.grouping.names[size_t(r.goals[g].family)] << " | " << (r.goals[g].valid ? "yes" : "no: " + r.goals[g].why)
+           << " | " << fixed(100 * r.goals[g].backedOff, 0) << " |\n";
+    md << "\n| case | success | time [s] mean / median | iterations | collision checks | valid motions [%] | length [rad] | Q_P [%] |\n"
+          "|---|---|---|---|---|---|---|---|\n";
+    for (const auto& c : r.cases)
+        md << "| " << c.name << " (" << c.planner << ") | " << fixed(100 * c.successRate, 0) << " % | " << fixed(c.meanTime, 3) << " / "
+           << fixed(c.medianTime, 3) << " | " << fixed(c.meanIterations, 0) << " / " << fixed(c.medianIterations, 0) << " | "
+           << fixed(c.meanChecks, 0) << " / " << fixed(c.medianChecks, 0) << " | " << fixed(c.meanValidRate, 1) << " / "
+           << fixed(c.medianValidRate, 1) << " | " << fixed(c.meanLength, 2) << " / " << fixed(c.medianLength, 2) << " | "
+           << fixed(100 * c.meanHumanLikeness, 1) << " / " << fixed(100 * c.medianHumanLikeness, 1) << " |\n";
+    md << "\nMean / median over the solved runs. Seed 000 (averages): classic 97 %, 51.80 s, 1834 iterations, 32231 checks, 68.3 %, "
+          "14.18 rad, 73.6 %; proper 100 %, 6.21 s, 274, 10649, 80.0 %, 7.79 rad, 83.1 %; mismatched 100 %, 11.79 s, 484, 13667, "
+          "75.3 %, 8.35 rad, 81.9 %.\n\n";
+    const HandArmCase &a = r.cases[0], &b = r.cases[1], &c = r.cases[2];
+    auto ratio = [](double x, double y) { return y > 0 ? x / y : 0.0; };
+    md << "Median time ratios: classic / proper " << fixed(ratio(a.medianTime, b.medianTime), 2) << " (seed 8.34), mismatched / proper "
+       << fixed(ratio(c.medianTime, b.medianTime), 2) << " (seed 1.90). Q_P: proper minus classic "
+       << fixed(100 * (b.medianHumanLikeness - a.medianHumanLikeness), 1) << " points (seed 9.5), proper minus mismatched "
+       << fixed(100 * (b.medianHumanLikeness - c.medianHumanLikeness), 1) << " (seed 1.2).\n\n";
+    const auto breaks = shapeBreaks(r.cases);
+    if (breaks.empty()) md << "The seed's shape holds: proper < mismatched < classic in time, iterations, checks and length, the reverse in valid motions and Q_P, both proposed cases always succeed.\n";
+    else {
+        md << "Where the seed's shape does not hold:\n\n";
+        for (const auto& line : breaks) md << "- " << line << "\n";
+    }
+    md << "\nFigures: `variance.png`, `phase_split.png`, `planning.png`. Bases: `pre_grasp.basis.json` and one per family; "
+          "`records.json`: every run.\n";
+    writeFileAtomically((fs::path(out) / "README.md").string(), md.str());
+
+    nlohmann::json records = nlohmann::json::object();
+    nlohmann::json summary = {{"study", "hand-arm"},
+                              {"version", kVersion},
+                              {"scene", scenePath},
+                              {"runs", options.runs},
+                              {"time_limit_s", options.timeLimit},
+                              {"q", syn.q},
+                              {"phase_split", nlohmann::json::array()},
+                              {"clustering", {{"agreement", syn.clustering.agreement}, {"rand_index", syn.clustering.randIndex}}},
+                              {"shape_breaks", breaks}};
+    for (const auto& s : syn.splits) summary["phase_split"].push_back({{"grasp_type", hands::graspTypes()[size_t(s.graspType)].name}, {"tau", s.tau}});
+    for (const auto& cs : r.cases) {
+        summary[cs.name] = caseJson(cs);
+        records[cs.name] = cs.records;
+    }
+    writeFileAtomically((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
+    writeFileAtomically((fs::path(out) / "records.json").string(), records.dump(1) + "\n");
+    printJson({{"out", out}, {"report", (fs::path(out) / "README.md").string()}, {"summary", (fs::path(out) / "summary.json").string()}});
+    return kExitSuccess;
+}
+
+}  // namespace sinergia::cli

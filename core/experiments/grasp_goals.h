@@ -1,0 +1,41 @@
+#pragma once
+
+#include "core/hands/glove_mapping.h"
+#include "core/hands/grasp_synergies.h"
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace sinergia::scene {
+class Scene;
+}
+
+namespace sinergia::experiments {
+
+/// One candidate grasp of the hand-arm query (SEED_SPECS S4.7-4.8 [C]).
+struct GraspGoal {
+    int family = 0;             ///< the grasp family whose final posture the hand takes
+    int graspType = 0;          ///< the family's first type: its standoff places the palm
+    Eigen::VectorXd q;          ///< scene configuration [rad]
+    double standoff = 0.0;      ///< [m] the grasp frame's distance from the object's centre along the palm normal
+    double backedOff = 0.0;     ///< [m] moved further back than the standoff to be free of collisions
+    bool valid = false;         ///< collision-free within limits (else `why`)
+    std::string why;
+};
+
+/// The hand's mean posture [rad] (Allegro order) over the samples with t^ >= `from` of the
+/// grasp types in `types` (the final grasp posture; t^ < `until` for the start posture).
+hands::HandVector meanHandPosture(const hands::GraspMapping& mapping, const std::vector<int>& types, double from, double until);
+
+/// One goal per family on the scene object `object`: the palm as the demonstrations approach it
+/// (hands::graspStandoff of the family's first type, object width 2 x its radius), the arm by the
+/// UR5's analytic IK (the collision-free solution nearest `reference`), the hand at the family's
+/// mean final posture; moved back along the palm normal in 1 cm steps (at most 8 cm) while it
+/// collides. Invalid goals are returned too, with why.
+/// @throws InputError when the scene has no such robot or object.
+std::vector<GraspGoal> graspGoals(const scene::Scene& scene, const std::string& robot, const std::string& object,
+                                  const hands::GraspMapping& mapping, const hands::GraspFamilies& families,
+                                  const Eigen::VectorXd& reference);
+
+}  // namespace sinergia::experiments

@@ -1,0 +1,155 @@
+#include "core/experiments/hand_arm_study.h"
+
+#include "core/common/error.h"
+#include "core/planning/synergy_rrt_connect.h"
+#include "core/scene/scene.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace sinergia::experiments {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double median(std::vector<double> v)
+{
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double mean(const std::vector<double>& v)
+{
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    return v.empty() ? 0.0 : sum / double(v.size());
+}
+
+void summarise(HandArmCase& c, const std::vector<PlanOutcome>& outcomes)
+{
+    std::vector<double> time, iterations, checks, valid, length, likeness;
+    for (const auto& o : outcomes) {
+        if (!o.solved()) continue;
+        ++c.solved;
+        time.push_back(o.metrics.value("time_s", 0.0));
+        iterations.push_back(o.metrics.value("iterations", 0.0));
+        checks.push_back(o.metrics.value("collision_checks", 0.0));
+        valid.push_back(o.metrics.value("valid_segments", 0.0));
+        length.push_back(o.metrics.value("length_rad", 0.0));
+        if (o.humanLikeness) likeness.push_back(o.humanLikeness->index);
+        const int goal = o.metrics.value("goal_index", -1);
+        if (goal >= 0 && size_t(goal) < c.goalsReached.size()) ++c.goalsReached[size_t(goal)];
+    }
+    c.runs = int(outcomes.size());
+    c.successRate = c.runs ? double(c.solved) / c.runs : 0.0;
+    c.meanTime = mean(time), c.medianTime = median(time);
+    c.meanIterations = mean(iterations), c.medianIterations = median(iterations);
+    c.meanChecks = mean(checks), c.medianChecks = median(checks);
+    c.meanValidRate = mean(valid), c.medianValidRate = median(valid);
+    c.meanLength = mean(length), c.medianLength = median(length);
+    c.meanHumanLikeness = mean(likeness), c.medianHumanLikeness = median(likeness);
+}
+
+}  // namespace
+
+std::shared_ptr<const planning::SynergyGuidance> handArmGuidance(const hands::GraspSynergies& synergies,
+                                                                 const hands::GraspMapping& mapping,
+                                                                 const std::vector<GraspGoal>& goals, bool mismatched)
+{
+    auto guidance = std::make_shared<planning::SynergyGuidance>();
+    guidance->handCoordinates = mapping.handColumns;  // the robot is the scene's only one: columns are coordinates
+    guidance->start = std::make_shared<synergy::SubspaceBox>(synergies.preGrasp);
+    const int families = int(synergies.families.size());
+    for (const auto& goal : goals) {
+        if (!goal.valid) continue;
+        const int f = mismatched ? (goal.family + 1) % families : goal.family;
+        guidance->goals.push_back(std::make_shared<synergy::SubspaceBox>(synergies.families[size_t(f)]));
+    }
+    return guidance;
+}
+
+HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::PlannerRegistry& registry,
+                                   const HandArmStudyOptions& options, const std::function<void(const std::string&)>& progress)
+{
+    auto say = [&](const std::string& line) {
+        if (progress) progress(line);
+    };
+    if (options.runs < 1 || options.runs > 10000) throw InputError("", 0, "runs", "must be in [1, 10000]");
+    if (!(options.timeLimit > 0.0)) throw InputError("", 0, "time-limit", "must be positive");
+    if (scene.robots().size() != 1 || scene.robotIndex(options.robot) != 0)
+        throw InputError(scene.sourcePath(), 0, "robots", "the hand-arm study plans a scene whose only robot is '" + options.robot + "'");
+    const auto home = scene.namedConfiguration("home");
+    if (!home) throw InputError(scene.sourcePath(), 0, "configurations", "the hand-arm study starts from a configuration named 'home'");
+
+    HandArmStudyResult out;
+    const auto begin = Clock::now();
+    say("recording the grasp demonstrations");
+    out.recording = options.recording ? *options.recording : hands::recordGraspDemonstrations(scene, options.robot, *home, options.glove);
+    say("mapping " + std::to_string(out.recording.samples.size()) + " glove samples onto the arm and hand");
+    out.mapping = hands::mapGloveRecording(scene, options.robot, out.recording, *home);
+    if (out.mapping.mapped < 2) throw InputError("", 0, "glove", "no glove sample could be mapped onto the arm");
+    say("phases, families and their synergies");
+    out.synergies = hands::computeGraspSynergies(out.mapping, options.families, options.phases);
+    out.partition = synergy::buildVelocityPartition(synergy::jointVelocities(out.mapping.joints, out.recording.rate),
+                                                    std::min<int>(options.partitionMinSamples, int(out.mapping.mapped / 2)));
+    // the start: home with the hand at the mean of the first 5% of the pre-grasp samples
+    const hands::AllegroHand hand(*scene.robots()[0].model);
+    std::vector<int> all;
+    for (size_t t = 0; t < hands::graspTypes().size(); ++t) all.push_back(int(t));
+    double earliest = 1.0;
+    for (const auto& s : out.synergies.splits) earliest = std::min(earliest, s.tau);
+    out.start = *home;
+    hand.toRobot(hand.clamp(meanHandPosture(out.mapping, all, 0.0, 0.05 * earliest)), out.start);
+    out.goals = graspGoals(scene, options.robot, options.object, out.mapping, options.families, out.start);
+    out.demonstrationSeconds = std::chrono::duration<double>(Clock::now() - begin).count();
+
+    std::vector<Eigen::VectorXd> goals;
+    for (const auto& g : out.goals)
+        if (g.valid) goals.push_back(g.q);
+    if (goals.empty()) throw InputError(scene.sourcePath(), 0, "object", "no grasp of '" + options.object + "' is collision-free");
+    const auto planningBegin = Clock::now();
+    for (const std::string& name : kHandArmCases) {
+        HandArmCase c;
+        c.name = name;
+        c.planner = name == "classic" ? "RRTConnect" : "SynergyRRTConnect";
+        c.goalsReached.assign(out.goals.size(), 0);
+        PlanQuery query;
+        query.kind = PlanQuery::Kind::MultiGoal;
+        query.start = out.start;
+        query.goals = goals;
+        query.partition = &out.partition;
+        query.plan.planner = c.planner;
+        query.plan.timeLimit = options.timeLimit;
+        query.plan.params = {{"range", std::to_string(options.range)}};
+        if (name != "classic") {
+            query.plan.params["steer"] = std::to_string(options.steer);
+            query.plan.guidance = handArmGuidance(out.synergies, out.mapping, out.goals, name == "mismatched");
+        }
+        std::vector<PlanOutcome> outcomes;
+        for (int run = 1; run <= options.runs; ++run) {
+            query.plan.seed = std::uint32_t(run);
+            PlanOutcome o = runPlanQuery(scene, registry, query);
+            // goal_index counts the valid goals: back to the study's goals
+            if (int k = o.metrics.value("goal_index", -1); k >= 0) {
+                int valid = -1;
+                for (size_t g = 0; g < out.goals.size(); ++g)
+                    if (out.goals[g].valid && ++valid == k) o.metrics["goal_index"] = int(g);
+            }
+            nlohmann::json record = o.metrics;
+            record["seed"] = run;
+            record["status"] = planning::planStatusName(o.status);
+            c.records.push_back(record);
+            outcomes.push_back(std::move(o));
+            say(name + " run " + std::to_string(run) + "/" + std::to_string(options.runs) + ": " + record["status"].get<std::string>() +
+                ", " + std::to_string(record.value("time_s", 0.0)) + " s");
+        }
+        summarise(c, outcomes);
+        out.cases.push_back(std::move(c));
+    }
+    out.planningSeconds = std::chrono::duration<double>(Clock::now() - planningBegin).count();
+    return out;
+}
+
+}  // namespace sinergia::experiments

@@ -1,0 +1,80 @@
+#pragma once
+
+#include "core/experiments/grasp_goals.h"
+#include "core/experiments/plan_query.h"
+#include "core/hands/glove_mapping.h"
+#include "core/hands/grasp_synergies.h"
+#include "core/hands/virtual_glove.h"
+#include "core/synergy/velocity_partition.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sinergia::planning {
+class PlannerRegistry;
+}
+
+namespace sinergia::experiments {
+
+/// Seed 000's "Including hand movements" study (SEED_SPECS S4.8): grasp demonstrations mapped onto
+/// the right UR5 + Allegro, phases and families, their synergies, and the planning comparison of
+/// classic RRT-Connect against SynergyRRTConnect with the proper and with mismatched grasp
+/// synergies, on the same multi-goal queries (`sinergia-cli reproduce --study hand-arm`).
+struct HandArmStudyOptions {
+    hands::VirtualGloveOptions glove;            ///< the virtual demonstrations (when no recording is given)
+    std::optional<hands::GloveRecording> recording;  ///< imported glove demonstrations instead
+    hands::GraspFamilies families = hands::defaultGraspFamilies();
+    hands::PhaseSplitOptions phases;
+    std::string robot = "right";
+    std::string object = "soda_can";             ///< the object the goals grasp
+    int runs = 20;                               ///< per case, seeds 1 ... runs
+    double timeLimit = 60.0;                     ///< [s] per run
+    double range = 0.2;                          ///< [rad] extension of every planner (epsilon)
+    double steer = 0.5;                          ///< SynergyRRTConnect's gamma
+    int partitionMinSamples = 500;               ///< the velocity partition of Q_P
+};
+
+/// The three cases of seed 000's results table.
+inline const std::vector<std::string> kHandArmCases = {"classic", "proper", "mismatched"};
+
+/// One case's figures over its runs: means and medians over the solved runs (success over all).
+struct HandArmCase {
+    std::string name;
+    std::string planner;
+    int runs = 0, solved = 0;
+    double successRate = 0.0;
+    double meanTime = 0.0, medianTime = 0.0;              ///< [s]
+    double meanIterations = 0.0, medianIterations = 0.0;
+    double meanChecks = 0.0, medianChecks = 0.0;
+    double meanValidRate = 0.0, medianValidRate = 0.0;    ///< [%] collision-free local motions
+    double meanLength = 0.0, medianLength = 0.0;          ///< [rad]
+    double meanHumanLikeness = 0.0, medianHumanLikeness = 0.0;  ///< Q_P in [0, 1]
+    std::vector<int> goalsReached;                        ///< per goal: solved runs ending there
+    std::vector<nlohmann::json> records;                  ///< per run: seed, status and metrics
+};
+
+struct HandArmStudyResult {
+    hands::GloveRecording recording;
+    hands::GraspMapping mapping;
+    hands::GraspSynergies synergies;
+    synergy::VelocityPartition partition;
+    Eigen::VectorXd start;
+    std::vector<GraspGoal> goals;
+    std::vector<HandArmCase> cases;   ///< kHandArmCases' order
+    double demonstrationSeconds = 0.0, planningSeconds = 0.0;
+};
+
+/// Runs the study on a hand-arm scene (scenes/hand_arm). `progress` gets a line per step.
+/// @throws InputError for a scene without the robot or object, or options out of range.
+HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::PlannerRegistry& registry,
+                                   const HandArmStudyOptions& options, const std::function<void(const std::string&)>& progress = {});
+
+/// The guidance of a case: the pre-grasp box for the start tree and, for goal k, its family's
+/// grasp box (proper) or the next family's (mismatched, (f + 1) mod F).
+std::shared_ptr<const planning::SynergyGuidance> handArmGuidance(const hands::GraspSynergies& synergies,
+                                                                 const hands::GraspMapping& mapping,
+                                                                 const std::vector<GraspGoal>& goals, bool mismatched);
+
+}  // namespace sinergia::experiments

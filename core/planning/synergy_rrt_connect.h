@@ -1,0 +1,85 @@
+#pragma once
+
+#include "core/synergy/subspace.h"
+
+#include <ompl/base/Planner.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+namespace sinergia::planning {
+
+/// What a SynergyRRTConnect steers along (seed 000, "Planning Approach"; SEED_SPECS S4.7): the
+/// coordinates of the space that are the hand's joints, and the subspace B_q of the synergies
+/// that tag each tree: the start tree's (pre-grasp) and one per goal state, in the goals' order
+/// (the grasp family of that goal).
+struct SynergyGuidance {
+    std::vector<int> handCoordinates;  ///< space coordinates of the basis's joints, in basis order
+    std::shared_ptr<const synergy::SubspaceBox> start;
+    std::vector<std::shared_ptr<const synergy::SubspaceBox>> goals;
+};
+
+/// RRT-Connect with the three modifications of seed 000 [C: SEED_SPECS S4.7 fills each one]:
+/// - extensions steered towards the synergy subspace: after the step of at most `range` towards
+///   the sample, the hand is pulled a share `steer` of the way to its projection on the tree's
+///   B_q (h' += steer (Pi_S(h') - h')); samples draw the hand inside the tree's B_q and the rest
+///   uniformly (the "reduced dimension");
+/// - one tree per goal state (multi-goal): odd iterations grow the start tree and try the goal
+///   tree nearest the new node, even ones grow the goal trees in turn and try the start tree;
+/// - a less greedy connection: the two trees alternately extend towards each other's newest
+///   node, each along its own synergies, at most `alternations` times, until they are within
+///   `range` and the straight segment between them is free.
+/// Without guidance (or with steer 0 and synergy_sampling 0) it is a multi-goal RRT-Connect with
+/// the alternating connection. The path joins the two trees' branches and is not shortened.
+/// Motions are checked by the space information's motion validator; samples are drawn from its
+/// state sampler (counted as iterations) and the hand part replaced by the tree's box sample.
+/// Deterministic for a seed (its generator is built under the caller's seeding of OMPL); honours
+/// the termination condition between any two extensions.
+class SynergyRRTConnect : public ompl::base::Planner {
+public:
+    explicit SynergyRRTConnect(const ompl::base::SpaceInformationPtr& si);
+    ~SynergyRRTConnect() override;
+
+    /// The synergies of the start tree and of each goal (nullptr: none).
+    void setGuidance(std::shared_ptr<const SynergyGuidance> guidance);
+
+    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+    void clear() override;
+    void setup() override;
+    void getPlannerData(ompl::base::PlannerData& data) const override;
+
+    double range() const { return m_range; }
+    void setRange(double range) { m_range = range; }
+    double steer() const { return m_steer; }
+    void setSteer(double steer) { m_steer = steer; }
+    int alternations() const { return m_alternations; }
+    void setAlternations(int n) { m_alternations = n; }
+    bool synergySampling() const { return m_synergySampling; }
+    void setSynergySampling(bool on) { m_synergySampling = on; }
+
+private:
+    struct Tree;
+    /// The node added by one guided extension of `tree` towards x, or -1 when trapped.
+    int extend(Tree& tree, const Eigen::VectorXd& x);
+    void sample(const Tree& tree, Eigen::VectorXd& x);
+    void pull(const Tree& tree, Eigen::VectorXd& q) const;
+    bool motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+    bool connect(Tree& a, Tree& b, int newInA, const ompl::base::PlannerTerminationCondition& ptc, int& joinA, int& joinB);
+    void storeSolution(const Tree& a, int nodeA, const Tree& b, int nodeB);
+
+    std::shared_ptr<const SynergyGuidance> m_guidance;
+    std::vector<std::unique_ptr<Tree>> m_trees;  ///< [0] the start tree, then one per goal
+    ompl::base::StateSamplerPtr m_sampler;
+    ompl::RNG m_rng;
+    Eigen::VectorXd m_lower, m_upper;
+    double m_range = 0.2;
+    double m_steer = 0.5;
+    int m_alternations = 100;
+    bool m_synergySampling = true;
+    std::size_t m_iteration = 0;
+    std::size_t m_nextGoal = 0;
+};
+
+}  // namespace sinergia::planning

@@ -1,0 +1,94 @@
+// End-to-end: seed 000's hand-arm grasping (grasp record, grasp analyse, reproduce --study hand-arm).
+
+#include "tests/cli/cli_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace sinergia::test {
+namespace {
+namespace fs = std::filesystem;
+
+std::string scratch(const std::string& name)
+{
+    const fs::path dir = fs::temp_directory_path() / ("sinergia-cli-hand-arm-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    return (dir / name).string();
+}
+
+std::string readAll(const std::string& path)
+{
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// a small study: 1 operator x 2 repetitions x 15 types, 2 runs per case of at most 5 s
+TEST(CliHandArm, ReproducesTheStudyOnASmallConfiguration)
+{
+    const std::string out = scratch("study");
+    const CliRun run = runCli("reproduce --study hand-arm --out " + out + " --runs 2 --time-limit 5 --operators 1 --repetitions 2");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_TRUE(fs::exists(fs::path(out) / "README.md"));
+    for (const char* png : {"variance.png", "phase_split.png", "planning.png"}) EXPECT_TRUE(fs::exists(fs::path(out) / png)) << png;
+    const auto summary = nlohmann::json::parse(readAll((fs::path(out) / "summary.json").string()));
+    for (const char* c : {"classic", "proper", "mismatched"}) {
+        ASSERT_TRUE(summary.contains(c)) << c;
+        for (const char* key : {"success_rate", "median_time_s", "mean_time_s", "median_iterations", "median_collision_checks",
+                                "valid_motion_rate", "median_length_rad", "median_human_likeness", "runs"})
+            EXPECT_TRUE(summary[c].contains(key)) << c << "." << key;
+        EXPECT_EQ(summary[c]["runs"], 2);
+    }
+    EXPECT_EQ(summary["q"].size(), 5u);
+    const std::string readme = readAll((fs::path(out) / "README.md").string());
+    for (const char* section : {"Accumulated variance", "Phase split", "Clustering check", "classic", "mismatched"})
+        EXPECT_NE(readme.find(section), std::string::npos) << section;
+}
+
+// record, analyse, and the bad inputs: file, line and field, exit 2
+TEST(CliHandArm, RecordsAnalysesAndNamesBadInput)
+{
+    const std::string glove = scratch("glove.csv");
+    CliRun rec = runCli("grasp record --out " + glove + " --operators 1 --repetitions 2 --seed 3");
+    ASSERT_EQ(rec.exitCode, 0) << rec.err;
+    EXPECT_GT(rec.json()["samples"].get<int>(), 2500);
+    const std::string dir = scratch("analysis");
+    CliRun analyse = runCli("grasp analyse " + glove + " --out " + dir);
+    ASSERT_EQ(analyse.exitCode, 0) << analyse.err;
+    EXPECT_EQ(analyse.json()["q"].size(), 5u);
+    EXPECT_EQ(analyse.json()["splits"], 0);
+    EXPECT_TRUE(fs::exists(fs::path(dir) / "pre_grasp.basis.json"));
+
+    const std::string text = readAll(glove);
+    // an unknown grasp type on the first data row (line 3: a comment, the header)
+    std::string unknown = text;
+    const size_t row = unknown.find('\n', unknown.find('\n') + 1) + 1;
+    const size_t at = unknown.find("large_diameter", row);
+    unknown.replace(at, std::string("large_diameter").size(), "hook");
+    std::ofstream(scratch("unknown.csv")) << unknown;
+    CliRun bad = runCli("grasp analyse " + scratch("unknown.csv") + " --out " + dir);
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find(scratch("unknown.csv") + ":3: 'grasp_type'"), std::string::npos) << bad.err;
+    // a missing sensor: the header names 21 of them
+    std::string header = text.substr(text.find('\n') + 1);
+    header = header.substr(0, header.find('\n'));
+    std::ofstream(scratch("missing.csv")) << "# glove\n" << header.substr(0, header.rfind(',')) << "\n";
+    CliRun missing = runCli("grasp analyse " + scratch("missing.csv") + " --out " + dir);
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_NE(missing.err.find(scratch("missing.csv") + ":2: 'wrist_abduction'"), std::string::npos) << missing.err;
+    // a family file naming a type twice
+    std::ofstream(scratch("families.csv")) << "grasp_type,family\ntripod,circular\nmedium_wrap,power\ntripod,precision\n";
+    CliRun twice = runCli("grasp analyse " + glove + " --out " + dir + " --families " + scratch("families.csv"));
+    EXPECT_EQ(twice.exitCode, 2);
+    EXPECT_NE(twice.err.find(scratch("families.csv") + ":4: 'grasp_type'"), std::string::npos) << twice.err;
+    CliRun study = runCli("reproduce --study hand-arm --out " + dir + " --families " + scratch("families.csv"));
+    EXPECT_EQ(study.exitCode, 2);
+}
+
+}  // namespace
+}  // namespace sinergia::test

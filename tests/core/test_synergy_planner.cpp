@@ -1,0 +1,175 @@
+// SynergyRRTConnect (seed 000's hand-arm planner) through planMotionToGoals: multi-goal queries,
+// seeds, stop tokens, validity of its paths; on a point robot among walls built for the test.
+
+#include "core/collision/collision_world.h"
+#include "core/common/error.h"
+#include "core/common/stop_token.h"
+#include "core/planning/motion_planner.h"
+#include "core/planning/path_validator.h"
+#include "core/planning/planner_registry.h"
+#include "core/planning/planning_space.h"
+#include "core/planning/synergy_rrt_connect.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_loader.h"
+#include "core/synergy/synergy_basis.h"
+
+#include "tests/support/temp_dir.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <random>
+
+namespace {
+using namespace sinergia;
+using planning::PlanStatus;
+
+// a sphere moved by two prismatic joints (x, y in [-1, 1] m) among walls; a closed square of
+// walls around (0.5, 0.5) makes that point unreachable from outside
+const char* kUrdf = R"(<?xml version="1.0"?>
+<robot name="point">
+  <link name="base"/>
+  <link name="slider"/>
+  <link name="ball"><collision><geometry><sphere radius="0.04"/></geometry></collision></link>
+  <joint name="x" type="prismatic"><parent link="base"/><child link="slider"/><axis xyz="1 0 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="y" type="prismatic"><parent link="slider"/><child link="ball"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>
+)";
+
+const char* kScene = R"(scene: walls
+motion_resolution: 0.01
+robots:
+  - {name: point, urdf: point.urdf}
+obstacles:
+  - {name: wall, shape: box, size: [0.1, 1.2, 0.2], pose: {position: [0.0, -0.3, 0.0]}}
+  - {name: north, shape: box, size: [0.5, 0.05, 0.2], pose: {position: [0.5, 0.75, 0.0]}}
+  - {name: south, shape: box, size: [0.5, 0.05, 0.2], pose: {position: [0.5, 0.25, 0.0]}}
+  - {name: east, shape: box, size: [0.05, 0.5, 0.2], pose: {position: [0.75, 0.5, 0.0]}}
+  - {name: west, shape: box, size: [0.05, 0.5, 0.2], pose: {position: [0.25, 0.5, 0.0]}}
+)";
+
+struct Walls {
+    test::TempDir dir;
+    std::shared_ptr<const scene::Scene> scene;
+    std::unique_ptr<collision::CollisionWorld> world;
+    planning::PlannerRegistry registry = planning::PlannerRegistry::withOmplPlanners();
+    Walls()
+    {
+        dir.write("point.urdf", kUrdf);
+        scene = scene::loadScene(dir.write("scene.yaml", kScene));
+        world = std::make_unique<collision::CollisionWorld>(scene);
+    }
+};
+
+/// A basis of the two coordinates around `mean`, spread `sigma` [m] along x and y.
+std::shared_ptr<const synergy::SubspaceBox> box(const Eigen::Vector2d& mean, double sigma)
+{
+    std::mt19937 rng(1);
+    std::normal_distribution<double> n(0.0, 1.0);
+    Eigen::MatrixXd samples(400, 2);
+    for (Eigen::Index r = 0; r < samples.rows(); ++r) samples.row(r) = (mean + Eigen::Vector2d(sigma * n(rng), 0.3 * sigma * n(rng))).transpose();
+    static std::vector<synergy::SynergyBasis> keep;  // SubspaceBox copies what it needs
+    return std::make_shared<synergy::SubspaceBox>(synergy::computeSynergyBasis(samples, {"point/x", "point/y"}, 0.05, 0.05, ""), 2);
+}
+
+planning::PlanRequest request(std::uint32_t seed, bool guided)
+{
+    planning::PlanRequest r;
+    r.planner = "SynergyRRTConnect";
+    r.seed = seed;
+    r.timeLimit = 20.0;
+    if (guided) {
+        auto g = std::make_shared<planning::SynergyGuidance>();
+        g->handCoordinates = {0, 1};
+        g->start = box({-0.5, -0.6}, 0.3);
+        g->goals = {box({0.5, 0.5}, 0.1), box({-0.5, 0.6}, 0.3)};
+        r.guidance = g;
+    }
+    return r;
+}
+
+const Eigen::Vector2d kStart(-0.5, -0.8);
+const std::vector<Eigen::VectorXd> kGoals = {Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(-0.5, 0.6)};
+
+TEST(SynergyRRTConnect, SolvesAMultiGoalQueryWhereOnlyOneGoalIsReachable)
+{
+    Walls w;
+    const planning::JointSpace space(*w.scene);
+    for (bool guided : {false, true}) {
+        const auto result = planning::planMotionToGoals(*w.world, space, w.registry, kStart, kGoals, request(3, guided));
+        ASSERT_EQ(result.status, PlanStatus::Exact) << result.message;
+        EXPECT_EQ(result.goalIndex, 1);
+        EXPECT_TRUE(result.path.waypoints.front().isApprox(kStart));
+        EXPECT_TRUE(result.path.waypoints.back().isApprox(kGoals[1]));
+        EXPECT_GT(result.metrics.iterations, 0u);
+        EXPECT_GT(result.metrics.collisionChecks, result.metrics.iterations);
+    }
+}
+
+TEST(SynergyRRTConnect, NeverReturnsAPathThroughACollision)
+{
+    Walls w;
+    const planning::JointSpace space(*w.scene);
+    for (std::uint32_t seed = 1; seed <= 10; ++seed) {
+        const auto result = planning::planMotionToGoals(*w.world, space, w.registry, kStart, kGoals, request(seed, seed % 2 == 0));
+        ASSERT_EQ(result.status, PlanStatus::Exact);
+        const auto validation = planning::validatePath(*w.world, result.path, w.scene->motionResolution());
+        EXPECT_TRUE(validation.valid) << "seed " << seed << ": " << validation.reason;
+    }
+}
+
+TEST(SynergyRRTConnect, IsDeterministicForASeed)
+{
+    Walls w;
+    const planning::JointSpace space(*w.scene);
+    const auto a = planning::planMotionToGoals(*w.world, space, w.registry, kStart, kGoals, request(7, true));
+    const auto b = planning::planMotionToGoals(*w.world, space, w.registry, kStart, kGoals, request(7, true));
+    const auto c = planning::planMotionToGoals(*w.world, space, w.registry, kStart, kGoals, request(8, true));
+    ASSERT_EQ(a.path.waypoints.size(), b.path.waypoints.size());
+    for (size_t i = 0; i < a.path.waypoints.size(); ++i) EXPECT_EQ(a.path.waypoints[i], b.path.waypoints[i]);
+    EXPECT_EQ(a.metrics.iterations, b.metrics.iterations);
+    EXPECT_EQ(a.metrics.collisionChecks, b.metrics.collisionChecks);
+    EXPECT_NE(a.metrics.collisionChecks, c.metrics.collisionChecks);
+}
+
+TEST(SynergyRRTConnect, HonoursItsStopTokenWithin10Ms)
+{
+    Walls w;
+    const planning::JointSpace space(*w.scene);
+    // only the enclosed goal: the planner never succeeds; the first progress report stops it
+    StopSource source;
+    std::chrono::steady_clock::time_point requested;
+    auto progress = [&](const planning::PlanProgress&) {
+        if (source.stopRequested()) return;
+        requested = std::chrono::steady_clock::now();
+        source.requestStop();
+    };
+    auto r = request(5, true);
+    r.timeLimit = 60.0;
+    const auto result = planning::planMotionToGoals(*w.world, space, w.registry, kStart, {kGoals[0], kGoals[0]}, r, source.token(), progress);
+    const double late = std::chrono::duration<double>(std::chrono::steady_clock::now() - requested).count();
+    EXPECT_EQ(result.status, PlanStatus::Cancelled);
+    EXPECT_LT(late, 0.010);
+}
+
+TEST(SynergyRRTConnect, IsARegistryPlannerWithDeclaredParameters)
+{
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
+    const auto* info = registry.find("SynergyRRTConnect");
+    ASSERT_NE(info, nullptr);
+    std::vector<std::string> names;
+    for (const auto& p : info->params) names.push_back(p.name);
+    EXPECT_EQ(names, (std::vector<std::string>{"range", "steer", "alternations", "synergy_sampling"}));
+    EXPECT_THROW(registry.resolve("SynergyRRTConnect", {{"steer", "1.5"}}), InputError);
+    Walls w;
+    const planning::JointSpace space(*w.scene);
+    auto r = request(2, true);
+    r.params = {{"steer", "0.8"}, {"range", "0.1"}, {"alternations", "20"}, {"synergy_sampling", "0"}};
+    const auto result = planning::planMotionToGoals(*w.world, space, w.registry, kStart, kGoals, r);
+    EXPECT_EQ(result.status, PlanStatus::Exact);
+    EXPECT_EQ(result.usedParams.at("steer"), "0.8");
+}
+
+}  // namespace
