@@ -1,7 +1,7 @@
 #include "core/experiments/hand_arm_study.h"
 
 #include "core/common/error.h"
-#include "core/planning/synergy_rrt_connect.h"
+#include "core/planning/synergy_guidance.h"
 #include "core/scene/scene.h"
 
 #include <algorithm>

@@ -6,7 +6,7 @@
 #include "core/planning/planner_instance.h"
 #include "core/planning/planner_registry.h"
 #include "core/planning/planning_space.h"
-#include "core/planning/synergy_rrt_connect.h"
+#include "core/planning/synergy_guidance.h"
 #include "core/scene/scene.h"
 
 namespace sinergia::planning {

@@ -107,14 +107,20 @@ bool SynergyRRTConnect::motionFree(const Eigen::VectorXd& a, const Eigen::Vector
     return free;
 }
 
-int SynergyRRTConnect::extend(Tree& tree, const Eigen::VectorXd& x)
+int SynergyRRTConnect::extend(Tree& tree, const Eigen::VectorXd& x, bool connecting)
 {
     const int near = tree.nearest(x);
     const Eigen::VectorXd& from = tree.nodes[size_t(near)];
     const double d = (x - from).norm();
     if (d < 1e-12) return -1;
-    Eigen::VectorXd q = d <= m_range ? x : Eigen::VectorXd(from + (m_range / d) * (x - from));
+    const Eigen::VectorXd step = d <= m_range ? x : Eigen::VectorXd(from + (m_range / d) * (x - from));
+    Eigen::VectorXd q = step;
     pull(tree, q);
+    // towards the other tree the pull may bend the step but not undo it: where it would take
+    // back more than half of the step's progress (the target lies away from this tree's B_q,
+    // e.g. beyond a box that does not overlap the other tree's), the step goes unpulled, so
+    // that two trees with different synergies still meet
+    if (connecting && (q - x).norm() > d - 0.5 * std::min(d, m_range)) q = step;
     q = q.cwiseMax(m_lower).cwiseMin(m_upper);
     if ((q - from).squaredNorm() < 1e-16) return -1;
     if (!motionFree(from, q)) return -1;
@@ -129,7 +135,7 @@ bool SynergyRRTConnect::connect(Tree& a, Tree& b, int newInA, const ob::PlannerT
     int target = newInA;
     for (int k = 0; k < m_alternations && !ptc; ++k) {
         const Eigen::VectorXd goal = other->nodes[size_t(target)];
-        const int added = extend(*mover, goal);
+        const int added = extend(*mover, goal, true);
         if (added < 0) return false;
         const Eigen::VectorXd& y = mover->nodes[size_t(added)];
         if ((y - goal).norm() <= m_range + 1e-12 && ((y - goal).squaredNorm() < 1e-18 || motionFree(y, goal))) {
@@ -194,7 +200,7 @@ ob::PlannerStatus SynergyRRTConnect::solve(const ob::PlannerTerminationCondition
         const bool fromStart = m_iteration % 2 == 1;
         Tree& active = fromStart ? start : *m_trees[1 + (m_nextGoal++ % goalCount)];
         sample(active, x);
-        const int added = extend(active, x);
+        const int added = extend(active, x, false);
         if (added < 0) continue;
         Tree* target = &start;
         if (fromStart) {

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/synergy/subspace.h"
+#include "core/planning/synergy_guidance.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/util/RandomNumbers.h>
@@ -11,16 +11,6 @@
 
 namespace sinergia::planning {
 
-/// What a SynergyRRTConnect steers along (seed 000, "Planning Approach"; SEED_SPECS S4.7): the
-/// coordinates of the space that are the hand's joints, and the subspace B_q of the synergies
-/// that tag each tree: the start tree's (pre-grasp) and one per goal state, in the goals' order
-/// (the grasp family of that goal).
-struct SynergyGuidance {
-    std::vector<int> handCoordinates;  ///< space coordinates of the basis's joints, in basis order
-    std::shared_ptr<const synergy::SubspaceBox> start;
-    std::vector<std::shared_ptr<const synergy::SubspaceBox>> goals;
-};
-
 /// RRT-Connect with the three modifications of seed 000 [C: SEED_SPECS S4.7 fills each one]:
 /// - extensions steered towards the synergy subspace: after the step of at most `range` towards
 ///   the sample, the hand is pulled a share `steer` of the way to its projection on the tree's
@@ -30,7 +20,9 @@ struct SynergyGuidance {
 ///   tree nearest the new node, even ones grow the goal trees in turn and try the start tree;
 /// - a less greedy connection: the two trees alternately extend towards each other's newest
 ///   node, each along its own synergies, at most `alternations` times, until they are within
-///   `range` and the straight segment between them is free.
+///   `range` and the straight segment between them is free. In a connection the pull never takes
+///   back more than half of a step's progress towards the other tree (else the step goes
+///   unpulled): trees whose boxes do not overlap would otherwise settle apart and never meet.
 /// Without guidance (or with steer 0 and synergy_sampling 0) it is a multi-goal RRT-Connect with
 /// the alternating connection. The path joins the two trees' branches and is not shortened.
 /// Motions are checked by the space information's motion validator; samples are drawn from its
@@ -61,8 +53,9 @@ public:
 
 private:
     struct Tree;
-    /// The node added by one guided extension of `tree` towards x, or -1 when trapped.
-    int extend(Tree& tree, const Eigen::VectorXd& x);
+    /// The node added by one guided extension of `tree` towards x, or -1 when trapped;
+    /// `connecting`: x is the other tree's node (the pull keeps at least half the progress).
+    int extend(Tree& tree, const Eigen::VectorXd& x, bool connecting);
     void sample(const Tree& tree, Eigen::VectorXd& x);
     void pull(const Tree& tree, Eigen::VectorXd& q) const;
     bool motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
