@@ -81,9 +81,9 @@ def hand(side):
     links.append(("link_15.0", [("capsule", (0.012, THUMB_PHALANGES[2]), (0, 0, THUMB_PHALANGES[2] / 2), (0, 0, 0), WHITE)]))
     links.append(("link_15.0_tip", []))
     fixed.append(("joint_15.0_tip", "link_15.0", "link_15.0_tip", (0, 0, THUMB_PHALANGES[2]), (0, 0, 0)))
-    # the grasp frame: x along the fingers, z out of the palm
+    # the grasp frame: x along the fingers (palm +z), z out of the palm (palm +x, the side the fingers flex to)
     links.append(("tcp", []))
-    fixed.append(("palm_tcp", "palm", "tcp", (0.0111 + 0.05, 0, -0.0475), (0, -PI / 2, 0)))
+    fixed.append(("palm_tcp", "palm", "tcp", (0.0111 + 0.05, 0, -0.0475), (PI, -PI / 2, 0)))
     return links, joints, fixed
 
 

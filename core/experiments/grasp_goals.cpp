@@ -45,10 +45,7 @@ std::vector<GraspGoal> graspGoals(const scene::Scene& scene, const std::string& 
     const Eigen::Isometry3d tcpInTool =
         model::linkPose(*robot.model, robot.base, q0, tool0).inverse() * model::linkPose(*robot.model, robot.base, q0, tcp);
     const double width = 2.0 * object->shape.shape.radius;
-    Eigen::Matrix3d grasp;  // as the virtual glove's demonstrations: palm towards +y, fingers along +x, thumb up
-    grasp.col(0) = Eigen::Vector3d::UnitX();
-    grasp.col(2) = Eigen::Vector3d::UnitY();
-    grasp.col(1) = grasp.col(2).cross(grasp.col(0));
+    const Eigen::Matrix3d grasp = hands::graspOrientation();  // as the virtual glove's demonstrations approach
     const collision::CollisionWorld world(scene.shared_from_this());
     collision::CollisionContext context(world);
     model::Ur5Joints referenceArm{};
@@ -66,7 +63,8 @@ std::vector<GraspGoal> graspGoals(const scene::Scene& scene, const std::string& 
         for (double back = 0.0; back <= 0.08 + 1e-9; back += 0.01) {
             Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
             target.linear() = grasp;
-            target.translation() = object->shape.origin.translation() - grasp.col(2) * (goal.standoff + back);
+            target.translation() = object->shape.origin.translation() + Eigen::Vector3d(0.0, 0.0, hands::kGraspHeight) -
+                                   grasp.col(2) * (goal.standoff + back);
             auto solutions = arm.solve(robot.base.inverse() * target * tcpInTool.inverse(), referenceArm);
             std::sort(solutions.begin(), solutions.end(), [&](const model::Ur5Joints& a, const model::Ur5Joints& b) {
                 return model::largestJointStep(a, referenceArm) < model::largestJointStep(b, referenceArm);

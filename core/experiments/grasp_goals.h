@@ -28,7 +28,7 @@ struct GraspGoal {
 /// grasp types in `types` (the final grasp posture; t^ < `until` for the start posture).
 hands::HandVector meanHandPosture(const hands::GraspMapping& mapping, const std::vector<int>& types, double from, double until);
 
-/// One goal per family on the scene object `object`: the palm as the demonstrations approach it
+/// One goal per family on the scene object `object`: the palm as the demonstrations approach it (hands::graspOrientation, kGraspHeight above the centre)
 /// (hands::graspStandoff of the family's first type, object width 2 x its radius), the arm by the
 /// UR5's analytic IK (the collision-free solution nearest `reference`), the hand at the family's
 /// mean final posture; moved back along the palm normal in 1 cm steps (at most 8 cm) while it

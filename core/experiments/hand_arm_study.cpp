@@ -108,7 +108,11 @@ HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::Pl
     std::vector<Eigen::VectorXd> goals;
     for (const auto& g : out.goals)
         if (g.valid) goals.push_back(g.q);
-    if (goals.empty()) throw InputError(scene.sourcePath(), 0, "object", "no grasp of '" + options.object + "' is collision-free");
+    if (goals.empty()) {
+        std::string why;
+        for (const auto& g : out.goals) why += "; family " + options.families.names[size_t(g.family)] + ": " + g.why;
+        throw InputError(scene.sourcePath(), 0, "object", "no grasp of '" + options.object + "' is collision-free" + why);
+    }
     const auto planningBegin = Clock::now();
     for (const std::string& name : kHandArmCases) {
         HandArmCase c;

@@ -133,6 +133,15 @@ GloveSensors graspPosture(int type, double width)
     return g;
 }
 
+Eigen::Matrix3d graspOrientation()
+{
+    Eigen::Matrix3d grasp;
+    grasp.col(0) = Eigen::Vector3d::UnitY();
+    grasp.col(2) = -Eigen::Vector3d::UnitX();
+    grasp.col(1) = grasp.col(2).cross(grasp.col(0));  // -z: the thumb (-y of the tcp) points up
+    return grasp;
+}
+
 double graspStandoff(int type, double width)
 {
     // the grasp frame is 5 cm in front of the palm: power grasps close the palm on the object,
@@ -160,10 +169,7 @@ GloveRecording recordGraspDemonstrations(const scene::Scene& scene, const std::s
     const Eigen::VectorXd q = reference.segment(robot.dofOffset, robot.model->dofCount());
     const Eigen::Isometry3d startTool = model::linkPose(*robot.model, robot.base, q, tool0);
     const Eigen::Isometry3d tcpInTool = startTool.inverse() * model::linkPose(*robot.model, robot.base, q, tcp);
-    Eigen::Matrix3d grasp;  // world <- tcp: x along the fingers (+x), z out of the palm (+y), thumb up
-    grasp.col(0) = Eigen::Vector3d::UnitX();
-    grasp.col(2) = Eigen::Vector3d::UnitY();
-    grasp.col(1) = grasp.col(2).cross(grasp.col(0));
+    const Eigen::Matrix3d grasp = graspOrientation();
 
     std::vector<int> types = options.types;
     if (types.empty())
@@ -210,7 +216,7 @@ GloveRecording recordGraspDemonstrations(const scene::Scene& scene, const std::s
                 // the wrist: from the start (with the operator's offset) to the grasp
                 Eigen::Isometry3d startPose = startTool;
                 startPose.translation() += startOffset;
-                Eigen::Vector3d centre = spot->shape.origin.translation();
+                Eigen::Vector3d centre = spot->shape.origin.translation() + Eigen::Vector3d(0.0, 0.0, kGraspHeight);
                 centre += Eigen::Vector3d(draw.uniform(-1, 1), draw.uniform(-1, 1), draw.uniform(-1, 1)) * options.positionSpread;
                 Eigen::Isometry3d tcpGoal = Eigen::Isometry3d::Identity();
                 tcpGoal.linear() = grasp;

@@ -3,6 +3,7 @@
 #include "core/hands/glove_recording.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -49,9 +50,16 @@ GloveSensors graspPosture(int type, double width);
 GloveSensors restPosture();
 GloveSensors aperturePosture(double width);
 
-/// [C] The grasp approach: palm facing the world's +y (away from the body, towards the table),
-/// fingers along +x, thumb up; the grasp frame (`tcp`) at the object's centre moved back along
-/// the palm normal by the type's standoff for an object of `width` [m].
+/// [C] The grasp approach of the right hand: from the object's right side (+x), palm facing the
+/// world's -x, fingers forward along +y (towards the table's far side), thumb up (world <- tcp:
+/// x along the fingers, z out of the palm). The arm, mounted on the right, reaches it without
+/// crossing in front of the object.
+Eigen::Matrix3d graspOrientation();
+/// [m] The grasp frame is this far above the object's centre [C]: the UR5's wrist, under the
+/// flange when the fingers point forward, clears the table top.
+constexpr double kGraspHeight = 0.04;
+/// The grasp frame (`tcp`) lies at the object's centre moved back along the palm normal by the
+/// type's standoff [m] for an object of `width` [m].
 double graspStandoff(int type, double width);
 
 /// Demonstrations of the right hand of the robot `robot` (a UR5 with an Allegro hand), seeded.

@@ -136,5 +136,5 @@
   <joint name="joint_7.0_tip" type="fixed"><parent link="link_7.0"/><child link="link_7.0_tip"/><origin xyz="0 0 0.0267" rpy="0 0 0"/></joint>
   <joint name="joint_11.0_tip" type="fixed"><parent link="link_11.0"/><child link="link_11.0_tip"/><origin xyz="0 0 0.0267" rpy="0 0 0"/></joint>
   <joint name="joint_15.0_tip" type="fixed"><parent link="link_15.0"/><child link="link_15.0_tip"/><origin xyz="0 0 0.0423" rpy="0 0 0"/></joint>
-  <joint name="palm_tcp" type="fixed"><parent link="palm"/><child link="tcp"/><origin xyz="0.0611 0 -0.0475" rpy="0 -1.570796326795 0"/></joint>
+  <joint name="palm_tcp" type="fixed"><parent link="palm"/><child link="tcp"/><origin xyz="0.0611 0 -0.0475" rpy="3.14159265359 -1.570796326795 0"/></joint>
 </robot>
