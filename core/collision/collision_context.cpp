@@ -102,39 +102,14 @@ struct CollisionContext::Impl {
     std::vector<Block> blocks;
     std::vector<std::vector<int>> clusterObjects;  ///< object indices of each cluster
     std::vector<fcl::AABBd> clusterBoxes;
-    /// Per object: the capsule's radius and half length [m] (radius < 0: not a capsule). Two
-    /// capsules are tested in closed form (segment distance), not by FCL's GJK.
-    std::vector<double> capsuleRadius, capsuleHalfLength;
-    /// Per object: a box's half sides [m] (negative: not a box). A capsule whose segment lies
-    /// beyond a face of a box by more than its radius is rejected before FCL is asked.
-    std::vector<Eigen::Vector3d> boxHalfSides;
+    /// Per object: a capsule. Two capsules are tested by FCL's distance(), which has their
+    /// closed form (detail::capsuleCapsuleDistance); its collide() runs GJK on them, and the
+    /// fingers' capsule pairs are most of a hand's pairs (bench_collision: the free check with
+    /// hands 2.6x the dual arm's with collide(), 1.8x of the check before hands with distance()).
+    std::vector<char> capsule;
 };
 
 namespace {
-
-/// Squared distance between segments p1-q1 and p2-q2 (Ericson, Real-Time Collision Detection, 5.1.9).
-double segmentDistanceSquared(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2, const Eigen::Vector3d& q2)
-{
-    const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
-    const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-    double s = 0.0, t = 0.0;
-    if (a <= 1e-18 && e <= 1e-18) return r.squaredNorm();
-    if (a <= 1e-18) {
-        t = std::clamp(f / e, 0.0, 1.0);
-    } else {
-        const double c = d1.dot(r);
-        if (e <= 1e-18) {
-            s = std::clamp(-c / a, 0.0, 1.0);
-        } else {
-            const double b = d1.dot(d2), denom = a * e - b * b;
-            s = denom > 1e-18 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-            t = (b * s + f) / e;
-            if (t < 0.0) t = 0.0, s = std::clamp(-c / a, 0.0, 1.0);
-            else if (t > 1.0) t = 1.0, s = std::clamp((b - c) / a, 0.0, 1.0);
-        }
-    }
-    return ((p1 + d1 * s) - (p2 + d2 * t)).squaredNorm();
-}
 
 /// Per link of a model: the cluster root it lies under (the topmost link from which two or more
 /// child branches carry collision geometry), or -1.
@@ -201,14 +176,8 @@ CollisionContext::CollisionContext(const CollisionWorld& world, PairSearch searc
             if ((bodies[size_t(ta.body)].moving || bodies[size_t(tb.body)].moving) && world.checked(ta.body, tb.body))
                 m_impl->pairs.emplace_back(int(a), int(b));
         }
-    // capsules, for the closed-form test
-    for (const auto& object : m_impl->objects) {
-        const auto* capsule = dynamic_cast<const fcl::Capsuled*>(object->collisionGeometry().get());
-        m_impl->capsuleRadius.push_back(capsule ? capsule->radius : -1.0);
-        m_impl->capsuleHalfLength.push_back(capsule ? capsule->lz / 2.0 : 0.0);
-        const auto* box = dynamic_cast<const fcl::Boxd*>(object->collisionGeometry().get());
-        m_impl->boxHalfSides.push_back(box ? Eigen::Vector3d(box->side / 2.0) : Eigen::Vector3d::Constant(-1.0));
-    }
+    for (const auto& object : m_impl->objects)
+        m_impl->capsule.push_back(object->collisionGeometry()->getNodeType() == fcl::GEOM_CAPSULE);
     // clusters (the hands) and the pairs in blocks by (cluster, other side)
     std::vector<int> objectCluster(m_impl->objects.size(), -1);
     {
@@ -282,6 +251,7 @@ void CollisionContext::collideListed(CollisionReport& report, bool stopAtFirst)
 {
     const auto& bodies = m_world.bodies();
     fcl::CollisionRequestd request;
+    const fcl::DistanceRequestd distanceRequest;  // no nearest points: the distance alone
     std::vector<std::pair<int, int>> reported;  // body pairs, each reported once
     auto& pairs = m_impl->pairs;
     auto& blocks = m_impl->blocks;
@@ -305,28 +275,11 @@ void CollisionContext::collideListed(CollisionReport& report, bool stopAtFirst)
             if (!oa.getAABB().overlap(ob.getAABB())) continue;
             const int ba = m_impl->tags[size_t(a)].body, bb = m_impl->tags[size_t(b)].body;
             if (std::find(reported.begin(), reported.end(), std::pair{ba, bb}) != reported.end()) continue;
-            const double ra = m_impl->capsuleRadius[size_t(a)], rb = m_impl->capsuleRadius[size_t(b)];
-            if (ra >= 0.0 && rb >= 0.0) {
-                const Eigen::Isometry3d& ta = oa.getTransform();
-                const Eigen::Isometry3d& tb = ob.getTransform();
-                const Eigen::Vector3d ha = ta.linear().col(2) * m_impl->capsuleHalfLength[size_t(a)];
-                const Eigen::Vector3d hb = tb.linear().col(2) * m_impl->capsuleHalfLength[size_t(b)];
-                const double d2 = segmentDistanceSquared(ta.translation() - ha, ta.translation() + ha, tb.translation() - hb,
-                                                         tb.translation() + hb);
-                if (d2 >= (ra + rb) * (ra + rb)) continue;
+            if (m_impl->capsule[size_t(a)] && m_impl->capsule[size_t(b)]) {
+                fcl::DistanceResultd distance;
+                fcl::distance(&oa, &ob, distanceRequest, distance);
+                if (distance.min_distance > 0.0) continue;
             } else {
-                // a capsule beyond one face of a box (in the box's frame, the slab test)
-                const bool boxA = m_impl->boxHalfSides[size_t(a)].x() >= 0.0, boxB = m_impl->boxHalfSides[size_t(b)].x() >= 0.0;
-                if ((boxA && rb >= 0.0) || (boxB && ra >= 0.0)) {
-                    const int box = boxA ? a : b, capsule = boxA ? b : a;
-                    const fcl::CollisionObjectd& ox = *m_impl->objects[size_t(box)];
-                    const fcl::CollisionObjectd& oc = *m_impl->objects[size_t(capsule)];
-                    const Eigen::Isometry3d toBox = ox.getTransform().inverse() * oc.getTransform();
-                    const Eigen::Vector3d h = toBox.linear().col(2) * m_impl->capsuleHalfLength[size_t(capsule)];
-                    const Eigen::Vector3d p = toBox.translation() - h, q = toBox.translation() + h;
-                    const Eigen::Vector3d limit = m_impl->boxHalfSides[size_t(box)].array() + m_impl->capsuleRadius[size_t(capsule)];
-                    if ((p.cwiseMin(q).array() > limit.array()).any() || (p.cwiseMax(q).array() < -limit.array()).any()) continue;
-                }
                 fcl::CollisionResultd result;
                 fcl::collide(&oa, &ob, request, result);
                 if (!result.isCollision()) continue;
