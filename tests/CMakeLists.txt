@@ -28,6 +28,7 @@ sinergia_test(test_hands_model SOURCES core/test_hands_model.cpp DEPS sinergia::
 sinergia_test(test_hands_grasps SOURCES core/test_hands_grasps.cpp DEPS sinergia::hands)
 sinergia_test(test_synergy_planner SOURCES core/test_synergy_planner.cpp DEPS sinergia::planning)
 target_include_directories(test_synergy_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+sinergia_test(test_hand_arm_study SOURCES core/test_hand_arm_study.cpp DEPS sinergia::experiments sinergia::hands sinergia::collision)
 sinergia_test(test_planning SOURCES core/test_planning.cpp DEPS sinergia::planning ${OMPL_LIBRARIES})
 target_include_directories(test_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 sinergia_test(test_task_planning SOURCES core/test_task_planning.cpp DEPS sinergia::planning sinergia::demos)

@@ -1,0 +1,137 @@
+// The hand-arm study of seed 000 in core/experiments: grasp goals on the bundled scene, the
+// guidance of the proper and mismatched cases, and a small study run end to end.
+
+#include "core/collision/collision_context.h"
+#include "core/collision/collision_world.h"
+#include "core/experiments/grasp_goals.h"
+#include "core/experiments/hand_arm_study.h"
+#include "core/hands/allegro_hand.h"
+#include "core/hands/virtual_glove.h"
+#include "core/model/kinematics.h"
+#include "core/planning/planner_registry.h"
+#include "core/planning/synergy_guidance.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_loader.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+using namespace sinergia;
+
+std::shared_ptr<const scene::Scene> handArmScene()
+{
+    return scene::loadScene(SINERGIA_SOURCE_DIR "/scenes/hand_arm/scene.yaml");
+}
+
+experiments::HandArmStudyOptions smallStudy()
+{
+    experiments::HandArmStudyOptions options;
+    options.glove.operators = 1;
+    options.glove.repetitions = 2;
+    options.runs = 2;
+    options.timeLimit = 10.0;
+    return options;
+}
+
+// every valid goal: within limits, collision-free, the tcp at the grasp (the demonstrations'
+// approach, kGraspHeight above the can, backed off along the palm normal), the hand at its family's
+// mean final posture
+TEST(HandArmStudy, GraspGoalsAreCollisionFreeGraspsOfTheCan)
+{
+    const auto scene = handArmScene();
+    const auto planners = planning::PlannerRegistry::withOmplPlanners();
+    const experiments::HandArmStudyResult r = experiments::runHandArmStudy(*scene, planners, [] {
+        auto o = smallStudy();
+        o.runs = 1;
+        return o;
+    }());
+    ASSERT_EQ(r.goals.size(), r.synergies.grouping.names.size());
+    const collision::CollisionWorld world(scene);
+    collision::CollisionContext context(world);
+    const auto& robot = scene->robots()[0];
+    const hands::AllegroHand hand(*robot.model);
+    const int tcp = robot.model->linkIndex("tcp");
+    const scene::SceneBody* can = nullptr;
+    for (const auto& o : scene->objects())
+        if (o.name == "soda_can") can = &o;
+    ASSERT_NE(can, nullptr);
+    int valid = 0;
+    for (const auto& g : r.goals) {
+        if (!g.valid) {
+            EXPECT_FALSE(g.why.empty());
+            continue;
+        }
+        ++valid;
+        EXPECT_TRUE(scene->withinLimits(g.q));
+        EXPECT_FALSE(context.inCollision(g.q));
+        const Eigen::Isometry3d pose = model::linkPose(*robot.model, robot.base, g.q, tcp);
+        const Eigen::Matrix3d grasp = hands::graspOrientation();
+        EXPECT_LT((pose.linear() - grasp).norm(), 1e-6);
+        const Eigen::Vector3d expected = can->shape.origin.translation() + Eigen::Vector3d(0, 0, hands::kGraspHeight) -
+                                         grasp.col(2) * (g.standoff + g.backedOff);
+        EXPECT_LT((pose.translation() - expected).norm(), 1e-6);
+        const hands::HandVector h =
+            hand.clamp(experiments::meanHandPosture(r.mapping, r.synergies.grouping.members(g.family), 0.95, 1.01));
+        EXPECT_LT((hand.fromRobot(g.q) - h).cwiseAbs().maxCoeff(), 1e-12);
+    }
+    EXPECT_GE(valid, 1);
+}
+
+// proper: goal k's tree steers along its family's grasp synergies; mismatched along the next family's
+TEST(HandArmStudy, MismatchedGuidanceIsACyclicDerangementOfTheFamilies)
+{
+    const auto scene = handArmScene();
+    const auto planners = planning::PlannerRegistry::withOmplPlanners();
+    auto options = smallStudy();
+    options.runs = 1;
+    const auto r = experiments::runHandArmStudy(*scene, planners, options);
+    const auto proper = experiments::handArmGuidance(r.synergies, r.mapping, r.goals, false);
+    const auto mismatched = experiments::handArmGuidance(r.synergies, r.mapping, r.goals, true);
+    const int families = int(r.synergies.families.size());
+    size_t k = 0;
+    for (const auto& g : r.goals) {
+        if (!g.valid) continue;
+        ASSERT_LT(k, proper->goals.size());
+        const Eigen::VectorXd centre = Eigen::VectorXd::Zero(proper->goals[k]->dimension());
+        EXPECT_TRUE(proper->goals[k]->lift(centre).isApprox(r.synergies.families[size_t(g.family)].mean));
+        EXPECT_TRUE(mismatched->goals[k]->lift(centre).isApprox(r.synergies.families[size_t((g.family + 1) % families)].mean));
+        ++k;
+    }
+    EXPECT_EQ(k, proper->goals.size());
+    EXPECT_EQ(proper->handCoordinates, r.mapping.handColumns);
+}
+
+// the three cases over the same seeds: every run solved, its goal one of the valid ones, the
+// figures the summary reports consistent with the runs
+TEST(HandArmStudy, RunsTheThreeCasesOnTheSameGoals)
+{
+    const auto scene = handArmScene();
+    const auto planners = planning::PlannerRegistry::withOmplPlanners();
+    const auto r = experiments::runHandArmStudy(*scene, planners, smallStudy());
+    ASSERT_EQ(r.cases.size(), 3u);
+    for (size_t c = 0; c < 3; ++c) {
+        const auto& cs = r.cases[c];
+        EXPECT_EQ(cs.name, experiments::kHandArmCases[c]);
+        EXPECT_EQ(cs.planner, c == 0 ? "RRTConnect" : "SynergyRRTConnect");
+        EXPECT_EQ(cs.runs, 2);
+        EXPECT_EQ(cs.solved, 2) << cs.name;
+        EXPECT_DOUBLE_EQ(cs.successRate, 1.0);
+        ASSERT_EQ(cs.records.size(), 2u);
+        int reached = 0;
+        for (const auto& record : cs.records) {
+            const int goal = record.value("goal_index", -1);
+            ASSERT_GE(goal, 0);
+            ASSERT_LT(size_t(goal), r.goals.size());
+            EXPECT_TRUE(r.goals[size_t(goal)].valid);
+            EXPECT_GT(record.value("length_rad", 0.0), 0.0);
+        }
+        for (int n : cs.goalsReached) reached += n;
+        EXPECT_EQ(reached, 2);
+        EXPECT_GT(cs.medianIterations, 0.0);
+        EXPECT_GT(cs.medianChecks, cs.medianIterations);
+        EXPECT_GT(cs.medianHumanLikeness, 0.0);
+        EXPECT_LE(cs.medianHumanLikeness, 1.0);
+    }
+}
+
+}  // namespace
