@@ -60,6 +60,7 @@ std::vector<GraspGoal> graspGoals(const scene::Scene& scene, const std::string& 
         goal.standoff = hands::graspStandoff(goal.graspType, width);
         const hands::HandVector h = hand.clamp(meanHandPosture(mapping, members, 0.95, 1.01));
         goal.why = "no IK solution within the limits";
+        bool collided = false;
         for (double back = 0.0; back <= 0.08 + 1e-9; back += 0.01) {
             Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
             target.linear() = grasp;
@@ -78,7 +79,9 @@ std::vector<GraspGoal> graspGoals(const scene::Scene& scene, const std::string& 
                 if (!scene.withinLimits(q)) continue;
                 const auto report = context.check(q);
                 if (report.inCollision) {
-                    goal.why = "in collision: " + report.pairs.front().first + " - " + report.pairs.front().second;
+                    // why the solution nearest `reference` at the grasp itself fails (the first tried)
+                    if (!collided) goal.why = "in collision: " + report.pairs.front().first + " - " + report.pairs.front().second;
+                    collided = true;
                     continue;
                 }
                 goal.q = q;

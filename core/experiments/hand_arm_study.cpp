@@ -1,5 +1,7 @@
 #include "core/experiments/hand_arm_study.h"
 
+#include "core/collision/collision_context.h"
+#include "core/collision/collision_world.h"
 #include "core/common/error.h"
 #include "core/planning/synergy_guidance.h"
 #include "core/scene/scene.h"
@@ -102,6 +104,18 @@ HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::Pl
     for (const auto& s : out.synergies.splits) earliest = std::min(earliest, s.tau);
     out.start = *home;
     hand.toRobot(hand.clamp(meanHandPosture(out.mapping, all, 0.0, 0.05 * earliest)), out.start);
+    {
+        // every run would end invalid_start: say why once
+        const collision::CollisionWorld world(scene.shared_from_this());
+        collision::CollisionContext context(world);
+        const auto report = context.check(out.start);
+        if (!scene.withinLimits(out.start))
+            throw InputError(scene.sourcePath(), 0, "configurations",
+                             "the study's start (home with the hand's rest posture) is outside the joint limits");
+        if (report.inCollision)
+            throw InputError(scene.sourcePath(), 0, "configurations", "the study's start (home with the hand's rest posture) is in collision: " +
+                                                                          report.pairs.front().first + " - " + report.pairs.front().second);
+    }
     out.goals = graspGoals(scene, options.robot, options.object, out.mapping, options.families, out.start);
     out.demonstrationSeconds = std::chrono::duration<double>(Clock::now() - begin).count();
 
