@@ -1,6 +1,7 @@
 #include "app/cli/cli_args.h"
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 
 #include <cerrno>
 #include <cmath>
@@ -12,10 +13,13 @@ CliArgs::CliArgs(const std::vector<std::string>& args, const Spec& spec)
 {
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
+        // arguments end up in JSON files and answers, which hold UTF-8 text only
         if (arg.rfind("--", 0) != 0 || arg == "--") {
+            if (!isValidUtf8(arg)) throw InputError("", 0, "argument " + std::to_string(i + 1), "is not valid UTF-8 text");
             m_positionals.push_back(arg);
             continue;
         }
+        if (!isValidUtf8(arg)) throw InputError("", 0, "argument " + std::to_string(i + 1), "is not valid UTF-8 text");
         std::string name = arg.substr(2);
         std::optional<std::string> inlineValue;
         if (auto eq = name.find('='); eq != std::string::npos) {
@@ -30,6 +34,7 @@ CliArgs::CliArgs(const std::vector<std::string>& args, const Spec& spec)
             if (inlineValue) value = *inlineValue;
             else if (i + 1 < args.size()) value = args[++i];
             else throw InputError("", 0, "--" + name, "needs a value");
+            if (!isValidUtf8(value)) throw InputError("", 0, "--" + name, "is not valid UTF-8 text");
             auto& values = m_options[name];
             if (!values.empty() && !spec.repeatable.count(name))
                 throw InputError("", 0, "--" + name, "given twice");

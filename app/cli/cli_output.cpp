@@ -1,5 +1,7 @@
 #include "app/cli/cli_output.h"
 
+#include "core/common/json_file.h"
+
 #include <cmath>
 #include <iostream>
 
@@ -7,7 +9,8 @@ namespace sinergia::cli {
 
 void printJson(const nlohmann::json& json)
 {
-    std::cout << json.dump(2) << std::endl;
+    // names come from files: never fail on bytes that are not UTF-8 after the work is done
+    std::cout << dumpJson(json, 2) << std::endl;
 }
 
 nlohmann::json toJson(const Eigen::VectorXd& v)

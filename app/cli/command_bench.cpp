@@ -3,10 +3,12 @@
 #include "app/cli/commands.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/json_file.h"
 #include "core/common/version.h"
 #include "core/planning/benchmark.h"
 
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <set>
@@ -66,12 +68,8 @@ int runMerge(const std::vector<std::string>& args)
     std::set<int> seen;
     for (const auto& dir : cli.positionals()) {
         const std::string file = (fs::path(dir) / "experiment.json").string();
-        nlohmann::json e;
-        try {
-            e = nlohmann::json::parse(readTextFile(file));
-        } catch (const nlohmann::json::parse_error& error) {
-            throw InputError(file, 0, "", std::string("not JSON: ") + error.what());
-        }
+        nlohmann::json e = readJsonFile(file);
+        if (!e.is_object()) throw InputError(file, 0, "", "not a bench experiment.json (expected an object)");
         e.erase("shard");
         if (experiment.is_null()) experiment = e;
         else if (e != experiment) throw InputError(file, 0, "", "a shard of another experiment (settings differ)");
@@ -79,18 +77,24 @@ int runMerge(const std::vector<std::string>& args)
             if (seen.insert(r.index).second) records.push_back(std::move(r));
     }
     planning::Experiment e;
-    e.name = experiment["name"];
-    e.path = experiment["path"];
-    e.scenePath = experiment["scene"];
-    e.runs = experiment["runs"];
-    e.timeLimit = experiment["time_limit_s"];
-    e.seed = experiment["seed"];
-    e.threads = experiment["threads"];
-    e.jobs = experiment["jobs"];
-    e.queries = experiment["queries"];
-    e.select = experiment["select"];
+    try {
+        e.name = experiment.at("name");
+        e.path = experiment.at("path");
+        e.scenePath = experiment.at("scene");
+        e.runs = experiment.at("runs");
+        e.timeLimit = experiment.at("time_limit_s");
+        e.seed = experiment.at("seed");
+        e.threads = experiment.at("threads");
+        e.jobs = experiment.at("jobs");
+        e.queries = experiment.at("queries");
+        e.select = experiment.at("select");
+        if (!experiment.at("cases").is_array()) throw InputError("", 0, "cases", "expected a list");
+    } catch (const nlohmann::json::exception& error) {
+        throw InputError((fs::path(cli.positionals().front()) / "experiment.json").string(), 0, "",
+                         std::string("not a bench experiment.json: ") + error.what());
+    }
     planning::writeBenchmarkResults(out, e, records, provenance(e, ""));
-    writeFileAtomically((fs::path(out) / "experiment.json").string(), experiment.dump(2) + "\n");
+    writeFileAtomically((fs::path(out) / "experiment.json").string(), dumpJson(experiment, 2) + "\n");
     const size_t expected = experiment["cases"].size() * size_t(e.runs);
     printJson({{"out", out}, {"runs", records.size()}, {"expected_runs", expected}, {"complete", records.size() == expected}});
     return records.size() == expected ? kExitSuccess : kExitFailed;
@@ -113,17 +117,60 @@ int runBench(const std::vector<std::string>& args, const Services& services)
     const planning::Shard shard = shardText.empty() ? planning::Shard{} : parseShard(shardText);
     const std::string out = cli.required("out");
 
-    const auto records = planning::runExperiment(experiment, services.planners, shard,
-                                                 cli.flag("quiet") ? std::function<void(const planning::BenchmarkProgress&)>()
-                                                                   : printProgress);
-    planning::writeBenchmarkResults(out, experiment, records, provenance(experiment, shardText));
+    // the folder: new, or the same experiment's to resume
     nlohmann::json e = experimentJson(experiment);
     if (!shardText.empty()) e["shard"] = shardText;
-    writeFileAtomically((fs::path(out) / "experiment.json").string(), e.dump(2) + "\n");
+    const fs::path folder(out);
+    const std::string experimentFile = (folder / "experiment.json").string();
+    const std::string recordsFile = (folder / "records.jsonl").string();
+    std::error_code error;
+    if (fs::exists(folder, error) && !fs::is_directory(folder, error))
+        throw InputError(out, 0, "--out", "is a file: bench writes a folder (records, summary, logs)");
+    fs::create_directories(folder, error);
+    if (error) throw InputError(out, 0, "--out", "cannot create the folder: " + error.message());
+    std::vector<planning::RunRecord> previous;
+    if (fs::exists(experimentFile, error)) {
+        if (readJsonFile(experimentFile) != e)
+            throw InputError(out, 0, "--out",
+                             "holds results of another experiment or other settings (its experiment.json differs): "
+                             "give another --out, or remove the folder to start again");
+        if (fs::exists(recordsFile, error)) previous = planning::readRunRecords(out, true);
+        for (const auto& r : previous) experiment.completedRuns.insert(r.index);
+    } else if (fs::exists(recordsFile, error)) {
+        throw InputError(recordsFile, 0, "--out", "run records without experiment.json: not a bench folder that can be resumed");
+    } else {
+        writeFileAtomically(experimentFile, dumpJson(e, 2) + "\n");
+    }
+    // the records file holds whole lines only (a torn last line dropped), then each run is
+    // appended as it finishes: a killed bench loses at most the runs in progress
+    {
+        std::ostringstream lines;
+        for (const auto& r : previous) lines << dumpJson(r.toJson()) << '\n';
+        writeFileAtomically(recordsFile, lines.str());
+    }
+    std::ofstream appended(recordsFile, std::ios::app);
+    if (!appended) throw InputError(recordsFile, 0, "--out", "cannot append run records");
+    if (!previous.empty() && !cli.flag("quiet"))
+        std::cerr << "resuming: " << previous.size() << " runs already in " << recordsFile << "\n";
+    const bool quiet = cli.flag("quiet");
+    bool appendFailed = false;  // reported after the runs: this runs on the worker threads
+    auto progress = [&](const planning::BenchmarkProgress& p) {
+        if (p.record && !appendFailed) {
+            appended << dumpJson(p.record->toJson()) << '\n' << std::flush;
+            appendFailed = !appended;
+        }
+        if (!quiet) printProgress(p);
+    };
+
+    auto records = planning::runExperiment(experiment, services.planners, shard, progress);
+    appended.close();
+    if (appendFailed) std::cerr << "sinergia-cli bench: could not append every run to " << recordsFile << " (disk full?)\n";
+    records.insert(records.begin(), previous.begin(), previous.end());
+    planning::writeBenchmarkResults(out, experiment, records, provenance(experiment, shardText));
     int solved = 0;
     for (const auto& r : records) solved += r.status == "exact";
     printJson({{"out", out}, {"runs", records.size()}, {"solved", solved}, {"cases", experiment.cases.size()},
-               {"summary", (fs::path(out) / "summary.md").string()}});
+               {"summary", (fs::path(out) / "summary.md").string()}, {"resumed_runs", previous.size()}});
     return kExitSuccess;
 }
 

@@ -49,7 +49,8 @@ int runExport(const std::vector<std::string>& args, const Services&)
     // timed exports take the limits of the scene the path was planned in
     std::shared_ptr<const scene::Scene> scene;
     if (options.timed) {
-        const std::string scenePath = cli.option("scene").value_or(file.metadata.value("scene", std::string()));
+        // metadata.scene is absolute, or relative to the path file's folder
+        const std::string scenePath = cli.option("scene").value_or(planning::resolveScenePath(file, input));
         if (scenePath.empty()) throw InputError("", 0, "--scene", "the path names no scene: give --scene for the joint limits");
         scene = scene::loadScene(scenePath);
     }

@@ -64,7 +64,7 @@ int runPlanNewTask(const std::vector<std::string>& args, const Services& service
     if (auto out = cli.option("out"); out && result.withChosen.result.solved()) {
         planning::PathFile file;
         file.path = result.withChosen.result.path;
-        file.metadata = {{"scene", scene->sourcePath()}, {"task", task->name}, {"basis", result.chosen},
+        file.metadata = {{"scene", planning::absoluteScenePath(scene->sourcePath())}, {"task", task->name}, {"basis", result.chosen},
                          {"procedure", "new task (seed 001, VI-B)"}, {"seed", request.plan.plan.seed},
                          {"planner", request.plan.plan.planner}, {"status", "exact"},
                          {"metrics", planning::metricsJson(result.withChosen.result)}};

@@ -38,7 +38,7 @@ std::map<std::string, std::string> parseParams(const std::vector<std::string>& i
 nlohmann::json pathMetadata(const scene::Scene& scene, const planning::PlanRequest& request,
                             const planning::PlanResult& result, const char* space)
 {
-    return {{"scene", scene.sourcePath()},
+    return {{"scene", planning::absoluteScenePath(scene.sourcePath())},
             {"scene_name", scene.name()},
             {"planner", request.planner},
             {"parameters", result.usedParams},

@@ -31,6 +31,7 @@
 #include <optional>
 #include <sstream>
 #include <thread>
+#include <unistd.h>
 
 namespace sinergia::cli {
 namespace {
@@ -153,8 +154,24 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
                        "[--executions 10] [--threads 1] [--queries 100] [--select 10]"});
     const std::string scenePath = cli.positionals().empty() ? std::string(SINERGIA_DEFAULT_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
-    fs::create_directories(out);
     auto scene = scene::loadScene(scenePath);
+    {
+        std::error_code error;
+        if (fs::exists(out, error) && !fs::is_directory(out, error))
+            throw InputError(out, 0, "--out", "is a file: reproduce writes a report folder");
+        fs::create_directories(out, error);
+        if (error) throw InputError(out, 0, "--out", "cannot create the folder: " + error.message());
+    }
+    // until the report is whole, the folder says so: a run killed into an older report leaves a
+    // mix of old and new files, and no README.md that would look complete
+    const std::string incomplete = (fs::path(out) / "INCOMPLETE.md").string();
+    writeFileAtomically(incomplete, "# Incomplete report\n\nsinergia-cli reproduce (pid " + std::to_string(::getpid()) +
+                                        ") is writing this folder, or was stopped before it finished: the files here may "
+                                        "mix old and new results. Run reproduce again with the same --out.\n");
+    {
+        std::error_code ignored;
+        fs::remove(fs::path(out) / "README.md", ignored);
+    }
     demos::DemonstratorOptions demo;
     demo.operators = static_cast<int>(cli.integer("operators", 3, 1, 100));
     demo.executions = static_cast<int>(cli.integer("executions", 10, 1, 1000));
@@ -370,7 +387,11 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
         if (bottle) writeBottlePlan(report, out, *scene, *bottle, partition);
     }
     writeFileAtomically((fs::path(out) / "README.md").string(), report.str());
-    printJson({{"out", out}, {"report", (fs::path(out) / "README.md").string()}, {"runs", records.size()}});
+    {
+        std::error_code ignored;
+        fs::remove(incomplete, ignored);
+    }
+    printJson({{"out", out}, {"report", (fs::path(out) / "README.md").string()}, {"runs", records.size()}, {"complete", true}});
     return kExitSuccess;
 }
 

@@ -3,6 +3,7 @@
 #include "app/cli/commands.h"
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/planning/path_io.h"
 #include "core/planning/path_validator.h"
 #include "core/scene/scene_loader.h"
@@ -15,7 +16,7 @@ int runValidate(const std::vector<std::string>& args, const Services&)
                        "sinergia-cli validate SCENE path.json [--resolution RAD] [--task NAME]"});
     auto scene = scene::loadScene(cli.positionals()[0]);
     const planning::PathFile file = planning::readPathJson(cli.positionals()[1]);
-    const double resolution = cli.number("resolution", scene->motionResolution(), 1e-6, 10.0);
+    const double resolution = cli.number("resolution", scene->motionResolution(), limits::kMinMotionResolution, 10.0);
     // a task's path is checked in the task's scene (the objects it moves travel with the hands):
     // the task given, or the one the path file names
     std::string taskName = cli.option("task").value_or(file.metadata.value("task", std::string()));

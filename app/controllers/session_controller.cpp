@@ -2,6 +2,8 @@
 
 #include "app/controllers/workbench.h"
 #include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/common/json_file.h"
 #include "core/collision/collision_world.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_loader.h"
@@ -68,7 +70,9 @@ void SessionController::openFile(const QString& path, bool recovered)
             if (path.endsWith(".json", Qt::CaseInsensitive)) {
                 const std::string text = readTextFile(path.toStdString());
                 sessionText = QString::fromStdString(text);
-                const nlohmann::json json = nlohmann::json::parse(text);
+                const nlohmann::json json = parseJsonText(text, path.toStdString());
+                if (!json.is_object() || (json.contains("scene") && !json["scene"].is_string()))
+                    throw InputError(path.toStdString(), 0, "scene", "not a Sinergia session (expected an object with a scene)");
                 scenePath = json.value("scene", std::string());
                 if (scenePath.empty()) throw std::runtime_error(path.toStdString() + ": the session names no scene");
             }
@@ -95,7 +99,7 @@ void SessionController::finishOpen(const QString& path, std::shared_ptr<const Op
     }
     try {
         m_workbench.setScene(prepared->scene, prepared->world, prepared->meshes);
-        if (!sessionText.isEmpty()) m_workbench.fromJson(nlohmann::json::parse(sessionText.toStdString()), path.toStdString());
+        if (!sessionText.isEmpty()) m_workbench.fromJson(parseJsonText(sessionText.toStdString(), path.toStdString()), path.toStdString());
     } catch (const std::exception& e) {
         emit failed(QString::fromUtf8(e.what()));
         return;
@@ -109,7 +113,7 @@ void SessionController::finishOpen(const QString& path, std::shared_ptr<const Op
 bool SessionController::save(const QString& path, QString* error)
 {
     try {
-        writeFileAtomically(path.toStdString(), m_workbench.toJson().dump(1) + "\n");
+        writeFileAtomically(path.toStdString(), dumpJson(m_workbench.toJson(), 1) + "\n");
     } catch (const std::exception& e) {
         if (error) *error = QString::fromUtf8(e.what());
         return false;
@@ -127,7 +131,7 @@ void SessionController::autosave()
     if (m_recoveryFile.isEmpty() || !m_workbench.modified() || !m_workbench.scene()) return;
     try {
         std::filesystem::create_directories(std::filesystem::path(m_recoveryFile.toStdString()).parent_path());
-        writeFileAtomically(m_recoveryFile.toStdString(), m_workbench.toJson().dump(1) + "\n");
+        writeFileAtomically(m_recoveryFile.toStdString(), dumpJson(m_workbench.toJson(), 1) + "\n");
     } catch (const std::exception& e) {
         emit failed(tr("autosave failed: %1").arg(QString::fromUtf8(e.what())));
     }

@@ -227,44 +227,55 @@ nlohmann::json Workbench::toJson() const
 
 void Workbench::fromJson(const nlohmann::json& j, const std::string& source)
 {
-    if (!j.is_object() || j.value("format", "") != "sinergia-session")
-        throw InputError(source, 0, "format", "not a Sinergia session (expected format: sinergia-session)");
-    if (!m_scene || m_scene->sourcePath() != j.value("scene", std::string()))
-        throw InputError(source, 0, "scene", "the session's scene is not the loaded one");
-    const int n = m_scene->dofCount();
-    std::array<Eigen::VectorXd, 3> configs = m_configs;
-    for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) {
-        const auto values = j.at("configurations").value(configSlotName(slot), std::vector<double>());
-        if (int(values.size()) != n)
-            throw InputError(source, 0, std::string("configurations.") + configSlotName(slot), "expected " + std::to_string(n) + " values");
-        configs[size_t(slot)] = Eigen::Map<const Eigen::VectorXd>(values.data(), n);
-    }
-    std::vector<synergy::SynergyBasis> bases;
-    std::vector<nlohmann::json> demonstrations;
-    for (const auto& b : j.value("bases", nlohmann::json::array())) {
-        if (!b.is_object() || !b.contains("basis")) throw InputError(source, 0, "bases", "each entry needs a basis");
-        bases.push_back(synergy::basisFromJson(b["basis"], source));
-        if (bases.back().jointNames != m_scene->jointNames())
-            throw InputError(source, 0, "bases", "basis '" + bases.back().name + "' is for other joints than the scene's");
-        demonstrations.push_back(b.value("demonstrations", nlohmann::json::object()));
-    }
-    std::vector<PlanRun> runs;
-    for (const auto& r : j.value("runs", nlohmann::json::array())) runs.push_back(planRunFromJson(r, source));
+    // a field of the wrong type is bad input that names the file, not a library error
+    auto apply = [&] {
+        if (!j.is_object() || j.value("format", "") != "sinergia-session")
+            throw InputError(source, 0, "format", "not a Sinergia session (expected format: sinergia-session)");
+        if (!m_scene || m_scene->sourcePath() != j.value("scene", std::string()))
+            throw InputError(source, 0, "scene", "the session's scene is not the loaded one");
+        const int n = m_scene->dofCount();
+        std::array<Eigen::VectorXd, 3> configs = m_configs;
+        for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) {
+            const auto values = j.at("configurations").value(configSlotName(slot), std::vector<double>());
+            if (int(values.size()) != n)
+                throw InputError(source, 0, std::string("configurations.") + configSlotName(slot), "expected " + std::to_string(n) + " values");
+            configs[size_t(slot)] = Eigen::Map<const Eigen::VectorXd>(values.data(), n);
+        }
+        std::vector<synergy::SynergyBasis> bases;
+        std::vector<nlohmann::json> demonstrations;
+        for (const auto& b : j.value("bases", nlohmann::json::array())) {
+            if (!b.is_object() || !b.contains("basis")) throw InputError(source, 0, "bases", "each entry needs a basis");
+            bases.push_back(synergy::basisFromJson(b["basis"], source));
+            if (bases.back().jointNames != m_scene->jointNames())
+                throw InputError(source, 0, "bases", "basis '" + bases.back().name + "' is for other joints than the scene's");
+            demonstrations.push_back(b.value("demonstrations", nlohmann::json::object()));
+        }
+        std::vector<PlanRun> runs;
+        for (const auto& r : j.value("runs", nlohmann::json::array())) runs.push_back(planRunFromJson(r, source));
 
-    // everything parsed: apply
-    m_configs = configs;
-    m_bases = std::move(bases);
-    m_demonstrations = std::move(demonstrations);
-    recomputeLikeness();
-    m_runs = std::move(runs);
-    m_nextRunId = j.value("next_run_id", int(m_runs.size()) + 1);
-    m_planSettings = planSettingsFromJson(j.value("plan_settings", nlohmann::json::object()));
-    m_undo->clear();
-    updateCollision();
-    for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) emit configurationChanged(slot);
-    emit basesChanged();
-    emit runsReset();
-    setModified(false);
+        const int nextRunId = j.value("next_run_id", int(runs.size()) + 1);
+        const PlanSettings settings = planSettingsFromJson(j.value("plan_settings", nlohmann::json::object()));
+
+        // everything parsed: apply
+        m_configs = configs;
+        m_bases = std::move(bases);
+        m_demonstrations = std::move(demonstrations);
+        recomputeLikeness();
+        m_runs = std::move(runs);
+        m_nextRunId = nextRunId;
+        m_planSettings = settings;
+        m_undo->clear();
+        updateCollision();
+        for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) emit configurationChanged(slot);
+        emit basesChanged();
+        emit runsReset();
+        setModified(false);
+    };
+    try {
+        apply();
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(source, 0, "", std::string("malformed session: ") + e.what());
+    }
 }
 
 }  // namespace sinergia::app

@@ -442,7 +442,7 @@ bool MainWindow::exportShownRun(const QString& file, const QString& format, QStr
         path.metadata["status"] = run->status;
         path.metadata["planner"] = run->settings.planner;
         path.metadata["seed"] = run->settings.seed;
-        path.metadata["scene"] = m_workbench->scene()->sourcePath();
+        path.metadata["scene"] = planning::absoluteScenePath(m_workbench->scene()->sourcePath());
         if (!run->settings.task.empty()) path.metadata["task"] = run->settings.task;
         trajectory::PathExportOptions options;
         options.format = format.toStdString();

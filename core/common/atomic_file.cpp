@@ -2,45 +2,119 @@
 
 #include "core/common/error.h"
 
-#include <cstdio>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace sinergia {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Removes the temporary file unless the write was committed (renamed).
+class TemporaryFile {
+public:
+    explicit TemporaryFile(std::string path) : m_path(std::move(path)) {}
+    ~TemporaryFile()
+    {
+        if (m_fd >= 0) ::close(m_fd);
+        if (!m_committed) ::unlink(m_path.c_str());
+    }
+    TemporaryFile(const TemporaryFile&) = delete;
+    TemporaryFile& operator=(const TemporaryFile&) = delete;
+
+    const std::string& path() const { return m_path; }
+    int& fd() { return m_fd; }
+    void commit() { m_committed = true; }
+
+private:
+    std::string m_path;
+    int m_fd = -1;
+    bool m_committed = false;
+};
+
+bool processRuns(long pid)
+{
+    if (pid <= 0) return false;
+    return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
+}  // namespace
+
+int removeStaleTemporaries(const std::string& path)
+{
+    const fs::path target(path);
+    const std::string prefix = target.filename().string() + ".tmp-";
+    const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    std::error_code error;
+    fs::directory_iterator it(folder, error);
+    if (error) return 0;
+    int removed = 0;
+    for (const fs::directory_iterator end; it != end; it.increment(error)) {
+        if (error) break;
+        const std::string name = it->path().filename().string();
+        if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+        const std::string digits = name.substr(prefix.size());
+        if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
+        const long pid = std::stol(digits);
+        if (pid == long(::getpid()) || processRuns(pid)) continue;
+        std::error_code ignored;
+        if (fs::remove(it->path(), ignored)) ++removed;
+    }
+    return removed;
+}
 
 void writeFileAtomically(const std::string& path, const std::string& contents)
 {
-    namespace fs = std::filesystem;
-    const fs::path target(path);
-    const fs::path temporary = target.string() + ".tmp-" + std::to_string(::getpid());
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out) throw InputError(path, 0, "", "cannot write (does the folder exist?)");
-        out << contents;
-        out.flush();
-        if (!out) {
-            std::error_code ignored;
-            fs::remove(temporary, ignored);
-            throw InputError(path, 0, "", "write failed");
-        }
+    if (path.empty()) throw InputError(path, 0, "", "no file name given");
+    struct stat info {};
+    if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
+        throw InputError(path, 0, "", "is a folder: give the name of a file to write");
+    if (!path.empty() && path.back() == '/') throw InputError(path, 0, "", "names a folder: give the name of a file to write");
+    removeStaleTemporaries(path);
+
+    TemporaryFile temporary(path + ".tmp-" + std::to_string(::getpid()));
+    temporary.fd() = ::open(temporary.path().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (temporary.fd() < 0)
+        throw InputError(path, 0, "", std::string("cannot write (") + std::strerror(errno) + "; does the folder exist?)");
+    const char* data = contents.data();
+    size_t left = contents.size();
+    while (left > 0) {
+        const ssize_t written = ::write(temporary.fd(), data, left);
+        if (written < 0 && errno == EINTR) continue;
+        if (written <= 0) throw InputError(path, 0, "", std::string("write failed: ") + std::strerror(errno));
+        data += written;
+        left -= size_t(written);
     }
-    std::error_code error;
-    fs::rename(temporary, target, error);
-    if (error) {
-        fs::remove(temporary, error);
-        throw InputError(path, 0, "", "cannot replace the file: " + error.message());
-    }
+    if (::fsync(temporary.fd()) != 0 && errno != EINVAL && errno != EROFS)
+        throw InputError(path, 0, "", std::string("write failed: ") + std::strerror(errno));
+    const int closed = ::close(temporary.fd());
+    temporary.fd() = -1;
+    if (closed != 0) throw InputError(path, 0, "", std::string("write failed: ") + std::strerror(errno));
+    if (::rename(temporary.path().c_str(), path.c_str()) != 0)
+        throw InputError(path, 0, "", std::string("cannot replace the file: ") + std::strerror(errno));
+    temporary.commit();
 }
 
-std::string readTextFile(const std::string& path)
+std::string readTextFile(const std::string& path, std::uintmax_t maxBytes)
 {
+    checkInputFile(path, maxBytes);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, "", "cannot open file");
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
+    std::string text;
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+        text.append(buffer, size_t(in.gcount()));
+        // the file may grow while it is read
+        if (text.size() > maxBytes) throw InputError(path, 0, "", "grew past the size limit while being read");
+    }
+    if (in.bad()) throw InputError(path, 0, "", "read failed");
+    return text;
 }
 
 }  // namespace sinergia

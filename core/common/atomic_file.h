@@ -1,15 +1,26 @@
 #pragma once
 
+#include "core/common/input_limits.h"
+
+#include <cstdint>
 #include <string>
 
 namespace sinergia {
 
-/// Writes `contents` to `path` atomically: a temporary file in the same folder, flushed,
-/// then renamed over the target, so a crash leaves the old file or the new one, never half.
-/// @throws InputError naming the path when it cannot be written.
+/// Writes `contents` to `path` atomically: a temporary file `path.tmp-PID` in the same folder,
+/// flushed to disk, then renamed over the target, so a crash or a kill leaves the old file or
+/// the new one, never half. The temporary file is removed on every error; temporary files of
+/// the same target left by processes that no longer run (a killed writer) are removed first.
+/// @throws InputError naming the path when it cannot be written (a folder, a missing folder,
+///         no permission, a full disk).
 void writeFileAtomically(const std::string& path, const std::string& contents);
 
-/// Reads a whole file. @throws InputError naming the path when it cannot be read.
-std::string readTextFile(const std::string& path);
+/// Reads a whole file, refusing special files and files larger than `maxBytes` first
+/// (checkInputFile). @throws InputError naming the path when it cannot be read.
+std::string readTextFile(const std::string& path, std::uintmax_t maxBytes = limits::kMaxJsonBytes);
+
+/// Removes `path.tmp-PID` files of `path` whose writing process no longer runs; returns how
+/// many were removed.
+int removeStaleTemporaries(const std::string& path);
 
 }  // namespace sinergia

@@ -1,6 +1,7 @@
 #include "core/common/csv.h"
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 
 #include <cerrno>
 #include <cmath>
@@ -38,31 +39,41 @@ double CsvFile::number(size_t row, int column) const
     errno = 0;
     const double value = std::strtod(cell.c_str(), &end);
     if (cell.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
-        throw InputError(path, lines[row], header[size_t(column)], "'" + cell + "' is not a finite number");
+        throw InputError(path, lines[row], header[size_t(column)],
+                         "'" + (cell.size() > 40 ? cell.substr(0, 40) + "..." : cell) + "' is not a finite number");
     return value;
 }
 
 CsvFile readCsv(const std::string& path)
 {
+    checkInputFile(path, limits::kMaxCsvBytes);
     std::ifstream in(path);
     if (!in) throw InputError(path, 0, "", "cannot open file");
     CsvFile csv;
+    long long cells = 0;
     csv.path = path;
     std::string line;
     int number = 0;
     while (std::getline(in, line)) {
         ++number;
         if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-        auto cells = splitCsvLine(line);
+        // names end up in JSON files: text must be UTF-8
+        requireUtf8(line, path, number, "");
+        auto row = splitCsvLine(line);
+        cells += static_cast<long long>(row.size());
+        if (cells > limits::kMaxCsvCells)
+            throw InputError(path, number, "", "more than " + std::to_string(limits::kMaxCsvCells) + " cells (the limit)");
         if (csv.header.empty()) {
-            csv.header = std::move(cells);
+            csv.header = std::move(row);
+            if (csv.header.size() > size_t(limits::kMaxJoints) + 16)
+                throw InputError(path, number, "", "more than " + std::to_string(limits::kMaxJoints + 16) + " columns (the limit)");
             csv.headerLine = number;
             continue;
         }
-        if (cells.size() != csv.header.size())
-            throw InputError(path, number, "", "has " + std::to_string(cells.size()) + " values, the header has " +
+        if (row.size() != csv.header.size())
+            throw InputError(path, number, "", "has " + std::to_string(row.size()) + " values, the header has " +
                                                    std::to_string(csv.header.size()));
-        csv.rows.push_back(std::move(cells));
+        csv.rows.push_back(std::move(row));
         csv.lines.push_back(number);
     }
     if (csv.header.empty()) throw InputError(path, 0, "", "empty file: expected a header line");

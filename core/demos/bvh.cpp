@@ -1,39 +1,48 @@
 #include "core/demos/bvh.h"
 
+#include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/demos/hand_chains.h"
 #include "core/model/kinematics.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <cstdint>
 
 namespace sinergia::demos {
 namespace {
 
-/// Whitespace tokens with their line numbers.
+/// Whitespace tokens with their line numbers, as spans of the file's text (12 bytes a token).
 class Tokens {
 public:
-    explicit Tokens(const std::string& path) : m_path(path)
+    explicit Tokens(const std::string& path) : m_path(path), m_text(readTextFile(path, limits::kMaxBvhBytes))
     {
-        std::ifstream in(path);
-        if (!in) throw InputError(path, 0, "", "cannot open file");
-        std::string line;
-        int number = 0;
-        while (std::getline(in, line)) {
-            ++number;
-            std::istringstream words(line);
-            for (std::string word; words >> word;) m_tokens.emplace_back(word, number);
+        int line = 1;
+        const size_t n = m_text.size();
+        for (size_t i = 0; i < n;) {
+            const char c = m_text[i];
+            if (c == '\n') {
+                ++line;
+                ++i;
+            } else if (std::isspace(static_cast<unsigned char>(c))) {
+                ++i;
+            } else {
+                const size_t begin = i;
+                while (i < n && !std::isspace(static_cast<unsigned char>(m_text[i]))) ++i;
+                m_tokens.push_back({std::uint32_t(begin), std::uint32_t(i - begin), line});
+            }
         }
     }
     bool done() const { return m_next >= m_tokens.size(); }
-    int line() const { return m_next < m_tokens.size() ? m_tokens[m_next].second : (m_tokens.empty() ? 0 : m_tokens.back().second); }
-    const std::string& peek() const
+    size_t remaining() const { return m_tokens.size() - m_next; }
+    int line() const { return m_next < m_tokens.size() ? m_tokens[m_next].line : (m_tokens.empty() ? 0 : m_tokens.back().line); }
+    std::string peek() const
     {
         if (done()) throw InputError(m_path, line(), "", "unexpected end of file");
-        return m_tokens[m_next].first;
+        const Span& t = m_tokens[m_next];
+        return m_text.substr(t.begin, t.length);
     }
     std::string next()
     {
@@ -46,27 +55,41 @@ public:
         const int at = line();
         if (next() != word) throw InputError(m_path, at, word, "expected '" + word + "'");
     }
-    double number()
+    /// A finite number within +-limit.
+    double number(double limit = limits::kMaxCoordinate)
     {
         const int at = line();
         const std::string t = next();
         char* end = nullptr;
         const double v = std::strtod(t.c_str(), &end);
-        if (*end != '\0' || !std::isfinite(v)) throw InputError(m_path, at, "", "'" + t + "' is not a number");
+        if (t.empty() || *end != '\0' || !std::isfinite(v))
+            throw InputError(m_path, at, "", "'" + t.substr(0, 40) + "' is not a number");
+        if (std::abs(v) > limit) throw InputError(m_path, at, "", "'" + t.substr(0, 40) + "' is outside +-" + std::to_string(limit));
         return v;
     }
     const std::string& path() const { return m_path; }
 
 private:
+    struct Span {
+        std::uint32_t begin, length;
+        int line;
+    };
     std::string m_path;
-    std::vector<std::pair<std::string, int>> m_tokens;
+    std::string m_text;
+    std::vector<Span> m_tokens;
     size_t m_next = 0;
 };
 
-void readJoint(Tokens& tokens, BvhMotion& motion, int parent, int& channelCount)
+/// The joint after ROOT or JOINT: its name, offset and channels (the opening brace read).
+void readJointHeader(Tokens& tokens, BvhMotion& motion, int parent, int& channelCount)
 {
+    if (motion.joints.size() >= size_t(limits::kMaxBvhJoints))
+        throw InputError(tokens.path(), tokens.line(), "HIERARCHY", "more than " + std::to_string(limits::kMaxBvhJoints) +
+                                                                        " joints (the limit)");
     BvhJoint joint;
+    const int nameLine = tokens.line();
     joint.name = tokens.next();
+    requireUtf8(joint.name, tokens.path(), nameLine, "JOINT");
     joint.parent = parent;
     tokens.expect("{");
     tokens.expect("OFFSET");
@@ -81,19 +104,30 @@ void readJoint(Tokens& tokens, BvhMotion& motion, int parent, int& channelCount)
             std::string channel = tokens.next();
             static const char* known[] = {"Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"};
             if (std::find(std::begin(known), std::end(known), channel) == std::end(known))
-                throw InputError(tokens.path(), channelLine, "CHANNELS", "unknown channel '" + channel + "'");
+                throw InputError(tokens.path(), channelLine, "CHANNELS", "unknown channel '" + channel.substr(0, 40) + "'");
             joint.channels.push_back(channel);
         }
     }
     joint.firstChannel = channelCount;
     channelCount += int(joint.channels.size());
-    const int index = int(motion.joints.size());
     motion.joints.push_back(joint);
-    while (tokens.peek() != "}") {
+}
+
+/// The hierarchy below ROOT, with an explicit stack of open joints (a skeleton nested
+/// thousands deep must not exhaust the call stack).
+void readHierarchy(Tokens& tokens, BvhMotion& motion, int& channelCount)
+{
+    readJointHeader(tokens, motion, -1, channelCount);
+    std::vector<int> open{0};
+    while (!open.empty()) {
+        const int index = open.back();
         const int at = tokens.line();
         const std::string word = tokens.next();
-        if (word == "JOINT") {
-            readJoint(tokens, motion, index, channelCount);
+        if (word == "}") {
+            open.pop_back();
+        } else if (word == "JOINT") {
+            readJointHeader(tokens, motion, index, channelCount);
+            open.push_back(int(motion.joints.size()) - 1);
         } else if (word == "End") {
             tokens.expect("Site");
             tokens.expect("{");
@@ -104,10 +138,9 @@ void readJoint(Tokens& tokens, BvhMotion& motion, int parent, int& channelCount)
             motion.joints[size_t(index)].endSite = end;
             motion.joints[size_t(index)].hasEndSite = true;
         } else {
-            throw InputError(tokens.path(), at, word, "expected JOINT, End Site or '}'");
+            throw InputError(tokens.path(), at, word.substr(0, 40), "expected JOINT, End Site or '}'");
         }
     }
-    tokens.expect("}");
 }
 
 int findJoint(const BvhMotion& motion, const std::vector<std::string>& candidates)
@@ -171,16 +204,29 @@ BvhMotion readBvh(const std::string& path)
     tokens.expect("HIERARCHY");
     tokens.expect("ROOT");
     int channels = 0;
-    readJoint(tokens, motion, -1, channels);
+    readHierarchy(tokens, motion, channels);
     tokens.expect("MOTION");
     tokens.expect("Frames:");
     const int framesLine = tokens.line();
-    const double frames = tokens.number();
+    const double frames = tokens.number(1e300);
     if (frames < 1 || frames != std::floor(frames)) throw InputError(path, framesLine, "Frames", "expected a positive count");
+    if (frames > double(limits::kMaxBvhFrames))
+        throw InputError(path, framesLine, "Frames", "more than " + std::to_string(limits::kMaxBvhFrames) + " frames (the limit)");
     tokens.expect("Frame");
     tokens.expect("Time:");
-    motion.frameTime = tokens.number();
-    if (!(motion.frameTime > 0)) throw InputError(path, tokens.line(), "Frame Time", "must be positive");
+    const int frameTimeLine = tokens.line();
+    motion.frameTime = tokens.number(1e300);
+    if (!(motion.frameTime > 0)) throw InputError(path, frameTimeLine, "Frame Time", "must be positive");
+    if (motion.frameTime > limits::kMaxBvhFrameTime || motion.frameTime < 1e-6)
+        throw InputError(path, frameTimeLine, "Frame Time", "must be in [1e-06, " + std::to_string(limits::kMaxBvhFrameTime) + "] s");
+    if (frames * motion.frameTime > limits::kMaxRecordingSeconds)
+        throw InputError(path, frameTimeLine, "Frame Time", "the motion would last longer than " +
+                                                                std::to_string(limits::kMaxRecordingSeconds) + " s (the limit)");
+    // every value must be in the file before room is made for it
+    if (frames * double(channels) > double(tokens.remaining()))
+        throw InputError(path, framesLine, "Frames", "the file holds " + std::to_string(tokens.remaining()) + " values, " +
+                                                         std::to_string(static_cast<long long>(frames)) + " frames of " +
+                                                         std::to_string(channels) + " channels need more");
     motion.frames.resize(Eigen::Index(frames), channels);
     for (Eigen::Index f = 0; f < Eigen::Index(frames); ++f)
         for (int c = 0; c < channels; ++c) {
@@ -194,6 +240,7 @@ BvhMotion readBvh(const std::string& path)
 
 Recording importBvh(const scene::Scene& scene, const std::string& path, const BvhImportOptions& options)
 {
+    if (!(options.rate > 0.0 && options.rate <= 1e5)) throw InputError("", 0, "rate", "must be in (0, 100000] Hz");
     const BvhMotion motion = readBvh(path);
     const HandChains chains(scene);
     // BVH (x left, y up, z forward) -> scene (x right, y forward, z up)
@@ -219,6 +266,14 @@ Recording importBvh(const scene::Scene& scene, const std::string& path, const Bv
         arm.knuckle = findChild(motion, arm.wrist, {"mid", "middle"});
         arm.thumb = findChild(motion, arm.wrist, {"thumb"});
         const double human = motion.joints[size_t(arm.elbow)].offset.norm() + motion.joints[size_t(arm.wrist)].offset.norm();
+        if (!(human > 1e-9))
+            throw InputError(path, 0, motion.joints[size_t(arm.wrist)].name,
+                             "the upper arm and forearm have zero length (OFFSET 0 0 0): the arm cannot be scaled");
+        const Eigen::Vector3d forward = arm.knuckle >= 0 ? motion.joints[size_t(arm.knuckle)].offset
+                                                         : motion.joints[size_t(arm.wrist)].endSite;
+        if (!(forward.norm() > 1e-9))
+            throw InputError(path, 0, motion.joints[size_t(arm.wrist)].name,
+                             "the hand has no direction: give a middle-finger joint or an End Site with a non-zero OFFSET");
         const model::Ur5Dh dh;
         arm.scale = (std::abs(dh.a2) + std::abs(dh.a3)) / human;
         // the robot shoulder: the arm's shoulder-pan frame
@@ -258,6 +313,9 @@ Recording importBvh(const scene::Scene& scene, const std::string& path, const Bv
     Recording recording;
     recording.task = "bvh:" + path.substr(path.find_last_of('/') + 1);
     const double duration = double(frames - 1) * motion.frameTime;
+    if (duration * options.rate > double(limits::kMaxTrajectorySamples))
+        throw InputError(path, 0, "Frames", "the recording would have more than " + std::to_string(limits::kMaxTrajectorySamples) +
+                                                " samples at " + std::to_string(options.rate) + " Hz (the limit)");
     long long id = 0;
     for (double t = 0.0; t <= duration + 1e-9; t += 1.0 / options.rate) {
         const double position = t / motion.frameTime;

@@ -3,8 +3,10 @@
 #include "core/common/atomic_file.h"
 #include "core/common/csv.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -14,6 +16,13 @@ namespace {
 
 const char* kHands[2] = {"left", "right"};
 const char* kFields[9] = {"x", "y", "z", "qw", "qx", "qy", "qz", "flexion", "abduction"};
+
+std::string formatNumber(double value)
+{
+    std::ostringstream text;
+    text << value;
+    return text.str();
+}
 
 }  // namespace
 
@@ -63,18 +72,37 @@ Recording readRecordingCsv(const std::string& path)
 
     Recording recording;
     // the task name, when the file says it in its first comment line
-    if (auto text = readTextFile(path); text.rfind("# task: ", 0) == 0)
-        recording.task = text.substr(8, text.find('\n') - 8);
+    {
+        std::ifstream in(path);
+        std::string first;
+        if (std::getline(in, first) && first.rfind("# task: ", 0) == 0) recording.task = first.substr(8);
+        if (!recording.task.empty() && recording.task.back() == '\r') recording.task.pop_back();
+        requireUtf8(recording.task, path, 1, "task");
+    }
+    auto whole = [&](size_t r, int column, double limit) {
+        const double v = csv.number(r, column);
+        if (v != std::floor(v) || std::abs(v) > limit)
+            throw InputError(path, csv.lines[r], csv.header[size_t(column)],
+                             "must be a whole number within +-" + std::to_string(static_cast<long long>(limit)));
+        return v;
+    };
+    auto bounded = [&](size_t r, int column, double limit) {
+        const double v = csv.number(r, column);
+        if (std::abs(v) > limit)
+            throw InputError(path, csv.lines[r], csv.header[size_t(column)], "is outside +-" + formatNumber(limit));
+        return v;
+    };
     std::map<std::pair<int, int>, double> lastTime;
     for (size_t r = 0; r < csv.rows.size(); ++r) {
         RecordingSample s;
-        s.id = static_cast<long long>(csv.number(r, sample));
-        s.time = csv.number(r, time);
-        s.operatorId = op >= 0 ? static_cast<int>(csv.number(r, op)) : 0;
-        s.execution = execution >= 0 ? static_cast<int>(csv.number(r, execution)) : 0;
+        s.id = static_cast<long long>(whole(r, sample, 1e15));
+        s.time = bounded(r, time, limits::kMaxRecordingSeconds);
+        s.operatorId = op >= 0 ? static_cast<int>(whole(r, op, 1e9)) : 0;
+        s.execution = execution >= 0 ? static_cast<int>(whole(r, execution, 1e9)) : 0;
         for (int h = 0; h < 2; ++h) {
             double v[9];
-            for (int f = 0; f < 9; ++f) v[f] = csv.number(r, columns[h][f]);
+            // positions [m] within the coordinate limit; quaternions and angles [rad] small
+            for (int f = 0; f < 9; ++f) v[f] = bounded(r, columns[h][f], f < 3 ? limits::kMaxCoordinate : 1e3);
             WristSample& w = s.wrists[size_t(h)];
             w.position = Eigen::Vector3d(v[0], v[1], v[2]);
             Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);

@@ -1,16 +1,17 @@
 #include "core/model/urdf_loader.h"
 
+#include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <functional>
+#include <map>
 #include <mutex>
-#include <sstream>
+#include <set>
 #include <type_traits>
 
 namespace sinergia::model {
@@ -29,6 +30,69 @@ public:
 private:
     std::string m_errors;
 };
+
+/// The deepest element nesting of an XML text, found by a lexical scan that skips comments,
+/// CDATA, declarations and quoted attribute values: TinyXML parses recursively, so a deep
+/// document must be refused before it sees it.
+int xmlDepth(const std::string& text)
+{
+    int depth = 0, deepest = 0;
+    const size_t n = text.size();
+    for (size_t i = 0; i < n; ++i) {
+        if (text[i] != '<') continue;
+        if (text.compare(i, 4, "<!--") == 0) {
+            const size_t end = text.find("-->", i + 4);
+            if (end == std::string::npos) break;
+            i = end + 2;
+        } else if (text.compare(i, 9, "<![CDATA[") == 0) {
+            const size_t end = text.find("]]>", i + 9);
+            if (end == std::string::npos) break;
+            i = end + 2;
+        } else if (i + 1 < n && (text[i + 1] == '?' || text[i + 1] == '!')) {
+            const size_t end = text.find('>', i + 2);
+            if (end == std::string::npos) break;
+            i = end;
+        } else if (i + 1 < n && text[i + 1] == '/') {
+            depth = std::max(0, depth - 1);
+            const size_t end = text.find('>', i + 2);
+            if (end == std::string::npos) break;
+            i = end;
+        } else {
+            // an opening tag: find its end outside quotes
+            char quote = 0;
+            size_t j = i + 1;
+            for (; j < n; ++j) {
+                if (quote) {
+                    if (text[j] == quote) quote = 0;
+                } else if (text[j] == '"' || text[j] == '\'') {
+                    quote = text[j];
+                } else if (text[j] == '>') {
+                    break;
+                }
+            }
+            if (j >= n) break;
+            if (text[j - 1] != '/') deepest = std::max(deepest, ++depth);
+            i = j;
+        }
+    }
+    return deepest;
+}
+
+bool finitePose(const urdf::Pose& pose)
+{
+    const auto& p = pose.position;
+    const auto& r = pose.rotation;
+    return finiteWithin(p.x, limits::kMaxCoordinate) && finiteWithin(p.y, limits::kMaxCoordinate) &&
+           finiteWithin(p.z, limits::kMaxCoordinate) && std::isfinite(r.w) && std::isfinite(r.x) && std::isfinite(r.y) &&
+           std::isfinite(r.z) && (r.w * r.w + r.x * r.x + r.y * r.y + r.z * r.z) > 1e-12;
+}
+
+void checkSize(double value, const std::string& path, const std::string& link, const char* what)
+{
+    if (!(value >= limits::kMinSize && value <= limits::kMaxCoordinate))
+        throw InputError(path, 0, "link " + link, std::string(what) + " must be in [" + std::to_string(limits::kMinSize) +
+                                                      ", 1e6] m, got " + std::to_string(value));
+}
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose)
 {
@@ -50,6 +114,7 @@ geometry::Shape toShape(const urdf::Geometry& g, const std::string& urdfPath,
         const auto& box = static_cast<const urdf::Box&>(g);
         shape.kind = geometry::ShapeKind::Box;
         shape.size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
+        for (int k = 0; k < 3; ++k) checkSize(shape.size[k], urdfPath, linkName, "a box side");
         break;
     }
     case urdf::Geometry::CYLINDER: {
@@ -57,16 +122,22 @@ geometry::Shape toShape(const urdf::Geometry& g, const std::string& urdfPath,
         shape.kind = geometry::ShapeKind::Cylinder;
         shape.radius = cylinder.radius;
         shape.length = cylinder.length;
+        checkSize(shape.radius, urdfPath, linkName, "a cylinder radius");
+        checkSize(shape.length, urdfPath, linkName, "a cylinder length");
         break;
     }
     case urdf::Geometry::SPHERE:
         shape.kind = geometry::ShapeKind::Sphere;
         shape.radius = static_cast<const urdf::Sphere&>(g).radius;
+        checkSize(shape.radius, urdfPath, linkName, "a sphere radius");
         break;
     case urdf::Geometry::MESH: {
         const auto& mesh = static_cast<const urdf::Mesh&>(g);
         shape.kind = geometry::ShapeKind::Mesh;
         shape.meshScale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+        for (int k = 0; k < 3; ++k)
+            if (!finiteWithin(shape.meshScale[k], 1e6) || std::abs(shape.meshScale[k]) < 1e-9)
+                throw InputError(urdfPath, 0, "link " + linkName, "mesh scale factors must be non-zero and within +-1e6");
         shape.meshPath = resolveMeshPath(mesh.filename, fs::path(urdfPath).parent_path().string(),
                                          searchPaths);
         if (shape.meshPath.empty())
@@ -89,6 +160,8 @@ std::vector<geometry::PlacedShape> toShapes(const std::vector<std::shared_ptr<El
     std::vector<geometry::PlacedShape> shapes;
     for (const auto& element : elements) {
         if (!element || !element->geometry) continue;
+        if (!finitePose(element->origin))
+            throw InputError(path, 0, "link " + link, "an origin is not finite or farther than 1e6 m");
         geometry::PlacedShape placed;
         placed.shape = toShape(*element->geometry, path, sp, link);
         placed.origin = toIsometry(element->origin);
@@ -106,6 +179,8 @@ Joint toJoint(const urdf::Joint& source, const std::string& path)
 {
     Joint joint;
     joint.name = source.name;
+    if (!finitePose(source.parent_to_joint_origin_transform))
+        throw InputError(path, 0, "joint " + source.name, "origin is not finite or farther than 1e6 m");
     joint.origin = toIsometry(source.parent_to_joint_origin_transform);
     Eigen::Vector3d axis(source.axis.x, source.axis.y, source.axis.z);
     switch (source.type) {
@@ -118,7 +193,7 @@ Joint toJoint(const urdf::Joint& source, const std::string& path)
                          "unsupported joint type (only revolute, continuous, prismatic and fixed)");
     }
     if (joint.type == JointType::Fixed) return joint;
-    if (axis.norm() < 1e-12) throw InputError(path, 0, "joint " + source.name, "axis is zero");
+    if (!axis.allFinite() || axis.norm() < 1e-12) throw InputError(path, 0, "joint " + source.name, "axis is zero or not finite");
     joint.axis = axis.normalized();
     if (joint.type == JointType::Continuous) {
         joint.limits.lower = -M_PI;
@@ -131,10 +206,15 @@ Joint toJoint(const urdf::Joint& source, const std::string& path)
         if (!(joint.limits.lower < joint.limits.upper))
             throw InputError(path, 0, "joint " + source.name,
                              "lower limit must be below upper limit");
+        if (!finiteWithin(joint.limits.lower, limits::kMaxCoordinate) || !finiteWithin(joint.limits.upper, limits::kMaxCoordinate))
+            throw InputError(path, 0, "joint " + source.name, "limits must be finite and within +-1e6");
     }
     if (source.limits) {
         joint.limits.velocity = source.limits->velocity;
         joint.limits.effort = source.limits->effort;
+        if (!finiteWithin(joint.limits.velocity, 1e6) || joint.limits.velocity < 0.0 ||
+            !finiteWithin(joint.limits.effort, 1e9) || joint.limits.effort < 0.0)
+            throw InputError(path, 0, "joint " + source.name, "velocity and effort limits must be finite and not negative");
     }
     return joint;
 }
@@ -166,10 +246,11 @@ std::string resolveMeshPath(const std::string& uri, const std::string& urdfDirec
 
 std::shared_ptr<const RobotModel> loadUrdf(const std::string& path, const MeshSearchPaths& searchPaths)
 {
-    std::ifstream file(path);
-    if (!file) throw InputError(path, 0, "", "cannot open URDF file");
-    std::stringstream text;
-    text << file.rdbuf();
+    const std::string text = readTextFile(path, limits::kMaxUrdfBytes);
+    if (const int depth = xmlDepth(text); depth > limits::kMaxXmlDepth)
+        throw InputError(path, 0, "", "elements nested " + std::to_string(depth) + " deep, more than the limit of " +
+                                          std::to_string(limits::kMaxXmlDepth));
+    if (!isValidUtf8(text)) throw InputError(path, 0, "", "is not valid UTF-8 text");
 
     // console_bridge's handler is process-wide: one parse at a time.
     static std::mutex parseMutex;
@@ -178,8 +259,15 @@ std::shared_ptr<const RobotModel> loadUrdf(const std::string& path, const MeshSe
     {
         std::lock_guard<std::mutex> lock(parseMutex);
         console_bridge::useOutputHandler(&capture);
-        urdfModel = urdf::parseURDF(text.str());
+        std::string thrown;
+        try {
+            urdfModel = urdf::parseURDF(text);
+        } catch (const std::exception& e) {
+            thrown = e.what();
+            urdfModel.reset();
+        }
         console_bridge::restorePreviousOutputHandler();
+        if (!thrown.empty()) throw InputError(path, 0, "", "not a valid URDF: " + thrown);
     }
     if (!urdfModel)
         throw InputError(path, 0, "", "not a valid URDF" +
@@ -187,28 +275,64 @@ std::shared_ptr<const RobotModel> loadUrdf(const std::string& path, const MeshSe
     urdf::LinkConstSharedPtr root = urdfModel->getRoot();
     if (!root) throw InputError(path, 0, "", "URDF has no root link");
 
-    // depth-first from the root: parents before children
+    if (urdfModel->links_.size() > size_t(limits::kMaxLinks) || urdfModel->joints_.size() > size_t(limits::kMaxLinks))
+        throw InputError(path, 0, "", std::to_string(urdfModel->links_.size()) + " links and " +
+                                          std::to_string(urdfModel->joints_.size()) + " joints, more than the limit of " +
+                                          std::to_string(limits::kMaxLinks));
+    // a tree: every link is the child of at most one joint (urdfdom keeps the last parent)
+    std::map<std::string, std::string> parentJointOf;
+    for (const auto& [name, joint] : urdfModel->joints_) {
+        if (!joint) continue;
+        auto [it, inserted] = parentJointOf.emplace(joint->child_link_name, name);
+        if (!inserted)
+            throw InputError(path, 0, "link " + joint->child_link_name,
+                             "has two parents (joints '" + it->second + "' and '" + name + "'): a URDF is a tree");
+        if (joint->child_link_name == joint->parent_link_name)
+            throw InputError(path, 0, "joint " + name, "joins link '" + joint->child_link_name + "' to itself");
+    }
+
+    // depth-first from the root, parents before children, with an explicit stack (a long
+    // chain must not exhaust the call stack); a link reached twice closes a cycle
     std::vector<Link> links;
     std::vector<Joint> joints;
-    std::function<void(const urdf::LinkConstSharedPtr&, int)> visit =
-        [&](const urdf::LinkConstSharedPtr& urdfLink, int parentJoint) {
-            Link link;
-            link.name = urdfLink->name;
-            link.parentJoint = parentJoint;
-            link.visuals = toShapes(urdfLink->visual_array, path, searchPaths, link.name);
-            link.collisions = toShapes(urdfLink->collision_array, path, searchPaths, link.name);
-            const int linkIndex = static_cast<int>(links.size());
-            if (parentJoint >= 0) joints[parentJoint].childLink = linkIndex;
-            links.push_back(std::move(link));
-            for (const auto& childJoint : urdfLink->child_joints) {
-                Joint joint = toJoint(*childJoint, path);
-                joint.parentLink = linkIndex;
-                joints.push_back(std::move(joint));
-                visit(urdfModel->getLink(childJoint->child_link_name),
-                      static_cast<int>(joints.size()) - 1);
-            }
-        };
-    visit(root, -1);
+    std::set<std::string> reached;
+    auto addLink = [&](const urdf::LinkConstSharedPtr& urdfLink, int parentJoint) {
+        if (!urdfLink) throw InputError(path, 0, "", "a joint names a link that does not exist");
+        if (!reached.insert(urdfLink->name).second)
+            throw InputError(path, 0, "link " + urdfLink->name, "is reached twice from the root: the joints form a cycle");
+        Link link;
+        link.name = urdfLink->name;
+        link.parentJoint = parentJoint;
+        link.visuals = toShapes(urdfLink->visual_array, path, searchPaths, link.name);
+        link.collisions = toShapes(urdfLink->collision_array, path, searchPaths, link.name);
+        const int linkIndex = static_cast<int>(links.size());
+        if (parentJoint >= 0) joints[size_t(parentJoint)].childLink = linkIndex;
+        links.push_back(std::move(link));
+        return linkIndex;
+    };
+    struct Frame {
+        urdf::LinkConstSharedPtr link;
+        int linkIndex;
+        size_t nextChild;
+    };
+    std::vector<Frame> stack{{root, addLink(root, -1), 0}};
+    while (!stack.empty()) {
+        Frame& top = stack.back();
+        if (top.nextChild >= top.link->child_joints.size()) {
+            stack.pop_back();
+            continue;
+        }
+        const auto childJoint = top.link->child_joints[top.nextChild++];
+        Joint joint = toJoint(*childJoint, path);
+        joint.parentLink = top.linkIndex;
+        joints.push_back(std::move(joint));
+        const urdf::LinkConstSharedPtr child = urdfModel->getLink(childJoint->child_link_name);
+        const int childIndex = addLink(child, static_cast<int>(joints.size()) - 1);
+        stack.push_back({child, childIndex, 0});
+    }
+    if (reached.size() != urdfModel->links_.size())
+        throw InputError(path, 0, "", std::to_string(urdfModel->links_.size() - reached.size()) +
+                                          " link(s) are not connected to the root '" + root->name + "'");
     return std::make_shared<const RobotModel>(urdfModel->getName(), std::move(links), std::move(joints));
 }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,8 @@ struct Experiment {
     std::map<std::string, std::string> basisFiles;
     demos::DemonstratorOptions demonstrations;
     std::vector<BenchmarkCase> cases;
+    /// Global run indexes already done (a resumed bench): not run again.
+    std::set<int> completedRuns;
 };
 
 /// Reads an experiment file:
@@ -91,6 +94,7 @@ struct BenchmarkProgress {
     int done = 0, total = 0;
     double elapsedSeconds = 0.0;
     std::string current;
+    const RunRecord* record = nullptr;  ///< the run just finished (for callers that save as they go)
 };
 
 /// Runs the experiment's runs that the shard owns (all by default): bases loaded or
@@ -126,7 +130,8 @@ std::vector<CaseSummary> summarize(const std::vector<RunRecord>& records);
 void writeBenchmarkResults(const std::string& directory, const Experiment& experiment,
                            const std::vector<RunRecord>& records, const std::string& provenance);
 
-/// Reads the run records of a results directory (records.jsonl).
-std::vector<RunRecord> readRunRecords(const std::string& directory);
+/// Reads the run records of a results directory (records.jsonl). With `dropTornLastLine`, a
+/// last line that does not parse and has no newline (a bench killed while writing it) is left out.
+std::vector<RunRecord> readRunRecords(const std::string& directory, bool dropTornLastLine = false);
 
 }  // namespace sinergia::planning

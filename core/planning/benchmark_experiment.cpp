@@ -2,6 +2,7 @@
 
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/demos/task_basis.h"
 #include "core/planning/planner_registry.h"
 #include "core/planning/synergy_space.h"
@@ -36,7 +37,8 @@ Experiment readExperiment(const std::string& path)
                              "");
     Experiment e;
     e.path = path;
-    if (root["name"]) e.name = reader.text(root["name"], "name");
+    if (!root.IsMap()) reader.fail(root, "", "an experiment file is a YAML map (name, scene, tasks, ...)");
+    if (root["name"]) e.name = reader.name(root["name"], "name");
     const std::string scene = reader.text(reader.require(root, "scene", ""), "scene");
     e.scenePath = fs::path(scene).is_absolute() ? scene : (fs::path(path).parent_path() / scene).lexically_normal().string();
     auto integer = [&](const char* key, int fallback, int lo, int hi) {
@@ -50,21 +52,28 @@ Experiment readExperiment(const std::string& path)
     e.seed = std::uint32_t(integer("seed", 1, 0, 2147483647));
     e.threads = integer("threads", 1, 0, 1024);
     e.jobs = integer("jobs", 1, 1, 1024);
-    e.queries = integer("queries", 100, 1, 1000000);
-    e.select = integer("select", 10, 1, 1000000);
+    e.queries = integer("queries", 100, 1, 100000);
+    e.select = integer("select", 10, 1, 1000);
     if (root["time_limit"]) e.timeLimit = reader.number(root["time_limit"], "time_limit");
+    if (root["time_limit"]) e.timeLimit = reader.number(root["time_limit"], "time_limit", 1e-3, 1e6);
     if (!(e.timeLimit > 0)) reader.fail(root["time_limit"], "time_limit", "must be positive");
     if (const YAML::Node d = root["demonstrations"]) {
         reader.rejectUnknownKeys(d, {"operators", "executions", "seed"}, "demonstrations");
-        if (d["operators"]) e.demonstrations.operators = int(reader.number(d["operators"], "demonstrations.operators"));
-        if (d["executions"]) e.demonstrations.executions = int(reader.number(d["executions"], "demonstrations.executions"));
-        if (d["seed"]) e.demonstrations.seed = std::uint32_t(reader.number(d["seed"], "demonstrations.seed"));
+        if (d["operators"])
+            e.demonstrations.operators = int(reader.integer(d["operators"], "demonstrations.operators", 1, limits::kMaxOperators));
+        if (d["executions"])
+            e.demonstrations.executions =
+                int(reader.integer(d["executions"], "demonstrations.executions", 1, limits::kMaxExecutions));
+        if (e.demonstrations.operators * e.demonstrations.executions > limits::kMaxExecutions)
+            reader.fail(d, "demonstrations", "operators x executions is more than " + std::to_string(limits::kMaxExecutions) +
+                                                 " executions (the limit)");
+        if (d["seed"]) e.demonstrations.seed = std::uint32_t(reader.integer(d["seed"], "demonstrations.seed", 0, 4294967295LL));
     }
     std::vector<std::string> bases;
     if (const YAML::Node b = root["bases"]) {
         if (!b.IsMap()) reader.fail(b, "bases", "expected a map from basis name to a file or 'demonstrate'");
         for (const auto& entry : b) {
-            const std::string name = entry.first.as<std::string>();
+            const std::string name = reader.name(entry.first, "bases");
             const std::string value = reader.text(entry.second, "bases." + name);
             if (name == "none") reader.fail(entry.first, "bases.none", "'none' is the full space: pick another name");
             e.basisFiles[name] = value == "demonstrate" ? std::string()
@@ -81,9 +90,11 @@ Experiment readExperiment(const std::string& path)
             const std::string field = "planners[" + std::to_string(i) + "]";
             reader.rejectUnknownKeys(p[i], {"name", "params"}, field);
             std::map<std::string, std::string> params;
-            if (const YAML::Node ps = p[i]["params"])
-                for (const auto& entry : ps) params[entry.first.as<std::string>()] = reader.text(entry.second, field + ".params");
-            planners.emplace_back(reader.text(reader.require(p[i], "name", field), field + ".name"), params);
+            if (const YAML::Node ps = p[i]["params"]) {
+                if (!ps.IsMap()) reader.fail(ps, field + ".params", "expected a map from parameter name to value");
+                for (const auto& entry : ps) params[reader.name(entry.first, field + ".params")] = reader.text(entry.second, field + ".params");
+            }
+            planners.emplace_back(reader.name(reader.require(p[i], "name", field), field + ".name"), params);
         }
     } else {
         planners.emplace_back("RRTConnect", std::map<std::string, std::string>{});
@@ -91,12 +102,18 @@ Experiment readExperiment(const std::string& path)
     const YAML::Node tasks = reader.require(root, "tasks", "");
     if (!tasks.IsSequence() || tasks.size() == 0) reader.fail(tasks, "tasks", "expected a non-empty list of task names");
     for (size_t i = 0; i < tasks.size(); ++i) {
-        const std::string task = reader.text(tasks[i], "tasks[" + std::to_string(i) + "]");
+        const std::string task = reader.name(tasks[i], "tasks[" + std::to_string(i) + "]");
+        for (size_t k = 0; k < i; ++k)
+            if (reader.text(tasks[k], "tasks") == task) reader.fail(tasks[i], "tasks[" + std::to_string(i) + "]", "task '" + task + "' is listed twice");
         for (const auto& [planner, params] : planners) {
             e.cases.push_back({task, "none", planner, params});
             for (const auto& basis : bases) e.cases.push_back({task, basis, planner, params});
         }
     }
+    if (double(e.cases.size()) * double(e.runs) > double(limits::kMaxExperimentRuns))
+        reader.fail(root["runs"] ? root["runs"] : tasks, "runs",
+                    std::to_string(e.cases.size()) + " cases x " + std::to_string(e.runs) + " runs is more than " +
+                        std::to_string(limits::kMaxExperimentRuns) + " runs (the limit)");
     return e;
 }
 
@@ -151,7 +168,7 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
     int index = 0;
     for (size_t c = 0; c < experiment.cases.size(); ++c)
         for (int r = 0; r < experiment.runs; ++r, ++index)
-            if (shard.owns(index)) jobs.push_back({index, c, r});
+            if (shard.owns(index) && !experiment.completedRuns.count(index)) jobs.push_back({index, c, r});
 
     std::vector<RunRecord> records(jobs.size());
     std::atomic<size_t> next{0};
@@ -235,7 +252,8 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
             if (progress) {
                 std::lock_guard<std::mutex> lock(progressMutex);
                 progress({finished, int(jobs.size()),
-                          std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(), c.name()});
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(), c.name(),
+                          &records[j]});
             }
         }
     };

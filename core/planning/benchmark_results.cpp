@@ -2,6 +2,8 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
+#include "core/common/json_file.h"
 #include "core/common/version.h"
 
 #include <algorithm>
@@ -78,6 +80,7 @@ nlohmann::json RunRecord::toJson() const
 
 RunRecord RunRecord::fromJson(const nlohmann::json& j, const std::string& file)
 {
+    if (!j.is_object()) throw InputError(file, 0, "", "a run record is a JSON object");
     try {
         RunRecord r;
         r.index = j.at("index");
@@ -168,7 +171,7 @@ void writeBenchmarkResults(const std::string& directory, const Experiment& exper
     std::sort(records.begin(), records.end(), [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
 
     std::ostringstream lines;
-    for (const auto& r : records) lines << r.toJson().dump() << '\n';
+    for (const auto& r : records) lines << dumpJson(r.toJson()) << '\n';
     writeFileAtomically((fs::path(directory) / "records.jsonl").string(), lines.str());
 
     // Table II: rows are metrics, one column per case
@@ -276,9 +279,12 @@ void writeBenchmarkResults(const std::string& directory, const Experiment& exper
     }
 }
 
-std::vector<RunRecord> readRunRecords(const std::string& directory)
+std::vector<RunRecord> readRunRecords(const std::string& directory, bool dropTornLastLine)
 {
     const std::string file = (fs::path(directory) / "records.jsonl").string();
+    std::error_code error;
+    if (!fs::exists(file, error)) throw InputError(file, 0, "", "no run records here (records.jsonl)");
+    checkInputFile(file, std::uintmax_t(16) << 30);
     std::ifstream in(file);
     if (!in) throw InputError(file, 0, "", "no run records here (records.jsonl)");
     std::vector<RunRecord> records;
@@ -286,10 +292,13 @@ std::vector<RunRecord> readRunRecords(const std::string& directory)
     for (std::string text; std::getline(in, text);) {
         ++line;
         if (text.empty()) continue;
+        // a line without its newline is the last one, cut by a kill while it was written
+        const bool torn = in.eof();
         try {
-            records.push_back(RunRecord::fromJson(nlohmann::json::parse(text), file));
-        } catch (const nlohmann::json::parse_error& e) {
-            throw InputError(file, line, "", std::string("not JSON: ") + e.what());
+            records.push_back(RunRecord::fromJson(parseJsonText(text, file), file));
+        } catch (const InputError& e) {
+            if (torn && dropTornLastLine) break;
+            throw InputError(file, line, e.field(), e.message());
         }
     }
     return records;

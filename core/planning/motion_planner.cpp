@@ -47,6 +47,7 @@ PlanResult planMotion(const collision::CollisionWorld& world, const PlanningSpac
     PlannerInstance instance(world, space, registry, start, goal, request);
     if (progress) instance.setProgress(progress);
     const StopToken limited = stop.withTimeLimit(request.timeLimit);
+    instance.setAbort([limited] { return limited.stopRequested(); });
     resetPeakResidentMemory();
     PlanStatus status = instance.run([&limited] { return limited.stopRequested(); });
     instance.setProgress({});

@@ -1,5 +1,6 @@
 #include "core/planning/ompl_setup.h"
 
+#include "core/common/input_limits.h"
 #include "core/planning/ompl_log.h"
 #include "core/scene/scene.h"
 
@@ -145,9 +146,9 @@ JointMotionValidator::JointMotionValidator(const ob::SpaceInformationPtr& si, co
 {
 }
 
-int JointMotionValidator::stepsBetween(const Eigen::VectorXd& q1, const Eigen::VectorXd& q2) const
+long long JointMotionValidator::stepsBetween(const Eigen::VectorXd& q1, const Eigen::VectorXd& q2) const
 {
-    return std::max(1, static_cast<int>(std::ceil((q2 - q1).cwiseAbs().maxCoeff() / m_resolution - 1e-9)));
+    return motionSteps((q2 - q1).cwiseAbs().maxCoeff(), m_resolution);
 }
 
 bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const
@@ -163,17 +164,21 @@ bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
     Eigen::VectorXd q1, q2;
     m_checker.lift(s1, q1);
     m_checker.lift(s2, q2);
-    const int steps = stepsBetween(q1, q2);
+    const long long steps = stepsBetween(q1, q2);
+    auto invalidAfter = [&](long long i) {
+        if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, double(i - 1) / double(steps), lastValid.first);
+        lastValid.second = double(i - 1) / double(steps);
+        ++invalid_;
+        return false;
+    };
+    // too long to check at the resolution: not free (never "free" unchecked)
+    if (steps > limits::kMaxMotionSteps) return invalidAfter(1);
     // s1 is valid (it is in the tree); check the states after it in order
-    for (int i = 1; i <= steps; ++i) {
-        const double t = static_cast<double>(i) / steps;
+    for (long long i = 1; i <= steps; ++i) {
+        if ((i & 15) == 0 && m_counters.abort && m_counters.abort()) return invalidAfter(i);
+        const double t = static_cast<double>(i) / double(steps);
         const Eigen::VectorXd q = q1 + t * (q2 - q1);
-        if (!m_checker.isValidConfiguration(q)) {
-            if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, (i - 1.0) / steps, lastValid.first);
-            lastValid.second = (i - 1.0) / steps;
-            ++invalid_;
-            return false;
-        }
+        if (!m_checker.isValidConfiguration(q)) return invalidAfter(i);
     }
     ++valid_;
     m_counters.validMotions.fetch_add(1, std::memory_order_relaxed);

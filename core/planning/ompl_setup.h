@@ -14,6 +14,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 
 namespace sinergia::planning::detail {
@@ -26,6 +27,10 @@ struct RunCounters {
     std::atomic<std::uint64_t> motions{0};
     std::atomic<std::uint64_t> validMotions{0};
     std::atomic<std::uint64_t> samples{0};
+    /// While a planner runs: true once the run must end (deadline or cancel). Motion checks
+    /// ask it every few states, so that one long check cannot hold the run past its time limit;
+    /// a motion whose check is cut short counts as not free.
+    std::function<bool()> abort;
 };
 
 /// Joint limits plus collisions of the lifted configuration; one collision context per
@@ -67,7 +72,7 @@ public:
     bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& lastValid) const override;
 
 private:
-    int stepsBetween(const Eigen::VectorXd& q1, const Eigen::VectorXd& q2) const;
+    long long stepsBetween(const Eigen::VectorXd& q1, const Eigen::VectorXd& q2) const;
 
     const SceneValidityChecker& m_checker;
     double m_resolution;

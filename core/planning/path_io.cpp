@@ -2,13 +2,16 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/json_file.h"
 
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
 
 namespace sinergia::planning {
+namespace fs = std::filesystem;
 
 nlohmann::json pathToJson(const PathFile& path)
 {
@@ -23,7 +26,7 @@ nlohmann::json pathToJson(const PathFile& path)
 
 void writePathJson(const std::string& file, const PathFile& path)
 {
-    writeFileAtomically(file, pathToJson(path).dump(2) + "\n");
+    writeFileAtomically(file, dumpJson(pathToJson(path), 2) + "\n");
 }
 
 PathFile readPathJson(const std::string& file)
@@ -33,32 +36,48 @@ PathFile readPathJson(const std::string& file)
 
 PathFile pathFromJson(const nlohmann::json& json, const std::string& file)
 {
-    if (!json.is_object()) throw InputError(file, 0, "", "a path file is a JSON object");
+    const JsonFields fields(file);
+    if (!json.is_object()) fields.fail("", "a path file is a JSON object");
     PathFile result;
-    if (!json.contains("joint_names") || !json["joint_names"].is_array())
-        throw InputError(file, 0, "joint_names", "missing or not a list");
-    for (const auto& name : json["joint_names"]) {
-        if (!name.is_string()) throw InputError(file, 0, "joint_names", "names must be text");
-        result.path.jointNames.push_back(name.get<std::string>());
-    }
-    if (!json.contains("waypoints") || !json["waypoints"].is_array())
-        throw InputError(file, 0, "waypoints", "missing or not a list");
+    result.path.jointNames = fields.names(fields.require(json, "joint_names", ""), "joint_names", size_t(limits::kMaxJoints));
+    const auto& waypoints = fields.array(fields.require(json, "waypoints", ""), "waypoints", 10'000'000);
     const size_t n = result.path.jointNames.size();
-    for (size_t i = 0; i < json["waypoints"].size(); ++i) {
-        const auto& w = json["waypoints"][i];
+    result.path.waypoints.reserve(waypoints.size());
+    for (size_t i = 0; i < waypoints.size(); ++i) {
         const std::string field = "waypoints[" + std::to_string(i) + "]";
-        if (!w.is_array() || w.size() != n)
-            throw InputError(file, 0, field, "expected " + std::to_string(n) + " numbers");
-        Eigen::VectorXd q(static_cast<Eigen::Index>(n));
-        for (size_t j = 0; j < n; ++j) {
-            if (!w[j].is_number() || !std::isfinite(w[j].get<double>()))
-                throw InputError(file, 0, field, "value " + std::to_string(j) + " is not a finite number");
-            q[static_cast<Eigen::Index>(j)] = w[j].get<double>();
-        }
-        result.path.waypoints.push_back(q);
+        Eigen::VectorXd q = fields.vector(waypoints[i], field, n);
+        for (Eigen::Index j = 0; j < q.size(); ++j)
+            if (std::abs(q[j]) > limits::kMaxCoordinate)
+                fields.fail(field + "[" + std::to_string(j) + "]", "is outside +-1e6");
+        result.path.waypoints.push_back(std::move(q));
     }
-    if (json.contains("metadata")) result.metadata = json["metadata"];
+    if (json.contains("metadata")) {
+        result.metadata = json["metadata"];
+        if (!result.metadata.is_object()) fields.fail("metadata", "expected an object, got " + std::string(result.metadata.type_name()));
+        if (result.metadata.contains("scene")) fields.text(result.metadata["scene"], "metadata.scene");
+    }
     return result;
+}
+
+std::string absoluteScenePath(const std::string& scenePath)
+{
+    if (scenePath.empty()) return scenePath;
+    std::error_code error;
+    const fs::path absolute = fs::absolute(scenePath, error);
+    return error ? scenePath : absolute.lexically_normal().string();
+}
+
+std::string resolveScenePath(const PathFile& path, const std::string& pathFile)
+{
+    const auto it = path.metadata.find("scene");
+    if (it == path.metadata.end() || !it->is_string()) return {};
+    const fs::path scene(it->get<std::string>());
+    if (scene.empty() || scene.is_absolute()) return scene.string();
+    // relative: to the path file's folder, or (older files) to the folder plan ran in
+    const fs::path besideFile = (fs::path(pathFile).parent_path() / scene).lexically_normal();
+    std::error_code error;
+    if (fs::exists(besideFile, error)) return besideFile.string();
+    return scene.string();
 }
 
 void writePathCsv(const std::string& file, const JointPath& path, const std::vector<double>* times)

@@ -24,6 +24,14 @@ PathFile readPathJson(const std::string& file);
 nlohmann::json pathToJson(const PathFile& path);
 PathFile pathFromJson(const nlohmann::json& json, const std::string& source);
 
+/// `scenePath` made absolute (for metadata.scene: a path file opens from any folder).
+std::string absoluteScenePath(const std::string& scenePath);
+
+/// metadata.scene of a path read from `pathFile`, as a path to open: absolute as it is;
+/// relative, against the path file's folder (or, for older files, the working folder when
+/// nothing is there); "" when the metadata names no scene.
+std::string resolveScenePath(const PathFile& path, const std::string& pathFile);
+
 /// CSV: header "index" (or "time" when `times` is given), then the joint names; one row per
 /// waypoint; values in SI units (rad, m, s). Written atomically.
 void writePathCsv(const std::string& file, const JointPath& path, const std::vector<double>* times = nullptr);

@@ -2,6 +2,7 @@
 
 #include "core/collision/collision_context.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/scene/scene.h"
 
 #include <cmath>
@@ -15,6 +16,8 @@ PathValidation validatePath(const collision::CollisionWorld& world, const JointP
         throw InputError("", 0, "joint_names", "the path's joints are not the scene's (" +
                                                    std::to_string(path.jointNames.size()) + " vs " +
                                                    std::to_string(scene.dofCount()) + " joints, or another order)");
+    if (!(resolution >= limits::kMinMotionResolution))
+        throw InputError("", 0, "resolution", "must be at least " + std::to_string(limits::kMinMotionResolution) + " rad");
     PathValidation result;
     if (path.waypoints.empty()) {
         result.reason = "the path has no waypoints";
@@ -38,9 +41,16 @@ PathValidation validatePath(const collision::CollisionWorld& world, const JointP
     for (size_t s = 0; s + 1 < path.waypoints.size(); ++s) {
         const Eigen::VectorXd& a = path.waypoints[s];
         const Eigen::VectorXd& b = path.waypoints[s + 1];
-        const int steps = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / resolution - 1e-9)));
-        for (int i = 1; i <= steps; ++i) {
-            const double t = static_cast<double>(i) / steps;
+        const long long steps = motionSteps((b - a).cwiseAbs().maxCoeff(), resolution);
+        if (steps > limits::kMaxMotionSteps) {
+            // never report a segment free that was not checked at the resolution
+            result.firstInvalidSegment = static_cast<int>(s);
+            result.reason = "segment needs more than " + std::to_string(limits::kMaxMotionSteps) +
+                            " checked states at this resolution (the limit): not checked, so not valid";
+            return result;
+        }
+        for (long long i = 1; i <= steps; ++i) {
+            const double t = static_cast<double>(i) / double(steps);
             if (std::string why = check(a + t * (b - a)); !why.empty()) {
                 result.firstInvalidSegment = static_cast<int>(s);
                 result.firstInvalidFraction = t;
@@ -59,9 +69,10 @@ bool segmentFree(const collision::CollisionWorld& world, collision::CollisionCon
     const auto& scene = world.scene();
     const double largest = (b - a).cwiseAbs().maxCoeff();
     if (largest <= 1e-12) return true;  // no motion
-    const int steps = std::max(1, static_cast<int>(std::ceil(largest / resolution - 1e-9)));
-    for (int i = 1; i <= steps; ++i) {
-        const Eigen::VectorXd q = a + (static_cast<double>(i) / steps) * (b - a);
+    const long long steps = motionSteps(largest, resolution);
+    if (steps > limits::kMaxMotionSteps) return false;  // too long to check: not free
+    for (long long i = 1; i <= steps; ++i) {
+        const Eigen::VectorXd q = a + (static_cast<double>(i) / double(steps)) * (b - a);
         ++checks;
         if (!scene.withinLimits(q) || context.inCollision(q)) return false;
     }

@@ -72,6 +72,7 @@ struct PlannerInstance::Impl {
     std::map<std::string, std::string> usedParams;
     double seconds = 0.0;
     bool exact = false;
+    std::function<bool()> abort;
 
     Impl(const collision::CollisionWorld& w, const PlanningSpace& s, const PlanRequest& r) : world(w), space(s), request(r) {}
 };
@@ -131,13 +132,27 @@ void PlannerInstance::setProgress(PlanProgressCallback progress)
     m_impl->checker->setProgress(std::move(progress));
 }
 
+void PlannerInstance::setAbort(std::function<bool()> abort)
+{
+    m_impl->abort = std::move(abort);
+}
+
 PlanStatus PlannerInstance::run(const std::function<bool()>& stopWhen)
 {
     Impl& d = *m_impl;
     if (d.exact) return PlanStatus::Exact;
     ob::PlannerTerminationCondition ptc(stopWhen);
     const auto begin = Clock::now();
-    const ob::PlannerStatus status = d.planner->solve(ptc);
+    // long motion checks end early once the run must end
+    d.counters.abort = d.abort;
+    ob::PlannerStatus status;
+    try {
+        status = d.planner->solve(ptc);
+    } catch (...) {
+        d.counters.abort = nullptr;
+        throw;
+    }
+    d.counters.abort = nullptr;
     d.seconds += std::chrono::duration<double>(Clock::now() - begin).count();
     if (status == ob::PlannerStatus::EXACT_SOLUTION) {
         d.exact = true;
@@ -190,7 +205,14 @@ PlanResult PlannerInstance::result(PlanStatus status, const StopToken& stop) con
             const StopToken limit = stop.withTimeLimit(d.request.simplifyTimeLimit);
             ob::PlannerTerminationCondition ptc([&limit] { return limit.stopRequested(); });
             og::PathGeometric shortened(*path);
-            d.simplifier->simplify(shortened, ptc);
+            m_impl->counters.abort = [&limit] { return limit.stopRequested(); };
+            try {
+                d.simplifier->simplify(shortened, ptc);
+            } catch (...) {
+                m_impl->counters.abort = nullptr;
+                throw;
+            }
+            m_impl->counters.abort = nullptr;
             // OMPL shortens in its Euclidean metric; keep the result only when it is not longer
             // in the seeds' (sum of joint changes)
             if (lifted(shortened).lengthL1() <= result.metrics.lengthBeforeSimplifyRad) solution = shortened;

@@ -31,6 +31,9 @@ public:
     /// Configurations checked so far.
     std::uint64_t collisionChecks() const;
     void setProgress(PlanProgressCallback progress);
+    /// The run's hard stop (deadline, cancel, another instance's solution), asked inside long
+    /// motion checks while run() plans; unlike run()'s `stopWhen` it must not include slice ends.
+    void setAbort(std::function<bool()> abort);
 
     /// Metrics, used parameters and the path (lifted to the full configuration; shortcut when
     /// the request asked for it and the solution is exact, and kept only when shortcutting did

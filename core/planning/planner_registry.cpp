@@ -2,6 +2,7 @@
 
 #include "core/common/error.h"
 
+#include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/prm/LazyPRM.h>
@@ -53,6 +54,26 @@ PlannerInfo::Factory make()
     return [](const std::shared_ptr<ompl::base::SpaceInformation>& si) { return std::make_shared<P>(si); };
 }
 
+/// Planners that grid a projection of the space (KPIECE1, BKPIECE1, SBL). In 1- and 2-D
+/// spaces OMPL 1.5's default projection (RealVectorIdentityProjectionEvaluator) copies its
+/// size in bytes as a count of values and aborts; those spaces get an orthogonal projection on
+/// every coordinate instead, which is the identity done right.
+template <typename P>
+PlannerInfo::Factory makeProjected()
+{
+    return [](const std::shared_ptr<ompl::base::SpaceInformation>& si) {
+        auto planner = std::make_shared<P>(si);
+        const unsigned dimension = si->getStateDimension();
+        if (dimension <= 2) {
+            std::vector<unsigned> components(dimension);
+            for (unsigned i = 0; i < dimension; ++i) components[i] = i;
+            planner->setProjectionEvaluator(
+                std::make_shared<ompl::base::RealVectorOrthogonalProjectionEvaluator>(si->getStateSpace(), components));
+        }
+        return planner;
+    };
+}
+
 }  // namespace
 
 PlannerRegistry PlannerRegistry::withOmplPlanners()
@@ -80,13 +101,13 @@ PlannerRegistry PlannerRegistry::withOmplPlanners()
                    {"border_fraction", ParamType::Real, 0.0, 1.0, 0.9, "share of expansions at the border of the explored region"},
                    {"failed_expansion_score_factor", ParamType::Real, 0.0, 1.0, 0.5, "score factor of a cell after a failed expansion"},
                    {"min_valid_path_fraction", ParamType::Real, 0.0, 1.0, 0.5, "shortest valid part of a motion kept"}},
-                  make<og::KPIECE1>()});
+                  makeProjected<og::KPIECE1>()});
     registry.add({"BKPIECE1", "bidirectional KPIECE",
                   {rangeParam(),
                    {"border_fraction", ParamType::Real, 0.0, 1.0, 0.9, "share of expansions at the border"},
                    {"failed_expansion_score_factor", ParamType::Real, 0.0, 1.0, 0.5, "score factor after a failed expansion"},
                    {"min_valid_path_fraction", ParamType::Real, 0.0, 1.0, 0.5, "shortest valid part of a motion kept"}},
-                  make<og::BKPIECE1>()});
+                  makeProjected<og::BKPIECE1>()});
     registry.add({"BiTRRT", "bidirectional transition-based RRT (uniform cost here)",
                   {rangeParam(),
                    {"temp_change_factor", ParamType::Real, 0.0, 1.0, 0.1, "how fast the temperature changes"},
@@ -100,7 +121,7 @@ PlannerRegistry PlannerRegistry::withOmplPlanners()
                   make<og::EST>()});
     registry.add({"SBL", "single-query bidirectional lazy planner",
                   {rangeParam()},
-                  make<og::SBL>()});
+                  makeProjected<og::SBL>()});
     registry.add({"LazyRRT", "RRT that checks edges only on candidate solutions",
                   {rangeParam(), goalBiasParam(0.05)},
                   make<og::LazyRRT>()});

@@ -52,6 +52,8 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     const StopToken solved = solvedSource.token();
     const StopToken limited = stop.withTimeLimit(request.plan.timeLimit);
     std::atomic<int> winner{-1};
+    for (auto& instance : instances)
+        instance->setAbort([solved, limited] { return solved.stopRequested() || limited.stopRequested(); });
     std::vector<double> cpu(size_t(out.threads), 0.0);
     resetPeakResidentMemory();
     const auto begin = std::chrono::steady_clock::now();

@@ -1,12 +1,14 @@
 #include "core/scene/scene_loader.h"
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/model/urdf_loader.h"
 #include "core/scene/yaml_reader.h"
 
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 
 namespace sinergia::scene {
@@ -27,21 +29,28 @@ geometry::Shape readShape(const YamlReader& reader, const YAML::Node& node, cons
         shape.kind = geometry::ShapeKind::Box;
         shape.size = reader.vector3(reader.require(node, "size", path), path + ".size");
         if ((shape.size.array() <= 0.0).any()) reader.fail(node["size"], path + ".size", "sides must be positive");
+        shape.size = reader.vector3(node["size"], path + ".size", limits::kMinSize, limits::kMaxCoordinate);
     } else if (kind == "cylinder" || kind == "capsule") {
         shape.kind = kind == "cylinder" ? geometry::ShapeKind::Cylinder : geometry::ShapeKind::Capsule;
         shape.radius = reader.number(reader.require(node, "radius", path), path + ".radius");
         shape.length = reader.number(reader.require(node, "length", path), path + ".length");
         if (shape.radius <= 0.0 || shape.length < 0.0) reader.fail(node, path, "radius and length must be positive");
+        shape.radius = reader.number(node["radius"], path + ".radius", limits::kMinSize, limits::kMaxCoordinate);
+        shape.length = reader.number(node["length"], path + ".length", 0.0, limits::kMaxCoordinate);
     } else if (kind == "sphere") {
         shape.kind = geometry::ShapeKind::Sphere;
         shape.radius = reader.number(reader.require(node, "radius", path), path + ".radius");
         if (shape.radius <= 0.0) reader.fail(node["radius"], path + ".radius", "must be positive");
+        shape.radius = reader.number(node["radius"], path + ".radius", limits::kMinSize, limits::kMaxCoordinate);
     } else if (kind == "mesh") {
         shape.kind = geometry::ShapeKind::Mesh;
         const YAML::Node file = reader.require(node, "file", path);
         shape.meshPath = resolveRelative(reader.file(), reader.text(file, path + ".file"));
         if (!fs::is_regular_file(shape.meshPath)) reader.fail(file, path + ".file", "no such file: " + shape.meshPath);
-        if (node["scale"]) shape.meshScale = reader.vector3(node["scale"], path + ".scale");
+        if (node["scale"]) {
+            shape.meshScale = reader.vector3(node["scale"], path + ".scale", -1e6, 1e6);
+            if ((shape.meshScale.array().abs() < 1e-9).any()) reader.fail(node["scale"], path + ".scale", "a factor is zero");
+        }
     } else {
         reader.fail(node["shape"], path + ".shape", "unknown shape '" + kind + "' (box, cylinder, capsule, sphere, mesh)");
     }
@@ -59,12 +68,14 @@ std::vector<SceneBody> readBodies(const YamlReader& reader, const YAML::Node& li
         const YAML::Node node = list[i];
         reader.rejectUnknownKeys(node, {"name", "shape", "size", "radius", "length", "file", "scale", "pose", "color"}, path);
         SceneBody body;
-        body.name = reader.text(reader.require(node, "name", path), path + ".name");
+        body.name = reader.name(reader.require(node, "name", path), path + ".name");
         body.graspable = graspable;
         body.shape.shape = readShape(reader, node, path);
         if (node["pose"]) body.shape.origin = reader.pose(node["pose"], path + ".pose");
         if (node["color"]) {
             auto c = reader.numbers(node["color"], path + ".color", 4);
+            for (double v : c)
+                if (v < 0.0 || v > 1.0) reader.fail(node["color"], path + ".color", "components must be in [0, 1]");
             body.shape.rgba = Eigen::Vector4f(float(c[0]), float(c[1]), float(c[2]), float(c[3]));
         }
         bodies.push_back(std::move(body));
@@ -114,8 +125,8 @@ Eigen::VectorXd readConfiguration(const YamlReader& reader, const YAML::Node& no
 std::array<Eigen::Vector3d, 2> readHandPair(const YamlReader& reader, const YAML::Node& node, const std::string& path)
 {
     reader.rejectUnknownKeys(node, {"left", "right"}, path);
-    return {reader.vector3(reader.require(node, "left", path), path + ".left"),
-            reader.vector3(reader.require(node, "right", path), path + ".right")};
+    return {reader.vector3(reader.require(node, "left", path), path + ".left", -limits::kMaxCoordinate, limits::kMaxCoordinate),
+            reader.vector3(reader.require(node, "right", path), path + ".right", -limits::kMaxCoordinate, limits::kMaxCoordinate)};
 }
 
 std::vector<TaskDefinition> readTasks(const YamlReader& reader, const YAML::Node& list)
@@ -131,23 +142,29 @@ std::vector<TaskDefinition> readTasks(const YamlReader& reader, const YAML::Node
                                         "workspace_size", "demonstrated", "objects"},
                                  path);
         TaskDefinition task;
-        task.name = reader.text(reader.require(node, "name", path), path + ".name");
+        task.name = reader.name(reader.require(node, "name", path), path + ".name");
+        for (const auto& other : tasks)
+            if (other.name == task.name) reader.fail(node["name"], path + ".name", "a task named '" + task.name + "' is given twice");
         if (node["description"]) task.description = reader.text(node["description"], path + ".description");
         if (node["free_movement"]) task.freeMovement = reader.boolean(node["free_movement"], path + ".free_movement");
         if (const YAML::Node objects = node["objects"]) {
             if (!objects.IsSequence()) reader.fail(objects, path + ".objects", "expected a list of object names");
             for (size_t k = 0; k < objects.size(); ++k)
-                task.objects.push_back(reader.text(objects[k], path + ".objects[" + std::to_string(k) + "]"));
+                task.objects.push_back(reader.name(objects[k], path + ".objects[" + std::to_string(k) + "]"));
         }
         if (node["demonstrated"]) task.demonstrated = reader.boolean(node["demonstrated"], path + ".demonstrated");
-        task.startConfiguration = reader.text(reader.require(node, "start", path), path + ".start");
-        if (!task.freeMovement) task.goalConfiguration = reader.text(reader.require(node, "goal", path), path + ".goal");
+        task.startConfiguration = reader.name(reader.require(node, "start", path), path + ".start");
+        if (!task.freeMovement) task.goalConfiguration = reader.name(reader.require(node, "goal", path), path + ".goal");
         if (node["start_area"]) task.startArea = readHandPair(reader, node["start_area"], path + ".start_area");
         if (node["goal_area"]) task.goalArea = readHandPair(reader, node["goal_area"], path + ".goal_area");
-        if (node["rotation_spread"]) task.rotationSpread = reader.number(node["rotation_spread"], path + ".rotation_spread");
+        if (node["rotation_spread"])
+            task.rotationSpread = reader.number(node["rotation_spread"], path + ".rotation_spread", 0.0, 2.0 * M_PI);
         if (node["duration"]) {
             auto d = reader.numbers(node["duration"], path + ".duration", 2);
             if (!(d[0] > 0.0 && d[0] <= d[1])) reader.fail(node["duration"], path + ".duration", "expected [min, max] with 0 < min <= max");
+            // an execution is sampled at 50 Hz: an hour is 180 000 samples
+            if (d[1] > 3600.0) reader.fail(node["duration"], path + ".duration", "at most 3600 s per execution");
+            if (d[0] < 0.1) reader.fail(node["duration"], path + ".duration", "at least 0.1 s per execution");
             task.minDuration = d[0];
             task.maxDuration = d[1];
         }
@@ -184,7 +201,7 @@ std::shared_ptr<const Scene> loadBareUrdf(const std::string& path)
 
 std::shared_ptr<const Scene> loadScene(const std::string& path)
 {
-    if (!fs::is_regular_file(path)) throw InputError(path, 0, "", "no such file");
+    checkInputFile(path, limits::kMaxYamlBytes);
     std::string extension = fs::path(path).extension().string();
     for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (extension == ".urdf") return loadBareUrdf(path);
@@ -198,9 +215,12 @@ std::shared_ptr<const Scene> loadScene(const std::string& path)
 
     Scene::Description d;
     d.sourcePath = path;
-    d.name = reader.text(reader.require(root, "scene", ""), "scene");
+    d.name = reader.name(reader.require(root, "scene", ""), "scene");
     if (root["motion_resolution"]) d.motionResolution = reader.number(root["motion_resolution"], "motion_resolution");
     if (!(d.motionResolution > 0.0)) reader.fail(root["motion_resolution"], "motion_resolution", "must be positive");
+    // finer resolutions make one motion check millions of states (limits::kMaxMotionSteps)
+    if (root["motion_resolution"])
+        d.motionResolution = reader.number(root["motion_resolution"], "motion_resolution", limits::kMinMotionResolution, 10.0);
 
     model::MeshSearchPaths searchPaths;
     if (const YAML::Node paths = root["mesh_paths"]) {
@@ -212,12 +232,14 @@ std::shared_ptr<const Scene> loadScene(const std::string& path)
 
     const YAML::Node robots = reader.require(root, "robots", "");
     if (!robots.IsSequence() || robots.size() == 0) reader.fail(robots, "robots", "expected a non-empty list");
+    if (robots.size() > 64) reader.fail(robots, "robots", "more than 64 robots (the limit)");
+    int dofs = 0;
     for (size_t i = 0; i < robots.size(); ++i) {
         const std::string field = "robots[" + std::to_string(i) + "]";
         const YAML::Node node = robots[i];
         reader.rejectUnknownKeys(node, {"name", "urdf", "base"}, field);
         SceneRobot robot;
-        robot.name = reader.text(reader.require(node, "name", field), field + ".name");
+        robot.name = reader.name(reader.require(node, "name", field), field + ".name");
         if (robot.name.find('/') != std::string::npos) reader.fail(node["name"], field + ".name", "must not contain '/'");
         const YAML::Node urdf = reader.require(node, "urdf", field);
         robot.urdfPath = resolveRelative(path, reader.text(urdf, field + ".urdf"));
@@ -227,6 +249,9 @@ std::shared_ptr<const Scene> loadScene(const std::string& path)
             reader.fail(urdf, field + ".urdf", e.what());
         }
         if (node["base"]) robot.base = reader.pose(node["base"], field + ".base");
+        dofs += robot.model->dofCount();
+        if (dofs > limits::kMaxJoints)
+            reader.fail(node, field, "the scene's robots have more than " + std::to_string(limits::kMaxJoints) + " joints (the limit)");
         d.robots.push_back(std::move(robot));
     }
 
@@ -238,14 +263,14 @@ std::shared_ptr<const Scene> loadScene(const std::string& path)
         for (size_t i = 0; i < allowed.size(); ++i) {
             const std::string field = "allowed_collisions[" + std::to_string(i) + "]";
             if (!allowed[i].IsSequence() || allowed[i].size() != 2) reader.fail(allowed[i], field, "expected [name, name]");
-            d.allowedCollisions.emplace_back(reader.text(allowed[i][0], field), reader.text(allowed[i][1], field));
+            d.allowedCollisions.emplace_back(reader.name(allowed[i][0], field), reader.name(allowed[i][1], field));
         }
     }
 
     if (const YAML::Node configurations = root["configurations"]) {
         if (!configurations.IsMap()) reader.fail(configurations, "configurations", "expected a map from name to joint values");
         for (const auto& entry : configurations) {
-            const std::string name = entry.first.as<std::string>();
+            const std::string name = reader.name(entry.first, "configurations");
             d.configurations.emplace_back(
                 name, readConfiguration(reader, entry.second, "configurations." + name, d.robots));
         }

@@ -1,6 +1,7 @@
 #include "core/sim/execution_check.h"
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/model/kinematics.h"
 
 #include <btBulletDynamicsCommon.h>
@@ -53,6 +54,14 @@ ExecutionReport checkExecution(const collision::CollisionWorld& world, const tra
     const auto& scene = world.scene();
     if (trajectory.jointNames != scene.jointNames()) throw InputError("", 0, "joint_names", "the trajectory's joints are not the scene's");
     if (trajectory.times.size() < 2) throw InputError("", 0, "time_from_start", "a trajectory of at least 2 samples is needed");
+    {
+        const double period = trajectory.times[1] - trajectory.times[0];
+        if (!(period >= limits::kMinTrajectoryPeriod && period <= 1.0))
+            throw InputError("", 0, "time_from_start", "the sample period must be in [1e-4, 1] s");
+        // one physics step a sample: an hour at 500 Hz at most
+        if (double(trajectory.times.size()) + options.settleSeconds / period > 2e6)
+            throw InputError("", 0, "time_from_start", "more than 2 000 000 physics steps (the limit)");
+    }
 
     // the Bullet world and what it holds; the bodies leave the world before anything is freed,
     // also when a shape cannot be built halfway

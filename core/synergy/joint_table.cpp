@@ -3,6 +3,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/csv.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 
 #include <algorithm>
 #include <array>
@@ -68,10 +69,14 @@ JointTable readJointCsv(const std::string& path)
         else if (name == "run") runColumns[2] = static_cast<int>(c);
         else if (name == "index" || name == "sample") continue;
         else {
+            if (std::find(table.jointNames.begin(), table.jointNames.end(), name) != table.jointNames.end())
+                throw InputError(path, csv.headerLine, name, "column named twice");
             jointColumns.push_back(static_cast<int>(c));
             table.jointNames.push_back(name);
         }
     }
+    if (jointColumns.size() > size_t(limits::kMaxJoints))
+        throw InputError(path, csv.headerLine, "header", "more than " + std::to_string(limits::kMaxJoints) + " joint columns (the limit)");
     if (jointColumns.empty()) throw InputError(path, csv.headerLine, "header", "no joint columns");
     if (csv.rows.empty()) throw InputError(path, csv.headerLine, "", "no samples after the header");
     const bool identified = runColumns[0] >= 0 || runColumns[1] >= 0 || runColumns[2] >= 0;
@@ -83,8 +88,13 @@ JointTable readJointCsv(const std::string& path)
     };
     table.samples.resize(static_cast<Eigen::Index>(csv.rows.size()), static_cast<Eigen::Index>(jointColumns.size()));
     for (size_t r = 0; r < csv.rows.size(); ++r) {
-        for (size_t j = 0; j < jointColumns.size(); ++j)
-            table.samples(Eigen::Index(r), Eigen::Index(j)) = csv.number(r, jointColumns[j]);
+        for (size_t j = 0; j < jointColumns.size(); ++j) {
+            const double v = csv.number(r, jointColumns[j]);
+            // [rad] or [m]: larger values overflow the covariance of a basis
+            if (std::abs(v) > limits::kMaxCoordinate)
+                throw InputError(path, csv.lines[r], table.jointNames[j], "is outside +-1e6");
+            table.samples(Eigen::Index(r), Eigen::Index(j)) = v;
+        }
         if (identified) {
             RunId id;
             if (runColumns[0] >= 0) id.operatorId = integer(r, runColumns[0]);
@@ -94,6 +104,7 @@ JointTable readJointCsv(const std::string& path)
         }
         if (timeColumn >= 0) {
             const double t = csv.number(r, timeColumn);
+            if (std::abs(t) > 1e9) throw InputError(path, csv.lines[r], "time", "is outside +-1e9 s");
             // within a run time goes forward; without run columns a restart begins a new run
             if (identified && r > 0 && table.runs[r] == table.runs[r - 1] && t <= table.times.back())
                 throw InputError(path, csv.lines[r], "time", "does not increase within the run");

@@ -2,6 +2,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/json_file.h"
 
 #include <Eigen/Cholesky>
@@ -82,29 +83,40 @@ void writeLikenessJson(const std::string& path, const LikenessMatrix& matrix)
         for (Eigen::Index j = 0; j < matrix.values.cols(); ++j) row[size_t(j)] = matrix.values(i, j);
         json["likeness"].push_back(row);
     }
-    writeFileAtomically(path, json.dump(2) + "\n");
+    writeFileAtomically(path, dumpJson(json, 2) + "\n");
 }
 
 LikenessMatrix readLikenessJson(const std::string& path)
 {
     const nlohmann::json json = readJsonFile(path);
+    const JsonFields fields(path);
     LikenessMatrix matrix;
-    if (!json.contains("tasks") || !json["tasks"].is_array()) throw InputError(path, 0, "tasks", "missing or not a list");
-    for (const auto& t : json["tasks"]) matrix.tasks.push_back(t.get<std::string>());
+    if (!json.is_object()) fields.fail("", "a likeness file is a JSON object");
+    matrix.tasks = fields.names(fields.require(json, "tasks", ""), "tasks", size_t(limits::kMaxJoints));
     const auto n = static_cast<Eigen::Index>(matrix.tasks.size());
-    if (n < 2) throw InputError(path, 0, "tasks", "needs at least 2 tasks");
-    const auto& rows = json.value("likeness", nlohmann::json());
-    if (!rows.is_array() || Eigen::Index(rows.size()) != n) throw InputError(path, 0, "likeness", "expected an n x n matrix");
+    if (n < 2) fields.fail("tasks", "needs at least 2 tasks");
+    const auto& rows = fields.require(json, "likeness", "");
+    if (!rows.is_array() || Eigen::Index(rows.size()) != n) fields.fail("likeness", "expected an n x n matrix");
     matrix.values.resize(n, n);
     for (Eigen::Index i = 0; i < n; ++i) {
-        if (!rows[size_t(i)].is_array() || Eigen::Index(rows[size_t(i)].size()) != n)
-            throw InputError(path, 0, "likeness[" + std::to_string(i) + "]", "expected " + std::to_string(n) + " values");
+        const std::string row = "likeness[" + std::to_string(i) + "]";
+        const Eigen::VectorXd values = fields.vector(rows[size_t(i)], row, size_t(n));
         for (Eigen::Index j = 0; j < n; ++j) {
-            const double v = rows[size_t(i)][size_t(j)].get<double>();
-            if (!(v >= 0.0 && v <= 1.0 + 1e-12))
-                throw InputError(path, 0, "likeness[" + std::to_string(i) + "][" + std::to_string(j) + "]", "must be in [0, 1]");
+            const double v = values[j];
+            const std::string field = row + "[" + std::to_string(j) + "]";
+            if (!(v >= 0.0 && v <= 1.0 + 1e-12)) fields.fail(field, "must be in [0, 1]: a likeness is a share of its maximum");
             matrix.values(i, j) = v;
         }
+    }
+    // L(S, S) = 1 and L(A, B) = L(B, A)
+    for (Eigen::Index i = 0; i < n; ++i) {
+        if (std::abs(matrix.values(i, i) - 1.0) > 1e-9)
+            fields.fail("likeness[" + std::to_string(i) + "][" + std::to_string(i) + "]", "the diagonal is 1 (L(S, S) = 1)");
+        for (Eigen::Index j = i + 1; j < n; ++j)
+            if (std::abs(matrix.values(i, j) - matrix.values(j, i)) > 1e-9 * std::max(1e-300, std::abs(matrix.values(i, j))) &&
+                std::abs(matrix.values(i, j) - matrix.values(j, i)) > 1e-12)
+                fields.fail("likeness[" + std::to_string(i) + "][" + std::to_string(j) + "]",
+                            "differs from likeness[" + std::to_string(j) + "][" + std::to_string(i) + "]: the matrix is symmetric");
     }
     return matrix;
 }

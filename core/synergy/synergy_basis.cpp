@@ -2,6 +2,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/json_file.h"
 
 #include <Eigen/Eigenvalues>
@@ -87,6 +88,8 @@ SynergyBasis computeSynergyBasis(const Eigen::MatrixXd& samples, const std::vect
         if (u[largest] < 0) u = -u;
         basis.vectors.col(j) = u;
     }
+    if (!basis.mean.allFinite() || !basis.sigma.allFinite() || !basis.vectors.allFinite())
+        throw InputError("", 0, "samples", "the samples are too large for a covariance (it overflows)");
     const double total = basis.sigma.squaredNorm();
     basis.varianceFraction = total > 0 ? Eigen::VectorXd(basis.sigma.cwiseAbs2() / total) : Eigen::VectorXd::Zero(m);
     basis.q = total > 0 ? pmdCount(basis.varianceFraction, beta) : 1;
@@ -121,7 +124,7 @@ nlohmann::json basisToJson(const SynergyBasis& b)
 
 void writeBasisJson(const std::string& path, const SynergyBasis& basis)
 {
-    writeFileAtomically(path, basisToJson(basis).dump(2) + "\n");
+    writeFileAtomically(path, dumpJson(basisToJson(basis), 2) + "\n");
 }
 
 SynergyBasis readBasisJson(const std::string& path)
@@ -131,42 +134,57 @@ SynergyBasis readBasisJson(const std::string& path)
 
 SynergyBasis basisFromJson(const nlohmann::json& json, const std::string& path)
 {
-    auto need = [&](const char* key) -> const nlohmann::json& {
-        if (!json.contains(key)) throw InputError(path, 0, key, "missing field");
-        return json[key];
-    };
-    auto vector = [&](const nlohmann::json& node, const std::string& field, size_t size) {
-        if (!node.is_array() || node.size() != size)
-            throw InputError(path, 0, field, "expected " + std::to_string(size) + " numbers");
-        Eigen::VectorXd v(static_cast<Eigen::Index>(size));
-        for (size_t i = 0; i < size; ++i) {
-            if (!node[i].is_number() || !std::isfinite(node[i].get<double>()))
-                throw InputError(path, 0, field, "value " + std::to_string(i) + " is not a finite number");
-            v[static_cast<Eigen::Index>(i)] = node[i].get<double>();
-        }
-        return v;
-    };
+    const JsonFields fields(path);
     SynergyBasis b;
-    if (!json.is_object()) throw InputError(path, 0, "", "a basis file is a JSON object");
-    if (!need("joint_names").is_array()) throw InputError(path, 0, "joint_names", "expected a list of names");
-    for (const auto& n : json["joint_names"]) b.jointNames.push_back(n.get<std::string>());
+    if (!json.is_object()) fields.fail("", "a basis file is a JSON object");
+    b.jointNames = fields.names(fields.require(json, "joint_names", ""), "joint_names", size_t(limits::kMaxJoints));
     const size_t m = b.jointNames.size();
-    if (m == 0) throw InputError(path, 0, "joint_names", "is empty");
-    b.mean = vector(need("mean"), "mean", m);
-    b.sigma = vector(need("sigma"), "sigma", m);
-    const auto& vectors = need("vectors");
-    if (!vectors.is_array() || vectors.size() != m) throw InputError(path, 0, "vectors", "expected " + std::to_string(m) + " vectors");
-    b.vectors.resize(Eigen::Index(m), Eigen::Index(m));
-    for (size_t j = 0; j < m; ++j) b.vectors.col(Eigen::Index(j)) = vector(vectors[j], "vectors[" + std::to_string(j) + "]", m);
-    b.varianceFraction = vector(need("variance_fraction"), "variance_fraction", m);
-    b.samples = need("samples").get<long long>();
-    b.alpha = need("alpha").get<double>();
-    b.beta = need("beta").get<double>();
-    b.q = need("q").get<int>();
-    b.lambda = need("lambda").get<double>();
-    b.dataHash = json.value("data_hash", std::string());
-    b.name = json.value("name", std::string());
-    if (b.q < 1 || b.q > int(m)) throw InputError(path, 0, "q", "must be in [1, " + std::to_string(m) + "]");
+    if (m == 0) fields.fail("joint_names", "is empty");
+    const auto n = static_cast<Eigen::Index>(m);
+    b.mean = fields.vector(fields.require(json, "mean", ""), "mean", m);
+    b.sigma = fields.vector(fields.require(json, "sigma", ""), "sigma", m);
+    const auto& vectors = fields.require(json, "vectors", "");
+    if (!vectors.is_array() || vectors.size() != m) fields.fail("vectors", "expected " + std::to_string(m) + " vectors");
+    b.vectors.resize(n, n);
+    for (size_t j = 0; j < m; ++j) b.vectors.col(Eigen::Index(j)) = fields.vector(vectors[j], "vectors[" + std::to_string(j) + "]", m);
+    b.varianceFraction = fields.vector(fields.require(json, "variance_fraction", ""), "variance_fraction", m);
+    b.samples = fields.integer(fields.require(json, "samples", ""), "samples", 2, 1'000'000'000'000LL);
+    b.alpha = fields.number(fields.require(json, "alpha", ""), "alpha");
+    b.beta = fields.number(fields.require(json, "beta", ""), "beta");
+    b.q = static_cast<int>(fields.integer(fields.require(json, "q", ""), "q", 1, static_cast<long long>(m)));
+    b.lambda = fields.number(fields.require(json, "lambda", ""), "lambda");
+    if (json.contains("data_hash")) b.dataHash = fields.text(json["data_hash"], "data_hash");
+    if (json.contains("name")) b.name = fields.text(json["name"], "name");
+
+    // what a basis is: the checks a PCA result passes
+    if (!(b.alpha > 0.0 && b.alpha < 1.0)) fields.fail("alpha", "must be in (0, 1)");
+    if (!(b.beta >= 0.0 && b.beta < 1.0)) fields.fail("beta", "must be in [0, 1)");
+    if (!(b.lambda > 0.0 && b.lambda <= 100.0)) fields.fail("lambda", "must be in (0, 100]");
+    for (Eigen::Index j = 0; j < n; ++j) {
+        if (std::abs(b.mean[j]) > limits::kMaxCoordinate) fields.fail("mean[" + std::to_string(j) + "]", "is outside +-1e6");
+        if (b.sigma[j] < 0.0) fields.fail("sigma[" + std::to_string(j) + "]", "a standard deviation is not negative");
+        if (b.sigma[j] > limits::kMaxCoordinate) fields.fail("sigma[" + std::to_string(j) + "]", "is larger than 1e6");
+        if (j > 0 && b.sigma[j] > b.sigma[j - 1] * (1.0 + 1e-9) + 1e-300)
+            fields.fail("sigma[" + std::to_string(j) + "]", "sigma must be sorted in descending order");
+    }
+    const Eigen::MatrixXd gram = b.vectors.transpose() * b.vectors;
+    for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index j = 0; j < n; ++j) {
+            const double expected = i == j ? 1.0 : 0.0;
+            if (std::abs(gram(i, j) - expected) > 1e-6)
+                fields.fail(i == j ? "vectors[" + std::to_string(i) + "]" : "vectors",
+                            i == j ? "is not a unit vector (norm " + std::to_string(std::sqrt(gram(i, i))) + ")"
+                                   : "vectors " + std::to_string(i) + " and " + std::to_string(j) +
+                                         " are not orthogonal (dot product " + std::to_string(gram(i, j)) + ")");
+        }
+    const double total = b.sigma.squaredNorm();
+    for (Eigen::Index j = 0; j < n; ++j) {
+        const double expected = total > 0 ? b.sigma[j] * b.sigma[j] / total : 0.0;
+        if (std::abs(b.varianceFraction[j] - expected) > 1e-6)
+            fields.fail("variance_fraction[" + std::to_string(j) + "]",
+                        "is " + std::to_string(b.varianceFraction[j]) + ", sigma gives " + std::to_string(expected) +
+                            " (fractions are sigma_j^2 / sum sigma_k^2 and sum to 1)");
+    }
     return b;
 }
 

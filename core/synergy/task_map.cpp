@@ -1,6 +1,7 @@
 #include "core/synergy/task_map.h"
 
 #include "core/common/atomic_file.h"
+#include "core/common/json_file.h"
 #include "core/common/error.h"
 
 #include <Eigen/Eigenvalues>
@@ -210,7 +211,7 @@ void writeTaskMapJson(const std::string& path, const TaskMap& map)
     json["plane_distances"] = std::vector<double>(map.planeDistances.data(), map.planeDistances.data() + map.planeDistances.size());
     json["families"] = map.families;
     json["family_threshold"] = map.familyThreshold;
-    writeFileAtomically(path, json.dump(2) + "\n");
+    writeFileAtomically(path, dumpJson(json, 2) + "\n");
 }
 
 }  // namespace sinergia::synergy

@@ -1,13 +1,16 @@
 #include "core/synergy/time_fit.h"
 
 #include "core/common/atomic_file.h"
+#include "core/common/json_file.h"
 #include "core/common/csv.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 
 #include <Eigen/QR>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace sinergia::synergy {
@@ -33,10 +36,16 @@ std::vector<TimeRow> readTimeTable(const std::string& path, const LikenessMatrix
         TimeRow row;
         row.task = csv.rows[r][size_t(task)];
         row.basis = csv.rows[r][size_t(basis)];
-        row.q = static_cast<int>(csv.number(r, q));
+        const double pmds = csv.number(r, q);
+        if (pmds != std::floor(pmds) || pmds < 0 || pmds > limits::kMaxJoints)
+            throw InputError(path, csv.lines[r], "q", "must be a whole number in [0, " + std::to_string(limits::kMaxJoints) + "]");
+        row.q = static_cast<int>(pmds);
         row.time = csv.number(r, time);
+        if (row.time < 0.0 || row.time > 1e9) throw InputError(path, csv.lines[r], "time", "must be in [0, 1e9] s");
         row.inFit = !(row.basis.empty() || row.basis == "none");
         if (row.inFit) row.likeness = l >= 0 ? csv.number(r, l) : lookup(row.task, row.basis, csv.lines[r]);
+        if (row.inFit && !(row.likeness >= 0.0 && row.likeness <= 1.0))
+            throw InputError(path, csv.lines[r], "likeness", "must be in [0, 1]");
         rows.push_back(row);
     }
     return rows;
@@ -90,7 +99,7 @@ void writeTimeFitJson(const std::string& path, const TimeFit& fit)
         json["rows"].push_back({{"task", r.task}, {"basis", r.basis},
                                 {"likeness", r.inFit ? nlohmann::json(r.likeness) : nlohmann::json(nullptr)}, {"q", r.q},
                                 {"time", r.time}, {"t_hat", r.normalisedTime}, {"in_fit", r.inFit}});
-    writeFileAtomically(path, json.dump(2) + "\n");
+    writeFileAtomically(path, dumpJson(json, 2) + "\n");
 }
 
 }  // namespace sinergia::synergy

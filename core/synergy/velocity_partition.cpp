@@ -2,6 +2,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/json_file.h"
 #include "core/synergy/likeness.h"
 
@@ -221,7 +222,7 @@ void writePartitionJson(const std::string& path, const VelocityPartition& p)
                                  {"covariance", mat(c.covariance)}, {"sigma", vec(c.sigma)}, {"vectors", mat(c.vectors.transpose())},
                                  {"axis", c.axis}, {"split", c.split}, {"left", c.left}, {"right", c.right},
                                  {"split_likeness", c.splitLikeness}});
-    writeFileAtomically(path, json.dump(1) + "\n");
+    writeFileAtomically(path, dumpJson(json, 1) + "\n");
 }
 
 VelocityPartition readPartitionJson(const std::string& path)
@@ -229,10 +230,11 @@ VelocityPartition readPartitionJson(const std::string& path)
     const nlohmann::json json = readJsonFile(path);
     VelocityPartition p;
     try {
-        p.jointNames = json.at("joint_names").get<std::vector<std::string>>();
+        const JsonFields fields(path);
+        p.jointNames = fields.names(fields.require(json, "joint_names", ""), "joint_names", size_t(limits::kMaxJoints));
         p.minSamples = json.at("min_samples");
         const size_t m = p.jointNames.size();
-        const auto& cells = json.at("cells");
+        const auto& cells = fields.array(fields.require(json, "cells", ""), "cells", 1'000'000);
         for (size_t i = 0; i < cells.size(); ++i) {
             const auto& c = cells[i];
             const std::string field = "cells[" + std::to_string(i) + "]";

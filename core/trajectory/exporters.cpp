@@ -3,6 +3,9 @@
 #include "core/common/atomic_file.h"
 #include "core/common/csv.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
+#include "core/common/json_file.h"
+#include "core/scene/yaml_reader.h"
 
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
@@ -21,6 +24,38 @@ Eigen::VectorXd pick(const Eigen::VectorXd& v, const std::vector<int>& joints)
     Eigen::VectorXd out(Eigen::Index(joints.size()));
     for (size_t k = 0; k < joints.size(); ++k) out[Eigen::Index(k)] = v[joints[k]];
     return out;
+}
+
+/// What every trajectory read must be: named joints, rows of their size, finite values,
+/// times from >= 0 that increase by at least limits::kMinTrajectoryPeriod.
+void checkTrajectory(const Trajectory& t, const std::string& file)
+{
+    if (t.jointNames.empty()) throw InputError(file, 0, "joint_names", "no joints");
+    if (t.jointNames.size() > size_t(limits::kMaxJoints)) throw InputError(file, 0, "joint_names", "more joints than the limit");
+    for (size_t j = 0; j < t.jointNames.size(); ++j) {
+        requireUtf8(t.jointNames[j], file, 0, "joint_names");
+        if (t.jointNames[j].empty()) throw InputError(file, 0, "joint_names", "a joint name is empty");
+        for (size_t k = 0; k < j; ++k)
+            if (t.jointNames[k] == t.jointNames[j]) throw InputError(file, 0, "joint_names", "'" + t.jointNames[j] + "' is given twice");
+    }
+    if (t.times.empty()) throw InputError(file, 0, "time_from_start", "no samples");
+    if (t.times.size() > size_t(limits::kMaxTrajectorySamples)) throw InputError(file, 0, "time_from_start", "more samples than the limit");
+    if (t.positions.size() != t.times.size() || t.velocities.size() != t.times.size() || t.accelerations.size() != t.times.size())
+        throw InputError(file, 0, "positions", "one row of positions, velocities and accelerations per time is needed");
+    for (size_t i = 0; i < t.times.size(); ++i) {
+        const std::string at = "time_from_start[" + std::to_string(i) + "]";
+        if (!finiteWithin(t.times[i], 1e9)) throw InputError(file, 0, at, "is not a finite time within 1e9 s");
+        if (i == 0 && t.times[i] < 0.0) throw InputError(file, 0, at, "a trajectory starts at time 0 or later");
+        if (i > 0 && !(t.times[i] - t.times[i - 1] >= limits::kMinTrajectoryPeriod * (1.0 - 1e-6)))
+            throw InputError(file, 0, at, "times must increase by at least 1e-4 s (the shortest period)");
+        for (const auto* rows : {&t.positions, &t.velocities, &t.accelerations}) {
+            const Eigen::VectorXd& row = (*rows)[i];
+            if (row.size() != Eigen::Index(t.jointNames.size())) throw InputError(file, 0, at, "a row of the wrong size");
+            for (Eigen::Index j = 0; j < row.size(); ++j)
+                if (!finiteWithin(row[j], limits::kMaxCoordinate))
+                    throw InputError(file, 0, at, "a value is not finite or outside +-1e6");
+        }
+    }
 }
 
 }  // namespace
@@ -48,14 +83,14 @@ void writeTrajectoryJson(const std::string& file, const Trajectory& t, const Exp
     json["units"] = {{"time", "s"}, {"position", "rad"}, {"velocity", "rad/s"}, {"acceleration", "rad/s^2"}};
     json["method"] = t.method;
     json["source"] = {{"path", info.source}, {"planner", info.planner}, {"seed", info.seed}, {"limits", info.limits}};
-    writeFileAtomically(file, json.dump(1) + "\n");
+    writeFileAtomically(file, dumpJson(json, 1) + "\n");
 }
 
 Trajectory readTrajectoryJson(const std::string& file)
 {
     Trajectory t;
     try {
-        const auto json = nlohmann::json::parse(readTextFile(file));
+        const auto json = readJsonFile(file);
         t.jointNames = json.at("joint_names").get<std::vector<std::string>>();
         t.times = json.at("time_from_start").get<std::vector<double>>();
         t.method = json.value("method", "");
@@ -73,6 +108,7 @@ Trajectory readTrajectoryJson(const std::string& file)
     } catch (const nlohmann::json::exception& e) {
         throw InputError(file, 0, "", std::string("not a trajectory file: ") + e.what());
     }
+    checkTrajectory(t, file);
     return t;
 }
 
@@ -127,6 +163,7 @@ Trajectory readTrajectoryCsv(const std::string& file)
         t.velocities.push_back(v);
         t.accelerations.push_back(a);
     }
+    checkTrajectory(t, file);
     return t;
 }
 
@@ -162,7 +199,7 @@ Trajectory readRosJointTrajectoryYaml(const std::string& file)
 {
     Trajectory t;
     try {
-        const YAML::Node root = YAML::LoadFile(file);
+        const YAML::Node root = scene::loadYamlFile(file);
         for (const auto& n : root["joint_names"]) t.jointNames.push_back(n.as<std::string>());
         for (const auto& p : root["points"]) {
             auto read = [&](const char* key) {
@@ -178,6 +215,7 @@ Trajectory readRosJointTrajectoryYaml(const std::string& file)
     } catch (const YAML::Exception& e) {
         throw InputError(file, e.mark.line + 1, "", std::string("not a JointTrajectory YAML: ") + e.what());
     }
+    checkTrajectory(t, file);
     return t;
 }
 

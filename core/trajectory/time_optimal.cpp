@@ -1,6 +1,7 @@
 #include "core/trajectory/time_optimal.h"
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/trajectory/blended_path.h"
 #include "core/trajectory/phase_integration.h"
 
@@ -152,6 +153,9 @@ Trajectory timeOptimal(const planning::JointPath& input, const JointLimits& limi
     };
     double total = 0.0;
     for (const TimedPiece& piece : pieces) total += piece.duration();
+    if (!(total / period <= double(limits::kMaxTrajectorySamples)))
+        throw InputError("", 0, "--period", "the trajectory would have more than " + std::to_string(limits::kMaxTrajectorySamples) +
+                                                " samples (the limit): give a longer period");
     const long long steps = total > 0 ? static_cast<long long>(std::ceil(total / period - 1e-9)) : 0;
     for (long long k = 0; k < steps; ++k) sample(double(k) * period);
     sample(total > 0 ? std::max(total, steps > 0 ? out.times.back() + 1e-9 : 0.0) : 0.0);

@@ -1,0 +1,629 @@
+#include "tests/corpus/corpus_cases.h"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <sstream>
+
+namespace sinergia::corpus {
+namespace {
+
+using Json = nlohmann::json;
+
+/// Collects cases; every helper adds one.
+class Corpus {
+public:
+    explicit Corpus(std::string source) : m_source(std::move(source)) {}
+
+    const std::string& source() const { return m_source; }
+    std::string singleArm() const { return m_source + "/scenes/single_arm/scene.yaml"; }
+    std::string dualArm() const { return m_source + "/scenes/dual_arm/scene.yaml"; }
+    std::string urdf() const { return m_source + "/scenes/robots/ur5_hand.urdf"; }
+
+    void add(const std::string& name, const std::string& file, const std::string& contents, std::vector<std::string> args,
+             std::string mustName = {})
+    {
+        Case c;
+        c.name = name;
+        c.file = file;
+        c.contents = contents;
+        c.args = std::move(args);
+        c.mustName = std::move(mustName);
+        m_cases.push_back(std::move(c));
+    }
+    /// The same malformed file fed to each special kind (folder, FIFO, device).
+    void addSpecials(const std::string& reader, const std::string& extension, const std::vector<std::string>& args)
+    {
+        Case folder;
+        folder.name = reader + "/folder";
+        folder.file = reader + "-folder" + extension;
+        folder.kind = Case::Kind::Folder;
+        folder.args = args;
+        m_cases.push_back(folder);
+        Case fifo = folder;
+        fifo.name = reader + "/fifo";
+        fifo.file = reader + "-fifo" + extension;
+        fifo.kind = Case::Kind::Fifo;
+        m_cases.push_back(fifo);
+        Case device = folder;
+        device.name = reader + "/dev-zero";
+        device.file = "/dev/zero";
+        device.kind = Case::Kind::Existing;
+        m_cases.push_back(device);
+    }
+    Case& last() { return m_cases.back(); }
+    Case& at(size_t i) { return m_cases[i]; }
+    size_t count() const { return m_cases.size(); }
+    std::vector<Case> take() { return std::move(m_cases); }
+
+private:
+    std::string m_source;
+    std::vector<Case> m_cases;
+};
+
+std::string repeat(const std::string& text, int times)
+{
+    std::string out;
+    out.reserve(text.size() * size_t(times));
+    for (int i = 0; i < times; ++i) out += text;
+    return out;
+}
+
+// --- scenes ------------------------------------------------------------------------------
+
+std::string sceneWith(const Corpus& c, const std::string& extra, const std::string& obstacles = "",
+                      const std::string& head = "scene: corpus\nmotion_resolution: 0.02\n")
+{
+    return head + "robots:\n  - {name: arm, urdf: " + c.urdf() + ", base: {position: [0, 0, 0.5]}}\n" +
+           (obstacles.empty() ? "" : "obstacles:\n" + obstacles) + extra;
+}
+
+void sceneCases(Corpus& c)
+{
+    const std::vector<std::string> info = {"info", "{file}"};
+    auto scene = [&](const std::string& name, const std::string& text) { c.add("scene/" + name, "scene-" + name + ".yaml", text, info); };
+    auto obstacle = [&](const std::string& name, const std::string& body) {
+        scene(name, sceneWith(c, "", "  - {name: o, " + body + "}\n"));
+    };
+    scene("empty", "");
+    scene("syntax", "scene: [unclosed\n");
+    scene("not-a-map", "- a\n- b\n");
+    scene("binary", std::string("\x00\x01\x02\xff\xfe", 5));
+    scene("unknown-field", sceneWith(c, "colour: red\n"));
+    scene("duplicate-key", sceneWith(c, "", "", "scene: a\nscene: b\n"));
+    scene("duplicate-configuration", sceneWith(c, "configurations:\n  home: [0, 0, 0, 0, 0, 0]\n  home: [0, 0, 0, 0, 0, 0]\n"));
+    scene("duplicate-obstacle", sceneWith(c, "", "  - {name: o, shape: sphere, radius: 0.1}\n  - {name: o, shape: sphere, radius: 0.2}\n"));
+    scene("duplicate-key-in-body", sceneWith(c, "", "  - {name: o, shape: sphere, radius: 0.1, radius: 0.2}\n"));
+    scene("key-is-list", sceneWith(c, "[a, b]: 1\n"));
+    scene("missing-robots", "scene: x\n");
+    scene("robots-not-list", "scene: x\nrobots: 3\n");
+    scene("robots-empty", "scene: x\nrobots: []\n");
+    scene("robot-slash", "scene: x\nrobots:\n  - {name: a/b, urdf: " + c.urdf() + "}\n");
+    scene("robot-missing-urdf", "scene: x\nrobots:\n  - {name: a}\n");
+    scene("robot-urdf-missing-file", "scene: x\nrobots:\n  - {name: a, urdf: nowhere.urdf}\n");
+    scene("robot-urdf-dev-zero", "scene: x\nrobots:\n  - {name: a, urdf: /dev/zero}\n");
+    scene("robot-urdf-folder", "scene: x\nrobots:\n  - {name: a, urdf: /tmp}\n");
+    scene("two-robots-same-name", "scene: x\nrobots:\n  - {name: a, urdf: " + c.urdf() + "}\n  - {name: a, urdf: " + c.urdf() + "}\n");
+    scene("resolution-1e-9", sceneWith(c, "", "", "scene: x\nmotion_resolution: 1e-9\n"));
+    scene("resolution-1e-10", sceneWith(c, "", "", "scene: x\nmotion_resolution: 1e-10\n"));
+    scene("resolution-zero", sceneWith(c, "", "", "scene: x\nmotion_resolution: 0\n"));
+    scene("resolution-negative", sceneWith(c, "", "", "scene: x\nmotion_resolution: -0.1\n"));
+    scene("resolution-text", sceneWith(c, "", "", "scene: x\nmotion_resolution: fine\n"));
+    scene("resolution-nan", sceneWith(c, "", "", "scene: x\nmotion_resolution: .nan\n"));
+    obstacle("box-negative", "shape: box, size: [-1, 1, 1]");
+    obstacle("box-nan", "shape: box, size: [.nan, 1, 1]");
+    obstacle("box-inf", "shape: box, size: [.inf, 1, 1]");
+    obstacle("box-overflow", "shape: box, size: [1e400, 1, 1]");
+    obstacle("box-1e154", "shape: box, size: [1.4e154, 1, 1]");
+    obstacle("box-two-sides", "shape: box, size: [1, 1]");
+    obstacle("box-text-side", "shape: box, size: [a, 1, 1]");
+    obstacle("sphere-zero", "shape: sphere, radius: 0");
+    obstacle("sphere-nan", "shape: sphere, radius: .nan");
+    obstacle("sphere-huge", "shape: sphere, radius: 1e200");
+    obstacle("cylinder-negative-length", "shape: cylinder, radius: 0.1, length: -1");
+    obstacle("capsule-huge", "shape: capsule, radius: 0.1, length: 1e300");
+    obstacle("position-1e154", "shape: sphere, radius: 0.1, pose: {position: [1.4e154, 0, 0]}");
+    obstacle("position-inf", "shape: sphere, radius: 0.1, pose: {position: [.inf, 0, 0]}");
+    obstacle("position-two", "shape: sphere, radius: 0.1, pose: {position: [0, 0]}");
+    obstacle("quaternion-not-unit", "shape: sphere, radius: 0.1, pose: {quaternion: [2, 0, 0, 0]}");
+    obstacle("axis-zero", "shape: sphere, radius: 0.1, pose: {axis_angle: [0, 0, 0, 1]}");
+    obstacle("two-rotations", "shape: sphere, radius: 0.1, pose: {rpy: [0, 0, 0], quaternion: [1, 0, 0, 0]}");
+    obstacle("rpy-huge", "shape: sphere, radius: 0.1, pose: {rpy: [1e300, 0, 0]}");
+    obstacle("unknown-shape", "shape: torus, radius: 0.1");
+    obstacle("color-range", "shape: sphere, radius: 0.1, color: [2, 0, 0, 1]");
+    obstacle("mesh-missing", "shape: mesh, file: nowhere.stl");
+    obstacle("mesh-scale-zero", "shape: mesh, file: " + c.source() + "/scenes/robots/ur5_hand.urdf, scale: [0, 1, 1]");
+    obstacle("name-empty", "name: '', shape: sphere, radius: 0.1");
+    scene("name-not-utf8", sceneWith(c, "", "  - {name: \"\xff\xfe\", shape: sphere, radius: 0.1}\n"));
+    scene("scene-name-not-utf8", sceneWith(c, "", "", "scene: \"caf\xe9\"\n"));
+    scene("configuration-size", sceneWith(c, "configurations:\n  home: [0, 0, 0]\n"));
+    scene("configuration-limits", sceneWith(c, "configurations:\n  home: [9, 0, 0, 0, 0, 0]\n"));
+    scene("configuration-text", sceneWith(c, "configurations:\n  home: [a, 0, 0, 0, 0, 0]\n"));
+    scene("configuration-unknown-robot", sceneWith(c, "configurations:\n  home: {other: [0, 0, 0, 0, 0, 0]}\n"));
+    scene("allowed-not-pair", sceneWith(c, "allowed_collisions: [[a]]\n"));
+    scene("allowed-unknown", sceneWith(c, "allowed_collisions: [[nobody, nothing]]\n"));
+    scene("task-no-start", sceneWith(c, "configurations:\n  home: [0, 0, 0, 0, 0, 0]\ntasks:\n  - {name: t, goal: home}\n"));
+    scene("task-unknown-configuration", sceneWith(c, "configurations:\n  home: [0, 0, 0, 0, 0, 0]\ntasks:\n  - {name: t, start: home, goal: away}\n"));
+    scene("task-twice", sceneWith(c, "configurations:\n  home: [0, 0, 0, 0, 0, 0]\ntasks:\n  - {name: t, start: home, goal: home}\n  - {name: t, start: home, goal: home}\n"));
+    scene("task-duration-huge", sceneWith(c, "configurations:\n  home: [0, 0, 0, 0, 0, 0]\ntasks:\n  - {name: t, start: home, goal: home, duration: [1, 1e9]}\n"));
+    scene("task-unknown-object", sceneWith(c, "configurations:\n  home: [0, 0, 0, 0, 0, 0]\ntasks:\n  - {name: t, start: home, goal: home, objects: [ghost]}\n"));
+    scene("partition-missing", sceneWith(c, "velocity_partition: nowhere.json\n"));
+    scene("deep-nesting", "scene: x\nextra: " + repeat("[", 5000) + repeat("]", 5000) + "\n");
+    scene("deep-block-nesting", [] {
+        std::string text = "scene: x\n";
+        for (int i = 0; i < 300; ++i) text += std::string(size_t(i), ' ') + "k" + std::to_string(i) + ":\n";
+        return text;
+    }());
+    scene("alias-bomb", [] {
+        std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+        for (int i = 1; i < 12; ++i)
+            text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [" + repeat("*a" + std::to_string(i - 1) + ", ", 9) +
+                    "*a" + std::to_string(i - 1) + "]\n";
+        return text + "scene: x\n";
+    }());
+    scene("too-large", "scene: x\n# " + repeat("padding ", 1200000) + "\n");
+    c.addSpecials("scene", ".yaml", info);
+}
+
+// --- URDF --------------------------------------------------------------------------------
+
+std::string link(const std::string& name, const std::string& geometry = "<box size=\"0.1 0.1 0.1\"/>")
+{
+    return "<link name=\"" + name + "\"><collision><origin xyz=\"0 0 0\"/><geometry>" + geometry + "</geometry></collision></link>";
+}
+
+std::string joint(const std::string& name, const std::string& parent, const std::string& child,
+                  const std::string& extra = "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>",
+                  const std::string& type = "revolute", const std::string& origin = "<origin xyz=\"0 0 0.1\"/>")
+{
+    return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" + child + "\"/>" +
+           origin + extra + "</joint>";
+}
+
+std::string robot(const std::string& body) { return "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n" + body + "\n</robot>\n"; }
+
+void urdfCases(Corpus& c)
+{
+    auto urdf = [&](const std::string& name, const std::string& text) {
+        c.add("urdf/" + name, "robot-" + name + ".urdf", text, {"info", "{file}"});
+    };
+    const std::string two = link("a") + link("b");
+    urdf("empty", "");
+    urdf("not-xml", "this is not xml <<<");
+    urdf("no-robot", "<?xml version=\"1.0\"?><nothing/>");
+    urdf("no-links", robot(""));
+    urdf("deep-nesting", "<robot name=\"r\">" + repeat("<a>", 200000) + repeat("</a>", 200000) + "</robot>");
+    urdf("nesting-100", "<robot name=\"r\">" + repeat("<a>", 100) + repeat("</a>", 100) + link("a") + "</robot>");
+    urdf("chain-5000", [] {
+        std::string body = link("l0");
+        for (int i = 1; i < 5000; ++i)
+            body += link("l" + std::to_string(i)) +
+                    joint("j" + std::to_string(i), "l" + std::to_string(i - 1), "l" + std::to_string(i), "", "fixed");
+        return robot(body);
+    }());
+    urdf("two-parents", robot(link("root") + two + joint("j1", "root", "a") + joint("j2", "root", "b") + joint("j3", "a", "b")));
+    urdf("cycle", robot(link("root") + two + joint("j1", "root", "a") + joint("j2", "a", "b") + joint("j3", "b", "a")));
+    urdf("self-joint", robot(link("a") + joint("j", "a", "a")));
+    urdf("missing-child", robot(link("a") + joint("j", "a", "ghost")));
+    urdf("duplicate-link", robot(link("a") + link("a")));
+    urdf("two-roots", robot(link("a") + link("b")));
+    urdf("origin-nan", robot(two + joint("j", "a", "b", "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\"/>", "revolute", "<origin xyz=\"nan 0 0\"/>")));
+    urdf("origin-1e154", robot(two + joint("j", "a", "b", "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\"/>", "revolute", "<origin xyz=\"1.4e154 0 0\"/>")));
+    urdf("origin-overflow", robot(two + joint("j", "a", "b", "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\"/>", "revolute", "<origin xyz=\"1e400 0 0\"/>")));
+    urdf("box-negative", robot(link("a", "<box size=\"-1 1 1\"/>")));
+    urdf("box-nan", robot(link("a", "<box size=\"nan 1 1\"/>")));
+    urdf("box-huge", robot(link("a", "<box size=\"1e200 1 1\"/>")));
+    urdf("sphere-zero", robot(link("a", "<sphere radius=\"0\"/>")));
+    urdf("cylinder-nan", robot(link("a", "<cylinder radius=\"nan\" length=\"1\"/>")));
+    urdf("cylinder-negative", robot(link("a", "<cylinder radius=\"0.1\" length=\"-1\"/>")));
+    urdf("mesh-missing", robot(link("a", "<mesh filename=\"package://nowhere/mesh.stl\"/>")));
+    urdf("mesh-scale-zero", robot(link("a", "<mesh filename=\"" + c.urdf() + "\" scale=\"0 1 1\"/>")));
+    urdf("mesh-not-a-mesh", robot(link("a", "<mesh filename=\"" + c.urdf() + "\"/>")));
+    urdf("axis-zero", robot(two + joint("j", "a", "b", "<axis xyz=\"0 0 0\"/><limit lower=\"-1\" upper=\"1\"/>")));
+    urdf("limits-reversed", robot(two + joint("j", "a", "b", "<axis xyz=\"0 0 1\"/><limit lower=\"1\" upper=\"-1\"/>")));
+    urdf("limits-huge", robot(two + joint("j", "a", "b", "<axis xyz=\"0 0 1\"/><limit lower=\"-1e300\" upper=\"1e300\"/>")));
+    urdf("limits-missing", robot(two + joint("j", "a", "b", "<axis xyz=\"0 0 1\"/>")));
+    urdf("velocity-negative", robot(two + joint("j", "a", "b", "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" velocity=\"-3\"/>")));
+    urdf("floating-joint", robot(two + joint("j", "a", "b", "", "floating")));
+    urdf("unknown-joint-type", robot(two + joint("j", "a", "b", "", "spinning")));
+    urdf("name-not-utf8", robot(link("\xff\xfe")));
+    urdf("binary", std::string("\x00\x01\x02", 3));
+    c.addSpecials("urdf", ".urdf", {"info", "{file}"});
+}
+
+// --- meshes (through a scene obstacle) ------------------------------------------------------
+
+void meshCases(Corpus& c)
+{
+    auto mesh = [&](const std::string& name, const std::string& extension, const std::string& text) {
+        const std::string file = "mesh-" + name + extension;
+        c.add("mesh/" + name, "mesh-" + name + "-scene.yaml", sceneWith(c, "", "  - {name: m, shape: mesh, file: " + file + "}\n"),
+              {"info", "{file}"}, file);
+        c.last().extras.emplace_back(file, text);
+    };
+    mesh("empty", ".stl", "");
+    mesh("garbage", ".stl", "solid x\n garbage garbage\nendsolid\n");
+    mesh("nan-vertex", ".stl",
+         "solid x\nfacet normal 0 0 1\nouter loop\nvertex nan 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid x\n");
+    mesh("huge-vertex", ".stl",
+         "solid x\nfacet normal 0 0 1\nouter loop\nvertex 1e30 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid x\n");
+    mesh("no-triangles", ".obj", "v 0 0 0\nv 1 0 0\n");
+    c.add("mesh/dev-zero", "mesh-dev-zero-scene.yaml", sceneWith(c, "", "  - {name: m, shape: mesh, file: /dev/zero}\n"),
+          {"info", "{file}"}, "/dev/zero");
+}
+
+// --- recordings, joint tables, time tables ---------------------------------------------------
+
+std::string recordingHeader()
+{
+    std::string h = "sample,time,operator,execution";
+    for (const char* hand : {"left", "right"})
+        for (const char* f : {"x", "y", "z", "qw", "qx", "qy", "qz", "flexion", "abduction"}) h += std::string(",") + hand + "_" + f;
+    return h + "\n";
+}
+
+std::string recordingRow(const std::string& sample, const std::string& time, const std::string& op = "0",
+                         const std::string& leftX = "0.3", const std::string& qw = "1")
+{
+    return sample + "," + time + "," + op + ",0," + leftX + ",0.4,0.2," + qw + ",0,0,0,0,0,-0.3,0.4,0.2,1,0,0,0,0,0\n";
+}
+
+void recordingCases(Corpus& c)
+{
+    auto rec = [&](const std::string& name, const std::string& text) {
+        c.add("recording/" + name, "rec-" + name + ".csv", text, {"demo", "map", c.dualArm(), "{file}", "--out", "{dir}/joints.csv"});
+    };
+    const std::string h = recordingHeader();
+    rec("empty", "");
+    rec("header-only", h);
+    rec("missing-column", "sample,time\n0,0\n");
+    rec("nan", h + recordingRow("0", "nan"));
+    rec("inf", h + recordingRow("0", "0", "0", "inf"));
+    rec("overflow", h + recordingRow("0", "0", "0", "1e400"));
+    rec("huge-position", h + recordingRow("0", "0", "0", "1e300"));
+    rec("quaternion", h + recordingRow("0", "0", "0", "0.3", "2"));
+    rec("time-backwards", h + recordingRow("0", "1") + recordingRow("1", "0.5"));
+    rec("cells", h + "0,0,0\n");
+    rec("operator-fraction", h + recordingRow("0", "0", "1.5"));
+    rec("operator-huge", h + recordingRow("0", "0", "1e300"));
+    rec("sample-huge", h + recordingRow("1e300", "0"));
+    rec("text-value", h + recordingRow("zero", "0"));
+    rec("not-utf8", "# task: \xff\xfe\n" + h + recordingRow("0", "0"));
+    rec("not-utf8-cell", h + recordingRow("\xff", "0"));
+    c.addSpecials("recording", ".csv", {"demo", "map", c.dualArm(), "{file}", "--out", "{dir}/joints.csv"});
+
+    auto table = [&](const std::string& name, const std::string& text) {
+        c.add("joints/" + name, "joints-" + name + ".csv", text, {"synergies", "compute", "{file}", "--out", "{dir}/basis.json"});
+    };
+    table("empty", "");
+    table("no-joints", "time,operator\n0,0\n");
+    table("empty-column-name", "time,,b\n0,1,2\n");
+    table("duplicate-column", "time,a,a\n0,1,2\n0.02,1,2\n");
+    table("nan", "time,a,b\n0,nan,1\n0.02,1,1\n");
+    table("overflow", "time,a,b\n0,1e400,1\n0.02,1,1\n");
+    table("huge", "time,a,b\n0,1e300,1\n0.02,-1e300,1\n");
+    table("one-sample", "time,a,b\n0,1,1\n");
+    table("header-only", "time,a,b\n");
+    table("time-not-increasing", "time,operator,execution,run,a\n0,0,0,0,1\n0,0,0,0,2\n");
+    table("run-fraction", "time,run,a\n0,0.5,1\n0.02,0.5,2\n");
+    table("cells", "time,a,b\n0,1\n");
+    table("name-not-utf8", "time,\xff\xfe,b\n0,1,2\n0.02,2,3\n");
+    table("text", "time,a\n0,x\n0.02,y\n");
+    c.addSpecials("joints", ".csv", {"synergies", "compute", "{file}", "--out", "{dir}/basis.json"});
+
+    auto times = [&](const std::string& name, const std::string& text) {
+        c.add("times/" + name, "times-" + name + ".csv", text, {"fit-time", "{file}", "--out", "{dir}/fit.json"});
+    };
+    times("empty", "");
+    times("missing-column", "task,basis,q\na,b,1\n");
+    times("no-likeness", "task,basis,q,time\na,b,1,1\n");
+    times("likeness-above-1", "task,basis,q,time,likeness\na,b,1,1,1.5\na,c,2,2,0.5\nb,a,1,3,0.2\n");
+    times("likeness-negative", "task,basis,q,time,likeness\na,b,1,1,-0.5\na,c,2,2,0.5\nb,a,1,3,0.2\n");
+    times("q-fraction", "task,basis,q,time,likeness\na,b,1.5,1,0.5\n");
+    times("time-negative", "task,basis,q,time,likeness\na,b,1,-1,0.5\n");
+    times("time-nan", "task,basis,q,time,likeness\na,b,1,nan,0.5\n");
+    times("task-not-utf8", "task,basis,q,time,likeness\n\xff,b,1,1,0.5\n");
+    c.addSpecials("times", ".csv", {"fit-time", "{file}", "--out", "{dir}/fit.json"});
+}
+
+// --- BVH ----------------------------------------------------------------------------------
+
+std::string bvhArm(const std::string& side, const std::string& offset)
+{
+    return "JOINT " + side + "Shoulder\n{\nOFFSET " + offset + "\nCHANNELS 3 Zrotation Xrotation Yrotation\nJOINT " + side +
+           "Elbow\n{\nOFFSET " + offset + "\nCHANNELS 3 Zrotation Xrotation Yrotation\nJOINT " + side + "Hand\n{\nOFFSET " + offset +
+           "\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 -5 0\n}\n}\n}\n}\n";
+}
+
+std::string bvh(const std::string& offset = "10 0 0", const std::string& frames = "2", const std::string& frameTime = "0.02",
+                const std::string& values = "")
+{
+    std::string text = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n" +
+                       bvhArm("Left", offset) + bvhArm("Right", offset) + "}\nMOTION\nFrames: " + frames + "\nFrame Time: " + frameTime + "\n";
+    if (!values.empty()) return text + values;
+    return text + repeat(repeat("0 ", 24) + "\n", 2);
+}
+
+void bvhCases(Corpus& c)
+{
+    auto file = [&](const std::string& name, const std::string& text) {
+        c.add("bvh/" + name, "motion-" + name + ".bvh", text, {"demo", "import-bvh", c.dualArm(), "{file}", "--out", "{dir}/rec.csv"});
+    };
+    file("empty", "");
+    file("no-hierarchy", "ROOT x\n");
+    file("bad-channel", "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 1 Wrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0\n");
+    file("seven-channels", "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 7\n}\n");
+    file("frames-1e12", bvh("10 0 0", "1e12"));
+    file("frames-zero", bvh("10 0 0", "0"));
+    file("frames-fraction", bvh("10 0 0", "1.5"));
+    file("frames-more-than-given", bvh("10 0 0", "1000"));
+    file("frame-time-1e6", bvh("10 0 0", "2", "1e6"));
+    file("frame-time-zero", bvh("10 0 0", "2", "0"));
+    file("frame-time-nan", bvh("10 0 0", "2", "nan"));
+    file("value-nan", bvh("10 0 0", "2", "0.02", repeat("nan ", 48)));
+    file("value-huge", bvh("10 0 0", "2", "0.02", repeat("1e300 ", 48)));
+    file("offset-overflow", bvh("1e400 0 0"));
+    file("zero-offsets", bvh("0 0 0"));
+    file("no-hands", "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0\n");
+    file("unclosed", "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\n");
+    file("nested-50000", [] {
+        std::string text = "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\n";
+        for (int i = 0; i < 50000; ++i) text += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 1 0\n";
+        text += repeat("}\n", 50001);
+        return text + "MOTION\nFrames: 1\nFrame Time: 0.1\n\n";
+    }());
+    file("name-not-utf8", "HIERARCHY\nROOT \xff\xfe\n{\nOFFSET 0 0 0\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n\n");
+    c.addSpecials("bvh", ".bvh", {"demo", "import-bvh", c.dualArm(), "{file}", "--out", "{dir}/rec.csv"});
+}
+
+// --- JSON: bases, likeness, paths, partitions, trajectories ------------------------------------
+
+Json validBasis()
+{
+    const double total = 4.0 + 1.0 + 0.25;
+    return {{"joint_names", {"a", "b", "c"}},
+            {"mean", {0.0, 0.1, 0.2}},
+            {"sigma", {2.0, 1.0, 0.5}},
+            {"vectors", {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}},
+            {"variance_fraction", {4.0 / total, 1.0 / total, 0.25 / total}},
+            {"samples", 100},
+            {"alpha", 0.05},
+            {"beta", 0.05},
+            {"q", 2},
+            {"lambda", 2.3},
+            {"data_hash", "0"}};
+}
+
+void jsonMutations(Corpus& c, const std::string& reader, const std::string& extension, const Json& valid,
+                   const std::vector<std::pair<std::string, std::function<void(Json&)>>>& mutations,
+                   const std::vector<std::string>& args)
+{
+    for (const auto& [name, mutate] : mutations) {
+        Json j = valid;
+        mutate(j);
+        c.add(reader + "/" + name, reader + "-" + name + extension, j.dump(1), args);
+    }
+}
+
+void jsonTextCases(Corpus& c, const std::string& reader, const std::string& extension, const std::vector<std::string>& args)
+{
+    c.add(reader + "/empty", reader + "-empty" + extension, "", args);
+    c.add(reader + "/syntax", reader + "-syntax" + extension, "{\"a\": [1, 2", args);
+    c.add(reader + "/array", reader + "-array" + extension, "[1, 2, 3]", args);
+    c.add(reader + "/overflow", reader + "-overflow" + extension, "{\"joint_names\": [\"a\"], \"x\": 1e400}", args);
+    c.add(reader + "/deep", reader + "-deep" + extension, repeat("[", 100000) + repeat("]", 100000), args);
+    c.add(reader + "/not-utf8", reader + "-not-utf8" + extension, "{\"joint_names\": [\"\xff\xfe\"]}", args);
+    c.add(reader + "/nan-literal", reader + "-nan-literal" + extension, "{\"joint_names\": [\"a\"], \"mean\": [NaN]}", args);
+    c.addSpecials(reader, extension, args);
+}
+
+void basisCases(Corpus& c)
+{
+    const std::vector<std::string> show = {"synergies", "show", "{file}"};
+    jsonTextCases(c, "basis", ".json", show);
+    jsonMutations(c, "basis", ".json", validBasis(),
+                  {{"q-text", [](Json& j) { j["q"] = "two"; }},
+                   {"q-zero", [](Json& j) { j["q"] = 0; }},
+                   {"q-too-big", [](Json& j) { j["q"] = 7; }},
+                   {"q-fraction", [](Json& j) { j["q"] = 1.5; }},
+                   {"names-numbers", [](Json& j) { j["joint_names"] = {1, 2, 3}; }},
+                   {"names-duplicate", [](Json& j) { j["joint_names"] = {"a", "a", "c"}; }},
+                   {"names-empty", [](Json& j) { j["joint_names"] = Json::array(); }},
+                   {"names-missing", [](Json& j) { j.erase("joint_names"); }},
+                   {"mean-short", [](Json& j) { j["mean"] = {0.0, 0.1}; }},
+                   {"mean-text", [](Json& j) { j["mean"] = {"a", 0.1, 0.2}; }},
+                   {"mean-null", [](Json& j) { j["mean"][0] = nullptr; }},
+                   {"mean-huge", [](Json& j) { j["mean"][0] = 1e300; }},
+                   {"sigma-negative", [](Json& j) { j["sigma"] = {2.0, -1.0, 0.5}; }},
+                   {"sigma-ascending", [](Json& j) { j["sigma"] = {0.5, 1.0, 2.0}; }},
+                   {"vectors-not-orthogonal", [](Json& j) { j["vectors"] = {{1, 0, 0}, {1, 0, 0}, {0, 0, 1}}; }},
+                   {"vectors-zero", [](Json& j) { j["vectors"][2] = {0, 0, 0}; }},
+                   {"vectors-not-unit", [](Json& j) { j["vectors"][0] = {2, 0, 0}; }},
+                   {"vectors-object", [](Json& j) { j["vectors"] = {{"a", 1}}; }},
+                   {"variance-not-1", [](Json& j) { j["variance_fraction"] = {0.5, 0.3, 0.1}; }},
+                   {"alpha-2", [](Json& j) { j["alpha"] = 2; }},
+                   {"beta-negative", [](Json& j) { j["beta"] = -0.5; }},
+                   {"lambda-negative", [](Json& j) { j["lambda"] = -1; }},
+                   {"samples-fraction", [](Json& j) { j["samples"] = 2.5; }},
+                   {"samples-one", [](Json& j) { j["samples"] = 1; }},
+                   {"name-number", [](Json& j) { j["name"] = 5; }},
+                   {"hash-object", [](Json& j) { j["data_hash"] = Json::object(); }}},
+                  show);
+}
+
+void likenessCases(Corpus& c)
+{
+    const std::vector<std::string> args = {"taskmap", "{file}", "--out", "{dir}/map.json"};
+    const Json valid = {{"tasks", {"a", "b", "c"}}, {"likeness", {{1.0, 0.2, 0.1}, {0.2, 1.0, 0.3}, {0.1, 0.3, 1.0}}}};
+    jsonTextCases(c, "likeness", ".json", args);
+    jsonMutations(c, "likeness", ".json", valid,
+                  {{"asymmetric", [](Json& j) { j["likeness"][0][1] = 0.9; }},
+                   {"zero-diagonal", [](Json& j) { j["likeness"][1][1] = 0.0; }},
+                   {"above-1", [](Json& j) { j["likeness"][0][2] = j["likeness"][2][0] = 1.5; }},
+                   {"negative", [](Json& j) { j["likeness"][0][2] = j["likeness"][2][0] = -0.1; }},
+                   {"not-square", [](Json& j) { j["likeness"][2] = {0.1, 0.3}; }},
+                   {"tasks-numbers", [](Json& j) { j["tasks"] = {1, 2, 3}; }},
+                   {"tasks-duplicate", [](Json& j) { j["tasks"] = {"a", "a", "c"}; }},
+                   {"one-task", [](Json& j) { j = {{"tasks", {"a"}}, {"likeness", {{1.0}}}}; }},
+                   {"null-value", [](Json& j) { j["likeness"][0][1] = nullptr; }},
+                   {"rows-text", [](Json& j) { j["likeness"] = "none"; }}},
+                  args);
+}
+
+Json validPath(int joints)
+{
+    Json names = Json::array(), a = Json::array(), b = Json::array();
+    const char* ur5[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
+    for (int i = 0; i < joints; ++i) {
+        names.push_back(std::string("arm/") + ur5[i % 6]);
+        a.push_back(0.0);
+        b.push_back(0.1);
+    }
+    return {{"joint_names", names}, {"waypoints", {a, b}}, {"metadata", {{"scene", "single_arm"}, {"status", "exact"}}}};
+}
+
+void pathCases(Corpus& c)
+{
+    const std::vector<std::string> validate = {"validate", c.singleArm(), "{file}"};
+    const std::vector<std::string> exportCsv = {"export", "{file}", "--format", "csv", "--out", "{dir}/path.csv"};
+    jsonTextCases(c, "path", ".json", validate);
+    const std::vector<std::pair<std::string, std::function<void(Json&)>>> mutations = {
+        {"metadata-array", [](Json& j) { j["metadata"] = Json::array(); }},
+        {"metadata-scene-number", [](Json& j) { j["metadata"]["scene"] = 3; }},
+        {"names-numbers", [](Json& j) { j["joint_names"] = {1, 2, 3, 4, 5, 6}; }},
+        {"names-duplicate", [](Json& j) { j["joint_names"][1] = j["joint_names"][0]; }},
+        {"names-missing", [](Json& j) { j.erase("joint_names"); }},
+        {"waypoints-missing", [](Json& j) { j.erase("waypoints"); }},
+        {"waypoints-object", [](Json& j) { j["waypoints"] = Json::object(); }},
+        {"waypoint-short", [](Json& j) { j["waypoints"][1] = {0.1}; }},
+        {"waypoint-text", [](Json& j) { j["waypoints"][1][0] = "x"; }},
+        {"waypoint-null", [](Json& j) { j["waypoints"][1][0] = nullptr; }},
+        {"waypoint-huge", [](Json& j) { j["waypoints"][1][0] = 1e300; }},
+        {"waypoint-bool", [](Json& j) { j["waypoints"][1][0] = true; }}};
+    jsonMutations(c, "path", ".json", validPath(6), mutations, validate);
+    std::vector<std::pair<std::string, std::function<void(Json&)>>> forExport(mutations.begin(), mutations.end());
+    for (auto& m : forExport) m.first = "export-" + m.first;
+    jsonMutations(c, "path", ".json", validPath(6), forExport, exportCsv);
+    jsonMutations(c, "path", ".json", validPath(6),
+                  {{"other-joints", [](Json& j) { j["joint_names"][5] = "arm/other"; }},
+                   {"fewer-joints", [](Json& j) { j = validPath(5); }}},
+                  validate);
+}
+
+void partitionCases(Corpus& c)
+{
+    const std::vector<std::string> args = {"humanlike", c.singleArm(), "{corpus}/partition-valid.path.json", "--partition", "{file}"};
+    const size_t first = c.count();
+    jsonTextCases(c, "partition", ".json", args);
+    const Json valid = {{"joint_names", {"a"}}, {"min_samples", 1}, {"cells", Json::array()}};
+    jsonMutations(c, "partition", ".json", valid,
+                  {{"no-cells", [](Json&) {}},
+                   {"cells-object", [](Json& j) { j["cells"] = Json::object(); }},
+                   {"names-numbers", [](Json& j) { j["joint_names"] = {1}; }},
+                   {"cell-missing-fields", [](Json& j) { j["cells"] = {{{"lower", {0}}}}; }},
+                   {"cell-text", [](Json& j) { j["cells"] = {"cell"}; }}},
+                  args);
+    c.at(first).extras.emplace_back("partition-valid.path.json", validPath(6).dump());
+}
+
+Json validTrajectory(double period, int samples)
+{
+    Json names = Json::array(), times = Json::array(), rows = Json::array();
+    const char* ur5[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
+    for (const char* n : ur5) names.push_back(std::string("arm/") + n);
+    for (int i = 0; i < samples; ++i) {
+        times.push_back(period * i);
+        rows.push_back({0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0});
+    }
+    return {{"joint_names", names}, {"time_from_start", times}, {"positions", rows}, {"velocities", rows}, {"accelerations", rows}};
+}
+
+void trajectoryCases(Corpus& c)
+{
+    const std::vector<std::string> args = {"simulate", c.singleArm(), "{file}"};
+    jsonTextCases(c, "trajectory", ".json", args);
+    jsonMutations(c, "trajectory", ".json", validTrajectory(0.008, 3),
+                  {{"period-8e-12", [](Json& j) { j = validTrajectory(8e-12, 3); }},
+                   {"times-decreasing", [](Json& j) { j["time_from_start"] = {0.0, 0.2, 0.1}; }},
+                   {"times-equal", [](Json& j) { j["time_from_start"] = {0.0, 0.1, 0.1}; }},
+                   {"times-negative", [](Json& j) { j["time_from_start"] = {-1.0, 0.1, 0.2}; }},
+                   {"times-text", [](Json& j) { j["time_from_start"] = {"a", "b", "c"}; }},
+                   {"row-short", [](Json& j) { j["positions"][1] = {0.0}; }},
+                   {"rows-missing", [](Json& j) { j.erase("velocities"); }},
+                   {"rows-fewer", [](Json& j) { j["positions"].erase(2); }},
+                   {"names-numbers", [](Json& j) { j["joint_names"] = {1, 2, 3, 4, 5, 6}; }},
+                   {"names-duplicate", [](Json& j) { j["joint_names"][1] = j["joint_names"][0]; }},
+                   {"one-sample", [](Json& j) { j = validTrajectory(0.008, 1); }},
+                   {"value-huge", [](Json& j) { j["positions"][1][0] = 1e300; }}},
+                  args);
+}
+
+// --- experiments ---------------------------------------------------------------------------
+
+void experimentCases(Corpus& c)
+{
+    const std::string head = "name: corpus\nscene: " + c.dualArm() + "\ntime_limit: 1\nqueries: 5\nselect: 1\n";
+    auto experiment = [&](const std::string& name, const std::string& text) {
+        c.add("experiment/" + name, "experiment-" + name + ".yaml", text, {"bench", "{file}", "--out", "{dir}/results", "--quiet"});
+    };
+    experiment("executions-1e7", head + "bases: {box: demonstrate}\ndemonstrations: {operators: 1, executions: 1e7}\ntasks: [box]\n");
+    experiment("operators-fraction", head + "bases: {box: demonstrate}\ndemonstrations: {operators: 1.7}\ntasks: [box]\n");
+    experiment("operators-times-executions", head + "bases: {box: demonstrate}\ndemonstrations: {operators: 100, executions: 1000}\ntasks: [box]\n");
+    experiment("runs-1e9", head + "runs: 1e9\ntasks: [box]\n");
+    experiment("runs-zero", head + "runs: 0\ntasks: [box]\n");
+    experiment("time-limit-negative", "scene: " + c.dualArm() + "\ntime_limit: -1\ntasks: [box]\n");
+    experiment("unknown-field", head + "tasks: [box]\ncolour: red\n");
+    experiment("duplicate-key", head + "tasks: [box]\ntasks: [box]\n");
+    experiment("duplicate-task", head + "tasks: [box, box]\n");
+    experiment("unknown-task", head + "tasks: [juggling]\n");
+    experiment("no-tasks", head);
+    experiment("unknown-planner", head + "planners: [{name: Teleport}]\ntasks: [box]\n");
+    experiment("params-list", head + "planners: [{name: RRT, params: [1, 2]}]\ntasks: [box]\n");
+    experiment("unknown-param", head + "planners: [{name: RRT, params: {speed: 3}}]\ntasks: [box]\n");
+    experiment("param-out-of-range", head + "planners: [{name: RRT, params: {goal_bias: 7}}]\ntasks: [box]\n");
+    experiment("bases-none", head + "bases: {none: demonstrate}\ntasks: [box]\n");
+    experiment("name-not-utf8", "name: \"\xff\xfe\"\nscene: " + c.dualArm() + "\ntasks: [box]\n");
+    experiment("task-not-utf8", head + "tasks: [\"b\xffox\"]\n");
+    experiment("scene-missing", "name: x\ntasks: [box]\n");
+    experiment("not-a-map", "[1, 2]\n");
+    experiment("select-huge", "scene: " + c.dualArm() + "\nselect: 100000\ntasks: [box]\n");
+    c.addSpecials("experiment", ".yaml", {"bench", "{file}", "--out", "{dir}/results", "--quiet"});
+    // a basis file that is malformed, named from a valid experiment
+    experiment("basis-file-malformed", head + "bases: {box: experiment-basis-malformed.json}\ntasks: [box]\n");
+    c.last().extras.emplace_back("experiment-basis-malformed.json", "{\"joint_names\": 3}");
+    c.last().mustName = "experiment-basis-malformed.json";
+}
+
+// --- command-line arguments ------------------------------------------------------------------
+
+void argumentCases(Corpus& c)
+{
+    c.add("args/name-not-utf8", "args-table.csv", "time,a,b\n0,1,2\n0.02,2,1\n0.04,3,3\n",
+          {"synergies", "compute", "{file}", "--name", "\xff\xfe", "--out", "{dir}/b.json"}, "--name");
+    c.add("args/out-is-folder", "args-out-table.csv", "time,a,b\n0,1,2\n0.02,2,1\n0.04,3,3\n",
+          {"synergies", "compute", "{file}", "--out", "{dir}"}, "{dir}");
+    c.add("args/resolution-tiny", "args-path.json", validPath(6).dump(), {"validate", c.singleArm(), "{file}", "--resolution", "1e-9"},
+          "--resolution");
+}
+
+}  // namespace
+
+std::vector<Case> corpusCases(const std::string& sourceDir)
+{
+    Corpus c(sourceDir);
+    sceneCases(c);
+    urdfCases(c);
+    meshCases(c);
+    recordingCases(c);
+    bvhCases(c);
+    basisCases(c);
+    likenessCases(c);
+    pathCases(c);
+    partitionCases(c);
+    trajectoryCases(c);
+    experimentCases(c);
+    argumentCases(c);
+    return c.take();
+}
+
+}  // namespace sinergia::corpus
