@@ -19,3 +19,12 @@ add_executable(bench_scene_view bench_scene_view.cpp)
 target_link_libraries(bench_scene_view PRIVATE sinergia_widgets sinergia::scene sinergia::warnings)
 target_include_directories(bench_scene_view PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_scene_view PRIVATE SINERGIA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Whether time limits hold: every planner on unsolvable queries, wall clock against the limit.
+add_executable(bench_time_limits bench_time_limits.cpp)
+target_link_libraries(bench_time_limits PRIVATE sinergia::planning sinergia::collision sinergia::scene sinergia::warnings)
+
+# Resident memory over 1000 consecutive plans in one process.
+add_executable(bench_plan_memory bench_plan_memory.cpp)
+target_link_libraries(bench_plan_memory PRIVATE sinergia::planning sinergia::collision sinergia::scene sinergia::warnings)
+target_compile_definitions(bench_plan_memory PRIVATE SINERGIA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,6 +9,7 @@
 #include "core/model/ur5_ik.h"
 #include "core/scene/scene_loader.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace sinergia::cli {
@@ -62,6 +63,8 @@ Eigen::Isometry3d parsePose(const std::string& text)
         }
     }
     if (v.size() != 7) throw InputError("", 0, "--pose", "expected x,y,z,qw,qx,qy,qz (7 numbers)");
+    for (double x : v)
+        if (!(std::abs(x) <= 1e6)) throw InputError("", 0, "--pose", "values must be finite and within +-1e6");
     Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
     if (std::abs(q.norm() - 1.0) > 1e-3) throw InputError("", 0, "--pose", "the quaternion is not unit");
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();

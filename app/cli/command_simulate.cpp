@@ -25,7 +25,12 @@ int runSimulate(const std::vector<std::string>& args, const Services&)
         for (std::string name; std::getline(list, name, ',');) options.plannedObjects.push_back(name);
     }
     const collision::CollisionWorld world(scene);
-    const sim::ExecutionReport report = sim::checkExecution(world, t, options);
+    sim::ExecutionReport report;
+    try {
+        report = sim::checkExecution(world, t, options);
+    } catch (const InputError& e) {
+        throw inFile(e, cli.positionals()[1]);  // the trajectory does not fit the scene
+    }
     nlohmann::json contacts = nlohmann::json::array();
     for (const auto& c : report.contacts)
         contacts.push_back({{"pair", {c.first, c.second}}, {"time_s", c.time}, {"depth_m", c.depth}});

@@ -22,8 +22,13 @@ int runCompute(const std::vector<std::string>& args)
     CliArgs cli(args, {{"alpha", "beta", "out", "name", "plot"}, {}, {}, 1, 1,
                        "sinergia-cli synergies compute joints.csv [--alpha 0.05] [--beta 0.05] [--name TASK] --out basis.json [--plot spectrum.png]"});
     const synergy::JointTable table = synergy::readJointCsv(cli.positionals()[0]);
-    synergy::SynergyBasis basis = synergy::computeSynergyBasis(table, cli.number("alpha", 0.05, 1e-9, 1.0 - 1e-9),
-                                                               cli.number("beta", 0.05, 0.0, 1.0 - 1e-9));
+    const double alpha = cli.number("alpha", 0.05, 1e-9, 1.0 - 1e-9), beta = cli.number("beta", 0.05, 0.0, 1.0 - 1e-9);
+    synergy::SynergyBasis basis;
+    try {
+        basis = synergy::computeSynergyBasis(table, alpha, beta);
+    } catch (const InputError& e) {
+        throw inFile(e, cli.positionals()[0]);  // too few samples, or samples that overflow
+    }
     basis.name = cli.option("name").value_or(std::filesystem::path(cli.positionals()[0]).stem().string());
     const std::string out = cli.required("out");
     synergy::writeBasisJson(out, basis);

@@ -23,7 +23,12 @@ int runValidate(const std::vector<std::string>& args, const Services&)
     const scene::TaskDefinition* task = taskName.empty() ? nullptr : scene->task(taskName);
     if (!taskName.empty() && !task) throw InputError("", 0, "--task", "no task '" + taskName + "' in the scene");
     collision::CollisionWorld world(task ? scene->forTask(*task) : scene);
-    const planning::PathValidation validation = planning::validatePath(world, file.path, resolution);
+    planning::PathValidation validation;
+    try {
+        validation = planning::validatePath(world, file.path, resolution);
+    } catch (const InputError& e) {
+        throw inFile(e, cli.positionals()[1]);  // the path's joints are not the scene's
+    }
 
     nlohmann::json json;
     json["valid"] = validation.valid;

@@ -27,4 +27,10 @@ InputError::InputError(std::string file, int line, std::string field, const std:
 {
 }
 
+InputError inFile(const InputError& error, const std::string& file)
+{
+    if (!error.file().empty()) return error;
+    return InputError(file, error.line(), error.field(), error.message());
+}
+
 }  // namespace sinergia

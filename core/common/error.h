@@ -27,4 +27,8 @@ private:
     std::string m_message;
 };
 
+/// `error` again, naming `file` when it names no file: for checks of a file's contents made
+/// after its reader (a table with too few samples for a basis, a path for other joints).
+InputError inFile(const InputError& error, const std::string& file);
+
 }  // namespace sinergia

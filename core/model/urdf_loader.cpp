@@ -272,6 +272,9 @@ std::shared_ptr<const RobotModel> loadUrdf(const std::string& path, const MeshSe
     if (!urdfModel)
         throw InputError(path, 0, "", "not a valid URDF" +
                                           (capture.errors().empty() ? std::string() : ": " + capture.errors()));
+    // urdfdom reports some problems (a geometry it cannot read) and drops the element: an error
+    // is an error
+    if (!capture.errors().empty()) throw InputError(path, 0, "", "not a valid URDF: " + capture.errors());
     urdf::LinkConstSharedPtr root = urdfModel->getRoot();
     if (!root) throw InputError(path, 0, "", "URDF has no root link");
 

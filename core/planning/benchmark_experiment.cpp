@@ -125,7 +125,11 @@ std::vector<RunRecord> runExperiment(const Experiment& experiment, const Planner
     const auto scene = scene::loadScene(experiment.scenePath);
     for (const auto& c : experiment.cases) {
         if (!scene->task(c.task)) throw InputError(experiment.path, 0, "tasks", "no task '" + c.task + "' in the scene");
-        registry.resolveParams(c.planner, c.params);
+        try {
+            registry.resolveParams(c.planner, c.params);
+        } catch (const InputError& e) {
+            throw InputError(experiment.path, 0, "planners." + e.field(), e.message());
+        }
     }
     // the bases, loaded or demonstrated once
     std::map<std::string, synergy::SynergyBasis> bases;

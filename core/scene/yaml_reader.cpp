@@ -177,7 +177,7 @@ Eigen::Vector3d YamlReader::vector3(const YAML::Node& node, const std::string& p
     for (int k = 0; k < 3; ++k)
         if (v[k] < minimum || v[k] > maximum)
             fail(node, path + "[" + std::to_string(k) + "]",
-                 std::to_string(v[k]) + " is outside [" + formatLimit(minimum) + ", " + formatLimit(maximum) + "]");
+                 formatLimit(v[k]) + " is outside [" + formatLimit(minimum) + ", " + formatLimit(maximum) + "]");
     return v;
 }
 

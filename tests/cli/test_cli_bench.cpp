@@ -60,6 +60,29 @@ TEST(CliBench, ShardsMergeToOneRun)
     std::ofstream(dir + "/exp.yaml") << "name: cli\nscene: " SINERGIA_SOURCE_DIR "/" + kDual + "\nruns: 2\ntime_limit: 3\nseed: 3\n"
                                         "queries: 10\nselect: 2\nbases: {pouring: " + basis + "}\ntasks: [pouring]\n";
     ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/all --quiet").exitCode, 0);
+    // a bench killed after its first run, in the middle of writing the second record: a re-run
+    // with the same --out resumes, and keeps the finished run
+    {
+        std::filesystem::create_directories(dir + "/killed");
+        std::filesystem::copy_file(dir + "/all/experiment.json", dir + "/killed/experiment.json");
+        std::ifstream all(dir + "/all/records.jsonl");
+        std::string first, second;
+        std::getline(all, first);
+        std::getline(all, second);
+        std::ofstream(dir + "/killed/records.jsonl") << first << "\n" << second.substr(0, second.size() / 2);
+        CliRun resumed = runCli("bench " + dir + "/exp.yaml --out " + dir + "/killed --quiet");
+        ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+        EXPECT_EQ(resumed.json()["resumed_runs"], 1);
+        EXPECT_EQ(resumed.json()["runs"], 2);
+        EXPECT_EQ(readText(dir + "/killed/records.jsonl").substr(0, first.size()), first);
+        // another experiment's folder is refused, and left as it was
+        CliRun other = runCli("bench " + dir + "/exp.yaml --runs 1 --out " + dir + "/killed --quiet");
+        EXPECT_EQ(other.exitCode, 2);
+        EXPECT_NE(other.err.find("another experiment"), std::string::npos) << other.err;
+        // a file as --out
+        std::ofstream(dir + "/file") << "x";
+        EXPECT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/file --quiet").exitCode, 2);
+    }
     ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/s0 --shard 0/2 --quiet").exitCode, 0);
     ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/s1 --shard 1/2 --quiet").exitCode, 0);
     CliRun merge = runCli("bench merge " + dir + "/s0 " + dir + "/s1 --out " + dir + "/merged");
@@ -104,6 +127,8 @@ TEST(CliReproduce, WritesTheReport)
     const std::string dir = scratchDir("reproduce");
     CliRun run = runCli("reproduce --out " + dir + " --runs 1 --time-limit 1 --operators 1 --executions 2 --queries 10 --select 2");
     ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_TRUE(run.json()["complete"].get<bool>());
+    EXPECT_FALSE(std::filesystem::exists(dir + "/INCOMPLETE.md")) << "a finished report is not marked incomplete";
     const std::string report = readText(dir + "/README.md");
     for (const char* heading : {"Table I", "Table III", "Fig. 6", "Table II", "Fig. 7", "Table IV", "The Bottle plan"})
         EXPECT_NE(report.find(heading), std::string::npos) << heading;

@@ -201,6 +201,13 @@ void urdfCases(Corpus& c)
                     joint("j" + std::to_string(i), "l" + std::to_string(i - 1), "l" + std::to_string(i), "", "fixed");
         return robot(body);
     }());
+    urdf("chain-100000", [] {
+        std::string body = link("l0");
+        for (int i = 1; i < 100000; ++i)
+            body += link("l" + std::to_string(i)) +
+                    joint("j" + std::to_string(i), "l" + std::to_string(i - 1), "l" + std::to_string(i), "", "fixed");
+        return robot(body);
+    }());
     urdf("two-parents", robot(link("root") + two + joint("j1", "root", "a") + joint("j2", "root", "b") + joint("j3", "a", "b")));
     urdf("cycle", robot(link("root") + two + joint("j1", "root", "a") + joint("j2", "a", "b") + joint("j3", "b", "a")));
     urdf("self-joint", robot(link("a") + joint("j", "a", "a")));

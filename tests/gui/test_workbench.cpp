@@ -44,6 +44,7 @@
 #include <QUndoStack>
 
 #include <chrono>
+#include <fstream>
 #include <random>
 #include <thread>
 
@@ -439,6 +440,39 @@ private slots:
         window->session().open(QString::fromStdString(m_dir.path("missing.yaml")));
         QVERIFY(failed.wait(10000));
         QVERIFY(failed.first().at(0).toString().contains("missing.yaml"));
+    }
+
+    // malformed sessions (wrong types, deep nesting, overflow, a device) are reported with the
+    // file's name, and the open session stays as it was
+    void malformedSessionsAreReported()
+    {
+        auto window = std::make_unique<app::MainWindow>(m_registry, QString());
+        const std::string scene = SINERGIA_SOURCE_DIR "/scenes/single_arm/scene.yaml";
+        const std::string head = "{\"format\": \"sinergia-session\", \"scene\": \"" + scene + "\", ";
+        const std::string zeros = "[0, 0, 0, 0, 0, 0]";
+        const std::vector<std::string> sessions = {
+            "[1, 2]",
+            "{\"format\": \"sinergia-session\", \"scene\": 3}",
+            head + "\"configurations\": 5}",
+            head + "\"configurations\": {\"current\": " + zeros + ", \"start\": " + zeros + ", \"goal\": " + zeros +
+                "}, \"bases\": [{\"basis\": {\"q\": \"two\"}}]}",
+            head + "\"configurations\": {\"current\": " + zeros + ", \"start\": " + zeros + ", \"goal\": " + zeros +
+                "}, \"runs\": [{\"id\": \"one\", \"status\": 3}]}",
+            std::string(100000, '[') + std::string(100000, ']'),
+            "{\"format\": 1e400}"};
+        QSignalSpy failed(&window->session(), &app::SessionController::failed);
+        for (size_t i = 0; i < sessions.size(); ++i) {
+            const std::string file = m_dir.path("malformed-" + std::to_string(i) + ".json");
+            std::ofstream(file) << sessions[i];
+            failed.clear();
+            window->session().open(QString::fromStdString(file));
+            QVERIFY2(failed.wait(10000), file.c_str());
+            QVERIFY2(failed.first().at(0).toString().contains(QString::fromStdString(file)), qPrintable(failed.first().at(0).toString()));
+        }
+        failed.clear();
+        window->session().open("/dev/zero");
+        QVERIFY(failed.wait(10000));
+        QVERIFY(failed.first().at(0).toString().contains("/dev/zero"));
     }
 };
 

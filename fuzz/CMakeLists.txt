@@ -1,0 +1,18 @@
+# libFuzzer targets for the readers (-DSINERGIA_FUZZ=ON with clang; see README "Robustness").
+# Each target links the core module it fuzzes; the whole build is instrumented for coverage
+# (-fsanitize=fuzzer-no-link, set in the top-level CMakeLists.txt) and these add the driver.
+function(sinergia_fuzzer name)
+  cmake_parse_arguments(F "" "" "DEPS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${F_DEPS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE SINERGIA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+sinergia_fuzzer(fuzz_scene DEPS sinergia::scene)
+sinergia_fuzzer(fuzz_urdf DEPS sinergia::model)
+sinergia_fuzzer(fuzz_bvh DEPS sinergia::demos sinergia::scene)
+sinergia_fuzzer(fuzz_recording DEPS sinergia::demos)
+sinergia_fuzzer(fuzz_basis DEPS sinergia::synergy)
+sinergia_fuzzer(fuzz_path DEPS sinergia::planning sinergia::collision)
