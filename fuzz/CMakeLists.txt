@@ -2,8 +2,8 @@
 # Each target links the core module it fuzzes; the whole build is instrumented for coverage
 # (-fsanitize=fuzzer-no-link, set in the top-level CMakeLists.txt) and these add the driver.
 function(sinergia_fuzzer name)
-  cmake_parse_arguments(F "" "" "DEPS" ${ARGN})
-  add_executable(${name} ${name}.cpp)
+  cmake_parse_arguments(F "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${name}.cpp ${F_SOURCES})
   target_link_libraries(${name} PRIVATE ${F_DEPS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SINERGIA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -15,4 +15,8 @@ sinergia_fuzzer(fuzz_urdf DEPS sinergia::model)
 sinergia_fuzzer(fuzz_bvh DEPS sinergia::demos sinergia::scene)
 sinergia_fuzzer(fuzz_recording DEPS sinergia::demos)
 sinergia_fuzzer(fuzz_basis DEPS sinergia::synergy)
-sinergia_fuzzer(fuzz_path DEPS sinergia::planning sinergia::collision)
+# the path reader and validator alone, not the whole planning module (OMPL)
+sinergia_fuzzer(fuzz_path
+  SOURCES ${PROJECT_SOURCE_DIR}/core/planning/path_io.cpp ${PROJECT_SOURCE_DIR}/core/planning/path_validator.cpp
+          ${PROJECT_SOURCE_DIR}/core/planning/joint_path.cpp
+  DEPS sinergia::collision nlohmann_json::nlohmann_json)

@@ -269,6 +269,17 @@ std::shared_ptr<const RobotModel> loadUrdf(const std::string& path, const MeshSe
         console_bridge::restorePreviousOutputHandler();
         if (!thrown.empty()) throw InputError(path, 0, "", "not a valid URDF: " + thrown);
     }
+    // urdfdom links hold their children by shared pointer: a joint cycle (or a link that is its
+    // own child) would keep the whole model alive forever; break those links when done
+    struct ReleaseLinks {
+        urdf::ModelInterfaceSharedPtr& model;
+        ~ReleaseLinks()
+        {
+            if (!model) return;
+            for (auto& entry : model->links_)
+                if (entry.second) entry.second->child_links.clear();
+        }
+    } release{urdfModel};
     if (!urdfModel)
         throw InputError(path, 0, "", "not a valid URDF" +
                                           (capture.errors().empty() ? std::string() : ": " + capture.errors()));

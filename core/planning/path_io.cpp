@@ -45,13 +45,19 @@ PathFile pathFromJson(const nlohmann::json& json, const std::string& file)
     result.path.waypoints.reserve(waypoints.size());
     for (size_t i = 0; i < waypoints.size(); ++i) {
         const std::string field = "waypoints[" + std::to_string(i) + "]";
-        Eigen::VectorXd q = fields.vector(waypoints[i], field, n);
-        for (Eigen::Index j = 0; j < q.size(); ++j)
-            if (std::abs(q[j]) > limits::kMaxCoordinate)
-                fields.fail(field + "[" + std::to_string(j) + "]", "is outside +-1e6");
+        const auto& w = waypoints[i];
+        if (!w.is_array() || w.size() != n) fields.fail(field, "expected " + std::to_string(n) + " numbers");
+        Eigen::VectorXd q(static_cast<Eigen::Index>(n));
+        for (size_t j = 0; j < n; ++j) {
+            if (!w[j].is_number()) fields.fail(field, "value " + std::to_string(j) + " is not a number");
+            const double v = w[j].get<double>();
+            if (!(std::abs(v) <= limits::kMaxCoordinate))
+                fields.fail(field, "value " + std::to_string(j) + " is not finite or outside +-1e6");
+            q[static_cast<Eigen::Index>(j)] = v;
+        }
         result.path.waypoints.push_back(std::move(q));
     }
-    if (json.contains("metadata")) {
+    if (json.contains("metadata") && !json["metadata"].is_null()) {  // sessions store paths with null metadata
         result.metadata = json["metadata"];
         if (!result.metadata.is_object()) fields.fail("metadata", "expected an object, got " + std::string(result.metadata.type_name()));
         if (result.metadata.contains("scene")) fields.text(result.metadata["scene"], "metadata.scene");

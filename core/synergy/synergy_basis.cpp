@@ -148,7 +148,7 @@ SynergyBasis basisFromJson(const nlohmann::json& json, const std::string& path)
     b.vectors.resize(n, n);
     for (size_t j = 0; j < m; ++j) b.vectors.col(Eigen::Index(j)) = fields.vector(vectors[j], "vectors[" + std::to_string(j) + "]", m);
     b.varianceFraction = fields.vector(fields.require(json, "variance_fraction", ""), "variance_fraction", m);
-    b.samples = fields.integer(fields.require(json, "samples", ""), "samples", 2, 1'000'000'000'000LL);
+    b.samples = fields.integer(fields.require(json, "samples", ""), "samples", 0, 1'000'000'000'000LL);
     b.alpha = fields.number(fields.require(json, "alpha", ""), "alpha");
     b.beta = fields.number(fields.require(json, "beta", ""), "beta");
     b.q = static_cast<int>(fields.integer(fields.require(json, "q", ""), "q", 1, static_cast<long long>(m)));

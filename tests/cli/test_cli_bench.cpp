@@ -73,7 +73,7 @@ TEST(CliBench, ShardsMergeToOneRun)
         CliRun resumed = runCli("bench " + dir + "/exp.yaml --out " + dir + "/killed --quiet");
         ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
         EXPECT_EQ(resumed.json()["resumed_runs"], 1);
-        EXPECT_EQ(resumed.json()["runs"], 2);
+        EXPECT_EQ(resumed.json()["runs"], 4);  // 2 cases x 2 runs, one kept
         EXPECT_EQ(readText(dir + "/killed/records.jsonl").substr(0, first.size()), first);
         // another experiment's folder is refused, and left as it was
         CliRun other = runCli("bench " + dir + "/exp.yaml --runs 1 --out " + dir + "/killed --quiet");

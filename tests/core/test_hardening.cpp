@@ -8,6 +8,7 @@
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
 #include "core/common/json_file.h"
+#include "core/model/urdf_loader.h"
 #include "core/planning/motion_planner.h"
 #include "core/planning/path_io.h"
 #include "core/planning/path_validator.h"
@@ -175,6 +176,20 @@ TEST(AtomicWrites, NoTemporaryFilesLeft)
     int files = 0;
     for (const auto& entry : fs::directory_iterator(dir.path(""))) files += entry.is_regular_file();
     EXPECT_EQ(files, 2);  // the file and the live writer's
+}
+
+// A URDF whose joints close a cycle (or join a link to itself) is refused; urdfdom's model of it
+// holds itself by shared pointers and leaked (found by fuzz_urdf; the ASan build checks leaks).
+TEST(UrdfFiles, CyclesAreRefusedAndFreed)
+{
+    TempDir dir;
+    const std::string link = "<link name=\"a\"><collision><geometry><box size=\"0.1 0.1 0.1\"/></geometry></collision></link>";
+    const std::string joint = "<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"a\"/></joint>";
+    EXPECT_THROW(model::loadUrdf(dir.write("self.urdf", "<robot name=\"r\">" + link + joint + "</robot>")), InputError);
+    std::string deep = "<robot name=\"r\">";
+    for (int i = 0; i < 200000; ++i) deep += "<a>";
+    for (int i = 0; i < 200000; ++i) deep += "</a>";
+    EXPECT_THROW(model::loadUrdf(dir.write("deep.urdf", deep + "</robot>")), InputError);
 }
 
 // metadata.scene opens from any working folder: absolute as plan writes it, or relative to the

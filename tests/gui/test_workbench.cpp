@@ -75,8 +75,10 @@ private:
         auto window = std::make_unique<app::MainWindow>(m_registry, recovery);
         window->show();
         QSignalSpy opened(&window->session(), &app::SessionController::opened);
+        QSignalSpy failed(&window->session(), &app::SessionController::failed);
         window->session().open(file);
-        if (!opened.wait(20000)) qWarning("the file did not open");
+        if (!opened.wait(20000))
+            qWarning("the file did not open: %s", failed.isEmpty() ? "" : qPrintable(failed.first().at(0).toString()));
         return window;
     }
 
