@@ -452,7 +452,7 @@ void basisCases(Corpus& c)
                    {"beta-negative", [](Json& j) { j["beta"] = -0.5; }},
                    {"lambda-negative", [](Json& j) { j["lambda"] = -1; }},
                    {"samples-fraction", [](Json& j) { j["samples"] = 2.5; }},
-                   {"samples-one", [](Json& j) { j["samples"] = 1; }},
+                   {"samples-negative", [](Json& j) { j["samples"] = -3; }},
                    {"name-number", [](Json& j) { j["name"] = 5; }},
                    {"hash-object", [](Json& j) { j["data_hash"] = Json::object(); }}},
                   show);
