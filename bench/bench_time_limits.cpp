@@ -2,7 +2,9 @@
 // goals lie behind a wall), so that each run lasts its whole time limit: the wall clock of
 // planMotion against the limit, per planner, in a 3-D and a 12-D space and with a fine motion
 // resolution (long motion checks). The criterion: at most 10% + 50 ms over the limit.
-// Run: build/bench/bench_time_limits [time-limit-s = 1] [runs = 2]
+// "solve" is the planner's own time (PlannerInstance::run); the rest is reading its trees
+// (getPlannerData) and freeing them.
+// Run: build/bench/bench_time_limits [time-limit-s = 1] [runs = 2] [settings = 3]
 
 #include "core/collision/collision_world.h"
 #include "core/planning/motion_planner.h"
@@ -18,6 +20,7 @@
 #include <fstream>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 namespace {
 using namespace sinergia;
@@ -67,9 +70,10 @@ int main(int argc, char** argv)
         int robots;
         double resolution;
     };
-    const Setting settings[] = {{"3-D", 1, 0.02}, {"12-D", 4, 0.02}, {"12-D fine (1e-4)", 4, 1e-4}};
+    const Setting all[] = {{"3-D", 1, 0.02}, {"12-D", 4, 0.02}, {"12-D fine (1e-4)", 4, 1e-4}};
+    const std::vector<Setting> settings(all, all + (argc > 3 ? std::max(1, std::min(3, std::atoi(argv[3]))) : 3));
     std::printf("time limit %.3f s, %d runs per planner and space; overshoot = wall clock of planMotion / limit - 1\n", limit, runs);
-    std::printf("%-12s %-18s %10s %10s %8s\n", "planner", "space", "worst [s]", "overshoot", "holds");
+    std::printf("%-12s %-18s %10s %10s %8s %10s %10s\n", "planner", "space", "worst [s]", "overshoot", "holds", "solve [s]", "nodes");
     int failures = 0;
     for (const Setting& setting : settings) {
         const auto scene = scene::loadScene(writeScene(folder, setting.robots, setting.resolution));
@@ -77,7 +81,8 @@ int main(int argc, char** argv)
         const planning::JointSpace space(*scene);
         const Eigen::VectorXd start = *scene->namedConfiguration("start"), goal = *scene->namedConfiguration("goal");
         for (const auto& name : registry.names()) {
-            double worst = 0.0;
+            double worst = 0.0, solve = 0.0;
+            std::uint64_t nodes = 0;
             for (int run = 0; run < runs; ++run) {
                 planning::PlanRequest request;
                 request.planner = name;
@@ -85,13 +90,18 @@ int main(int argc, char** argv)
                 request.timeLimit = limit;
                 const auto begin = std::chrono::steady_clock::now();
                 const planning::PlanResult result = planning::planMotion(world, space, registry, start, goal, request);
-                worst = std::max(worst, std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
+                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+                if (wall > worst) {
+                    worst = wall;
+                    solve = result.metrics.timeSeconds;
+                    nodes = result.metrics.treeNodes;
+                }
                 if (result.solved()) std::printf("  %s solved an unsolvable query?\n", name.c_str());
             }
             const bool holds = worst <= 1.1 * limit + 0.05;
             failures += !holds;
-            std::printf("%-12s %-18s %10.3f %9.1f%% %8s\n", name.c_str(), setting.name, worst, 100.0 * (worst / limit - 1.0),
-                        holds ? "yes" : "NO");
+            std::printf("%-12s %-18s %10.3f %9.1f%% %8s %10.3f %10llu\n", name.c_str(), setting.name, worst,
+                        100.0 * (worst / limit - 1.0), holds ? "yes" : "NO", solve, static_cast<unsigned long long>(nodes));
             std::fflush(stdout);
         }
     }

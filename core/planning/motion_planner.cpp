@@ -8,6 +8,8 @@
 #include "core/planning/planning_space.h"
 #include "core/scene/scene.h"
 
+#include <chrono>
+
 namespace sinergia::planning {
 
 const char* planStatusName(PlanStatus status)
@@ -49,7 +51,16 @@ PlanResult planMotion(const collision::CollisionWorld& world, const PlanningSpac
     const StopToken limited = stop.withTimeLimit(request.timeLimit);
     instance.setAbort([limited] { return limited.stopRequested(); });
     resetPeakResidentMemory();
-    PlanStatus status = instance.run([&limited] { return limited.stopRequested(); });
+    // the planner stops early by what reading and freeing its trees will take afterwards (about
+    // 1.5 us per checked motion: 0.15 s for the 100 000 nodes a fast planner grows in a second), so
+    // that the whole call keeps the time limit (bench/bench_time_limits measures it)
+    const auto begin = std::chrono::steady_clock::now();
+    const double limit = request.timeLimit;
+    PlanStatus status = instance.run([&limited, &instance, begin, limit] {
+        if (limited.stopRequested()) return true;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        return elapsed + 1.5e-6 * double(instance.motionChecks()) >= limit;
+    });
     instance.setProgress({});
     if (status != PlanStatus::Exact && stop.reason() == StopReason::Cancelled) status = PlanStatus::Cancelled;
     PlanResult result = instance.result(status, stop);

@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <unordered_set>
 
 namespace sinergia::planning {
 namespace {
@@ -31,6 +32,32 @@ std::string formatParam(double value, ParamType type)
     text << value;
     return text.str();
 }
+
+/// Planner data that only counts the vertices: the tree-node count is all a result needs, and
+/// OMPL's graph (vertices in a map, edges with weights) costs more than planning itself once a
+/// fast planner has grown 100 000 nodes, which would hold a run far past its time limit.
+/// Planners add most vertices through addEdge (virtual); the few added directly are merged in
+/// count().
+class VertexCount : public ob::PlannerData {
+public:
+    using ob::PlannerData::PlannerData;
+    bool addEdge(unsigned int, unsigned int, const ob::PlannerDataEdge&, ob::Cost) override { return true; }
+    bool addEdge(const ob::PlannerDataVertex& v1, const ob::PlannerDataVertex& v2, const ob::PlannerDataEdge&,
+                 ob::Cost) override
+    {
+        m_states.insert(v1.getState());
+        m_states.insert(v2.getState());
+        return true;
+    }
+    std::uint64_t count()
+    {
+        for (unsigned int i = 0; i < numVertices(); ++i) m_states.insert(getVertex(i).getState());
+        return m_states.size();
+    }
+
+private:
+    std::unordered_set<const ob::State*> m_states;
+};
 
 }  // namespace
 
@@ -167,6 +194,8 @@ std::uint64_t PlannerInstance::iterations() const { return m_impl->counters.samp
 
 std::uint64_t PlannerInstance::collisionChecks() const { return m_impl->counters.states.load(); }
 
+std::uint64_t PlannerInstance::motionChecks() const { return m_impl->counters.motions.load(std::memory_order_relaxed); }
+
 PlanResult PlannerInstance::result(PlanStatus status, const StopToken& stop) const
 {
     const Impl& d = *m_impl;
@@ -174,10 +203,10 @@ PlanResult PlannerInstance::result(PlanStatus status, const StopToken& stop) con
     result.status = status;
     result.motionResolution = d.world.scene().motionResolution();
     result.usedParams = d.usedParams;
-    ob::PlannerData data(d.si);
+    VertexCount data(d.si);
     d.planner->getPlannerData(data);
     result.metrics.timeSeconds = d.seconds;
-    result.metrics.treeNodes = data.numVertices();
+    result.metrics.treeNodes = data.count();
     result.metrics.iterations = d.counters.samples.load();
     result.metrics.collisionChecks = d.counters.states.load();
     result.metrics.motionChecks = d.counters.motions.load();

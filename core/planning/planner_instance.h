@@ -30,6 +30,8 @@ public:
     std::uint64_t iterations() const;
     /// Configurations checked so far.
     std::uint64_t collisionChecks() const;
+    /// Motions (tree extensions, roadmap edges) checked so far: about the size of the trees.
+    std::uint64_t motionChecks() const;
     void setProgress(PlanProgressCallback progress);
     /// The run's hard stop (deadline, cancel, another instance's solution), asked inside long
     /// motion checks while run() plans; unlike run()'s `stopWhen` it must not include slice ends.
