@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <unordered_set>
 #include <sstream>
 #include <utility>
 
@@ -21,18 +22,21 @@ namespace {
 int lineOf(const YAML::Node& node) { return node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
 
 /// Walks the whole document once (iteratively): map keys must be plain text and appear once
-/// per map, nesting stays within limits::kMaxNestingDepth, and the document, with its aliases
-/// expanded, has at most kMaxNodes nodes.
+/// per map, nesting stays within limits::kMaxNestingDepth, at most kMaxNodes nodes. An alias is
+/// the node it names (the same place in the text): walked once, so that aliases of aliases
+/// (a "billion laughs" document) cost no more than their text.
 void checkStructure(const YAML::Node& root, const std::string& path)
 {
     constexpr long long kMaxNodes = 2'000'000;
     long long visited = 0;
+    std::unordered_set<int> walked;  // text positions of the maps and lists walked
     std::vector<std::pair<YAML::Node, int>> stack{{root, 1}};
     while (!stack.empty()) {
         auto [node, depth] = stack.back();
         stack.pop_back();
+        if ((node.IsMap() || node.IsSequence()) && node.Mark().pos >= 0 && !walked.insert(node.Mark().pos).second) continue;
         if (++visited > kMaxNodes)
-            throw InputError(path, lineOf(node), "", "more than " + std::to_string(kMaxNodes) + " values (aliases included)");
+            throw InputError(path, lineOf(node), "", "more than " + std::to_string(kMaxNodes) + " values");
         if (depth > limits::kMaxNestingDepth)
             throw InputError(path, lineOf(node), "", "nested deeper than " + std::to_string(limits::kMaxNestingDepth) + " levels");
         if (node.IsMap()) {

@@ -161,6 +161,14 @@ void sceneCases(Corpus& c)
                     "*a" + std::to_string(i - 1) + "]\n";
         return text + "scene: x\n";
     }());
+    // found by fuzz_scene: aliases of aliases walked as if expanded took minutes
+    scene("alias-bomb-known-key", sceneWith(c, [] {
+        std::string text = "configurations:\n  a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+        for (int i = 1; i < 16; ++i)
+            text += "  a" + std::to_string(i) + ": &a" + std::to_string(i) + " [" + repeat("*a" + std::to_string(i - 1) + ", ", 9) +
+                    "*a" + std::to_string(i - 1) + "]\n";
+        return text;
+    }()));
     scene("too-large", "scene: x\n# " + repeat("padding ", 1200000) + "\n");
     c.addSpecials("scene", ".yaml", info);
 }
