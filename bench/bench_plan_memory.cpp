@@ -2,7 +2,7 @@
 // RRTConnect, seeded) planned N times (1000 by default) with simplification, as a long GUI
 // session or a bench does; prints the resident set size after the first 10 plans and at the
 // end, and every 100 plans.
-// Run: build/bench/bench_plan_memory [plans = 1000]
+// Run: build/bench/bench_plan_memory [plans = 1000] [SCENE START GOAL]
 
 #include "core/collision/collision_world.h"
 #include "core/planning/motion_planner.h"
@@ -33,11 +33,12 @@ int main(int argc, char** argv)
 {
     using namespace sinergia;
     const int plans = argc > 1 ? std::max(20, std::atoi(argv[1])) : 1000;
-    const auto scene = scene::loadScene(SINERGIA_SOURCE_DIR "/scenes/single_arm/scene.yaml");
+    const auto scene = scene::loadScene(argc > 4 ? argv[2] : SINERGIA_SOURCE_DIR "/scenes/single_arm/scene.yaml");
     const collision::CollisionWorld world(scene);
     const planning::JointSpace space(*scene);
     const auto registry = planning::PlannerRegistry::withOmplPlanners();
-    const Eigen::VectorXd start = *scene->namedConfiguration("start"), goal = *scene->namedConfiguration("goal");
+    const Eigen::VectorXd start = scene->parseConfiguration(argc > 4 ? argv[3] : "start", "START");
+    const Eigen::VectorXd goal = scene->parseConfiguration(argc > 4 ? argv[4] : "goal", "GOAL");
     double first = 0.0;
     int solved = 0;
     for (int i = 1; i <= plans; ++i) {
