@@ -99,9 +99,11 @@ Outcome runCase(const Case& c, const Options& o, const std::string& corpus)
     const pid_t pid = ::fork();
     if (pid == 0) {
         // the child: bounded memory, its own process group, output to files
-        rlimit memory{};
-        memory.rlim_cur = memory.rlim_max = rlim_t(o.memoryMb) << 20;
-        ::setrlimit(RLIMIT_AS, &memory);
+        if (o.memoryMb > 0) {  // 0: no limit (sanitizer builds reserve terabytes of address space)
+            rlimit memory{};
+            memory.rlim_cur = memory.rlim_max = rlim_t(o.memoryMb) << 20;
+            ::setrlimit(RLIMIT_AS, &memory);
+        }
         rlimit core{};
         ::setrlimit(RLIMIT_CORE, &core);
         ::setpgid(0, 0);
@@ -225,6 +227,6 @@ int main(int argc, char** argv)
     }
     std::cout << "corpus: " << cases.size() - size_t(failed) << " of " << cases.size() << " malformed inputs give exit 2 naming the file ("
               << failed << " failed) in " << seconds << " s; slowest " << slowestName << " " << slowest << " s; memory limit "
-              << o.memoryMb << " MiB\n";
+              << (o.memoryMb > 0 ? std::to_string(o.memoryMb) + " MiB" : std::string("none")) << "\n";
     return failed == 0 ? 0 : 1;
 }
