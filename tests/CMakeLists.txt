@@ -31,7 +31,7 @@ sinergia_test(test_trajectory SOURCES core/test_trajectory.cpp DEPS sinergia::tr
 sinergia_test(test_time_optimal SOURCES core/test_time_optimal.cpp DEPS sinergia::trajectory)
 sinergia_test(test_bullet_cross_check SOURCES core/test_bullet_cross_check.cpp DEPS sinergia::collision_bullet sinergia::scene)
 sinergia_test(test_sim SOURCES core/test_sim.cpp DEPS sinergia::sim sinergia::planning)
-sinergia_test(test_hardening SOURCES core/test_hardening.cpp DEPS sinergia::planning sinergia::collision sinergia::scene)
+sinergia_test(test_hardening SOURCES core/test_hardening.cpp DEPS sinergia::trajectory sinergia::planning sinergia::collision sinergia::scene)
 
 # QtTest for widgets and the workbench window, under a virtual X display (xvfb-run) so that
 # the 3-D view renders with Mesa's llvmpipe.

@@ -15,6 +15,7 @@
 #include "core/planning/planner_registry.h"
 #include "core/planning/planning_space.h"
 #include "core/scene/scene_loader.h"
+#include "core/trajectory/exporters.h"
 #include "tests/support/temp_dir.h"
 
 #include <gtest/gtest.h>
@@ -190,6 +191,25 @@ TEST(UrdfFiles, CyclesAreRefusedAndFreed)
     for (int i = 0; i < 200000; ++i) deep += "<a>";
     for (int i = 0; i < 200000; ++i) deep += "</a>";
     EXPECT_THROW(model::loadUrdf(dir.write("deep.urdf", deep + "</robot>")), InputError);
+}
+
+// The trajectory readers no CLI command uses (CSV, ROS YAML) check what every trajectory must
+// be: times that increase by at least the shortest period, finite values, each joint once.
+TEST(TrajectoryFiles, CsvAndRosYamlAreChecked)
+{
+    TempDir dir;
+    EXPECT_NO_THROW(trajectory::readTrajectoryCsv(dir.write("ok.csv", "time_from_start,a,b\n0,0,0\n0.01,0.1,0.1\n")));
+    EXPECT_THROW(trajectory::readTrajectoryCsv(dir.write("back.csv", "time_from_start,a,b\n0,0,0\n0.02,0,0\n0.01,0,0\n")),
+                 InputError);
+    EXPECT_THROW(trajectory::readTrajectoryCsv(dir.write("tiny.csv", "time_from_start,a\n0,0\n8e-12,0\n")), InputError);
+    EXPECT_THROW(trajectory::readTrajectoryCsv(dir.write("twice.csv", "time_from_start,a,a\n0,0,0\n")), InputError);
+    const std::string point = "  - {positions: [0], velocities: [0], accelerations: [0], time_from_start: {sec: 0, nanosec: 0}}\n";
+    EXPECT_NO_THROW(trajectory::readRosJointTrajectoryYaml(dir.write("ok.yaml", "joint_names: [a]\npoints:\n" + point)));
+    EXPECT_THROW(trajectory::readRosJointTrajectoryYaml(dir.write("dup.yaml", "joint_names: [a]\njoint_names: [b]\npoints:\n" + point)),
+                 InputError);
+    EXPECT_THROW(trajectory::readRosJointTrajectoryYaml(dir.write("same.yaml", "joint_names: [a]\npoints:\n" + point + point)),
+                 InputError);
+    EXPECT_THROW(trajectory::readRosJointTrajectoryYaml("/dev/zero"), InputError);
 }
 
 // metadata.scene opens from any working folder: absolute as plan writes it, or relative to the
