@@ -24,7 +24,9 @@ sinergia_core_module(model
   SOURCES model/robot_model.cpp model/urdf_loader.cpp model/kinematics.cpp
           model/ur5_ik.cpp model/dls_ik.cpp
   DEPS sinergia::geometry)
-target_link_libraries(sinergia_model PRIVATE ${urdfdom_LIBRARIES})
+# urdfdom's headers include TinyXML (libtinyxml-dev comes with liburdfdom-dev); the loader
+# reads the joint graph with it first
+target_link_libraries(sinergia_model PRIVATE ${urdfdom_LIBRARIES} tinyxml)
 target_include_directories(sinergia_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 sinergia_core_module(scene

@@ -5,6 +5,7 @@
 #include "core/common/input_limits.h"
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
@@ -76,6 +77,50 @@ int xmlDepth(const std::string& text)
         }
     }
     return deepest;
+}
+
+/// The joint graph of a URDF, checked before urdfdom builds it: urdfdom links hold their
+/// children by shared pointer, so a model with a cycle (or a link that is its own child) that
+/// urdfdom then refuses is never freed. TinyXML is recursive: call after xmlDepth().
+void checkJointGraph(const std::string& text, const std::string& path)
+{
+    TiXmlDocument document;
+    document.Parse(text.c_str());
+    const TiXmlElement* robot = document.Error() ? nullptr : document.FirstChildElement("robot");
+    if (!robot) return;  // urdfdom says what is wrong
+    std::map<std::string, std::pair<std::string, std::string>> parentOf;  // child link -> (joint, parent link)
+    for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
+        const char* name = joint->Attribute("name");
+        const TiXmlElement* parent = joint->FirstChildElement("parent");
+        const TiXmlElement* child = joint->FirstChildElement("child");
+        const char* parentLink = parent ? parent->Attribute("link") : nullptr;
+        const char* childLink = child ? child->Attribute("link") : nullptr;
+        if (!name || !parentLink || !childLink) continue;  // urdfdom says what is missing
+        if (std::string(parentLink) == childLink)
+            throw InputError(path, joint->Row(), std::string("joint ") + name, "joins link '" + std::string(childLink) + "' to itself");
+        auto [it, inserted] = parentOf.emplace(childLink, std::make_pair(name, parentLink));
+        if (!inserted)
+            throw InputError(path, joint->Row(), std::string("link ") + childLink,
+                             "has two parents (joints '" + it->second.first + "' and '" + name + "'): a URDF is a tree");
+    }
+    // every link has at most one parent now: a cycle is a walk up the parents that comes back
+    std::map<std::string, int> state;  // 1 on the current walk, 2 done
+    for (const auto& entry : parentOf) {
+        std::vector<std::string> walk;
+        std::string link = entry.first;
+        while (true) {
+            int& seen = state[link];
+            if (seen == 2) break;
+            if (seen == 1)
+                throw InputError(path, 0, "link " + link, "the joints form a cycle through it: a URDF is a tree");
+            seen = 1;
+            walk.push_back(link);
+            const auto up = parentOf.find(link);
+            if (up == parentOf.end()) break;
+            link = up->second.second;
+        }
+        for (const auto& l : walk) state[l] = 2;
+    }
 }
 
 bool finitePose(const urdf::Pose& pose)
@@ -251,6 +296,7 @@ std::shared_ptr<const RobotModel> loadUrdf(const std::string& path, const MeshSe
         throw InputError(path, 0, "", "elements nested " + std::to_string(depth) + " deep, more than the limit of " +
                                           std::to_string(limits::kMaxXmlDepth));
     if (!isValidUtf8(text)) throw InputError(path, 0, "", "is not valid UTF-8 text");
+    checkJointGraph(text, path);
 
     // console_bridge's handler is process-wide: one parse at a time.
     static std::mutex parseMutex;
