@@ -175,7 +175,9 @@ bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
     if (steps > limits::kMaxMotionSteps) return invalidAfter(1);
     // s1 is valid (it is in the tree); check the states after it in order
     for (long long i = 1; i <= steps; ++i) {
-        if ((i & 15) == 0 && m_counters.abort && m_counters.abort()) return invalidAfter(i);
+        // at the first state and every 16th: planners also loop over many short motions without
+        // asking their termination condition (RRTConnect's connect step)
+        if ((i == 1 || (i & 15) == 0) && m_counters.abort && m_counters.abort()) return invalidAfter(i);
         const double t = static_cast<double>(i) / double(steps);
         const Eigen::VectorXd q = q1 + t * (q2 - q1);
         if (!m_checker.isValidConfiguration(q)) return invalidAfter(i);
