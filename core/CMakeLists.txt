@@ -63,7 +63,7 @@ target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})
 # point (a query of any kind, its outcome), benchmarks (Table II), the new-task procedure, the
 # human-like IK study of seed 002 (the studies compute here; the CLI writes their reports).
 sinergia_core_module(experiments
-  SOURCES experiments/plan_query.cpp experiments/benchmark_experiment.cpp experiments/benchmark_results.cpp experiments/new_task.cpp
+  SOURCES experiments/plan_query.cpp experiments/benchmark_experiment.cpp experiments/benchmark_results.cpp experiments/new_task.cpp experiments/dual_arm_study.cpp
           experiments/human_like_ik_study.cpp
   DEPS sinergia::planning sinergia::demos sinergia::motion nlohmann_json::nlohmann_json)
 target_link_libraries(sinergia_experiments PRIVATE yaml-cpp)

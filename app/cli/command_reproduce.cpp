@@ -9,9 +9,8 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/version.h"
-#include "core/demos/task_basis.h"
 #include "core/experiments/benchmark.h"
-#include "core/experiments/plan_query.h"
+#include "core/experiments/dual_arm_study.h"
 #include "core/planning/path_io.h"
 #include "core/planning/plan_report.h"
 #include "core/planning/planner_registry.h"
@@ -121,28 +120,6 @@ private:
     std::chrono::steady_clock::time_point m_begin;
 };
 
-/// How human-like the demonstrations are against the Free-movement partition, next to random
-/// walks with their step lengths (free movement from demonstrations of another seed than the
-/// partition's).
-void writeDemonstrationLikeness(std::ostream& report, const scene::Scene& scene, const demos::DemonstratorOptions& demo,
-                                const synergy::VelocityPartition& partition, const std::map<std::string, demos::MappingResult>& mappings)
-{
-    demos::DemonstratorOptions heldOut = demo;
-    heldOut.seed = demo.seed + 1;
-    demos::MappingResult free;
-    demos::demonstratedBasis(scene, *scene.task("free"), heldOut, true, &free);
-    report << "Q_P of the demonstrations against the Free-movement velocity partition, and of random walks with the same "
-              "step lengths (mean of 5): ";
-    for (const auto& [task, mapping] : mappings) {
-        const synergy::JointTable& table = task == "free" ? free.joints : mapping.joints;
-        const double q = synergy::tableHumanLikeness(partition, table).index;
-        const synergy::RandomWalkBaseline walks = synergy::randomWalkBaseline(partition, table, 5, demo.seed);
-        report << task << (task == "free" ? " (seed " + std::to_string(heldOut.seed) + ")" : std::string()) << " " << fixed(q, 3)
-               << " against " << fixed(walks.mean, 3) << "; ";
-    }
-    report << "\n\n";
-}
-
 /// seed 001's study on the dual-arm scene (`reproduce`, `reproduce --study dual-arm`).
 int runDualArmStudy(const std::vector<std::string>& args, const Services& services)
 {
@@ -158,10 +135,9 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
     demo.operators = static_cast<int>(cli.integer("operators", 3, 1, 100));
     demo.executions = static_cast<int>(cli.integer("executions", 10, 1, 1000));
     demo.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, 2147483647));
-    const std::vector<std::string> tasks = {"assembly", "pouring", "box"};
-    const std::vector<std::string> all = {"assembly", "pouring", "box", "free"};
-    for (const auto& t : all)
-        if (!scene->task(t)) throw InputError(scenePath, 0, "tasks", "reproduce needs the tasks assembly, pouring, box, free");
+    const std::vector<std::string>& tasks = experiments::kDualArmTasks;
+    const std::vector<std::string>& all = experiments::kDualArmBases;
+    experiments::checkDualArmScene(*scene);
 
     std::ostringstream report;
     report << "# Seed 001 reproduced on " << scene->name() << "\n\n"
@@ -170,24 +146,19 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
            << std::thread::hardware_concurrency() << ".\n\n";
 
     // Table I and Fig. 5
-    std::map<std::string, synergy::SynergyBasis> bases;
-    std::map<std::string, demos::MappingResult> mappings;
-    synergy::VelocityPartition partition;
+    experiments::DemonstrationStep demonstrations;
+    std::map<std::string, synergy::SynergyBasis>& bases = demonstrations.bases;
+    std::map<std::string, demos::MappingResult>& mappings = demonstrations.mappings;
+    const synergy::VelocityPartition& partition = demonstrations.partition;
     {
         Step step("demonstrations and synergy bases (Table I, Fig. 5)");
+        demonstrations = experiments::demonstrateDualArmTasks(*scene, demo);
+        synergy::writePartitionJson((fs::path(out) / "free.partition.json").string(), demonstrations.partition);
         report << "## Table I: variance along each PMD\n\nEach execution is mapped with the IK branches that collide least; "
                   "samples still in collision are left out.\n\n| PMD |";
         for (const auto& t : all) {
-            demos::MappingResult& mapping = mappings[t];
-            bases[t] = demos::demonstratedBasis(*scene, *scene->task(t), demo, true, &mapping);
-            if (t == "free") {
-                // the reference of the human-likeness index: velocity synergies of free movement
-                partition = synergy::buildVelocityPartition(synergy::jointVelocities(mapping.joints),
-                                                            std::max<int>(100, int(mapping.joints.samples.rows() / 40)));
-                synergy::writePartitionJson((fs::path(out) / "free.partition.json").string(), partition);
-            }
-            synergy::writeBasisJson((fs::path(out) / (t + ".basis.json")).string(), bases[t]);
-            plots::plotVarianceSpectrum(bases[t], (fs::path(out) / ("fig5_" + t + ".png")).string());
+            synergy::writeBasisJson((fs::path(out) / (t + ".basis.json")).string(), demonstrations.bases[t]);
+            plots::plotVarianceSpectrum(demonstrations.bases[t], (fs::path(out) / ("fig5_" + t + ".png")).string());
             report << " " << t << " var. | acc. |";
         }
         report << "\n|---|";
@@ -208,20 +179,25 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
         report << "\n| continuous runs (splits) |";
         for (const auto& t : all) report << " " << mappings[t].runs << " (" << mappings[t].splits << ") | |";
         report << "\n\n";
-        writeDemonstrationLikeness(report, *scene, demo, partition, mappings);
+        report << "Q_P of the demonstrations against the Free-movement velocity partition, and of random walks with the same "
+                  "step lengths (mean of 5): ";
+        for (const auto& l : demonstrations.likeness)
+            report << l.task << (l.task == "free" ? " (seed " + std::to_string(l.seed) + ")" : std::string()) << " "
+                   << fixed(l.humanLikeness, 3) << " against " << fixed(l.randomWalk, 3) << "; ";
+        report << "\n\n";
         for (const auto& t : all) report << "![" << t << "](fig5_" << t << ".png) ";
         report << "\n\n";
     }
 
     // Table III and Fig. 6
-    std::vector<synergy::SynergyBasis> library;
-    for (const auto& t : all) library.push_back(bases[t]);
-    const synergy::LikenessMatrix likeness = synergy::likenessMatrix(library, all);
+    synergy::LikenessMatrix likeness;
     {
         Step step("likeness and task map (Table III, Fig. 6)");
+        const experiments::LikenessStep compared = experiments::compareDualArmTasks(demonstrations);
+        likeness = compared.likeness;
+        const synergy::TaskMap& map = compared.map;
         synergy::writeLikenessJson((fs::path(out) / "likeness.json").string(), likeness);
         plots::plotLikenessHeatmap(likeness, (fs::path(out) / "table3_likeness.png").string());
-        const synergy::TaskMap map = synergy::computeTaskMap(likeness, 3, "free");
         synergy::writeTaskMapJson((fs::path(out) / "taskmap.json").string(), map);
         plots::plotTaskMap(map, (fs::path(out) / "fig6_taskmap.png").string());
         report << "## Table III: likeness L(S_A, S_B)\n\n| |";
@@ -241,20 +217,10 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
     }
 
     // Table II
-    experiments::Experiment experiment;
-    experiment.name = "reproduce";
-    experiment.path = "(reproduce)";
-    experiment.scenePath = scenePath;
-    experiment.runs = static_cast<int>(cli.integer("runs", 3, 1, 100000));
-    experiment.timeLimit = cli.number("time-limit", 5.0, 1e-3, 1e6);
-    experiment.seed = demo.seed;
-    experiment.threads = static_cast<int>(cli.integer("threads", 1, 0, 1024));
-    experiment.queries = static_cast<int>(cli.integer("queries", 100, 1, 100000));
-    experiment.select = static_cast<int>(cli.integer("select", 10, 1, 100000));
-    for (const auto& t : tasks) {
-        experiment.cases.push_back({t, "none", "RRTConnect", {}});
-        for (const auto& b : all) experiment.cases.push_back({t, b, "RRTConnect", {}});
-    }
+    const experiments::Experiment experiment = experiments::dualArmExperiment(
+        scenePath, demo.seed, static_cast<int>(cli.integer("runs", 3, 1, 100000)), cli.number("time-limit", 5.0, 1e-3, 1e6),
+        static_cast<int>(cli.integer("threads", 1, 0, 1024)), static_cast<int>(cli.integer("queries", 100, 1, 100000)),
+        static_cast<int>(cli.integer("select", 10, 1, 100000)));
     std::vector<experiments::RunRecord> records;
     {
         Step step("benchmark (Table II)");
@@ -292,21 +258,7 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
         Step step("likeness and planning time (Fig. 7)");
         // one set of rows per time: the whole run (planners and the winner's connecting
         // segments, the Table II figure) and the planner threads alone
-        auto timeRows = [&](const char* metric) {
-            std::vector<synergy::TimeRow> rows;
-            for (const auto& s : experiments::summarize(records)) {
-                if (s.solved == 0) continue;
-                if (s.benchCase.basis == "none") {
-                    // the full space only sets the task's time range (eq. 8)
-                    rows.push_back({s.benchCase.task, "none", 0.0, 0, s.mean.at(metric), 0.0, false});
-                    continue;
-                }
-                const auto ia = std::find(all.begin(), all.end(), s.benchCase.task) - all.begin();
-                const auto ib = std::find(all.begin(), all.end(), s.benchCase.basis) - all.begin();
-                rows.push_back({s.benchCase.task, s.benchCase.basis, likeness.values(ia, ib), s.pmds, s.mean.at(metric), 0.0, true});
-            }
-            return rows;
-        };
+        auto timeRows = [&](const char* metric) { return experiments::dualArmTimeRows(records, likeness, metric); };
         auto planeText = [](const synergy::TimeFit& fit) {
             return "t-hat = " + fixed(fit.kappa0, 3) + " + (" + fixed(fit.kappaL, 3) + ") L + (" + fixed(fit.kappaQ, 3) +
                    ") q, R^2 = " + fixed(fit.rSquared, 3) + " over " +
@@ -331,18 +283,6 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
     // Table IV and the Bottle task
     {
         Step step("new tasks (Table IV, Bottle)");
-        experiments::PlanQuery query;
-        query.kind = experiments::PlanQuery::Kind::NewTask;
-        query.plan.seed = experiment.seed;
-        query.plan.timeLimit = experiment.timeLimit;
-        query.threads = experiment.threads;
-        query.queries.sampled = experiment.queries;
-        query.queries.selected = experiment.select;
-        query.free = &bases["free"];
-        for (const auto& t : tasks) {
-            query.library.push_back(bases[t]);
-            query.library.back().name = t;
-        }
         report << "## Table IV: likeness between virtual and demonstrated bases\n\nEach task planned with the "
                   "Free-movement PMDs; the virtual basis is the PCA of that path.\n\n| task |";
         for (const auto& t : tasks) report << " " << t << " |";
@@ -350,10 +290,7 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
         for (size_t i = 0; i < tasks.size() + 2; ++i) report << "---|";
         report << "\n";
         std::optional<experiments::NewTaskResult> bottle;
-        for (const std::string t : {"assembly", "pouring", "box", "bottle"}) {
-            if (!scene->task(t)) continue;
-            query.task = t;
-            const experiments::NewTaskResult r = *experiments::runPlanQuery(*scene, services.planners, query).newTask;
+        for (const auto& [t, r] : experiments::planDualArmNewTasks(*scene, services.planners, bases, experiment)) {
             if (t == "bottle") bottle = r;
             report << "| " << t << " |";
             for (const auto& name : tasks) {
