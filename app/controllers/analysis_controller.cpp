@@ -18,19 +18,6 @@
 #include <fstream>
 
 namespace sinergia::app {
-namespace {
-
-JobProgress step(int done, int total, const QString& current)
-{
-    JobProgress p;
-    p.done = done;
-    p.total = total;
-    p.current = current;
-    return p;
-}
-
-}  // namespace
-
 AnalysisController::AnalysisController(QObject* parent) : QObject(parent), m_runner(this)
 {
     qRegisterMetaType<std::vector<sinergia::app::BasisSource>>();
@@ -59,7 +46,7 @@ bool AnalysisController::computeBases(std::shared_ptr<const scene::Scene> scene,
     return launch([scene, tasks, seed, operators, executions](const StopToken& stop, const JobRunner::Report& report,
                                                              std::vector<BasisSource>& bases, QStringList& errors) {
         for (int i = 0; i < tasks.size() && !stop.stopRequested(); ++i) {
-            report(step(i, int(tasks.size()), tasks[i]));
+            report(JobProgress::ofSteps(i, int(tasks.size()), tasks[i]));
             try {
                 const scene::TaskDefinition* task = scene->task(tasks[i].toStdString());
                 if (!task) throw std::runtime_error("no task '" + tasks[i].toStdString() + "' in the scene");
@@ -127,7 +114,7 @@ bool AnalysisController::importRecordings(std::shared_ptr<const scene::Scene> sc
                                  QStringList& errors) {
         for (int i = 0; i < files.size() && !stop.stopRequested(); ++i) {
             const QString& file = files[i];
-            report(step(i, int(files.size()), QFileInfo(file).fileName()));
+            report(JobProgress::ofSteps(i, int(files.size()), QFileInfo(file).fileName()));
             try {
                 const bool bvh = file.endsWith(".bvh", Qt::CaseInsensitive);
                 BasisSource source;

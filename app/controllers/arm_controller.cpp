@@ -26,14 +26,6 @@ experiments::HumanLikeIkStudyOptions studyOptions(const widgets::ArmTrainSetting
     return o;
 }
 
-JobProgress step(int done, int total, const QString& current)
-{
-    JobProgress p;
-    p.done = done;
-    p.total = total;
-    p.current = current;
-    return p;
-}
 
 // the replayed trial of `subject`: the held-out one, else the first
 std::shared_ptr<const widgets::ArmPlayback> replayOf(const motion::ArmScene& scene, const ArmViews& views,
@@ -151,7 +143,7 @@ void ArmController::deliver(Outcome& o)
 bool ArmController::openScene(const QString& path)
 {
     return launch([path](const StopToken&, const JobRunner::Report& report, Outcome& o) {
-        report(step(0, 0, tr("reading %1").arg(path)));
+        report(JobProgress::ofSteps(0, 0, tr("reading %1").arg(path)));
         auto scene = std::make_shared<const motion::ArmScene>(motion::loadArmScene(path.toStdString()));
         auto views = std::make_shared<const ArmViews>(makeArmViews(*scene));
         o.display = makeArmSceneDisplay(*scene, *views);
@@ -166,7 +158,7 @@ bool ArmController::train(const widgets::ArmTrainSettings& settings, int subject
     return launch([scene = m_scene, views = m_views, settings, subject](const StopToken& stop, const JobRunner::Report& report,
                                                                          Outcome& o) {
         const experiments::HumanLikeIkStudyOptions options = studyOptions(settings);
-        report(step(0, 0, tr("recording %1 virtual trials").arg(settings.subjects * settings.trials)));
+        report(JobProgress::ofSteps(0, 0, tr("recording %1 virtual trials").arg(settings.subjects * settings.trials)));
         auto trials = std::make_shared<const std::vector<motion::HumanTrial>>(
             motion::recordCircleStudy(*scene, motion::makeVirtualSubjects(options.human), options.human));
         if (stop.stopRequested()) {
@@ -179,14 +171,14 @@ bool ArmController::train(const widgets::ArmTrainSettings& settings, int subject
         auto model = std::make_shared<const motion::IhmpModel>(experiments::trainStudyFold(
             *scene, *trials, fold, options,
             [&](int epoch, double loss) {
-                report(step(epoch, settings.epochs, tr("training the coupling network: epoch %1, loss %2").arg(epoch).arg(loss, 0, 'g', 4)));
+                report(JobProgress::ofSteps(epoch, settings.epochs, tr("training the coupling network: epoch %1, loss %2").arg(epoch).arg(loss, 0, 'g', 4)));
             },
             stop));
         if (model->training.stopped) {
             o.cancelled = true;
             return;
         }
-        report(step(settings.epochs, settings.epochs, tr("solving the trial with IHMP, CMMP, TPE and LNA")));
+        report(JobProgress::ofSteps(settings.epochs, settings.epochs, tr("solving the trial with IHMP, CMMP, TPE and LNA")));
         o.playback = replayOf(*scene, *views, *model, *trials, settings, std::min(subject, settings.subjects - 1));
         o.summary = trainingSummary(*model, settings, demonstrations);
         o.provenance = {{"made_by", "sinergia workbench"}, {"version", kVersion}, {"scene", scene->path},
@@ -205,7 +197,7 @@ bool ArmController::replay(int subject)
     if (!m_scene || !m_model || !m_trials) return false;
     return launch([scene = m_scene, views = m_views, model = m_model, trials = m_trials, settings = m_trained,
                    subject](const StopToken&, const JobRunner::Report& report, Outcome& o) {
-        report(step(0, 0, tr("solving subject %1's trial").arg(subject + 1)));
+        report(JobProgress::ofSteps(0, 0, tr("solving subject %1's trial").arg(subject + 1)));
         o.playback = replayOf(*scene, *views, *model, *trials, settings, subject);
     });
 }
@@ -227,7 +219,7 @@ bool ArmController::loadModel(const QString& path, int subject)
     if (!m_scene) return false;
     return launch([scene = m_scene, views = m_views, fallback = m_trained, path, subject](const StopToken&,
                                                                                        const JobRunner::Report& report, Outcome& o) {
-        report(step(0, 0, tr("reading %1").arg(path)));
+        report(JobProgress::ofSteps(0, 0, tr("reading %1").arg(path)));
         motion::IhmpModelFile file = motion::readIhmpModel(path.toStdString(), scene->model);
         // the subjects the file says it was trained on (else the panel's), to replay a trial of theirs
         const nlohmann::json& p = file.provenance;
@@ -238,7 +230,7 @@ bool ArmController::loadModel(const QString& path, int subject)
         s.epochs = p.value("max_epochs", s.epochs);
         s.heldOutTrial = p.contains("held_out_trial") && p["held_out_trial"].is_number_integer() ? p["held_out_trial"].get<int>() : 0;
         const experiments::HumanLikeIkStudyOptions options = studyOptions(s);
-        report(step(0, 0, tr("recording %1 virtual trials").arg(s.subjects * s.trials)));
+        report(JobProgress::ofSteps(0, 0, tr("recording %1 virtual trials").arg(s.subjects * s.trials)));
         auto trials = std::make_shared<const std::vector<motion::HumanTrial>>(
             motion::recordCircleStudy(*scene, motion::makeVirtualSubjects(options.human), options.human));
         auto model = std::make_shared<const motion::IhmpModel>(std::move(file.model));

@@ -23,6 +23,16 @@ struct JobProgress {
     std::uint64_t collisionChecks = 0;  ///< planning: configurations checked
     int done = 0, total = 0;            ///< steps of a job made of several (tasks, files)
     QString current;                    ///< the step under way
+
+    /// The progress of a job made of steps: `done` of `total`, `current` under way.
+    static JobProgress ofSteps(int done, int total, const QString& current)
+    {
+        JobProgress p;
+        p.done = done;
+        p.total = total;
+        p.current = current;
+        return p;
+    }
 };
 
 /// One background job at a time, on a thread the runner owns: start, typed progress, cancel,

@@ -11,6 +11,7 @@
 #include "core/motion/virtual_human.h"
 #include "core/planning/planner_registry.h"
 #include "core/scene/scene.h"
+#include "tests/support/screenshots.h"
 #include "tests/support/temp_dir.h"
 #include "widgets/animation_bar.h"
 #include "widgets/arm_panel.h"
@@ -32,13 +33,7 @@ namespace {
 
 const QString kArmScene = SINERGIA_SOURCE_DIR "/scenes/pepper_arm/scene.yaml";
 
-void saveScreenshot(QWidget& widget, const QString& name)
-{
-    QDir().mkpath(SINERGIA_SCREENSHOT_DIR);
-    const QString file = QString(SINERGIA_SCREENSHOT_DIR) + "/" + name + ".png";
-    QVERIFY2(widget.grab().save(file), qPrintable("cannot write " + file));
-    qInfo("screenshot: %s", qPrintable(file));
-}
+using test::saveScreenshot;
 
 // a training that takes seconds: 2 subjects x 2 trials, trial 1 held out, a few hundred epochs
 widgets::ArmTrainSettings smallTraining(int epochs = 200)

@@ -14,6 +14,7 @@
 #include "core/planning/planner_registry.h"
 #include "core/scene/scene.h"
 #include "core/trajectory/exporters.h"
+#include "tests/support/screenshots.h"
 #include "tests/support/temp_dir.h"
 #include "widgets/animation_bar.h"
 #include "widgets/ik_panel.h"
@@ -51,13 +52,7 @@ namespace {
 
 const QString kScene = SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml";
 
-void saveScreenshot(QWidget& widget, const QString& name)
-{
-    QDir().mkpath(SINERGIA_SCREENSHOT_DIR);
-    const QString file = QString(SINERGIA_SCREENSHOT_DIR) + "/" + name + ".png";
-    QVERIFY2(widget.grab().save(file), qPrintable("cannot write " + file));
-    qInfo("screenshot: %s", qPrintable(file));
-}
+using test::saveScreenshot;
 
 /// A part of the window, found by its object name (the window exposes its controllers only).
 template <typename T>
