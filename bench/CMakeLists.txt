@@ -28,3 +28,7 @@ target_link_libraries(bench_time_limits PRIVATE sinergia::planning sinergia::col
 add_executable(bench_plan_memory bench_plan_memory.cpp)
 target_link_libraries(bench_plan_memory PRIVATE sinergia::planning sinergia::collision sinergia::scene sinergia::warnings)
 target_compile_definitions(bench_plan_memory PRIVATE SINERGIA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# One IK query of each method of seed 002 on the circle study's targets (the issue: under 1 ms).
+add_executable(bench_arm_ik bench_arm_ik.cpp)
+target_link_libraries(bench_arm_ik PRIVATE sinergia::motion benchmark::benchmark sinergia::warnings)

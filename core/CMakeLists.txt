@@ -16,7 +16,7 @@ sinergia_core_module(common
 target_include_directories(sinergia_common PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 sinergia_core_module(geometry
-  SOURCES geometry/mesh_loader.cpp geometry/pose.cpp
+  SOURCES geometry/mesh_loader.cpp geometry/pose.cpp geometry/tessellation.cpp
   DEPS sinergia::common)
 target_link_libraries(sinergia_geometry PRIVATE assimp::assimp)
 
@@ -30,7 +30,7 @@ target_link_libraries(sinergia_model PRIVATE ${urdfdom_LIBRARIES} tinyxml)
 target_include_directories(sinergia_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 sinergia_core_module(scene
-  SOURCES scene/scene.cpp scene/scene_loader.cpp scene/yaml_reader.cpp
+  SOURCES scene/scene.cpp scene/scene_loader.cpp scene/yaml_reader.cpp scene/hand_chains.cpp scene/scene_meshes.cpp
   DEPS sinergia::model)
 target_link_libraries(sinergia_scene PRIVATE yaml-cpp)
 
@@ -48,26 +48,39 @@ sinergia_core_module(synergy
   DEPS sinergia::common nlohmann_json::nlohmann_json)
 
 sinergia_core_module(demos
-  SOURCES demos/recording.cpp demos/hand_chains.cpp demos/demonstrator_body.cpp demos/virtual_demonstrator.cpp
+  SOURCES demos/recording.cpp demos/demonstrator_body.cpp demos/virtual_demonstrator.cpp
           demos/mapping.cpp demos/mapping_report.cpp demos/bvh.cpp
           demos/task_basis.cpp
   DEPS sinergia::scene sinergia::synergy sinergia::collision)
 
 sinergia_core_module(planning
   SOURCES planning/planner_registry.cpp planning/joint_path.cpp planning/path_io.cpp
-          planning/motion_planner.cpp planning/planner_instance.cpp planning/ompl_setup.cpp planning/path_validator.cpp
+          planning/planning_space.cpp planning/motion_planner.cpp planning/planner_instance.cpp planning/ompl_setup.cpp planning/path_validator.cpp
           planning/synergy_space.cpp planning/task_queries.cpp planning/task_planner.cpp planning/scene_task_plan.cpp planning/plan_report.cpp
-          planning/benchmark_experiment.cpp planning/benchmark_results.cpp planning/new_task.cpp
-  DEPS sinergia::collision sinergia::synergy sinergia::demos nlohmann_json::nlohmann_json)
+  DEPS sinergia::collision sinergia::synergy nlohmann_json::nlohmann_json)
 target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES} yaml-cpp)
+target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})
+
+# Above planning, demonstrations and the arm's motion: what a user asks for. The planning entry
+# point (a query of any kind, its outcome), benchmarks (Table II), the new-task procedure, the
+# human-like IK study of seed 002 (the studies compute here; the CLI writes their reports).
+sinergia_core_module(experiments
+  SOURCES experiments/plan_query.cpp experiments/benchmark_experiment.cpp experiments/benchmark_results.cpp experiments/new_task.cpp experiments/dual_arm_study.cpp
+          experiments/human_like_ik_study.cpp
+  DEPS sinergia::planning sinergia::demos sinergia::motion nlohmann_json::nlohmann_json)
+target_link_libraries(sinergia_experiments PRIVATE yaml-cpp)
 
 sinergia_core_module(trajectory
   SOURCES trajectory/trajectory.cpp trajectory/blended_path.cpp trajectory/phase_plane.cpp
           trajectory/phase_integration.cpp trajectory/time_optimal.cpp
-          trajectory/exporters.cpp trajectory/kautham_controls.cpp trajectory/scene_limits.cpp trajectory/path_export.cpp
+          trajectory/exporters.cpp trajectory/scene_limits.cpp trajectory/path_export.cpp
   DEPS sinergia::planning sinergia::synergy sinergia::scene)
 target_link_libraries(sinergia_trajectory PRIVATE yaml-cpp)
+
+# Kautham's formats, in and out: control files (.cntr) and synergy trees.
+sinergia_core_module(interop
+  SOURCES interop/kautham_controls.cpp interop/kautham_synergy_tree.cpp
+  DEPS sinergia::synergy sinergia::scene)
 
 # A second collision backend on Bullet, for cross-checks of FCL (double precision build).
 sinergia_core_module(collision_bullet
@@ -84,3 +97,19 @@ sinergia_core_module(sim
 target_include_directories(sinergia_sim SYSTEM PUBLIC /usr/include/bullet)
 target_compile_definitions(sinergia_sim PUBLIC BT_USE_DOUBLE_PRECISION)
 target_link_libraries(sinergia_sim PUBLIC BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
+
+# Human-like IK for the 5-DOF arm of seed 002 (Eigen only): the DH arm, movement primitives,
+# the decision model, the coupling network (and their model files), the baselines, metrics, the virtual human.
+sinergia_core_module(motion
+  SOURCES motion/arm_model.cpp motion/arm_targets.cpp motion/similarity.cpp motion/movement_primitives.cpp
+          motion/planning_levels.cpp motion/motion_features.cpp motion/least_norm_ik.cpp motion/potential_energy_ik.cpp
+          motion/arm_scene.cpp motion/virtual_human.cpp motion/exponential_density.cpp motion/demonstration_labels.cpp
+          motion/decision_model.cpp motion/coupling_layout.cpp motion/coupling_network.cpp motion/ihmp.cpp motion/ihmp_model_file.cpp motion/opensim_motion.cpp
+          motion/arm_csv.cpp
+  DEPS sinergia::common)
+
+# The arm's scene and robot files (YAML, through the scene module's typed reader).
+sinergia_core_module(motion_scene
+  SOURCES motion/arm_scene_loader.cpp motion/arm_display_scene.cpp
+  DEPS sinergia::motion sinergia::scene)
+target_link_libraries(sinergia_motion_scene PRIVATE yaml-cpp)

@@ -12,11 +12,13 @@ function(sinergia_test name)
 endfunction()
 
 sinergia_test(test_cli
-  SOURCES cli/test_cli.cpp cli/test_cli_synergy.cpp cli/test_cli_bench.cpp cli/cli_runner.cpp
-  DEPS nlohmann_json::nlohmann_json)
+  SOURCES cli/test_cli.cpp cli/test_cli_synergy.cpp cli/test_cli_bench.cpp cli/test_cli_arm.cpp cli/test_cli_usage.cpp cli/cli_runner.cpp
+  DEPS nlohmann_json::nlohmann_json sinergia::motion)
 target_compile_definitions(test_cli PRIVATE SINERGIA_CLI="$<TARGET_FILE:sinergia-cli>")
 add_dependencies(test_cli sinergia-cli)
 
+sinergia_test(test_common SOURCES core/test_common.cpp DEPS sinergia::common)
+sinergia_test(test_geometry SOURCES core/test_geometry.cpp DEPS sinergia::geometry)
 sinergia_test(test_synergy SOURCES core/test_synergy.cpp DEPS sinergia::synergy)
 sinergia_test(test_demos SOURCES core/test_demos.cpp DEPS sinergia::demos sinergia::synergy sinergia::scene)
 sinergia_test(test_model SOURCES core/test_model.cpp DEPS sinergia::model)
@@ -25,9 +27,10 @@ sinergia_test(test_collision SOURCES core/test_collision.cpp DEPS sinergia::coll
 sinergia_test(test_planning SOURCES core/test_planning.cpp DEPS sinergia::planning ${OMPL_LIBRARIES})
 target_include_directories(test_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 sinergia_test(test_task_planning SOURCES core/test_task_planning.cpp DEPS sinergia::planning sinergia::demos)
-sinergia_test(test_benchmark SOURCES core/test_benchmark.cpp DEPS sinergia::planning)
+sinergia_test(test_benchmark SOURCES core/test_benchmark.cpp DEPS sinergia::experiments)
 sinergia_test(test_human_likeness SOURCES core/test_human_likeness.cpp DEPS sinergia::synergy sinergia::demos)
 sinergia_test(test_trajectory SOURCES core/test_trajectory.cpp DEPS sinergia::trajectory sinergia::synergy sinergia::scene)
+sinergia_test(test_interop SOURCES core/test_interop.cpp DEPS sinergia::interop)
 sinergia_test(test_time_optimal SOURCES core/test_time_optimal.cpp DEPS sinergia::trajectory)
 sinergia_test(test_bullet_cross_check SOURCES core/test_bullet_cross_check.cpp DEPS sinergia::collision_bullet sinergia::scene)
 sinergia_test(test_sim SOURCES core/test_sim.cpp DEPS sinergia::sim sinergia::planning)
@@ -55,7 +58,7 @@ function(sinergia_gui_test name)
   set_tests_properties(${name} PROPERTIES TIMEOUT 600 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
-sinergia_gui_test(test_gui_widgets SOURCES gui/test_widgets.cpp DEPS sinergia_widgets sinergia::scene)
+sinergia_gui_test(test_gui_widgets SOURCES gui/test_widgets.cpp DEPS sinergia_widgets sinergia_plots sinergia::scene)
 sinergia_gui_test(test_gui_workbench SOURCES gui/test_workbench.cpp DEPS sinergia_window sinergia::demos)
 
 # The corpus of malformed inputs (tests/corpus): each one through the CLI command that reads it
@@ -76,3 +79,9 @@ endif()
 add_test(NAME corpus COMMAND run_corpus $<TARGET_FILE:sinergia-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/corpus --jobs 2
                              ${SINERGIA_CORPUS_LIMITS})
 set_tests_properties(corpus PROPERTIES TIMEOUT ${SINERGIA_CORPUS_TIMEOUT})
+# seed 002: the 5-DOF arm, its IK methods and the study
+sinergia_test(test_motion_arm SOURCES core/test_motion_arm.cpp DEPS sinergia::motion sinergia::model)
+sinergia_test(test_motion_ik SOURCES core/test_motion_ik.cpp DEPS sinergia::motion)
+sinergia_test(test_motion_learning SOURCES core/test_motion_learning.cpp DEPS sinergia::motion)
+sinergia_test(test_motion_io SOURCES core/test_motion_io.cpp DEPS sinergia::motion_scene sinergia::motion)
+sinergia_gui_test(test_gui_arm_workspace SOURCES gui/test_arm_workspace.cpp DEPS sinergia_window sinergia::experiments sinergia::motion_scene)

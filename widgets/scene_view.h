@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/scene/scene_meshes.h"
+
 #include <QColor>
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLWidget>
@@ -21,8 +23,8 @@ class Scene;
 
 namespace sinergia::widgets {
 
-struct RenderMesh;
-using MeshLibrary = std::map<std::string, std::shared_ptr<const RenderMesh>>;
+using MeshLibrary = scene::MeshLibrary;
+using geometry::RenderMesh;
 
 /// Sets the application's default OpenGL format for the view (3.3 core, 24-bit depth, no
 /// multisampling, no vertical sync); call before the QApplication is created.
@@ -63,6 +65,9 @@ public:
 
     void fitToScene();
     void setPreset(Preset preset);
+    /// Looks at the target from `yawDegrees` about the world's z (0: from +x, 90: from +y) and
+    /// `pitchDegrees` above the horizon (clamped to +-89).
+    void setViewAngles(float yawDegrees, float pitchDegrees);
 
     /// Frames drawn since construction (for tests and the frame-rate benchmark).
     int framesRendered() const { return m_frames; }

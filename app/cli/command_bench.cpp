@@ -5,7 +5,7 @@
 #include "core/common/error.h"
 #include "core/common/json_file.h"
 #include "core/common/version.h"
-#include "core/planning/benchmark.h"
+#include "core/experiments/benchmark.h"
 
 #include <filesystem>
 #include <fstream>
@@ -20,9 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-planning::Shard parseShard(const std::string& text)
+experiments::Shard parseShard(const std::string& text)
 {
-    planning::Shard shard;
+    experiments::Shard shard;
     char slash = 0;
     std::istringstream in(text);
     if (!(in >> shard.index >> slash >> shard.count) || slash != '/' || !in.eof() || shard.count < 1 || shard.index < 0 ||
@@ -31,7 +31,7 @@ planning::Shard parseShard(const std::string& text)
     return shard;
 }
 
-nlohmann::json experimentJson(const planning::Experiment& e)
+nlohmann::json experimentJson(const experiments::Experiment& e)
 {
     nlohmann::json cases = nlohmann::json::array();
     for (const auto& c : e.cases) cases.push_back(c.name());
@@ -40,7 +40,7 @@ nlohmann::json experimentJson(const planning::Experiment& e)
             {"cases", cases}};
 }
 
-std::string provenance(const planning::Experiment& e, const std::string& shard)
+std::string provenance(const experiments::Experiment& e, const std::string& shard)
 {
     std::ostringstream text;
     text << "Made by sinergia-cli " << kVersion << " from " << e.path << " (scene " << e.scenePath << "): " << e.runs
@@ -50,7 +50,7 @@ std::string provenance(const planning::Experiment& e, const std::string& shard)
     return text.str();
 }
 
-void printProgress(const planning::BenchmarkProgress& p)
+void printProgress(const experiments::BenchmarkProgress& p)
 {
     const double remaining = p.done > 0 ? p.elapsedSeconds / p.done * (p.total - p.done) : 0.0;
     std::cerr << "\r[" << std::setw(5) << p.done << "/" << p.total << "] " << std::setw(3) << 100 * p.done / std::max(1, p.total)
@@ -64,7 +64,7 @@ int runMerge(const std::vector<std::string>& args)
     CliArgs cli(args, {{"out"}, {}, {}, 1, 10000, "sinergia-cli bench merge DIR... --out DIR"});
     const std::string out = cli.required("out");
     nlohmann::json experiment;
-    std::vector<planning::RunRecord> records;
+    std::vector<experiments::RunRecord> records;
     std::set<int> seen;
     for (const auto& dir : cli.positionals()) {
         const std::string file = (fs::path(dir) / "experiment.json").string();
@@ -73,10 +73,10 @@ int runMerge(const std::vector<std::string>& args)
         e.erase("shard");
         if (experiment.is_null()) experiment = e;
         else if (e != experiment) throw InputError(file, 0, "", "a shard of another experiment (settings differ)");
-        for (auto& r : planning::readRunRecords(dir))
+        for (auto& r : experiments::readRunRecords(dir))
             if (seen.insert(r.index).second) records.push_back(std::move(r));
     }
-    planning::Experiment e;
+    experiments::Experiment e;
     try {
         e.name = experiment.at("name");
         e.path = experiment.at("path");
@@ -88,12 +88,13 @@ int runMerge(const std::vector<std::string>& args)
         e.jobs = experiment.at("jobs");
         e.queries = experiment.at("queries");
         e.select = experiment.at("select");
+        e.motionResolution = experiment.value("motion_resolution", 0.0);
         if (!experiment.at("cases").is_array()) throw InputError("", 0, "cases", "expected a list");
     } catch (const nlohmann::json::exception& error) {
         throw InputError((fs::path(cli.positionals().front()) / "experiment.json").string(), 0, "",
                          std::string("not a bench experiment.json: ") + error.what());
     }
-    planning::writeBenchmarkResults(out, e, records, provenance(e, ""));
+    experiments::writeBenchmarkResults(out, e, records, provenance(e, ""));
     writeFileAtomically((fs::path(out) / "experiment.json").string(), dumpJson(experiment, 2) + "\n");
     const size_t expected = experiment["cases"].size() * size_t(e.runs);
     printJson({{"out", out}, {"runs", records.size()}, {"expected_runs", expected}, {"complete", records.size() == expected}});
@@ -105,16 +106,17 @@ int runMerge(const std::vector<std::string>& args)
 int runBench(const std::vector<std::string>& args, const Services& services)
 {
     if (!args.empty() && args[0] == "merge") return runMerge({args.begin() + 1, args.end()});
-    CliArgs cli(args, {{"out", "shard", "threads", "jobs", "runs", "time-limit"}, {}, {"quiet"}, 1, 1,
+    CliArgs cli(args, {{"out", "shard", "threads", "jobs", "runs", "time-limit", "resolution"}, {}, {"quiet"}, 1, 1,
                        "sinergia-cli bench EXPERIMENT.yaml --out DIR [--shard K/N] [--threads N] [--jobs N] [--runs N] "
-                       "[--time-limit S] [--quiet]\n   or: sinergia-cli bench merge DIR... --out DIR"});
-    planning::Experiment experiment = planning::readExperiment(cli.positionals()[0]);
+                       "[--time-limit S] [--resolution RAD] [--quiet]\n   or: sinergia-cli bench merge DIR... --out DIR"});
+    experiments::Experiment experiment = experiments::readExperiment(cli.positionals()[0]);
     experiment.threads = static_cast<int>(cli.integer("threads", experiment.threads, 0, 1024));
     experiment.jobs = static_cast<int>(cli.integer("jobs", experiment.jobs, 1, 1024));
     experiment.runs = static_cast<int>(cli.integer("runs", experiment.runs, 1, 1000000));
     experiment.timeLimit = cli.number("time-limit", experiment.timeLimit, 1e-3, 1e6);
+    if (cli.option("resolution")) experiment.motionResolution = cli.number("resolution", 0.02, 1e-4, 10.0);
     const std::string shardText = cli.option("shard").value_or("");
-    const planning::Shard shard = shardText.empty() ? planning::Shard{} : parseShard(shardText);
+    const experiments::Shard shard = shardText.empty() ? experiments::Shard{} : parseShard(shardText);
     const std::string out = cli.required("out");
 
     // the folder: new, or the same experiment's to resume
@@ -128,13 +130,13 @@ int runBench(const std::vector<std::string>& args, const Services& services)
         throw InputError(out, 0, "--out", "is a file: bench writes a folder (records, summary, logs)");
     fs::create_directories(folder, error);
     if (error) throw InputError(out, 0, "--out", "cannot create the folder: " + error.message());
-    std::vector<planning::RunRecord> previous;
+    std::vector<experiments::RunRecord> previous;
     if (fs::exists(experimentFile, error)) {
         if (readJsonFile(experimentFile) != e)
             throw InputError(out, 0, "--out",
                              "holds results of another experiment or other settings (its experiment.json differs): "
                              "give another --out, or remove the folder to start again");
-        if (fs::exists(recordsFile, error)) previous = planning::readRunRecords(out, true);
+        if (fs::exists(recordsFile, error)) previous = experiments::readRunRecords(out, true);
         for (const auto& r : previous) experiment.completedRuns.insert(r.index);
     } else if (fs::exists(recordsFile, error)) {
         throw InputError(recordsFile, 0, "--out", "run records without experiment.json: not a bench folder that can be resumed");
@@ -154,7 +156,7 @@ int runBench(const std::vector<std::string>& args, const Services& services)
         std::cerr << "resuming: " << previous.size() << " runs already in " << recordsFile << "\n";
     const bool quiet = cli.flag("quiet");
     bool appendFailed = false;  // reported after the runs: this runs on the worker threads
-    auto progress = [&](const planning::BenchmarkProgress& p) {
+    auto progress = [&](const experiments::BenchmarkProgress& p) {
         if (p.record && !appendFailed) {
             appended << dumpJson(p.record->toJson()) << '\n' << std::flush;
             appendFailed = !appended;
@@ -162,11 +164,11 @@ int runBench(const std::vector<std::string>& args, const Services& services)
         if (!quiet) printProgress(p);
     };
 
-    auto records = planning::runExperiment(experiment, services.planners, shard, progress);
+    auto records = experiments::runExperiment(experiment, services.planners, shard, progress);
     appended.close();
     if (appendFailed) std::cerr << "sinergia-cli bench: could not append every run to " << recordsFile << " (disk full?)\n";
     records.insert(records.begin(), previous.begin(), previous.end());
-    planning::writeBenchmarkResults(out, experiment, records, provenance(experiment, shardText));
+    experiments::writeBenchmarkResults(out, experiment, records, provenance(experiment, shardText));
     int solved = 0;
     for (const auto& r : records) solved += r.status == "exact";
     printJson({{"out", out}, {"runs", records.size()}, {"solved", solved}, {"cases", experiment.cases.size()},

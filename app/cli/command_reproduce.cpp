@@ -9,9 +9,8 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/version.h"
-#include "core/demos/task_basis.h"
-#include "core/planning/benchmark.h"
-#include "core/planning/new_task.h"
+#include "core/experiments/benchmark.h"
+#include "core/experiments/dual_arm_study.h"
 #include "core/planning/path_io.h"
 #include "core/planning/plan_report.h"
 #include "core/planning/planner_registry.h"
@@ -54,7 +53,7 @@ std::string likenessText(const synergy::RankedBasis& r)
 
 /// The Bottle plan (seed 001, Fig. 8): both plans of the new-task procedure as path files, their
 /// metrics, and the joints of the plan with the most alike basis over its time-optimal timing.
-void writeBottlePlan(std::ostream& report, const std::string& out, const scene::Scene& scene, const planning::NewTaskResult& r,
+void writeBottlePlan(std::ostream& report, const std::string& out, const scene::Scene& scene, const experiments::NewTaskResult& r,
                      const synergy::VelocityPartition& partition)
 {
     report << "## The Bottle plan (Fig. 8)\n\nThe new-task procedure on Bottle: a plan with the Free-movement PMDs, its "
@@ -122,31 +121,8 @@ private:
     std::chrono::steady_clock::time_point m_begin;
 };
 
-/// How human-like the demonstrations are against the Free-movement partition, next to random
-/// walks with their step lengths (free movement from demonstrations of another seed than the
-/// partition's).
-void writeDemonstrationLikeness(std::ostream& report, const scene::Scene& scene, const demos::DemonstratorOptions& demo,
-                                const synergy::VelocityPartition& partition, const std::map<std::string, demos::MappingResult>& mappings)
-{
-    demos::DemonstratorOptions heldOut = demo;
-    heldOut.seed = demo.seed + 1;
-    demos::MappingResult free;
-    demos::demonstratedBasis(scene, *scene.task("free"), heldOut, true, &free);
-    report << "Q_P of the demonstrations against the Free-movement velocity partition, and of random walks with the same "
-              "step lengths (mean of 5): ";
-    for (const auto& [task, mapping] : mappings) {
-        const synergy::JointTable& table = task == "free" ? free.joints : mapping.joints;
-        const double q = synergy::tableHumanLikeness(partition, table).index;
-        const synergy::RandomWalkBaseline walks = synergy::randomWalkBaseline(partition, table, 5, demo.seed);
-        report << task << (task == "free" ? " (seed " + std::to_string(heldOut.seed) + ")" : std::string()) << " " << fixed(q, 3)
-               << " against " << fixed(walks.mean, 3) << "; ";
-    }
-    report << "\n\n";
-}
-
-}  // namespace
-
-int runReproduce(const std::vector<std::string>& args, const Services& services)
+/// seed 001's study on the dual-arm scene (`reproduce`, `reproduce --study dual-arm`).
+int runDualArmStudy(const std::vector<std::string>& args, const Services& services)
 {
     CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "operators", "executions", "threads", "queries", "select"}, {}, {},
                        0, 1,
@@ -176,10 +152,9 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
     demo.operators = static_cast<int>(cli.integer("operators", 3, 1, 100));
     demo.executions = static_cast<int>(cli.integer("executions", 10, 1, 1000));
     demo.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, 2147483647));
-    const std::vector<std::string> tasks = {"assembly", "pouring", "box"};
-    const std::vector<std::string> all = {"assembly", "pouring", "box", "free"};
-    for (const auto& t : all)
-        if (!scene->task(t)) throw InputError(scenePath, 0, "tasks", "reproduce needs the tasks assembly, pouring, box, free");
+    const std::vector<std::string>& tasks = experiments::kDualArmTasks;
+    const std::vector<std::string>& all = experiments::kDualArmBases;
+    experiments::checkDualArmScene(*scene);
 
     std::ostringstream report;
     report << "# Seed 001 reproduced on " << scene->name() << "\n\n"
@@ -188,24 +163,19 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
            << std::thread::hardware_concurrency() << ".\n\n";
 
     // Table I and Fig. 5
-    std::map<std::string, synergy::SynergyBasis> bases;
-    std::map<std::string, demos::MappingResult> mappings;
-    synergy::VelocityPartition partition;
+    experiments::DemonstrationStep demonstrations;
+    std::map<std::string, synergy::SynergyBasis>& bases = demonstrations.bases;
+    std::map<std::string, demos::MappingResult>& mappings = demonstrations.mappings;
+    const synergy::VelocityPartition& partition = demonstrations.partition;
     {
         Step step("demonstrations and synergy bases (Table I, Fig. 5)");
+        demonstrations = experiments::demonstrateDualArmTasks(*scene, demo);
+        synergy::writePartitionJson((fs::path(out) / "free.partition.json").string(), demonstrations.partition);
         report << "## Table I: variance along each PMD\n\nEach execution is mapped with the IK branches that collide least; "
                   "samples still in collision are left out.\n\n| PMD |";
         for (const auto& t : all) {
-            demos::MappingResult& mapping = mappings[t];
-            bases[t] = demos::demonstratedBasis(*scene, *scene->task(t), demo, true, &mapping);
-            if (t == "free") {
-                // the reference of the human-likeness index: velocity synergies of free movement
-                partition = synergy::buildVelocityPartition(synergy::jointVelocities(mapping.joints),
-                                                            std::max<int>(100, int(mapping.joints.samples.rows() / 40)));
-                synergy::writePartitionJson((fs::path(out) / "free.partition.json").string(), partition);
-            }
-            synergy::writeBasisJson((fs::path(out) / (t + ".basis.json")).string(), bases[t]);
-            plots::plotVarianceSpectrum(bases[t], (fs::path(out) / ("fig5_" + t + ".png")).string());
+            synergy::writeBasisJson((fs::path(out) / (t + ".basis.json")).string(), demonstrations.bases[t]);
+            plots::plotVarianceSpectrum(demonstrations.bases[t], (fs::path(out) / ("fig5_" + t + ".png")).string());
             report << " " << t << " var. | acc. |";
         }
         report << "\n|---|";
@@ -226,20 +196,25 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
         report << "\n| continuous runs (splits) |";
         for (const auto& t : all) report << " " << mappings[t].runs << " (" << mappings[t].splits << ") | |";
         report << "\n\n";
-        writeDemonstrationLikeness(report, *scene, demo, partition, mappings);
+        report << "Q_P of the demonstrations against the Free-movement velocity partition, and of random walks with the same "
+                  "step lengths (mean of 5): ";
+        for (const auto& l : demonstrations.likeness)
+            report << l.task << (l.task == "free" ? " (seed " + std::to_string(l.seed) + ")" : std::string()) << " "
+                   << fixed(l.humanLikeness, 3) << " against " << fixed(l.randomWalk, 3) << "; ";
+        report << "\n\n";
         for (const auto& t : all) report << "![" << t << "](fig5_" << t << ".png) ";
         report << "\n\n";
     }
 
     // Table III and Fig. 6
-    std::vector<synergy::SynergyBasis> library;
-    for (const auto& t : all) library.push_back(bases[t]);
-    const synergy::LikenessMatrix likeness = synergy::likenessMatrix(library, all);
+    synergy::LikenessMatrix likeness;
     {
         Step step("likeness and task map (Table III, Fig. 6)");
+        const experiments::LikenessStep compared = experiments::compareDualArmTasks(demonstrations);
+        likeness = compared.likeness;
+        const synergy::TaskMap& map = compared.map;
         synergy::writeLikenessJson((fs::path(out) / "likeness.json").string(), likeness);
         plots::plotLikenessHeatmap(likeness, (fs::path(out) / "table3_likeness.png").string());
-        const synergy::TaskMap map = synergy::computeTaskMap(likeness, 3, "free");
         synergy::writeTaskMapJson((fs::path(out) / "taskmap.json").string(), map);
         plots::plotTaskMap(map, (fs::path(out) / "fig6_taskmap.png").string());
         report << "## Table III: likeness L(S_A, S_B)\n\n| |";
@@ -259,27 +234,17 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
     }
 
     // Table II
-    planning::Experiment experiment;
-    experiment.name = "reproduce";
-    experiment.path = "(reproduce)";
-    experiment.scenePath = scenePath;
-    experiment.runs = static_cast<int>(cli.integer("runs", 3, 1, 100000));
-    experiment.timeLimit = cli.number("time-limit", 5.0, 1e-3, 1e6);
-    experiment.seed = demo.seed;
-    experiment.threads = static_cast<int>(cli.integer("threads", 1, 0, 1024));
-    experiment.queries = static_cast<int>(cli.integer("queries", 100, 1, 100000));
-    experiment.select = static_cast<int>(cli.integer("select", 10, 1, 100000));
-    for (const auto& t : tasks) {
-        experiment.cases.push_back({t, "none", "RRTConnect", {}});
-        for (const auto& b : all) experiment.cases.push_back({t, b, "RRTConnect", {}});
-    }
-    std::vector<planning::RunRecord> records;
+    const experiments::Experiment experiment = experiments::dualArmExperiment(
+        scenePath, demo.seed, static_cast<int>(cli.integer("runs", 3, 1, 100000)), cli.number("time-limit", 5.0, 1e-3, 1e6),
+        static_cast<int>(cli.integer("threads", 1, 0, 1024)), static_cast<int>(cli.integer("queries", 100, 1, 100000)),
+        static_cast<int>(cli.integer("select", 10, 1, 100000)));
+    std::vector<experiments::RunRecord> records;
     {
         Step step("benchmark (Table II)");
         std::cerr << "\n";
-        records = planning::runExperimentWithBases(
+        records = experiments::runExperimentWithBases(
             experiment, services.planners, bases, {},
-            [](const planning::BenchmarkProgress& p) {
+            [](const experiments::BenchmarkProgress& p) {
                 std::cerr << "\r  [" << p.done << "/" << p.total << "] " << fixed(p.elapsedSeconds, 1) << " s, remaining ~"
                           << fixed(p.done ? p.elapsedSeconds / p.done * (p.total - p.done) : 0.0, 1) << " s   " << std::flush;
             },
@@ -289,14 +254,14 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
                                        fixed(experiment.timeLimit, 1) + " s, seed " + std::to_string(experiment.seed) + ", " +
                                        std::to_string(experiment.select) + " of " + std::to_string(experiment.queries) +
                                        " task queries, planner threads " + std::to_string(experiment.threads) + ".";
-        planning::writeBenchmarkResults((fs::path(out) / "table2").string(), experiment, records, provenance);
+        experiments::writeBenchmarkResults((fs::path(out) / "table2").string(), experiment, records, provenance);
         const std::string table = readTextFile((fs::path(out) / "table2" / "summary.md").string());
         report << "## Table II: planning without PMDs, with the task's PMDs and with other tasks' PMDs\n\n"
                << table.substr(table.find('\n') + 1) << "\nPer-run records, CSV and OMPL logs: `table2/`.\n\n";
         // how human-like: full space against the task's own PMDs
         report << "Human-likeness Q_P against the Free-movement velocity partition (" << partition.leaves().size()
                << " cells, `free.partition.json`), median over solved runs:";
-        for (const auto& s : planning::summarize(records)) {
+        for (const auto& s : experiments::summarize(records)) {
             if (s.benchCase.basis != "none" && s.benchCase.basis != s.benchCase.task) continue;
             auto q = s.median.find("human_likeness");
             report << " " << s.benchCase.task << (s.benchCase.basis == "none" ? " full space " : " own PMDs ")
@@ -310,21 +275,7 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
         Step step("likeness and planning time (Fig. 7)");
         // one set of rows per time: the whole run (planners and the winner's connecting
         // segments, the Table II figure) and the planner threads alone
-        auto timeRows = [&](const char* metric) {
-            std::vector<synergy::TimeRow> rows;
-            for (const auto& s : planning::summarize(records)) {
-                if (s.solved == 0) continue;
-                if (s.benchCase.basis == "none") {
-                    // the full space only sets the task's time range (eq. 8)
-                    rows.push_back({s.benchCase.task, "none", 0.0, 0, s.mean.at(metric), 0.0, false});
-                    continue;
-                }
-                const auto ia = std::find(all.begin(), all.end(), s.benchCase.task) - all.begin();
-                const auto ib = std::find(all.begin(), all.end(), s.benchCase.basis) - all.begin();
-                rows.push_back({s.benchCase.task, s.benchCase.basis, likeness.values(ia, ib), s.pmds, s.mean.at(metric), 0.0, true});
-            }
-            return rows;
-        };
+        auto timeRows = [&](const char* metric) { return experiments::dualArmTimeRows(records, likeness, metric); };
         auto planeText = [](const synergy::TimeFit& fit) {
             return "t-hat = " + fixed(fit.kappa0, 3) + " + (" + fixed(fit.kappaL, 3) + ") L + (" + fixed(fit.kappaQ, 3) +
                    ") q, R^2 = " + fixed(fit.rSquared, 3) + " over " +
@@ -349,26 +300,14 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
     // Table IV and the Bottle task
     {
         Step step("new tasks (Table IV, Bottle)");
-        planning::NewTaskRequest request;
-        request.plan.plan.seed = experiment.seed;
-        request.plan.plan.timeLimit = experiment.timeLimit;
-        request.plan.threads = experiment.threads;
-        request.queries.sampled = experiment.queries;
-        request.queries.selected = experiment.select;
-        request.queries.seed = experiment.seed;
-        std::vector<synergy::SynergyBasis> demonstrated;
-        for (const auto& t : tasks) demonstrated.push_back(bases[t]);
         report << "## Table IV: likeness between virtual and demonstrated bases\n\nEach task planned with the "
                   "Free-movement PMDs; the virtual basis is the PCA of that path.\n\n| task |";
         for (const auto& t : tasks) report << " " << t << " |";
         report << " chosen | re-planned |\n|---|";
         for (size_t i = 0; i < tasks.size() + 2; ++i) report << "---|";
         report << "\n";
-        std::optional<planning::NewTaskResult> bottle;
-        for (const std::string t : {"assembly", "pouring", "box", "bottle"}) {
-            if (!scene->task(t)) continue;
-            const planning::NewTaskResult r =
-                planning::planNewTask(*scene, *scene->task(t), services.planners, bases["free"], "free", demonstrated, tasks, request);
+        std::optional<experiments::NewTaskResult> bottle;
+        for (const auto& [t, r] : experiments::planDualArmNewTasks(*scene, services.planners, bases, experiment)) {
             if (t == "bottle") bottle = r;
             report << "| " << t << " |";
             for (const auto& name : tasks) {
@@ -393,6 +332,40 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
     }
     printJson({{"out", out}, {"report", (fs::path(out) / "README.md").string()}, {"runs", records.size()}, {"complete", true}});
     return kExitSuccess;
+}
+
+}  // namespace
+
+/// The studies `reproduce --study NAME` runs; a new study adds one line here.
+const std::vector<Study>& studies()
+{
+    static const std::vector<Study> all = {
+        {"dual-arm", "seed 001: Tables I-IV, Figs. 5-8 on the dual-arm scene (the default)", runDualArmStudy},
+        {"human-like-ik", "seed 002: the circle experiment on Pepper's arm, Tables 5-6, Figs. 10-11",
+         [](const std::vector<std::string>& args, const Services&) { return runReproduceHumanLikeIk(args); }},
+    };
+    return all;
+}
+
+int runReproduce(const std::vector<std::string>& allArgs, const Services& services)
+{
+    // --study picks the study (dual-arm by default); the rest are the study's own arguments
+    std::vector<std::string> args;
+    std::string name = "dual-arm";
+    for (size_t i = 0; i < allArgs.size(); ++i) {
+        if (allArgs[i] != "--study") {
+            args.push_back(allArgs[i]);
+            continue;
+        }
+        if (i + 1 >= allArgs.size()) throw InputError("", 0, "--study", "missing value");
+        name = allArgs[++i];
+    }
+    std::string known;
+    for (const Study& study : studies()) {
+        if (study.name == name) return study.run(args, services);
+        known += (known.empty() ? "" : ", ") + study.name;
+    }
+    throw InputError("", 0, "--study", "unknown study '" + name + "' (" + known + ")");
 }
 
 }  // namespace sinergia::cli

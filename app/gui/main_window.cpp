@@ -4,13 +4,11 @@
 #include "app/controllers/analysis_controller.h"
 #include "app/controllers/ompl_log.h"
 #include "app/controllers/plan_controller.h"
+#include "app/controllers/run_export.h"
 #include "app/controllers/session_controller.h"
 #include "app/controllers/workbench.h"
-#include "core/planning/path_io.h"
+#include "core/common/error.h"
 #include "core/scene/scene.h"
-#include "core/synergy/subspace.h"
-#include "core/synergy/task_map.h"
-#include "core/trajectory/path_export.h"
 #include "widgets/animation_bar.h"
 #include "widgets/ik_panel.h"
 #include "widgets/joint_panel.h"
@@ -56,7 +54,7 @@ widgets::ResultRow rowOf(const PlanRun& run)
 {
     widgets::ResultRow row;
     row.id = run.id;
-    row.status = QString::fromStdString(run.status);
+    row.status = QString::fromUtf8(planning::planStatusName(run.status));
     row.query = run.settings.task.empty() ? QObject::tr("start → goal") : QString::fromStdString(run.settings.task);
     row.planner = QString::fromStdString(run.settings.planner);
     row.basis = run.settings.basis.empty() ? QObject::tr("full space") : QString::fromStdString(run.settings.basis);
@@ -107,6 +105,18 @@ MainWindow::MainWindow(const planning::PlannerRegistry& registry, const QString&
     statusBar()->addPermanentWidget(m_collisionLabel);
 
     buildDocks();
+    createArmWorkspace();
+    // the parts by name (tests and scripts find them so; the window exposes only its controllers)
+    const std::pair<QObject*, const char*> names[] = {
+        {m_view, "sceneView"},           {m_animation, "animationBar"},   {m_legend, "etaLegend"},
+        {m_collisionLabel, "collisionLabel"}, {m_treeView, "sceneTree"}, {m_joints, "jointPanel"},
+        {m_ik, "ikPanel"},               {m_plannerPanel, "plannerPanel"}, {m_synergy, "synergyPanel"},
+        {m_tasks, "tasksPanel"},         {m_results, "resultsModel"},     {m_resultsView, "resultsView"},
+        {m_heatmap, "likenessHeatmap"},  {m_taskMap, "taskMapPlot"},      {m_taskMap3d, "taskMap3d"},
+        {m_jointPlot, "jointPlot"},      {m_partition, "partitionPanel"}, {m_log, "logView"},
+        {m_plan, "planController"},      {m_analysis, "analysisController"}, {m_session, "sessionController"},
+        {m_workbench, "workbench"}};
+    for (const auto& [object, name] : names) object->setObjectName(name);
     buildMenus();
     m_omplLog = std::make_unique<OmplLogRouter>(m_log);
     connectWorkbench();
@@ -124,8 +134,6 @@ MainWindow::~MainWindow()
     delete m_analysis;
     m_omplLog.reset();
 }
-
-QDockWidget* MainWindow::dock(const QString& objectName) const { return findChild<QDockWidget*>(objectName); }
 
 void MainWindow::buildDocks()
 {
@@ -157,7 +165,7 @@ void MainWindow::buildDocks()
     m_partition = new widgets::PartitionPanel;
 
     QDockWidget* tree = addDock(this, tr("Scene"), "sceneDock", m_treeView, Qt::LeftDockWidgetArea);
-    m_joints->setMinimumWidth(400);
+    m_joints->setMinimumWidth(390);
     QDockWidget* joints = addDock(this, tr("Joints"), "jointsDock", m_joints, Qt::LeftDockWidgetArea);
     m_ik = new widgets::IkPanel;
     QDockWidget* ik = addDock(this, tr("Hand IK"), "ikDock", m_ik, Qt::LeftDockWidgetArea);
@@ -188,8 +196,9 @@ void MainWindow::buildDocks()
     tabifyDockWidget(map, partition);
     tabifyDockWidget(partition, log);
     results->raise();
-    resizeDocks({results}, {330}, Qt::Vertical);
-    resizeDocks({planner}, {380}, Qt::Horizontal);
+    // the 3-D view gets most of the window; the bottom docks (empty at start) stay low
+    resizeDocks({results}, {220}, Qt::Vertical);
+    resizeDocks({planner}, {350}, Qt::Horizontal);
 }
 
 void MainWindow::buildMenus()
@@ -278,15 +287,12 @@ void MainWindow::connectWorkbench()
         m_ik->setRobots(robots);
         m_plannerPanel->setTasks(tasks);
         m_tasks->setTasks(tasks);
-        for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) emit w->configurationChanged(slot);
-        emit w->collisionChanged(w->collidingPairs());
         updateTitle();
     });
     connect(w, &Workbench::configurationChanged, this, [this, w](ConfigSlot slot) {
         if (slot == ConfigSlot::Current) {
             m_view->setConfiguration(toStd(w->configuration(slot)));
-            const synergy::SynergyBasis* basis = w->basis(m_synergy->basisName().toStdString());
-            m_synergy->setDistance(basis ? synergy::SubspaceBox(*basis).project(w->configuration(slot)).distance : -1.0);
+            m_synergy->setDistance(w->distanceToSubspace(m_synergy->basisName().toStdString(), w->configuration(slot)));
         } else {
             m_view->setGhost(slot == ConfigSlot::Start ? widgets::SceneView::Ghost::Start : widgets::SceneView::Ghost::Goal,
                              toStd(w->configuration(slot)), true);
@@ -304,7 +310,7 @@ void MainWindow::connectWorkbench()
         m_results->addRow(rowOf(*run));
         const QString qp = std::isfinite(run->humanLikeness) ? QString(", Q_P %1").arg(run->humanLikeness, 0, 'f', 3) : QString();
         m_log->append(run->solved() ? widgets::LogView::Level::Info : widgets::LogView::Level::Warning,
-                      tr("run %1: %2 %3%4").arg(id).arg(QString::fromStdString(run->status)).arg(QString::fromStdString(run->message)).arg(qp));
+                      tr("run %1: %2 %3%4").arg(id).arg(QString::fromUtf8(planning::planStatusName(run->status))).arg(QString::fromStdString(run->message)).arg(qp));
         if (run->solved()) {
             const int row = m_resultsSort->mapFromSource(m_results->index(m_results->rowOfId(id), 0)).row();
             m_resultsView->selectRow(row);
@@ -369,112 +375,6 @@ void MainWindow::connectWorkbench()
 void MainWindow::refreshJointPanel()
 {
     m_joints->setValues(toStd(m_workbench->configuration(ConfigSlot(m_joints->slot()))));
-}
-
-void MainWindow::connectPlanning()
-{
-    connect(m_plannerPanel, &widgets::PlannerPanel::runRequested, this, [this] { startRun(); });
-    connect(m_plannerPanel, &widgets::PlannerPanel::cancelRequested, m_plan, &PlanController::cancel);
-    connect(m_plan, &PlanController::started, this, [this] { m_plannerPanel->setRunning(true); });
-    connect(m_plan, &PlanController::progress, m_plannerPanel, &widgets::PlannerPanel::showProgress);
-    connect(m_plan, &PlanController::finished, this, [this](const PlanRun& run) {
-        m_plannerPanel->setRunning(false);
-        m_plannerPanel->showStatus(tr("%1 in %2 s").arg(QString::fromStdString(run.status)).arg(run.metrics.value("time_s", 0.0), 0, 'f', 3));
-        m_workbench->addRun(run);
-    });
-}
-
-void MainWindow::startRun()
-{
-    if (!m_workbench->scene() || m_plan->running()) return;
-    PlanJob job;
-    job.scene = m_workbench->scene();
-    job.settings.planner = m_plannerPanel->planner();
-    job.settings.params = m_plannerPanel->params();
-    job.settings.seed = m_plannerPanel->seed();
-    job.settings.timeLimit = m_plannerPanel->timeLimit();
-    job.settings.simplify = m_plannerPanel->simplify();
-    job.settings.threads = m_plannerPanel->threads();
-    job.settings.task = m_plannerPanel->task();
-    job.settings.queries = m_plannerPanel->queries();
-    job.settings.select = m_plannerPanel->select();
-    if (!job.settings.task.empty()) job.settings.basis = m_plannerPanel->mostAlike() ? kMostAlike : m_plannerPanel->basis();
-    if (const auto* basis = m_workbench->basis(job.settings.basis)) job.basis = *basis;
-    if (job.settings.basis == kMostAlike) job.library = m_workbench->bases();
-    job.start = m_workbench->configuration(ConfigSlot::Start);
-    job.goal = m_workbench->configuration(ConfigSlot::Goal);
-    job.partition = m_workbench->partition();
-    m_workbench->planSettings() = job.settings;
-    m_plan->start(std::move(job));
-}
-
-void MainWindow::showRun(int id)
-{
-    const PlanRun* run = m_workbench->run(id);
-    if (!run || !m_workbench->scene()) return;
-    m_shownRun = id;
-    try {
-        m_preview = std::make_shared<const PathPreview>(makePathPreview(*m_workbench->scene(), *run));
-    } catch (const std::exception& e) {
-        m_log->append(widgets::LogView::Level::Error, QString::fromUtf8(e.what()));
-        m_preview = std::make_shared<const PathPreview>();
-    }
-    m_view->setTraces(m_preview->traces);
-    m_animation->setDuration(m_preview->timed.duration(), 0.1);
-    std::vector<std::vector<double>> configurations;
-    for (const auto& q : run->path.waypoints) configurations.push_back(toStd(q));
-    m_partition->setPath(std::move(configurations), run->eta);
-    m_legend->setVisible(!run->eta.empty());
-    if (!run->eta.empty())
-        m_legend->setPainter([caption = tr("run %1: hand traces coloured by η per segment, Q_P = %2").arg(id).arg(run->humanLikeness, 0, 'f', 3)](
-                                 QPaintDevice& d) { plots::paintEtaLegend(d, caption); });
-}
-
-bool MainWindow::exportShownRun(const QString& file, const QString& format, QString* message, const QString& arm)
-{
-    const PlanRun* run = m_workbench->run(m_shownRun);
-    if (!run || run->path.empty()) {
-        if (message) *message = tr("select a solved run first");
-        return false;
-    }
-    try {
-        planning::PathFile path{run->path, nlohmann::json::object()};
-        path.metadata["status"] = run->status;
-        path.metadata["planner"] = run->settings.planner;
-        path.metadata["seed"] = run->settings.seed;
-        path.metadata["scene"] = planning::absoluteScenePath(m_workbench->scene()->sourcePath());
-        if (!run->settings.task.empty()) path.metadata["task"] = run->settings.task;
-        trajectory::PathExportOptions options;
-        options.format = format.toStdString();
-        options.timed = true;
-        options.arm = arm.toStdString();
-        const nlohmann::json report = trajectory::exportPath(path, m_workbench->scene().get(), "session run " + std::to_string(run->id),
-                                                             file.toStdString(), options);
-        if (message) *message = QString::fromStdString(report.dump());
-        return report.value("collision_free", true);
-    } catch (const std::exception& e) {
-        if (message) *message = QString::fromUtf8(e.what());
-        return false;
-    }
-}
-
-void MainWindow::exportDialog()
-{
-    if (!m_workbench->scene()) return;
-    QStringList filters = {tr("Trajectory JSON (*.json)"), tr("Trajectory CSV (*.csv)"), tr("ROS JointTrajectory YAML, all joints (*.yaml)")};
-    QStringList robots;
-    for (const auto& r : m_workbench->scene()->robots()) robots << QString::fromStdString(r.name);
-    for (const QString& r : robots) filters << tr("ROS JointTrajectory YAML, %1 (*.yaml)").arg(r) << tr("URScript, %1 (*.script)").arg(r);
-    QString chosen;
-    const QString file = QFileDialog::getSaveFileName(this, tr("Export path"), QString(), filters.join(";;"), &chosen);
-    if (file.isEmpty()) return;
-    const QString format = chosen.contains("CSV") ? "csv" : chosen.contains("ROS") ? "ros-yaml" : chosen.contains("URScript") ? "urscript" : "json";
-    QString arm;
-    for (const QString& r : robots)
-        if (chosen.contains(", " + r + " (")) arm = r;
-    QString message;
-    const bool ok = exportShownRun(file, format, &message, arm);
-    m_log->append(ok ? widgets::LogView::Level::Info : widgets::LogView::Level::Warning, tr("export: %1").arg(message));
 }
 
 void MainWindow::openDialog()

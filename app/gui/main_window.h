@@ -22,6 +22,7 @@ class PlannerRegistry;
 }
 namespace sinergia::widgets {
 class AnimationBar;
+class ArmPanel;
 class IkPanel;
 class JointPanel;
 class LogView;
@@ -38,6 +39,7 @@ class TasksPanel;
 namespace sinergia::app {
 
 class AnalysisController;
+class ArmController;
 class OmplLogRouter;
 class PlanController;
 class SessionController;
@@ -56,22 +58,6 @@ public:
     SessionController& session() const { return *m_session; }
     PlanController& planner() const { return *m_plan; }
     AnalysisController& analysis() const { return *m_analysis; }
-    widgets::SceneView* sceneView() const { return m_view; }
-    widgets::JointPanel* jointPanel() const { return m_joints; }
-    widgets::IkPanel* ikPanel() const { return m_ik; }
-    widgets::PlannerPanel* plannerPanel() const { return m_plannerPanel; }
-    widgets::SynergyPanel* synergyPanel() const { return m_synergy; }
-    widgets::AnimationBar* animationBar() const { return m_animation; }
-    widgets::ResultsModel* resultsModel() const { return m_results; }
-    QTableView* resultsView() const { return m_resultsView; }
-    widgets::PlotWidget* heatmap() const { return m_heatmap; }
-    widgets::PlotWidget* taskMap() const { return m_taskMap; }
-    QCheckBox* taskMap3d() const { return m_taskMap3d; }
-    widgets::PlotWidget* etaLegend() const { return m_legend; }
-    widgets::PartitionPanel* partitionPanel() const { return m_partition; }
-    widgets::LogView* log() const { return m_log; }
-    QLabel* collisionLabel() const { return m_collisionLabel; }
-    QDockWidget* dock(const QString& objectName) const;
     /// The run shown in the view and the animation, or -1.
     int shownRun() const { return m_shownRun; }
     /// Shows a run: its traces, the animation and the joint plot.
@@ -86,6 +72,7 @@ protected:
 
 private:
     void buildDocks();
+    void createArmWorkspace();  ///< main_window_arm.cpp
     void buildMenus();
     void connectWorkbench();
     void connectPlanning();
@@ -106,6 +93,8 @@ private:
     SessionController* m_session = nullptr;
     PlanController* m_plan = nullptr;
     AnalysisController* m_analysis = nullptr;
+    ArmController* m_arm = nullptr;
+    widgets::ArmPanel* m_armPanel = nullptr;
 
     widgets::SceneView* m_view = nullptr;
     widgets::AnimationBar* m_animation = nullptr;

@@ -3,7 +3,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
-#include "core/demos/hand_chains.h"
+#include "core/scene/hand_chains.h"
 #include "core/model/kinematics.h"
 
 #include <algorithm>
@@ -242,7 +242,7 @@ Recording importBvh(const scene::Scene& scene, const std::string& path, const Bv
 {
     if (!(options.rate > 0.0 && options.rate <= 1e5)) throw InputError("", 0, "rate", "must be in (0, 100000] Hz");
     const BvhMotion motion = readBvh(path);
-    const HandChains chains(scene);
+    const scene::HandChains chains(scene);
     // BVH (x left, y up, z forward) -> scene (x right, y forward, z up)
     Eigen::Matrix3d axes;
     axes << -1, 0, 0, 0, 0, 1, 0, 1, 0;

@@ -40,7 +40,7 @@ namespace {
 ParamDecl rangeParam()
 {
     return {"range", ParamType::Real, 0.0, 100.0, 0.0,
-            "longest tree extension [rad, Euclidean in joint space]; 0 = OMPL's default from the space extent"};
+            "longest tree extension [rad, Euclidean in joint space]; 0 = OMPL's default from the space extent", "auto"};
 }
 
 ParamDecl goalBiasParam(double value)
@@ -190,6 +190,14 @@ std::map<std::string, double> PlannerRegistry::resolveParams(const std::string& 
         values[name] = value;
     }
     return values;
+}
+
+ResolvedPlanner PlannerRegistry::resolve(const std::string& planner, const std::map<std::string, std::string>& given) const
+{
+    ResolvedPlanner out;
+    out.params = resolveParams(planner, given);
+    out.info = find(planner);
+    return out;
 }
 
 }  // namespace sinergia::planning

@@ -25,6 +25,9 @@ struct ParamDecl {
     double maximum = 1.0;
     double defaultValue = 0.0;
     std::string help;
+    /// What the minimum means when it is not a value but a choice left to the planner ("auto":
+    /// OMPL picks the value itself); empty when the minimum is an ordinary value.
+    std::string minimumMeans = {};
 };
 
 /// A planner that the registry can build.
@@ -35,6 +38,13 @@ struct PlannerInfo {
     std::string description;
     std::vector<ParamDecl> params;
     Factory factory;
+};
+
+/// A planner and its parameters checked against its declarations: what a run builds its
+/// instances from (resolved once per run, however many instances it has).
+struct ResolvedPlanner {
+    const PlannerInfo* info = nullptr;
+    std::map<std::string, double> params;  ///< every declared parameter, defaults filled in
 };
 
 /// Planners by name. Built in main() and passed to whoever plans; no global instance.
@@ -56,6 +66,8 @@ public:
     ///         or outside its range.
     std::map<std::string, double> resolveParams(const std::string& planner,
                                                 const std::map<std::string, std::string>& given) const;
+    /// The planner and its resolved parameters. @throws InputError as resolveParams.
+    ResolvedPlanner resolve(const std::string& planner, const std::map<std::string, std::string>& given) const;
 
 private:
     std::vector<PlannerInfo> m_planners;

@@ -14,6 +14,7 @@
 #include "core/planning/planner_registry.h"
 #include "core/scene/scene.h"
 #include "core/trajectory/exporters.h"
+#include "tests/support/screenshots.h"
 #include "tests/support/temp_dir.h"
 #include "widgets/animation_bar.h"
 #include "widgets/ik_panel.h"
@@ -30,7 +31,6 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QDockWidget>
-#include <QElapsedTimer>
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
@@ -43,7 +43,6 @@
 #include <QStandardPaths>
 #include <QUndoStack>
 
-#include <chrono>
 #include <fstream>
 #include <random>
 #include <thread>
@@ -54,12 +53,15 @@ namespace {
 
 const QString kScene = SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml";
 
-void saveScreenshot(QWidget& widget, const QString& name)
+using test::saveScreenshot;
+
+/// A part of the window, found by its object name (the window exposes its controllers only).
+template <typename T>
+T* part(const QWidget& window, const char* name)
 {
-    QDir().mkpath(SINERGIA_SCREENSHOT_DIR);
-    const QString file = QString(SINERGIA_SCREENSHOT_DIR) + "/" + name + ".png";
-    QVERIFY2(widget.grab().save(file), qPrintable("cannot write " + file));
-    qInfo("screenshot: %s", qPrintable(file));
+    T* found = window.findChild<T*>(QString::fromLatin1(name));
+    if (!found) qFatal("the window has no %s named %s", T::staticMetaObject.className(), name);
+    return found;
 }
 
 }  // namespace
@@ -86,7 +88,7 @@ private:
     app::PlanRun runPlan(app::MainWindow& window, int timeoutMs = 60000)
     {
         QSignalSpy finished(&window.planner(), &app::PlanController::finished);
-        QTest::mouseClick(window.plannerPanel()->runButton(), Qt::LeftButton);
+        QTest::mouseClick(part<widgets::PlannerPanel>(window, "plannerPanel")->runButton(), Qt::LeftButton);
         if (!finished.wait(timeoutMs)) return {};
         return finished.takeFirst().at(0).value<app::PlanRun>();
     }
@@ -100,15 +102,15 @@ private slots:
         const auto scene = window->workbench().scene();
         QVERIFY(scene);
         QCOMPARE(QString::fromStdString(scene->sourcePath()), kScene);
-        QTRY_VERIFY(window->sceneView()->framesRendered() > 0);
-        QCOMPARE(window->collisionLabel()->text(), QString("collision-free"));
+        QTRY_VERIFY(part<widgets::SceneView>(*window, "sceneView")->framesRendered() > 0);
+        QCOMPARE(part<QLabel>(*window, "collisionLabel")->text(), QString("collision-free"));
         QVERIFY(window->windowTitle().contains(QString::fromStdString(scene->name())));
         // selecting a robot in the scene tree highlights it in the view
         auto* tree = window->findChild<QTreeView*>();
         QVERIFY(tree);
         const QModelIndex robots = tree->model()->index(0, 0);
         tree->setCurrentIndex(tree->model()->index(0, 0, robots));
-        QCOMPARE(window->sceneView()->selected(), QString::fromStdString(scene->robots()[0].name));
+        QCOMPARE(part<widgets::SceneView>(*window, "sceneView")->selected(), QString::fromStdString(scene->robots()[0].name));
         saveScreenshot(*window, "01-default-scene");
     }
 
@@ -117,7 +119,7 @@ private slots:
         auto window = openWindow();
         app::Workbench& w = window->workbench();
         const Eigen::VectorXd before = w.configuration(app::ConfigSlot::Current);
-        QSlider* slider = window->jointPanel()->slider(0);
+        QSlider* slider = part<widgets::JointPanel>(*window, "jointPanel")->slider(0);
         slider->setValue(slider->value() + 100);
         const Eigen::VectorXd after = w.configuration(app::ConfigSlot::Current);
         QVERIFY(std::abs(after[0] - before[0]) > 0.1);
@@ -125,7 +127,7 @@ private slots:
         QVERIFY(w.modified());
         w.undoStack()->undo();
         QCOMPARE((w.configuration(app::ConfigSlot::Current) - before).norm(), 0.0);
-        QCOMPARE(window->jointPanel()->values()[0], before[0]);
+        QCOMPARE(part<widgets::JointPanel>(*window, "jointPanel")->values()[0], before[0]);
         w.undoStack()->redo();
         QCOMPARE(w.configuration(app::ConfigSlot::Current)[0], after[0]);
     }
@@ -143,38 +145,38 @@ private slots:
             w.setConfiguration(app::ConfigSlot::Current, q);
         }
         QVERIFY(!w.collidingPairs().isEmpty());
-        QVERIFY(window->collisionLabel()->text().startsWith("in collision: "));
-        QVERIFY(window->collisionLabel()->text().contains(w.collidingPairs().first()));
-        QVERIFY(!window->sceneView()->highlighted().isEmpty());
-        saveScreenshot(*window->sceneView(), "02-colliding-pose");
+        QVERIFY(part<QLabel>(*window, "collisionLabel")->text().startsWith("in collision: "));
+        QVERIFY(part<QLabel>(*window, "collisionLabel")->text().contains(w.collidingPairs().first()));
+        QVERIFY(!part<widgets::SceneView>(*window, "sceneView")->highlighted().isEmpty());
+        saveScreenshot(*part<widgets::SceneView>(*window, "sceneView"), "02-colliding-pose");
         // back to home: free again
         w.setConfiguration(app::ConfigSlot::Current, *scene->namedConfiguration("home"));
-        QCOMPARE(window->collisionLabel()->text(), QString("collision-free"));
-        QVERIFY(window->sceneView()->highlighted().isEmpty());
+        QCOMPARE(part<QLabel>(*window, "collisionLabel")->text(), QString("collision-free"));
+        QVERIFY(part<widgets::SceneView>(*window, "sceneView")->highlighted().isEmpty());
     }
 
     void plansAnimatesAndExports()
     {
         auto window = openWindow();
-        window->plannerPanel()->setTimeLimit(20);
-        window->plannerPanel()->setSeed(3);
-        window->plannerPanel()->setSimplify(true);
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setTimeLimit(20);
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setSeed(3);
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setSimplify(true);
         const app::PlanRun run = runPlan(*window);
         QVERIFY(run.metrics.value("length_rad", 0.0) <= run.metrics.value("length_before_simplify_rad", 0.0) + 1e-9);
-        QCOMPARE(QString::fromStdString(run.status), QString("exact"));
+        QCOMPARE(run.status, planning::PlanStatus::Exact);
         QVERIFY(run.path.waypoints.size() >= 2);
         QVERIFY(std::isfinite(run.humanLikeness));  // the scene names a Free-movement partition
-        QCOMPARE(window->resultsModel()->rowCount(), 1);
+        QCOMPARE(part<widgets::ResultsModel>(*window, "resultsModel")->rowCount(), 1);
         QCOMPARE(window->shownRun(), window->workbench().runs().back().id);
 
         // OMPL's messages reach the log dock
-        QTRY_VERIFY(window->log()->toPlainText().contains("OMPL: RRTConnect"));
+        QTRY_VERIFY(part<widgets::LogView>(*window, "logView")->toPlainText().contains("OMPL: RRTConnect"));
         // eta: the legend is shown and the partition panel draws the path over the cells
-        QVERIFY(window->etaLegend()->isVisibleTo(window.get()));
-        QVERIFY(window->partitionPanel()->plot()->hasFigure());
+        QVERIFY(part<widgets::PlotWidget>(*window, "etaLegend")->isVisibleTo(window.get()));
+        QVERIFY(part<widgets::PartitionPanel>(*window, "partitionPanel")->plot()->hasFigure());
 
         // animate: the view follows the time cursor
-        widgets::AnimationBar* bar = window->animationBar();
+        widgets::AnimationBar* bar = part<widgets::AnimationBar>(*window, "animationBar");
         QVERIFY(bar->duration() > 0);
         bar->setTime(bar->duration() / 2);
         QSignalSpy ticks(bar, &widgets::AnimationBar::timeChanged);
@@ -215,31 +217,28 @@ private slots:
     {
         auto window = openWindow();
         // RRT* with tiny steps: far from a solution when the user cancels
-        window->plannerPanel()->setPlanner("RRTstar");
-        window->plannerPanel()->setParams({{"range", "0.002"}});
-        window->plannerPanel()->setTimeLimit(60);
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setPlanner("RRTstar");
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setParams({{"range", "0.002"}});
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setTimeLimit(60);
         QSignalSpy progress(&window->planner(), &app::PlanController::progress);
         QSignalSpy finished(&window->planner(), &app::PlanController::finished);
-        QTest::mouseClick(window->plannerPanel()->runButton(), Qt::LeftButton);
+        QTest::mouseClick(part<widgets::PlannerPanel>(*window, "plannerPanel")->runButton(), Qt::LeftButton);
         QVERIFY(window->planner().running());
-        QVERIFY(!window->plannerPanel()->runButton()->isEnabled());
+        QVERIFY(!part<widgets::PlannerPanel>(*window, "plannerPanel")->runButton()->isEnabled());
         // live progress: samples drawn and checks made grow while it runs
-        QTRY_VERIFY_WITH_TIMEOUT(!progress.isEmpty() && progress.last().at(1).toULongLong() > 0, 5000);
-        const quint64 checks = progress.last().at(3).toULongLong();
-        QTRY_VERIFY_WITH_TIMEOUT(progress.last().at(3).toULongLong() > checks, 5000);
-        // the window stays responsive while planning: events are processed
-        QTest::qWait(300);
-        QElapsedTimer clock;
-        clock.start();
-        QTest::mouseClick(window->plannerPanel()->cancelButton(), Qt::LeftButton);
+        auto live = [&] { return progress.last().at(0).value<app::JobProgress>(); };
+        QTRY_VERIFY_WITH_TIMEOUT(!progress.isEmpty() && live().samples > 0, 5000);
+        const quint64 checks = live().collisionChecks;
+        QTRY_VERIFY_WITH_TIMEOUT(live().collisionChecks > checks, 5000);
+        QTest::mouseClick(part<widgets::PlannerPanel>(*window, "plannerPanel")->cancelButton(), Qt::LeftButton);
         QVERIFY(finished.wait(10000));
-        qInfo("cancel took %lld ms", clock.elapsed());
         const auto run = finished.takeFirst().at(0).value<app::PlanRun>();
-        QCOMPARE(QString::fromStdString(run.status), QString("cancelled"));
+        QCOMPARE(run.status, planning::PlanStatus::Cancelled);
         QVERIFY(!window->planner().running());
-        QVERIFY(window->plannerPanel()->runButton()->isEnabled());
+        QVERIFY(part<widgets::PlannerPanel>(*window, "plannerPanel")->runButton()->isEnabled());
 
-        // the job itself, without the event loop: from the stop request to its return
+        // the job itself, without the event loop: stopped from its own progress report, it
+        // returns within a few samples of the request (counted, not timed)
         app::PlanJob job;
         job.scene = window->workbench().scene();
         job.settings.planner = "RRTstar";
@@ -248,27 +247,27 @@ private slots:
         job.start = window->workbench().configuration(app::ConfigSlot::Start);
         job.goal = window->workbench().configuration(app::ConfigSlot::Goal);
         StopSource source;
-        std::chrono::steady_clock::time_point returned;
-        app::PlanRun direct;
-        std::thread worker([&] {
-            direct = app::PlanController::run(job, m_registry, source.token());
-            returned = std::chrono::steady_clock::now();
+        std::uint64_t atRequest = 0;
+        const app::PlanRun direct = app::PlanController::run(job, m_registry, source.token(), [&](const app::JobProgress& p) {
+            if (atRequest == 0 && p.samples >= 200) {
+                atRequest = p.samples;
+                source.requestStop();
+            }
         });
-        std::this_thread::sleep_for(std::chrono::milliseconds(300));
-        const auto requested = std::chrono::steady_clock::now();
-        source.requestStop();
-        worker.join();
-        qInfo("the job returned %lld ms after the stop request (%s, %llu tree nodes)",
-              (long long)std::chrono::duration_cast<std::chrono::milliseconds>(returned - requested).count(), direct.status.c_str(),
-              (unsigned long long)direct.metrics.value("tree_nodes", 0ull));
-        QCOMPARE(QString::fromStdString(direct.status), QString("cancelled"));
+        QCOMPARE(direct.status, planning::PlanStatus::Cancelled);
+        QVERIFY(atRequest >= 200);
+        const std::uint64_t drawn = direct.metrics.value("iterations", std::uint64_t(0));
+        qInfo("stop requested at %llu samples, the planner returned after %llu", (unsigned long long)atRequest,
+              (unsigned long long)drawn);
+        QVERIFY(drawn >= atRequest);
+        QVERIFY(drawn - atRequest <= 10);
     }
 
     void handIkOffersEverySolution()
     {
         auto window = openWindow();
         app::Workbench& w = window->workbench();
-        widgets::IkPanel* ik = window->ikPanel();
+        widgets::IkPanel* ik = part<widgets::IkPanel>(*window, "ikPanel");
         const Eigen::VectorXd current = w.configuration(app::ConfigSlot::Current);
         emit ik->fromCurrentRequested(0);
         QTest::mouseClick(ik->solveButton(), Qt::LeftButton);
@@ -294,7 +293,7 @@ private slots:
         job.settings.params = {{"no_such_parameter", "1"}};
         job.start = job.goal = window->workbench().configuration(app::ConfigSlot::Current);
         const app::PlanRun run = app::PlanController::run(job, m_registry, StopToken());
-        QCOMPARE(QString::fromStdString(run.status), QString("error"));
+        QCOMPARE(run.status, planning::PlanStatus::Error);
         QVERIFY(QString::fromStdString(run.message).contains("no_such_parameter"));
     }
 
@@ -314,44 +313,55 @@ private slots:
         QCOMPARE(mapped.value("runs", 0) - mapped.value("splits", 0), 30);
         QVERIFY(mapped.value("largest_step_rad", 1.0) <= 0.5);
         QVERIFY(window->workbench().likeness().has_value());
-        QVERIFY(window->heatmap()->hasFigure());
-        window->synergyPanel()->setBasisName("pouring");
-        QVERIFY(window->synergyPanel()->spectrum()->hasFigure());
+        QVERIFY(part<widgets::PlotWidget>(*window, "likenessHeatmap")->hasFigure());
+        part<widgets::SynergyPanel>(*window, "synergyPanel")->setBasisName("pouring");
+        QVERIFY(part<widgets::SynergyPanel>(*window, "synergyPanel")->spectrum()->hasFigure());
         // a PMD slider moves the robot inside B_q
         app::Workbench& w = window->workbench();
         const Eigen::VectorXd before = w.configuration(app::ConfigSlot::Current);
-        window->synergyPanel()->slider(0)->setValue(100);
+        part<widgets::SynergyPanel>(*window, "synergyPanel")->slider(0)->setValue(100);
         QVERIFY((w.configuration(app::ConfigSlot::Current) - before).norm() > 1e-3);
-        window->dock("synergyDock")->raise();
+        part<QDockWidget>(*window, "synergyDock")->raise();
         saveScreenshot(*window, "04-synergy-panel");
-        window->dock("likenessDock")->raise();
+        part<QDockWidget>(*window, "likenessDock")->raise();
         saveScreenshot(*window, "05-likeness-heatmap");
-        QVERIFY(window->taskMap()->hasFigure());
-        window->dock("taskMapDock")->raise();
-        window->taskMap3d()->setChecked(true);
-        saveScreenshot(*window->dock("taskMapDock"), "06-task-map-3d");
+        QVERIFY(part<widgets::PlotWidget>(*window, "taskMapPlot")->hasFigure());
+        part<QDockWidget>(*window, "taskMapDock")->raise();
+        part<QCheckBox>(*window, "taskMap3d")->setChecked(true);
+        saveScreenshot(*part<QDockWidget>(*window, "taskMapDock"), "06-task-map-3d");
         // clicking a cell shows the two bases side by side
-        QTest::mouseClick(window->heatmap(), Qt::LeftButton, {}, QPoint(165, 75));
+        QTest::mouseClick(part<widgets::PlotWidget>(*window, "likenessHeatmap"), Qt::LeftButton, {}, QPoint(165, 75));
         QWidget* pair = window->findChild<QWidget*>("basesSideBySide");
         QVERIFY2(pair, "no side-by-side dialog");
         QVERIFY(pair->windowTitle().startsWith("assembly and assembly"));  // the top-left cell
 
+        // start -> goal in the subspace of a basis: the run reports the space and its PMDs
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setTask({});
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setBasis("assembly");
+        w.setConfiguration(app::ConfigSlot::Start, *w.scene()->namedConfiguration("assembly_start"));
+        w.setConfiguration(app::ConfigSlot::Goal, *w.scene()->namedConfiguration("assembly_goal"));
+        const app::PlanRun inBasis = runPlan(*window);
+        QCOMPARE(inBasis.status, planning::PlanStatus::Exact);
+        QCOMPARE(inBasis.settings.basis, std::string("assembly"));
+        QCOMPARE(QString::fromStdString(inBasis.metrics.value("space", "")), QString("synergy subspace"));
+        QCOMPARE(inBasis.metrics.value("pmds", 0), w.basis("assembly")->q);
+
         // a task run in the subspace of a basis
-        window->plannerPanel()->setTask("pouring");
-        window->plannerPanel()->setBasis("pouring");
-        window->plannerPanel()->setTimeLimit(20);
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setTask("pouring");
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setBasis("pouring");
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setTimeLimit(20);
         const app::PlanRun run = runPlan(*window);
-        QCOMPARE(QString::fromStdString(run.status), QString("exact"));
+        QCOMPARE(run.status, planning::PlanStatus::Exact);
         QCOMPARE(run.settings.basis, std::string("pouring"));
         QCOMPARE(run.metrics.value("pmds", 0), window->workbench().basis("pouring")->q);
         QVERIFY(run.metrics.value("path_in_subspace", 0.0) > 0.0);
 
         // the new-task procedure: plan with "free", then with the most alike basis
-        window->plannerPanel()->setTask("bottle");
-        window->plannerPanel()->setBasis({}, true);
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setTask("bottle");
+        part<widgets::PlannerPanel>(*window, "plannerPanel")->setBasis({}, true);
         const app::PlanRun alike = runPlan(*window);
-        qInfo("most alike: %s, %s", alike.status.c_str(), alike.message.c_str());
-        QCOMPARE(QString::fromStdString(alike.status), QString("exact"));
+        qInfo("most alike: %s, %s", planning::planStatusName(alike.status), alike.message.c_str());
+        QCOMPARE(alike.status, planning::PlanStatus::Exact);
         QCOMPARE(alike.settings.basis, std::string(app::kMostAlike));
         QCOMPARE(alike.metrics["ranking"].size(), size_t(3));  // the library without "free"
         const std::string chosen = alike.metrics.value("chosen_basis", "");
@@ -366,9 +376,9 @@ private slots:
         const nlohmann::json saved = w.toJson();
         auto reopened = openWindow(file);
         QCOMPARE(QString::fromStdString(reopened->workbench().toJson().dump()), QString::fromStdString(saved.dump()));
-        QCOMPARE(reopened->resultsModel()->rowCount(), int(saved["runs"].size()));
-        QCOMPARE(reopened->plannerPanel()->task(), std::string("bottle"));  // the planner settings come back too
-        QVERIFY(reopened->plannerPanel()->mostAlike());
+        QCOMPARE(part<widgets::ResultsModel>(*reopened, "resultsModel")->rowCount(), int(saved["runs"].size()));
+        QCOMPARE(part<widgets::PlannerPanel>(*reopened, "plannerPanel")->task(), std::string("bottle"));  // the planner settings come back too
+        QVERIFY(part<widgets::PlannerPanel>(*reopened, "plannerPanel")->mostAlike());
         QVERIFY(!reopened->workbench().modified());
     }
 
