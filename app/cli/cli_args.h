@@ -21,6 +21,12 @@ private:
     std::string m_text;
 };
 
+/// Whether the first argument of a command group (`demo`, `synergies`, `arm`) asks for its usage.
+inline bool asksForHelp(const std::vector<std::string>& args)
+{
+    return !args.empty() && (args[0] == "--help" || args[0] == "-h");
+}
+
 /// Command-line arguments of one subcommand: positionals, `--name value` options (some
 /// repeatable) and `--flag`s. Anything not declared is an error naming it.
 class CliArgs {

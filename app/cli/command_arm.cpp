@@ -195,6 +195,7 @@ int runArm(const std::vector<std::string>& args, const Services&)
     const std::string usage = "usage: sinergia-cli arm ik SCENE --method IHMP|CMMP|TPE|LNA --targets poses.csv --out joints.csv [--model model.json]\n"
                               "       sinergia-cli arm train SCENE --out model.json\n"
                               "       sinergia-cli arm import-mot FILE.mot --out joints.csv";
+    if (asksForHelp(args)) throw HelpRequested(usage + "\n(each with --help)");
     if (args.empty()) throw InputError("", 0, "arm", "missing subcommand\n" + usage);
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (args[0] == "ik") return runArmIk(rest);

@@ -97,6 +97,7 @@ int runImportBvh(const std::vector<std::string>& args)
 
 int runDemo(const std::vector<std::string>& args, const Services&)
 {
+    if (asksForHelp(args)) throw HelpRequested("usage: sinergia-cli demo record|map|import-bvh ... (each with --help)");
     if (args.empty()) throw InputError("", 0, "", "usage: sinergia-cli demo record|map|import-bvh ...");
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (args[0] == "record") return runRecord(rest);

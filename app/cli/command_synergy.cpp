@@ -99,6 +99,7 @@ int runShow(const std::vector<std::string>& args)
 
 int runSynergies(const std::vector<std::string>& args, const Services&)
 {
+    if (asksForHelp(args)) throw HelpRequested("usage: sinergia-cli synergies compute|show|velocity ... (each with --help)");
     if (args.empty()) throw InputError("", 0, "", "usage: sinergia-cli synergies compute|show|velocity ...");
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (args[0] == "compute") return runCompute(rest);

@@ -3,9 +3,11 @@
 #include "core/common/atomic_file.h"
 #include "core/common/csv.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 
 #include <cmath>
 #include <iomanip>
+#include <string>
 #include <sstream>
 
 namespace sinergia::motion {
@@ -42,6 +44,8 @@ std::vector<ArmTarget> readArmTargets(const std::string& path)
             if (std::abs(q.norm() - 1.0) > 1e-3) throw InputError(path, csv.lines[r], "qw", "the quaternion is not of unit norm");
             t.pose.linear() = q.normalized().toRotationMatrix();
         }
+        if (std::abs(t.time) > limits::kMaxRecordingSeconds)
+            throw InputError(path, csv.lines[r], "time", "beyond a day (" + std::to_string(limits::kMaxRecordingSeconds) + " s)");
         if (!targets.empty() && t.time < targets.back().time) throw InputError(path, csv.lines[r], "time", "time goes backwards");
         targets.push_back(t);
     }

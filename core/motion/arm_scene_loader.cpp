@@ -1,6 +1,7 @@
 #include "core/motion/arm_scene_loader.h"
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/scene/yaml_reader.h"
 
 #include <yaml-cpp/yaml.h>
@@ -79,6 +80,8 @@ ArmScene loadArmScene(const std::string& path)
     reader.rejectUnknownKeys(root, {"scene", "arm", "hanging", "wall", "circle"}, "");
     const std::string armFile = reader.text(reader.require(root, "arm", ""), "arm");
     const fs::path armPath = fs::path(path).parent_path() / armFile;
+    std::error_code missing;
+    if (!fs::exists(armPath, missing)) reader.fail(root["arm"], "arm", "no arm file " + armPath.string());
     ArmScene s{reader.text(root["scene"], "scene"), path, loadArmModel(armPath.string()), {}, ArmVector::Zero(),
                Eigen::Vector3d(0.01, 1.0, 1.0)};
     s.circle = defaultCircleTask(s.model);
@@ -101,6 +104,12 @@ ArmScene loadArmScene(const std::string& path)
         if (!(s.circle.radius > 0)) reader.fail(c, "circle.radius", "must be positive");
         if (!(s.circle.period > 0)) reader.fail(c, "circle.period", "must be positive");
         if (!(s.circle.rate > 0)) reader.fail(c, "circle.rate", "must be positive");
+        if (s.circle.period > limits::kMaxRecordingSeconds)
+            reader.fail(c, "circle.period", "more than a day (" + std::to_string(limits::kMaxRecordingSeconds) + " s)");
+        if (s.circle.rate > 1.0 / limits::kMinTrajectoryPeriod)
+            reader.fail(c, "circle.rate", "above " + std::to_string(1.0 / limits::kMinTrajectoryPeriod) + " Hz");
+        if (s.circle.rate * s.circle.period > double(limits::kMaxTrajectorySamples))
+            reader.fail(c, "circle", "more than " + std::to_string(limits::kMaxTrajectorySamples) + " samples (period x rate)");
     }
     return s;
 }

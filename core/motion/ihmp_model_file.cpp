@@ -341,7 +341,7 @@ IhmpModelFile ihmpModelFromJson(const json& document, const std::string& path, c
     }
     m.labelledFrames = size_t(r.integer(r.member(document, "", "labelled_frames"), "labelled_frames", 0, std::numeric_limits<int>::max()));
     // what training reported (informative; a model without it still solves)
-    if (document.contains("training") && document["training"].is_object()) {
+    if (document.contains("training") && document["training"].is_object()) try {
         const auto& t = document["training"];
         m.training.epochs = t.value("epochs", 0);
         m.training.bestEpoch = t.value("best_epoch", 0);
@@ -354,6 +354,8 @@ IhmpModelFile ihmpModelFromJson(const json& document, const std::string& path, c
         m.training.cpuSeconds = t.value("cpu_seconds", 0.0);
         m.training.stopped = t.value("stopped", false);
         m.training.trainLoss = {t.value("first_loss", 0.0), t.value("last_loss", 0.0)};
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(path, 0, "training", std::string("a field of the wrong type: ") + e.what());
     }
     return file;
 }

@@ -1,6 +1,7 @@
 #include "core/motion/opensim_motion.h"
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 
 #include <algorithm>
 #include <cctype>
@@ -61,6 +62,7 @@ std::string roleOf(const std::string& column)
 
 MotionFile readMotionFile(const std::string& path, size_t maxRows)
 {
+    checkInputFile(path, limits::kMaxCsvBytes);
     std::ifstream in(path);
     if (!in) throw InputError(path, 0, "", "cannot open motion file");
     MotionFile f;
@@ -72,6 +74,7 @@ MotionFile readMotionFile(const std::string& path, size_t maxRows)
     while (std::getline(in, line)) {
         ++number;
         if (line.size() > kMaxLine) throw InputError(path, number, "", "line longer than 1 MiB");
+        requireUtf8(line, path, number, "header");
         const std::string t = trim(line);
         if (lower(t) == "endheader") {
             ended = true;
@@ -97,6 +100,7 @@ MotionFile readMotionFile(const std::string& path, size_t maxRows)
         ++number;
         if (trim(line).empty()) continue;
         f.delimiter = line.find('\t') != std::string::npos ? '\t' : line.find(',') != std::string::npos ? ',' : ' ';
+        requireUtf8(line, path, number, "columns");
         f.columns = split(trim(line), f.delimiter);
         f.columnsLine = number;
         break;
@@ -123,6 +127,8 @@ MotionFile readMotionFile(const std::string& path, size_t maxRows)
                 throw InputError(path, number, f.columns[c], "'" + cells[c] + "' is not a finite number");
             row.push_back(v);
         }
+        if (!finiteWithin(row[timeColumn], limits::kMaxRecordingSeconds))
+            throw InputError(path, number, "time", "beyond a day (" + std::to_string(limits::kMaxRecordingSeconds) + " s)");
         if (!f.rows.empty() && row[timeColumn] < f.rows.back()[timeColumn])
             throw InputError(path, number, "time", "time goes backwards");
         f.rows.push_back(std::move(row));

@@ -27,6 +27,15 @@ TEST(CliUsage, EveryCommandDocumentsEveryOption)
     }
 }
 
+TEST(CliUsage, CommandGroupsGiveTheirUsage)
+{
+    for (const char* group : {"demo", "synergies", "arm"}) {
+        const CliRun help = runCli(std::string(group) + " --help");
+        EXPECT_EQ(help.exitCode, 0) << group << ": " << help.err;
+        EXPECT_EQ(help.out.rfind("usage: sinergia-cli " + std::string(group), 0), 0u) << group << ": " << help.out;
+    }
+}
+
 TEST(CliUsage, TheOverviewNamesEveryCommand)
 {
     const CliRun overview = runCli("help");

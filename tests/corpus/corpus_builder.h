@@ -81,5 +81,7 @@ inline std::string sceneWith(const Corpus& c, const std::string& extra, const st
 void textFormatCases(Corpus& c);
 /// Bases, likeness matrices, paths, partitions, trajectories and command-line arguments.
 void jsonFormatCases(Corpus& c);
+/// The 5-DOF arm's scene, arm model, targets, trained model and OpenSim motion files.
+void armFormatCases(Corpus& c);
 
 }  // namespace sinergia::corpus

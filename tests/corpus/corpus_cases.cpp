@@ -373,6 +373,7 @@ std::vector<Case> corpusCases(const std::string& sourceDir)
     Corpus c(sourceDir);
     textFormatCases(c);
     jsonFormatCases(c);
+    armFormatCases(c);
     return c.take();
 }
 
