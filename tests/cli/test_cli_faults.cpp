@@ -1,0 +1,148 @@
+// Faults: sinergia-cli killed with SIGKILL at moments spread over a run, as a power cut or an
+// impatient user would. What it was writing is then the old file or the new one, never half a
+// file another command accepts, and a re-run finishes the work.
+
+#include "tests/cli/cli_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace sinergia::test {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+const std::string kDual = "scenes/dual_arm/scene.yaml";
+
+std::string readText(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+/// Starts sinergia-cli with `args` (shell-quoted) from the repository root, output discarded.
+pid_t startCli(const std::string& args)
+{
+    const std::string command =
+        "cd '" SINERGIA_SOURCE_DIR "' && exec '" SINERGIA_CLI "' " + args + " >/dev/null 2>/dev/null";
+    const pid_t pid = fork();
+    if (pid == 0) {
+        execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    return pid;
+}
+
+/// Runs `args` to its end: its wall time (to spread the kills over).
+double runSeconds(const std::string& args)
+{
+    const auto start = Clock::now();
+    const pid_t pid = startCli(args);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << args;
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Starts `args` and kills it (SIGKILL) after `seconds`, or lets it end first.
+void killAfter(const std::string& args, double seconds)
+{
+    const pid_t pid = startCli(args);
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+}
+
+bool parses(const std::string& text) { return !nlohmann::json::parse(text, nullptr, false).is_discarded(); }
+
+int temporaryFiles(const std::string& dir)
+{
+    int n = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(dir))
+        n += entry.path().filename().string().find(".tmp-") != std::string::npos;
+    return n;
+}
+
+// plan --out killed at 16 moments over its run: the path file is the old one or a whole new
+// one that validate accepts; the next whole run removes the killed runs' temporaries.
+TEST(Faults, PlanOutKilledLeavesTheOldOrTheNewFile)
+{
+    const std::string dir = scratchDir("fault-plan");
+    const std::string out = dir + "/path.json";
+    const std::string args = "plan " + kDual + " --start home --goal assembly_goal --seed 2 --out " + out;
+    const double seconds = runSeconds(args);
+    const std::string old = readText(out);
+    int replaced = 0;
+    for (int k = 0; k < 16; ++k) {
+        killAfter("plan " + kDual + " --start home --goal assembly_goal --seed " + std::to_string(3 + k) + " --out " + out,
+                  seconds * (k + 0.5) / 16.0);
+        const std::string now = readText(out);
+        if (now == old) continue;
+        ++replaced;
+        EXPECT_TRUE(parses(now)) << "kill " << k;
+        EXPECT_EQ(runCli("validate " + kDual + " " + out).exitCode, 0) << "kill " << k;
+    }
+    runSeconds(args);
+    EXPECT_EQ(temporaryFiles(dir), 0);
+    EXPECT_EQ(runCli("validate " + kDual + " " + out).exitCode, 0);
+    std::cout << "plan --out: " << replaced << " of 16 killed runs had replaced the file\n";
+}
+
+// bench killed three times at moments over its run; each re-run with the same --out resumes,
+// and the last one ends with every run recorded once, every record line whole.
+TEST(Faults, BenchKilledResumesToEveryRun)
+{
+    const std::string dir = scratchDir("fault-bench");
+    std::ofstream(dir + "/exp.yaml") << "name: faults\nscene: " SINERGIA_SOURCE_DIR "/" + kDual +
+                                            "\nruns: 3\ntime_limit: 2\nseed: 5\nqueries: 10\nselect: 2\ntasks: [pouring]\n";
+    const std::string args = "bench " + dir + "/exp.yaml --out " + dir + "/b --quiet";
+    const double seconds = runSeconds("bench " + dir + "/exp.yaml --out " + dir + "/whole --quiet");
+    for (double at : {0.2, 0.5, 0.8}) killAfter(args, seconds * at);
+    CliRun last = runCli("bench " + dir + "/exp.yaml --out " + dir + "/b --quiet");
+    ASSERT_EQ(last.exitCode, 0) << last.err;
+    EXPECT_EQ(last.json()["runs"], 3);
+    std::ifstream records(dir + "/b/records.jsonl");
+    std::string line;
+    int lines = 0;
+    while (std::getline(records, line)) {
+        EXPECT_TRUE(parses(line)) << line;
+        ++lines;
+    }
+    EXPECT_EQ(lines, 3);
+    EXPECT_EQ(temporaryFiles(dir), 0);
+    std::cout << "bench: " << last.json()["resumed_runs"] << " runs kept from the killed runs\n";
+}
+
+// reproduce killed into a folder holding a whole report: the folder is marked incomplete
+// (no README.md beside INCOMPLETE.md) until a re-run writes it whole again.
+TEST(Faults, ReproduceKilledIsMarkedIncompleteThenRedone)
+{
+    const std::string dir = scratchDir("fault-reproduce");
+    const std::string args = "reproduce --study human-like-ik --out " + dir + "/r --subjects 2 --trials 2 --epochs 300";
+    const double seconds = runSeconds(args);
+    ASSERT_TRUE(fs::exists(dir + "/r/README.md"));
+    for (double at : {0.1, 0.5, 0.9}) {
+        killAfter(args, seconds * at);
+        const bool whole = fs::exists(dir + "/r/README.md");
+        const bool marked = fs::exists(dir + "/r/INCOMPLETE.md");
+        EXPECT_NE(whole, marked) << "killed at " << at << " of the run: README.md and INCOMPLETE.md";
+    }
+    runSeconds(args);
+    EXPECT_TRUE(fs::exists(dir + "/r/README.md"));
+    EXPECT_FALSE(fs::exists(dir + "/r/INCOMPLETE.md"));
+    EXPECT_TRUE(parses(readText(dir + "/r/summary.json")));
+    EXPECT_EQ(temporaryFiles(dir), 0);
+}
+
+}  // namespace
+}  // namespace sinergia::test
