@@ -11,7 +11,7 @@ endfunction()
 configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/common/version.h @ONLY)
 
 sinergia_core_module(common
-  SOURCES common/error.cpp common/stop_token.cpp common/memory.cpp common/atomic_file.cpp common/csv.cpp common/json_file.cpp
+  SOURCES common/error.cpp common/input_limits.cpp common/stop_token.cpp common/memory.cpp common/atomic_file.cpp common/csv.cpp common/json_file.cpp
   DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_include_directories(sinergia_common PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
@@ -24,7 +24,9 @@ sinergia_core_module(model
   SOURCES model/robot_model.cpp model/urdf_loader.cpp model/kinematics.cpp
           model/ur5_ik.cpp model/dls_ik.cpp
   DEPS sinergia::geometry)
-target_link_libraries(sinergia_model PRIVATE ${urdfdom_LIBRARIES})
+# urdfdom's headers include TinyXML (libtinyxml-dev comes with liburdfdom-dev); the loader
+# reads the joint graph with it first
+target_link_libraries(sinergia_model PRIVATE ${urdfdom_LIBRARIES} tinyxml)
 target_include_directories(sinergia_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 sinergia_core_module(scene
@@ -71,7 +73,7 @@ target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})
 # point (a query of any kind, its outcome), benchmarks (Table II), the new-task procedure, the
 # human-like IK study of seed 002 (the studies compute here; the CLI writes their reports).
 sinergia_core_module(experiments
-  SOURCES experiments/plan_query.cpp experiments/benchmark_experiment.cpp experiments/benchmark_results.cpp experiments/new_task.cpp
+  SOURCES experiments/plan_query.cpp experiments/benchmark_experiment.cpp experiments/benchmark_results.cpp experiments/new_task.cpp experiments/dual_arm_study.cpp
           experiments/human_like_ik_study.cpp experiments/grasp_goals.cpp experiments/hand_arm_study.cpp
   DEPS sinergia::planning sinergia::demos sinergia::motion sinergia::hands nlohmann_json::nlohmann_json)
 target_link_libraries(sinergia_experiments PRIVATE yaml-cpp)

@@ -12,7 +12,7 @@ function(sinergia_test name)
 endfunction()
 
 sinergia_test(test_cli
-  SOURCES cli/test_cli.cpp cli/test_cli_synergy.cpp cli/test_cli_bench.cpp cli/test_cli_arm.cpp cli/test_cli_usage.cpp cli/test_cli_hand_arm.cpp cli/cli_runner.cpp
+  SOURCES cli/test_cli.cpp cli/test_cli_synergy.cpp cli/test_cli_bench.cpp cli/test_cli_arm.cpp cli/test_cli_usage.cpp cli/test_cli_hand_arm.cpp cli/test_cli_faults.cpp cli/cli_runner.cpp
   DEPS nlohmann_json::nlohmann_json sinergia::motion)
 target_compile_definitions(test_cli PRIVATE SINERGIA_CLI="$<TARGET_FILE:sinergia-cli>")
 add_dependencies(test_cli sinergia-cli)
@@ -39,6 +39,7 @@ sinergia_test(test_interop SOURCES core/test_interop.cpp DEPS sinergia::interop)
 sinergia_test(test_time_optimal SOURCES core/test_time_optimal.cpp DEPS sinergia::trajectory)
 sinergia_test(test_bullet_cross_check SOURCES core/test_bullet_cross_check.cpp DEPS sinergia::collision_bullet sinergia::scene)
 sinergia_test(test_sim SOURCES core/test_sim.cpp DEPS sinergia::sim sinergia::planning)
+sinergia_test(test_hardening SOURCES core/test_hardening.cpp DEPS sinergia::trajectory sinergia::planning sinergia::collision sinergia::scene)
 
 # QtTest for widgets and the workbench window, under a virtual X display (xvfb-run) so that
 # the 3-D view renders with Mesa's llvmpipe.
@@ -65,6 +66,24 @@ endfunction()
 sinergia_gui_test(test_gui_widgets SOURCES gui/test_widgets.cpp DEPS sinergia_widgets sinergia_plots sinergia::scene)
 sinergia_gui_test(test_gui_workbench SOURCES gui/test_workbench.cpp DEPS sinergia_window sinergia::demos)
 
+# The corpus of malformed inputs (tests/corpus): each one through the CLI command that reads it
+# must give exit 2 naming the file, within a time limit and 1 GiB of address space.
+find_package(Threads REQUIRED)
+add_executable(run_corpus corpus/run_corpus.cpp corpus/corpus_cases.cpp corpus/corpus_json_cases.cpp corpus/corpus_arm_cases.cpp)
+target_link_libraries(run_corpus PRIVATE nlohmann_json::nlohmann_json Threads::Threads sinergia::warnings)
+target_include_directories(run_corpus PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(run_corpus sinergia-cli)
+if(SINERGIA_SANITIZE STREQUAL "")
+  set(SINERGIA_CORPUS_LIMITS --memory-mb 1024 --timeout 30)
+  set(SINERGIA_CORPUS_TIMEOUT 600)
+else()
+  # sanitizers reserve terabytes of address space and run several times slower
+  set(SINERGIA_CORPUS_LIMITS --memory-mb 0 --timeout 180)
+  set(SINERGIA_CORPUS_TIMEOUT 3000)
+endif()
+add_test(NAME corpus COMMAND run_corpus $<TARGET_FILE:sinergia-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/corpus --jobs 2
+                             ${SINERGIA_CORPUS_LIMITS})
+set_tests_properties(corpus PROPERTIES TIMEOUT ${SINERGIA_CORPUS_TIMEOUT})
 # seed 002: the 5-DOF arm, its IK methods and the study
 sinergia_test(test_motion_arm SOURCES core/test_motion_arm.cpp DEPS sinergia::motion sinergia::model)
 sinergia_test(test_motion_ik SOURCES core/test_motion_ik.cpp DEPS sinergia::motion)

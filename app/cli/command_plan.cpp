@@ -102,7 +102,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     if (auto out = cli.option("out"); out && keep && !outcome.path.empty()) {
         planning::PathFile file;
         file.path = outcome.path;
-        file.metadata = {{"scene", scene->sourcePath()},
+        file.metadata = {{"scene", planning::absoluteScenePath(scene->sourcePath())},
                          {"scene_name", scene->name()},
                          {"planner", query.plan.planner},
                          {"parameters", outcome.usedParams},

@@ -17,7 +17,7 @@ nlohmann::json exportRun(const Workbench& workbench, const PlanRun& run, const s
     path.metadata["status"] = planning::planStatusName(run.status);
     path.metadata["planner"] = run.settings.planner;
     path.metadata["seed"] = run.settings.seed;
-    path.metadata["scene"] = workbench.scene()->sourcePath();
+    path.metadata["scene"] = planning::absoluteScenePath(workbench.scene()->sourcePath());
     if (!run.settings.task.empty()) path.metadata["task"] = run.settings.task;
     trajectory::PathExportOptions options;
     options.format = format;

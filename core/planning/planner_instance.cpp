@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <unordered_set>
 
 namespace sinergia::planning {
 namespace {
@@ -33,6 +34,32 @@ std::string formatParam(double value, ParamType type)
     text << value;
     return text.str();
 }
+
+/// Planner data that only counts the vertices: the tree-node count is all a result needs, and
+/// OMPL's graph (vertices in a map, edges with weights) costs more than planning itself once a
+/// fast planner has grown 100 000 nodes, which would hold a run far past its time limit.
+/// Planners add most vertices through addEdge (virtual); the few added directly are merged in
+/// count().
+class VertexCount : public ob::PlannerData {
+public:
+    using ob::PlannerData::PlannerData;
+    bool addEdge(unsigned int, unsigned int, const ob::PlannerDataEdge&, ob::Cost) override { return true; }
+    bool addEdge(const ob::PlannerDataVertex& v1, const ob::PlannerDataVertex& v2, const ob::PlannerDataEdge&,
+                 ob::Cost) override
+    {
+        m_states.insert(v1.getState());
+        m_states.insert(v2.getState());
+        return true;
+    }
+    std::uint64_t count()
+    {
+        for (unsigned int i = 0; i < numVertices(); ++i) m_states.insert(getVertex(i).getState());
+        return m_states.size();
+    }
+
+private:
+    std::unordered_set<const ob::State*> m_states;
+};
 
 }  // namespace
 
@@ -74,6 +101,7 @@ struct PlannerInstance::Impl {
     std::map<std::string, std::string> usedParams;
     double seconds = 0.0;
     bool exact = false;
+    std::function<bool()> abort;
 
     Impl(const collision::CollisionWorld& w, const PlanningSpace& s, const PlanRequest& r) : world(w), space(s), request(r) {}
 };
@@ -158,13 +186,27 @@ void PlannerInstance::setProgress(PlanProgressCallback progress)
     m_impl->checker->setProgress(std::move(progress));
 }
 
+void PlannerInstance::setAbort(std::function<bool()> abort)
+{
+    m_impl->abort = std::move(abort);
+}
+
 PlanStatus PlannerInstance::run(const std::function<bool()>& stopWhen)
 {
     Impl& d = *m_impl;
     if (d.exact) return PlanStatus::Exact;
     ob::PlannerTerminationCondition ptc(stopWhen);
     const auto begin = Clock::now();
-    const ob::PlannerStatus status = d.planner->solve(ptc);
+    // long motion checks end early once the run must end
+    d.counters.abort = d.abort;
+    ob::PlannerStatus status;
+    try {
+        status = d.planner->solve(ptc);
+    } catch (...) {
+        d.counters.abort = nullptr;
+        throw;
+    }
+    d.counters.abort = nullptr;
     d.seconds += std::chrono::duration<double>(Clock::now() - begin).count();
     if (status == ob::PlannerStatus::EXACT_SOLUTION) {
         d.exact = true;
@@ -179,6 +221,8 @@ std::uint64_t PlannerInstance::iterations() const { return m_impl->counters.samp
 
 std::uint64_t PlannerInstance::collisionChecks() const { return m_impl->counters.states.load(); }
 
+std::uint64_t PlannerInstance::motionChecks() const { return m_impl->counters.motions.load(std::memory_order_relaxed); }
+
 PlanResult PlannerInstance::result(PlanStatus status, const StopToken& stop) const
 {
     const Impl& d = *m_impl;
@@ -186,10 +230,10 @@ PlanResult PlannerInstance::result(PlanStatus status, const StopToken& stop) con
     result.status = status;
     result.motionResolution = d.world.scene().motionResolution();
     result.usedParams = d.usedParams;
-    ob::PlannerData data(d.si);
+    VertexCount data(d.si);
     d.planner->getPlannerData(data);
     result.metrics.timeSeconds = d.seconds;
-    result.metrics.treeNodes = data.numVertices();
+    result.metrics.treeNodes = data.count();
     result.metrics.iterations = d.counters.samples.load();
     result.metrics.collisionChecks = d.counters.states.load();
     result.metrics.motionChecks = d.counters.motions.load();
@@ -217,7 +261,14 @@ PlanResult PlannerInstance::result(PlanStatus status, const StopToken& stop) con
             const StopToken limit = stop.withTimeLimit(d.request.simplifyTimeLimit);
             ob::PlannerTerminationCondition ptc([&limit] { return limit.stopRequested(); });
             og::PathGeometric shortened(*path);
-            d.simplifier->simplify(shortened, ptc);
+            m_impl->counters.abort = [&limit] { return limit.stopRequested(); };
+            try {
+                d.simplifier->simplify(shortened, ptc);
+            } catch (...) {
+                m_impl->counters.abort = nullptr;
+                throw;
+            }
+            m_impl->counters.abort = nullptr;
             // OMPL shortens in its Euclidean metric; keep the result only when it is not longer
             // in the seeds' (sum of joint changes)
             if (lifted(shortened).lengthL1() <= result.metrics.lengthBeforeSimplifyRad) solution = shortened;

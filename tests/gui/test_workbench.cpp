@@ -14,6 +14,7 @@
 #include "core/planning/planner_registry.h"
 #include "core/scene/scene.h"
 #include "core/trajectory/exporters.h"
+#include "tests/support/screenshots.h"
 #include "tests/support/temp_dir.h"
 #include "widgets/animation_bar.h"
 #include "widgets/ik_panel.h"
@@ -42,6 +43,7 @@
 #include <QStandardPaths>
 #include <QUndoStack>
 
+#include <fstream>
 #include <random>
 #include <thread>
 
@@ -51,13 +53,7 @@ namespace {
 
 const QString kScene = SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml";
 
-void saveScreenshot(QWidget& widget, const QString& name)
-{
-    QDir().mkpath(SINERGIA_SCREENSHOT_DIR);
-    const QString file = QString(SINERGIA_SCREENSHOT_DIR) + "/" + name + ".png";
-    QVERIFY2(widget.grab().save(file), qPrintable("cannot write " + file));
-    qInfo("screenshot: %s", qPrintable(file));
-}
+using test::saveScreenshot;
 
 /// A part of the window, found by its object name (the window exposes its controllers only).
 template <typename T>
@@ -81,8 +77,10 @@ private:
         auto window = std::make_unique<app::MainWindow>(m_registry, recovery);
         window->show();
         QSignalSpy opened(&window->session(), &app::SessionController::opened);
+        QSignalSpy failed(&window->session(), &app::SessionController::failed);
         window->session().open(file);
-        if (!opened.wait(20000)) qWarning("the file did not open");
+        if (!opened.wait(20000))
+            qWarning("the file did not open: %s", failed.isEmpty() ? "" : qPrintable(failed.first().at(0).toString()));
         return window;
     }
 
@@ -454,6 +452,39 @@ private slots:
         window->session().open(QString::fromStdString(m_dir.path("missing.yaml")));
         QVERIFY(failed.wait(10000));
         QVERIFY(failed.first().at(0).toString().contains("missing.yaml"));
+    }
+
+    // malformed sessions (wrong types, deep nesting, overflow, a device) are reported with the
+    // file's name, and the open session stays as it was
+    void malformedSessionsAreReported()
+    {
+        auto window = std::make_unique<app::MainWindow>(m_registry, QString());
+        const std::string scene = SINERGIA_SOURCE_DIR "/scenes/single_arm/scene.yaml";
+        const std::string head = "{\"format\": \"sinergia-session\", \"scene\": \"" + scene + "\", ";
+        const std::string zeros = "[0, 0, 0, 0, 0, 0]";
+        const std::vector<std::string> sessions = {
+            "[1, 2]",
+            "{\"format\": \"sinergia-session\", \"scene\": 3}",
+            head + "\"configurations\": 5}",
+            head + "\"configurations\": {\"current\": " + zeros + ", \"start\": " + zeros + ", \"goal\": " + zeros +
+                "}, \"bases\": [{\"basis\": {\"q\": \"two\"}}]}",
+            head + "\"configurations\": {\"current\": " + zeros + ", \"start\": " + zeros + ", \"goal\": " + zeros +
+                "}, \"runs\": [{\"id\": \"one\", \"status\": 3}]}",
+            std::string(100000, '[') + std::string(100000, ']'),
+            "{\"format\": 1e400}"};
+        QSignalSpy failed(&window->session(), &app::SessionController::failed);
+        for (size_t i = 0; i < sessions.size(); ++i) {
+            const std::string file = m_dir.path("malformed-" + std::to_string(i) + ".json");
+            std::ofstream(file) << sessions[i];
+            failed.clear();
+            window->session().open(QString::fromStdString(file));
+            QVERIFY2(failed.wait(10000), file.c_str());
+            QVERIFY2(failed.first().at(0).toString().contains(QString::fromStdString(file)), qPrintable(failed.first().at(0).toString()));
+        }
+        failed.clear();
+        window->session().open("/dev/zero");
+        QVERIFY(failed.wait(10000));
+        QVERIFY(failed.first().at(0).toString().contains("/dev/zero"));
     }
 };
 
