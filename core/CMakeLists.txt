@@ -42,7 +42,7 @@ target_link_libraries(sinergia_collision PRIVATE fcl)
 sinergia_core_module(synergy
   SOURCES synergy/joint_table.cpp synergy/synergy_basis.cpp synergy/subspace.cpp synergy/likeness.cpp
           synergy/task_map.cpp synergy/time_fit.cpp synergy/virtual_basis.cpp synergy/velocity_partition.cpp
-          synergy/human_likeness.cpp
+          synergy/human_likeness.cpp synergy/sector_partition.cpp synergy/sector_partition_io.cpp
   DEPS sinergia::common nlohmann_json::nlohmann_json)
 
 sinergia_core_module(demos
@@ -51,10 +51,16 @@ sinergia_core_module(demos
           demos/task_basis.cpp
   DEPS sinergia::scene sinergia::synergy sinergia::collision)
 
+# The mobile base of seed 000 ("Including base movements"): the robot on its planar base, the
+# table and targets, marker recordings, the virtual walker and the mapping of markers.
+sinergia_core_module(base
+  SOURCES base/mobile_robot.cpp base/target_layout.cpp base/marker_recording.cpp base/virtual_walker.cpp base/marker_mapping.cpp
+  DEPS sinergia::demos sinergia::scene sinergia::synergy sinergia::collision)
+
 sinergia_core_module(planning
   SOURCES planning/planner_registry.cpp planning/joint_path.cpp planning/path_io.cpp
           planning/planning_space.cpp planning/motion_planner.cpp planning/planner_instance.cpp planning/ompl_setup.cpp planning/path_validator.cpp
-          planning/synergy_space.cpp planning/task_queries.cpp planning/task_planner.cpp planning/scene_task_plan.cpp planning/plan_report.cpp
+          planning/synergy_space.cpp planning/sector_space.cpp planning/task_queries.cpp planning/task_planner.cpp planning/scene_task_plan.cpp planning/plan_report.cpp
   DEPS sinergia::collision sinergia::synergy nlohmann_json::nlohmann_json)
 target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})
@@ -64,8 +70,8 @@ target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})
 # human-like IK study of seed 002 (the studies compute here; the CLI writes their reports).
 sinergia_core_module(experiments
   SOURCES experiments/plan_query.cpp experiments/benchmark_experiment.cpp experiments/benchmark_results.cpp experiments/new_task.cpp
-          experiments/human_like_ik_study.cpp
-  DEPS sinergia::planning sinergia::demos sinergia::motion nlohmann_json::nlohmann_json)
+          experiments/human_like_ik_study.cpp experiments/mobile_base_study.cpp
+  DEPS sinergia::planning sinergia::demos sinergia::base sinergia::motion nlohmann_json::nlohmann_json)
 target_link_libraries(sinergia_experiments PRIVATE yaml-cpp)
 
 sinergia_core_module(trajectory

@@ -7,6 +7,7 @@
 #include "core/planning/plan_report.h"
 #include "core/planning/planner_registry.h"
 #include "core/planning/planning_space.h"
+#include "core/planning/sector_space.h"
 #include "core/planning/synergy_space.h"
 #include "core/scene/scene.h"
 
@@ -49,17 +50,21 @@ void takeTaskResult(PlanOutcome& out, planning::TaskPlanResult result)
 
 /// Why `q` cannot be joined to its projection onto B_q, or "".
 std::string whyNotJoined(const collision::CollisionWorld& world, collision::CollisionContext& context, const scene::Scene& scene,
-                         const Eigen::VectorXd& q, const synergy::SubspaceProjection& projection, bool fromQ)
+                         const Eigen::VectorXd& q, const Eigen::VectorXd& projected, bool fromQ, const std::string& onto = "B_q")
 {
     if (!scene.withinLimits(q)) return "is outside the joint limits";
     if (context.inCollision(q)) return "is in collision";
-    if (!scene.withinLimits(projection.point)) return "projects onto B_q outside the joint limits";
-    if (context.inCollision(projection.point)) return "projects onto B_q in collision";
+    if (!scene.withinLimits(projected)) return "projects onto " + onto + " outside the joint limits";
+    if (context.inCollision(projected)) return "projects onto " + onto + " in collision";
     std::uint64_t checks = 0;
-    const bool free = fromQ ? planning::segmentFree(world, context, q, projection.point, scene.motionResolution(), checks)
-                            : planning::segmentFree(world, context, projection.point, q, scene.motionResolution(), checks);
-    return free ? "" : "cannot be joined to its projection onto B_q (the segment collides)";
+    const bool free = fromQ ? planning::segmentFree(world, context, q, projected, scene.motionResolution(), checks)
+                            : planning::segmentFree(world, context, projected, q, scene.motionResolution(), checks);
+    return free ? "" : "cannot be joined to its projection onto " + onto + " (the segment collides)";
 }
+
+/// Plans `member` (its start, goal and their projections set) as a task query of one member.
+void planMember(PlanOutcome& out, const collision::CollisionWorld& world, const planning::PlanningSpace& space,
+                const planning::PlannerRegistry& registry, planning::TaskQuery member, const PlanQuery& query, const StopToken& stop);
 
 planning::TaskPlanRequest taskRequest(const PlanQuery& query)
 {
@@ -70,6 +75,50 @@ planning::TaskPlanRequest taskRequest(const PlanQuery& query)
     return request;
 }
 
+/// Point to point in the sector synergy space (SEED_SPECS S5.6): from the start with its arms
+/// on its sector's B_p to the goal's likewise, joined by straight segments.
+void planInSectors(PlanOutcome& out, const collision::CollisionWorld& world, const planning::PlannerRegistry& registry,
+                   const PlanQuery& query, const StopToken& stop)
+{
+    const scene::Scene& scene = world.scene();
+    const planning::SectorSpace space(scene, *query.sectors);
+    out.space = space.kind();
+    out.motionResolution = scene.motionResolution();
+    registry.resolve(query.plan.planner, query.plan.params);  // bad input before any check
+    collision::CollisionContext context(world);
+    planning::TaskQuery member;
+    member.start = query.start;
+    member.goal = query.goal;
+    member.startProjected = member.zStart = space.projected(query.start);
+    member.goalProjected = member.zGoal = space.projected(query.goal);
+    const std::string onto = "its sector's B_p";
+    if (std::string why = whyNotJoined(world, context, scene, query.start, member.startProjected, true, onto); !why.empty()) {
+        out.status = PlanStatus::InvalidStart;
+        out.message = "start " + why;
+        return;
+    }
+    if (std::string why = whyNotJoined(world, context, scene, query.goal, member.goalProjected, false, onto); !why.empty()) {
+        out.status = PlanStatus::InvalidGoal;
+        out.message = "goal " + why;
+        return;
+    }
+    member.distance = (member.start - member.startProjected).norm() + (member.goal - member.goalProjected).norm();
+    out.metrics["start_sector"] = space.sector(member.startProjected);
+    out.metrics["goal_sector"] = space.sector(member.goalProjected);
+    planMember(out, world, space, registry, member, query, stop);
+}
+
+void planMember(PlanOutcome& out, const collision::CollisionWorld& world, const planning::PlanningSpace& space,
+                const planning::PlannerRegistry& registry, planning::TaskQuery member, const PlanQuery& query, const StopToken& stop)
+{
+    planning::TaskQuerySet queries;
+    queries.sampled = queries.valid = queries.kept = 1;
+    queries.meanDistance = member.distance;
+    queries.queries.push_back(std::move(member));
+    takeTaskResult(out, planning::planTask(world, space, registry, queries, taskRequest(query), stop));
+    out.queries = std::move(queries);
+}
+
 void planPointToPoint(PlanOutcome& out, const scene::Scene& scene, const planning::PlannerRegistry& registry,
                       const PlanQuery& query, const StopToken& stop)
 {
@@ -78,6 +127,10 @@ void planPointToPoint(PlanOutcome& out, const scene::Scene& scene, const plannin
             throw InputError("", 0, q == &query.start ? "start" : "goal",
                              "has " + std::to_string(q->size()) + " values; the scene has " + std::to_string(scene.dofCount()) + " joints");
     const collision::CollisionWorld world(scene.shared_from_this());
+    if (query.sectors) {
+        planInSectors(out, world, registry, query, stop);
+        return;
+    }
     if (!query.basis) {
         const planning::JointSpace space(scene);
         out.space = space.kind();
@@ -102,12 +155,12 @@ void planPointToPoint(PlanOutcome& out, const scene::Scene& scene, const plannin
     member.start = query.start;
     member.goal = query.goal;
     const synergy::SubspaceProjection ps = space.box().project(query.start), pg = space.box().project(query.goal);
-    if (std::string why = whyNotJoined(world, context, scene, query.start, ps, true); !why.empty()) {
+    if (std::string why = whyNotJoined(world, context, scene, query.start, ps.point, true); !why.empty()) {
         out.status = PlanStatus::InvalidStart;
         out.message = "start " + why;
         return;
     }
-    if (std::string why = whyNotJoined(world, context, scene, query.goal, pg, false); !why.empty()) {
+    if (std::string why = whyNotJoined(world, context, scene, query.goal, pg.point, false); !why.empty()) {
         out.status = PlanStatus::InvalidGoal;
         out.message = "goal " + why;
         return;
@@ -117,12 +170,7 @@ void planPointToPoint(PlanOutcome& out, const scene::Scene& scene, const plannin
     member.zStart = ps.z;
     member.zGoal = pg.z;
     member.distance = ps.distance + pg.distance;
-    planning::TaskQuerySet queries;
-    queries.sampled = queries.valid = queries.kept = 1;
-    queries.meanDistance = member.distance;
-    queries.queries.push_back(member);
-    takeTaskResult(out, planning::planTask(world, space, registry, queries, taskRequest(query), stop));
-    out.queries = std::move(queries);
+    planMember(out, world, space, registry, member, query, stop);
 }
 
 const scene::TaskDefinition& findTask(const scene::Scene& scene, const std::string& name)

@@ -5,6 +5,7 @@
 #include "core/planning/task_planner.h"
 #include "core/planning/task_queries.h"
 #include "core/synergy/human_likeness.h"
+#include "core/synergy/sector_partition.h"
 
 #include <nlohmann/json.hpp>
 
@@ -25,7 +26,7 @@ namespace sinergia::experiments {
 /// they outlive the call.
 struct PlanQuery {
     enum class Kind {
-        PointToPoint,  ///< start -> goal, in the full space or in B_q of `basis`
+        PointToPoint,  ///< start -> goal, in the full space, in B_q of `basis` or in the sectors' B_p
         Task,          ///< the task's queries (seed 001 §III-B), in the full space or in B_q of `basis`
         NewTask,       ///< seed 001 §VI-B: the task with `free`, then with the most alike basis of `library`
     };
@@ -33,6 +34,10 @@ struct PlanQuery {
     Eigen::VectorXd start, goal;                    ///< PointToPoint: scene configurations [rad]
     std::string task;                               ///< Task, NewTask: a task of the scene
     const synergy::SynergyBasis* basis = nullptr;   ///< plan in its B_q; nullptr: the full joint space
+    /// PointToPoint for a mobile base: plan in the sector synergy space of this annular-sector
+    /// partition (planning::SectorSpace: the arms in the B_p of the sector the base is in), from
+    /// the start's projection to the goal's, joined by straight segments. Takes precedence over `basis`.
+    const synergy::SectorPartition* sectors = nullptr;
     int pmds = 0;                                   ///< PMDs of `basis` (0: its q)
     /// Task in the full space: the basis whose B_q picks each query's IK combination (Table II
     /// takes the task's own, so full-space and PMD runs start from comparable configurations);

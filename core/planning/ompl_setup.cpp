@@ -204,5 +204,31 @@ void CountingSampler::sampleGaussian(ob::State* state, const ob::State* mean, do
     ob::RealVectorStateSampler::sampleGaussian(state, mean, stdDev);
 }
 
+SteeredStateSpace::SteeredStateSpace(const PlanningSpace& space) : ob::RealVectorStateSpace(space.dimension()), m_space(space) {}
+
+void SteeredStateSpace::interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const
+{
+    ob::RealVectorStateSpace::interpolate(from, to, t, state);
+    // the ends themselves are kept: they are states of the trees (or samples) already
+    if (t <= 0.0 || t >= 1.0) return;
+    Eigen::VectorXd z = fromState(state, m_space.dimension());
+    m_space.project(z);
+    toState(z, state);
+}
+
+SteeredSampler::SteeredSampler(const ob::StateSpace* stateSpace, const PlanningSpace& space, std::uint32_t seed,
+                               RunCounters& counters)
+    : CountingSampler(stateSpace, seed, counters), m_space(space), m_runCounters(counters)
+{
+}
+
+void SteeredSampler::sampleUniform(ob::State* state)
+{
+    m_runCounters.samples.fetch_add(1, std::memory_order_relaxed);
+    Eigen::VectorXd z;
+    m_space.sample([this](double low, double high) { return rng_.uniformReal(low, high); }, z);
+    toState(z, state);
+}
+
 }  // namespace detail
 }  // namespace sinergia::planning

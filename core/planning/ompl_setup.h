@@ -86,6 +86,29 @@ private:
     RunCounters& m_counters;
 };
 
+/// A space that steers the planner (PlanningSpace::steers): every state a planner creates by
+/// interpolation (an RRT's step towards a sample or the other tree) is projected by the space.
+class SteeredStateSpace : public ob::RealVectorStateSpace {
+public:
+    explicit SteeredStateSpace(const PlanningSpace& space);
+    void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const override;
+
+private:
+    const PlanningSpace& m_space;
+};
+
+/// The sampler of a steering space: its samples are the space's (PlanningSpace::sample), drawn
+/// with the sampler's own seeded generator and counted as CountingSampler counts.
+class SteeredSampler : public CountingSampler {
+public:
+    SteeredSampler(const ob::StateSpace* stateSpace, const PlanningSpace& space, std::uint32_t seed, RunCounters& counters);
+    void sampleUniform(ob::State* state) override;
+
+private:
+    const PlanningSpace& m_space;
+    RunCounters& m_runCounters;
+};
+
 /// OMPL's process-wide seed generator is consulted whenever an RNG is built (planners,
 /// simplifiers): hold this lock while seeding and building them so runs started from
 /// several threads stay reproducible.

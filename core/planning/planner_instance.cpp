@@ -85,7 +85,8 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
     const std::map<std::string, double>& params = planner.params;
     Impl& d = *m_impl;
     const int dim = space.dimension();
-    d.stateSpace = std::make_shared<ob::RealVectorStateSpace>(dim);
+    d.stateSpace = space.steers() ? std::make_shared<detail::SteeredStateSpace>(space)
+                                  : std::make_shared<ob::RealVectorStateSpace>(dim);
     ob::RealVectorBounds bounds(dim);
     for (int i = 0; i < dim; ++i) {
         bounds.setLow(i, space.lowerBounds()[i]);
@@ -94,8 +95,10 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
     d.stateSpace->setBounds(bounds);
     const std::uint32_t seed = request.seed;
     Impl* self = &d;
-    d.stateSpace->setStateSamplerAllocator([seed, self](const ob::StateSpace* s) {
-        return std::make_shared<detail::CountingSampler>(s, seed * 7919u + 104729u * ++self->samplerCount, self->counters);
+    d.stateSpace->setStateSamplerAllocator([seed, self](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+        const std::uint32_t own = seed * 7919u + 104729u * ++self->samplerCount;
+        if (self->space.steers()) return std::make_shared<detail::SteeredSampler>(s, self->space, own, self->counters);
+        return std::make_shared<detail::CountingSampler>(s, own, self->counters);
     });
     d.si = std::make_shared<ob::SpaceInformation>(d.stateSpace);
     d.checker = std::make_shared<detail::SceneValidityChecker>(d.si, world, space, d.counters);

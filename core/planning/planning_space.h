@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 
 namespace sinergia::scene {
 class Scene;
@@ -25,6 +26,22 @@ public:
     /// True for a subspace of the joint space (B_q): its paths need connecting segments to
     /// configurations outside it, and its dimension is a number of PMDs.
     virtual bool isSubspace() const = 0;
+
+    /// A uniform number in [low, high), from the planner's own seeded generator.
+    using UniformSource = std::function<double(double low, double high)>;
+    /// True when the space steers a planner (seed 000, "Including base movements"; SEED_SPECS
+    /// S5.6): it draws the planner's random samples (sample()) and moves every state the planner
+    /// creates by stepping from one state towards another (project()). False (the default): the
+    /// planner samples uniformly within the bounds and keeps its states as they are.
+    virtual bool steers() const { return false; }
+    /// A random sample z (size dimension()) drawn with `uniform`; only called when steers().
+    virtual void sample(const UniformSource& uniform, Eigen::VectorXd& z) const
+    {
+        z.resize(dimension());
+        for (int i = 0; i < dimension(); ++i) z[i] = uniform(lowerBounds()[i], upperBounds()[i]);
+    }
+    /// Moves z onto the states the space admits (in place); only called when steers().
+    virtual void project(Eigen::VectorXd& z) const { (void)z; }
 };
 
 /// The scene's full joint space: z = q, bounds = joint limits.

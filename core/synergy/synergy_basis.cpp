@@ -58,16 +58,27 @@ SynergyBasis computeSynergyBasis(const Eigen::MatrixXd& samples, const std::vect
     if (!(alpha > 0.0 && alpha < 1.0)) throw InputError("", 0, "alpha", "must be in (0, 1)");
     if (!(beta >= 0.0 && beta < 1.0)) throw InputError("", 0, "beta", "must be in [0, 1)");
     if (samples.rows() < 2) throw InputError("", 0, "samples", "a synergy basis needs at least 2 samples");
-    const Eigen::Index m = samples.cols();
+    const Eigen::VectorXd mean = samples.colwise().mean().transpose();
+    const Eigen::MatrixXd centred = samples.rowwise() - mean.transpose();
+    const Eigen::MatrixXd covariance = centred.transpose() * centred / double(samples.rows() - 1);
+    return basisFromMoments(mean, covariance, samples.rows(), names, alpha, beta, dataHash);
+}
+
+SynergyBasis basisFromMoments(const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance, long long samples,
+                              const std::vector<std::string>& names, double alpha, double beta, const std::string& dataHash)
+{
+    if (!(alpha > 0.0 && alpha < 1.0)) throw InputError("", 0, "alpha", "must be in (0, 1)");
+    if (!(beta >= 0.0 && beta < 1.0)) throw InputError("", 0, "beta", "must be in [0, 1)");
+    const Eigen::Index m = mean.size();
+    if (covariance.rows() != m || covariance.cols() != m || Eigen::Index(names.size()) != m)
+        throw InputError("", 0, "covariance", "sizes of the mean, the covariance and the names differ");
     SynergyBasis basis;
     basis.jointNames = names;
-    basis.samples = samples.rows();
+    basis.samples = samples;
     basis.alpha = alpha;
     basis.beta = beta;
     basis.dataHash = dataHash;
-    basis.mean = samples.colwise().mean().transpose();
-    const Eigen::MatrixXd centred = samples.rowwise() - basis.mean.transpose();
-    const Eigen::MatrixXd covariance = centred.transpose() * centred / double(samples.rows() - 1);
+    basis.mean = mean;
 
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(covariance);
     // descending variances; tiny negative eigenvalues from round-off are zero variance

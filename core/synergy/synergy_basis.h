@@ -48,6 +48,12 @@ SynergyBasis computeSynergyBasis(const JointTable& table, double alpha = 0.05, d
 SynergyBasis computeSynergyBasis(const Eigen::MatrixXd& samples, const std::vector<std::string>& names,
                                  double alpha, double beta, const std::string& dataHash);
 
+/// The basis of a distribution given by its mean and covariance (the PCA of
+/// computeSynergyBasis, after the covariance): for callers that accumulate moments themselves.
+/// @throws InputError for alpha/beta outside their ranges or sizes that disagree.
+SynergyBasis basisFromMoments(const Eigen::VectorXd& mean, const Eigen::MatrixXd& covariance, long long samples,
+                              const std::vector<std::string>& names, double alpha, double beta, const std::string& dataHash);
+
 /// JSON as in DESIGN.md (joint_names, mean, sigma, vectors (u_1..u_m, each a list), variance_fraction,
 /// samples, alpha, beta, q, lambda, data_hash), written atomically.
 void writeBasisJson(const std::string& path, const SynergyBasis& basis);

@@ -1,0 +1,228 @@
+#include "core/experiments/mobile_base_study.h"
+
+#include "core/base/marker_mapping.h"
+#include "core/common/error.h"
+#include "core/experiments/plan_query.h"
+#include "core/planning/sector_space.h"
+#include "core/scene/scene_loader.h"
+#include "core/synergy/joint_table.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+
+namespace sinergia::experiments {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+/// The partition of the rows of `table` whose execution is not in `left out`.
+synergy::SectorPartition partitionOf(const base::MobileDualArm& robot, const base::TargetLayout& layout, const synergy::JointTable& table,
+                                     const std::set<int>& leftOut, const synergy::SectorRules& rules)
+{
+    std::vector<Eigen::Index> rows;
+    for (Eigen::Index i = 0; i < table.samples.rows(); ++i)
+        if (!leftOut.count(table.runs[size_t(i)].execution)) rows.push_back(i);
+    const synergy::PolarFrame frame = layout.frame(0.0);
+    Eigen::VectorXd rho(Eigen::Index(rows.size())), phi(Eigen::Index(rows.size()));
+    Eigen::MatrixXd arms(Eigen::Index(rows.size()), 12);
+    for (size_t r = 0; r < rows.size(); ++r) {
+        const auto row = table.samples.row(rows[r]);
+        frame.polar(row[robot.baseDofs()[0]], row[robot.baseDofs()[1]], rho[Eigen::Index(r)], phi[Eigen::Index(r)]);
+        for (int j = 0; j < 12; ++j) arms(Eigen::Index(r), j) = row[robot.armDofs()[size_t(j)]];
+    }
+    synergy::SectorPartition partition = synergy::buildSectorPartition(rho, phi, arms, robot.armJointNames(), rules, frame);
+    partition.baseJoints = robot.baseJointNames();
+    return partition;
+}
+
+double median(std::vector<double> v)
+{
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double mean(const std::vector<double>& v)
+{
+    double s = 0.0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / double(v.size());
+}
+
+}  // namespace
+
+MobileBaseCase summariseMobileBaseCase(const std::string& name, const std::vector<MobileBaseRun>& runs)
+{
+    MobileBaseCase c;
+    c.name = name;
+    std::vector<double> time, iterations, checks, valid, length, basePath;
+    for (const auto& r : runs) {
+        if (r.planner != name) continue;
+        ++c.runs;
+        if (r.status != planning::PlanStatus::Exact) continue;
+        ++c.solved;
+        time.push_back(r.timeSeconds);
+        iterations.push_back(double(r.iterations));
+        checks.push_back(double(r.collisionChecks));
+        valid.push_back(r.validSegments);
+        length.push_back(r.armLengthRad);
+        basePath.push_back(r.basePathM);
+    }
+    c.successRate = c.runs ? double(c.solved) / double(c.runs) : 0.0;
+    c.meanTime = mean(time), c.medianTime = median(time);
+    c.meanIterations = mean(iterations), c.medianIterations = median(iterations);
+    c.meanChecks = mean(checks), c.medianChecks = median(checks);
+    c.meanValidSegments = mean(valid), c.medianValidSegments = median(valid);
+    c.meanLength = mean(length), c.medianLength = median(length);
+    c.meanBasePath = mean(basePath), c.medianBasePath = median(basePath);
+    return c;
+}
+
+MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& registry, const MobileBaseStudyOptions& options,
+                                         const StopToken& stop)
+{
+    if (options.queries < 1 || options.queries > 216) throw InputError("", 0, "queries", "must be in [1, 216]");
+    if (options.runs < 1 || options.runs > 100000) throw InputError("", 0, "runs", "must be in [1, 100000]");
+    if (!(options.timeLimit > 0.0)) throw InputError("", 0, "time-limit", "must be positive");
+    const std::shared_ptr<const scene::Scene> bundled = scene::loadScene(options.scene);
+    const base::MobileDualArm robot(*bundled);
+    const base::TargetLayout layout;
+    MobileBaseStudyResult out;
+
+    // the 216 demonstrations, walked and mapped (normalised to theta_t = 0)
+    const std::vector<base::WalkParameters> grid = base::walkParameterGrid();
+    auto begin = Clock::now();
+    const base::WalkRecording walks = base::recordWalks(robot, layout, grid, options.walker);
+    out.walkSeconds = seconds(begin);
+    Eigen::VectorXd reference = Eigen::VectorXd::Zero(bundled->dofCount());
+    const auto rest = base::restPosture(robot);
+    robot.setArmJoints(reference, 0, rest[0]);
+    robot.setArmJoints(reference, 1, rest[1]);
+    begin = Clock::now();
+    out.mapping = base::mapMarkers(robot, walks.markers, reference);
+    out.mapSeconds = seconds(begin);
+    const synergy::JointTable& table = out.mapping.joints;
+
+    // the held-out queries: evenly over the grid; each the first and last sample of its demonstration
+    std::set<int> heldOut;
+    for (int i = 0; i < options.queries; ++i) {
+        MobileBaseQuery q;
+        q.demonstration = (2 * i + 1) * int(grid.size()) / (2 * options.queries);
+        q.parameters = grid[size_t(q.demonstration)];
+        const int execution = q.demonstration + 1;
+        for (Eigen::Index r = 0; r < table.samples.rows(); ++r) {
+            if (table.runs[size_t(r)].execution != execution) continue;
+            if (q.start.size() == 0) q.start = table.samples.row(r).transpose();
+            q.goal = table.samples.row(r).transpose();
+        }
+        if (q.start.size() == 0) throw InputError("", 0, "queries", "demonstration " + std::to_string(execution) + " mapped to no sample");
+        heldOut.insert(execution);
+        out.queries.push_back(q);
+    }
+    out.partition = partitionOf(robot, layout, table, {}, options.rules);
+    out.training = partitionOf(robot, layout, table, heldOut, options.rules);
+
+    // the runs: each query in its scene (the pedestals at its heights), both planners alike
+    std::vector<std::shared_ptr<const scene::Scene>> scenes;
+    for (const auto& q : out.queries)
+        scenes.push_back(layout.placeTargets(*bundled, 0.0, q.parameters.heightLeft, q.parameters.heightRight));
+    const int total = 2 * options.runs;
+    int done = 0;
+    for (int r = 0; r < options.runs && !out.cancelled; ++r) {
+        const int qi = r % options.queries;
+        const MobileBaseQuery& q = out.queries[size_t(qi)];
+        for (const char* name : {"classic", "proposed"}) {
+            if (stop.stopRequested()) {
+                out.cancelled = true;
+                break;
+            }
+            PlanQuery query;
+            query.kind = PlanQuery::Kind::PointToPoint;
+            query.start = q.start;
+            query.goal = q.goal;
+            query.plan.planner = options.planner;
+            query.plan.params = options.params;
+            query.plan.seed = options.seed + std::uint32_t(r / options.queries);
+            query.plan.timeLimit = options.timeLimit;
+            query.threads = 1;
+            query.motionResolution = options.motionResolution;
+            const bool proposed = std::string(name) == "proposed";
+            if (proposed) query.sectors = &out.training;
+            const PlanOutcome outcome = runPlanQuery(*scenes[size_t(qi)], registry, query, stop);
+            MobileBaseRun run;
+            run.planner = name;
+            run.query = qi;
+            run.seed = query.plan.seed;
+            run.status = outcome.status;
+            const auto& m = outcome.metrics;
+            run.timeSeconds = m.value("time_s", 0.0);
+            run.iterations = m.value("iterations", std::uint64_t(0));
+            run.collisionChecks = m.value("collision_checks", std::uint64_t(0));
+            run.validSegments = m.value("valid_segments", 0.0);
+            out.motionResolution = outcome.motionResolution;
+            if (outcome.solved()) {
+                run.path = outcome.path.waypoints;
+                const planning::SectorSpace sectors(*scenes[size_t(qi)], out.training);
+                for (size_t k = 1; k < run.path.size(); ++k) {
+                    const Eigen::VectorXd& a = run.path[k - 1];
+                    const Eigen::VectorXd& b = run.path[k];
+                    for (int dof : robot.armDofs()) run.armLengthRad += std::abs(b[dof] - a[dof]);
+                    run.basePathM += std::hypot(b[robot.baseDofs()[0]] - a[robot.baseDofs()[0]], b[robot.baseDofs()[1]] - a[robot.baseDofs()[1]]);
+                    run.sectorChanges += sectors.sector(a) != sectors.sector(b) ? 1 : 0;
+                }
+            }
+            if (outcome.status == planning::PlanStatus::Cancelled) out.cancelled = true;
+            out.runs.push_back(std::move(run));
+            if (options.progress) options.progress(++done, total, name, planning::planStatusName(outcome.status));
+        }
+    }
+    out.cases = {summariseMobileBaseCase("classic", out.runs), summariseMobileBaseCase("proposed", out.runs)};
+    return out;
+}
+
+nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const MobileBaseStudyOptions& options)
+{
+    nlohmann::json cases = nlohmann::json::object();
+    for (const auto& c : r.cases)
+        cases[c.name] = {{"success_rate", c.successRate},
+                         {"median_time_s", c.medianTime},
+                         {"mean_time_s", c.meanTime},
+                         {"median_iterations", c.medianIterations},
+                         {"mean_iterations", c.meanIterations},
+                         {"median_collision_checks", c.medianChecks},
+                         {"mean_collision_checks", c.meanChecks},
+                         {"valid_segment_rate", c.meanValidSegments},
+                         {"median_valid_segments", c.medianValidSegments},
+                         {"median_length_rad", c.medianLength},
+                         {"mean_length_rad", c.meanLength},
+                         {"median_base_path_m", c.medianBasePath},
+                         {"mean_base_path_m", c.meanBasePath},
+                         {"runs", c.runs},
+                         {"solved", c.solved}};
+    const auto& classic = r.cases.at(0);
+    const auto& proposed = r.cases.at(1);
+    return {{"study", "mobile-base"},
+            {"seed", options.seed},
+            {"walker_seed", options.walker.seed},
+            {"runs_per_case", options.runs},
+            {"time_limit_s", options.timeLimit},
+            {"planner", options.planner},
+            {"motion_resolution", {{"joints_rad", r.motionResolution}, {"base_m", r.motionResolution}}},
+            {"cases", cases},
+            {"speedup_median_time", proposed.medianTime > 0 ? classic.medianTime / proposed.medianTime : 0.0},
+            {"sectors", r.partition.leaves().size()},
+            {"training_sectors", r.training.leaves().size()},
+            {"partition_seconds", r.partition.buildSeconds},
+            {"demonstrations", 216},
+            {"samples", r.mapping.mapped},
+            {"mapping", {{"runs", r.mapping.runs}, {"splits", r.mapping.splits}, {"dropped", r.mapping.dropped}}},
+            {"queries", r.queries.size()},
+            {"cancelled", r.cancelled}};
+}
+
+}  // namespace sinergia::experiments

@@ -1,0 +1,104 @@
+#pragma once
+
+#include "core/base/virtual_walker.h"
+#include "core/common/stop_token.h"
+#include "core/demos/mapping.h"
+#include "core/planning/motion_planner.h"
+#include "core/synergy/sector_partition.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sinergia::planning {
+class PlannerRegistry;
+}
+
+namespace sinergia::experiments {
+
+/// What the mobile-base study of seed 000 ("Including base movements"; SEED_SPECS S5) does.
+struct MobileBaseStudyOptions {
+    std::string scene;                  ///< the mobile-base scene file (scenes/mobile_base/scene.yaml)
+    base::WalkerOptions walker;         ///< the virtual walker (its seed: the demonstrations')
+    synergy::SectorRules rules;         ///< the partition's rules
+    int queries = 10;                   ///< held-out demonstrations planned (SEED_SPECS S5.6: 10)
+    int runs = 20;                      ///< runs per planner: query r mod `queries`, seed r / `queries` + 1
+    double timeLimit = 100.0;           ///< [s] per run (the seed's 100 s)
+    std::uint32_t seed = 1;             ///< planners' seeds start here
+    std::string planner = "RRTConnect"; ///< both cases: the same planner, parameters and resolution
+    std::map<std::string, std::string> params;  ///< the planner's parameters (both cases)
+    double motionResolution = 0.0;      ///< [rad and m] 0: the scene's (0.01)
+    /// Called after each run with (run index, runs in all, case name, status name).
+    std::function<void(int, int, const std::string&, const std::string&)> progress;
+};
+
+/// One planning run of one case.
+struct MobileBaseRun {
+    std::string planner;                ///< "classic" or "proposed"
+    int query = 0;                      ///< index into the held-out queries
+    std::uint32_t seed = 0;
+    planning::PlanStatus status = planning::PlanStatus::Error;
+    double timeSeconds = 0.0;           ///< planning, with the proposed planner's connecting segments
+    std::uint64_t iterations = 0;
+    std::uint64_t collisionChecks = 0;
+    double validSegments = 0.0;         ///< [%]
+    double armLengthRad = 0.0;          ///< sum of |delta theta| of the 12 arm joints along the path
+    double basePathM = 0.0;             ///< length of the base's path on the floor [m]
+    int sectorChanges = 0;              ///< proposed: times the path's base enters another sector
+    std::vector<Eigen::VectorXd> path;  ///< waypoints (scene configurations) when solved
+};
+
+/// The figures of one case over its runs (solved runs for times, counts and lengths).
+struct MobileBaseCase {
+    std::string name;
+    int runs = 0, solved = 0;
+    double successRate = 0.0;            ///< [0, 1]
+    double meanTime = 0.0, medianTime = 0.0;
+    double meanIterations = 0.0, medianIterations = 0.0;
+    double meanChecks = 0.0, medianChecks = 0.0;
+    double meanValidSegments = 0.0, medianValidSegments = 0.0;  ///< [%]
+    double meanLength = 0.0, medianLength = 0.0;                ///< arm path [rad]
+    double meanBasePath = 0.0, medianBasePath = 0.0;            ///< [m]
+};
+
+/// A held-out query: a demonstration's first and last mapped samples (walk-in start, grasp goal).
+struct MobileBaseQuery {
+    int demonstration = 0;              ///< index into the parameter grid
+    base::WalkParameters parameters;
+    Eigen::VectorXd start, goal;        ///< in the normalised frame (theta_t = 0), scene configurations
+};
+
+struct MobileBaseStudyResult {
+    demos::MappingResult mapping;       ///< all 216 demonstrations, mapped
+    double walkSeconds = 0.0, mapSeconds = 0.0;
+    synergy::SectorPartition partition; ///< of all 216 demonstrations (the figure)
+    synergy::SectorPartition training;  ///< without the held-out demonstrations (the planner's)
+    std::vector<MobileBaseQuery> queries;
+    std::vector<MobileBaseRun> runs;
+    std::vector<MobileBaseCase> cases;  ///< classic, proposed
+    double motionResolution = 0.0;
+    bool cancelled = false;
+};
+
+/// Runs the study: the walker's 216 demonstrations mapped onto the robot; the annular-sector
+/// partition of all of them (and, for planning, of all but the held-out ones); then each run
+/// plans one held-out query with RRT-Connect in the full 15-D space ("classic") and in the
+/// sector synergy space ("proposed", planning::SectorSpace), with the same planner, time limit,
+/// seed and motion resolution, through runPlanQuery. Statuses, not exceptions, for outcomes.
+/// @throws InputError for a bad scene or options.
+MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& registry, const MobileBaseStudyOptions& options,
+                                         const StopToken& stop = {});
+
+/// The figures of the runs of one case.
+MobileBaseCase summariseMobileBaseCase(const std::string& name, const std::vector<MobileBaseRun>& runs);
+
+/// `summary.json`: cases classic and proposed with success_rate, median_time_s, mean_time_s,
+/// median_iterations, median_collision_checks, valid_segment_rate, median_length_rad, runs
+/// (and more), plus sectors, the partition's time and the mapping's figures.
+nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& result, const MobileBaseStudyOptions& options);
+
+}  // namespace sinergia::experiments

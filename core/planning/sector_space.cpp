@@ -1,0 +1,82 @@
+#include "core/planning/sector_space.h"
+
+#include "core/common/error.h"
+#include "core/scene/scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sinergia::planning {
+namespace {
+
+int indexOf(const scene::Scene& scene, const std::string& name, const std::string& field)
+{
+    const auto& names = scene.jointNames();
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) throw InputError("", 0, field, "the scene has no joint '" + name + "'");
+    return static_cast<int>(it - names.begin());
+}
+
+}  // namespace
+
+SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartition& partition)
+    : m_partition(partition), m_lower(scene.lowerLimits()), m_upper(scene.upperLimits())
+{
+    if (partition.baseJoints.size() != 3) throw InputError("", 0, "base_joints", "the partition does not name the base's x, y and yaw joints");
+    if (partition.nodes.empty()) throw InputError("", 0, "nodes", "the partition has no sectors");
+    for (int i = 0; i < 3; ++i) m_base[size_t(i)] = indexOf(scene, partition.baseJoints[size_t(i)], "base_joints");
+    for (const auto& name : partition.jointNames) m_arms.push_back(indexOf(scene, name, "joint_names"));
+    m_boxes.resize(partition.nodes.size());
+    for (int leaf : partition.leaves()) m_boxes[size_t(leaf)] = std::make_unique<synergy::SubspaceBox>(partition.nodes[size_t(leaf)].basis);
+}
+
+int SectorSpace::sector(const Eigen::VectorXd& q) const
+{
+    double rho = 0, phi = 0;
+    m_partition.frame.polar(q[m_base[0]], q[m_base[1]], rho, phi);
+    return m_partition.locate(rho, phi);
+}
+
+void SectorSpace::project(Eigen::VectorXd& z) const
+{
+    const synergy::SubspaceBox& box = *m_boxes[size_t(sector(z))];
+    Eigen::VectorXd arms(Eigen::Index(m_arms.size()));
+    for (size_t i = 0; i < m_arms.size(); ++i) arms[Eigen::Index(i)] = z[m_arms[i]];
+    const Eigen::VectorXd point = box.project(arms).point;
+    for (size_t i = 0; i < m_arms.size(); ++i) z[m_arms[i]] = point[Eigen::Index(i)];
+}
+
+Eigen::VectorXd SectorSpace::projected(const Eigen::VectorXd& q) const
+{
+    Eigen::VectorXd z = q;
+    project(z);
+    return z;
+}
+
+void SectorSpace::sample(const UniformSource& uniform, Eigen::VectorXd& z) const
+{
+    z.resize(dimension());
+    for (int i = 0; i < dimension(); ++i) z[i] = uniform(m_lower[i], m_upper[i]);
+    // the base: uniform over the root sector's area, within the base's limits (bounded retries)
+    const synergy::SectorRules& r = m_partition.rules;
+    for (int attempt = 0; attempt < 64; ++attempt) {
+        const double rho = std::sqrt(uniform(r.rhoMin * r.rhoMin, r.rhoMax * r.rhoMax));
+        const double phi = uniform(r.phiMin, r.phiMax);
+        double x = 0, y = 0;
+        m_partition.frame.point(rho, phi, x, y);
+        const bool inside = x >= m_lower[m_base[0]] && x <= m_upper[m_base[0]] && y >= m_lower[m_base[1]] && y <= m_upper[m_base[1]];
+        if (inside || attempt == 63) {
+            z[m_base[0]] = std::clamp(x, m_lower[m_base[0]], m_upper[m_base[0]]);
+            z[m_base[1]] = std::clamp(y, m_lower[m_base[1]], m_upper[m_base[1]]);
+            break;
+        }
+    }
+    // the arms: uniform in the box of the base's sector
+    const synergy::SubspaceBox& box = *m_boxes[size_t(sector(z))];
+    Eigen::VectorXd u(box.dimension());
+    for (int j = 0; j < box.dimension(); ++j) u[j] = uniform(-box.lambda(), box.lambda());
+    const Eigen::VectorXd arms = box.lift(u);
+    for (size_t i = 0; i < m_arms.size(); ++i) z[m_arms[i]] = arms[Eigen::Index(i)];
+}
+
+}  // namespace sinergia::planning

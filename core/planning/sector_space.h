@@ -1,0 +1,54 @@
+#pragma once
+
+#include "core/planning/planning_space.h"
+#include "core/synergy/sector_partition.h"
+#include "core/synergy/subspace.h"
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace sinergia::planning {
+
+/// The full space of a mobile dual-arm robot whose arms live in the B_p of the annular sector
+/// its base is in (seed 000, "Motion planning": "each annular sector has a different B_p";
+/// SEED_SPECS S5.6). Coordinates are the scene's configuration (z = q, the joint limits as
+/// bounds), so motions are checked in the full space at the scene's resolution, as for any
+/// space; the space steers the planner:
+/// - its samples: the base uniform over the root sector's area (within the base's limits), the
+///   yaw uniform over its limits, the arms mu_k + U_p (u . lambda sigma_k), u ~ U[-1, 1]^p, in
+///   the box of the sector k of that base;
+/// - every state a planner steps to has its arms projected onto the B_p of the sector its base
+///   is in (the closest point of the box), so the trees follow the sectors as the base moves.
+/// Joints of the scene that are neither the partition's base nor its arms are left as sampled
+/// (uniform within their limits) and as stepped.
+class SectorSpace final : public PlanningSpace {
+public:
+    /// @throws InputError when the partition names base or arm joints the scene does not have.
+    SectorSpace(const scene::Scene& scene, const synergy::SectorPartition& partition);
+
+    int dimension() const override { return static_cast<int>(m_lower.size()); }
+    const Eigen::VectorXd& lowerBounds() const override { return m_lower; }
+    const Eigen::VectorXd& upperBounds() const override { return m_upper; }
+    void lift(const Eigen::VectorXd& z, Eigen::VectorXd& q) const override { q = z; }
+    const char* kind() const override { return "sector synergy space"; }
+    bool isSubspace() const override { return false; }
+    bool steers() const override { return true; }
+    void sample(const UniformSource& uniform, Eigen::VectorXd& z) const override;
+    void project(Eigen::VectorXd& z) const override;
+
+    /// The leaf (node index of the partition) whose sector holds the base of q.
+    int sector(const Eigen::VectorXd& q) const;
+    /// q with its arms moved to the closest point of its sector's B_p.
+    Eigen::VectorXd projected(const Eigen::VectorXd& q) const;
+    const synergy::SectorPartition& partition() const { return m_partition; }
+
+private:
+    const synergy::SectorPartition& m_partition;
+    std::array<int, 3> m_base{};
+    std::vector<int> m_arms;
+    std::vector<std::unique_ptr<synergy::SubspaceBox>> m_boxes;  ///< per node; leaves only
+    Eigen::VectorXd m_lower, m_upper;
+};
+
+}  // namespace sinergia::planning

@@ -1,0 +1,158 @@
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/common/json_file.h"
+#include "core/synergy/sector_partition.h"
+
+#include <cmath>
+
+namespace sinergia::synergy {
+namespace {
+
+using nlohmann::json;
+
+constexpr size_t kMaxNodes = 200001;  ///< bound on a file's nodes (rules.maxSectors <= 100000)
+
+double finite(const json& j, const std::string& key, const std::string& path, const std::string& field)
+{
+    if (!j.contains(key) || !j[key].is_number()) throw InputError(path, 0, field + key, "missing or not a number");
+    const double v = j[key].get<double>();
+    if (!std::isfinite(v)) throw InputError(path, 0, field + key, "not a finite number");
+    return v;
+}
+
+std::pair<double, double> range(const json& j, const std::string& key, const std::string& path, const std::string& field)
+{
+    if (!j.contains(key) || !j[key].is_array() || j[key].size() != 2 || !j[key][0].is_number() || !j[key][1].is_number())
+        throw InputError(path, 0, field + key, "expected [low, high]");
+    const double a = j[key][0].get<double>(), b = j[key][1].get<double>();
+    if (!std::isfinite(a) || !std::isfinite(b) || !(a < b)) throw InputError(path, 0, field + key, "expected finite low < high");
+    return {a, b};
+}
+
+}  // namespace
+
+json sectorPartitionToJson(const SectorPartition& p)
+{
+    json rules = {{"rho", {p.rules.rhoMin, p.rules.rhoMax}},
+                  {"phi", {p.rules.phiMin, p.rules.phiMax}},
+                  {"min_samples", p.rules.minSamples},
+                  {"aspect_ratio", {p.rules.aspectMin, p.rules.aspectMax}},
+                  {"cuts", p.rules.cuts},
+                  {"regulariser", p.rules.regulariser},
+                  {"likeness_stop", p.rules.likenessStop},
+                  {"alpha", p.rules.alpha},
+                  {"beta", p.rules.beta},
+                  {"max_depth", p.rules.maxDepth},
+                  {"max_sectors", p.rules.maxSectors}};
+    json nodes = json::array();
+    for (const Sector& s : p.nodes) {
+        json node = {{"rho", {s.rho0, s.rho1}}, {"phi", {s.phi0, s.phi1}}, {"samples", s.samples}, {"parent", s.parent},
+                     {"aspect_ratio", s.aspectRatio()}, {"p", s.basis.q}, {"basis", basisToJson(s.basis)}};
+        if (s.axis >= 0)
+            node["split"] = {{"axis", s.axis == 0 ? "rho" : "phi"}, {"cut", s.cut}, {"f", s.f}, {"log_f", s.logF},
+                             {"lower", s.lower}, {"upper", s.upper}};
+        nodes.push_back(node);
+    }
+    json neighbours = json::array();
+    for (const auto& n : p.neighbours()) neighbours.push_back({{"a", n.a}, {"b", n.b}, {"likeness", n.likeness}});
+    return {{"format", "sinergia annular-sector partition"},
+            {"frame", {{"centre", {p.frame.centreX, p.frame.centreY}}, {"azimuth", p.frame.azimuth}}},
+            {"joint_names", p.jointNames},
+            {"base_joints", p.baseJoints},
+            {"rules", rules},
+            {"samples", p.samples},
+            {"outside", p.outside},
+            {"build_seconds", p.buildSeconds},
+            {"sectors", p.leaves().size()},
+            {"leaves", p.leaves()},
+            {"nodes", nodes},
+            {"neighbours", neighbours}};
+}
+
+void writeSectorPartitionJson(const std::string& path, const SectorPartition& partition)
+{
+    writeFileAtomically(path, sectorPartitionToJson(partition).dump(1) + "\n");
+}
+
+SectorPartition readSectorPartitionJson(const std::string& path)
+{
+    const json j = readJsonFile(path);
+    SectorPartition p;
+    if (!j.is_object()) throw InputError(path, 0, "", "expected a JSON object");
+    if (!j.contains("joint_names") || !j["joint_names"].is_array() || j["joint_names"].empty())
+        throw InputError(path, 0, "joint_names", "missing or empty");
+    for (const auto& n : j["joint_names"]) {
+        if (!n.is_string()) throw InputError(path, 0, "joint_names", "names must be strings");
+        p.jointNames.push_back(n.get<std::string>());
+    }
+    if (j.contains("base_joints")) {
+        if (!j["base_joints"].is_array() || (j["base_joints"].size() != 3 && !j["base_joints"].empty()))
+            throw InputError(path, 0, "base_joints", "expected the base's x, y and yaw joints");
+        for (const auto& n : j["base_joints"]) {
+            if (!n.is_string()) throw InputError(path, 0, "base_joints", "names must be strings");
+            p.baseJoints.push_back(n.get<std::string>());
+        }
+    }
+    if (!j.contains("frame") || !j["frame"].is_object()) throw InputError(path, 0, "frame", "missing");
+    const auto centre = j["frame"].value("centre", json());
+    if (!centre.is_array() || centre.size() != 2 || !centre[0].is_number() || !centre[1].is_number())
+        throw InputError(path, 0, "frame.centre", "expected [x, y]");
+    p.frame.centreX = centre[0].get<double>();
+    p.frame.centreY = centre[1].get<double>();
+    p.frame.azimuth = finite(j["frame"], "azimuth", path, "frame.");
+    if (!j.contains("rules") || !j["rules"].is_object()) throw InputError(path, 0, "rules", "missing");
+    const json& r = j["rules"];
+    std::tie(p.rules.rhoMin, p.rules.rhoMax) = range(r, "rho", path, "rules.");
+    std::tie(p.rules.phiMin, p.rules.phiMax) = range(r, "phi", path, "rules.");
+    std::tie(p.rules.aspectMin, p.rules.aspectMax) = range(r, "aspect_ratio", path, "rules.");
+    p.rules.minSamples = int(finite(r, "min_samples", path, "rules."));
+    p.rules.cuts = int(finite(r, "cuts", path, "rules."));
+    p.rules.regulariser = finite(r, "regulariser", path, "rules.");
+    p.rules.likenessStop = finite(r, "likeness_stop", path, "rules.");
+    p.rules.alpha = finite(r, "alpha", path, "rules.");
+    p.rules.beta = finite(r, "beta", path, "rules.");
+    p.rules.maxDepth = int(finite(r, "max_depth", path, "rules."));
+    p.rules.maxSectors = int(finite(r, "max_sectors", path, "rules."));
+    try {
+        p.rules.check();
+    } catch (const InputError& e) {
+        throw InputError(path, 0, "rules." + e.field(), e.message());
+    }
+    p.samples = static_cast<long long>(finite(j, "samples", path, ""));
+    p.outside = j.contains("outside") ? static_cast<long long>(finite(j, "outside", path, "")) : 0;
+    p.buildSeconds = j.contains("build_seconds") ? finite(j, "build_seconds", path, "") : 0.0;
+    if (!j.contains("nodes") || !j["nodes"].is_array() || j["nodes"].empty() || j["nodes"].size() > kMaxNodes)
+        throw InputError(path, 0, "nodes", "missing, empty or more than " + std::to_string(kMaxNodes));
+    const int count = static_cast<int>(j["nodes"].size());
+    for (int i = 0; i < count; ++i) {
+        const json& n = j["nodes"][size_t(i)];
+        const std::string field = "nodes[" + std::to_string(i) + "].";
+        Sector s;
+        std::tie(s.rho0, s.rho1) = range(n, "rho", path, field);
+        std::tie(s.phi0, s.phi1) = range(n, "phi", path, field);
+        s.samples = static_cast<long long>(finite(n, "samples", path, field));
+        s.parent = int(finite(n, "parent", path, field));
+        if (!n.contains("basis")) throw InputError(path, 0, field + "basis", "missing");
+        s.basis = basisFromJson(n["basis"], path);
+        if (s.basis.jointNames != p.jointNames) throw InputError(path, 0, field + "basis.joint_names", "not the partition's joints");
+        if (n.contains("split") && !n["split"].is_null()) {
+            const json& sp = n["split"];
+            const std::string axis = sp.value("axis", "");
+            if (axis != "rho" && axis != "phi") throw InputError(path, 0, field + "split.axis", "must be 'rho' or 'phi'");
+            s.axis = axis == "rho" ? 0 : 1;
+            s.cut = finite(sp, "cut", path, field + "split.");
+            s.f = finite(sp, "f", path, field + "split.");
+            s.logF = sp.contains("log_f") ? finite(sp, "log_f", path, field + "split.") : std::log(std::max(s.f, 1e-300));
+            s.lower = int(finite(sp, "lower", path, field + "split."));
+            s.upper = int(finite(sp, "upper", path, field + "split."));
+            // children come after their parent: the tree has no cycles
+            if (s.lower <= i || s.upper <= i || s.lower >= count || s.upper >= count)
+                throw InputError(path, 0, field + "split", "children must be later nodes of the file");
+        }
+        if ((i == 0) != (s.parent < 0) || s.parent >= i) throw InputError(path, 0, field + "parent", "must be an earlier node (-1 for the root)");
+        p.nodes.push_back(std::move(s));
+    }
+    return p;
+}
+
+}  // namespace sinergia::synergy
