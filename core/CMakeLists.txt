@@ -54,7 +54,7 @@ sinergia_core_module(demos
 # The mobile base of seed 000 ("Including base movements"): the robot on its planar base, the
 # table and targets, marker recordings, the virtual walker and the mapping of markers.
 sinergia_core_module(base
-  SOURCES base/mobile_robot.cpp base/target_layout.cpp base/marker_recording.cpp base/virtual_walker.cpp base/marker_mapping.cpp
+  SOURCES base/mobile_robot.cpp base/target_layout.cpp base/marker_recording.cpp base/virtual_walker.cpp base/marker_mapping.cpp base/base_partition.cpp
   DEPS sinergia::demos sinergia::scene sinergia::synergy sinergia::collision)
 
 sinergia_core_module(planning

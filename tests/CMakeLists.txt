@@ -12,7 +12,7 @@ function(sinergia_test name)
 endfunction()
 
 sinergia_test(test_cli
-  SOURCES cli/test_cli.cpp cli/test_cli_synergy.cpp cli/test_cli_bench.cpp cli/test_cli_arm.cpp cli/test_cli_usage.cpp cli/cli_runner.cpp
+  SOURCES cli/test_cli.cpp cli/test_cli_synergy.cpp cli/test_cli_bench.cpp cli/test_cli_arm.cpp cli/test_cli_usage.cpp cli/test_cli_base.cpp cli/cli_runner.cpp
   DEPS nlohmann_json::nlohmann_json sinergia::motion)
 target_compile_definitions(test_cli PRIVATE SINERGIA_CLI="$<TARGET_FILE:sinergia-cli>")
 add_dependencies(test_cli sinergia-cli)
@@ -66,3 +66,6 @@ sinergia_test(test_motion_ik SOURCES core/test_motion_ik.cpp DEPS sinergia::moti
 sinergia_test(test_motion_learning SOURCES core/test_motion_learning.cpp DEPS sinergia::motion)
 sinergia_test(test_motion_io SOURCES core/test_motion_io.cpp DEPS sinergia::motion_scene sinergia::motion)
 sinergia_gui_test(test_gui_arm_workspace SOURCES gui/test_arm_workspace.cpp DEPS sinergia_window sinergia::experiments sinergia::motion_scene)
+
+# seed 000, "Including base movements": the mobile base, its walker, the sector partition and planning in it
+sinergia_test(test_mobile_base SOURCES core/test_mobile_base.cpp DEPS sinergia::experiments sinergia::base)

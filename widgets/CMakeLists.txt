@@ -3,7 +3,7 @@ find_package(Qt6 REQUIRED COMPONENTS Gui Widgets OpenGLWidgets)
 
 # Figures of the analytics, painted with Qt's painter on images (the CLI's PNGs, offscreen) or widgets.
 add_library(sinergia_plots STATIC plots/plot_canvas.cpp plots/synergy_plots.cpp plots/path_plot.cpp plots/partition_plot.cpp
-  plots/motion_plots.cpp plots/arm_plots.cpp)
+  plots/motion_plots.cpp plots/arm_plots.cpp plots/sector_plot.cpp)
 target_include_directories(sinergia_plots PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sinergia_plots PUBLIC Qt6::Gui PRIVATE sinergia::synergy sinergia::warnings)
 

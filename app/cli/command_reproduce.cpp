@@ -385,6 +385,8 @@ const std::vector<Study>& studies()
         {"dual-arm", "seed 001: Tables I-IV, Figs. 5-8 on the dual-arm scene (the default)", runDualArmStudy},
         {"human-like-ik", "seed 002: the circle experiment on Pepper's arm, Tables 5-6, Figs. 10-11",
          [](const std::vector<std::string>& args, const Services&) { return runReproduceHumanLikeIk(args); }},
+        {"mobile-base", "seed 000, base movements: the walker's 216 demonstrations, annular sectors, planning in their B_p",
+         runReproduceMobileBase},
     };
     return all;
 }

@@ -34,6 +34,10 @@ int runFitTime(const std::vector<std::string>& args, const Services& services);
 int runBench(const std::vector<std::string>& args, const Services& services);
 int runPlanNewTask(const std::vector<std::string>& args, const Services& services);
 int runReproduce(const std::vector<std::string>& args, const Services& services);
+/// `base walk|map|partition`: the mobile base of seed 000.
+int runBase(const std::vector<std::string>& args, const Services& services);
+/// `reproduce --study mobile-base` (the arguments without --study).
+int runReproduceMobileBase(const std::vector<std::string>& args, const Services& services);
 
 /// A study `reproduce --study NAME` runs: it computes in core/experiments and writes its report
 /// folder (README.md, figures, summary.json) from the arguments that follow.

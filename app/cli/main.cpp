@@ -36,7 +36,8 @@ Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
   fit-time table.csv         Fig. 7: planning time against likeness and PMDs
   plan-new-task SCENE        seed 001 VI-B: free movement, the most alike basis, plan again
   bench EXPERIMENT.yaml      Table II: records, summaries, OMPL logs (bench merge DIR...: shards into one)
-  reproduce                  a seed's study as a report folder (--study dual-arm | human-like-ik)
+  reproduce                  a seed's study as a report folder (--study dual-arm | human-like-ik | mobile-base)
+  base walk|map|partition    the mobile base: walker marker recordings, their mapping, the annular-sector partition
   arm ik|train|import-mot    human-like IK for the 5-DOF arm, its trained models as files, OpenSim motions onto it
   version
 
@@ -70,7 +71,7 @@ int main(int argc, char** argv)
         {"synergies", cli::runSynergies}, {"likeness", cli::runLikeness}, {"taskmap", cli::runTaskMap},
         {"fit-time", cli::runFitTime},  {"bench", cli::runBench},
         {"plan-new-task", cli::runPlanNewTask}, {"reproduce", cli::runReproduce},
-        {"humanlike", cli::runHumanLike}, {"arm", cli::runArm},
+        {"humanlike", cli::runHumanLike}, {"arm", cli::runArm}, {"base", cli::runBase},
     };
     auto found = commands.find(command);
     if (found == commands.end()) {

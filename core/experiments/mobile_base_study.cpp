@@ -1,5 +1,6 @@
 #include "core/experiments/mobile_base_study.h"
 
+#include "core/base/base_partition.h"
 #include "core/base/marker_mapping.h"
 #include "core/common/error.h"
 #include "core/experiments/plan_query.h"
@@ -18,26 +19,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
-
-/// The partition of the rows of `table` whose execution is not in `left out`.
-synergy::SectorPartition partitionOf(const base::MobileDualArm& robot, const base::TargetLayout& layout, const synergy::JointTable& table,
-                                     const std::set<int>& leftOut, const synergy::SectorRules& rules)
-{
-    std::vector<Eigen::Index> rows;
-    for (Eigen::Index i = 0; i < table.samples.rows(); ++i)
-        if (!leftOut.count(table.runs[size_t(i)].execution)) rows.push_back(i);
-    const synergy::PolarFrame frame = layout.frame(0.0);
-    Eigen::VectorXd rho(Eigen::Index(rows.size())), phi(Eigen::Index(rows.size()));
-    Eigen::MatrixXd arms(Eigen::Index(rows.size()), 12);
-    for (size_t r = 0; r < rows.size(); ++r) {
-        const auto row = table.samples.row(rows[r]);
-        frame.polar(row[robot.baseDofs()[0]], row[robot.baseDofs()[1]], rho[Eigen::Index(r)], phi[Eigen::Index(r)]);
-        for (int j = 0; j < 12; ++j) arms(Eigen::Index(r), j) = row[robot.armDofs()[size_t(j)]];
-    }
-    synergy::SectorPartition partition = synergy::buildSectorPartition(rho, phi, arms, robot.armJointNames(), rules, frame);
-    partition.baseJoints = robot.baseJointNames();
-    return partition;
-}
 
 double median(std::vector<double> v)
 {
@@ -124,8 +105,8 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
         heldOut.insert(execution);
         out.queries.push_back(q);
     }
-    out.partition = partitionOf(robot, layout, table, {}, options.rules);
-    out.training = partitionOf(robot, layout, table, heldOut, options.rules);
+    out.partition = base::partitionJointTable(robot, layout, table, options.rules);
+    out.training = base::partitionJointTable(robot, layout, table, options.rules, heldOut);
 
     // the runs: each query in its scene (the pedestals at its heights), both planners alike
     std::vector<std::shared_ptr<const scene::Scene>> scenes;

@@ -43,7 +43,8 @@ void SectorSpace::project(Eigen::VectorXd& z) const
     Eigen::VectorXd arms(Eigen::Index(m_arms.size()));
     for (size_t i = 0; i < m_arms.size(); ++i) arms[Eigen::Index(i)] = z[m_arms[i]];
     const Eigen::VectorXd point = box.project(arms).point;
-    for (size_t i = 0; i < m_arms.size(); ++i) z[m_arms[i]] = point[Eigen::Index(i)];
+    // within the joint limits (where the box reaches beyond them)
+    for (size_t i = 0; i < m_arms.size(); ++i) z[m_arms[i]] = std::clamp(point[Eigen::Index(i)], m_lower[m_arms[i]], m_upper[m_arms[i]]);
 }
 
 Eigen::VectorXd SectorSpace::projected(const Eigen::VectorXd& q) const
@@ -71,12 +72,20 @@ void SectorSpace::sample(const UniformSource& uniform, Eigen::VectorXd& z) const
             break;
         }
     }
-    // the arms: uniform in the box of the base's sector
+    // the arms: uniform in the box of the base's sector, redrawn (a few times) where the box
+    // reaches beyond the joint limits, else clamped to them
     const synergy::SubspaceBox& box = *m_boxes[size_t(sector(z))];
     Eigen::VectorXd u(box.dimension());
-    for (int j = 0; j < box.dimension(); ++j) u[j] = uniform(-box.lambda(), box.lambda());
-    const Eigen::VectorXd arms = box.lift(u);
-    for (size_t i = 0; i < m_arms.size(); ++i) z[m_arms[i]] = arms[Eigen::Index(i)];
+    Eigen::VectorXd arms;
+    for (int attempt = 0; attempt < 16; ++attempt) {
+        for (int j = 0; j < box.dimension(); ++j) u[j] = uniform(-box.lambda(), box.lambda());
+        arms = box.lift(u);
+        bool inside = true;
+        for (size_t i = 0; i < m_arms.size() && inside; ++i)
+            inside = arms[Eigen::Index(i)] >= m_lower[m_arms[i]] && arms[Eigen::Index(i)] <= m_upper[m_arms[i]];
+        if (inside) break;
+    }
+    for (size_t i = 0; i < m_arms.size(); ++i) z[m_arms[i]] = std::clamp(arms[Eigen::Index(i)], m_lower[m_arms[i]], m_upper[m_arms[i]]);
 }
 
 }  // namespace sinergia::planning

@@ -17,9 +17,11 @@ namespace sinergia::planning {
 /// space; the space steers the planner:
 /// - its samples: the base uniform over the root sector's area (within the base's limits), the
 ///   yaw uniform over its limits, the arms mu_k + U_p (u . lambda sigma_k), u ~ U[-1, 1]^p, in
-///   the box of the sector k of that base;
+///   the box of the sector k of that base (redrawn up to 16 times where the box reaches beyond
+///   the joint limits, then clamped to them);
 /// - every state a planner steps to has its arms projected onto the B_p of the sector its base
-///   is in (the closest point of the box), so the trees follow the sectors as the base moves.
+///   is in (the closest point of the box, clamped to the joint limits), so the trees follow the
+///   sectors as the base moves.
 /// Joints of the scene that are neither the partition's base nor its arms are left as sampled
 /// (uniform within their limits) and as stepped.
 class SectorSpace final : public PlanningSpace {

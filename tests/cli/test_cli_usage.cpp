@@ -13,7 +13,7 @@ const char* const kCommands[] = {
     "simulate",      "planners",      "fk",            "ik",               "demo record",   "demo import-bvh",
     "demo map",      "synergies compute", "synergies show", "synergies velocity", "humanlike", "likeness",
     "taskmap",       "fit-time",      "plan-new-task", "bench",            "bench merge",   "reproduce",
-    "arm ik",        "arm train",     "arm import-mot",
+    "arm ik",        "arm train",     "arm import-mot", "base walk",     "base map",      "base partition",
 };
 
 TEST(CliUsage, EveryCommandDocumentsEveryOption)

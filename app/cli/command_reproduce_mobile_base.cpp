@@ -1,0 +1,171 @@
+// sinergia-cli reproduce --study mobile-base: seed 000's "Including base movements" on the
+// bundled mobile-base scene (SEED_SPECS S5), as a report folder.
+
+#include "app/cli/cli_args.h"
+#include "app/cli/cli_output.h"
+#include "app/cli/commands.h"
+#include "widgets/plots/plot_canvas.h"
+#include "widgets/plots/sector_plot.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/common/version.h"
+#include "core/experiments/mobile_base_study.h"
+#include "core/planning/path_io.h"
+#include "core/planning/planner_registry.h"
+#include "core/scene/scene_loader.h"
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace sinergia::cli {
+namespace {
+namespace fs = std::filesystem;
+
+std::string fixed(double v, int precision)
+{
+    std::ostringstream t;
+    t << std::fixed << std::setprecision(precision) << v;
+    return t.str();
+}
+
+std::string likenessText(double v)
+{
+    if (v >= 1e-3) return fixed(v, 3);
+    std::ostringstream t;
+    t << std::scientific << std::setprecision(1) << v;
+    return t.str();
+}
+
+/// The runs, one row each.
+void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyResult& r)
+{
+    std::ostringstream csv;
+    csv << std::setprecision(10)
+        << "case,query,demonstration,seed,status,time_s,iterations,collision_checks,valid_segments_pct,arm_length_rad,base_path_m,sector_changes\n";
+    for (const auto& run : r.runs)
+        csv << run.planner << "," << run.query << "," << r.queries[size_t(run.query)].demonstration + 1 << "," << run.seed << ","
+            << planning::planStatusName(run.status) << "," << run.timeSeconds << "," << run.iterations << "," << run.collisionChecks
+            << "," << run.validSegments << "," << run.armLengthRad << "," << run.basePathM << "," << run.sectorChanges << "\n";
+    writeFileAtomically(path, csv.str());
+}
+
+}  // namespace
+
+int runReproduceMobileBase(const std::vector<std::string>& args, const Services& services)
+{
+    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples"}, {}, {}, 0, 1,
+                       "sinergia-cli reproduce [SCENE] --study mobile-base --out DIR [--runs 20] [--time-limit 100] [--seed 1] "
+                       "[--walker-seed 1] [--queries 10] [--range 0] [--min-samples 500]"});
+    experiments::MobileBaseStudyOptions options;
+    options.scene = cli.positionals().empty() ? std::string(SINERGIA_MOBILE_SCENE) : cli.positionals()[0];
+    const std::string out = cli.required("out");
+    options.runs = int(cli.integer("runs", 20, 1, 100000));
+    options.timeLimit = cli.number("time-limit", 100.0, 1e-3, 1e6);
+    options.seed = std::uint32_t(cli.integer("seed", 1, 0, 2147483647));
+    options.walker.seed = std::uint32_t(cli.integer("walker-seed", 1, 0, 4294967295LL));
+    options.queries = int(cli.integer("queries", 10, 1, 216));
+    options.rules.minSamples = int(cli.integer("min-samples", options.rules.minSamples, 2, 100000000));
+    const double range = cli.number("range", 0.0, 0.0, 100.0);
+    if (range > 0.0) options.params["range"] = fixed(range, 6);
+    fs::create_directories(out);
+    options.progress = [](int done, int total, const std::string& name, const std::string& status) {
+        std::cerr << "\rreproduce: run " << done << "/" << total << " (" << name << ": " << status << ")   " << std::flush;
+    };
+    std::cerr << "reproduce: 216 demonstrations, their mapping and the partitions ...\n";
+    const experiments::MobileBaseStudyResult r = experiments::runMobileBaseStudy(services.planners, options);
+    std::cerr << "\n";
+    const nlohmann::json summary = experiments::mobileBaseSummaryJson(r, options);
+    writeFileAtomically((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
+    synergy::writeSectorPartitionJson((fs::path(out) / "sectors.json").string(), r.partition);
+    synergy::writeSectorPartitionJson((fs::path(out) / "training_sectors.json").string(), r.training);
+    writeRunsCsv((fs::path(out) / "runs.csv").string(), r);
+
+    // the partition figure: the sectors of all 216 demonstrations, their samples, one proposed base path
+    const base::TargetLayout layout;
+    std::vector<std::pair<double, double>> points;
+    {
+        const auto scene = scene::loadScene(options.scene);
+        const base::MobileDualArm robot(*scene);
+        const auto& t = r.mapping.joints;
+        const Eigen::Index step = std::max<Eigen::Index>(1, t.samples.rows() / 8000);
+        for (Eigen::Index i = 0; i < t.samples.rows(); i += step)
+            points.emplace_back(t.samples(i, robot.baseDofs()[0]), t.samples(i, robot.baseDofs()[1]));
+        std::vector<std::pair<double, double>> path;
+        for (const auto& run : r.runs)
+            if (run.planner == "proposed" && !run.path.empty()) {
+                for (const auto& q : run.path) path.emplace_back(q[robot.baseDofs()[0]], q[robot.baseDofs()[1]]);
+                planning::PathFile file;
+                file.path.jointNames = scene->jointNames();
+                file.path.waypoints = run.path;
+                file.metadata = {{"study", "mobile-base"}, {"case", "proposed"}, {"query", run.query}, {"seed", run.seed}};
+                planning::writePathJson((fs::path(out) / "proposed_run1.path.json").string(), file);
+                break;
+            }
+        plots::savePng(1000, 900, QString::fromStdString((fs::path(out) / "fig_sectors.png").string()), [&](QPaintDevice& device) {
+            plots::paintSectorPartition(device, r.partition, layout.tableRadius, points, path);
+        });
+    }
+
+    // the report
+    std::ostringstream md;
+    const auto& classic = r.cases.at(0);
+    const auto& proposed = r.cases.at(1);
+    md << "# Seed 000, \"Including base movements\", reproduced on the mobile-base scene\n\n"
+       << "Made by sinergia-cli " << kVersion << " (`" << options.scene << "`): the virtual walker's 216 demonstrations "
+       << "(SEED_SPECS S5.7, walker seed " << options.walker.seed << "; " << fixed(r.walkSeconds, 1) << " s), mapped onto the "
+       << "dual-UR5 on its planar base with the elbow marker choosing the IK solution (" << r.mapping.mapped << " samples, "
+       << r.mapping.runs << " continuous runs, " << r.mapping.splits << " splits, " << r.mapping.dropped << " left out; "
+       << fixed(r.mapSeconds, 1) << " s).\n\n";
+    md << "## The annular-sector partition\n\n"
+       << r.partition.leaves().size() << " sectors from " << r.partition.samples << " samples (" << r.partition.outside
+       << " outside the root sector rho in [" << fixed(r.partition.rules.rhoMin, 2) << ", " << fixed(r.partition.rules.rhoMax, 2)
+       << "] m, phi in [" << fixed(r.partition.rules.phiMin, 2) << ", " << fixed(r.partition.rules.phiMax, 2) << "] rad), built in "
+       << fixed(r.partition.buildSeconds, 2) << " s; rules: N_min " << r.partition.rules.minSamples << ", aspect ratio in ["
+       << fixed(r.partition.rules.aspectMin, 3) << ", " << fixed(r.partition.rules.aspectMax, 3) << "], " << r.partition.rules.cuts
+       << " cuts per axis, Sigma + " << r.partition.rules.regulariser << " I. The planner uses the partition without the "
+       << r.queries.size() << " held-out demonstrations (" << r.training.leaves().size() << " sectors, `training_sectors.json`).\n\n"
+       << "![sectors](fig_sectors.png)\n\n| sector | rho [m] | phi [rad] | samples | p (95%) |\n|---|---|---|---|---|\n";
+    for (int leaf : r.partition.leaves()) {
+        const auto& s = r.partition.nodes[size_t(leaf)];
+        md << "| " << leaf << " | " << fixed(s.rho0, 2) << " - " << fixed(s.rho1, 2) << " | " << fixed(s.phi0, 2) << " - "
+           << fixed(s.phi1, 2) << " | " << s.samples << " | " << s.basis.q << " |\n";
+    }
+    md << "\nLikeness between neighbouring sectors:\n\n| a | b | L |\n|---|---|---|\n";
+    for (const auto& n : r.partition.neighbours()) md << "| " << n.a << " | " << n.b << " | " << likenessText(n.likeness) << " |\n";
+    md << "\n## Results (the seed's table)\n\n"
+       << "Both cases: " << options.planner << ", the same " << r.queries.size() << " held-out queries (each a demonstration's "
+       << "first and last mapped samples: walking in, grasping), " << options.runs << " runs per case (query = run mod "
+       << r.queries.size() << ", seed " << options.seed << " + run / " << r.queries.size() << "), time limit "
+       << fixed(options.timeLimit, 1) << " s, motions checked every " << r.motionResolution << " rad of the joints and "
+       << r.motionResolution << " m of the base. Classic: the full 15-D space, uniform samples. Proposed: the arms in the B_p "
+       << "of the sector the base is in (samples and every step projected). Times, counts and lengths over solved runs; "
+       << "arm path length = sum of |delta theta| of the 12 arm joints.\n\n"
+       << "| planner | success | time [s] mean / median | iterations mean / median | collision checks mean / median | "
+          "valid segments [%] mean / median | arm path [rad] mean / median | base path [m] mean / median |\n"
+       << "|---|---|---|---|---|---|---|---|\n";
+    for (const auto* c : {&proposed, &classic})
+        md << "| " << (c == &proposed ? "proposed (sectors' B_p)" : "RRT-Connect (15-D)") << " | " << fixed(100 * c->successRate, 0)
+           << "% (" << c->solved << "/" << c->runs << ") | " << fixed(c->meanTime, 3) << " / " << fixed(c->medianTime, 3) << " | "
+           << fixed(c->meanIterations, 0) << " / " << fixed(c->medianIterations, 0) << " | " << fixed(c->meanChecks, 0) << " / "
+           << fixed(c->medianChecks, 0) << " | " << fixed(c->meanValidSegments, 2) << " / " << fixed(c->medianValidSegments, 2)
+           << " | " << fixed(c->meanLength, 3) << " / " << fixed(c->medianLength, 3) << " | " << fixed(c->meanBasePath, 3) << " / "
+           << fixed(c->medianBasePath, 3) << " |\n";
+    md << "| seed 000, proposed | 100% | 2.923 | 290 | 2156 | 74.09 | 4.378 | - |\n"
+       << "| seed 000, RRT-Connect | 100% | 11.378 | 1940 | 6532 | 63.32 | 4.731 | - |\n\n"
+       << "Median time ratio classic / proposed: " << fixed(summary.value("speedup_median_time", 0.0), 2)
+       << " (seed: 3.89). Per-run records: `runs.csv`; figures: `summary.json`.\n";
+    writeFileAtomically((fs::path(out) / "README.md").string(), md.str());
+    printJson({{"out", out},
+               {"report", (fs::path(out) / "README.md").string()},
+               {"sectors", r.partition.leaves().size()},
+               {"classic_median_time_s", classic.medianTime},
+               {"proposed_median_time_s", proposed.medianTime},
+               {"speedup_median_time", summary.value("speedup_median_time", 0.0)},
+               {"classic_success_rate", classic.successRate},
+               {"proposed_success_rate", proposed.successRate}});
+    return r.cancelled ? kExitFailed : kExitSuccess;
+}
+
+}  // namespace sinergia::cli

@@ -1,0 +1,41 @@
+#include "core/base/base_partition.h"
+
+#include "core/common/error.h"
+
+#include <algorithm>
+
+namespace sinergia::base {
+
+synergy::SectorPartition partitionJointTable(const MobileDualArm& robot, const TargetLayout& layout, const synergy::JointTable& table,
+                                             const synergy::SectorRules& rules, const std::set<int>& leftOut, const std::string& source)
+{
+    auto column = [&](const std::string& name) {
+        const auto it = std::find(table.jointNames.begin(), table.jointNames.end(), name);
+        if (it == table.jointNames.end())
+            throw InputError(source, 1, name, "the joint table has no column for the mobile robot's joint '" + name + "'");
+        return Eigen::Index(it - table.jointNames.begin());
+    };
+    const std::vector<std::string> baseNames = robot.baseJointNames(), armNames = robot.armJointNames();
+    const Eigen::Index cx = column(baseNames[0]), cy = column(baseNames[1]);
+    std::vector<Eigen::Index> arms;
+    for (const auto& name : armNames) arms.push_back(column(name));
+    if (!leftOut.empty() && table.runs.size() != size_t(table.samples.rows()))
+        throw InputError(source, 1, "execution", "held-out executions need the table's run columns");
+    std::vector<Eigen::Index> rows;
+    for (Eigen::Index i = 0; i < table.samples.rows(); ++i)
+        if (leftOut.empty() || !leftOut.count(table.runs[size_t(i)].execution)) rows.push_back(i);
+    const synergy::PolarFrame frame = layout.frame(0.0);
+    const Eigen::Index n = Eigen::Index(rows.size());
+    Eigen::VectorXd rho(n), phi(n);
+    Eigen::MatrixXd armSamples(n, Eigen::Index(arms.size()));
+    for (Eigen::Index r = 0; r < n; ++r) {
+        const auto row = table.samples.row(rows[size_t(r)]);
+        frame.polar(row[cx], row[cy], rho[r], phi[r]);
+        for (size_t j = 0; j < arms.size(); ++j) armSamples(r, Eigen::Index(j)) = row[arms[j]];
+    }
+    synergy::SectorPartition partition = synergy::buildSectorPartition(rho, phi, armSamples, armNames, rules, frame);
+    partition.baseJoints = baseNames;
+    return partition;
+}
+
+}  // namespace sinergia::base

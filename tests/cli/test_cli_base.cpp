@@ -1,0 +1,130 @@
+// End-to-end: the mobile base of seed 000 (base walk, base map, base partition) and
+// reproduce --study mobile-base.
+
+#include "tests/cli/cli_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace sinergia::test {
+namespace {
+
+std::string readText(const std::string& path)
+{
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+/// Marker and joint files of the walker's first `count` demonstrations (made once per process).
+struct Walked {
+    std::string markers, joints;
+};
+const Walked& walked()
+{
+    static const Walked files = [] {
+        Walked w{scratchFile("base_markers.csv"), scratchFile("base_joints.csv")};
+        const CliRun walk = runCli("base walk --first 1 --count 12 --seed 3 --out " + w.markers);
+        EXPECT_EQ(walk.exitCode, 0) << walk.err;
+        const CliRun map = runCli("base map " + w.markers + " --out " + w.joints);
+        EXPECT_EQ(map.exitCode, 0) << map.err;
+        return w;
+    }();
+    return files;
+}
+
+// walk -> map -> partition: the files chain, the mapping keeps every demonstration one run,
+// and the partition writes its sectors, their likeness and a figure.
+TEST(CliBase, WalkMapPartition)
+{
+    const Walked& w = walked();
+    const std::string text = readText(w.markers);
+    EXPECT_EQ(text.rfind("# rate_hz: 50", 0), 0u);
+    const CliRun again = runCli("base map " + w.markers + " --out " + scratchFile("base_joints2.csv"));
+    ASSERT_EQ(again.exitCode, 0) << again.err;
+    EXPECT_EQ(again.json()["runs"], 12);
+    EXPECT_EQ(again.json()["splits"], 0);
+    const std::string sectors = scratchFile("base_sectors.json"), plot = scratchFile("base_sectors.png");
+    const CliRun part = runCli("base partition " + w.joints + " --min-samples 150 --out " + sectors + " --plot " + plot);
+    ASSERT_EQ(part.exitCode, 0) << part.err;
+    const auto json = part.json();
+    EXPECT_GE(json["sectors"].get<int>(), 2);
+    EXPECT_EQ(json["leaves"].size(), json["sectors"].get<size_t>());
+    EXPECT_LT(json["build_seconds"].get<double>(), 10.0);
+    EXPECT_TRUE(std::filesystem::exists(plot));
+    const auto file = nlohmann::json::parse(readText(sectors));
+    EXPECT_EQ(file["base_joints"].size(), 3u);
+    EXPECT_EQ(file["joint_names"].size(), 12u);
+}
+
+// Marker files with a missing marker or a non-finite position are bad input: exit 2 naming
+// the file, the line and the column.
+TEST(CliBase, BadMarkerFilesAreExit2)
+{
+    const std::string text = readText(walked().markers);
+    std::istringstream lines(text);
+    std::string rate, comment, header, first, second;
+    std::getline(lines, rate);
+    std::getline(lines, comment);
+    std::getline(lines, header);
+    std::getline(lines, first);
+    std::getline(lines, second);
+    {
+        // the right elbow's y column removed from the header and the rows
+        auto drop = [](std::string row, int column) {
+            size_t begin = 0;
+            for (int c = 0; c < column; ++c) begin = row.find(',', begin) + 1;
+            const size_t end = row.find(',', begin);
+            return row.erase(begin - 1, end - begin + 1);
+        };
+        int column = 0;
+        for (size_t at = 0; (at = header.find(',', at)) != std::string::npos && header.compare(at + 1, 13, "right_elbow_y") != 0; ++at)
+            ++column;
+        const std::string bad = scratchFile("base_missing.csv");
+        std::ofstream(bad) << rate << "\n" << drop(header, column + 1) << "\n" << drop(first, column + 1) << "\n";
+        const CliRun run = runCli("base map " + bad + " --out " + scratchFile("x.csv"));
+        EXPECT_EQ(run.exitCode, 2) << run.err;
+        EXPECT_NE(run.err.find(bad), std::string::npos) << run.err;
+        EXPECT_NE(run.err.find("right_elbow_y"), std::string::npos) << run.err;
+    }
+    {
+        // a NaN for the left wrist's z on the second data row (line 5 of the file)
+        std::string row = second;
+        size_t begin = 0;
+        int column = 0;
+        for (size_t at = 0; (at = header.find(',', at)) != std::string::npos && header.compare(at + 1, 12, "left_wrist_z") != 0; ++at)
+            ++column;
+        for (int c = 0; c <= column; ++c) begin = row.find(',', begin) + 1;
+        row.replace(begin, row.find(',', begin) - begin, "nan");
+        const std::string bad = scratchFile("base_nan.csv");
+        std::ofstream(bad) << rate << "\n" << comment << "\n" << header << "\n" << first << "\n" << row << "\n";
+        const CliRun run = runCli("base map " + bad + " --out " + scratchFile("x.csv"));
+        EXPECT_EQ(run.exitCode, 2) << run.err;
+        EXPECT_NE(run.err.find(bad + ":5"), std::string::npos) << run.err;
+        EXPECT_NE(run.err.find("left_wrist_z"), std::string::npos) << run.err;
+    }
+}
+
+// A joint table without the robot's joints, and rules out of range, are exit 2 naming them.
+TEST(CliBase, BadPartitionInputIsExit2)
+{
+    const std::string table = scratchFile("base_other.csv");
+    std::ofstream(table) << "time,a,b\n0,1,2\n0.02,1,2\n";
+    const CliRun run = runCli("base partition " + table + " --out " + scratchFile("s.json"));
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.err.find(table), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("base_x"), std::string::npos) << run.err;
+    const CliRun rules = runCli("base partition " + walked().joints + " --aspect-min 0 --out " + scratchFile("s.json"));
+    EXPECT_EQ(rules.exitCode, 2);
+    EXPECT_NE(rules.err.find("--aspect-min"), std::string::npos) << rules.err;
+    const CliRun few = runCli("base partition " + walked().joints + " --min-samples 100000 --out " + scratchFile("s.json"));
+    EXPECT_EQ(few.exitCode, 2);
+    EXPECT_NE(few.err.find("samples"), std::string::npos) << few.err;
+}
+
+}  // namespace
+}  // namespace sinergia::test

@@ -1,0 +1,645 @@
+// The mobile base of seed 000 ("Including base movements"; SEED_SPECS S5): the planar base,
+// the virtual walker's grid, marker files, the annular-sector partition and planning in it.
+
+#include "core/base/marker_mapping.h"
+#include "core/base/marker_recording.h"
+#include "core/base/mobile_robot.h"
+#include "core/base/target_layout.h"
+#include "core/base/virtual_walker.h"
+#include "core/collision/collision_context.h"
+#include "core/collision/collision_world.h"
+#include "core/common/error.h"
+#include "core/common/stop_token.h"
+#include "core/experiments/plan_query.h"
+#include "core/planning/path_validator.h"
+#include "core/planning/planner_registry.h"
+#include "core/planning/sector_space.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_loader.h"
+#include "core/synergy/sector_partition.h"
+#include "core/synergy/subspace.h"
+#include "tests/support/temp_dir.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <set>
+#include <thread>
+
+using namespace sinergia;
+
+namespace {
+
+const std::string kScene = SINERGIA_SOURCE_DIR "/scenes/mobile_base/scene.yaml";
+
+std::shared_ptr<const scene::Scene> mobileScene()
+{
+    static const std::shared_ptr<const scene::Scene> scene = scene::loadScene(kScene);
+    return scene;
+}
+
+/// The mapping's joint table of `count` demonstrations of the grid (from its start).
+demos::MappingResult mappedWalks(const base::MobileDualArm& robot, int first, int count, std::uint32_t seed = 1)
+{
+    const auto grid = base::walkParameterGrid();
+    std::vector<base::WalkParameters> some(grid.begin() + first, grid.begin() + first + count);
+    base::WalkerOptions options;
+    options.seed = seed;
+    const base::WalkRecording walks = base::recordWalks(robot, base::TargetLayout{}, some, options);
+    Eigen::VectorXd reference = Eigen::VectorXd::Zero(robot.scene().dofCount());
+    const auto rest = base::restPosture(robot);
+    robot.setArmJoints(reference, 0, rest[0]);
+    robot.setArmJoints(reference, 1, rest[1]);
+    return base::mapMarkers(robot, walks.markers, reference);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// the robot on its planar base
+
+// Moving the base moves every arm frame rigidly: x, y along the floor, yaw about the vertical.
+TEST(MobileRobot, PlanarBaseForwardKinematics)
+{
+    const auto scene = mobileScene();
+    const base::MobileDualArm robot(*scene);
+    ASSERT_EQ(scene->dofCount(), 15);
+    const model::Ur5Joints joints = {0.3, -1.2, 1.0, -0.5, 1.1, 0.2};
+    const base::BasePose origin;
+    const base::BasePose moved{-1.5, 0.8, 0.7};
+    const Eigen::Isometry3d base = robot.baseFrame(moved);
+    EXPECT_NEAR(base.translation().x(), -1.5, 1e-12);
+    EXPECT_NEAR(base.translation().y(), 0.8, 1e-12);
+    EXPECT_NEAR(base.translation().z(), 0.0, 1e-12);
+    EXPECT_NEAR(std::atan2(base.linear()(1, 0), base.linear()(0, 0)), 0.7, 1e-12);
+    for (int side = 0; side < 2; ++side) {
+        const Eigen::Isometry3d atOrigin = robot.wrist(origin, side, joints);
+        const Eigen::Isometry3d atMoved = robot.wrist(moved, side, joints);
+        EXPECT_TRUE(atMoved.isApprox(base * atOrigin, 1e-9));
+        EXPECT_NEAR(atMoved.translation().z(), atOrigin.translation().z(), 1e-12);
+    }
+    // the configuration's base part round-trips
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(scene->dofCount());
+    robot.setBasePose(q, moved);
+    robot.setArmJoints(q, 1, joints);
+    const base::BasePose back = robot.basePose(q);
+    EXPECT_DOUBLE_EQ(back.x, moved.x);
+    EXPECT_DOUBLE_EQ(back.y, moved.y);
+    EXPECT_DOUBLE_EQ(back.yaw, moved.yaw);
+    EXPECT_EQ(robot.armJoints(q, 1), joints);
+}
+
+// The base's limits are the URDF's: x in [-3.3, 0.3] m (the floor before the table), y in
+// [-3.3, 3.3] m, yaw in [-pi, pi].
+TEST(MobileRobot, BaseLimits)
+{
+    const auto scene = mobileScene();
+    const base::MobileDualArm robot(*scene);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(scene->dofCount());
+    robot.setBasePose(q, {-2.0, 1.0, 0.5});
+    EXPECT_TRUE(scene->withinLimits(q));
+    for (const base::BasePose& outside : {base::BasePose{-3.4, 0, 0}, base::BasePose{0.4, 0, 0}, base::BasePose{-1, 3.4, 0},
+                                          base::BasePose{-1, 0, 3.2}}) {
+        Eigen::VectorXd r = q;
+        robot.setBasePose(r, outside);
+        EXPECT_FALSE(scene->withinLimits(r)) << outside.x << " " << outside.y << " " << outside.yaw;
+    }
+    const auto& d = robot.baseDofs();
+    EXPECT_NEAR(scene->lowerLimits()[d[0]], -3.3, 1e-12);
+    EXPECT_NEAR(scene->upperLimits()[d[0]], 0.3, 1e-12);
+    EXPECT_NEAR(scene->upperLimits()[d[2]], M_PI, 1e-9);
+}
+
+// The base's body collides with the table: standing at the table's centre is in collision,
+// at 2 m from it with the arms at rest is free.
+TEST(MobileRobot, BaseCollisionBody)
+{
+    const auto scene = mobileScene();
+    const base::MobileDualArm robot(*scene);
+    const collision::CollisionWorld world(scene);
+    collision::CollisionContext context(world);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(scene->dofCount());
+    const auto rest = base::restPosture(robot);
+    robot.setArmJoints(q, 0, rest[0]);
+    robot.setArmJoints(q, 1, rest[1]);
+    robot.setBasePose(q, {-2.0, 0.0, 0.0});
+    EXPECT_FALSE(context.inCollision(q));
+    robot.setBasePose(q, {-0.4, 0.0, 0.0});
+    EXPECT_TRUE(context.inCollision(q));
+}
+
+// A scene without the planar base joints is refused with a message naming them.
+TEST(MobileRobot, SceneWithoutBaseIsRefused)
+{
+    const auto dual = scene::loadScene(SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml");
+    try {
+        const base::MobileDualArm robot(*dual);
+        FAIL() << "a fixed torso was taken for a mobile base";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("base_x"), std::string::npos) << e.what();
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// the walker
+
+// The grid is the seed's 216 combinations, each once.
+TEST(VirtualWalker, ParameterGridCoversThe216Combinations)
+{
+    const auto grid = base::walkParameterGrid();
+    ASSERT_EQ(grid.size(), 216u);
+    std::set<std::vector<long>> seen;
+    std::set<long> thetas, rhos, phis, psis, heights;
+    auto key = [](double v) { return std::lround(v * 1e6); };
+    for (const auto& p : grid) {
+        seen.insert({key(p.thetaT), key(p.rho), key(p.phi), key(p.psi), key(p.heightLeft), key(p.heightRight)});
+        thetas.insert(key(p.thetaT));
+        rhos.insert(key(p.rho));
+        phis.insert(key(p.phi));
+        psis.insert(key(p.psi));
+        heights.insert(key(p.heightLeft));
+        heights.insert(key(p.heightRight));
+    }
+    EXPECT_EQ(seen.size(), 216u);
+    EXPECT_EQ(thetas, (std::set<long>{key(-M_PI / 4), 0, key(M_PI / 4)}));
+    EXPECT_EQ(rhos, (std::set<long>{key(2.0), key(3.0)}));
+    EXPECT_EQ(phis, (std::set<long>{key(-M_PI / 6), 0, key(M_PI / 6)}));
+    EXPECT_EQ(psis, phis);
+    EXPECT_EQ(heights, (std::set<long>{key(1.0), key(1.5)}));
+}
+
+// Walking is seeded: the same seed gives the same markers, another seed other ones; each
+// demonstration walks from its start to the stand point in front of the table.
+TEST(VirtualWalker, SeededAndWalksToTheTable)
+{
+    const auto scene = mobileScene();
+    const base::MobileDualArm robot(*scene);
+    const base::TargetLayout layout;
+    const auto grid = base::walkParameterGrid();
+    const std::vector<base::WalkParameters> two(grid.begin() + 100, grid.begin() + 102);
+    base::WalkerOptions options;
+    options.seed = 7;
+    const base::WalkRecording a = base::recordWalks(robot, layout, two, options);
+    const base::WalkRecording b = base::recordWalks(robot, layout, two, options);
+    options.seed = 8;
+    const base::WalkRecording c = base::recordWalks(robot, layout, two, options);
+    ASSERT_EQ(a.markers.samples.size(), b.markers.samples.size());
+    ASSERT_FALSE(a.markers.samples.empty());
+    EXPECT_EQ(a.markers.samples[10].arms[0].wrist, b.markers.samples[10].arms[0].wrist);
+    EXPECT_NE(a.markers.samples[10].arms[0].wrist, c.markers.samples[10].arms[0].wrist);
+    ASSERT_EQ(a.demonstrations.size(), 2u);
+    for (const auto& d : a.demonstrations) {
+        const base::BasePose start = robot.basePose(d.configurations.front());
+        const base::BasePose end = robot.basePose(d.configurations.back());
+        const base::BasePose stand = layout.standPose(d.parameters.thetaT);
+        EXPECT_NEAR(std::hypot(start.x, start.y), d.parameters.rho, 0.05);
+        EXPECT_LT(std::hypot(end.x - stand.x, end.y - stand.y), 0.1);
+        EXPECT_GT(d.times.back(), 2.0);
+        EXPECT_LT(d.times.back(), 12.0);
+    }
+}
+
+// The mapping recovers the walked base within centimetres and keeps each demonstration one
+// continuous run (no jumps: no joint moves more than the speed rule between samples).
+TEST(MarkerMapping, ContinuousRunsAndTheBase)
+{
+    const auto scene = mobileScene();
+    const base::MobileDualArm robot(*scene);
+    const demos::MappingResult m = mappedWalks(robot, 40, 3);
+    EXPECT_EQ(m.runs, 3);
+    EXPECT_EQ(m.splits, 0);
+    EXPECT_EQ(m.dropped, 0);
+    EXPECT_LT(m.largestStep, demos::kMaxJointSpeed / 50.0 + 1e-9);
+    ASSERT_GT(m.mapped, 300);
+}
+
+// ---------------------------------------------------------------------------------------------
+// marker files
+
+TEST(MarkerRecording, CsvRoundTrip)
+{
+    const auto scene = mobileScene();
+    const base::MobileDualArm robot(*scene);
+    const auto grid = base::walkParameterGrid();
+    const base::WalkRecording walks = base::recordWalks(robot, base::TargetLayout{}, {grid[5]});
+    test::TempDir dir;
+    const std::string path = dir.path("markers.csv");
+    base::writeMarkerCsv(path, walks.markers);
+    const base::MarkerRecording back = base::readMarkerCsv(path);
+    EXPECT_DOUBLE_EQ(back.rate, walks.markers.rate);
+    ASSERT_EQ(back.samples.size(), walks.markers.samples.size());
+    const auto& s = back.samples[20];
+    const auto& t = walks.markers.samples[20];
+    EXPECT_LT((s.arms[1].elbow - t.arms[1].elbow).norm(), 1e-8);
+    EXPECT_LT(s.arms[0].palm.angularDistance(t.arms[0].palm), 1e-7);
+    EXPECT_NEAR(s.thetaT, t.thetaT, 1e-9);
+}
+
+namespace {
+
+/// Writes a two-row marker file, with `edit` applied to the text of the header and rows.
+std::string markerFile(const test::TempDir& dir, const std::function<void(std::string& header, std::string& row)>& edit)
+{
+    std::string header = "sample,time,operator,execution,theta_t";
+    std::string row = "0,0,1,1,0";
+    for (const char* arm : {"left", "right"}) {
+        for (const char* point : {"shoulder", "elbow", "wrist"})
+            for (const char* axis : {"x", "y", "z"}) {
+                header += std::string(",") + arm + "_" + point + "_" + axis;
+                row += ",0.5";
+            }
+        for (const char* q : {"qw", "qx", "qy", "qz"}) {
+            header += std::string(",") + arm + "_palm_" + q;
+            row += std::string(q) == "qw" ? ",1" : ",0";
+        }
+    }
+    edit(header, row);
+    const std::string path = dir.path("bad.csv");
+    std::ofstream(path) << "# rate_hz: 50\n" << header << "\n" << row << "\n" << row << "\n";
+    return path;
+}
+
+/// The InputError readMarkerCsv throws for `path`.
+InputError markerError(const std::string& path)
+{
+    try {
+        base::readMarkerCsv(path);
+    } catch (const InputError& e) {
+        return e;
+    }
+    ADD_FAILURE() << "no error for " << path;
+    return InputError("", 0, "", "");
+}
+
+}  // namespace
+
+// A missing marker names the column; a non-finite position names the file, the line and the
+// column; a palm quaternion that is not unit names its column too.
+TEST(MarkerRecording, BadInputNamesFileLineAndField)
+{
+    test::TempDir dir;
+    {
+        const std::string path = markerFile(dir, [](std::string& header, std::string& row) {
+            header.replace(header.find(",right_elbow_y"), 14, "");
+            row.erase(row.rfind(",0.5"), 4);
+        });
+        const InputError e = markerError(path);
+        EXPECT_EQ(e.file(), path);
+        EXPECT_NE(std::string(e.what()).find("right_elbow_y"), std::string::npos) << e.what();
+    }
+    {
+        const std::string path = markerFile(dir, [](std::string& header, std::string& row) {
+            (void)header;
+            row.replace(row.find(",0.5"), 4, ",nan");
+        });
+        const InputError e = markerError(path);
+        EXPECT_EQ(e.file(), path);
+        EXPECT_EQ(e.line(), 3);
+        EXPECT_EQ(e.field(), "left_shoulder_x") << e.what();
+    }
+    {
+        const std::string path = markerFile(dir, [](std::string& header, std::string& row) {
+            (void)header;
+            row.replace(row.find(",0.5"), 4, ",inf");
+        });
+        EXPECT_EQ(markerError(path).field(), "left_shoulder_x");
+    }
+    {
+        const std::string path = markerFile(dir, [](std::string& header, std::string& row) {
+            (void)header;
+            row.replace(row.find(",1,0,0,0"), 8, ",2,0,0,0");
+        });
+        const InputError e = markerError(path);
+        EXPECT_NE(e.field().find("palm"), std::string::npos) << e.what();
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// the annular-sector partition
+
+namespace {
+
+struct Planted {
+    Eigen::VectorXd rho, phi;
+    Eigen::MatrixXd arms;
+    std::vector<std::string> names;
+};
+
+/// Samples over the root sector whose 4 joints follow one synergy (joints 0 and 1 together)
+/// below `boundary` along `axis` (0: rho, 1: phi) and another (joints 2 and 3 opposed, another
+/// mean) above it.
+Planted plantedRegions(double boundary, int count, std::uint32_t seed, int axis = 0)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    Planted p;
+    p.rho.resize(count);
+    p.phi.resize(count);
+    p.arms.resize(count, 4);
+    p.names = {"j1", "j2", "j3", "j4"};
+    for (int i = 0; i < count; ++i) {
+        p.rho[i] = std::sqrt(0.4 * 0.4 + unit(rng) * (3.3 * 3.3 - 0.4 * 0.4));
+        p.phi[i] = -M_PI / 2 + M_PI * unit(rng);
+        const double s = 0.5 * normal(rng);
+        Eigen::Vector4d noise(normal(rng), normal(rng), normal(rng), normal(rng));
+        if ((axis == 0 ? p.rho[i] : p.phi[i]) < boundary) p.arms.row(i) = (Eigen::Vector4d(s, s, 0.0, 0.0) + 0.01 * noise).transpose();
+        else p.arms.row(i) = (Eigen::Vector4d(1.0, 1.0, 0.5 + s, 0.5 - s) + 0.01 * noise).transpose();
+    }
+    return p;
+}
+
+}  // namespace
+
+// Two planted regions of different synergies either side of phi = -0.2 pi (the root's 30% cut):
+// the first split is by phi there, f = max(L(Q, Q-), L(Q, Q+)) near 0, and each side keeps its
+// one synergy (p = 1).
+TEST(SectorPartition, FindsAPlantedBoundaryInPhi)
+{
+    const double boundary = -M_PI / 2 + 0.3 * M_PI;
+    const Planted p = plantedRegions(boundary, 20000, 3, 1);
+    const synergy::SectorPartition part = synergy::buildSectorPartition(p.rho, p.phi, p.arms, p.names);
+    ASSERT_GT(part.nodes.size(), 1u);
+    EXPECT_EQ(part.nodes[0].axis, 1);
+    EXPECT_NEAR(part.nodes[0].cut, boundary, 1e-9);
+    EXPECT_LT(part.nodes[0].f, 0.5);  // the parent holds both: it is like its larger half
+    for (int leaf : part.leaves()) EXPECT_EQ(part.nodes[size_t(leaf)].basis.q, 1) << leaf;
+}
+
+// Two planted regions either side of rho = 1.56 m: no rho cut of the root keeps both halves'
+// aspect ratio in [1/3, 3] (the annulus is too wide), so the root splits by phi; below it the
+// boundary is found: a split by rho at 1.56 m with f near 0, and no sector straddles it.
+TEST(SectorPartition, FindsAPlantedBoundaryInRho)
+{
+    const double boundary = 0.4 + 0.4 * (3.3 - 0.4);  // the 40% cut of rho
+    const Planted p = plantedRegions(boundary, 40000, 3, 0);
+    const synergy::SectorPartition part = synergy::buildSectorPartition(p.rho, p.phi, p.arms, p.names);
+    EXPECT_EQ(part.nodes[0].axis, 1);
+    bool found = false;
+    for (const auto& node : part.nodes)
+        if (node.axis == 0 && std::abs(node.cut - boundary) < 1e-9) {
+            found = true;
+            EXPECT_LT(node.f, 0.5);
+        }
+    EXPECT_TRUE(found);
+    for (int leaf : part.leaves()) {
+        const synergy::Sector& s = part.nodes[size_t(leaf)];
+        EXPECT_TRUE(s.rho1 <= boundary + 1e-9 || s.rho0 >= boundary - 1e-9) << s.rho0 << " " << s.rho1;
+        EXPECT_EQ(s.basis.q, 1) << leaf;
+    }
+}
+
+// No sector breaks the minimum-sample or the aspect-ratio rule, every sample falls in
+// exactly one sector (and locate() finds it), and the leaves' samples add up.
+TEST(SectorPartition, RulesAndEverySampleInOneSector)
+{
+    const Planted p = plantedRegions(1.56, 30000, 5);
+    synergy::SectorRules rules;
+    rules.minSamples = 800;
+    const synergy::SectorPartition part = synergy::buildSectorPartition(p.rho, p.phi, p.arms, p.names, rules);
+    const std::vector<int> leaves = part.leaves();
+    ASSERT_GT(leaves.size(), 1u);
+    long long total = 0;
+    for (int leaf : leaves) {
+        const synergy::Sector& s = part.nodes[size_t(leaf)];
+        EXPECT_GE(s.samples, rules.minSamples);
+        if (leaf != 0) {
+            EXPECT_GE(s.aspectRatio(), rules.aspectMin - 1e-9);
+            EXPECT_LE(s.aspectRatio(), rules.aspectMax + 1e-9);
+        }
+        total += s.samples;
+    }
+    EXPECT_EQ(total, part.samples);
+    EXPECT_EQ(part.samples, 30000);
+    std::vector<long long> counted(part.nodes.size(), 0);
+    for (Eigen::Index i = 0; i < p.rho.size(); ++i) {
+        int holders = 0, holder = -1;
+        for (int leaf : leaves) {
+            const synergy::Sector& s = part.nodes[size_t(leaf)];
+            // half-open: [rho0, rho1) x [phi0, phi1), closed at the root's outer edges
+            const bool inRho = p.rho[i] >= s.rho0 && (p.rho[i] < s.rho1 || s.rho1 == rules.rhoMax);
+            const bool inPhi = p.phi[i] >= s.phi0 && (p.phi[i] < s.phi1 || s.phi1 == rules.phiMax);
+            if (inRho && inPhi) ++holders, holder = leaf;
+        }
+        ASSERT_EQ(holders, 1) << i;
+        EXPECT_EQ(part.locate(p.rho[i], p.phi[i]), holder);
+        ++counted[size_t(holder)];
+    }
+    for (int leaf : leaves) EXPECT_EQ(counted[size_t(leaf)], part.nodes[size_t(leaf)].samples);
+    // neighbours share boundary; the planted regions' neighbours are unlike each other
+    bool across = false;
+    for (const auto& n : part.neighbours()) {
+        const bool aNear = part.nodes[size_t(n.a)].rho1 <= 1.56 + 1e-9, bNear = part.nodes[size_t(n.b)].rho1 <= 1.56 + 1e-9;
+        if (aNear != bNear) {
+            across = true;
+            EXPECT_LT(n.likeness, 1e-3);
+        }
+    }
+    EXPECT_TRUE(across);
+}
+
+// The same data give the same partition; the JSON file round-trips it.
+TEST(SectorPartition, DeterministicAndJsonRoundTrip)
+{
+    const Planted p = plantedRegions(1.56, 12000, 9);
+    const auto a = synergy::buildSectorPartition(p.rho, p.phi, p.arms, p.names);
+    const auto b = synergy::buildSectorPartition(p.rho, p.phi, p.arms, p.names);
+    ASSERT_EQ(a.nodes.size(), b.nodes.size());
+    for (size_t i = 0; i < a.nodes.size(); ++i) EXPECT_EQ(a.nodes[i].cut, b.nodes[i].cut);
+    test::TempDir dir;
+    const std::string path = dir.path("sectors.json");
+    synergy::SectorPartition withBase = a;
+    withBase.baseJoints = {"bx", "by", "byaw"};
+    synergy::writeSectorPartitionJson(path, withBase);
+    const synergy::SectorPartition back = synergy::readSectorPartitionJson(path);
+    ASSERT_EQ(back.nodes.size(), a.nodes.size());
+    EXPECT_EQ(back.leaves(), a.leaves());
+    EXPECT_EQ(back.baseJoints, withBase.baseJoints);
+    EXPECT_EQ(back.jointNames, a.jointNames);
+    for (size_t i = 0; i < a.nodes.size(); ++i) {
+        EXPECT_EQ(back.nodes[i].axis, a.nodes[i].axis);
+        EXPECT_NEAR(back.nodes[i].cut, a.nodes[i].cut, 1e-12);
+        EXPECT_EQ(back.nodes[i].basis.q, a.nodes[i].basis.q);
+        EXPECT_LT((back.nodes[i].basis.mean - a.nodes[i].basis.mean).norm(), 1e-12);
+    }
+    EXPECT_EQ(back.locate(2.0, 0.3), a.locate(2.0, 0.3));
+}
+
+// Rules out of range and too few samples are bad input naming the field.
+TEST(SectorPartition, BadInput)
+{
+    const Planted p = plantedRegions(1.56, 300, 1);
+    try {
+        synergy::buildSectorPartition(p.rho, p.phi, p.arms, p.names);
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "samples");
+    }
+    synergy::SectorRules rules;
+    rules.aspectMin = 0.0;
+    EXPECT_THROW(rules.check(), InputError);
+    rules = {};
+    rules.cuts = 0;
+    EXPECT_THROW(rules.check(), InputError);
+}
+
+// ---------------------------------------------------------------------------------------------
+// planning in the sectors' B_p
+
+namespace {
+
+/// The partition of a few mapped walks on the mobile scene (the planner's real input, smaller).
+const synergy::SectorPartition& walkPartition()
+{
+    static const synergy::SectorPartition partition = [] {
+        const auto scene = mobileScene();
+        const base::MobileDualArm robot(*scene);
+        const demos::MappingResult m = mappedWalks(robot, 0, 36);
+        const synergy::JointTable& t = m.joints;
+        const synergy::PolarFrame frame = base::TargetLayout{}.frame(0.0);
+        Eigen::VectorXd rho(t.samples.rows()), phi(t.samples.rows());
+        Eigen::MatrixXd arms(t.samples.rows(), 12);
+        for (Eigen::Index i = 0; i < t.samples.rows(); ++i) {
+            frame.polar(t.samples(i, robot.baseDofs()[0]), t.samples(i, robot.baseDofs()[1]), rho[i], phi[i]);
+            for (int j = 0; j < 12; ++j) arms(i, j) = t.samples(i, robot.armDofs()[size_t(j)]);
+        }
+        synergy::SectorRules rules;
+        rules.minSamples = 300;
+        synergy::SectorPartition p = synergy::buildSectorPartition(rho, phi, arms, robot.armJointNames(), rules, frame);
+        p.baseJoints = robot.baseJointNames();
+        return p;
+    }();
+    return partition;
+}
+
+/// A query of the mobile scene: the walk's first and last mapped samples of demonstration 3.
+struct MobileQuery {
+    Eigen::VectorXd start, goal;
+};
+MobileQuery walkQuery()
+{
+    const auto scene = mobileScene();
+    const base::MobileDualArm robot(*scene);
+    const demos::MappingResult m = mappedWalks(robot, 3, 1, 11);
+    return {m.joints.samples.row(0).transpose(), m.joints.samples.row(m.joints.samples.rows() - 1).transpose()};
+}
+
+experiments::PlanQuery sectorQuery(const MobileQuery& q, std::uint32_t seed, double timeLimit)
+{
+    experiments::PlanQuery query;
+    query.kind = experiments::PlanQuery::Kind::PointToPoint;
+    query.start = q.start;
+    query.goal = q.goal;
+    query.sectors = &walkPartition();
+    query.plan.planner = "RRTConnect";
+    query.plan.seed = seed;
+    query.plan.timeLimit = timeLimit;
+    return query;
+}
+
+}  // namespace
+
+// Every state the sector space samples or projects has its arms in the B_p of its base's sector.
+TEST(SectorSpace, SamplesAndProjectionsLieInTheirSectorsBp)
+{
+    const auto scene = mobileScene();
+    const planning::SectorSpace space(*scene, walkPartition());
+    const base::MobileDualArm robot(*scene);
+    std::mt19937 rng(4);
+    auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    for (int k = 0; k < 200; ++k) {
+        Eigen::VectorXd z;
+        space.sample(uniform, z);
+        ASSERT_EQ(z.size(), scene->dofCount());
+        for (int i = 0; i < z.size(); ++i)
+            EXPECT_TRUE(z[i] >= scene->lowerLimits()[i] && z[i] <= scene->upperLimits()[i]) << i << " " << z[i];
+        // already in B_p (unless the box reached beyond a limit and the sample was clamped)
+        const synergy::SubspaceBox box(walkPartition().nodes[size_t(space.sector(z))].basis);
+        Eigen::VectorXd arms(12);
+        for (int j = 0; j < 12; ++j) arms[j] = z[robot.armDofs()[size_t(j)]];
+        const bool clamped = (box.project(arms).point - arms).norm() > 1e-9;
+        if (!clamped) {
+            EXPECT_LT((space.projected(z) - z).norm(), 1e-9);
+        }
+        Eigen::VectorXd off = z;
+        for (int d : robot.armDofs()) off[d] += uniform(-0.3, 0.3);
+        const Eigen::VectorXd on = space.projected(off);
+        EXPECT_TRUE(scene->withinLimits(on));
+        EXPECT_EQ(space.sector(on), space.sector(off));  // the base is not moved
+        for (int d : robot.baseDofs()) EXPECT_EQ(on[d], off[d]);
+    }
+}
+
+// The proposed planner solves a walk's query with a validated path, and the same seed gives
+// the same path.
+TEST(SectorPlanning, SolvesDeterministicallyWithValidatedPaths)
+{
+    const auto scene = mobileScene();
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
+    const MobileQuery q = walkQuery();
+    const experiments::PlanOutcome a = experiments::runPlanQuery(*scene, registry, sectorQuery(q, 5, 30.0));
+    ASSERT_TRUE(a.solved()) << planning::planStatusName(a.status) << " " << a.message;
+    EXPECT_EQ(a.space, "sector synergy space");
+    const experiments::PlanOutcome b = experiments::runPlanQuery(*scene, registry, sectorQuery(q, 5, 30.0));
+    ASSERT_TRUE(b.solved());
+    ASSERT_EQ(a.path.waypoints.size(), b.path.waypoints.size());
+    for (size_t i = 0; i < a.path.waypoints.size(); ++i) EXPECT_EQ(a.path.waypoints[i], b.path.waypoints[i]);
+    EXPECT_LT((a.path.waypoints.front() - q.start).norm(), 1e-12);
+    EXPECT_LT((a.path.waypoints.back() - q.goal).norm(), 1e-12);
+    const collision::CollisionWorld world(scene);
+    const planning::PathValidation v = planning::validatePath(world, a.path, scene->motionResolution());
+    EXPECT_TRUE(v.valid);
+}
+
+// A stop requested from another thread ends the proposed planner's run within 10 ms: the goal
+// stands in a closed pen, so the run searches until it is stopped.
+TEST(SectorPlanning, StopsWithin10Milliseconds)
+{
+    test::TempDir dir;
+    const std::string yaml = std::string("scene: penned\nmotion_resolution: 0.01\nrobots:\n  - name: mobile\n    urdf: ") +
+                             SINERGIA_SOURCE_DIR + "/scenes/robots/mobile_dual_ur5.urdf\n    base: {position: [0, 0, 0], rpy: [0, 0, 0]}\n"
+                             "obstacles:\n"
+                             "  - {name: n, shape: box, size: [2.0, 0.1, 3.0], pose: {position: [-2.3, -3.25, 1.5]}}\n"
+                             "  - {name: s, shape: box, size: [2.0, 0.1, 3.0], pose: {position: [-2.3, -1.35, 1.5]}}\n"
+                             "  - {name: e, shape: box, size: [0.1, 2.0, 3.0], pose: {position: [-1.35, -2.3, 1.5]}}\n"
+                             "  - {name: w, shape: box, size: [0.1, 2.0, 3.0], pose: {position: [-3.25, -2.3, 1.5]}}\n"
+                             "  - {name: lid, shape: box, size: [2.0, 2.0, 0.1], pose: {position: [-2.3, -2.3, 3.0]}}\n";
+    const auto scene = scene::loadScene(dir.write("penned.yaml", yaml));
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
+    const base::MobileDualArm robot(*scene);
+    const MobileQuery q = walkQuery();
+    experiments::PlanQuery query = sectorQuery(q, 5, 60.0);
+    query.goal = q.start;
+    robot.setBasePose(query.goal, {-2.3, -2.3, robot.basePose(q.start).yaw});
+    StopSource source;
+    std::mutex mutex;
+    std::condition_variable running;
+    bool searching = false;
+    query.progress = [&](const planning::PlanProgress&) {
+        std::lock_guard<std::mutex> lock(mutex);
+        searching = true;
+        running.notify_one();
+    };
+    experiments::PlanOutcome outcome;
+    std::thread planner([&] {
+        outcome = experiments::runPlanQuery(*scene, registry, query, source.token());
+        std::lock_guard<std::mutex> lock(mutex);  // a run that ended first does not leave the test waiting
+        searching = true;
+        running.notify_one();
+    });
+    {
+        std::unique_lock<std::mutex> lock(mutex);
+        running.wait(lock, [&] { return searching; });
+    }
+    const auto stopped = std::chrono::steady_clock::now();
+    source.requestStop();
+    planner.join();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - stopped).count();
+    EXPECT_EQ(outcome.status, planning::PlanStatus::Cancelled) << planning::planStatusName(outcome.status) << " " << outcome.message;
+    EXPECT_LT(ms, 10.0);
+}
