@@ -43,11 +43,11 @@ void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyRes
 {
     std::ostringstream csv;
     csv << std::setprecision(10)
-        << "case,query,demonstration,seed,status,time_s,iterations,collision_checks,valid_segments_pct,arm_length_rad,base_path_m,sector_changes\n";
+        << "case,query,demonstration,seed,status,time_s,iterations,collision_checks,valid_segments_pct,arm_length_rad,base_path_m,sector_changes,message\n";
     for (const auto& run : r.runs)
         csv << run.planner << "," << run.query << "," << r.queries[size_t(run.query)].demonstration + 1 << "," << run.seed << ","
             << planning::planStatusName(run.status) << "," << run.timeSeconds << "," << run.iterations << "," << run.collisionChecks
-            << "," << run.validSegments << "," << run.armLengthRad << "," << run.basePathM << "," << run.sectorChanges << "\n";
+            << "," << run.validSegments << "," << run.armLengthRad << "," << run.basePathM << "," << run.sectorChanges << ",\"" << run.message << "\"\n";
     writeFileAtomically(path, csv.str());
 }
 
@@ -55,9 +55,9 @@ void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyRes
 
 int runReproduceMobileBase(const std::vector<std::string>& args, const Services& services)
 {
-    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples"}, {}, {}, 0, 1,
+    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "goal"}, {}, {}, 0, 1,
                        "sinergia-cli reproduce [SCENE] --study mobile-base --out DIR [--runs 20] [--time-limit 100] [--seed 1] "
-                       "[--walker-seed 1] [--queries 10] [--range 0] [--min-samples 500]"});
+                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4]"});
     experiments::MobileBaseStudyOptions options;
     options.scene = cli.positionals().empty() ? std::string(SINERGIA_MOBILE_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
@@ -67,6 +67,10 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     options.walker.seed = std::uint32_t(cli.integer("walker-seed", 1, 0, 4294967295LL));
     options.queries = int(cli.integer("queries", 10, 1, 216));
     options.rules.minSamples = int(cli.integer("min-samples", options.rules.minSamples, 2, 100000000));
+    options.rules.rhoMin = cli.number("rho-min", options.rules.rhoMin, 0.0, 3.0);
+    const std::string goal = cli.option("goal").value_or("grasp");
+    if (goal != "pre-grasp" && goal != "grasp") throw InputError("", 0, "--goal", "'" + goal + "' is not pre-grasp or grasp");
+    options.goal = goal == "grasp" ? experiments::MobileBaseStudyOptions::Goal::Grasp : experiments::MobileBaseStudyOptions::Goal::PreGrasp;
     const double range = cli.number("range", 0.0, 0.0, 100.0);
     if (range > 0.0) options.params["range"] = fixed(range, 6);
     fs::create_directories(out);
@@ -135,8 +139,9 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     md << "\nLikeness between neighbouring sectors:\n\n| a | b | L |\n|---|---|---|\n";
     for (const auto& n : r.partition.neighbours()) md << "| " << n.a << " | " << n.b << " | " << likenessText(n.likeness) << " |\n";
     md << "\n## Results (the seed's table)\n\n"
-       << "Both cases: " << options.planner << ", the same " << r.queries.size() << " held-out queries (each a demonstration's "
-       << "first and last mapped samples: walking in, grasping), " << options.runs << " runs per case (query = run mod "
+       << "Both cases: " << options.planner << ", the same " << r.queries.size() << " held-out queries (each a demonstration's first mapped sample, walking in, to its "
+       << (options.goal == experiments::MobileBaseStudyOptions::Goal::Grasp ? "grasp, its last sample" : "pre-grasp, where its reach begins")
+       << "), " << options.runs << " runs per case (query = run mod "
        << r.queries.size() << ", seed " << options.seed << " + run / " << r.queries.size() << "), time limit "
        << fixed(options.timeLimit, 1) << " s, motions checked every " << r.motionResolution << " rad of the joints and "
        << r.motionResolution << " m of the base. Classic: the full 15-D space, uniform samples. Proposed: the arms in the B_p "
@@ -156,6 +161,14 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
        << "| seed 000, RRT-Connect | 100% | 11.378 | 1940 | 6532 | 63.32 | 4.731 | - |\n\n"
        << "Median time ratio classic / proposed: " << fixed(summary.value("speedup_median_time", 0.0), 2)
        << " (seed: 3.89). Per-run records: `runs.csv`; figures: `summary.json`.\n";
+    // the seed's shape, checked on these figures
+    auto yesNo = [](bool b) { return b ? "yes" : "no"; };
+    md << "\nThe seed's shape on these runs: both 100% successful: " << yesNo(classic.successRate == 1.0 && proposed.successRate == 1.0)
+       << "; proposed faster (median): " << yesNo(proposed.medianTime < classic.medianTime)
+       << "; fewer iterations: " << yesNo(proposed.medianIterations < classic.medianIterations)
+       << "; fewer collision checks: " << yesNo(proposed.medianChecks < classic.medianChecks)
+       << "; higher valid-segment rate: " << yesNo(proposed.meanValidSegments > classic.meanValidSegments)
+       << "; arm path no longer: " << yesNo(proposed.medianLength <= classic.medianLength) << ".\n";
     writeFileAtomically((fs::path(out) / "README.md").string(), md.str());
     printJson({{"out", out},
                {"report", (fs::path(out) / "README.md").string()},

@@ -96,10 +96,17 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
         q.demonstration = (2 * i + 1) * int(grid.size()) / (2 * options.queries);
         q.parameters = grid[size_t(q.demonstration)];
         const int execution = q.demonstration + 1;
+        const double reachBegins = walks.demonstrations[size_t(q.demonstration)].reachTime;
+        double nearest = 1e300;
         for (Eigen::Index r = 0; r < table.samples.rows(); ++r) {
             if (table.runs[size_t(r)].execution != execution) continue;
             if (q.start.size() == 0) q.start = table.samples.row(r).transpose();
-            q.goal = table.samples.row(r).transpose();
+            const double fromReach = std::abs(table.times[size_t(r)] - reachBegins);
+            if (options.goal == MobileBaseStudyOptions::Goal::Grasp) q.goal = table.samples.row(r).transpose();
+            else if (fromReach < nearest) {
+                nearest = fromReach;
+                q.goal = table.samples.row(r).transpose();
+            }
         }
         if (q.start.size() == 0) throw InputError("", 0, "queries", "demonstration " + std::to_string(execution) + " mapped to no sample");
         heldOut.insert(execution);
@@ -140,6 +147,7 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
             run.query = qi;
             run.seed = query.plan.seed;
             run.status = outcome.status;
+            run.message = outcome.message;
             const auto& m = outcome.metrics;
             run.timeSeconds = m.value("time_s", 0.0);
             run.iterations = m.value("iterations", std::uint64_t(0));
@@ -193,6 +201,7 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
             {"runs_per_case", options.runs},
             {"time_limit_s", options.timeLimit},
             {"planner", options.planner},
+            {"goal", options.goal == MobileBaseStudyOptions::Goal::Grasp ? "grasp" : "pre-grasp"},
             {"motion_resolution", {{"joints_rad", r.motionResolution}, {"base_m", r.motionResolution}}},
             {"cases", cases},
             {"speedup_median_time", proposed.medianTime > 0 ? classic.medianTime / proposed.medianTime : 0.0},

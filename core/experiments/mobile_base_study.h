@@ -26,6 +26,12 @@ struct MobileBaseStudyOptions {
     base::WalkerOptions walker;         ///< the virtual walker (its seed: the demonstrations')
     synergy::SectorRules rules;         ///< the partition's rules
     int queries = 10;                   ///< held-out demonstrations planned (SEED_SPECS S5.6: 10)
+    /// Each query's goal: the demonstration's grasp (its last sample: the palms 5 mm from the
+    /// cylinders; its projection onto B_p touches them, so the proposed planner roots its goal
+    /// tree at the grasp itself) or its pre-grasp (its sample where the reach begins: the hands
+    /// raised before the cylinders, the base at the stand point; a straight line from the start
+    /// is free there, so both planners solve it in one iteration).
+    enum class Goal { Grasp, PreGrasp } goal = Goal::Grasp;
     int runs = 20;                      ///< runs per planner: query r mod `queries`, seed r / `queries` + 1
     double timeLimit = 100.0;           ///< [s] per run (the seed's 100 s)
     std::uint32_t seed = 1;             ///< planners' seeds start here
@@ -42,6 +48,7 @@ struct MobileBaseRun {
     int query = 0;                      ///< index into the held-out queries
     std::uint32_t seed = 0;
     planning::PlanStatus status = planning::PlanStatus::Error;
+    std::string message;                ///< why, when it did not solve
     double timeSeconds = 0.0;           ///< planning, with the proposed planner's connecting segments
     std::uint64_t iterations = 0;
     std::uint64_t collisionChecks = 0;
@@ -65,7 +72,7 @@ struct MobileBaseCase {
     double meanBasePath = 0.0, medianBasePath = 0.0;            ///< [m]
 };
 
-/// A held-out query: a demonstration's first and last mapped samples (walk-in start, grasp goal).
+/// A held-out query: a demonstration's first mapped sample (walking in) and its pre-grasp or grasp.
 struct MobileBaseQuery {
     int demonstration = 0;              ///< index into the parameter grid
     base::WalkParameters parameters;

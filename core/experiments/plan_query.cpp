@@ -91,17 +91,29 @@ void planInSectors(PlanOutcome& out, const collision::CollisionWorld& world, con
     member.goal = query.goal;
     member.startProjected = member.zStart = space.projected(query.start);
     member.goalProjected = member.zGoal = space.projected(query.goal);
+    // a start or goal that cannot be snapped to its sector's B_p (its projection or the straight
+    // segment collides: a grasp 5 mm from its object) roots its tree itself; the trees' other
+    // states are all projected
     const std::string onto = "its sector's B_p";
-    if (std::string why = whyNotJoined(world, context, scene, query.start, member.startProjected, true, onto); !why.empty()) {
-        out.status = PlanStatus::InvalidStart;
-        out.message = "start " + why;
-        return;
+    bool snapped[2] = {true, true};
+    for (int end = 0; end < 2; ++end) {
+        const Eigen::VectorXd& q = end == 0 ? query.start : query.goal;
+        Eigen::VectorXd& projected = end == 0 ? member.startProjected : member.goalProjected;
+        const char* name = end == 0 ? "start" : "goal";
+        if (!scene.withinLimits(q) || context.inCollision(q)) {
+            out.status = end == 0 ? PlanStatus::InvalidStart : PlanStatus::InvalidGoal;
+            out.message = std::string(name) + (scene.withinLimits(q) ? " is in collision" : " is outside the joint limits");
+            return;
+        }
+        if (!whyNotJoined(world, context, scene, q, projected, end == 0, onto).empty()) {
+            projected = q;
+            snapped[end] = false;
+        }
     }
-    if (std::string why = whyNotJoined(world, context, scene, query.goal, member.goalProjected, false, onto); !why.empty()) {
-        out.status = PlanStatus::InvalidGoal;
-        out.message = "goal " + why;
-        return;
-    }
+    member.zStart = member.startProjected;
+    member.zGoal = member.goalProjected;
+    out.metrics["start_snapped"] = snapped[0];
+    out.metrics["goal_snapped"] = snapped[1];
     member.distance = (member.start - member.startProjected).norm() + (member.goal - member.goalProjected).norm();
     out.metrics["start_sector"] = space.sector(member.startProjected);
     out.metrics["goal_sector"] = space.sector(member.goalProjected);

@@ -36,7 +36,9 @@ struct PlanQuery {
     const synergy::SynergyBasis* basis = nullptr;   ///< plan in its B_q; nullptr: the full joint space
     /// PointToPoint for a mobile base: plan in the sector synergy space of this annular-sector
     /// partition (planning::SectorSpace: the arms in the B_p of the sector the base is in), from
-    /// the start's projection to the goal's, joined by straight segments. Takes precedence over `basis`.
+    /// the start's projection to the goal's, joined by straight segments (an end whose projection
+    /// or segment collides roots its tree itself: metrics start_snapped, goal_snapped). Takes
+    /// precedence over `basis`.
     const synergy::SectorPartition* sectors = nullptr;
     int pmds = 0;                                   ///< PMDs of `basis` (0: its q)
     /// Task in the full space: the basis whose B_q picks each query's IK combination (Table II

@@ -128,3 +128,35 @@ TEST(CliBase, BadPartitionInputIsExit2)
 
 }  // namespace
 }  // namespace sinergia::test
+
+namespace sinergia::test {
+namespace {
+
+// reproduce --study mobile-base writes the report, the partition figure, the runs and
+// summary.json with both cases' figures and the sector count.
+TEST(CliBase, ReproduceMobileBaseStudy)
+{
+    const std::string out = scratchFile("mobile_study");
+    const CliRun run = runCli("reproduce --study mobile-base --out " + out + " --runs 2 --queries 2 --time-limit 20");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    for (const char* file : {"README.md", "summary.json", "sectors.json", "training_sectors.json", "fig_sectors.png", "runs.csv"})
+        EXPECT_TRUE(std::filesystem::exists(out + "/" + file)) << file;
+    const auto summary = nlohmann::json::parse(readText(out + "/summary.json"));
+    for (const char* name : {"classic", "proposed"}) {
+        const auto& c = summary["cases"][name];
+        for (const char* key : {"success_rate", "median_time_s", "mean_time_s", "median_iterations", "median_collision_checks",
+                                "valid_segment_rate", "median_length_rad", "runs"})
+            EXPECT_TRUE(c.contains(key)) << name << " " << key;
+        EXPECT_EQ(c["runs"], 2);
+        EXPECT_EQ(c["success_rate"], 1.0) << name;
+    }
+    EXPECT_GE(summary["sectors"].get<int>(), 2);
+    EXPECT_LT(summary["partition_seconds"].get<double>(), 10.0);
+    // bad study options are exit 2 naming them
+    const CliRun bad = runCli("reproduce --study mobile-base --out " + out + " --goal elsewhere");
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("--goal"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace sinergia::test

@@ -22,9 +22,7 @@ void paintSectorPartition(QPaintDevice& device, const synergy::SectorPartition& 
                           const std::vector<std::pair<double, double>>& samples, const std::vector<std::pair<double, double>>& path)
 {
     const std::vector<int> leaves = partition.leaves();
-    PlotCanvas canvas(device, QString("Annular sectors on the floor: %1 sectors, fill = mean likeness to the neighbours, "
-                                      "label = samples/m^2 and p")
-                                  .arg(leaves.size()));
+    PlotCanvas canvas(device, QString("%1 annular sectors: fill = likeness to neighbours, label = samples/m² and p").arg(leaves.size()));
     if (partition.nodes.empty()) return;
     const synergy::Sector& root = partition.nodes.front();
     // the floor extent of the root sector (and the table), square in metres
