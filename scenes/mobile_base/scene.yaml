@@ -29,3 +29,13 @@ objects:
   # the cylinders the hands reach for: 6 cm diameter, 12 cm tall [C], standing on the pedestals
   - {name: left_cylinder, shape: cylinder, radius: 0.03, length: 0.12, pose: {position: [-0.5, 0.35, 1.06]}, color: [0.8, 0.2, 0.2, 1]}
   - {name: right_cylinder, shape: cylinder, radius: 0.03, length: 0.12, pose: {position: [-0.5, -0.35, 1.06]}, color: [0.2, 0.4, 0.8, 1]}
+
+# Each hand grasps its own cylinder: at the grasp (the queries' goal) the palm and fingers touch
+# it, as a grasped object does (the other cylinder, the pedestals and the table stay obstacles
+# for both hands). Without this no grasp projects onto a sector's B_p free of contact (the palm
+# is 5 mm from the cylinder), and the planners would be compared on reaching into the object.
+allowed_collisions:
+  - [mobile/left_palm, left_cylinder]
+  - [mobile/left_fingers, left_cylinder]
+  - [mobile/right_palm, right_cylinder]
+  - [mobile/right_fingers, right_cylinder]
