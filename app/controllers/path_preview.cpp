@@ -1,6 +1,7 @@
 #include "app/controllers/path_preview.h"
 
 #include "app/controllers/plan_run.h"
+#include "app/controllers/sector_overlay.h"
 #include "core/model/kinematics.h"
 #include "core/model/robot_model.h"
 #include "core/scene/scene.h"
@@ -58,6 +59,9 @@ PathPreview makePathPreview(const scene::Scene& scene, const PlanRun& run, doubl
         }
         preview.traces.push_back(std::move(trace));
     }
+    // a mobile base's path on the floor
+    widgets::ViewTrace base = basePathTrace(scene, run.path.waypoints);
+    if (!base.points.empty()) preview.traces.push_back(std::move(base));
     return preview;
 }
 

@@ -103,13 +103,15 @@ MainWindow::MainWindow(const planning::PlannerRegistry& registry, const QString&
     setCentralWidget(central);
     m_collisionLabel = new QLabel;
     statusBar()->addPermanentWidget(m_collisionLabel);
+    m_sectorLabel = new QLabel;
+    statusBar()->addPermanentWidget(m_sectorLabel);
 
     buildDocks();
     createArmWorkspace();
     // the parts by name (tests and scripts find them so; the window exposes only its controllers)
     const std::pair<QObject*, const char*> names[] = {
         {m_view, "sceneView"},           {m_animation, "animationBar"},   {m_legend, "etaLegend"},
-        {m_collisionLabel, "collisionLabel"}, {m_treeView, "sceneTree"}, {m_joints, "jointPanel"},
+        {m_collisionLabel, "collisionLabel"}, {m_sectorLabel, "sectorLabel"}, {m_treeView, "sceneTree"}, {m_joints, "jointPanel"},
         {m_ik, "ikPanel"},               {m_plannerPanel, "plannerPanel"}, {m_synergy, "synergyPanel"},
         {m_tasks, "tasksPanel"},         {m_results, "resultsModel"},     {m_resultsView, "resultsView"},
         {m_heatmap, "likenessHeatmap"},  {m_taskMap, "taskMapPlot"},      {m_taskMap3d, "taskMap3d"},
@@ -243,6 +245,8 @@ void MainWindow::buildMenus()
     grid->setChecked(true);
     connect(grid, &QAction::toggled, m_view, &widgets::SceneView::setGridVisible);
     view->addSeparator();
+    buildSectorActions(view);
+    view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
 
     QMenu* plan = menuBar()->addMenu(tr("&Plan"));
@@ -292,6 +296,7 @@ void MainWindow::connectWorkbench()
     connect(w, &Workbench::configurationChanged, this, [this, w](ConfigSlot slot) {
         if (slot == ConfigSlot::Current) {
             m_view->setConfiguration(toStd(w->configuration(slot)));
+            updateSectorStatus();
             m_synergy->setDistance(w->distanceToSubspace(m_synergy->basisName().toStdString(), w->configuration(slot)));
         } else {
             m_view->setGhost(slot == ConfigSlot::Start ? widgets::SceneView::Ghost::Start : widgets::SceneView::Ghost::Goal,

@@ -44,6 +44,8 @@ class OmplLogRouter;
 class PlanController;
 class SessionController;
 class Workbench;
+class JobRunner;
+struct SectorOverlay;
 
 /// The workbench window: assembles the 3-D view, the docks, menus and toolbars, and connects
 /// the controllers (which run the work) to the widgets (which show and edit).
@@ -66,6 +68,10 @@ public:
     /// code; `arm` selects one robot's joints (ros-yaml; required for urscript). The message is
     /// the export's report or the error.
     bool exportShownRun(const QString& file, const QString& format, QString* message, const QString& arm = {});
+    /// Loads a sectors.json (a mobile base's annular sectors) in the background; their outlines
+    /// show on the floor when done, the current configuration's sector in the status bar.
+    /// False while a load runs.
+    bool loadSectors(const QString& file);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -87,6 +93,10 @@ private:
     void openDialog();
     void updateTitle();
     void updateRecentMenu();
+    // main_window_sectors.cpp: a mobile base's annular sectors
+    void buildSectorActions(QMenu* view);
+    void refreshTraces();       ///< the shown run's traces and, when shown, the sectors' outlines
+    void updateSectorStatus();  ///< the current configuration's sector in the status bar
 
     const planning::PlannerRegistry& m_registry;
     Workbench* m_workbench = nullptr;
@@ -117,6 +127,10 @@ private:
     widgets::PartitionPanel* m_partition = nullptr;
     widgets::LogView* m_log = nullptr;
     QLabel* m_collisionLabel = nullptr;
+    QLabel* m_sectorLabel = nullptr;
+    QAction* m_showSectors = nullptr;
+    JobRunner* m_sectorJob = nullptr;
+    std::shared_ptr<const SectorOverlay> m_sectors;  ///< null until loaded
     QMenu* m_recentMenu = nullptr;
     std::unique_ptr<OmplLogRouter> m_omplLog;
 

@@ -72,7 +72,7 @@ void MainWindow::showRun(int id)
         m_log->append(widgets::LogView::Level::Error, QString::fromUtf8(e.what()));
         m_preview = std::make_shared<const PathPreview>();
     }
-    m_view->setTraces(m_preview->traces);
+    refreshTraces();
     m_animation->setDuration(m_preview->timed.duration(), 0.1);
     std::vector<std::vector<double>> configurations;
     for (const auto& q : run->path.waypoints) configurations.push_back(toStd(q));

@@ -13,6 +13,7 @@
 #include "core/demos/virtual_demonstrator.h"
 #include "core/planning/planner_registry.h"
 #include "core/scene/scene.h"
+#include "core/synergy/sector_partition.h"
 #include "core/trajectory/exporters.h"
 #include "tests/support/temp_dir.h"
 #include "widgets/animation_bar.h"
@@ -26,6 +27,7 @@
 #include "widgets/scene_view.h"
 #include "widgets/synergy_panel.h"
 
+#include <QAction>
 #include <QCheckBox>
 #include <QDir>
 #include <QFileInfo>
@@ -445,6 +447,55 @@ private slots:
         QVERIFY(window->workbench().modified());  // recovered work is unsaved until the user saves it
         window->session().discardRecovery();
         QVERIFY(!window->session().hasRecovery());
+    }
+
+    // a mobile base: its annular sectors load in the background, show on the floor, and the
+    // status bar names the sector of the current configuration's base
+    void showsTheSectorOfTheMobileBase()
+    {
+        auto window = openWindow(SINERGIA_SOURCE_DIR "/scenes/mobile_base/scene.yaml");
+        app::Workbench& w = window->workbench();
+        QVERIFY(w.scene());
+        // a partition of 4000 samples over the root sector, two synergies either side of phi = 0
+        const std::vector<std::string> arms = {"mobile/left_shoulder_pan_joint", "mobile/left_shoulder_lift_joint",
+                                               "mobile/left_elbow_joint",        "mobile/left_wrist_1_joint",
+                                               "mobile/left_wrist_2_joint",      "mobile/left_wrist_3_joint",
+                                               "mobile/right_shoulder_pan_joint", "mobile/right_shoulder_lift_joint",
+                                               "mobile/right_elbow_joint",       "mobile/right_wrist_1_joint",
+                                               "mobile/right_wrist_2_joint",     "mobile/right_wrist_3_joint"};
+        const int n = 4000;
+        Eigen::VectorXd rho(n), phi(n);
+        Eigen::MatrixXd q = Eigen::MatrixXd::Random(n, 12) * 0.01;
+        for (int i = 0; i < n; ++i) {
+            rho[i] = 0.5 + 2.7 * (i % 97) / 96.0;
+            phi[i] = -1.5 + 3.0 * (i % 89) / 88.0;
+            const double s = std::sin(0.37 * i);
+            q(i, phi[i] < 0 ? 0 : 3) += s;
+        }
+        synergy::PolarFrame frame;
+        frame.azimuth = M_PI;
+        synergy::SectorPartition partition = synergy::buildSectorPartition(rho, phi, q, arms, {}, frame);
+        partition.baseJoints = {"mobile/base_x", "mobile/base_y", "mobile/base_yaw"};
+        const std::string file = m_dir.path("sectors.json");
+        synergy::writeSectorPartitionJson(file, partition);
+        QVERIFY(window->loadSectors(QString::fromStdString(file)));
+        auto* label = part<QLabel>(*window, "sectorLabel");
+        QTRY_VERIFY_WITH_TIMEOUT(!label->text().isEmpty(), 10000);  // the base at the origin: the table centre, outside
+        Eigen::VectorXd current = w.configuration(app::ConfigSlot::Current);
+        const auto& names = w.scene()->jointNames();
+        const auto ix = std::find(names.begin(), names.end(), "mobile/base_x") - names.begin();
+        const auto iy = std::find(names.begin(), names.end(), "mobile/base_y") - names.begin();
+        current[ix] = -2.0, current[iy] = 0.5;
+        w.setConfiguration(app::ConfigSlot::Current, current);
+        double r = 0, a = 0;
+        frame.polar(-2.0, 0.5, r, a);
+        const int leaf = partition.locate(r, a);
+        QCOMPARE(label->text(), QString("sector %1 (p = %2)").arg(leaf).arg(partition.nodes[size_t(leaf)].basis.q));
+        current[ix] = 0.3, current[iy] = 3.0;  // behind the table's centre: outside the root sector
+        w.setConfiguration(app::ConfigSlot::Current, current);
+        QCOMPARE(label->text(), QString("outside the sectors"));
+        QVERIFY(window->findChild<QAction*>("showSectors")->isEnabled());
+        saveScreenshot(*window, "09-mobile-base-sectors");
     }
 
     void aBadFileIsReported()

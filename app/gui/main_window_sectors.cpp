@@ -1,0 +1,79 @@
+// The window's view of a mobile base's annular sectors (seed 000, "Including base movements"):
+// a sectors.json loaded off the GUI thread, its outlines on the floor (toggle), the sector of
+// the current configuration in the status bar.
+
+#include "app/gui/main_window.h"
+#include "app/gui/vectors.h"
+#include "app/controllers/job_runner.h"
+#include "app/controllers/sector_overlay.h"
+#include "app/controllers/workbench.h"
+#include "widgets/log_view.h"
+#include "widgets/scene_view.h"
+
+#include <QAction>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMenu>
+
+namespace sinergia::app {
+
+void MainWindow::buildSectorActions(QMenu* view)
+{
+    m_sectorJob = new JobRunner(this);
+    m_sectorJob->setObjectName("sectorJob");
+    view->addAction(tr("Load annular &sectors…"), this, [this] {
+        const QString file = QFileDialog::getOpenFileName(this, tr("Load annular sectors"), QString(), tr("Sector partitions (*.json)"));
+        if (!file.isEmpty()) loadSectors(file);
+    });
+    m_showSectors = view->addAction(tr("Annular sectors on the floor"));
+    m_showSectors->setObjectName("showSectors");
+    m_showSectors->setCheckable(true);
+    m_showSectors->setChecked(true);
+    m_showSectors->setEnabled(false);
+    connect(m_showSectors, &QAction::toggled, this, [this] { refreshTraces(); });
+}
+
+bool MainWindow::loadSectors(const QString& file)
+{
+    auto loaded = std::make_shared<SectorOverlay>();
+    auto error = std::make_shared<QString>();
+    const std::string path = file.toStdString();
+    return m_sectorJob->start(
+        [loaded, error, path](const StopToken&, const JobRunner::Report&) {
+            try {
+                *loaded = loadSectorOverlay(path);
+            } catch (const std::exception& e) {
+                *error = QString::fromUtf8(e.what());
+            }
+        },
+        [this, loaded, error, file] {
+            if (!error->isEmpty()) {
+                m_log->append(widgets::LogView::Level::Error, *error);
+                return;
+            }
+            m_sectors = loaded;
+            m_showSectors->setEnabled(true);
+            m_log->append(widgets::LogView::Level::Info,
+                          tr("%1 annular sectors from %2").arg(loaded->outlines.size()).arg(file));
+            refreshTraces();
+            updateSectorStatus();
+        });
+}
+
+void MainWindow::refreshTraces()
+{
+    std::vector<widgets::ViewTrace> traces = m_preview->traces;
+    if (m_sectors && m_showSectors->isChecked()) traces.insert(traces.end(), m_sectors->outlines.begin(), m_sectors->outlines.end());
+    m_view->setTraces(std::move(traces));
+}
+
+void MainWindow::updateSectorStatus()
+{
+    if (!m_sectors || !m_workbench->scene()) {
+        m_sectorLabel->clear();
+        return;
+    }
+    m_sectorLabel->setText(sectorStatus(*m_sectors, *m_workbench->scene(), toStd(m_workbench->configuration(ConfigSlot::Current))));
+}
+
+}  // namespace sinergia::app
