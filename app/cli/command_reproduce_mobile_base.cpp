@@ -56,12 +56,12 @@ void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyRes
 int runReproduceMobileBase(const std::vector<std::string>& args, const Services& services)
 {
     CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "goal"}, {}, {}, 0, 1,
-                       "sinergia-cli reproduce [SCENE] --study mobile-base --out DIR [--runs 20] [--time-limit 100] [--seed 1] "
+                       "sinergia-cli reproduce [SCENE] --study mobile-base --out DIR [--runs 100] [--time-limit 100] [--seed 1] "
                        "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4]"});
     experiments::MobileBaseStudyOptions options;
     options.scene = cli.positionals().empty() ? std::string(SINERGIA_MOBILE_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
-    options.runs = int(cli.integer("runs", 20, 1, 100000));
+    options.runs = int(cli.integer("runs", 100, 1, 100000));
     options.timeLimit = cli.number("time-limit", 100.0, 1e-3, 1e6);
     options.seed = std::uint32_t(cli.integer("seed", 1, 0, 2147483647));
     options.walker.seed = std::uint32_t(cli.integer("walker-seed", 1, 0, 4294967295LL));

@@ -32,7 +32,7 @@ struct MobileBaseStudyOptions {
     /// raised before the cylinders, the base at the stand point; a straight line from the start
     /// is free there, so both planners solve it in one iteration).
     enum class Goal { Grasp, PreGrasp } goal = Goal::Grasp;
-    int runs = 20;                      ///< runs per planner: query r mod `queries`, seed r / `queries` + 1
+    int runs = 100;                     ///< runs per planner (SEED_SPECS S5.6: 10 queries x 10 seeds): query r mod `queries`, seed r / `queries` + 1
     double timeLimit = 100.0;           ///< [s] per run (the seed's 100 s)
     std::uint32_t seed = 1;             ///< planners' seeds start here
     std::string planner = "RRTConnect"; ///< both cases: the same planner, parameters and resolution
