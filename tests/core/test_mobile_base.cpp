@@ -133,6 +133,24 @@ TEST(MobileRobot, BaseCollisionBody)
     EXPECT_TRUE(context.inCollision(q));
 }
 
+// The cluttered variant is the same robot and targets with two side tables; the rest posture
+// at the stand point is free there.
+TEST(MobileRobot, ClutteredSceneLoads)
+{
+    const auto scene = scene::loadScene(SINERGIA_SOURCE_DIR "/scenes/mobile_base/cluttered.yaml");
+    const base::MobileDualArm robot(*scene);
+    EXPECT_EQ(scene->dofCount(), 15);
+    EXPECT_EQ(scene->obstacles().size(), mobileScene()->obstacles().size() + 2);
+    const collision::CollisionWorld world(scene);
+    collision::CollisionContext context(world);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(scene->dofCount());
+    const auto rest = base::restPosture(robot);
+    robot.setArmJoints(q, 0, rest[0]);
+    robot.setArmJoints(q, 1, rest[1]);
+    robot.setBasePose(q, base::TargetLayout{}.standPose(0.0));
+    EXPECT_FALSE(context.inCollision(q));
+}
+
 // A scene without the planar base joints is refused with a message naming them.
 TEST(MobileRobot, SceneWithoutBaseIsRefused)
 {
