@@ -23,3 +23,9 @@ target_compile_definitions(bench_scene_view PRIVATE SINERGIA_SOURCE_DIR="${PROJE
 # One IK query of each method of seed 002 on the circle study's targets (the issue: under 1 ms).
 add_executable(bench_arm_ik bench_arm_ik.cpp)
 target_link_libraries(bench_arm_ik PRIVATE sinergia::motion benchmark::benchmark sinergia::warnings)
+
+# The mobile base (seed 000): the annular-sector partition of the walker's 216 demonstrations
+# (the issue: under 10 s on one core), the walk and the marker mapping before it.
+add_executable(bench_mobile_base bench_mobile_base.cpp)
+target_link_libraries(bench_mobile_base PRIVATE sinergia::base benchmark::benchmark sinergia::warnings)
+target_compile_definitions(bench_mobile_base PRIVATE SINERGIA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
