@@ -7,6 +7,7 @@
 #include "core/planning/path_io.h"
 #include "core/planning/planner_registry.h"
 #include "core/scene/scene_loader.h"
+#include "core/synergy/sector_partition.h"
 #include "core/synergy/synergy_basis.h"
 #include "core/synergy/velocity_partition.h"
 
@@ -43,12 +44,12 @@ std::optional<synergy::VelocityPartition> partitionFor(const CliArgs& cli, const
 int runPlan(const std::vector<std::string>& args, const Services& services)
 {
     CliArgs cli(args, {{"start", "goal", "planner", "seed", "time-limit", "out", "task", "basis", "pmds", "queries",
-                        "select", "threads", "partition", "resolution"},
+                        "select", "threads", "partition", "resolution", "sectors"},
                        {"param"},
                        {"simplify"},
                        1,
                        1,
-                       "sinergia-cli plan SCENE --start NAME|q --goal NAME|q [--basis basis.json [--pmds Q]] [--planner NAME] "
+                       "sinergia-cli plan SCENE --start NAME|q --goal NAME|q [--basis basis.json [--pmds Q] | --sectors sectors.json] [--planner NAME] "
                        "[--param k=v]... [--seed N] [--time-limit S] [--simplify] [--resolution RAD] "
                        "[--partition velocity.json] [--out path.json]\n"
                        "   or: sinergia-cli plan SCENE --task NAME [--basis basis.json] [--pmds Q] [--queries 100] "
@@ -67,6 +68,14 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     if (auto file = cli.option("basis")) basis = synergy::readBasisJson(*file);
     query.basis = basis ? &*basis : nullptr;
     query.pmds = static_cast<int>(cli.integer("pmds", 0, 0, 1000));
+    // a mobile base: the arms in the B_p of the annular sector the base is in (seed 000)
+    std::optional<synergy::SectorPartition> sectors;
+    if (auto file = cli.option("sectors")) {
+        if (basis) throw InputError("", 0, "--sectors", "plans in the sectors' bases: drop --basis");
+        if (cli.option("task")) throw InputError("", 0, "--sectors", "plans start -> goal: drop --task");
+        sectors = synergy::readSectorPartitionJson(*file);
+    }
+    query.sectors = sectors ? &*sectors : nullptr;
     const std::optional<synergy::VelocityPartition> partition = partitionFor(cli, *scene);
     query.partition = partition ? &*partition : nullptr;
     const bool task = cli.option("task").has_value();
@@ -91,6 +100,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     json["seed"] = query.plan.seed;
     json["time_limit_s"] = query.plan.timeLimit;
     json["basis"] = basis ? nlohmann::json(basis->name.empty() ? *cli.option("basis") : basis->name) : nlohmann::json(nullptr);
+    if (sectors) json["sectors"] = *cli.option("sectors");
     if (task) json["task"] = query.task;
     else {
         json["waypoints"] = outcome.path.waypoints.size();
@@ -98,7 +108,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     }
     if (outcome.solved() && !json.contains("human_likeness")) json["human_likeness"] = nullptr;
     // the path of a solved run; point to point also keeps an approximate one (export refuses it unless asked)
-    const bool keep = outcome.solved() || (!task && !basis && outcome.status == planning::PlanStatus::Approximate);
+    const bool keep = outcome.solved() || (!task && !basis && !sectors && outcome.status == planning::PlanStatus::Approximate);
     if (auto out = cli.option("out"); out && keep && !outcome.path.empty()) {
         planning::PathFile file;
         file.path = outcome.path;
@@ -118,6 +128,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
                          {"hardware_threads", std::thread::hardware_concurrency()}};
         if (task) file.metadata["task"] = query.task;
         if (basis) file.metadata["basis"] = json["basis"];
+        if (sectors) file.metadata["sectors"] = json["sectors"];
         if (outcome.task) {
             file.metadata["pmds"] = outcome.task->pmds;
             file.metadata["winner"] = outcome.task->winner;

@@ -61,6 +61,40 @@ TEST(CliBase, WalkMapPartition)
     EXPECT_EQ(file["joint_names"].size(), 12u);
 }
 
+// plan --sectors plans a walk's start -> grasp in the sectors' B_p and writes the path.
+TEST(CliBase, PlanInTheSectors)
+{
+    const Walked& w = walked();
+    const std::string sectors = scratchFile("base_plan_sectors.json");
+    ASSERT_EQ(runCli("base partition " + w.joints + " --min-samples 150 --out " + sectors).exitCode, 0);
+    // the first demonstration's first and last rows (time, operator, execution, run, then the joints)
+    std::istringstream lines(readText(w.joints));
+    std::string header, row, first, last;
+    std::getline(lines, header);
+    while (std::getline(lines, row)) {
+        if (row.empty() || row[0] == '#') continue;
+        std::istringstream cells(row);
+        std::string cell, q;
+        for (int c = 0; std::getline(cells, cell, ','); ++c) {
+            if (c == 2 && cell != "1") break;
+            if (c >= 4) q += (q.empty() ? "" : ",") + cell;
+        }
+        if (q.empty()) continue;
+        if (first.empty()) first = q;
+        last = q;
+    }
+    ASSERT_FALSE(first.empty());
+    const std::string out = scratchFile("base_plan.path.json");
+    const CliRun run = runCli("plan scenes/mobile_base/scene.yaml --start " + first + " --goal " + last + " --sectors " + sectors +
+                              " --out " + out);
+    ASSERT_EQ(run.exitCode, 0) << run.err << run.out;
+    EXPECT_EQ(run.json()["status"], "exact");
+    EXPECT_EQ(run.json()["space"], "sector synergy space");
+    EXPECT_TRUE(std::filesystem::exists(out));
+    const CliRun both = runCli("plan scenes/mobile_base/scene.yaml --task x --sectors " + sectors);
+    EXPECT_EQ(both.exitCode, 2);
+}
+
 // Marker files with a missing marker or a non-finite position are bad input: exit 2 naming
 // the file, the line and the column.
 TEST(CliBase, BadMarkerFilesAreExit2)
