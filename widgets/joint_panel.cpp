@@ -55,7 +55,8 @@ JointPanel::JointPanel(QWidget* parent) : QWidget(parent)
     });
 }
 
-void JointPanel::setJoints(const std::vector<std::string>& names, const std::vector<double>& lower, const std::vector<double>& upper)
+void JointPanel::setJoints(const std::vector<std::string>& names, const std::vector<double>& lower, const std::vector<double>& upper,
+                           const std::vector<bool>& linear)
 {
     auto* grid = static_cast<QGridLayout*>(m_rows->layout());
     while (QLayoutItem* item = grid->takeAt(0)) {
@@ -67,6 +68,8 @@ void JointPanel::setJoints(const std::vector<std::string>& names, const std::vec
     m_lower = lower;
     m_upper = upper;
     m_values.assign(names.size(), 0.0);
+    m_linear = linear;
+    m_linear.resize(names.size(), false);
     for (int i = 0; i < int(names.size()); ++i) {
         auto* label = new QLabel(QString::fromStdString(names[size_t(i)]));
         auto* slider = new QSlider(Qt::Horizontal);
@@ -84,7 +87,7 @@ void JointPanel::setJoints(const std::vector<std::string>& names, const std::vec
             if (!m_updating) edit(i, m_lower[size_t(i)] + (m_upper[size_t(i)] - m_lower[size_t(i)]) * step / kSliderSteps);
         });
         connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, i](double shown) {
-            if (!m_updating) edit(i, degrees() ? shown / kRadToDeg : shown);
+            if (!m_updating) edit(i, fromShown(size_t(i), shown));
         });
     }
     refresh();
@@ -108,9 +111,14 @@ void JointPanel::setSlot(int slot) { m_slot->setCurrentIndex(slot); }
 bool JointPanel::degrees() const { return m_degrees->isChecked(); }
 void JointPanel::setDegrees(bool degrees) { m_degrees->setChecked(degrees); }
 
-double JointPanel::toShown(double radians) const
+double JointPanel::toShown(size_t joint, double value) const
 {
-    return degrees() ? radians * kRadToDeg : radians;
+    return degrees() && !m_linear[joint] ? value * kRadToDeg : value;
+}
+
+double JointPanel::fromShown(size_t joint, double shown) const
+{
+    return degrees() && !m_linear[joint] ? shown / kRadToDeg : shown;
 }
 
 void JointPanel::refresh()
@@ -118,10 +126,10 @@ void JointPanel::refresh()
     m_updating = true;
     for (size_t i = 0; i < m_values.size(); ++i) {
         const double lo = m_lower[i], hi = m_upper[i];
-        m_spins[i]->setRange(toShown(lo), toShown(hi));
-        m_spins[i]->setSuffix(degrees() ? QStringLiteral("°") : QStringLiteral(" rad"));
-        m_spins[i]->setSingleStep(degrees() ? 1.0 : 0.02);
-        m_spins[i]->setValue(toShown(m_values[i]));
+        m_spins[i]->setRange(toShown(i, lo), toShown(i, hi));
+        m_spins[i]->setSuffix(m_linear[i] ? QStringLiteral(" m") : degrees() ? QStringLiteral("°") : QStringLiteral(" rad"));
+        m_spins[i]->setSingleStep(m_linear[i] ? 0.01 : degrees() ? 1.0 : 0.02);
+        m_spins[i]->setValue(toShown(i, m_values[i]));
         m_sliders[i]->setValue(hi > lo ? int(std::lround((m_values[i] - lo) / (hi - lo) * kSliderSteps)) : 0);
     }
     m_updating = false;

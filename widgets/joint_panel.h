@@ -20,8 +20,10 @@ class JointPanel : public QWidget {
 public:
     explicit JointPanel(QWidget* parent = nullptr);
 
-    /// Joint names and limits [rad or m]; rebuilds the rows.
-    void setJoints(const std::vector<std::string>& names, const std::vector<double>& lower, const std::vector<double>& upper);
+    /// Joint names and limits [rad or m]; rebuilds the rows. `linear` marks the prismatic joints
+    /// (a mobile base's x and y), shown in m whatever the degrees box says; empty: none.
+    void setJoints(const std::vector<std::string>& names, const std::vector<double>& lower, const std::vector<double>& upper,
+                   const std::vector<bool>& linear = {});
     /// Values [rad] shown for the selected slot (no valuesEdited is emitted).
     void setValues(const std::vector<double>& values);
     std::vector<double> values() const { return m_values; }
@@ -43,7 +45,8 @@ signals:
 private:
     void refresh();
     void edit(int joint, double radians);
-    double toShown(double radians) const;
+    double toShown(size_t joint, double value) const;
+    double fromShown(size_t joint, double shown) const;
 
     QComboBox* m_slot = nullptr;
     QComboBox* m_named = nullptr;
@@ -52,6 +55,7 @@ private:
     std::vector<QSlider*> m_sliders;
     std::vector<QDoubleSpinBox*> m_spins;
     std::vector<double> m_lower, m_upper, m_values;
+    std::vector<bool> m_linear;
     bool m_updating = false;
 };
 

@@ -8,6 +8,7 @@
 #include "app/controllers/session_controller.h"
 #include "app/controllers/workbench.h"
 #include "core/common/error.h"
+#include "core/model/robot_model.h"
 #include "core/scene/scene.h"
 #include "widgets/animation_bar.h"
 #include "widgets/ik_panel.h"
@@ -280,7 +281,12 @@ void MainWindow::connectWorkbench()
         m_animation->setDuration(0, 0.02);
         QStringList tasks, named;
         if (scene) {
-            m_joints->setJoints(scene->jointNames(), toStd(scene->lowerLimits()), toStd(scene->upperLimits()));
+            // prismatic joints (a mobile base's x and y) in metres
+            std::vector<bool> linear(size_t(scene->dofCount()), false);
+            for (const auto& robot : scene->robots())
+                for (const auto& joint : robot.model->joints())
+                    if (joint.type == model::JointType::Prismatic && joint.dofIndex >= 0) linear[size_t(robot.dofOffset + joint.dofIndex)] = true;
+            m_joints->setJoints(scene->jointNames(), toStd(scene->lowerLimits()), toStd(scene->upperLimits()), linear);
             for (const auto& t : scene->tasks()) tasks << QString::fromStdString(t.name);
             for (const auto& [name, q] : scene->namedConfigurations()) named << QString::fromStdString(name);
             m_log->append(widgets::LogView::Level::Info, tr("scene %1: %2 joints, %3 tasks").arg(QString::fromStdString(scene->sourcePath())).arg(scene->dofCount()).arg(tasks.size()));

@@ -29,6 +29,7 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QDir>
 #include <QFileInfo>
 #include <QDockWidget>
@@ -495,6 +496,10 @@ private slots:
         w.setConfiguration(app::ConfigSlot::Current, current);
         QCOMPARE(label->text(), QString("outside the sectors"));
         QVERIFY(window->findChild<QAction*>("showSectors")->isEnabled());
+        // the base's x and y in metres, its yaw and the arms in degrees
+        auto* joints = part<widgets::JointPanel>(*window, "jointPanel");
+        QCOMPARE(joints->spinBox(int(ix))->suffix(), QString(" m"));
+        QCOMPARE(joints->spinBox(int(ix + 2))->suffix(), QString("°"));
         saveScreenshot(*window, "09-mobile-base-sectors");
     }
 
