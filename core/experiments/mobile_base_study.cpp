@@ -185,8 +185,9 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
                          {"mean_iterations", c.meanIterations},
                          {"median_collision_checks", c.medianChecks},
                          {"mean_collision_checks", c.meanChecks},
-                         {"valid_segment_rate", c.meanValidSegments},
-                         {"median_valid_segments", c.medianValidSegments},
+                         {"valid_segment_rate", c.meanValidSegments / 100.0},
+                         {"mean_valid_segments_pct", c.meanValidSegments},
+                         {"median_valid_segments_pct", c.medianValidSegments},
                          {"median_length_rad", c.medianLength},
                          {"mean_length_rad", c.meanLength},
                          {"median_base_path_m", c.medianBasePath},
@@ -196,6 +197,7 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
     const auto& classic = r.cases.at(0);
     const auto& proposed = r.cases.at(1);
     return {{"study", "mobile-base"},
+            {"scene", options.scene},
             {"seed", options.seed},
             {"walker_seed", options.walker.seed},
             {"runs_per_case", options.runs},

@@ -104,8 +104,10 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
 MobileBaseCase summariseMobileBaseCase(const std::string& name, const std::vector<MobileBaseRun>& runs);
 
 /// `summary.json`: cases classic and proposed with success_rate, median_time_s, mean_time_s,
-/// median_iterations, median_collision_checks, valid_segment_rate, median_length_rad, runs
-/// (and more), plus sectors, the partition's time and the mapping's figures.
+/// median_iterations, median_collision_checks, valid_segment_rate (the mean share of
+/// collision-free tree extensions, in [0, 1] like success_rate; also as mean and median [%]),
+/// median_length_rad (the arm joints' path), runs (and more), plus sectors, the partition's time
+/// and the mapping's figures.
 nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& result, const MobileBaseStudyOptions& options);
 
 }  // namespace sinergia::experiments

@@ -183,6 +183,8 @@ TEST(CliBase, ReproduceMobileBaseStudy)
             EXPECT_TRUE(c.contains(key)) << name << " " << key;
         EXPECT_EQ(c["runs"], 2);
         EXPECT_EQ(c["success_rate"], 1.0) << name;
+        EXPECT_GT(c["valid_segment_rate"].get<double>(), 0.0);
+        EXPECT_LE(c["valid_segment_rate"].get<double>(), 1.0);
     }
     EXPECT_GE(summary["sectors"].get<int>(), 2);
     EXPECT_LT(summary["partition_seconds"].get<double>(), 10.0);
