@@ -222,18 +222,42 @@ TEST(VirtualWalker, SeededAndWalksToTheTable)
     }
 }
 
-// The mapping recovers the walked base within centimetres and keeps each demonstration one
+// The mapping recovers the walked base within centimetres (demonstrations with theta_t = 0,
+// whose frame the mapping keeps) and its arms' elbows, and keeps each demonstration one
 // continuous run (no jumps: no joint moves more than the speed rule between samples).
 TEST(MarkerMapping, ContinuousRunsAndTheBase)
 {
     const auto scene = mobileScene();
     const base::MobileDualArm robot(*scene);
-    const demos::MappingResult m = mappedWalks(robot, 40, 3);
+    const auto grid = base::walkParameterGrid();
+    const std::vector<base::WalkParameters> some(grid.begin() + 80, grid.begin() + 83);
+    ASSERT_EQ(some[0].thetaT, 0.0);
+    const base::WalkRecording walks = base::recordWalks(robot, base::TargetLayout{}, some);
+    Eigen::VectorXd reference = Eigen::VectorXd::Zero(scene->dofCount());
+    const auto rest = base::restPosture(robot);
+    robot.setArmJoints(reference, 0, rest[0]);
+    robot.setArmJoints(reference, 1, rest[1]);
+    const demos::MappingResult m = base::mapMarkers(robot, walks.markers, reference);
     EXPECT_EQ(m.runs, 3);
     EXPECT_EQ(m.splits, 0);
     EXPECT_EQ(m.dropped, 0);
     EXPECT_LT(m.largestStep, demos::kMaxJointSpeed / 50.0 + 1e-9);
-    ASSERT_GT(m.mapped, 300);
+    size_t truths = 0;
+    for (const auto& d : walks.demonstrations) truths += d.configurations.size();
+    ASSERT_EQ(size_t(m.joints.samples.rows()), truths);
+    double worstBase = 0.0, worstElbow = 0.0;
+    Eigen::Index row = 0;
+    for (const auto& d : walks.demonstrations)
+        for (const auto& truth : d.configurations) {
+            const Eigen::VectorXd mapped = m.joints.samples.row(row++).transpose();
+            const base::BasePose a = robot.basePose(mapped), b = robot.basePose(truth);
+            worstBase = std::max(worstBase, std::hypot(a.x - b.x, a.y - b.y));
+            for (int side = 0; side < 2; ++side)
+                worstElbow = std::max(worstElbow, (robot.elbow(a, side, robot.armJoints(mapped, side)) -
+                                                   robot.elbow(b, side, robot.armJoints(truth, side))).norm());
+        }
+    EXPECT_LT(worstBase, 0.03);   // marker noise of 2 mm, the shoulders' swing
+    EXPECT_LT(worstElbow, 0.10);  // the elbow marker chose the walker's IK branch
 }
 
 // ---------------------------------------------------------------------------------------------
