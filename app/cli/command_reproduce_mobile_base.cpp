@@ -43,10 +43,11 @@ void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyRes
 {
     std::ostringstream csv;
     csv << std::setprecision(10)
-        << "case,query,demonstration,seed,status,time_s,iterations,collision_checks,valid_segments_pct,arm_length_rad,base_path_m,sector_changes,message\n";
+        << "case,query,demonstration,seed,status,time_s,iterations,collision_checks,connect_collision_checks,motion_checks,tree_nodes,connect_time_s,valid_segments_pct,arm_length_rad,base_path_m,sector_changes,message\n";
     for (const auto& run : r.runs)
         csv << run.planner << "," << run.query << "," << r.queries[size_t(run.query)].demonstration + 1 << "," << run.seed << ","
             << planning::planStatusName(run.status) << "," << run.timeSeconds << "," << run.iterations << "," << run.collisionChecks
+            << "," << run.connectChecks << "," << run.motionChecks << "," << run.treeNodes << "," << run.connectSeconds
             << "," << run.validSegments << "," << run.armLengthRad << "," << run.basePathM << "," << run.sectorChanges << ",\"" << run.message << "\"\n";
     writeFileAtomically(path, csv.str());
 }
@@ -55,9 +56,9 @@ void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyRes
 
 int runReproduceMobileBase(const std::vector<std::string>& args, const Services& services)
 {
-    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "goal"}, {}, {}, 0, 1,
+    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "likeness-stop", "goal"}, {}, {}, 0, 1,
                        "sinergia-cli reproduce [SCENE] --study mobile-base --out DIR [--runs 100] [--time-limit 100] [--seed 1] "
-                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4]"});
+                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4] [--likeness-stop 0]"});
     experiments::MobileBaseStudyOptions options;
     options.scene = cli.positionals().empty() ? std::string(SINERGIA_MOBILE_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
@@ -68,6 +69,7 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     options.queries = int(cli.integer("queries", 10, 1, 216));
     options.rules.minSamples = int(cli.integer("min-samples", options.rules.minSamples, 2, 100000000));
     options.rules.rhoMin = cli.number("rho-min", options.rules.rhoMin, 0.0, 3.0);
+    options.rules.likenessStop = cli.number("likeness-stop", options.rules.likenessStop, 0.0, 1.0);
     const std::string goal = cli.option("goal").value_or("grasp");
     if (goal != "pre-grasp" && goal != "grasp") throw InputError("", 0, "--goal", "'" + goal + "' is not pre-grasp or grasp");
     options.goal = goal == "grasp" ? experiments::MobileBaseStudyOptions::Goal::Grasp : experiments::MobileBaseStudyOptions::Goal::PreGrasp;

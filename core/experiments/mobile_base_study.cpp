@@ -152,6 +152,10 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
             run.timeSeconds = m.value("time_s", 0.0);
             run.iterations = m.value("iterations", std::uint64_t(0));
             run.collisionChecks = m.value("collision_checks", std::uint64_t(0));
+            run.connectChecks = m.value("connect_collision_checks", std::uint64_t(0));
+            run.motionChecks = m.value("motion_checks", std::uint64_t(0));
+            run.treeNodes = m.value("tree_nodes", std::uint64_t(0));
+            run.connectSeconds = m.value("connect_time_s", 0.0);
             run.validSegments = m.value("valid_segments", 0.0);
             out.motionResolution = outcome.motionResolution;
             if (outcome.solved()) {

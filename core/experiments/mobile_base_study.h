@@ -52,6 +52,10 @@ struct MobileBaseRun {
     double timeSeconds = 0.0;           ///< planning, with the proposed planner's connecting segments
     std::uint64_t iterations = 0;
     std::uint64_t collisionChecks = 0;
+    std::uint64_t connectChecks = 0;    ///< of collisionChecks: the proposed planner's connecting segments (start, goal to B_p)
+    std::uint64_t motionChecks = 0;     ///< motions (tree extensions) checked
+    std::uint64_t treeNodes = 0;        ///< states in the trees
+    double connectSeconds = 0.0;        ///< of timeSeconds: checking the connecting segments
     double validSegments = 0.0;         ///< [%]
     double armLengthRad = 0.0;          ///< sum of |delta theta| of the 12 arm joints along the path
     double basePathM = 0.0;             ///< length of the base's path on the floor [m]
