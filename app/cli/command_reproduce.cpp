@@ -344,6 +344,8 @@ const std::vector<Study>& studies()
         {"human-like-ik", "seed 002: the circle experiment on Pepper's arm, Tables 5-6, Figs. 10-11",
          [](const std::vector<std::string>& args, const Services&) { return runReproduceHumanLikeIk(args); }},
         {"hand-arm", "seed 000: hand-arm grasping, the variance table, phases, families and the synergy-guided RRT-Connect", runReproduceHandArm},
+        {"mobile-base", "seed 000, base movements: the walker's 216 demonstrations, annular sectors, planning in their B_p",
+         runReproduceMobileBase},
     };
     return all;
 }

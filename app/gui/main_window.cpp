@@ -8,6 +8,7 @@
 #include "app/controllers/session_controller.h"
 #include "app/controllers/workbench.h"
 #include "core/common/error.h"
+#include "core/model/robot_model.h"
 #include "core/scene/scene.h"
 #include "widgets/animation_bar.h"
 #include "widgets/ik_panel.h"
@@ -103,13 +104,15 @@ MainWindow::MainWindow(const planning::PlannerRegistry& registry, const QString&
     setCentralWidget(central);
     m_collisionLabel = new QLabel;
     statusBar()->addPermanentWidget(m_collisionLabel);
+    m_sectorLabel = new QLabel;
+    statusBar()->addPermanentWidget(m_sectorLabel);
 
     buildDocks();
     createArmWorkspace();
     // the parts by name (tests and scripts find them so; the window exposes only its controllers)
     const std::pair<QObject*, const char*> names[] = {
         {m_view, "sceneView"},           {m_animation, "animationBar"},   {m_legend, "etaLegend"},
-        {m_collisionLabel, "collisionLabel"}, {m_treeView, "sceneTree"}, {m_joints, "jointPanel"},
+        {m_collisionLabel, "collisionLabel"}, {m_sectorLabel, "sectorLabel"}, {m_treeView, "sceneTree"}, {m_joints, "jointPanel"},
         {m_ik, "ikPanel"},               {m_plannerPanel, "plannerPanel"}, {m_synergy, "synergyPanel"},
         {m_tasks, "tasksPanel"},         {m_results, "resultsModel"},     {m_resultsView, "resultsView"},
         {m_heatmap, "likenessHeatmap"},  {m_taskMap, "taskMapPlot"},      {m_taskMap3d, "taskMap3d"},
@@ -243,6 +246,8 @@ void MainWindow::buildMenus()
     grid->setChecked(true);
     connect(grid, &QAction::toggled, m_view, &widgets::SceneView::setGridVisible);
     view->addSeparator();
+    buildSectorActions(view);
+    view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
 
     QMenu* plan = menuBar()->addMenu(tr("&Plan"));
@@ -276,7 +281,12 @@ void MainWindow::connectWorkbench()
         m_animation->setDuration(0, 0.02);
         QStringList tasks, named;
         if (scene) {
-            m_joints->setJoints(scene->jointNames(), toStd(scene->lowerLimits()), toStd(scene->upperLimits()));
+            // prismatic joints (a mobile base's x and y) in metres
+            std::vector<bool> linear(size_t(scene->dofCount()), false);
+            for (const auto& robot : scene->robots())
+                for (const auto& joint : robot.model->joints())
+                    if (joint.type == model::JointType::Prismatic && joint.dofIndex >= 0) linear[size_t(robot.dofOffset + joint.dofIndex)] = true;
+            m_joints->setJoints(scene->jointNames(), toStd(scene->lowerLimits()), toStd(scene->upperLimits()), linear);
             for (const auto& t : scene->tasks()) tasks << QString::fromStdString(t.name);
             for (const auto& [name, q] : scene->namedConfigurations()) named << QString::fromStdString(name);
             m_log->append(widgets::LogView::Level::Info, tr("scene %1: %2 joints, %3 tasks").arg(QString::fromStdString(scene->sourcePath())).arg(scene->dofCount()).arg(tasks.size()));
@@ -292,6 +302,7 @@ void MainWindow::connectWorkbench()
     connect(w, &Workbench::configurationChanged, this, [this, w](ConfigSlot slot) {
         if (slot == ConfigSlot::Current) {
             m_view->setConfiguration(toStd(w->configuration(slot)));
+            updateSectorStatus();
             m_synergy->setDistance(w->distanceToSubspace(m_synergy->basisName().toStdString(), w->configuration(slot)));
         } else {
             m_view->setGhost(slot == ConfigSlot::Start ? widgets::SceneView::Ghost::Start : widgets::SceneView::Ghost::Goal,

@@ -14,7 +14,7 @@ const char* const kCommands[] = {
     "demo map",      "synergies compute", "synergies show", "synergies velocity", "humanlike", "likeness",
     "taskmap",       "fit-time",      "plan-new-task", "bench",            "bench merge",   "reproduce",
     "arm ik",        "arm train",     "arm import-mot",   "grasp record",  "grasp analyse",
-    "reproduce --study hand-arm", "reproduce --study all",
+    "reproduce --study hand-arm", "reproduce --study all", "base walk",     "base map",      "base partition",
 };
 
 TEST(CliUsage, EveryCommandDocumentsEveryOption)
