@@ -58,6 +58,7 @@ PlanRun PlanController::run(const PlanJob& job, const planning::PlannerRegistry&
             query.start = job.start;
             query.goal = job.goal;
             query.basis = job.basis ? &*job.basis : nullptr;
+            query.sectors = job.sectors.get();
         } else if (job.settings.basis == kMostAlike) {
             query.kind = experiments::PlanQuery::Kind::NewTask;
             query.task = job.settings.task;

@@ -17,6 +17,7 @@ class Scene;
 }
 namespace sinergia::synergy {
 struct VelocityPartition;
+struct SectorPartition;
 }
 namespace sinergia::planning {
 class PlannerRegistry;
@@ -32,6 +33,9 @@ struct PlanJob {
     std::optional<synergy::SynergyBasis> basis;   ///< the subspace to plan in, if any
     std::vector<synergy::SynergyBasis> library;   ///< every session basis (for kMostAlike)
     std::shared_ptr<const synergy::VelocityPartition> partition;  ///< for Q_P, may be null
+    /// A mobile base's annular sectors: point-to-point runs plan with the arms in the B_p of
+    /// the sector the base is in (seed 000, "Including base movements"); null: not
+    std::shared_ptr<const synergy::SectorPartition> sectors;
 };
 
 /// Runs one planning job at a time off the GUI thread (through the core's one planning entry

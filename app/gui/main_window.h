@@ -20,6 +20,9 @@ class QTreeView;
 namespace sinergia::planning {
 class PlannerRegistry;
 }
+namespace sinergia::synergy {
+struct SectorPartition;
+}
 namespace sinergia::widgets {
 class AnimationBar;
 class ArmPanel;
@@ -97,6 +100,8 @@ private:
     void buildSectorActions(QMenu* view);
     void refreshTraces();       ///< the shown run's traces and, when shown, the sectors' outlines
     void updateSectorStatus();  ///< the current configuration's sector in the status bar
+    /// The loaded sectors when point-to-point runs plan in them (View > Plan in the annular sectors), else null.
+    std::shared_ptr<const synergy::SectorPartition> planningSectors() const;
 
     const planning::PlannerRegistry& m_registry;
     Workbench* m_workbench = nullptr;
@@ -129,6 +134,7 @@ private:
     QLabel* m_collisionLabel = nullptr;
     QLabel* m_sectorLabel = nullptr;
     QAction* m_showSectors = nullptr;
+    QAction* m_planInSectors = nullptr;  ///< point-to-point runs in the loaded sectors' B_p
     JobRunner* m_sectorJob = nullptr;
     std::shared_ptr<const SectorOverlay> m_sectors;  ///< null until loaded
     QMenu* m_recentMenu = nullptr;

@@ -57,6 +57,7 @@ void MainWindow::startRun()
     job.start = m_workbench->configuration(ConfigSlot::Start);
     job.goal = m_workbench->configuration(ConfigSlot::Goal);
     job.partition = m_workbench->partition();
+    if (job.settings.task.empty()) job.sectors = planningSectors();
     m_workbench->planSettings() = job.settings;
     m_plan->start(std::move(job));
 }

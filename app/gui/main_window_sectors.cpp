@@ -31,6 +31,18 @@ void MainWindow::buildSectorActions(QMenu* view)
     m_showSectors->setChecked(true);
     m_showSectors->setEnabled(false);
     connect(m_showSectors, &QAction::toggled, this, [this] { refreshTraces(); });
+    m_planInSectors = view->addAction(tr("&Plan in the annular sectors"));
+    m_planInSectors->setObjectName("planInSectors");
+    m_planInSectors->setToolTip(tr("Start -> goal runs with the arms in the B_p of the sector the base is in (the basis choice is not used)"));
+    m_planInSectors->setCheckable(true);
+    m_planInSectors->setChecked(true);
+    m_planInSectors->setEnabled(false);
+}
+
+std::shared_ptr<const synergy::SectorPartition> MainWindow::planningSectors() const
+{
+    if (!m_sectors || !m_planInSectors->isChecked()) return nullptr;
+    return m_sectors->partition;
 }
 
 bool MainWindow::loadSectors(const QString& file)
@@ -53,6 +65,7 @@ bool MainWindow::loadSectors(const QString& file)
             }
             m_sectors = loaded;
             m_showSectors->setEnabled(true);
+            m_planInSectors->setEnabled(true);
             m_log->append(widgets::LogView::Level::Info,
                           tr("%1 annular sectors from %2").arg(loaded->outlines.size()).arg(file));
             refreshTraces();

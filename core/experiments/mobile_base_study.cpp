@@ -156,6 +156,8 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
             run.motionChecks = m.value("motion_checks", std::uint64_t(0));
             run.treeNodes = m.value("tree_nodes", std::uint64_t(0));
             run.connectSeconds = m.value("connect_time_s", 0.0);
+            run.startSnapped = m.value("start_snapped", true);
+            run.goalSnapped = m.value("goal_snapped", true);
             run.validSegments = m.value("valid_segments", 0.0);
             out.motionResolution = outcome.motionResolution;
             if (outcome.solved()) {

@@ -56,6 +56,7 @@ struct MobileBaseRun {
     std::uint64_t motionChecks = 0;     ///< motions (tree extensions) checked
     std::uint64_t treeNodes = 0;        ///< states in the trees
     double connectSeconds = 0.0;        ///< of timeSeconds: checking the connecting segments
+    bool startSnapped = true, goalSnapped = true;  ///< proposed: the start (goal) joined to its sector's B_p (else it roots its tree itself)
     double validSegments = 0.0;         ///< [%]
     double armLengthRad = 0.0;          ///< sum of |delta theta| of the 12 arm joints along the path
     double basePathM = 0.0;             ///< length of the base's path on the floor [m]

@@ -8,6 +8,9 @@
 #include "app/controllers/session_controller.h"
 #include "app/controllers/workbench.h"
 #include "app/gui/main_window.h"
+#include "core/base/base_partition.h"
+#include "core/base/marker_mapping.h"
+#include "core/base/virtual_walker.h"
 #include "core/demos/mapping.h"
 #include "core/demos/recording.h"
 #include "core/demos/virtual_demonstrator.h"
@@ -496,11 +499,55 @@ private slots:
         w.setConfiguration(app::ConfigSlot::Current, current);
         QCOMPARE(label->text(), QString("outside the sectors"));
         QVERIFY(window->findChild<QAction*>("showSectors")->isEnabled());
+        QVERIFY(window->findChild<QAction*>("planInSectors")->isEnabled());  // start -> goal runs in the sectors' B_p
         // the base's x and y in metres, its yaw and the arms in degrees
         auto* joints = part<widgets::JointPanel>(*window, "jointPanel");
         QCOMPARE(joints->spinBox(int(ix))->suffix(), QString(" m"));
         QCOMPARE(joints->spinBox(int(ix + 2))->suffix(), QString("°"));
         saveScreenshot(*window, "09-mobile-base-sectors");
+    }
+
+    // a run with the loaded sectors plans a walk's start -> grasp with the arms in the B_p of
+    // the sector the base is in, off the GUI thread like any run
+    void plansInTheSectorsOfTheMobileBase()
+    {
+        auto window = openWindow(SINERGIA_SOURCE_DIR "/scenes/mobile_base/scene.yaml");
+        const auto scene = window->workbench().scene();
+        QVERIFY(scene);
+        const base::MobileDualArm robot(*scene);
+        const base::TargetLayout layout;
+        std::vector<base::WalkParameters> grid = base::walkParameterGrid();
+        grid.resize(24);  // theta_t = -pi/4 (normalised away by the mapping): both rho, phi, psi and heights
+        const base::WalkRecording walks = base::recordWalks(robot, layout, grid);
+        Eigen::VectorXd reference = Eigen::VectorXd::Zero(scene->dofCount());
+        const auto rest = base::restPosture(robot);
+        robot.setArmJoints(reference, 0, rest[0]);
+        robot.setArmJoints(reference, 1, rest[1]);
+        const demos::MappingResult mapped = base::mapMarkers(robot, walks.markers, reference);
+        synergy::SectorRules rules;
+        rules.minSamples = 150;
+        app::PlanJob job;
+        job.sectors = std::make_shared<const synergy::SectorPartition>(base::partitionJointTable(robot, layout, mapped.joints, rules));
+        QVERIFY(job.sectors->leaves().size() >= 2);
+        // the first demonstration's first sample (walking in) and its last (the grasp)
+        for (Eigen::Index r = 0; r < mapped.joints.samples.rows(); ++r)
+            if (mapped.joints.runs[size_t(r)].execution == 1) {
+                if (job.start.size() == 0) job.start = mapped.joints.samples.row(r).transpose();
+                job.goal = mapped.joints.samples.row(r).transpose();
+            }
+        job.scene = layout.placeTargets(*scene, 0.0, grid[0].heightLeft, grid[0].heightRight);
+        job.settings.planner = "RRTConnect";
+        job.settings.seed = 1;
+        job.settings.timeLimit = 30.0;
+        app::PlanController controller(m_registry);
+        QSignalSpy finished(&controller, &app::PlanController::finished);
+        QVERIFY(controller.start(job));
+        QVERIFY(finished.wait(60000));
+        const auto run = finished.first().at(0).value<app::PlanRun>();
+        QCOMPARE(run.status, planning::PlanStatus::Exact);
+        QVERIFY(run.metrics.contains("start_sector"));  // the sector synergy space's run
+        QCOMPARE((run.path.waypoints.front() - job.start).norm(), 0.0);
+        QCOMPARE((run.path.waypoints.back() - job.goal).norm(), 0.0);
     }
 
     void aBadFileIsReported()
