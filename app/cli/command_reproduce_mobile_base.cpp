@@ -56,9 +56,9 @@ void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyRes
 
 int runReproduceMobileBase(const std::vector<std::string>& args, const Services& services)
 {
-    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "likeness-stop", "goal"}, {}, {}, 0, 1,
+    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "likeness-stop", "f", "goal"}, {}, {}, 0, 1,
                        "sinergia-cli reproduce [SCENE] --study mobile-base --out DIR [--runs 100] [--time-limit 100] [--seed 1] "
-                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4] [--likeness-stop 0]"});
+                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4] [--likeness-stop 0] [--f parent|siblings]"});
     experiments::MobileBaseStudyOptions options;
     options.scene = cli.positionals().empty() ? std::string(SINERGIA_MOBILE_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
@@ -70,6 +70,10 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     options.rules.minSamples = int(cli.integer("min-samples", options.rules.minSamples, 2, 100000000));
     options.rules.rhoMin = cli.number("rho-min", options.rules.rhoMin, 0.0, 3.0);
     options.rules.likenessStop = cli.number("likeness-stop", options.rules.likenessStop, 0.0, 1.0);
+    if (const auto f = cli.option("f")) {
+        if (*f != "parent" && *f != "siblings") throw InputError("", 0, "--f", "'" + *f + "' is not parent or siblings");
+        options.rules.siblingLikeness = *f == "siblings";
+    }
     const std::string goal = cli.option("goal").value_or("grasp");
     if (goal != "pre-grasp" && goal != "grasp") throw InputError("", 0, "--goal", "'" + goal + "' is not pre-grasp or grasp");
     options.goal = goal == "grasp" ? experiments::MobileBaseStudyOptions::Goal::Grasp : experiments::MobileBaseStudyOptions::Goal::PreGrasp;

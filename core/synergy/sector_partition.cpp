@@ -134,8 +134,11 @@ public:
                     valid = valid && ar >= m_rules.aspectMin - 1e-12 && ar <= m_rules.aspectMax + 1e-12;
                 }
                 if (!valid) continue;
-                const double logF = std::max(logLikeness(parentBasis, basisOf(below, centre, m_rules.regulariser, m_names, m_rules), options),
-                                             logLikeness(parentBasis, basisOf(above, centre, m_rules.regulariser, m_names, m_rules), options));
+                const SynergyBasis lower = basisOf(below, centre, m_rules.regulariser, m_names, m_rules);
+                const SynergyBasis upper = basisOf(above, centre, m_rules.regulariser, m_names, m_rules);
+                const double logF = m_rules.siblingLikeness
+                                        ? logLikeness(lower, upper, options)
+                                        : std::max(logLikeness(parentBasis, lower, options), logLikeness(parentBasis, upper, options));
                 if (logF < bestLogF) {
                     bestLogF = logF;
                     bestAxis = axis;

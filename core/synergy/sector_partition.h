@@ -31,6 +31,9 @@ struct SectorRules {
     int cuts = 9;                            ///< interior cuts per axis, evenly spaced (10%, ..., 90%)
     double regulariser = 1e-6;               ///< [rad^2] added to every covariance's diagonal for L
     double likenessStop = 0.0;               ///< optional: keep a sector whole when its best f > this (0: off)
+    /// SEED_SPECS S5.5's other reading: f = L(Q-, Q+) between the two halves instead of
+    /// max(L(Q, Q-), L(Q, Q+)) against the parent (seed 000's slide); off by default
+    bool siblingLikeness = false;
     double alpha = 0.05, beta = 0.05;        ///< each sector's box B and p (95% of the variance)
     int maxDepth = 20;                       ///< bound on the recursion
     int maxSectors = 512;                    ///< bound on the leaves

@@ -40,6 +40,7 @@ json sectorPartitionToJson(const SectorPartition& p)
                   {"cuts", p.rules.cuts},
                   {"regulariser", p.rules.regulariser},
                   {"likeness_stop", p.rules.likenessStop},
+                  {"f", p.rules.siblingLikeness ? "siblings" : "parent"},
                   {"alpha", p.rules.alpha},
                   {"beta", p.rules.beta},
                   {"max_depth", p.rules.maxDepth},
@@ -109,6 +110,12 @@ SectorPartition readSectorPartitionJson(const std::string& path)
     p.rules.cuts = int(finite(r, "cuts", path, "rules."));
     p.rules.regulariser = finite(r, "regulariser", path, "rules.");
     p.rules.likenessStop = finite(r, "likeness_stop", path, "rules.");
+    // written since the siblings' f (SEED_SPECS S5.5's other reading); older files: the parent's
+    if (r.contains("f")) {
+        if (!r["f"].is_string() || (r["f"] != "parent" && r["f"] != "siblings"))
+            throw InputError(path, 0, "rules.f", "must be \"parent\" or \"siblings\"");
+        p.rules.siblingLikeness = r["f"] == "siblings";
+    }
     p.rules.alpha = finite(r, "alpha", path, "rules.");
     p.rules.beta = finite(r, "beta", path, "rules.");
     p.rules.maxDepth = int(finite(r, "max_depth", path, "rules."));

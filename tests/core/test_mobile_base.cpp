@@ -413,6 +413,32 @@ TEST(SectorPartition, FindsAPlantedBoundaryInPhi)
     for (int leaf : part.leaves()) EXPECT_EQ(part.nodes[size_t(leaf)].basis.q, 1) << leaf;
 }
 
+// SEED_SPECS S5.5's other reading, f = L(Q-, Q+) between the halves: it finds the same planted
+// boundary (two unlike halves: f near 0), and with L_stop a split of alike halves is not made.
+TEST(SectorPartition, SiblingLikenessFindsThePlantedBoundaryAndStops)
+{
+    const double boundary = -M_PI / 2 + 0.3 * M_PI;
+    const Planted p = plantedRegions(boundary, 20000, 3, 1);
+    synergy::SectorRules rules;
+    rules.siblingLikeness = true;
+    const synergy::SectorPartition part = synergy::buildSectorPartition(p.rho, p.phi, p.arms, p.names, rules);
+    ASSERT_GT(part.nodes.size(), 1u);
+    EXPECT_EQ(part.nodes[0].axis, 1);
+    EXPECT_NEAR(part.nodes[0].cut, boundary, 1e-9);
+    EXPECT_LT(part.nodes[0].f, 1e-3);
+    // each side is one synergy throughout: its splits have alike halves, which L_stop = 0.5 keeps whole
+    rules.likenessStop = 0.5;
+    const synergy::SectorPartition stopped = synergy::buildSectorPartition(p.rho, p.phi, p.arms, p.names, rules);
+    EXPECT_EQ(stopped.leaves().size(), 2u);
+    EXPECT_NEAR(stopped.nodes[0].cut, boundary, 1e-9);
+    test::TempDir dir;
+    const std::string path = dir.path("siblings.json");
+    synergy::SectorPartition withBase = stopped;
+    withBase.baseJoints = {"bx", "by", "byaw"};
+    synergy::writeSectorPartitionJson(path, withBase);
+    EXPECT_TRUE(synergy::readSectorPartitionJson(path).rules.siblingLikeness);
+}
+
 // Two planted regions either side of rho = 1.56 m: no rho cut of the root keeps both halves'
 // aspect ratio in [1/3, 3] (the annulus is too wide), so the root splits by phi; below it the
 // boundary is found: a split by rho at 1.56 m with f near 0, and no sector straddles it.
