@@ -158,6 +158,9 @@ TEST(CliBase, BadPartitionInputIsExit2)
     const CliRun few = runCli("base partition " + walked().joints + " --min-samples 100000 --out " + scratchFile("s.json"));
     EXPECT_EQ(few.exitCode, 2);
     EXPECT_NE(few.err.find("samples"), std::string::npos) << few.err;
+    const CliRun f = runCli("base partition " + walked().joints + " --f sibling --out " + scratchFile("s.json"));
+    EXPECT_EQ(f.exitCode, 2);
+    EXPECT_NE(f.err.find("--f"), std::string::npos) << f.err;
 }
 
 }  // namespace
