@@ -65,7 +65,7 @@ function(sinergia_gui_test name)
 endfunction()
 
 sinergia_gui_test(test_gui_widgets SOURCES gui/test_widgets.cpp DEPS sinergia_widgets sinergia_plots sinergia::scene)
-sinergia_gui_test(test_gui_workbench SOURCES gui/test_workbench.cpp DEPS sinergia_window sinergia::demos)
+sinergia_gui_test(test_gui_workbench SOURCES gui/test_workbench.cpp DEPS sinergia_window sinergia::base sinergia::demos)
 
 # The corpus of malformed inputs (tests/corpus): each one through the CLI command that reads it
 # must give exit 2 naming the file, within a time limit and 1 GiB of address space.
