@@ -70,7 +70,7 @@ sinergia_gui_test(test_gui_workbench SOURCES gui/test_workbench.cpp DEPS sinergi
 # The corpus of malformed inputs (tests/corpus): each one through the CLI command that reads it
 # must give exit 2 naming the file, within a time limit and 1 GiB of address space.
 find_package(Threads REQUIRED)
-add_executable(run_corpus corpus/run_corpus.cpp corpus/corpus_cases.cpp corpus/corpus_json_cases.cpp corpus/corpus_arm_cases.cpp)
+add_executable(run_corpus corpus/run_corpus.cpp corpus/corpus_cases.cpp corpus/corpus_json_cases.cpp corpus/corpus_arm_cases.cpp corpus/corpus_hands_base_cases.cpp)
 target_link_libraries(run_corpus PRIVATE nlohmann_json::nlohmann_json Threads::Threads sinergia::warnings)
 target_include_directories(run_corpus PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(run_corpus sinergia-cli)

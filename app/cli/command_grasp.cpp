@@ -79,7 +79,13 @@ int analyse(const std::vector<std::string>& args)
     const auto mapping = hands::mapGloveRecording(*scene, robot, recording, home(*scene));
     hands::PhaseSplitOptions phases;
     phases.withVelocities = !cli.flag("positions-only");
-    const auto synergies = hands::computeGraspSynergies(mapping, families, phases);
+    const auto synergies = [&] {
+        try {
+            return hands::computeGraspSynergies(mapping, families, phases);
+        } catch (const InputError& e) {
+            throw inFile(e, glovePath);  // what the recording holds is too little
+        }
+    }();
     fs::create_directories(out);
     synergy::writeJointCsv((fs::path(out) / "mapped.joints.csv").string(), mapping.joints);
     synergy::writeBasisJson((fs::path(out) / "pre_grasp.basis.json").string(), synergies.preGrasp);

@@ -3,6 +3,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/csv.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 
 #include <cmath>
 #include <fstream>
@@ -21,6 +22,7 @@ const char* kQuaternion[4] = {"palm_qw", "palm_qx", "palm_qy", "palm_qz"};
 /// The rate a file states in its leading comment lines (`# rate_hz: R`), with its line; 0 when none.
 double statedRate(const std::string& path, int& line)
 {
+    checkInputFile(path, limits::kMaxCsvBytes);  // before the first read: a FIFO would block it
     std::ifstream in(path);
     if (!in) throw InputError(path, 0, "", "cannot open file");
     std::string text;

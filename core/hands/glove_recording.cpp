@@ -3,6 +3,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/csv.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/hands/grasp_taxonomy.h"
 
 #include <cmath>
@@ -89,11 +90,20 @@ GloveRecording readGloveCsv(const std::string& path)
         s.object = graspObjectIndex(csv.rows[r][size_t(object)]);
         if (s.object < 0) throw InputError(path, line, "object", "unknown object '" + csv.rows[r][size_t(object)] + "'");
         s.position = {csv.number(r, pose[0]), csv.number(r, pose[1]), csv.number(r, pose[2])};
+        for (int k = 0; k < 3; ++k)
+            if (!finiteWithin(s.position[k], limits::kMaxCoordinate))
+                throw InputError(path, line, csv.header[size_t(pose[k])], "beyond " + std::to_string(limits::kMaxCoordinate) + " m");
         Eigen::Quaterniond q(csv.number(r, pose[3]), csv.number(r, pose[4]), csv.number(r, pose[5]), csv.number(r, pose[6]));
         if (std::abs(q.norm() - 1.0) > 1e-3)
             throw InputError(path, line, "qw", "not a unit quaternion (norm " + std::to_string(q.norm()) + ")");
         s.orientation = q.normalized();
-        for (int k = 0; k < kGloveSensors; ++k) s.sensors[size_t(k)] = csv.number(r, sensors[size_t(k)]);
+        for (int k = 0; k < kGloveSensors; ++k) {
+            s.sensors[size_t(k)] = csv.number(r, sensors[size_t(k)]);
+            if (!finiteWithin(s.sensors[size_t(k)], limits::kMaxCoordinate))
+                throw InputError(path, line, csv.header[size_t(sensors[size_t(k)])], "beyond " + std::to_string(limits::kMaxCoordinate) + " rad");
+        }
+        if (!finiteWithin(s.time, limits::kMaxRecordingSeconds))
+            throw InputError(path, line, "time", "beyond a day (" + std::to_string(limits::kMaxRecordingSeconds) + " s)");
         const auto key = std::make_tuple(s.operatorId, s.graspType, s.repetition);
         if (auto at = lastTime.find(key); at != lastTime.end() && s.time < at->second)
             throw InputError(path, line, "time", "goes backwards within the demonstration");

@@ -83,5 +83,7 @@ void textFormatCases(Corpus& c);
 void jsonFormatCases(Corpus& c);
 /// The 5-DOF arm's scene, arm model, targets, trained model and OpenSim motion files.
 void armFormatCases(Corpus& c);
+/// Seed 000's glove recordings, grasp families, walker markers and annular sectors.
+void handsAndBaseCases(Corpus& c);
 
 }  // namespace sinergia::corpus

@@ -374,6 +374,7 @@ std::vector<Case> corpusCases(const std::string& sourceDir)
     textFormatCases(c);
     jsonFormatCases(c);
     armFormatCases(c);
+    handsAndBaseCases(c);
     return c.take();
 }
 
