@@ -211,16 +211,18 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
 
     md << "\n## Planning: classic RRT-Connect against the synergy-guided planner\n\nThe right arm-hand (22 joints) from home with "
           "the hand at its mean of the first 5% of pre-grasp samples to any of the grasp goals on `" << options.object << "` (one per family "
-          "whose goal is collision-free: the palm as the demonstrations approach, the family's mean final posture). "
+          "whose goal is collision-free: the palm as the demonstrations approach, turned about the object's vertical axis in 15 degree "
+          "steps where that collides, then the fingers tilted down, the family's mean final posture). "
        << options.runs << " runs per case (seeds 1 ... " << options.runs << "), " << fixed(options.timeLimit, 0)
        << " s limit, extension " << fixed(options.range, 2) << " rad for every planner, motions checked every "
        << fixed(scene->motionResolution(), 3) << " rad; the proposed planner pulls the hand " << fixed(options.steer, 2)
        << " of the way to the tree's B_q. Mismatched: goal k's tree uses family (f(k) + 1) mod F's synergies. Q_P against the "
           "velocity synergies of the mapped demonstrations (22-D, a k-d partition of " << r.partition.leaves().size() << " cells).\n\n"
-          "| goal | family | valid | backed off [cm] |\n|---|---|---|---|\n";
+          "| goal | family | valid | backed off [cm] | approach turned [deg] | fingers tilted down [deg] |\n|---|---|---|---|---|---|\n";
     for (size_t g = 0; g < r.goals.size(); ++g)
         md << "| " << g << " | " << syn.grouping.names[size_t(r.goals[g].family)] << " | " << (r.goals[g].valid ? "yes" : "no: " + r.goals[g].why)
-           << " | " << fixed(100 * r.goals[g].backedOff, 0) << " |\n";
+           << " | " << fixed(100 * r.goals[g].backedOff, 0) << " | " << fixed(r.goals[g].azimuth * 180.0 / 3.14159265358979323846, 0)
+           << " | " << fixed(r.goals[g].tilt * 180.0 / 3.14159265358979323846, 0) << " |\n";
     md << "\n| case | success | time [s] mean / median | iterations | collision checks | valid motions [%] | length [rad] | Q_P [%] |\n"
           "|---|---|---|---|---|---|---|---|\n";
     for (const auto& c : r.cases)

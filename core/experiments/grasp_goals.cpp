@@ -9,6 +9,8 @@
 #include "core/model/ur5_ik.h"
 #include "core/scene/scene.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 
 namespace sinergia::experiments {
@@ -61,11 +63,20 @@ std::vector<GraspGoal> graspGoals(const scene::Scene& scene, const std::string& 
         const hands::HandVector h = hand.clamp(meanHandPosture(mapping, members, 0.95, 1.01));
         goal.why = "no IK solution within the limits";
         bool collided = false;
+        // the object is a body of revolution about its vertical axis: the approach turned about
+        // that axis is the same grasp; the demonstrations' azimuth first, then further from it;
+        // then the fingers tilted down about the palm normal (the wrist higher above the table)
+        for (int tilt = 0; tilt < kGraspTilts && !goal.valid; ++tilt)
+        for (int turn = 0; turn < kGraspAzimuthTurns && !goal.valid; ++turn)
         for (double back = 0.0; back <= 0.08 + 1e-9; back += 0.01) {
+            const double azimuth = kGraspAzimuthStep * double((turn + 1) / 2) * (turn % 2 ? 1.0 : -1.0) + 0.0;
+            const double down = kGraspAzimuthStep * double(tilt);
+            const Eigen::Matrix3d turned = Eigen::AngleAxisd(azimuth, Eigen::Vector3d::UnitZ()).toRotationMatrix() * grasp *
+                                           Eigen::AngleAxisd(-down, Eigen::Vector3d::UnitZ()).toRotationMatrix();
             Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-            target.linear() = grasp;
+            target.linear() = turned;
             target.translation() = object->shape.origin.translation() + Eigen::Vector3d(0.0, 0.0, hands::kGraspHeight) -
-                                   grasp.col(2) * (goal.standoff + back);
+                                   turned.col(2) * (goal.standoff + back);
             auto solutions = arm.solve(robot.base.inverse() * target * tcpInTool.inverse(), referenceArm);
             std::sort(solutions.begin(), solutions.end(), [&](const model::Ur5Joints& a, const model::Ur5Joints& b) {
                 return model::largestJointStep(a, referenceArm) < model::largestJointStep(b, referenceArm);
@@ -86,6 +97,8 @@ std::vector<GraspGoal> graspGoals(const scene::Scene& scene, const std::string& 
                 }
                 goal.q = q;
                 goal.backedOff = back;
+                goal.azimuth = azimuth;
+                goal.tilt = down;
                 goal.valid = true;
                 break;
             }

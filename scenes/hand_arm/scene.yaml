@@ -21,9 +21,13 @@ obstacles:
   - {name: torso, shape: box, size: [0.30, 0.24, 0.90], pose: {position: [0.0, -0.03, 0.12]}, color: [0.55, 0.57, 0.6, 1]}
   - {name: head, shape: sphere, radius: 0.10, pose: {position: [0.0, 0.0, 0.80]}, color: [0.55, 0.57, 0.6, 1]}
   - {name: table, shape: box, size: [1.20, 0.70, 0.04], pose: {position: [0.0, 0.65, 0.10]}, color: [0.76, 0.6, 0.42, 1]}
-  # the study's can stands between two boxes (SEED_SPECS S4.8) [C: sizes and gaps]
+  # the study's can stands between two boxes (SEED_SPECS S4.8) [C: sizes and gaps]. The hand
+  # comes in between the can and box_right (palm to the can, its back and wrist to the box): the
+  # box 10.7 cm from the can is the closest at which every family's grasp has room (at 8.7 cm the
+  # precision and lateral-pinch palms, 3-3.5 cm further out, put the wrist into the box and no
+  # IK solution is free)
   - {name: box_left, shape: box, size: [0.06, 0.16, 0.16], pose: {position: [0.07, 0.52, 0.20]}, color: [0.5, 0.45, 0.7, 1]}
-  - {name: box_right, shape: box, size: [0.06, 0.16, 0.16], pose: {position: [0.37, 0.52, 0.20]}, color: [0.5, 0.45, 0.7, 1]}
+  - {name: box_right, shape: box, size: [0.06, 0.16, 0.16], pose: {position: [0.39, 0.52, 0.20]}, color: [0.5, 0.45, 0.7, 1]}
 
 # On the table top (z = 0.12). The can is the study's target (6.6 cm, as in dual_arm/); the nine
 # objects of the grasp demonstrations (SEED_SPECS S4.6 [C]) stand at the left, out of the way.

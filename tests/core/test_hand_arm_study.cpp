@@ -65,7 +65,11 @@ TEST(HandArmStudy, GraspGoalsAreCollisionFreeGraspsOfTheCan)
         EXPECT_TRUE(scene->withinLimits(g.q));
         EXPECT_FALSE(context.inCollision(g.q));
         const Eigen::Isometry3d pose = model::linkPose(*robot.model, robot.base, g.q, tcp);
-        const Eigen::Matrix3d grasp = hands::graspOrientation();
+        EXPECT_LE(std::abs(g.azimuth), experiments::kGraspAzimuthStep * (experiments::kGraspAzimuthTurns / 2) + 1e-12);
+        EXPECT_GE(g.tilt, 0.0);
+        EXPECT_LE(g.tilt, experiments::kGraspAzimuthStep * (experiments::kGraspTilts - 1) + 1e-12);
+        const Eigen::Matrix3d grasp = Eigen::AngleAxisd(g.azimuth, Eigen::Vector3d::UnitZ()).toRotationMatrix() * hands::graspOrientation() *
+                                      Eigen::AngleAxisd(-g.tilt, Eigen::Vector3d::UnitZ()).toRotationMatrix();
         EXPECT_LT((pose.linear() - grasp).norm(), 1e-6);
         const Eigen::Vector3d expected = can->shape.origin.translation() + Eigen::Vector3d(0, 0, hands::kGraspHeight) -
                                          grasp.col(2) * (g.standoff + g.backedOff);
@@ -74,7 +78,8 @@ TEST(HandArmStudy, GraspGoalsAreCollisionFreeGraspsOfTheCan)
             hand.clamp(experiments::meanHandPosture(r.mapping, r.synergies.grouping.members(g.family), 0.95, 1.01));
         EXPECT_LT((hand.fromRobot(g.q) - h).cwiseAbs().maxCoeff(), 1e-12);
     }
-    EXPECT_GE(valid, 1);
+    // the bundled scene leaves every family's grasp room
+    EXPECT_EQ(valid, int(r.goals.size()));
 }
 
 // proper: goal k's tree steers along its family's grasp synergies; mismatched along the next family's
