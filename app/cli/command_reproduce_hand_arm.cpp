@@ -132,12 +132,14 @@ void writeFigures(const std::string& out, const experiments::HandArmStudyResult&
 
 int runReproduceHandArm(const std::vector<std::string>& args, const Services& services)
 {
-    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "operators", "repetitions", "glove", "families", "steer", "range"}, {}, {},
+    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "operators", "repetitions", "glove", "families", "steer", "range"}, {}, {"ablation"},
                        0, 1,
                        "sinergia-cli reproduce [SCENE] --study hand-arm --out DIR [--runs 20] [--time-limit 60] [--seed 1] "
-                       "[--operators 3] [--repetitions 4] [--glove glove.csv] [--families families.csv] [--steer 0.5] [--range 0.2]\n"
+                       "[--operators 3] [--repetitions 4] [--glove glove.csv] [--families families.csv] [--steer 0.5] [--range 0.2] [--ablation]\n"
                        "  SCENE: a hand-arm scene (default scenes/hand_arm/scene.yaml); --glove: imported CyberGlove demonstrations\n"
-                       "  instead of the virtual glove (--seed, --operators, --repetitions); --families: grasp_type,family CSV\n"});
+                       "  instead of the virtual glove (--seed, --operators, --repetitions); --families: grasp_type,family CSV\n"
+                       "  --ablation: two more cases, SynergyRRTConnect without synergies (unguided: one tree per goal and the\n"
+                       "  alternating connect alone) and with the proper synergies but uniform samples (proper_uniform)\n"});
     const std::string scenePath = cli.positionals().empty() ? std::string(SINERGIA_HAND_ARM_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
     const auto scene = scene::loadScene(scenePath);
@@ -149,6 +151,7 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     options.glove.repetitions = int(cli.integer("repetitions", 4, 1, 1000));
     options.steer = cli.number("steer", 0.5, 0.0, 1.0);
     options.range = cli.number("range", 0.2, 0.01, 10.0);
+    options.ablation = cli.flag("ablation");
     if (auto glove = cli.option("glove")) options.recording = hands::readGloveCsv(*glove);
     if (auto families = cli.option("families")) options.families = hands::readGraspFamilies(*families);
     fs::create_directories(out);
@@ -218,11 +221,15 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
        << fixed(scene->motionResolution(), 3) << " rad; the proposed planner pulls the hand " << fixed(options.steer, 2)
        << " of the way to the tree's B_q. Mismatched: goal k's tree uses family (f(k) + 1) mod F's synergies. Q_P against the "
           "velocity synergies of the mapped demonstrations (22-D, a k-d partition of " << r.partition.leaves().size() << " cells).\n\n"
-          "| goal | family | valid | backed off [cm] | approach turned [deg] | fingers tilted down [deg] |\n|---|---|---|---|---|---|\n";
+          "| goal | family | valid | backed off [cm] | approach turned [deg] | fingers tilted down [deg] | straight from the start [rad] |\n"
+          "|---|---|---|---|---|---|---|\n";
     for (size_t g = 0; g < r.goals.size(); ++g)
         md << "| " << g << " | " << syn.grouping.names[size_t(r.goals[g].family)] << " | " << (r.goals[g].valid ? "yes" : "no: " + r.goals[g].why)
            << " | " << fixed(100 * r.goals[g].backedOff, 0) << " | " << fixed(r.goals[g].azimuth * 180.0 / 3.14159265358979323846, 0)
-           << " | " << fixed(r.goals[g].tilt * 180.0 / 3.14159265358979323846, 0) << " |\n";
+           << " | " << fixed(r.goals[g].tilt * 180.0 / 3.14159265358979323846, 0) << " | "
+           << (r.goals[g].valid ? fixed(r.goals[g].straightLength, 2) + (r.goals[g].straightBlocked.empty() ? ", free" : ", blocked: " + r.goals[g].straightBlocked)
+                                : std::string("-"))
+           << " |\n";
     md << "\n| case | success | time [s] mean / median | iterations | collision checks | valid motions [%] | length [rad] | Q_P [%] |\n"
           "|---|---|---|---|---|---|---|---|\n";
     for (const auto& c : r.cases)

@@ -23,6 +23,8 @@ struct GraspGoal {
     double azimuth = 0.0;       ///< [rad] the approach turned about the object's vertical axis (world z) from hands::graspOrientation
     double tilt = 0.0;          ///< [rad] the fingers turned down about the palm normal: world <- tcp = Rz(azimuth) graspOrientation Rz(-tilt)
     bool valid = false;         ///< collision-free within limits (else `why`)
+    double straightLength = 0.0;  ///< [rad] sum of |dq| of the straight segment from the study's start (a valid goal)
+    std::string straightBlocked;  ///< that segment checked at the motion resolution: empty when free, else the first pair hit
     std::string why;
 };
 

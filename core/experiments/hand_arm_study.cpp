@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace sinergia::experiments {
 namespace {
@@ -117,6 +118,22 @@ HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::Pl
                                                                           report.pairs.front().first + " - " + report.pairs.front().second);
     }
     out.goals = graspGoals(scene, options.robot, options.object, out.mapping, options.families, out.start);
+    {
+        // how hard the query is: the straight segment from the start to each goal
+        const collision::CollisionWorld world(scene.shared_from_this());
+        collision::CollisionContext context(world);
+        for (auto& g : out.goals) {
+            if (!g.valid) continue;
+            const Eigen::VectorXd d = g.q - out.start;
+            g.straightLength = d.cwiseAbs().sum();
+            const long long steps = std::max<long long>(1, (long long)std::ceil(d.cwiseAbs().maxCoeff() / scene.motionResolution()));
+            for (long long i = 1; i <= steps && g.straightBlocked.empty(); ++i) {
+                const Eigen::VectorXd q = out.start + (double(i) / double(steps)) * d;
+                if (const auto report = context.check(q); report.inCollision)
+                    g.straightBlocked = report.pairs.front().first + " - " + report.pairs.front().second;
+            }
+        }
+    }
     out.demonstrationSeconds = std::chrono::duration<double>(Clock::now() - begin).count();
 
     std::vector<Eigen::VectorXd> goals;
@@ -128,7 +145,9 @@ HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::Pl
         throw InputError(scene.sourcePath(), 0, "object", "no grasp of '" + options.object + "' is collision-free" + why);
     }
     const auto planningBegin = Clock::now();
-    for (const std::string& name : kHandArmCases) {
+    std::vector<std::string> caseNames = kHandArmCases;
+    if (options.ablation) caseNames.insert(caseNames.end(), kHandArmAblationCases.begin(), kHandArmAblationCases.end());
+    for (const std::string& name : caseNames) {
         HandArmCase c;
         c.name = name;
         c.planner = name == "classic" ? "RRTConnect" : "SynergyRRTConnect";
@@ -141,10 +160,11 @@ HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::Pl
         query.plan.planner = c.planner;
         query.plan.timeLimit = options.timeLimit;
         query.plan.params = {{"range", std::to_string(options.range)}};
-        if (name != "classic") {
+        if (name != "classic" && name != "unguided") {
             query.plan.params["steer"] = std::to_string(options.steer);
             query.plan.guidance = handArmGuidance(out.synergies, out.mapping, out.goals, name == "mismatched");
         }
+        if (name == "proper_uniform") query.plan.params["synergy_sampling"] = "0";
         std::vector<PlanOutcome> outcomes;
         for (int run = 1; run <= options.runs; ++run) {
             query.plan.seed = std::uint32_t(run);

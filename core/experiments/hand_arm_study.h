@@ -34,10 +34,18 @@ struct HandArmStudyOptions {
     double range = 0.2;                          ///< [rad] extension of every planner (epsilon)
     double steer = 0.5;                          ///< SynergyRRTConnect's gamma
     int partitionMinSamples = 500;               ///< the velocity partition of Q_P
+    /// Also run kHandArmAblationCases after the three (where the proposed planner's samples
+    /// and checks go: its multi-goal alternating connect alone, and its guidance without the
+    /// samples drawn in B_q).
+    bool ablation = false;
 };
 
 /// The three cases of seed 000's results table.
 inline const std::vector<std::string> kHandArmCases = {"classic", "proper", "mismatched"};
+/// The ablation: `unguided` is SynergyRRTConnect without synergies (one tree per goal, the
+/// alternating connect, uniform samples); `proper_uniform` is the proper guidance with uniform
+/// samples (the pull alone, synergy_sampling off).
+inline const std::vector<std::string> kHandArmAblationCases = {"unguided", "proper_uniform"};
 
 /// One case's figures over its runs: means and medians over the solved runs (success over all).
 struct HandArmCase {
@@ -62,7 +70,7 @@ struct HandArmStudyResult {
     synergy::VelocityPartition partition;
     Eigen::VectorXd start;
     std::vector<GraspGoal> goals;
-    std::vector<HandArmCase> cases;   ///< kHandArmCases' order
+    std::vector<HandArmCase> cases;   ///< kHandArmCases' order, then kHandArmAblationCases' when asked
     double demonstrationSeconds = 0.0, planningSeconds = 0.0;
 };
 
