@@ -108,6 +108,31 @@ TEST(HandArmStudy, MismatchedGuidanceIsACyclicDerangementOfTheFamilies)
 
 // the three cases over the same seeds: every run solved, its goal one of the valid ones, the
 // figures the summary reports consistent with the runs
+// the ablation's cases follow the three on the same goals and seeds; each valid goal's straight
+// segment from the start is measured
+TEST(HandArmStudy, AblationAddsTheUnguidedAndUniformSamplingCases)
+{
+    const auto scene = handArmScene();
+    const auto planners = planning::PlannerRegistry::withOmplPlanners();
+    auto options = smallStudy();
+    options.ablation = true;
+    const auto r = experiments::runHandArmStudy(*scene, planners, options);
+    ASSERT_EQ(r.cases.size(), experiments::kHandArmCases.size() + experiments::kHandArmAblationCases.size());
+    for (size_t c = 0; c < experiments::kHandArmAblationCases.size(); ++c) {
+        const auto& cs = r.cases[experiments::kHandArmCases.size() + c];
+        EXPECT_EQ(cs.name, experiments::kHandArmAblationCases[c]);
+        EXPECT_EQ(cs.planner, "SynergyRRTConnect");
+        EXPECT_EQ(cs.solved, 2) << cs.name;
+        ASSERT_EQ(cs.records.size(), 2u);
+        EXPECT_EQ(cs.records[0].value("seed", 0), 1);
+        EXPECT_EQ(cs.records[1].value("seed", 0), 2);
+    }
+    for (const auto& g : r.goals) {
+        if (!g.valid) continue;
+        EXPECT_NEAR(g.straightLength, (g.q - r.start).cwiseAbs().sum(), 1e-9);
+    }
+}
+
 TEST(HandArmStudy, RunsTheThreeCasesOnTheSameGoals)
 {
     const auto scene = handArmScene();
