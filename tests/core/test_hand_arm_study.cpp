@@ -133,6 +133,24 @@ TEST(HandArmStudy, AblationAddsTheUnguidedAndUniformSamplingCases)
     }
 }
 
+// the tall-boxes variant: every family's goal is valid, and on the way from the start to some
+// goal a finger is the first thing to meet an obstacle
+TEST(HandArmStudy, TallBoxesPutTheFingersInTheWay)
+{
+    const auto scene = scene::loadScene(SINERGIA_SOURCE_DIR "/scenes/hand_arm/tall_boxes.yaml");
+    const auto planners = planning::PlannerRegistry::withOmplPlanners();
+    auto options = smallStudy();
+    options.runs = 1;
+    const auto r = experiments::runHandArmStudy(*scene, planners, options);
+    int fingers = 0;
+    for (const auto& g : r.goals) {
+        EXPECT_TRUE(g.valid) << g.why;
+        if (g.straightBlocked.find("/link_") != std::string::npos) ++fingers;
+    }
+    EXPECT_GE(fingers, 1);
+    for (const auto& c : r.cases) EXPECT_EQ(c.solved, 1) << c.name;
+}
+
 TEST(HandArmStudy, RunsTheThreeCasesOnTheSameGoals)
 {
     const auto scene = handArmScene();
