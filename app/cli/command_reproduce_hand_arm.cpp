@@ -138,8 +138,9 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
                        "[--operators 3] [--repetitions 4] [--glove glove.csv] [--families families.csv] [--steer 0.5] [--range 0.2] [--ablation]\n"
                        "  SCENE: a hand-arm scene (default scenes/hand_arm/scene.yaml); --glove: imported CyberGlove demonstrations\n"
                        "  instead of the virtual glove (--seed, --operators, --repetitions); --families: grasp_type,family CSV\n"
-                       "  --ablation: two more cases, SynergyRRTConnect without synergies (unguided: one tree per goal and the\n"
-                       "  alternating connect alone) and with the proper synergies but uniform samples (proper_uniform)\n"});
+                       "  --ablation: three more cases, SynergyRRTConnect without synergies (unguided: one tree per goal and the\n"
+                       "  alternating connect alone), with the proper synergies but uniform samples (proper_uniform), and with the\n"
+                       "  proper synergies and the goal tree nearest each sample extending (proper_nearest)\n"});
     const std::string scenePath = cli.positionals().empty() ? std::string(SINERGIA_HAND_ARM_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
     const auto scene = scene::loadScene(scenePath);

@@ -44,8 +44,9 @@ struct HandArmStudyOptions {
 inline const std::vector<std::string> kHandArmCases = {"classic", "proper", "mismatched"};
 /// The ablation: `unguided` is SynergyRRTConnect without synergies (one tree per goal, the
 /// alternating connect, uniform samples); `proper_uniform` is the proper guidance with uniform
-/// samples (the pull alone, synergy_sampling off).
-inline const std::vector<std::string> kHandArmAblationCases = {"unguided", "proper_uniform"};
+/// samples (the pull alone, synergy_sampling off); `proper_nearest` is the proper guidance with
+/// the goal tree nearest each sample extending instead of the goal trees in turn.
+inline const std::vector<std::string> kHandArmAblationCases = {"unguided", "proper_uniform", "proper_nearest"};
 
 /// One case's figures over its runs: means and medians over the solved runs (success over all).
 struct HandArmCase {

@@ -90,7 +90,9 @@ PlannerRegistry PlannerRegistry::withOmplPlanners()
                    {"steer", ParamType::Real, 0.0, 1.0, 0.5,
                     "share of the way an extension's hand is pulled to its projection on the tree's B_q (gamma; 0: plain)"},
                    {"alternations", ParamType::Integer, 1, 10000, 100, "alternate extensions of a connection attempt (N_alt)"},
-                   {"synergy_sampling", ParamType::Bool, 0, 1, 1, "draw the hand of a sample inside the tree's B_q"}},
+                   {"synergy_sampling", ParamType::Bool, 0, 1, 1, "draw the hand of a sample inside the tree's B_q"},
+                   {"nearest_goal_tree", ParamType::Bool, 0, 1, 0,
+                    "the goal tree nearest the sample extends (0: the goal trees in turn, SEED_SPECS S4.7)"}},
                   make<SynergyRRTConnect>()});
     registry.add({"RRT", "rapidly-exploring random tree",
                   {rangeParam(), goalBiasParam(0.05), {"intermediate_states", ParamType::Bool, 0, 1, 0, "add intermediate states to the tree"}},

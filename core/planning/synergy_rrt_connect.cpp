@@ -44,6 +44,7 @@ SynergyRRTConnect::SynergyRRTConnect(const ob::SpaceInformationPtr& si) : ob::Pl
     declareParam<double>("steer", this, &SynergyRRTConnect::setSteer, &SynergyRRTConnect::steer, "0.:0.05:1.");
     declareParam<int>("alternations", this, &SynergyRRTConnect::setAlternations, &SynergyRRTConnect::alternations, "1:1:10000");
     declareParam<bool>("synergy_sampling", this, &SynergyRRTConnect::setSynergySampling, &SynergyRRTConnect::synergySampling, "0,1");
+    declareParam<bool>("nearest_goal_tree", this, &SynergyRRTConnect::setNearestGoalTree, &SynergyRRTConnect::nearestGoalTree, "0,1");
 }
 
 SynergyRRTConnect::~SynergyRRTConnect() = default;
@@ -82,11 +83,21 @@ void SynergyRRTConnect::pull(const Tree& tree, Eigen::VectorXd& q) const
 
 void SynergyRRTConnect::sample(const Tree& tree, Eigen::VectorXd& x)
 {
-    // the space's sampler draws (and counts) a uniform state; the hand then comes from the tree's box
+    sampleUniform(x);
+    placeHand(tree, x);
+}
+
+void SynergyRRTConnect::sampleUniform(Eigen::VectorXd& x)
+{
+    // the space's sampler draws (and counts) a uniform state
     ob::State* state = si_->allocState();
     m_sampler->sampleUniform(state);
     x = detail::fromState(state, si_->getStateDimension());
     si_->freeState(state);
+}
+
+void SynergyRRTConnect::placeHand(const Tree& tree, Eigen::VectorXd& x)
+{
     if (!m_synergySampling || !tree.box || !m_guidance) return;
     Eigen::VectorXd z(tree.box->dimension());
     for (Eigen::Index k = 0; k < z.size(); ++k) z[k] = m_rng.uniformReal(-1.0, 1.0) * tree.box->lambda();
@@ -198,8 +209,21 @@ ob::PlannerStatus SynergyRRTConnect::solve(const ob::PlannerTerminationCondition
     while (!ptc) {
         ++m_iteration;
         const bool fromStart = m_iteration % 2 == 1;
-        Tree& active = fromStart ? start : *m_trees[1 + (m_nextGoal++ % goalCount)];
-        sample(active, x);
+        Tree* chosen = &start;
+        if (fromStart) sample(start, x);
+        else if (!m_nearestGoalTree) {
+            chosen = m_trees[1 + (m_nextGoal++ % goalCount)].get();
+            sample(*chosen, x);
+        } else {
+            sampleUniform(x);
+            double best = std::numeric_limits<double>::infinity();
+            for (size_t k = 1; k < m_trees.size(); ++k) {
+                const Tree& t = *m_trees[k];
+                if (const double d = (t.nodes[size_t(t.nearest(x))] - x).squaredNorm(); d < best) best = d, chosen = m_trees[k].get();
+            }
+            placeHand(*chosen, x);
+        }
+        Tree& active = *chosen;
         const int added = extend(active, x, false);
         if (added < 0) continue;
         Tree* target = &start;

@@ -50,6 +50,10 @@ public:
     void setAlternations(int n) { m_alternations = n; }
     bool synergySampling() const { return m_synergySampling; }
     void setSynergySampling(bool on) { m_synergySampling = on; }
+    /// Off (SEED_SPECS S4.7): the goal trees extend in turn. On: the goal tree whose nearest
+    /// node is closest to the (uniform) sample extends.
+    bool nearestGoalTree() const { return m_nearestGoalTree; }
+    void setNearestGoalTree(bool on) { m_nearestGoalTree = on; }
 
 private:
     struct Tree;
@@ -57,6 +61,10 @@ private:
     /// `connecting`: x is the other tree's node (the pull keeps at least half the progress).
     int extend(Tree& tree, const Eigen::VectorXd& x, bool connecting);
     void sample(const Tree& tree, Eigen::VectorXd& x);
+    /// A uniform state; sample() is this plus placeHand().
+    void sampleUniform(Eigen::VectorXd& x);
+    /// The hand of x drawn in the tree's B_q (synergy_sampling).
+    void placeHand(const Tree& tree, Eigen::VectorXd& x);
     void pull(const Tree& tree, Eigen::VectorXd& q) const;
     bool motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
     bool connect(Tree& a, Tree& b, int newInA, const ompl::base::PlannerTerminationCondition& ptc, int& joinA, int& joinB);
@@ -71,6 +79,7 @@ private:
     double m_steer = 0.5;
     int m_alternations = 100;
     bool m_synergySampling = true;
+    bool m_nearestGoalTree = false;
     std::size_t m_iteration = 0;
     std::size_t m_nextGoal = 0;
 };

@@ -161,15 +161,16 @@ TEST(SynergyRRTConnect, IsARegistryPlannerWithDeclaredParameters)
     ASSERT_NE(info, nullptr);
     std::vector<std::string> names;
     for (const auto& p : info->params) names.push_back(p.name);
-    EXPECT_EQ(names, (std::vector<std::string>{"range", "steer", "alternations", "synergy_sampling"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"range", "steer", "alternations", "synergy_sampling", "nearest_goal_tree"}));
     EXPECT_THROW(registry.resolve("SynergyRRTConnect", {{"steer", "1.5"}}), InputError);
     Walls w;
     const planning::JointSpace space(*w.scene);
     auto r = request(2, true);
-    r.params = {{"steer", "0.8"}, {"range", "0.1"}, {"alternations", "20"}, {"synergy_sampling", "0"}};
+    r.params = {{"steer", "0.8"}, {"range", "0.1"}, {"alternations", "20"}, {"synergy_sampling", "0"}, {"nearest_goal_tree", "1"}};
     const auto result = planning::planMotionToGoals(*w.world, space, w.registry, kStart, kGoals, r);
     EXPECT_EQ(result.status, PlanStatus::Exact);
     EXPECT_EQ(result.usedParams.at("steer"), "0.8");
+    EXPECT_EQ(result.usedParams.at("nearest_goal_tree"), "1");
 }
 
 }  // namespace
