@@ -50,6 +50,23 @@ TEST(CliHandArm, ReproducesTheStudyOnASmallConfiguration)
         EXPECT_NE(readme.find(section), std::string::npos) << section;
 }
 
+// --ablation: the extra cases in summary.json and the report; the tall-boxes scene as SCENE
+TEST(CliHandArm, AblationOnTheTallBoxesScene)
+{
+    const std::string out = scratch("ablation");
+    const CliRun run = runCli("reproduce scenes/hand_arm/tall_boxes.yaml --study hand-arm --out " + out +
+                              " --runs 1 --time-limit 5 --operators 1 --repetitions 2 --ablation");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const auto summary = nlohmann::json::parse(readAll((fs::path(out) / "summary.json").string()));
+    const std::string readme = readAll((fs::path(out) / "README.md").string());
+    for (const char* c : {"classic", "proper", "mismatched", "unguided", "proper_uniform", "proper_nearest"}) {
+        ASSERT_TRUE(summary.contains(c)) << c;
+        EXPECT_EQ(summary[c]["runs"], 1) << c;
+        EXPECT_NE(readme.find(std::string("| ") + c + " ("), std::string::npos) << c;
+    }
+    EXPECT_NE(readme.find("straight from the start"), std::string::npos);
+}
+
 // record, analyse, and the bad inputs: file, line and field, exit 2
 TEST(CliHandArm, RecordsAnalysesAndNamesBadInput)
 {
