@@ -65,7 +65,11 @@ TEST(HandArmStudy, GraspGoalsAreCollisionFreeGraspsOfTheCan)
         EXPECT_TRUE(scene->withinLimits(g.q));
         EXPECT_FALSE(context.inCollision(g.q));
         const Eigen::Isometry3d pose = model::linkPose(*robot.model, robot.base, g.q, tcp);
-        const Eigen::Matrix3d grasp = hands::graspOrientation();
+        EXPECT_LE(std::abs(g.azimuth), experiments::kGraspAzimuthStep * (experiments::kGraspAzimuthTurns / 2) + 1e-12);
+        EXPECT_GE(g.tilt, 0.0);
+        EXPECT_LE(g.tilt, experiments::kGraspAzimuthStep * (experiments::kGraspTilts - 1) + 1e-12);
+        const Eigen::Matrix3d grasp = Eigen::AngleAxisd(g.azimuth, Eigen::Vector3d::UnitZ()).toRotationMatrix() * hands::graspOrientation() *
+                                      Eigen::AngleAxisd(-g.tilt, Eigen::Vector3d::UnitZ()).toRotationMatrix();
         EXPECT_LT((pose.linear() - grasp).norm(), 1e-6);
         const Eigen::Vector3d expected = can->shape.origin.translation() + Eigen::Vector3d(0, 0, hands::kGraspHeight) -
                                          grasp.col(2) * (g.standoff + g.backedOff);
@@ -74,7 +78,8 @@ TEST(HandArmStudy, GraspGoalsAreCollisionFreeGraspsOfTheCan)
             hand.clamp(experiments::meanHandPosture(r.mapping, r.synergies.grouping.members(g.family), 0.95, 1.01));
         EXPECT_LT((hand.fromRobot(g.q) - h).cwiseAbs().maxCoeff(), 1e-12);
     }
-    EXPECT_GE(valid, 1);
+    // the bundled scene leaves every family's grasp room
+    EXPECT_EQ(valid, int(r.goals.size()));
 }
 
 // proper: goal k's tree steers along its family's grasp synergies; mismatched along the next family's
@@ -103,6 +108,49 @@ TEST(HandArmStudy, MismatchedGuidanceIsACyclicDerangementOfTheFamilies)
 
 // the three cases over the same seeds: every run solved, its goal one of the valid ones, the
 // figures the summary reports consistent with the runs
+// the ablation's cases follow the three on the same goals and seeds; each valid goal's straight
+// segment from the start is measured
+TEST(HandArmStudy, AblationAddsTheUnguidedAndUniformSamplingCases)
+{
+    const auto scene = handArmScene();
+    const auto planners = planning::PlannerRegistry::withOmplPlanners();
+    auto options = smallStudy();
+    options.ablation = true;
+    const auto r = experiments::runHandArmStudy(*scene, planners, options);
+    ASSERT_EQ(r.cases.size(), experiments::kHandArmCases.size() + experiments::kHandArmAblationCases.size());
+    for (size_t c = 0; c < experiments::kHandArmAblationCases.size(); ++c) {
+        const auto& cs = r.cases[experiments::kHandArmCases.size() + c];
+        EXPECT_EQ(cs.name, experiments::kHandArmAblationCases[c]);
+        EXPECT_EQ(cs.planner, "SynergyRRTConnect");
+        EXPECT_EQ(cs.solved, 2) << cs.name;
+        ASSERT_EQ(cs.records.size(), 2u);
+        EXPECT_EQ(cs.records[0].value("seed", 0), 1);
+        EXPECT_EQ(cs.records[1].value("seed", 0), 2);
+    }
+    for (const auto& g : r.goals) {
+        if (!g.valid) continue;
+        EXPECT_NEAR(g.straightLength, (g.q - r.start).cwiseAbs().sum(), 1e-9);
+    }
+}
+
+// the tall-boxes variant: every family's goal is valid, and on the way from the start to some
+// goal a finger is the first thing to meet an obstacle
+TEST(HandArmStudy, TallBoxesPutTheFingersInTheWay)
+{
+    const auto scene = scene::loadScene(SINERGIA_SOURCE_DIR "/scenes/hand_arm/tall_boxes.yaml");
+    const auto planners = planning::PlannerRegistry::withOmplPlanners();
+    auto options = smallStudy();
+    options.runs = 1;
+    const auto r = experiments::runHandArmStudy(*scene, planners, options);
+    int fingers = 0;
+    for (const auto& g : r.goals) {
+        EXPECT_TRUE(g.valid) << g.why;
+        if (g.straightBlocked.find("/link_") != std::string::npos) ++fingers;
+    }
+    EXPECT_GE(fingers, 1);
+    for (const auto& c : r.cases) EXPECT_EQ(c.solved, 1) << c.name;
+}
+
 TEST(HandArmStudy, RunsTheThreeCasesOnTheSameGoals)
 {
     const auto scene = handArmScene();
