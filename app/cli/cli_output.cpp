@@ -3,7 +3,9 @@
 #include "core/common/json_file.h"
 
 #include <cmath>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 namespace sinergia::cli {
 
@@ -21,6 +23,13 @@ nlohmann::json toJson(const Eigen::VectorXd& v)
 nlohmann::json finiteOrNull(double value)
 {
     return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+std::string fixed(double v, int precision)
+{
+    std::ostringstream t;
+    t << std::fixed << std::setprecision(precision) << v;
+    return t.str();
 }
 
 }  // namespace sinergia::cli

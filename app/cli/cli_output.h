@@ -20,4 +20,7 @@ nlohmann::json toJson(const Eigen::VectorXd& v);
 /// A JSON number, or null when not finite (JSON has no infinities).
 nlohmann::json finiteOrNull(double value);
 
+/// `v` in fixed notation with `precision` decimals, for the reports' tables.
+std::string fixed(double v, int precision);
+
 }  // namespace sinergia::cli

@@ -36,13 +36,6 @@ namespace sinergia::cli {
 namespace {
 namespace fs = std::filesystem;
 
-std::string fixed(double v, int precision)
-{
-    std::ostringstream t;
-    t << std::fixed << std::setprecision(precision) << v;
-    return t.str();
-}
-
 std::string likenessText(double v) { return v >= 1e-3 ? fixed(v, 4) : [&] { std::ostringstream t; t << std::scientific << std::setprecision(1) << v; return t.str(); }(); }
 
 /// A ranked likeness; where L is below the smallest double, as exp(ln L).

@@ -25,13 +25,6 @@ namespace {
 namespace fs = std::filesystem;
 using experiments::HandArmCase;
 
-std::string fixed(double v, int precision)
-{
-    std::ostringstream t;
-    t << std::fixed << std::setprecision(precision) << v;
-    return t.str();
-}
-
 // seed 000's "Accumulated variance" table (rows k = 1 ... 7) and results table, for the report
 const double kSeedVariance[7][5] = {{65.575, 79.474, 64.234, 63.280, 88.568}, {77.795, 86.125, 81.877, 84.238, 91.955},
                                     {84.586, 91.442, 88.091, 91.428, 94.921}, {90.316, 94.015, 92.225, 94.377, 96.606},

@@ -20,13 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using experiments::kHumanLikeIkMethods;
 
-std::string fixed(double v, int precision)
-{
-    std::ostringstream t;
-    t << std::fixed << std::setprecision(precision) << v;
-    return t.str();
-}
-
 // the seed's Table 6 means, for the report
 const std::vector<std::vector<double>> kSeedTable6 = {{0.9763, 0.9725, 0.9821, 0.9719, 0.9804},
                                                       {0.9378, 0.9368, 0.9384, 0.9406, 0.9356},

@@ -23,13 +23,6 @@ namespace sinergia::cli {
 namespace {
 namespace fs = std::filesystem;
 
-std::string fixed(double v, int precision)
-{
-    std::ostringstream t;
-    t << std::fixed << std::setprecision(precision) << v;
-    return t.str();
-}
-
 std::string likenessText(double v)
 {
     if (v >= 1e-3) return fixed(v, 3);

@@ -3,6 +3,7 @@
 #include "core/collision/collision_context.h"
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
+#include "core/common/statistics.h"
 #include "core/planning/synergy_guidance.h"
 #include "core/scene/scene.h"
 
@@ -14,21 +15,6 @@ namespace sinergia::experiments {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double median(std::vector<double> v)
-{
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double mean(const std::vector<double>& v)
-{
-    double sum = 0.0;
-    for (double x : v) sum += x;
-    return v.empty() ? 0.0 : sum / double(v.size());
-}
 
 void summarise(HandArmCase& c, const std::vector<PlanOutcome>& outcomes)
 {

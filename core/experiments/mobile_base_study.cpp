@@ -3,6 +3,7 @@
 #include "core/base/base_partition.h"
 #include "core/base/marker_mapping.h"
 #include "core/common/error.h"
+#include "core/common/statistics.h"
 #include "core/experiments/plan_query.h"
 #include "core/planning/sector_space.h"
 #include "core/scene/scene_loader.h"
@@ -19,21 +20,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
-
-double median(std::vector<double> v)
-{
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double mean(const std::vector<double>& v)
-{
-    double s = 0.0;
-    for (double x : v) s += x;
-    return v.empty() ? 0.0 : s / double(v.size());
-}
 
 }  // namespace
 
