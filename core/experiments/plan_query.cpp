@@ -16,6 +16,18 @@
 namespace sinergia::experiments {
 namespace {
 
+/// The outcome of a plan made directly (not through task queries): its status, metrics and path.
+void adoptDirect(PlanOutcome& out, planning::PlanResult result)
+{
+    out.status = result.status;
+    out.message = result.message;
+    out.motionResolution = result.motionResolution;
+    out.usedParams = result.usedParams;
+    out.metrics.update(planning::metricsJson(result));
+    out.path = result.path;
+    out.direct = std::move(result);
+}
+
 using planning::PlanStatus;
 
 nlohmann::json queriesJson(const planning::TaskQuerySet& queries)
@@ -146,15 +158,7 @@ void planPointToPoint(PlanOutcome& out, const scene::Scene& scene, const plannin
     if (!query.basis) {
         const planning::JointSpace space(scene);
         out.space = space.kind();
-        planning::PlanResult result =
-            planning::planMotion(world, space, registry, query.start, query.goal, query.plan, stop, query.progress);
-        out.status = result.status;
-        out.message = result.message;
-        out.motionResolution = result.motionResolution;
-        out.usedParams = result.usedParams;
-        out.metrics.update(planning::metricsJson(result));
-        out.path = result.path;
-        out.direct = std::move(result);
+        adoptDirect(out, planning::planMotion(world, space, registry, query.start, query.goal, query.plan, stop, query.progress));
         return;
     }
     // in B_q: one query whose members are the start and the goal themselves
@@ -200,15 +204,9 @@ void planMultiGoal(PlanOutcome& out, const scene::Scene& scene, const planning::
     out.space = space.kind();
     planning::PlanResult result =
         planning::planMotionToGoals(world, space, registry, query.start, query.goals, query.plan, stop, query.progress);
-    out.status = result.status;
-    out.message = result.message;
-    out.motionResolution = result.motionResolution;
-    out.usedParams = result.usedParams;
-    out.metrics.update(planning::metricsJson(result));
     out.metrics["goals"] = query.goals.size();
     out.metrics["goal_index"] = result.goalIndex;
-    out.path = result.path;
-    out.direct = std::move(result);
+    adoptDirect(out, std::move(result));
 }
 
 const scene::TaskDefinition& findTask(const scene::Scene& scene, const std::string& name)
