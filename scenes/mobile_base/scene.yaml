@@ -39,3 +39,8 @@ allowed_collisions:
   - [mobile/left_fingers, left_cylinder]
   - [mobile/right_palm, right_cylinder]
   - [mobile/right_fingers, right_cylinder]
+
+configurations:
+  # at the stand point (1.25 m from the table centre, facing it), the arms as the walker holds
+  # them at the start of a walk; the window opens here
+  home: {mobile: [-1.25, 0.0, 0.0, -0.8566, -2.0757, 1.8583, -0.7858, 1.0031, -2.4431, 0.8192, -1.1120, -1.8578, -2.3286, -1.0742, 2.5003]}
