@@ -33,6 +33,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 find_package(ompl REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Coin REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(widgets)

@@ -16,13 +16,14 @@ sinergia_core_module(common
 target_include_directories(sinergia_common PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 sinergia_core_module(geometry
-  SOURCES geometry/mesh_loader.cpp geometry/pose.cpp geometry/tessellation.cpp
+  SOURCES geometry/mesh_loader.cpp geometry/inventor_loader.cpp geometry/pose.cpp geometry/tessellation.cpp
   DEPS sinergia::common)
-target_link_libraries(sinergia_geometry PRIVATE assimp::assimp)
+# Open Inventor and VRML models (Kautham's) through Coin3D
+target_link_libraries(sinergia_geometry PRIVATE assimp::assimp Coin::Coin)
 
 sinergia_core_module(model
   SOURCES model/robot_model.cpp model/urdf_loader.cpp model/kinematics.cpp
-          model/ur5_ik.cpp model/dls_ik.cpp
+          model/ur5_ik.cpp model/dls_ik.cpp model/model_edit.cpp
   DEPS sinergia::geometry)
 # urdfdom's headers include TinyXML (libtinyxml-dev comes with liburdfdom-dev); the loader
 # reads the joint graph with it first
@@ -31,8 +32,9 @@ target_include_directories(sinergia_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS}
 
 sinergia_core_module(scene
   SOURCES scene/scene.cpp scene/scene_loader.cpp scene/yaml_reader.cpp scene/hand_chains.cpp scene/scene_meshes.cpp
+          scene/kautham_problem.cpp scene/scene_writer.cpp
   DEPS sinergia::model)
-target_link_libraries(sinergia_scene PRIVATE yaml-cpp)
+target_link_libraries(sinergia_scene PRIVATE yaml-cpp tinyxml)
 
 sinergia_core_module(collision
   SOURCES collision/collision_world.cpp collision/collision_context.cpp
@@ -93,8 +95,8 @@ target_link_libraries(sinergia_trajectory PRIVATE yaml-cpp)
 
 # Kautham's formats, in and out: control files (.cntr) and synergy trees.
 sinergia_core_module(interop
-  SOURCES interop/kautham_controls.cpp interop/kautham_synergy_tree.cpp
-  DEPS sinergia::synergy sinergia::scene)
+  SOURCES interop/kautham_controls.cpp interop/kautham_synergy_tree.cpp interop/kautham_import.cpp
+  DEPS sinergia::synergy sinergia::scene sinergia::planning)
 
 # A second collision backend on Bullet, for cross-checks of FCL (double precision build).
 sinergia_core_module(collision_bullet

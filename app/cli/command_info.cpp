@@ -45,12 +45,16 @@ nlohmann::json infoJson(const scene::Scene& scene, const collision::CollisionWor
                               {"upper", joint.limits.upper},
                               {"velocity", joint.limits.velocity}});
         }
+        nlohmann::json visualCollision = nlohmann::json::array();
+        for (const auto& link : robot.model->links())
+            if (link.collidesWithVisual) visualCollision.push_back(link.name);
         json["robots"].push_back({{"name", robot.name},
                                   {"urdf", robot.urdfPath},
                                   {"model", robot.model->name()},
                                   {"base", poseJson(robot.base)},
                                   {"links", robot.model->links().size()},
-                                  {"joints", joints}});
+                                  {"joints", joints},
+                                  {"collides_with_visual", visualCollision}});
     }
     json["obstacles"] = nlohmann::json::array();
     for (const auto& b : scene.obstacles()) json["obstacles"].push_back(bodyJson(b));
@@ -88,7 +92,13 @@ int runInfo(const std::vector<std::string>& args, const Services&)
         for (const auto& j : robot["joints"])
             std::cout << "  " << std::left << std::setw(24) << j["name"].get<std::string>() << std::setw(11)
                       << j["type"].get<std::string>() << "[" << j["lower"].get<double>() << ", "
-                      << j["upper"].get<double>() << "] rad, " << j["velocity"].get<double>() << " rad/s\n";
+                      << j["upper"].get<double>() << "] " << (j["type"] == "prismatic" ? "m, " : "rad, ")
+                      << j["velocity"].get<double>() << (j["type"] == "prismatic" ? " m/s\n" : " rad/s\n");
+        if (!robot["collides_with_visual"].empty()) {
+            std::cout << "  links without a collision element, colliding with their visual geometry:";
+            for (const auto& link : robot["collides_with_visual"]) std::cout << " " << link.get<std::string>();
+            std::cout << "\n";
+        }
     }
     for (const auto* key : {"obstacles", "objects"})
         for (const auto& b : json[key])

@@ -5,12 +5,15 @@
 #include "core/common/version.h"
 #include "core/experiments/plan_query.h"
 #include "core/planning/path_io.h"
+#include "core/interop/kautham_import.h"
 #include "core/planning/planner_registry.h"
+#include "core/scene/kautham_problem.h"
 #include "core/scene/scene_loader.h"
 #include "core/synergy/sector_partition.h"
 #include "core/synergy/synergy_basis.h"
 #include "core/synergy/velocity_partition.h"
 
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -44,7 +47,7 @@ std::optional<synergy::VelocityPartition> partitionFor(const CliArgs& cli, const
 int runPlan(const std::vector<std::string>& args, const Services& services)
 {
     CliArgs cli(args, {{"start", "goal", "planner", "seed", "time-limit", "out", "task", "basis", "pmds", "queries",
-                        "select", "threads", "partition", "resolution", "sectors"},
+                        "select", "threads", "partition", "resolution", "sectors", "query"},
                        {"param"},
                        {"simplify"},
                        1,
@@ -54,8 +57,10 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
                        "[--partition velocity.json] [--out path.json]\n"
                        "   or: sinergia-cli plan SCENE --task NAME [--basis basis.json] [--pmds Q] [--queries 100] "
                        "[--select 10] [--threads N] [--planner NAME] [--param k=v]... [--seed N] [--time-limit S] "
-                       "[--resolution RAD] [--partition velocity.json] [--out path.json]"});
-    auto scene = scene::loadScene(cli.positionals()[0]);
+                       "[--resolution RAD] [--partition velocity.json] [--out path.json]\n"
+                       "   or: sinergia-cli plan PROBLEM.xml --query N [--planner NAME] [--param k=v]... [--seed N] "
+                       "[--time-limit S] [--resolution RAD] [--out path.json]   (a Kautham problem's query N: its "
+                       "planner, parameters and controls unless given)"});
     experiments::PlanQuery query;
     query.plan.planner = cli.option("planner").value_or("RRTConnect");
     query.plan.params = parseParams(cli.all("param"));
@@ -63,9 +68,44 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     query.plan.timeLimit = cli.number("time-limit", 10.0, 1e-3, 1e6);
     query.plan.simplify = cli.flag("simplify");
     query.motionResolution = cli.option("resolution") ? cli.number("resolution", 0.02, 1e-4, 10.0) : 0.0;
-    services.planners.resolveParams(query.plan.planner, query.plan.params);  // bad input before any work
     std::optional<synergy::SynergyBasis> basis;
-    if (auto file = cli.option("basis")) basis = synergy::readBasisJson(*file);
+    std::shared_ptr<const scene::Scene> scene;
+    nlohmann::json kautham;
+    if (cli.option("query")) {
+        // a Kautham problem's query, planned as Kautham plans it: its planner and its controls
+        for (const char* other : {"task", "start", "goal", "sectors", "basis"})
+            if (cli.option(other)) throw InputError("", 0, "--query", std::string("plans the problem's query: drop --") + other);
+        const std::string path = cli.positionals()[0];
+        if (!scene::isKauthamProblem(path)) throw InputError(path, 0, "--query", "needs a Kautham problem (.xml)");
+        const scene::KauthamProblem problem = scene::readKauthamProblem(path, scene::kauthamModelFolders());
+        scene::KauthamScene imported = scene::buildKauthamScene(problem);
+        const int n = static_cast<int>(cli.integer("query", 1, 1, 1 << 30));
+        if (n > imported.queryCount)
+            throw InputError(path, 0, "--query", "the problem has " + std::to_string(imported.queryCount) + " queries");
+        for (const auto& w : imported.description.warnings) std::cerr << "warning: " << w << "\n";
+        interop::KauthamPlanSettings settings = interop::kauthamPlanSettings(problem, services.planners);
+        for (const auto& w : settings.warnings) std::cerr << "warning: " << w << "\n";
+        if (!cli.option("planner")) {
+            query.plan.planner = settings.plan.planner;
+            for (const auto& [k, v] : settings.plan.params) query.plan.params.emplace(k, v);  // --param wins
+        }
+        if (!cli.option("time-limit")) query.plan.timeLimit = settings.plan.timeLimit;
+        if (!cli.flag("simplify")) query.plan.simplify = settings.plan.simplify;
+        scene = std::make_shared<const scene::Scene>(imported.description);
+        std::string why;
+        basis = interop::kauthamControlBasis(imported.controls, *scene, &why);
+        query.start = *scene->namedConfiguration("query" + std::to_string(n) + "_init");
+        query.goal = *scene->namedConfiguration("query" + std::to_string(n) + "_goal");
+        kautham = {{"problem", path},
+                    {"query", n},
+                    {"planner", settings.mapping},
+                    {"controls", basis ? "synergy subspace of the controls" : why},
+                    {"kautham_motion_step", imported.kauthamMotionStep}};
+    } else {
+        scene = scene::loadScene(cli.positionals()[0]);
+        if (auto file = cli.option("basis")) basis = synergy::readBasisJson(*file);
+    }
+    services.planners.resolveParams(query.plan.planner, query.plan.params);  // bad input before any work
     query.basis = basis ? &*basis : nullptr;
     query.pmds = static_cast<int>(cli.integer("pmds", 0, 0, 1000));
     // a mobile base: the arms in the B_p of the annular sector the base is in (seed 000)
@@ -86,7 +126,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
         query.threads = static_cast<int>(cli.integer("threads", 0, 0, 1024));
         query.queries.sampled = static_cast<int>(cli.integer("queries", 100, 1, 100000));
         query.queries.selected = static_cast<int>(cli.integer("select", 10, 1, 100000));
-    } else {
+    } else if (kautham.is_null()) {
         query.start = scene->parseConfiguration(cli.required("start"), "--start");
         query.goal = scene->parseConfiguration(cli.required("goal"), "--goal");
         query.threads = 1;
@@ -100,6 +140,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     json["seed"] = query.plan.seed;
     json["time_limit_s"] = query.plan.timeLimit;
     json["basis"] = basis ? nlohmann::json(basis->name.empty() ? *cli.option("basis") : basis->name) : nlohmann::json(nullptr);
+    if (!kautham.is_null()) json["kautham"] = kautham;
     if (sectors) json["sectors"] = *cli.option("sectors");
     if (task) json["task"] = query.task;
     else {

@@ -34,6 +34,8 @@ int runFitTime(const std::vector<std::string>& args, const Services& services);
 int runBench(const std::vector<std::string>& args, const Services& services);
 int runPlanNewTask(const std::vector<std::string>& args, const Services& services);
 int runReproduce(const std::vector<std::string>& args, const Services& services);
+/// `kautham import`: a Kautham problem as a scene, a control basis and planner settings.
+int runKautham(const std::vector<std::string>& args, const Services& services);
 /// `base walk|map|partition`: the mobile base of seed 000.
 int runBase(const std::vector<std::string>& args, const Services& services);
 /// `reproduce --study mobile-base` (the arguments without --study).

@@ -6,6 +6,7 @@
 #include "core/common/error.h"
 #include "core/common/version.h"
 #include "core/planning/planner_registry.h"
+#include "core/scene/scene_loader.h"
 
 #include <functional>
 #include <iostream>
@@ -15,7 +16,8 @@ namespace {
 
 const char* kUsage = R"(usage: sinergia-cli COMMAND [ARGS]    (sinergia-cli COMMAND --help: its options)
 
-Every SCENE is a scene file (.yaml) or a bare URDF file (.urdf).
+Every SCENE is a scene file (.yaml), a bare URDF file (.urdf) or a Kautham problem (.xml;
+--models DIR, with any command, adds a folder where its models are looked for).
 
   info SCENE                 robots, joints, obstacles, named configurations
   check SCENE                limits and collisions of one configuration
@@ -56,7 +58,20 @@ int main(int argc, char** argv)
         return argc < 2 ? cli::kExitBadInput : cli::kExitSuccess;
     }
     const std::string command = argv[1];
-    const std::vector<std::string> args(argv + 2, argv + argc);
+    std::vector<std::string> args;
+    std::vector<std::string> models;  // --models DIR: folders of Kautham problems' models, for every command
+    for (int i = 2; i < argc; ++i) {
+        if (std::string(argv[i]) == "--models") {
+            if (i + 1 >= argc) {
+                std::cerr << "sinergia-cli " << command << ": --models: expected a folder\n";
+                return cli::kExitBadInput;
+            }
+            models.push_back(argv[++i]);
+        } else {
+            args.push_back(argv[i]);
+        }
+    }
+    scene::setKauthamModelFolders(models);
     if (command == "version" || command == "--version") {
         std::cout << "sinergia-cli " << kVersion << "\n";
         return cli::kExitSuccess;
@@ -73,6 +88,7 @@ int main(int argc, char** argv)
         {"fit-time", cli::runFitTime},  {"bench", cli::runBench},
         {"plan-new-task", cli::runPlanNewTask}, {"reproduce", cli::runReproduce},
         {"humanlike", cli::runHumanLike}, {"arm", cli::runArm},   {"grasp", cli::runGrasp}, {"base", cli::runBase},
+        {"kautham", cli::runKautham},
     };
     auto found = commands.find(command);
     if (found == commands.end()) {

@@ -72,4 +72,48 @@ void requireUtf8(const std::string& text, const std::string& file, int line, con
     if (!isValidUtf8(text)) throw InputError(file, line, field, "is not valid UTF-8 text");
 }
 
+int xmlNestingDepth(const std::string& text)
+{
+    int depth = 0, deepest = 0;
+    const size_t n = text.size();
+    for (size_t i = 0; i < n; ++i) {
+        if (text[i] != '<') continue;
+        if (text.compare(i, 4, "<!--") == 0) {
+            const size_t end = text.find("-->", i + 4);
+            if (end == std::string::npos) break;
+            i = end + 2;
+        } else if (text.compare(i, 9, "<![CDATA[") == 0) {
+            const size_t end = text.find("]]>", i + 9);
+            if (end == std::string::npos) break;
+            i = end + 2;
+        } else if (i + 1 < n && (text[i + 1] == '?' || text[i + 1] == '!')) {
+            const size_t end = text.find('>', i + 2);
+            if (end == std::string::npos) break;
+            i = end;
+        } else if (i + 1 < n && text[i + 1] == '/') {
+            depth = std::max(0, depth - 1);
+            const size_t end = text.find('>', i + 2);
+            if (end == std::string::npos) break;
+            i = end;
+        } else {
+            // an opening tag: find its end outside quotes
+            char quote = 0;
+            size_t j = i + 1;
+            for (; j < n; ++j) {
+                if (quote) {
+                    if (text[j] == quote) quote = 0;
+                } else if (text[j] == '"' || text[j] == '\'') {
+                    quote = text[j];
+                } else if (text[j] == '>') {
+                    break;
+                }
+            }
+            if (j >= n) break;
+            if (text[j - 1] != '/') deepest = std::max(deepest, ++depth);
+            i = j;
+        }
+    }
+    return deepest;
+}
+
 }  // namespace sinergia

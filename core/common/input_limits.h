@@ -58,6 +58,11 @@ long long motionSteps(double largest, double resolution);
 /// True when `text` is valid UTF-8 (JSON can hold it).
 bool isValidUtf8(const std::string& text);
 
+/// The deepest element nesting of an XML text, found by a lexical scan that skips comments,
+/// CDATA, declarations and quoted attribute values: TinyXML parses recursively, so a deep
+/// document must be refused (limits::kMaxXmlDepth) before it sees it.
+int xmlNestingDepth(const std::string& text);
+
 /// @throws InputError naming file, line and field when `text` is not valid UTF-8.
 void requireUtf8(const std::string& text, const std::string& file, int line, const std::string& field);
 

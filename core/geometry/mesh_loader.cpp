@@ -2,6 +2,7 @@
 
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
+#include "core/geometry/inventor_loader.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
@@ -56,6 +57,7 @@ void appendNodes(const aiScene& scene, const Eigen::Vector3d& scale, const std::
 std::shared_ptr<const TriangleMesh> loadTriangleMesh(const std::string& path,
                                                      const Eigen::Vector3d& scale)
 {
+    if (isInventorFile(path)) return loadInventorMesh(path, scale);
     checkInputFile(path, limits::kMaxMeshBytes);
     if (!scale.allFinite() || (scale.array().abs() < 1e-9).any())
         throw InputError(path, 0, "scale", "mesh scale factors must be finite and non-zero");

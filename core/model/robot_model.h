@@ -38,6 +38,7 @@ struct Link {
     int parentJoint = -1;  ///< -1 for the root link
     std::vector<geometry::PlacedShape> visuals;
     std::vector<geometry::PlacedShape> collisions;
+    bool collidesWithVisual = false;  ///< the description gave no collision element: `collisions` are the visuals
 };
 
 /// A kinematic tree, constant once built. Links are stored parents first (the root is

@@ -32,62 +32,22 @@ private:
     std::string m_errors;
 };
 
-/// The deepest element nesting of an XML text, found by a lexical scan that skips comments,
-/// CDATA, declarations and quoted attribute values: TinyXML parses recursively, so a deep
-/// document must be refused before it sees it.
-int xmlDepth(const std::string& text)
-{
-    int depth = 0, deepest = 0;
-    const size_t n = text.size();
-    for (size_t i = 0; i < n; ++i) {
-        if (text[i] != '<') continue;
-        if (text.compare(i, 4, "<!--") == 0) {
-            const size_t end = text.find("-->", i + 4);
-            if (end == std::string::npos) break;
-            i = end + 2;
-        } else if (text.compare(i, 9, "<![CDATA[") == 0) {
-            const size_t end = text.find("]]>", i + 9);
-            if (end == std::string::npos) break;
-            i = end + 2;
-        } else if (i + 1 < n && (text[i + 1] == '?' || text[i + 1] == '!')) {
-            const size_t end = text.find('>', i + 2);
-            if (end == std::string::npos) break;
-            i = end;
-        } else if (i + 1 < n && text[i + 1] == '/') {
-            depth = std::max(0, depth - 1);
-            const size_t end = text.find('>', i + 2);
-            if (end == std::string::npos) break;
-            i = end;
-        } else {
-            // an opening tag: find its end outside quotes
-            char quote = 0;
-            size_t j = i + 1;
-            for (; j < n; ++j) {
-                if (quote) {
-                    if (text[j] == quote) quote = 0;
-                } else if (text[j] == '"' || text[j] == '\'') {
-                    quote = text[j];
-                } else if (text[j] == '>') {
-                    break;
-                }
-            }
-            if (j >= n) break;
-            if (text[j - 1] != '/') deepest = std::max(deepest, ++depth);
-            i = j;
-        }
-    }
-    return deepest;
-}
-
 /// The joint graph of a URDF, checked before urdfdom builds it: urdfdom links hold their
 /// children by shared pointer, so a model with a cycle (or a link that is its own child) that
-/// urdfdom then refuses is never freed. TinyXML is recursive: call after xmlDepth().
-void checkJointGraph(const std::string& text, const std::string& path)
+/// urdfdom then refuses is never freed. TinyXML is recursive: call after xmlNestingDepth().
+/// Returns the text urdfdom is given: the same, or with a name for each <material> of a
+/// <visual> that has none (urdfdom refuses those; Kautham's models have them, e.g. its table).
+std::string checkJointGraph(const std::string& text, const std::string& path)
 {
     TiXmlDocument document;
     document.Parse(text.c_str());
-    const TiXmlElement* robot = document.Error() ? nullptr : document.FirstChildElement("robot");
-    if (!robot) return;  // urdfdom says what is wrong
+    TiXmlElement* robot = document.Error() ? nullptr : document.FirstChildElement("robot");
+    if (!robot) return text;  // urdfdom says what is wrong
+    int unnamed = 0;
+    for (TiXmlElement* link = robot->FirstChildElement("link"); link; link = link->NextSiblingElement("link"))
+        for (TiXmlElement* visual = link->FirstChildElement("visual"); visual; visual = visual->NextSiblingElement("visual"))
+            for (TiXmlElement* m = visual->FirstChildElement("material"); m; m = m->NextSiblingElement("material"))
+                if (!m->Attribute("name")) m->SetAttribute("name", "sinergia_unnamed_material_" + std::to_string(++unnamed));
     std::map<std::string, std::pair<std::string, std::string>> parentOf;  // child link -> (joint, parent link)
     for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
         const char* name = joint->Attribute("name");
@@ -121,6 +81,10 @@ void checkJointGraph(const std::string& text, const std::string& path)
         }
         for (const auto& l : walk) state[l] = 2;
     }
+    if (unnamed == 0) return text;
+    TiXmlPrinter printer;
+    document.Accept(&printer);
+    return printer.CStr();
 }
 
 bool finitePose(const urdf::Pose& pose)
@@ -295,11 +259,11 @@ std::string resolveMeshPath(const std::string& uri, const std::string& urdfDirec
 std::shared_ptr<const RobotModel> loadUrdf(const std::string& path, const MeshSearchPaths& searchPaths)
 {
     const std::string text = readTextFile(path, limits::kMaxUrdfBytes);
-    if (const int depth = xmlDepth(text); depth > limits::kMaxXmlDepth)
+    if (const int depth = xmlNestingDepth(text); depth > limits::kMaxXmlDepth)
         throw InputError(path, 0, "", "elements nested " + std::to_string(depth) + " deep, more than the limit of " +
                                           std::to_string(limits::kMaxXmlDepth));
     if (!isValidUtf8(text)) throw InputError(path, 0, "", "is not valid UTF-8 text");
-    checkJointGraph(text, path);
+    const std::string checkedText = checkJointGraph(text, path);
 
     // console_bridge's handler is process-wide: one parse at a time.
     static std::mutex parseMutex;
@@ -310,7 +274,7 @@ std::shared_ptr<const RobotModel> loadUrdf(const std::string& path, const MeshSe
         console_bridge::useOutputHandler(&capture);
         std::string thrown;
         try {
-            urdfModel = urdf::parseURDF(text);
+            urdfModel = urdf::parseURDF(checkedText);
         } catch (const std::exception& e) {
             thrown = e.what();
             urdfModel.reset();
@@ -368,6 +332,11 @@ std::shared_ptr<const RobotModel> loadUrdf(const std::string& path, const MeshSe
         link.parentJoint = parentJoint;
         link.visuals = toShapes(urdfLink->visual_array, path, searchPaths, link.name);
         link.collisions = toShapes(urdfLink->collision_array, path, searchPaths, link.name);
+        // as in Kautham: a link drawn but given no collision element collides with what is drawn
+        if (link.collisions.empty() && !link.visuals.empty()) {
+            link.collisions = link.visuals;
+            link.collidesWithVisual = true;
+        }
         const int linkIndex = static_cast<int>(links.size());
         if (parentJoint >= 0) joints[size_t(parentJoint)].childLink = linkIndex;
         links.push_back(std::move(link));

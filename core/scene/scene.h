@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/geometry/shape.h"
+#include "core/model/model_edit.h"
 #include "core/model/robot_model.h"
 #include "core/scene/task_definition.h"
 
@@ -20,6 +21,7 @@ struct SceneRobot {
     std::string name;
     std::shared_ptr<const model::RobotModel> model;
     std::string urdfPath;
+    model::RobotEdits edits;  ///< what the scene changes in the URDF's model (already in `model`)
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  ///< world <- root link
     int dofOffset = 0;
 };
@@ -46,6 +48,7 @@ public:
         std::vector<TaskDefinition> tasks;
         double motionResolution = 0.02;
         std::string velocityPartitionPath;  ///< the Free-movement velocity partition, or ""
+        std::vector<std::string> warnings;  ///< what the reader did not understand ("file:line: ...")
     };
 
     /// @throws InputError when names clash or a configuration has the wrong size.
@@ -70,6 +73,8 @@ public:
     /// The scene's reference velocity partition (Free movement) for the human-likeness index,
     /// or "" when the scene names none.
     const std::string& velocityPartitionPath() const { return m_d.velocityPartitionPath; }
+    /// What the scene's reader did not understand and left out (Kautham problems).
+    const std::vector<std::string>& warnings() const { return m_d.warnings; }
     /// The task with this name, or nullptr.
     const TaskDefinition* task(const std::string& name) const;
 

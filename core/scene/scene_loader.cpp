@@ -2,7 +2,9 @@
 
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
+#include "core/model/model_edit.h"
 #include "core/model/urdf_loader.h"
+#include "core/scene/kautham_problem.h"
 #include "core/scene/yaml_reader.h"
 
 #include <yaml-cpp/yaml.h>
@@ -122,6 +124,67 @@ Eigen::VectorXd readConfiguration(const YamlReader& reader, const YAML::Node& no
     return q;
 }
 
+/// A robot's model as the scene changes it: `scale` (the whole robot about its root),
+/// `base_joints` (a base that moves in the world: prismatic or revolute joints about axes of
+/// the base frame, before the URDF's root) and `locked` (joints held at a value, out of the
+/// configuration).
+std::shared_ptr<const model::RobotModel> editRobot(const YamlReader& reader, const YAML::Node& node,
+                                                   const std::string& field, const model::RobotModel& urdf,
+                                                   model::RobotEdits& edits)
+{
+    std::shared_ptr<const model::RobotModel> robot;
+    auto apply = [&](const YAML::Node& at, const std::string& key, auto&& edit) {
+        try {
+            robot = edit(robot ? *robot : urdf);
+        } catch (const std::invalid_argument& e) {
+            reader.fail(at, field + "." + key, e.what());
+        }
+    };
+    if (const YAML::Node scale = node["scale"]) {
+        const double factor = reader.number(scale, field + ".scale", 1e-6, 1e6);
+        apply(scale, "scale", [&](const model::RobotModel& m) { return model::scaled(m, factor); });
+        edits.scale = factor;
+    }
+    if (const YAML::Node list = node["base_joints"]) {
+        if (!list.IsSequence()) reader.fail(list, field + ".base_joints", "expected a list of joints");
+        if (list.size() > 6) reader.fail(list, field + ".base_joints", "at most 6 base joints");
+        std::vector<model::BaseAxis> axes;
+        for (size_t k = 0; k < list.size(); ++k) {
+            const std::string path = field + ".base_joints[" + std::to_string(k) + "]";
+            reader.rejectUnknownKeys(list[k], {"name", "type", "axis", "limits"}, path);
+            model::BaseAxis axis;
+            axis.name = reader.name(reader.require(list[k], "name", path), path + ".name");
+            const std::string type = reader.text(reader.require(list[k], "type", path), path + ".type");
+            if (type == "prismatic") axis.type = model::JointType::Prismatic;
+            else if (type == "revolute") axis.type = model::JointType::Revolute;
+            else reader.fail(list[k]["type"], path + ".type", "expected prismatic or revolute");
+            axis.axis = reader.vector3(reader.require(list[k], "axis", path), path + ".axis", -1e3, 1e3);
+            if (axis.axis.norm() < 1e-9) reader.fail(list[k]["axis"], path + ".axis", "axis is zero");
+            auto range = reader.numbers(reader.require(list[k], "limits", path), path + ".limits", 2);
+            for (double v : range)
+                if (!finiteWithin(v, limits::kMaxCoordinate)) reader.fail(list[k]["limits"], path + ".limits", "values must be within [-1e6, 1e6]");
+            if (range[0] > range[1]) reader.fail(list[k]["limits"], path + ".limits", "expected [lower, upper] with lower <= upper");
+            axis.lower = range[0];
+            axis.upper = range[1];
+            axes.push_back(axis);
+        }
+        apply(list, "base_joints", [&](const model::RobotModel& m) { return model::withBaseJoints(m, axes); });
+        edits.baseJoints = axes;
+    }
+    if (const YAML::Node locked = node["locked"]) {
+        if (!locked.IsMap()) reader.fail(locked, field + ".locked", "expected a map from joint name to its value");
+        std::vector<std::pair<std::string, double>> values;
+        for (const auto& entry : locked) {
+            const std::string joint = reader.text(entry.first, field + ".locked");
+            values.emplace_back(joint, reader.number(entry.second, field + ".locked." + joint, -limits::kMaxCoordinate,
+                                                     limits::kMaxCoordinate));
+        }
+        apply(locked, "locked", [&](const model::RobotModel& m) { return model::withLockedJoints(m, values); });
+        edits.locked = values;
+    }
+    return robot ? robot : std::make_shared<const model::RobotModel>(urdf);
+}
+
 std::array<Eigen::Vector3d, 2> readHandPair(const YamlReader& reader, const YAML::Node& node, const std::string& path)
 {
     reader.rejectUnknownKeys(node, {"left", "right"}, path);
@@ -199,12 +262,24 @@ std::shared_ptr<const Scene> loadBareUrdf(const std::string& path)
 
 }  // namespace
 
+namespace {
+std::vector<std::string>& modelFolders()
+{
+    static std::vector<std::string> folders;
+    return folders;
+}
+}  // namespace
+
+void setKauthamModelFolders(std::vector<std::string> folders) { modelFolders() = std::move(folders); }
+const std::vector<std::string>& kauthamModelFolders() { return modelFolders(); }
+
 std::shared_ptr<const Scene> loadScene(const std::string& path)
 {
     checkInputFile(path, limits::kMaxYamlBytes);
     std::string extension = fs::path(path).extension().string();
     for (auto& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (extension == ".urdf") return loadBareUrdf(path);
+    if (isKauthamProblem(path)) return loadKauthamScene(path, modelFolders());
 
     const YAML::Node root = loadYamlFile(path);
     YamlReader reader(path);
@@ -237,7 +312,7 @@ std::shared_ptr<const Scene> loadScene(const std::string& path)
     for (size_t i = 0; i < robots.size(); ++i) {
         const std::string field = "robots[" + std::to_string(i) + "]";
         const YAML::Node node = robots[i];
-        reader.rejectUnknownKeys(node, {"name", "urdf", "base"}, field);
+        reader.rejectUnknownKeys(node, {"name", "urdf", "base", "scale", "base_joints", "locked"}, field);
         SceneRobot robot;
         robot.name = reader.name(reader.require(node, "name", field), field + ".name");
         if (robot.name.find('/') != std::string::npos) reader.fail(node["name"], field + ".name", "must not contain '/'");
@@ -249,6 +324,7 @@ std::shared_ptr<const Scene> loadScene(const std::string& path)
             reader.fail(urdf, field + ".urdf", e.what());
         }
         if (node["base"]) robot.base = reader.pose(node["base"], field + ".base");
+        robot.model = editRobot(reader, node, field, *robot.model, robot.edits);
         dofs += robot.model->dofCount();
         if (dofs > limits::kMaxJoints)
             reader.fail(node, field, "the scene's robots have more than " + std::to_string(limits::kMaxJoints) + " joints (the limit)");

@@ -1,0 +1,249 @@
+#include "core/interop/kautham_import.h"
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/interop/kautham_controls.h"
+#include "core/scene/scene_writer.h"
+
+#include <Eigen/QR>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+namespace sinergia::interop {
+namespace fs = std::filesystem;
+namespace {
+
+struct PlannerMapping {
+    const char* kautham;
+    const char* sinergia;
+    const char* note;  ///< what does not carry over, or nullptr
+};
+
+// Problem::createPlanner's OMPL geometric planners
+constexpr PlannerMapping kPlanners[] = {
+    {"omplRRT", "RRT", nullptr},
+    {"omplRRTConnect", "RRTConnect", nullptr},
+    {"omplRRTStar", "RRTstar", nullptr},
+    {"omplPRM", "PRM", "Kautham's PRM has its own samplers and connection filter (DistanceThreshold)"},
+    {"omplLazyPRM", "LazyPRM", nullptr},
+    {"omplKPIECE", "KPIECE1", nullptr},
+    {"omplBKPIECE", "BKPIECE1", nullptr},
+    {"omplSBL", "SBL", nullptr},
+    {"omplEST", "EST", nullptr},
+    {"omplLazyRRT", "LazyRRT", nullptr},
+    {"omplTRRT", "BiTRRT", "T-RRT runs as the bidirectional BiTRRT, on a uniform cost"},
+    {"omplTRRTConnect", "BiTRRT", "T-RRT-Connect runs as BiTRRT, on a uniform cost"},
+    {"omplFOSRRTStar", "RRTstar", "the synergy tree's upstream-criterion objective is not reproduced: RRT* on path length"},
+    {"omplFOSRRT", "RRT", "the synergy tree's guidance is not reproduced"},
+    {"omplFOSRRTConnect", "RRTConnect", "the synergy tree's guidance is not reproduced"},
+    {"omplFOSVFRRT", "RRT", "the synergy tree's vector field (VF-RRT) is not reproduced: plain RRT"},
+    {"omplMyFOSVFRRT", "RRT", "the synergy tree's vector field (VF-RRT) is not reproduced: plain RRT"},
+    {"omplDefault", "RRTConnect", "OMPL's default planner for the space is RRTConnect here"},
+};
+
+}  // namespace
+
+KauthamPlanSettings kauthamPlanSettings(const scene::KauthamProblem& problem, const planning::PlannerRegistry& registry)
+{
+    KauthamPlanSettings s;
+    s.plan.timeLimit = 10.0;  // omplPlanner's defaults
+    s.plan.simplify = true;
+    const std::string where = problem.path + ": Planner: ";
+    const PlannerMapping* mapping = nullptr;
+    for (const auto& m : kPlanners)
+        if (problem.plannerName == m.kautham) mapping = &m;
+    if (!mapping) {
+        s.plan.planner = "RRTConnect";
+        s.mapping = (problem.plannerName.empty() ? std::string("no planner") : "'" + problem.plannerName + "'") + " -> RRTConnect";
+        s.warnings.push_back(where + "planner '" + problem.plannerName + "' not understood; RRTConnect plans instead");
+    } else {
+        s.plan.planner = mapping->sinergia;
+        s.mapping = problem.plannerName + " -> " + mapping->sinergia;
+        if (mapping->note) s.warnings.push_back(where + problem.plannerName + ": " + mapping->note);
+    }
+    const planning::PlannerInfo* info = registry.find(s.plan.planner);
+    auto declares = [&](const std::string& name) {
+        return info && std::any_of(info->params.begin(), info->params.end(), [&](const auto& p) { return p.name == name; });
+    };
+    // Kautham's RRT and RRT-Connect wrappers extend by 0.05 unless told otherwise
+    if ((s.plan.planner == "RRT" || s.plan.planner == "RRTConnect") && declares("range")) s.plan.params["range"] = "0.05";
+    for (auto [name, value] : problem.parameters) {
+        if (!name.empty() && name[0] == '_') name = name.substr(1);
+        auto number = [&]() {
+            char* end = nullptr;
+            const double v = std::strtod(value.c_str(), &end);
+            if (end == value.c_str() || !std::isfinite(v))
+                throw InputError(problem.path, 0, "Parameter " + name, "expected a number, got '" + value + "'");
+            return v;
+        };
+        auto trimmed = [&]() {
+            std::ostringstream t;
+            t << number();
+            return t.str();
+        };
+        if (name == "Max Planning Time") {
+            s.plan.timeLimit = number();
+            if (!(s.plan.timeLimit > 0.0 && s.plan.timeLimit <= 1e6))
+                throw InputError(problem.path, 0, "Parameter " + name, "must be in (0, 1e6] s");
+        } else if (name == "Simplify Solution") {
+            const double v = number();
+            s.plan.simplify = v >= 1.0;
+            if (v >= 1.0 && v < 2.0)
+                s.warnings.push_back(where + "Simplify Solution 1 (B-spline smoothing) runs as a shortcut simplification");
+        } else if (name == "Range" && declares("range")) {
+            s.plan.params["range"] = trimmed();
+        } else if (name == "Goal Bias" && declares("goal_bias")) {
+            s.plan.params["goal_bias"] = trimmed();
+        } else if (name == "Speed Factor" || name == "Cspace Drawn" || name == "Path Drawn") {
+            s.warnings.push_back(where + "parameter '" + name + "' is Kautham's display setting, no effect on planning");
+        } else if (name == "Incremental (0/1)") {
+            if (number() != 0.0) s.warnings.push_back(where + "Incremental planning is not reproduced: each run starts afresh");
+        } else {
+            s.warnings.push_back(where + "parameter '" + name + "' = " + value + " not understood for " + s.plan.planner + ", ignored");
+        }
+    }
+    registry.resolveParams(s.plan.planner, s.plan.params);  // in range, or an InputError
+    return s;
+}
+
+std::optional<synergy::SynergyBasis> kauthamControlBasis(const scene::KauthamControlMap& controls,
+                                                         const scene::Scene& scene, std::string* why)
+{
+    if (controls.spansJointLimits(scene.lowerLimits(), scene.upperLimits())) {
+        if (why) *why = "the controls span the joint limits: planning in them is planning in the joint space";
+        return std::nullopt;
+    }
+    const Eigen::MatrixXd& W = controls.columns;
+    const Eigen::Index n = W.rows(), k = W.cols();
+    Eigen::VectorXd lengths = W.colwise().norm().transpose();
+    for (Eigen::Index a = 0; a < k; ++a) {
+        if (lengths[a] < 1e-12) {
+            if (why) *why = "control '" + controls.names[size_t(a)] + "' moves nothing";
+            return std::nullopt;
+        }
+        for (Eigen::Index b = a + 1; b < k; ++b)
+            if (std::abs(W.col(a).dot(W.col(b))) > 1e-9 * lengths[a] * lengths[b]) {
+                if (why)
+                    *why = "controls '" + controls.names[size_t(a)] + "' and '" + controls.names[size_t(b)] +
+                           "' are not orthogonal in joint space: their box is no synergy subspace B_q";
+                return std::nullopt;
+            }
+    }
+    if (k > n) {
+        if (why) *why = "more controls than joints";
+        return std::nullopt;
+    }
+    std::vector<Eigen::Index> order(static_cast<size_t>(k));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return lengths[a] > lengths[b]; });
+
+    synergy::SynergyBasis basis;
+    basis.jointNames = scene.jointNames();
+    basis.name = "kautham controls";
+    basis.mean = controls.mean;
+    basis.lambda = 1.0;
+    basis.q = int(k);
+    basis.sigma = Eigen::VectorXd::Zero(n);
+    basis.vectors.resize(n, n);
+    for (Eigen::Index j = 0; j < k; ++j) {
+        basis.sigma[j] = lengths[order[size_t(j)]] / (2.0 * basis.lambda);
+        basis.vectors.col(j) = W.col(order[size_t(j)]) / lengths[order[size_t(j)]];
+    }
+    // the rest of the space: an orthonormal complement, zero sigma
+    if (k < n) {
+        Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis.vectors.leftCols(k));
+        const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(n, n);
+        basis.vectors.rightCols(n - k) = Q.rightCols(n - k);
+    }
+    basis.varianceFraction = basis.sigma.array().square() / basis.sigma.squaredNorm();
+    basis.samples = 0;
+    basis.dataHash = "kautham:" + scene.sourcePath();
+    return basis;
+}
+
+KauthamImportFiles writeKauthamImport(const std::string& folder, const scene::KauthamProblem& problem,
+                                      const planning::PlannerRegistry& registry)
+{
+    scene::KauthamScene imported = scene::buildKauthamScene(problem);
+    const KauthamPlanSettings settings = kauthamPlanSettings(problem, registry);
+    auto sceneDescription = imported.description;
+    const auto scene = std::make_shared<const scene::Scene>(imported.description);
+    std::string why;
+    const auto basis = kauthamControlBasis(imported.controls, *scene, &why);
+
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) throw InputError(folder, 0, "--out", "cannot create the folder: " + ec.message());
+    std::vector<std::string> written;
+    const std::string stem = fs::path(problem.path).filename().string();
+    const std::string scenePath = (fs::path(folder) / "scene.yaml").string();
+    sceneDescription.warnings.clear();
+    scene::writeSceneYaml(scenePath, sceneDescription,
+                          "Imported from the Kautham problem " + fs::absolute(problem.path).string() +
+                              " by sinergia-cli kautham import.\nThe queries are the configurations queryN_init and queryN_goal; see IMPORT.md.");
+    written.push_back(scenePath);
+    if (basis) {
+        const std::string path = (fs::path(folder) / "controls.basis.json").string();
+        synergy::writeBasisJson(path, *basis);
+        written.push_back(path);
+        const std::string cntr = (fs::path(folder) / "controls.cntr").string();
+        writeKauthamControls(cntr, *basis, *scene);
+        written.push_back(cntr);
+    }
+
+    // the planner settings: what plan and bench take
+    std::ostringstream planner;
+    planner << "# Kautham's planner settings of " << stem << " (" << settings.mapping << ")\n";
+    planner << "planner: " << settings.plan.planner << "\nparams:";
+    if (settings.plan.params.empty()) planner << " {}";
+    planner << "\n";
+    for (const auto& [k, v] : settings.plan.params) planner << "  " << k << ": " << v << "\n";
+    planner << "time_limit: " << settings.plan.timeLimit << "\nsimplify: " << (settings.plan.simplify ? "true" : "false") << "\n";
+    planner << "kautham_motion_step: " << imported.kauthamMotionStep << "   # OMPL's longest valid segment in Kautham's C-space\n";
+    planner << "queries:\n";
+    for (int i = 1; i <= imported.queryCount; ++i)
+        planner << "  - {start: query" << i << "_init, goal: query" << i << "_goal}\n";
+    const std::string plannerPath = (fs::path(folder) / "planner.yaml").string();
+    writeFileAtomically(plannerPath, planner.str());
+    written.push_back(plannerPath);
+
+    std::ostringstream md;
+    md << "# Kautham problem " << stem << "\n\nSource: `" << fs::absolute(problem.path).string() << "`\n\n";
+    md << "- Scene `scene.yaml`: " << scene->robots().size() << " robot(s), " << scene->obstacles().size() << " obstacle body(ies), "
+       << scene->dofCount() << " planned joints (" ;
+    for (size_t i = 0; i < scene->jointNames().size(); ++i) md << (i ? ", " : "") << scene->jointNames()[i];
+    md << ").\n";
+    for (const auto& r : scene->robots())
+        for (const auto& [joint, value] : r.edits.locked)
+            md << "- Locked (no control moves it): `" << r.name << "/" << joint << "` = " << value << "\n";
+    md << "- Controls: " << imported.controls.controlCount() << " (";
+    for (size_t i = 0; i < imported.controls.names.size(); ++i) md << (i ? ", " : "") << imported.controls.names[i];
+    md << "); " << (basis ? "a synergy subspace: `controls.basis.json` (plan with `--basis`), `controls.cntr`" : why) << ".\n";
+    md << "- Queries: " << imported.queryCount << ", as `queryN_init` -> `queryN_goal`"
+       << " (control values mapped as Kautham maps them).\n";
+    md << "- Planner: " << settings.mapping << ", time limit " << settings.plan.timeLimit << " s, simplify "
+       << (settings.plan.simplify ? "on" : "off");
+    for (const auto& [k, v] : settings.plan.params) md << ", " << k << " " << v;
+    md << " (`planner.yaml`).\n";
+    md << "- Motion checks: Kautham (OMPL) checks every " << imported.kauthamMotionStep
+       << " along a segment (Euclidean in its C-space); the scene checks every " << scene->motionResolution()
+       << " of the largest joint change (at the same step, at most as many states per segment as Kautham: the largest "
+          "change is at most the segment's length).\n";
+    md << "\n## Warnings\n\n";
+    std::vector<std::string> warnings = imported.description.warnings;
+    warnings.insert(warnings.end(), settings.warnings.begin(), settings.warnings.end());
+    if (warnings.empty()) md << "None: every element was understood.\n";
+    for (const auto& w : warnings) md << "- " << w << "\n";
+    const std::string mdPath = (fs::path(folder) / "IMPORT.md").string();
+    writeFileAtomically(mdPath, md.str());
+    written.push_back(mdPath);
+    return {written, warnings};
+}
+
+}  // namespace sinergia::interop

@@ -1,0 +1,49 @@
+#pragma once
+
+#include "core/planning/motion_planner.h"
+#include "core/planning/planner_registry.h"
+#include "core/scene/kautham_problem.h"
+#include "core/synergy/synergy_basis.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sinergia::interop {
+
+/// A problem's <Planner> in the registry's names.
+struct KauthamPlanSettings {
+    planning::PlanRequest plan;
+    std::string mapping;                ///< "omplRRT -> RRT", and what does not carry over
+    std::vector<std::string> warnings;  ///< parameters and planners not understood or not reproduced
+};
+
+/// Kautham's planner names map to the registry's (omplRRT -> RRT, omplRRTConnect -> RRTConnect,
+/// omplRRTStar -> RRTstar, omplPRM -> PRM, omplKPIECE -> KPIECE1, ...; the synergy-tree variants
+/// omplFOS* to their base planner, named in a warning), and its parameters too ("Range" ->
+/// range, "Goal Bias" -> goal_bias, "Max Planning Time" -> the time limit, "Simplify Solution" ->
+/// simplify; a leading '_' is dropped). Kautham's defaults hold where the file gives none:
+/// a 10 s limit, simplification on, Range 0.05 for its RRTs.
+KauthamPlanSettings kauthamPlanSettings(const scene::KauthamProblem& problem, const planning::PlannerRegistry& registry);
+
+/// The controls as a synergy basis over the scene's joints: mean = the configuration at
+/// c = 0.5, the control columns as PMDs (sorted by length, sigma_j = |w_j| / (2 lambda) with
+/// lambda = 1, so B_q is the control box), the rest of the space as zero-sigma PMDs.
+/// None when the controls span exactly the joint limits (plan in the joint space) or when
+/// their columns are not orthogonal (`why` says so: Kautham's map is then no subspace box).
+std::optional<synergy::SynergyBasis> kauthamControlBasis(const scene::KauthamControlMap& controls,
+                                                         const scene::Scene& scene, std::string* why = nullptr);
+
+/// `kautham import`: writes into `folder` the scene (scene.yaml, queries as named
+/// configurations), the controls as a basis (controls.basis.json, when they are one), the
+/// controls as Kautham's file with every DOF's offset (controls.cntr), the planner settings
+/// (planner.yaml: planner, params, time_limit, simplify, queries) and IMPORT.md (what maps how,
+/// every warning).
+struct KauthamImportFiles {
+    std::vector<std::string> files;     ///< written, in that order
+    std::vector<std::string> warnings;  ///< the problem's and the planner's
+};
+KauthamImportFiles writeKauthamImport(const std::string& folder, const scene::KauthamProblem& problem,
+                                            const planning::PlannerRegistry& registry);
+
+}  // namespace sinergia::interop
