@@ -30,7 +30,7 @@ target_link_libraries(sinergia_model PRIVATE ${urdfdom_LIBRARIES} tinyxml)
 target_include_directories(sinergia_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 sinergia_core_module(scene
-  SOURCES scene/scene.cpp scene/scene_loader.cpp scene/yaml_reader.cpp scene/hand_chains.cpp scene/scene_meshes.cpp
+  SOURCES scene/scene.cpp scene/scene_loader.cpp scene/yaml_reader.cpp scene/hand_chains.cpp scene/scene_meshes.cpp scene/scene_links.cpp
   DEPS sinergia::model)
 target_link_libraries(sinergia_scene PRIVATE yaml-cpp)
 

@@ -4,9 +4,7 @@
 #include "core/collision/collision_context.h"
 #include "core/common/error.h"
 #include "core/geometry/pose.h"
-#include "core/model/dls_ik.h"
-#include "core/model/kinematics.h"
-#include "core/model/ur5_ik.h"
+#include "core/scene/scene_links.h"
 #include "core/scene/scene_loader.h"
 
 #include <cmath>
@@ -14,23 +12,6 @@
 
 namespace sinergia::cli {
 namespace {
-
-struct LinkRef {
-    int robot = -1;
-    int link = -1;
-};
-
-LinkRef findLink(const scene::Scene& scene, const std::string& qualified)
-{
-    const auto slash = qualified.find('/');
-    if (slash == std::string::npos) throw InputError("", 0, "--link", "expected ROBOT/LINK, got '" + qualified + "'");
-    LinkRef ref;
-    ref.robot = scene.robotIndex(qualified.substr(0, slash));
-    if (ref.robot < 0) throw InputError("", 0, "--link", "no robot '" + qualified.substr(0, slash) + "'");
-    ref.link = scene.robots()[ref.robot].model->linkIndex(qualified.substr(slash + 1));
-    if (ref.link < 0) throw InputError("", 0, "--link", "robot has no link '" + qualified.substr(slash + 1) + "'");
-    return ref;
-}
 
 nlohmann::json poseJson(const Eigen::Isometry3d& pose)
 {
@@ -44,8 +25,7 @@ nlohmann::json poseJson(const Eigen::Isometry3d& pose)
 Eigen::VectorXd referenceConfiguration(const scene::Scene& scene, const CliArgs& cli)
 {
     if (auto text = cli.option("config")) return scene.parseConfiguration(*text, "--config");
-    if (!scene.namedConfigurations().empty()) return scene.namedConfigurations().front().second;
-    return (scene.lowerLimits() + scene.upperLimits()) / 2.0;
+    return scene::defaultIkReference(scene);
 }
 
 Eigen::Isometry3d parsePose(const std::string& text)
@@ -80,10 +60,8 @@ int runFk(const std::vector<std::string>& args, const Services&)
     CliArgs cli(args, {{"config", "link"}, {}, {}, 1, 1, "sinergia-cli fk SCENE --config NAME|q --link ROBOT/LINK"});
     auto scene = scene::loadScene(cli.positionals()[0]);
     const Eigen::VectorXd q = scene->parseConfiguration(cli.required("config"), "--config");
-    const LinkRef ref = findLink(*scene, cli.required("link"));
-    const auto& robot = scene->robots()[ref.robot];
-    const Eigen::VectorXd robotQ = q.segment(robot.dofOffset, robot.model->dofCount());
-    printJson({{"link", cli.required("link")}, {"pose", poseJson(model::linkPose(*robot.model, robot.base, robotQ, ref.link))}});
+    const scene::LinkRef ref = scene::findLink(*scene, cli.required("link"), "--link");
+    printJson({{"link", cli.required("link")}, {"pose", poseJson(scene::linkPose(*scene, q, ref))}});
     return kExitSuccess;
 }
 
@@ -92,46 +70,24 @@ int runIk(const std::vector<std::string>& args, const Services&)
     CliArgs cli(args, {{"config", "link", "pose"}, {}, {}, 1, 1,
                        "sinergia-cli ik SCENE --link ROBOT/LINK --pose x,y,z,qw,qx,qy,qz [--config NAME|q]"});
     auto scene = scene::loadScene(cli.positionals()[0]);
-    const LinkRef ref = findLink(*scene, cli.required("link"));
+    const scene::LinkRef ref = scene::findLink(*scene, cli.required("link"), "--link");
     const Eigen::Isometry3d target = parsePose(cli.required("pose"));
-    const Eigen::VectorXd reference = referenceConfiguration(*scene, cli);
+    const scene::LinkIkSolutions ik = scene::solveLinkIk(*scene, ref, target, referenceConfiguration(*scene, cli));
     const auto& robot = scene->robots()[ref.robot];
-    const auto& model = *robot.model;
-
-    // candidate robot configurations: all UR5 analytic solutions, or one DLS solution
-    std::vector<Eigen::VectorXd> candidates;
-    std::string method;
-    const Eigen::VectorXd robotRef = reference.segment(robot.dofOffset, model.dofCount());
-    try {
-        model::Ur5Arm arm(model, model.links()[0].name, model.links()[ref.link].name);
-        method = "ur5-analytic";
-        model::Ur5Joints armRef;
-        for (int i = 0; i < 6; ++i) armRef[i] = robotRef[arm.dofIndices()[i]];
-        for (const auto& s : arm.solve(robot.base.inverse() * target, armRef)) {
-            Eigen::VectorXd q = robotRef;
-            for (int i = 0; i < 6; ++i) q[arm.dofIndices()[i]] = s[i];
-            candidates.push_back(q);
-        }
-    } catch (const InputError&) {
-        method = "damped-least-squares";
-        model::DlsIkResult dls = model::solveDlsIk(model, robot.base, ref.link, target, robotRef);
-        if (dls.converged) candidates.push_back(dls.q);
-    }
 
     collision::CollisionWorld world(scene);
     collision::CollisionContext context(world);
     nlohmann::json solutions = nlohmann::json::array();
-    for (const auto& robotQ : candidates) {
-        Eigen::VectorXd q = reference;
-        q.segment(robot.dofOffset, model.dofCount()) = robotQ;
+    for (const auto& q : ik.configs) {
+        const Eigen::VectorXd robotQ = q.segment(robot.dofOffset, robot.model->dofCount());
         const collision::CollisionReport report = context.check(q);
         nlohmann::json pairs = nlohmann::json::array();
         for (const auto& [a, b] : report.pairs) pairs.push_back({a, b});
         solutions.push_back({{"robot_joints", toJson(robotQ)}, {"config", toJson(q)},
                              {"collision_free", !report.inCollision}, {"collisions", pairs}});
     }
-    printJson({{"link", cli.required("link")}, {"method", method}, {"solutions", solutions}});
-    return candidates.empty() ? kExitFailed : kExitSuccess;
+    printJson({{"link", cli.required("link")}, {"method", ik.method}, {"solutions", solutions}});
+    return ik.configs.empty() ? kExitFailed : kExitSuccess;
 }
 
 }  // namespace sinergia::cli

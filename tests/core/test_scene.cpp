@@ -3,6 +3,7 @@
 
 #include "core/common/error.h"
 #include "core/scene/scene.h"
+#include "core/scene/scene_links.h"
 #include "core/scene/scene_loader.h"
 
 #include "tests/support/temp_dir.h"
@@ -283,6 +284,41 @@ TEST(ParseConfiguration, Garbage)
             EXPECT_TRUE(e.file().empty()) << bad;
         }
     }
+}
+
+TEST(SceneLinks, FindLinkNamesWhatIsWrong)
+{
+    auto scene = scene::loadScene(kDualArm);
+    const scene::LinkRef ref = scene::findLink(*scene, "right/tcp", "--link");
+    EXPECT_EQ(ref.robot, 1);
+    EXPECT_EQ(scene->robots()[1].model->links()[ref.link].name, "tcp");
+    for (const char* bad : {"tcp", "middle/tcp", "right/no_link"}) {
+        try {
+            scene::findLink(*scene, bad, "--link");
+            ADD_FAILURE() << "no InputError for " << bad;
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.field(), "--link") << bad;
+        }
+    }
+}
+
+TEST(SceneLinks, IkSolutionsReachTheTargetAndKeepTheOtherArm)
+{
+    auto scene = scene::loadScene(kDualArm);
+    const Eigen::VectorXd home = *scene->namedConfiguration("home");
+    const Eigen::VectorXd goal = *scene->namedConfiguration("assembly_goal");
+    const scene::LinkRef ref = scene::findLink(*scene, "left/tcp", "link");
+    const Eigen::Isometry3d target = scene::linkPose(*scene, goal, ref);
+    const scene::LinkIkSolutions ik = scene::solveLinkIk(*scene, ref, target, home);
+    EXPECT_EQ(ik.method, "ur5-analytic");
+    ASSERT_FALSE(ik.configs.empty());
+    bool foundGoal = false;
+    for (const auto& q : ik.configs) {
+        EXPECT_TRUE(scene::linkPose(*scene, q, ref).isApprox(target, 1e-6));
+        EXPECT_TRUE(q.tail(6) == home.tail(6));  // the right arm keeps the reference
+        foundGoal = foundGoal || (q.head(6) - goal.head(6)).norm() < 1e-6;
+    }
+    EXPECT_TRUE(foundGoal);
 }
 
 }  // namespace
