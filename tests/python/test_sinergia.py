@@ -1,0 +1,194 @@
+"""The sinergia Python module against the bundled scenes (run: PYTHONPATH=build/python pytest tests/python)."""
+
+import os
+import pathlib
+
+import numpy as np
+import pytest
+
+import sinergia
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+DUAL = str(ROOT / "scenes" / "dual_arm" / "scene.yaml")
+SINGLE = str(ROOT / "scenes" / "single_arm" / "scene.yaml")
+URDF = str(ROOT / "scenes" / "robots" / "ur5_hand.urdf")
+
+
+@pytest.fixture(scope="module")
+def dual():
+    return sinergia.load_scene(DUAL)
+
+
+@pytest.fixture(scope="module")
+def single():
+    return sinergia.load_scene(SINGLE)
+
+
+def pose_at(x, y, z):
+    """A tool pose pointing down (z of the link towards -z of the world) at (x, y, z)."""
+    pose = np.eye(4)
+    pose[:3, :3] = np.diag([1.0, -1.0, -1.0])
+    pose[:3, 3] = [x, y, z]
+    return pose
+
+
+def test_scene_joints_and_configurations(dual, single):
+    assert dual.dof == 12 and single.dof == 6
+    assert dual.joint_names[0] == "left/shoulder_pan_joint"
+    assert dual.joint_names[6] == "right/shoulder_pan_joint"
+    assert len(dual.joint_names) == 12
+    assert dual.lower.shape == (12,) and np.all(dual.lower < dual.upper)
+    assert dual.name == "dual_arm"
+    assert list(dual.configurations)[0] == "home"
+    for q in dual.configurations.values():
+        assert q.dtype == np.float64 and q.shape == (12,)
+    assert set(single.configurations) == {"home", "start", "goal"}
+    np.testing.assert_allclose(single.configurations["home"], [0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0])
+
+
+def test_bare_urdf_loads():
+    scene = sinergia.load_scene(URDF)
+    assert scene.dof == 6
+    assert "zero" in scene.configurations
+
+
+def test_named_configurations_are_collision_free(dual, single):
+    for scene in (dual, single):
+        names = list(scene.configurations)
+        batch = scene.in_collision(np.array([scene.configurations[n] for n in names]))
+        assert batch.dtype == np.bool_ and batch.shape == (len(names),)
+        assert not batch.any(), [n for n, c in zip(names, batch) if c]
+        for name in names:
+            assert scene.in_collision(scene.configurations[name]) is False
+            assert scene.distance(name) > 0.0
+
+
+def test_hand_inside_the_box_collides(single):
+    # the single-arm scene's box stands at (0.55, 0, 0.55), 0.30 m tall: a tcp at its centre is inside it
+    solutions, method = single.ik("arm/tcp", pose_at(0.55, 0.0, 0.55), reference="home")
+    assert method == "ur5-analytic" and len(solutions) > 0
+    for q in solutions:
+        np.testing.assert_allclose(single.fk(q, "arm/tcp")[:3, 3], [0.55, 0.0, 0.55], atol=1e-6)
+    assert single.in_collision(solutions).all()
+    assert single.distance(solutions[0]) == 0.0
+    assert any("box" in pair for pair in single.collisions(solutions[0]))
+
+
+def test_batch_matches_single_checks(single):
+    rng = np.random.default_rng(3)
+    q = rng.uniform(single.lower, single.upper, size=(200, single.dof))
+    batch = single.in_collision(q)
+    assert list(batch) == [single.in_collision(row) for row in q]
+    assert 0 < batch.sum() < len(q)  # random configurations: some hit the table, some do not
+
+
+def test_fk_is_a_pose(dual):
+    pose = dual.fk("home", "left/tcp")
+    assert pose.shape == (4, 4)
+    np.testing.assert_allclose(pose[:3, :3].T @ pose[:3, :3], np.eye(3), atol=1e-9)
+    np.testing.assert_allclose(pose[3], [0, 0, 0, 1])
+
+
+def test_plan_joins_start_and_goal_without_collisions(single):
+    path, metrics = single.plan("start", "goal", seed=1, time_limit=10.0)
+    assert metrics["status"] == "exact" and metrics["solved"]
+    assert path.shape[1] == single.dof and len(path) >= 2
+    np.testing.assert_allclose(path[0], single.configurations["start"], atol=1e-9)
+    np.testing.assert_allclose(path[-1], single.configurations["goal"], atol=1e-9)
+    assert not single.in_collision(path).any()
+    # the segments between the waypoints at the scene's resolution too
+    dense = np.concatenate([np.linspace(a, b, 50) for a, b in zip(path[:-1], path[1:])])
+    assert not single.in_collision(dense).any()
+    assert metrics["length_rad"] > 0
+
+
+def test_same_seed_same_path(single):
+    a, _ = single.plan(single.configurations["start"], single.configurations["goal"], seed=7)
+    b, _ = single.plan("start", "goal", seed=7)
+    np.testing.assert_array_equal(a, b)
+
+
+def test_plan_in_a_basis(dual):
+    rng = np.random.default_rng(1)
+    home, goal = dual.configurations["home"], dual.configurations["assembly_goal"]
+    # samples around the line home -> goal: B_q holds both ends' projections near them
+    t = rng.uniform(0, 1, size=(400, 1))
+    samples = home + t * (goal - home) + rng.normal(0, 0.02, size=(400, dual.dof))
+    basis = sinergia.synergy_basis(samples, dual.joint_names, name="line")
+    path, metrics = dual.plan("home", "assembly_goal", basis=basis, seed=1, time_limit=10.0)
+    assert metrics["space"] == "synergy subspace" and metrics["pmds"] == basis.q
+    assert metrics["solved"], metrics["message"]
+    np.testing.assert_allclose(path[0], home, atol=1e-9)
+    np.testing.assert_allclose(path[-1], goal, atol=1e-9)
+    assert not dual.in_collision(path).any()
+
+
+def test_basis_of_random_samples():
+    rng = np.random.default_rng(5)
+    samples = rng.normal(size=(500, 4)) @ np.diag([3.0, 2.0, 1.0, 0.5])
+    basis = sinergia.synergy_basis(samples, ["a", "b", "c", "d"])
+    assert basis.joint_names == ["a", "b", "c", "d"]
+    np.testing.assert_allclose(basis.vectors.T @ basis.vectors, np.eye(4), atol=1e-9)
+    assert np.all(np.diff(basis.sigma) <= 0)
+    np.testing.assert_allclose(basis.mean, samples.mean(axis=0))
+    assert basis.variance_fraction.sum() == pytest.approx(1.0)
+    assert 1 <= basis.q <= 4 and basis.lam > 0 and basis.samples == 500
+
+
+def test_basis_file_round_trip(tmp_path):
+    rng = np.random.default_rng(2)
+    basis = sinergia.synergy_basis(rng.normal(size=(50, 3)), name="r")
+    file = str(tmp_path / "basis.json")
+    basis.save(file)
+    again = sinergia.load_basis(file)
+    np.testing.assert_allclose(again.vectors, basis.vectors)
+    np.testing.assert_allclose(again.sigma, basis.sigma)
+    assert again.q == basis.q
+
+
+def test_likeness_and_task_map():
+    rng = np.random.default_rng(4)
+    a = sinergia.synergy_basis(rng.normal(size=(300, 3)), name="a")
+    b = sinergia.synergy_basis(rng.normal(size=(300, 3)) * [1, 2, 3] + 0.5, name="b")
+    c = sinergia.synergy_basis(rng.normal(size=(300, 3)) * [3, 1, 1], name="c")
+    assert sinergia.likeness(a, a) == 1.0
+    matrix = sinergia.likeness([a, b, c])
+    assert matrix.shape == (3, 3)
+    np.testing.assert_array_equal(np.diag(matrix), 1.0)
+    np.testing.assert_allclose(matrix, matrix.T)
+    assert np.all((matrix > 0) & (matrix <= 1))
+    tmap = sinergia.task_map([a, b, c], dims=2, origin="a")
+    assert tmap["tasks"] == ["a", "b", "c"] and tmap["points"].shape == (3, 2)
+
+
+def test_human_likeness_of_a_plan(dual):
+    path, metrics = dual.plan("home", "assembly_goal", seed=1)
+    assert metrics["solved"]
+    q = dual.human_likeness(path)
+    assert 0.0 <= q["index"] <= 1.0
+    assert metrics["human_likeness"] == pytest.approx(q["index"])
+
+
+def test_bad_path_raises_input_error_naming_the_file(tmp_path):
+    missing = str(tmp_path / "no_such_scene.yaml")
+    with pytest.raises(sinergia.InputError, match="no_such_scene.yaml") as error:
+        sinergia.load_scene(missing)
+    assert isinstance(error.value, ValueError)
+    assert error.value.file.endswith("no_such_scene.yaml")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("scene: x\nrobots: 3\n")
+    with pytest.raises(sinergia.InputError, match="bad.yaml"):
+        sinergia.load_scene(str(bad))
+    with pytest.raises(sinergia.InputError, match="basis.json"):
+        sinergia.load_basis(str(tmp_path / "basis.json"))
+
+
+def test_bad_arguments_raise_input_error(single):
+    with pytest.raises(sinergia.InputError, match="nowhere"):
+        single.plan("nowhere", "goal")
+    with pytest.raises(sinergia.InputError, match="planner"):
+        single.plan("start", "goal", planner="NoSuchPlanner")
+    with pytest.raises(sinergia.InputError):
+        single.in_collision(np.zeros((3, 5)))
+    with pytest.raises(sinergia.InputError, match="link"):
+        single.fk("home", "arm/no_link")
