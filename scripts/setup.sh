@@ -11,6 +11,7 @@ PACKAGES=(
   libfcl-dev libassimp-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev
   libyaml-cpp-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0 fonts-dejavu-core
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()
