@@ -192,3 +192,31 @@ def test_bad_arguments_raise_input_error(single):
         single.in_collision(np.zeros((3, 5)))
     with pytest.raises(sinergia.InputError, match="link"):
         single.fk("home", "arm/no_link")
+
+
+def test_demonstration_basis_plans_a_task(dual):
+    samples, basis = dual.demonstrate("assembly", operators=1, executions=3, seed=1)
+    assert samples.shape[1] == dual.dof and basis.samples == len(samples)
+    again = sinergia.synergy_basis(samples, dual.joint_names)
+    np.testing.assert_allclose(again.sigma, basis.sigma)
+    assert basis.data_hash == again.data_hash
+    path, metrics = dual.plan_task("assembly", basis=basis, queries=20, select=3, seed=1, time_limit=5)
+    assert metrics["status"] == "exact", metrics["message"]
+    assert not dual.in_collision(path).any()
+
+
+def test_benchmark_runs():
+    records = sinergia.run_benchmark(str(ROOT / "scenes" / "dual_arm" / "experiments" / "smoke.yaml"), runs=1, time_limit=2)
+    assert {r["task"] for r in records} == {"pouring", "box"}
+    assert all(r["status"] == "exact" for r in records)
+
+
+def test_scene_shared_by_threads(single):
+    from concurrent.futures import ThreadPoolExecutor
+
+    q = np.random.default_rng(8).uniform(single.lower, single.upper, size=(2000, single.dof))
+    expected = single.in_collision(q)
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        results = list(pool.map(single.in_collision, [q] * 6))
+    for r in results:
+        np.testing.assert_array_equal(r, expected)
