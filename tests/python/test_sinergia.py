@@ -220,3 +220,28 @@ def test_scene_shared_by_threads(single):
         results = list(pool.map(single.in_collision, [q] * 6))
     for r in results:
         np.testing.assert_array_equal(r, expected)
+
+
+def cli_check(scene_path, q):
+    """`sinergia-cli check` of q (its JSON), or None when the CLI is not built."""
+    import json
+    import subprocess
+
+    cli = os.environ.get("SINERGIA_CLI", str(ROOT / "build" / "app" / "sinergia-cli"))
+    if not os.path.isfile(cli):
+        return None
+    text = ",".join(repr(float(v)) for v in q)
+    out = subprocess.run([cli, "check", scene_path, "--config", text], capture_output=True, text=True, check=False)
+    return json.loads(out.stdout)
+
+
+def test_collisions_agree_with_the_cli(single):
+    solutions, _ = single.ik("arm/tcp", pose_at(0.55, 0.0, 0.55), reference="home")
+    rng = np.random.default_rng(11)
+    qs = list(single.configurations.values()) + [solutions[0]] + list(rng.uniform(single.lower, single.upper, size=(6, single.dof)))
+    for q in qs:
+        report = cli_check(SINGLE, q)
+        if report is None:
+            pytest.skip("sinergia-cli is not built")
+        assert (len(report["collisions"]) > 0) == single.in_collision(q)
+        assert sorted(map(sorted, report["collisions"])) == sorted(map(sorted, single.collisions(q)))
