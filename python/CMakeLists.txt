@@ -8,7 +8,7 @@ set_target_properties(sinergia_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 
 if(SINERGIA_BUILD_TESTS)
-  add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q ${CMAKE_SOURCE_DIR}/tests/python)
+  add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
   # the CLI cross-checks collisions when it is built
   set_tests_properties(python PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SINERGIA_CLI=$<TARGET_FILE:sinergia-cli>")
 endif()
