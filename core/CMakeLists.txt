@@ -32,7 +32,7 @@ target_include_directories(sinergia_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS}
 
 sinergia_core_module(scene
   SOURCES scene/scene.cpp scene/scene_loader.cpp scene/yaml_reader.cpp scene/hand_chains.cpp scene/scene_meshes.cpp
-          scene/kautham_problem.cpp scene/scene_writer.cpp
+          scene/scene_links.cpp scene/kautham_problem.cpp scene/scene_writer.cpp
   DEPS sinergia::model)
 target_link_libraries(sinergia_scene PRIVATE yaml-cpp tinyxml)
 
