@@ -38,3 +38,8 @@ target_link_libraries(bench_arm_ik PRIVATE sinergia::motion benchmark::benchmark
 add_executable(bench_mobile_base bench_mobile_base.cpp)
 target_link_libraries(bench_mobile_base PRIVATE sinergia::base benchmark::benchmark sinergia::warnings)
 target_compile_definitions(bench_mobile_base PRIVATE SINERGIA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Kautham's demo problems planned as Kautham plans them: median time, checks, time per check.
+add_executable(bench_kautham bench_kautham.cpp)
+target_link_libraries(bench_kautham PRIVATE sinergia::interop sinergia::experiments sinergia::warnings)
+target_compile_definitions(bench_kautham PRIVATE SINERGIA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

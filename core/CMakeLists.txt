@@ -47,7 +47,9 @@ sinergia_core_module(synergy
   SOURCES synergy/joint_table.cpp synergy/synergy_basis.cpp synergy/subspace.cpp synergy/likeness.cpp
           synergy/task_map.cpp synergy/time_fit.cpp synergy/virtual_basis.cpp synergy/velocity_partition.cpp
           synergy/human_likeness.cpp synergy/sector_partition.cpp synergy/sector_partition_io.cpp
+          synergy/kautham_synergy_tree.cpp
   DEPS sinergia::common nlohmann_json::nlohmann_json)
+target_link_libraries(sinergia_synergy PRIVATE tinyxml)
 
 sinergia_core_module(demos
   SOURCES demos/recording.cpp demos/demonstrator_body.cpp demos/virtual_demonstrator.cpp
@@ -95,7 +97,7 @@ target_link_libraries(sinergia_trajectory PRIVATE yaml-cpp)
 
 # Kautham's formats, in and out: control files (.cntr) and synergy trees.
 sinergia_core_module(interop
-  SOURCES interop/kautham_controls.cpp interop/kautham_synergy_tree.cpp interop/kautham_import.cpp
+  SOURCES interop/kautham_controls.cpp interop/kautham_import.cpp
   DEPS sinergia::synergy sinergia::scene sinergia::planning)
 
 # A second collision backend on Bullet, for cross-checks of FCL (double precision build).

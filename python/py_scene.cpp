@@ -47,7 +47,7 @@ collision::CollisionReport PyScene::check(const Eigen::VectorXd& q)
 const synergy::VelocityPartition* PyScene::freePartition()
 {
     std::call_once(m_partitionRead, [this] {
-        if (!m_scene->velocityPartitionPath().empty()) m_partition = synergy::readPartitionJson(m_scene->velocityPartitionPath());
+        if (!m_scene->velocityPartitionPath().empty()) m_partition = synergy::readVelocityPartition(m_scene->velocityPartitionPath());
     });
     return m_partition ? &*m_partition : nullptr;
 }

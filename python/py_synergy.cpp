@@ -141,7 +141,7 @@ void bindSynergy(py::module_& m)
         .def_readonly("min_samples", &synergy::VelocityPartition::minSamples)
         .def_property_readonly("cells", [](const synergy::VelocityPartition& p) { return p.leaves().size(); })
         .def("locate", &synergy::VelocityPartition::locate, py::arg("q"), "The leaf (node index) whose box holds q.");
-    m.def("load_partition", &synergy::readPartitionJson, py::arg("path"),
+    m.def("load_partition", &synergy::readVelocityPartition, py::arg("path"),
           "Reads a velocity partition (sinergia-cli synergies velocity).");
     m.def("human_likeness", [](const synergy::VelocityPartition& partition, const py::handle& path) {
         const auto waypoints = waypointsArg(path, static_cast<int>(partition.jointNames.size()));

@@ -11,7 +11,7 @@ PACKAGES=(
   libfcl-dev libassimp-dev libbullet-dev liburdfdom-dev liburdfdom-headers-dev
   libyaml-cpp-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0 fonts-dejavu-core
-  pybind11-dev python3-dev python3-numpy python3-pytest
+  pybind11-dev python3-dev python3-numpy python3-pytest libcoin-dev
 )
 
 missing=()
@@ -26,5 +26,9 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release ${SINERGIA_CMAKE_ARGS:-}
+# the Python module and its tests use Debian's interpreter (its numpy and pytest), not one
+# that comes first on PATH (pyenv, a virtualenv)
+PYTHON_ARGS=()
+[[ -x /usr/bin/python3 ]] && PYTHON_ARGS=(-DPython3_EXECUTABLE=/usr/bin/python3)
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${PYTHON_ARGS[@]}" ${SINERGIA_CMAKE_ARGS:-}
 cmake --build build -j"$(nproc)"

@@ -37,6 +37,7 @@ sinergia_test(test_benchmark SOURCES core/test_benchmark.cpp DEPS sinergia::expe
 sinergia_test(test_human_likeness SOURCES core/test_human_likeness.cpp DEPS sinergia::synergy sinergia::demos)
 sinergia_test(test_trajectory SOURCES core/test_trajectory.cpp DEPS sinergia::trajectory sinergia::synergy sinergia::scene)
 sinergia_test(test_interop SOURCES core/test_interop.cpp DEPS sinergia::interop)
+sinergia_test(test_kautham SOURCES core/test_kautham.cpp DEPS sinergia::interop sinergia::collision)
 sinergia_test(test_time_optimal SOURCES core/test_time_optimal.cpp DEPS sinergia::trajectory)
 sinergia_test(test_bullet_cross_check SOURCES core/test_bullet_cross_check.cpp DEPS sinergia::collision_bullet sinergia::scene)
 sinergia_test(test_sim SOURCES core/test_sim.cpp DEPS sinergia::sim sinergia::planning)
@@ -70,7 +71,7 @@ sinergia_gui_test(test_gui_workbench SOURCES gui/test_workbench.cpp DEPS sinergi
 # The corpus of malformed inputs (tests/corpus): each one through the CLI command that reads it
 # must give exit 2 naming the file, within a time limit and 1 GiB of address space.
 find_package(Threads REQUIRED)
-add_executable(run_corpus corpus/run_corpus.cpp corpus/corpus_cases.cpp corpus/corpus_json_cases.cpp corpus/corpus_arm_cases.cpp corpus/corpus_hands_base_cases.cpp)
+add_executable(run_corpus corpus/run_corpus.cpp corpus/corpus_cases.cpp corpus/corpus_json_cases.cpp corpus/corpus_arm_cases.cpp corpus/corpus_hands_base_cases.cpp corpus/corpus_kautham_cases.cpp)
 target_link_libraries(run_corpus PRIVATE nlohmann_json::nlohmann_json Threads::Threads sinergia::warnings)
 target_include_directories(run_corpus PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(run_corpus sinergia-cli)

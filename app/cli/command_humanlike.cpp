@@ -22,7 +22,7 @@ int runHumanLike(const std::vector<std::string>& args, const Services&)
                        "[--out segments.csv] [--random-walks N [--seed 1]]"});
     auto scene = scene::loadScene(cli.positionals()[0]);
     const std::string input = cli.positionals()[1];
-    const synergy::VelocityPartition partition = synergy::readPartitionJson(cli.required("partition"));
+    const synergy::VelocityPartition partition = synergy::readVelocityPartition(cli.required("partition"));
     // a planned path, or a joint-space recording scored run by run
     const bool recording = std::filesystem::path(input).extension() == ".csv";
     synergy::JointTable table;

@@ -17,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <thread>
+#include <tuple>
 
 namespace sinergia::cli {
 namespace {
@@ -39,7 +40,7 @@ std::optional<synergy::VelocityPartition> partitionFor(const CliArgs& cli, const
 {
     const std::string file = cli.option("partition").value_or(scene.velocityPartitionPath());
     if (file.empty()) return std::nullopt;
-    return synergy::readPartitionJson(file);
+    return synergy::readVelocityPartition(file);
 }
 
 }  // namespace
@@ -77,30 +78,25 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
             if (cli.option(other)) throw InputError("", 0, "--query", std::string("plans the problem's query: drop --") + other);
         const std::string path = cli.positionals()[0];
         if (!scene::isKauthamProblem(path)) throw InputError(path, 0, "--query", "needs a Kautham problem (.xml)");
-        const scene::KauthamProblem problem = scene::readKauthamProblem(path, scene::kauthamModelFolders());
-        scene::KauthamScene imported = scene::buildKauthamScene(problem);
+        const interop::KauthamPlan prepared =
+            interop::prepareKauthamPlan(scene::readKauthamProblem(path, scene::kauthamModelFolders()), services.planners);
         const int n = static_cast<int>(cli.integer("query", 1, 1, 1 << 30));
-        if (n > imported.queryCount)
-            throw InputError(path, 0, "--query", "the problem has " + std::to_string(imported.queryCount) + " queries");
-        for (const auto& w : imported.description.warnings) std::cerr << "warning: " << w << "\n";
-        interop::KauthamPlanSettings settings = interop::kauthamPlanSettings(problem, services.planners);
-        for (const auto& w : settings.warnings) std::cerr << "warning: " << w << "\n";
+        std::tie(query.start, query.goal) = prepared.query(n);
+        for (const auto& w : prepared.warnings) std::cerr << "warning: " << w << "\n";
+        const auto& settings = prepared.settings;
         if (!cli.option("planner")) {
             query.plan.planner = settings.plan.planner;
             for (const auto& [k, v] : settings.plan.params) query.plan.params.emplace(k, v);  // --param wins
         }
         if (!cli.option("time-limit")) query.plan.timeLimit = settings.plan.timeLimit;
         if (!cli.flag("simplify")) query.plan.simplify = settings.plan.simplify;
-        scene = std::make_shared<const scene::Scene>(imported.description);
-        std::string why;
-        basis = interop::kauthamControlBasis(imported.controls, *scene, &why);
-        query.start = *scene->namedConfiguration("query" + std::to_string(n) + "_init");
-        query.goal = *scene->namedConfiguration("query" + std::to_string(n) + "_goal");
+        scene = prepared.scene;
+        basis = prepared.basis;
         kautham = {{"problem", path},
                     {"query", n},
                     {"planner", settings.mapping},
-                    {"controls", basis ? "synergy subspace of the controls" : why},
-                    {"kautham_motion_step", imported.kauthamMotionStep}};
+                    {"controls", basis ? "synergy subspace of the controls" : prepared.controlsNote},
+                    {"kautham_motion_step", prepared.kauthamMotionStep}};
     } else {
         scene = scene::loadScene(cli.positionals()[0]);
         if (auto file = cli.option("basis")) basis = synergy::readBasisJson(*file);

@@ -3,7 +3,7 @@
 #include "app/cli/commands.h"
 #include "widgets/plots/synergy_plots.h"
 #include "core/common/error.h"
-#include "core/interop/kautham_synergy_tree.h"
+#include "core/synergy/kautham_synergy_tree.h"
 #include "core/synergy/likeness.h"
 #include "core/synergy/synergy_basis.h"
 #include "core/synergy/task_map.h"
@@ -54,10 +54,7 @@ int runVelocity(const std::vector<std::string>& args)
         samples, static_cast<int>(cli.integer("min-samples", 500, 2, 100000000)), static_cast<int>(cli.integer("max-depth", 12, 0, 64)));
     const std::string out = cli.required("out");
     synergy::writePartitionJson(out, partition);
-    if (auto xml = cli.option("kautham-xml")) {
-        const synergy::SynergyBasis positions = synergy::computeSynergyBasis(samples.positions, table.jointNames, 0.05, 0.05, "");
-        interop::writeKauthamSynergyTree(*xml, partition, positions.mean, positions.vectors, positions.sigma);
-    }
+    if (auto xml = cli.option("kautham-xml")) synergy::writeKauthamSynergyTree(*xml, partition);
     printJson({{"samples", samples.positions.rows()}, {"runs", synergy::tableRuns(table).size()},
                {"single_sample_runs_left_out", samples.isolatedSamples},
                {"cells", partition.leaves().size()}, {"nodes", partition.nodes.size()},

@@ -83,7 +83,7 @@ void Workbench::setScene(std::shared_ptr<const scene::Scene> scene, std::shared_
         if (!m_scene->velocityPartitionPath().empty()) {
             // without its partition the scene still opens; runs then report no Q_P
             try {
-                m_partition = std::make_shared<const synergy::VelocityPartition>(synergy::readPartitionJson(m_scene->velocityPartitionPath()));
+                m_partition = std::make_shared<const synergy::VelocityPartition>(synergy::readVelocityPartition(m_scene->velocityPartitionPath()));
             } catch (const std::exception& e) {
                 emit warning(tr("the scene's velocity partition was not read, so runs get no Q_P: %1").arg(QString::fromUtf8(e.what())));
             }

@@ -150,7 +150,7 @@ std::vector<RunRecord> runExperiment(const Experiment& experiment, const plannin
     }
     std::unique_ptr<synergy::VelocityPartition> partition;
     if (!scene->velocityPartitionPath().empty())
-        partition = std::make_unique<synergy::VelocityPartition>(synergy::readPartitionJson(scene->velocityPartitionPath()));
+        partition = std::make_unique<synergy::VelocityPartition>(synergy::readVelocityPartition(scene->velocityPartitionPath()));
     return runExperimentWithBases(experiment, registry, bases, shard, progress, stop, partition.get());
 }
 

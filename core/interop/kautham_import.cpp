@@ -167,24 +167,43 @@ std::optional<synergy::SynergyBasis> kauthamControlBasis(const scene::KauthamCon
     return basis;
 }
 
+KauthamPlan prepareKauthamPlan(const scene::KauthamProblem& problem, const planning::PlannerRegistry& registry)
+{
+    KauthamPlan plan;
+    scene::KauthamScene imported = scene::buildKauthamScene(problem);
+    plan.settings = kauthamPlanSettings(problem, registry);
+    plan.warnings = imported.description.warnings;
+    plan.warnings.insert(plan.warnings.end(), plan.settings.warnings.begin(), plan.settings.warnings.end());
+    plan.kauthamMotionStep = imported.kauthamMotionStep;
+    plan.queryCount = imported.queryCount;
+    plan.controlNames = imported.controls.names;
+    plan.scene = std::make_shared<const scene::Scene>(std::move(imported.description));
+    plan.basis = kauthamControlBasis(imported.controls, *plan.scene, &plan.controlsNote);
+    return plan;
+}
+
+std::pair<Eigen::VectorXd, Eigen::VectorXd> KauthamPlan::query(int n) const
+{
+    if (n < 1 || n > queryCount)
+        throw InputError(scene->sourcePath(), 0, "--query", "the problem has " + std::to_string(queryCount) + " queries");
+    return {*scene->namedConfiguration("query" + std::to_string(n) + "_init"),
+            *scene->namedConfiguration("query" + std::to_string(n) + "_goal")};
+}
+
 KauthamImportFiles writeKauthamImport(const std::string& folder, const scene::KauthamProblem& problem,
                                       const planning::PlannerRegistry& registry)
 {
-    scene::KauthamScene imported = scene::buildKauthamScene(problem);
-    const KauthamPlanSettings settings = kauthamPlanSettings(problem, registry);
-    auto sceneDescription = imported.description;
-    const auto scene = std::make_shared<const scene::Scene>(imported.description);
-    std::string why;
-    const auto basis = kauthamControlBasis(imported.controls, *scene, &why);
-
+    const KauthamPlan plan = prepareKauthamPlan(problem, registry);
+    const auto& scene = plan.scene;
+    const auto& settings = plan.settings;
+    const auto& basis = plan.basis;
     std::error_code ec;
     fs::create_directories(folder, ec);
     if (ec) throw InputError(folder, 0, "--out", "cannot create the folder: " + ec.message());
     std::vector<std::string> written;
     const std::string stem = fs::path(problem.path).filename().string();
     const std::string scenePath = (fs::path(folder) / "scene.yaml").string();
-    sceneDescription.warnings.clear();
-    scene::writeSceneYaml(scenePath, sceneDescription,
+    scene::writeSceneYaml(scenePath, scene->description(),
                           "Imported from the Kautham problem " + fs::absolute(problem.path).string() +
                               " by sinergia-cli kautham import.\nThe queries are the configurations queryN_init and queryN_goal; see IMPORT.md.");
     written.push_back(scenePath);
@@ -205,9 +224,9 @@ KauthamImportFiles writeKauthamImport(const std::string& folder, const scene::Ka
     planner << "\n";
     for (const auto& [k, v] : settings.plan.params) planner << "  " << k << ": " << v << "\n";
     planner << "time_limit: " << settings.plan.timeLimit << "\nsimplify: " << (settings.plan.simplify ? "true" : "false") << "\n";
-    planner << "kautham_motion_step: " << imported.kauthamMotionStep << "   # OMPL's longest valid segment in Kautham's C-space\n";
+    planner << "kautham_motion_step: " << plan.kauthamMotionStep << "   # OMPL's longest valid segment in Kautham's C-space\n";
     planner << "queries:\n";
-    for (int i = 1; i <= imported.queryCount; ++i)
+    for (int i = 1; i <= plan.queryCount; ++i)
         planner << "  - {start: query" << i << "_init, goal: query" << i << "_goal}\n";
     const std::string plannerPath = (fs::path(folder) / "planner.yaml").string();
     writeFileAtomically(plannerPath, planner.str());
@@ -222,22 +241,22 @@ KauthamImportFiles writeKauthamImport(const std::string& folder, const scene::Ka
     for (const auto& r : scene->robots())
         for (const auto& [joint, value] : r.edits.locked)
             md << "- Locked (no control moves it): `" << r.name << "/" << joint << "` = " << value << "\n";
-    md << "- Controls: " << imported.controls.controlCount() << " (";
-    for (size_t i = 0; i < imported.controls.names.size(); ++i) md << (i ? ", " : "") << imported.controls.names[i];
-    md << "); " << (basis ? "a synergy subspace: `controls.basis.json` (plan with `--basis`), `controls.cntr`" : why) << ".\n";
-    md << "- Queries: " << imported.queryCount << ", as `queryN_init` -> `queryN_goal`"
+    md << "- Controls: " << plan.controlNames.size() << " (";
+    for (size_t i = 0; i < plan.controlNames.size(); ++i) md << (i ? ", " : "") << plan.controlNames[i];
+    md << "); " << (basis ? "a synergy subspace: `controls.basis.json` (plan with `--basis`), `controls.cntr`" : plan.controlsNote)
+       << ".\n";
+    md << "- Queries: " << plan.queryCount << ", as `queryN_init` -> `queryN_goal`"
        << " (control values mapped as Kautham maps them).\n";
     md << "- Planner: " << settings.mapping << ", time limit " << settings.plan.timeLimit << " s, simplify "
        << (settings.plan.simplify ? "on" : "off");
     for (const auto& [k, v] : settings.plan.params) md << ", " << k << " " << v;
     md << " (`planner.yaml`).\n";
-    md << "- Motion checks: Kautham (OMPL) checks every " << imported.kauthamMotionStep
+    md << "- Motion checks: Kautham (OMPL) checks every " << plan.kauthamMotionStep
        << " along a segment (Euclidean in its C-space); the scene checks every " << scene->motionResolution()
        << " of the largest joint change (at the same step, at most as many states per segment as Kautham: the largest "
           "change is at most the segment's length).\n";
     md << "\n## Warnings\n\n";
-    std::vector<std::string> warnings = imported.description.warnings;
-    warnings.insert(warnings.end(), settings.warnings.begin(), settings.warnings.end());
+    const auto& warnings = plan.warnings;
     if (warnings.empty()) md << "None: every element was understood.\n";
     for (const auto& w : warnings) md << "- " << w << "\n";
     const std::string mdPath = (fs::path(folder) / "IMPORT.md").string();

@@ -34,6 +34,22 @@ KauthamPlanSettings kauthamPlanSettings(const scene::KauthamProblem& problem, co
 std::optional<synergy::SynergyBasis> kauthamControlBasis(const scene::KauthamControlMap& controls,
                                                          const scene::Scene& scene, std::string* why = nullptr);
 
+/// A problem ready to plan: its scene, its controls as a basis (or the joint space), its planner.
+struct KauthamPlan {
+    std::shared_ptr<const scene::Scene> scene;
+    std::optional<synergy::SynergyBasis> basis;  ///< plan in its B_q; none: the joint space
+    std::string controlsNote;                    ///< why there is no basis, or ""
+    std::vector<std::string> controlNames;       ///< the problem's controls, in file order
+    KauthamPlanSettings settings;
+    double kauthamMotionStep = 0.0;
+    int queryCount = 0;
+    std::vector<std::string> warnings;           ///< the problem's and the planner's
+
+    /// Query n's start and goal (1-based). @throws InputError when there is no such query.
+    std::pair<Eigen::VectorXd, Eigen::VectorXd> query(int n) const;
+};
+KauthamPlan prepareKauthamPlan(const scene::KauthamProblem& problem, const planning::PlannerRegistry& registry);
+
 /// `kautham import`: writes into `folder` the scene (scene.yaml, queries as named
 /// configurations), the controls as a basis (controls.basis.json, when they are one), the
 /// controls as Kautham's file with every DOF's offset (controls.cntr), the planner settings

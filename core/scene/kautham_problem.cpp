@@ -564,7 +564,9 @@ KauthamScene buildKauthamScene(const KauthamProblem& problem)
         sceneRows.insert(sceneRows.end(), ordered.begin(), ordered.end());
         d.robots.push_back(std::move(robot));
     }
-    if (sceneRows.empty()) throw InputError(problem.path, 0, "Controls", "no control moves any joint or base axis: nothing to plan");
+    if (sceneRows.empty())
+        throw InputError(problem.robotControls ? problem.robotControls->path : problem.path, 0, "Controls",
+                         "no control moves any joint or base axis: nothing to plan");
 
     // the control map over the scene's joints
     auto& map = out.controls;

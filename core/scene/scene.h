@@ -54,6 +54,8 @@ public:
     /// @throws InputError when names clash or a configuration has the wrong size.
     explicit Scene(Description description);
 
+    /// Everything the scene was built from (what writeSceneYaml() writes).
+    const Description& description() const { return m_d; }
     const std::string& name() const { return m_d.name; }
     const std::string& sourcePath() const { return m_d.sourcePath; }
     const std::vector<SceneRobot>& robots() const { return m_d.robots; }

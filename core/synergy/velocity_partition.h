@@ -61,5 +61,8 @@ VelocityPartition buildVelocityPartition(const VelocitySamples& samples, int min
 void writePartitionJson(const std::string& path, const VelocityPartition& partition);
 /// @throws InputError naming the file and field.
 VelocityPartition readPartitionJson(const std::string& path);
+/// A partition file: Sinergia's JSON, or Kautham's synergy-tree XML (".xml",
+/// readKauthamSynergyTree()). @throws InputError naming the file and field.
+VelocityPartition readVelocityPartition(const std::string& path);
 
 }  // namespace sinergia::synergy

@@ -1,15 +1,18 @@
 // Kautham's formats: control files (.cntr) and synergy trees.
 
 #include "core/interop/kautham_controls.h"
-#include "core/interop/kautham_synergy_tree.h"
+#include "core/synergy/kautham_synergy_tree.h"
 #include "core/scene/scene_loader.h"
 #include "core/synergy/subspace.h"
 
 #include "tests/support/temp_dir.h"
 
+#include "tests/support/shared_data.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <random>
 #include <regex>
 #include <sstream>
 
@@ -62,37 +65,63 @@ TEST(KauthamControls, ControlsSpanTheBox)
     }
 }
 
-// A synergy tree names every DOF, has one leaf control set per partition leaf and nests its
-// splits as the k-d tree does.
-TEST(KauthamSynergyTree, LeavesAndSplitsFollowThePartition)
+// A partition written as Kautham's synergy tree reads back as the same partition: the same
+// leaf for every configuration, the same velocity synergies.
+TEST(KauthamSynergyTree, RoundTripsAPartition)
 {
     synergy::VelocityPartition partition;
     partition.jointNames = {"arm/a", "arm/b"};
-    synergy::PartitionCell root, left, right;
+    synergy::PartitionCell root, left, right, rightLeft, rightRight;
+    root.lower = Eigen::Vector2d(-1.0, -2.0);
+    root.upper = Eigen::Vector2d(1.0, 2.0);
     root.axis = 1;
     root.split = 0.25;
     root.left = 1;
     root.right = 2;
-    for (synergy::PartitionCell* c : {&left, &right}) {
+    right.axis = 0;
+    right.split = -0.5;
+    right.left = 3;
+    right.right = 4;
+    int k = 0;
+    for (synergy::PartitionCell* c : {&left, &rightLeft, &rightRight}) {
         c->samples = 10;
-        c->mean = Eigen::Vector2d(0.1, -0.2);
-        c->vectors = Eigen::Matrix2d::Identity();
-        c->sigma = Eigen::Vector2d(0.3, 0.1);
+        c->mean = Eigen::Vector2d(0.1 * ++k, -0.2);
+        const Eigen::Matrix2d r = Eigen::Rotation2Dd(0.3 * k).toRotationMatrix();
+        c->covariance = r * Eigen::Vector2d(0.09, 0.01 * k).asDiagonal() * r.transpose();
     }
-    partition.nodes = {root, left, right};
+    partition.nodes = {root, left, right, rightLeft, rightRight};
     const std::string file = test::scratchFile("tree.xml");
-    writeKauthamSynergyTree(file, partition, Eigen::Vector2d(0.5, 0.5), Eigen::Matrix2d::Identity(), Eigen::Vector2d(1.0, 0.5));
-    std::ifstream in(file);
-    const std::string text((std::istreambuf_iterator<char>(in)), {});
-    auto count = [&](const std::string& what) {
-        size_t n = 0;
-        for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-        return n;
-    };
-    EXPECT_EQ(count("<Leaf samples=\"10\">"), 2u);
-    EXPECT_EQ(count("<Node dof=\"arm/b\" split=\"0.25\">"), 1u);
-    EXPECT_EQ(count("<ControlSet>"), 3u) << "the positions' and one per leaf";
-    EXPECT_LT(text.find("<Position>"), text.find("<Velocity>"));
+    synergy::writeKauthamSynergyTree(file, partition);
+    const synergy::VelocityPartition read = synergy::readVelocityPartition(file);
+    EXPECT_EQ(read.jointNames, partition.jointNames);
+    EXPECT_EQ(read.leaves().size(), 3u);
+    std::mt19937 rng(5);
+    for (int i = 0; i < 200; ++i) {
+        const Eigen::Vector2d q(std::uniform_real_distribution<double>(-1, 1)(rng), std::uniform_real_distribution<double>(-2, 2)(rng));
+        const auto& a = partition.nodes[size_t(partition.locate(q))];
+        const auto& b = read.nodes[size_t(read.locate(q))];
+        EXPECT_TRUE(a.mean.isApprox(b.mean, 1e-9)) << q.transpose();
+        EXPECT_TRUE(a.covariance.isApprox(b.covariance, 1e-9)) << q.transpose();
+    }
+}
+
+// Kautham's own synergy tree (the artificial vector field demo): splits in control values of its
+// position synergy, leaves in velocities normalised by its limits.
+TEST(KauthamSynergyTree, ReadsKauthamsDemoTree)
+{
+    const std::string file = test::sharedData("kautham/demos/OMPL_geo_demos/Synergies/controls/artificialSynergyTree.xml");
+    SINERGIA_REQUIRE_SHARED(file);
+    const synergy::VelocityPartition p = synergy::readVelocityPartition(file);
+    EXPECT_EQ(p.jointNames, (std::vector<std::string>{"dof0", "dof1"}));
+    ASSERT_EQ(p.leaves().size(), 4u);
+    // Root axis 0 at control 0.4: c = (x + 1) / 4 + 0.25, so x < -0.4 is synergy 0: offset (0, -1)
+    EXPECT_NEAR(p.nodes[0].split, -0.4, 1e-12);
+    const auto& s0 = p.nodes[size_t(p.locate(Eigen::Vector2d(-0.9, 0.0)))];
+    EXPECT_TRUE(s0.mean.isApprox(Eigen::Vector2d(0.0, -1.0), 1e-12)) << s0.mean.transpose();
+    EXPECT_NEAR(s0.sigma[0], 0.1, 1e-12);
+    // x beyond 0.6 (control 0.6) is synergy 3
+    const auto& s3 = p.nodes[size_t(p.locate(Eigen::Vector2d(0.9, 0.0)))];
+    EXPECT_TRUE(s3.mean.isApprox(Eigen::Vector2d(0.0, 1.0), 1e-12)) << s3.mean.transpose();
 }
 
 }  // namespace

@@ -85,5 +85,7 @@ void jsonFormatCases(Corpus& c);
 void armFormatCases(Corpus& c);
 /// Seed 000's glove recordings, grasp families, walker markers and annular sectors.
 void handsAndBaseCases(Corpus& c);
+/// Kautham's problem files, control files, synergy trees and Inventor/VRML models.
+void kauthamCases(Corpus& c);
 
 }  // namespace sinergia::corpus

@@ -375,6 +375,7 @@ std::vector<Case> corpusCases(const std::string& sourceDir)
     jsonFormatCases(c);
     armFormatCases(c);
     handsAndBaseCases(c);
+    kauthamCases(c);
     return c.take();
 }
 
