@@ -42,6 +42,7 @@ Every SCENE is a scene file (.yaml), a bare URDF file (.urdf) or a Kautham probl
   grasp record|analyse       grasp demonstrations (virtual CyberGlove), their phases, families and hand synergies
   base walk|map|partition    the mobile base: walker marker recordings, their mapping, the annular-sector partition
   arm ik|train|import-mot    human-like IK for the 5-DOF arm, its trained models as files, OpenSim motions onto it
+  kautham import PROBLEM.xml a Kautham problem as a scene, a control basis and planner settings
   version
 
 Exit codes: 0 success, 1 the operation ran but failed (no path, invalid), 2 bad input.

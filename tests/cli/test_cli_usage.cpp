@@ -15,6 +15,7 @@ const char* const kCommands[] = {
     "taskmap",       "fit-time",      "plan-new-task", "bench",            "bench merge",   "reproduce",
     "arm ik",        "arm train",     "arm import-mot",   "grasp record",  "grasp analyse",
     "reproduce --study hand-arm", "reproduce --study all", "base walk",     "base map",      "base partition",
+    "kautham import",
 };
 
 TEST(CliUsage, EveryCommandDocumentsEveryOption)

@@ -13,10 +13,9 @@
 #include "core/scene/scene_loader.h"
 #include "core/synergy/subspace.h"
 #include "tests/support/shared_data.h"
+#include "tests/support/temp_dir.h"
 
 #include <gtest/gtest.h>
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -33,30 +32,7 @@ const std::string kCubeProblem = test::sharedData("kautham/demos/OMPL_geo_demos/
 const std::string kEllipseProblem = test::sharedData("kautham/demos/OMPL_geo_demos/Synergies/ellipseVFRRT.xml");
 const std::string kModels = test::sharedData("kautham/demos/models");
 
-class TempDir {
-public:
-    TempDir() : m_path(fs::temp_directory_path() / ("sinergia_kautham_" + std::to_string(::getpid()) + "_" + std::to_string(counter()++)))
-    {
-        fs::create_directories(m_path);
-    }
-    ~TempDir() { fs::remove_all(m_path); }
-    std::string file(const std::string& name, const std::string& text) const
-    {
-        const fs::path p = m_path / name;
-        fs::create_directories(p.parent_path());
-        std::ofstream(p) << text;
-        return p.string();
-    }
-    std::string path(const std::string& name = "") const { return (m_path / name).string(); }
-
-private:
-    static int& counter()
-    {
-        static int n = 0;
-        return n;
-    }
-    fs::path m_path;
-};
+using test::TempDir;
 
 // a planar three-joint arm (links a, b, c, d) beside a box
 const char* kArmUrdf = R"(<?xml version="1.0"?>
@@ -82,10 +58,10 @@ const char* kBoxUrdf = R"(<?xml version="1.0"?>
 /// The arm problem: a coupled control of j1 and j2, j3 held at its offset.
 std::string armProblem(const TempDir& dir, const std::string& controls, const std::string& extra = "")
 {
-    dir.file("models/robots/arm.urdf", kArmUrdf);
-    dir.file("models/obstacles/block.urdf", kBoxUrdf);
-    dir.file("demos/arm/controls/arm.cntr", controls);
-    return dir.file("demos/arm/problem.xml", std::string(R"(<?xml version="1.0"?>
+    dir.write("models/robots/arm.urdf", kArmUrdf);
+    dir.write("models/obstacles/block.urdf", kBoxUrdf);
+    dir.write("demos/arm/controls/arm.cntr", controls);
+    return dir.write("demos/arm/problem.xml", std::string(R"(<?xml version="1.0"?>
 <Problem name="arm">
   <Robot robot="robots/arm.urdf" scale="1"><Home X="0" Y="0" Z="0" WX="0" WY="0" WZ="1" TH="0"/></Robot>
   <Obstacle obstacle="obstacles/block.urdf" scale="1"><Home X="0.5" Y="0.4" Z="0.1" WX="0" WY="0" WZ="1" TH="0"/></Obstacle>
@@ -215,7 +191,7 @@ TEST(KauthamProblem, BadInputNamesFileLineAndField)
     expectError([&] { scene::buildKauthamScene(scene::readKauthamProblem(wrong)); }, "problem.xml", 0, "has 2 values; the controls are 1");
     // a model that is nowhere: every folder tried is named
     TempDir three;
-    const std::string missing = three.file("p.xml", "<Problem><Robot robot=\"robots/none.urdf\"/></Problem>");
+    const std::string missing = three.write("p.xml", "<Problem><Robot robot=\"robots/none.urdf\"/></Problem>");
     expectError([&] { scene::readKauthamProblem(missing); }, "p.xml", 1, "not found (tried");
     // not a number
     TempDir four;
@@ -226,7 +202,7 @@ TEST(KauthamProblem, BadInputNamesFileLineAndField)
         text.assign(std::istreambuf_iterator<char>(in), {});
     }
     text.replace(text.find("<Init>0.2"), 9, "<Init>nan");
-    four.file("demos/arm/problem.xml", text);
+    four.write("demos/arm/problem.xml", text);
     expectError([&] { scene::readKauthamProblem(nan); }, "problem.xml", 0, "Init");
     // turning the base cannot be planned
     TempDir five;
@@ -244,8 +220,8 @@ TEST(KauthamProblem, ModelsResolveInTheAncestorsModelsFolderOrInModelDirs)
     TempDir elsewhere;
     std::ifstream in(problem);
     const std::string text((std::istreambuf_iterator<char>(in)), {});
-    const std::string moved = elsewhere.file("p/problem.xml", text);
-    elsewhere.file("p/controls/arm.cntr", kCoupled);
+    const std::string moved = elsewhere.write("p/problem.xml", text);
+    elsewhere.write("p/controls/arm.cntr", kCoupled);
     EXPECT_THROW(scene::readKauthamProblem(moved), InputError);
     EXPECT_NO_THROW(scene::readKauthamProblem(moved, {dir.path("models")}));
 }
@@ -348,7 +324,7 @@ TEST(KauthamFixtures, HomeFrameLimits)
 TEST(InventorLoader, ReadsInventorAndVrml)
 {
     TempDir dir;
-    const auto cube = geometry::loadTriangleMesh(dir.file("c.iv", "#Inventor V2.1 ascii\nSeparator { Translation { translation 1 0 0 }\n"
+    const auto cube = geometry::loadTriangleMesh(dir.write("c.iv", "#Inventor V2.1 ascii\nSeparator { Translation { translation 1 0 0 }\n"
                                                                    "Cube { width 0.2 height 0.4 depth 0.6 } }\n"),
                                                  Eigen::Vector3d::Ones());
     EXPECT_EQ(cube->triangles.size(), 12u);
@@ -359,22 +335,22 @@ TEST(InventorLoader, ReadsInventorAndVrml)
     }
     EXPECT_TRUE(lo.isApprox(Eigen::Vector3d(0.9, -0.2, -0.3), 1e-6)) << lo.transpose();
     EXPECT_TRUE(hi.isApprox(Eigen::Vector3d(1.1, 0.2, 0.3), 1e-6)) << hi.transpose();
-    const auto box = geometry::loadTriangleMesh(dir.file("b.wrl", "#VRML V2.0 utf8\nShape { geometry Box { size 1 2 3 } }\n"),
+    const auto box = geometry::loadTriangleMesh(dir.write("b.wrl", "#VRML V2.0 utf8\nShape { geometry Box { size 1 2 3 } }\n"),
                                                 Eigen::Vector3d(2, 2, 2));
     EXPECT_EQ(box->triangles.size(), 12u);
     // errors name the line; what reads other files is refused before Coin sees it
     try {
-        geometry::loadTriangleMesh(dir.file("bad.iv", "#Inventor V2.1 ascii\nSeparator { Cube { width 1\n height foo } }\n"),
+        geometry::loadTriangleMesh(dir.write("bad.iv", "#Inventor V2.1 ascii\nSeparator { Cube { width 1\n height foo } }\n"),
                                    Eigen::Vector3d::Ones());
         ADD_FAILURE();
     } catch (const InputError& e) {
         EXPECT_EQ(e.line(), 3) << e.what();
     }
-    EXPECT_THROW(geometry::loadTriangleMesh(dir.file("f.iv", "#Inventor V2.1 ascii\nFile { name \"/dev/zero\" }\n"), Eigen::Vector3d::Ones()),
+    EXPECT_THROW(geometry::loadTriangleMesh(dir.write("f.iv", "#Inventor V2.1 ascii\nFile { name \"/dev/zero\" }\n"), Eigen::Vector3d::Ones()),
                  InputError);
     std::string deep = "#Inventor V2.1 ascii\n";
     for (int i = 0; i < 100; ++i) deep += "Separator {";
-    EXPECT_THROW(geometry::loadTriangleMesh(dir.file("deep.iv", deep), Eigen::Vector3d::Ones()), InputError);
+    EXPECT_THROW(geometry::loadTriangleMesh(dir.write("deep.iv", deep), Eigen::Vector3d::Ones()), InputError);
 }
 
 TEST(InventorLoader, KauthamsVrmlOneModel)
@@ -388,7 +364,7 @@ TEST(InventorLoader, KauthamsVrmlOneModel)
 TEST(UrdfModels, ALinkWithOnlyAVisualCollidesWithIt)
 {
     TempDir dir;
-    const auto model = model::loadUrdf(dir.file("v.urdf", kBoxUrdf));
+    const auto model = model::loadUrdf(dir.write("v.urdf", kBoxUrdf));
     ASSERT_EQ(model->links().size(), 1u);
     EXPECT_TRUE(model->links()[0].collidesWithVisual);
     ASSERT_EQ(model->links()[0].collisions.size(), 1u);
@@ -398,7 +374,7 @@ TEST(UrdfModels, ALinkWithOnlyAVisualCollidesWithIt)
 TEST(ModelEdits, LockedJointsLeaveTheConfigurationAndKeepTheirPose)
 {
     TempDir dir;
-    const auto arm = model::loadUrdf(dir.file("arm.urdf", kArmUrdf));
+    const auto arm = model::loadUrdf(dir.write("arm.urdf", kArmUrdf));
     const auto locked = model::withLockedJoints(*arm, {{"j2", 0.7}});
     EXPECT_EQ(locked->dofCount(), 2);
     const Eigen::Vector3d q3(0.3, 0.7, 0.4);

@@ -29,9 +29,10 @@ public:
 
     /// A path inside the folder (the file is not created).
     std::string path(const std::string& name) const { return (m_path / name).string(); }
-    /// Writes `contents` to a file of the folder and returns its path.
+    /// Writes `contents` to a file of the folder (its subfolders created) and returns its path.
     std::string write(const std::string& name, const std::string& contents) const
     {
+        std::filesystem::create_directories((m_path / name).parent_path());
         std::ofstream(m_path / name) << contents;
         return path(name);
     }
