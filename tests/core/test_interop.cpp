@@ -47,7 +47,7 @@ TEST(KauthamControls, ControlsSpanTheBox)
             controls.push_back({std::stod(m[1]), {}});
         } else if (std::regex_search(line, m, dof)) {
             (inOffset ? offset : controls.back().second).push_back(std::stod(m[2]));
-            EXPECT_EQ(m[1].str().rfind("arm/", 0), 0u);
+            EXPECT_EQ(m[1].str().rfind("ur5_hand/", 0), 0u) << "Kautham names a robot by its URDF's name";
         }
     }
     ASSERT_EQ(offset.size(), 6u);

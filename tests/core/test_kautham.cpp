@@ -262,6 +262,28 @@ TEST(KauthamScene, ImportFolderReadsBackAsTheSameScene)
     EXPECT_EQ(basis.q, 2);
 }
 
+TEST(KauthamScene, ExportedControlsReadBackAsTheSameControlMap)
+{
+    TempDir dir;
+    const std::string path = armProblem(dir, kCoupled);
+    const auto problem = scene::readKauthamProblem(path);
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
+    interop::writeKauthamImport(dir.path("out"), problem, registry);
+    // the problem again, with the exported control file (every offset, the locked joint's too)
+    std::ifstream in(path);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    text.replace(text.find("controls/arm.cntr"), 17, dir.path("out/controls.cntr"));
+    const auto again = scene::buildKauthamScene(scene::readKauthamProblem(dir.write("demos/arm/again.xml", text)));
+    const auto first = scene::buildKauthamScene(problem);
+    ASSERT_EQ(again.description.robots[0].edits.locked.size(), 1u);
+    EXPECT_NEAR(again.description.robots[0].edits.locked[0].second, 0.25, 1e-12);
+    std::mt19937 rng(9);
+    for (int i = 0; i < 50; ++i) {
+        const Eigen::Vector2d c(std::uniform_real_distribution<double>(0, 1)(rng), std::uniform_real_distribution<double>(0, 1)(rng));
+        EXPECT_TRUE(again.controls.configuration(c).isApprox(first.controls.configuration(c), 1e-9)) << c.transpose();
+    }
+}
+
 TEST(KauthamFixtures, Ur5BesideATable)
 {
     SINERGIA_REQUIRE_SHARED(kUr5Problem);

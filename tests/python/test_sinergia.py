@@ -245,3 +245,22 @@ def test_collisions_agree_with_the_cli(single):
             pytest.skip("sinergia-cli is not built")
         assert (len(report["collisions"]) > 0) == single.in_collision(q)
         assert sorted(map(sorted, report["collisions"])) == sorted(map(sorted, single.collisions(q)))
+
+
+KAUTHAM_UR5 = ROOT.parent / "shared" / "data" / "kautham" / "demos" / "OMPL_geo_demos" / "UR5" / "ur5_table.xml"
+
+
+def test_kautham_problem_is_a_scene():
+    """A Kautham problem loads as it is: its queries are named configurations; plan one."""
+    if not KAUTHAM_UR5.exists():
+        if os.environ.get("CI"):
+            pytest.fail(f"CI has ../shared/data, but {KAUTHAM_UR5} is missing")
+        pytest.skip("shared data not found")
+    scene = sinergia.load_scene(str(KAUTHAM_UR5))
+    assert scene.dof == 6
+    start, goal = scene.configurations["query1_init"], scene.configurations["query1_goal"]
+    assert np.isclose(start[0], -6.2831853 + 0.438 * 2 * 6.2831853)
+    assert not scene.in_collision(np.array([start, goal])).any()
+    path, metrics = scene.plan("query1_init", "query1_goal", planner="RRTConnect", seed=1, time_limit=5)
+    assert metrics["status"] == "exact"
+    assert np.allclose(path[0], start) and np.allclose(path[-1], goal)
