@@ -67,6 +67,8 @@ endfunction()
 
 sinergia_gui_test(test_gui_widgets SOURCES gui/test_widgets.cpp DEPS sinergia_widgets sinergia_plots sinergia::scene)
 sinergia_gui_test(test_gui_workbench SOURCES gui/test_workbench.cpp DEPS sinergia_window sinergia::base sinergia::demos)
+target_compile_definitions(test_gui_workbench PRIVATE SINERGIA_WINDOW="$<TARGET_FILE:sinergia>")
+add_dependencies(test_gui_workbench sinergia)
 
 # The corpus of malformed inputs (tests/corpus): each one through the CLI command that reads it
 # must give exit 2 naming the file, within a time limit and 1 GiB of address space.

@@ -1,6 +1,7 @@
 // sinergia: the workbench window. `sinergia` opens the bundled dual-arm scene, `sinergia FILE`
 // a scene (.yaml) or a saved session (.json). `--screenshot PNG` saves the window once the
-// file is open and quits (for scripts and headless checks under xvfb-run).
+// file is open and quits (for scripts and headless checks under xvfb-run); `--save-session JSON`
+// saves the session as File > Save does, and quits.
 
 #include "app/controllers/session_controller.h"
 #include "app/controllers/workbench.h"
@@ -34,11 +35,14 @@ int main(int argc, char** argv)
     parser.addPositionalArgument("file", "scene (.yaml) or session (.json); default: the bundled dual-arm scene");
     QCommandLineOption screenshot("screenshot", "save the window as PNG once the file is open, then quit", "png");
     parser.addOption(screenshot);
+    QCommandLineOption saveSession("save-session", "save the session once the file is open (as File > Save), then quit", "json");
+    parser.addOption(saveSession);
     parser.process(app);
 
     const sinergia::planning::PlannerRegistry registry = sinergia::planning::PlannerRegistry::withOmplPlanners();
     const QString recovery = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/recovery.session.json";
-    sinergia::app::MainWindow window(registry, parser.isSet(screenshot) ? QString() : recovery);
+    const bool scripted = parser.isSet(screenshot) || parser.isSet(saveSession);
+    sinergia::app::MainWindow window(registry, scripted ? QString() : recovery);
     window.show();
 
     const QString file = parser.positionalArguments().value(0, SINERGIA_DEFAULT_SCENE);
@@ -51,6 +55,19 @@ int main(int argc, char** argv)
                 std::cout << (ok ? "saved " : "could not save ") << png.toStdString() << std::endl;
                 QApplication::exit(ok ? 0 : 1);
             });
+        });
+        QObject::connect(&session, &sinergia::app::SessionController::failed, &window, [](const QString& message) {
+            std::cerr << message.toStdString() << std::endl;
+            QApplication::exit(2);
+        });
+    }
+    if (parser.isSet(saveSession)) {
+        const QString out = parser.value(saveSession);
+        QObject::connect(&session, &sinergia::app::SessionController::opened, &window, [&session, out] {
+            QString error;
+            const bool ok = session.save(out, &error);
+            std::cout << (ok ? "saved " + out.toStdString() : "could not save: " + error.toStdString()) << std::endl;
+            QApplication::exit(ok ? 0 : 1);
         });
         QObject::connect(&session, &sinergia::app::SessionController::failed, &window, [](const QString& message) {
             std::cerr << message.toStdString() << std::endl;

@@ -41,6 +41,9 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QFile>
+#include <QElapsedTimer>
+#include <QProcess>
 #include <QSlider>
 #include <QTableView>
 #include <QTreeView>
@@ -449,6 +452,62 @@ private slots:
         QVERIFY(window->workbench().modified());  // recovered work is unsaved until the user saves it
         window->session().discardRecovery();
         QVERIFY(!window->session().hasRecovery());
+    }
+
+    // the window's save killed (SIGKILL) at moments spread over a run of `sinergia FILE
+    // --save-session OUT`: OUT is the old session or a whole new one the window opens, never a
+    // half file; a later save leaves no temporary file behind
+    void saveSurvivesKill()
+    {
+        const QString source = QString::fromStdString(m_dir.path("kill-source.session.json"));
+        {
+            auto window = openWindow(kScene);
+            QString error;
+            QVERIFY2(window->session().save(source, &error), qPrintable(error));
+        }
+        const QString out = QString::fromStdString(m_dir.path("kill-out.session.json"));
+        auto run = [&](int killAfterMs) {
+            QProcess p;
+            p.setProcessChannelMode(QProcess::MergedChannels);
+            p.start(SINERGIA_WINDOW, {source, "--save-session", out});
+            if (!p.waitForStarted(10000)) return -2;
+            if (killAfterMs >= 0 && !p.waitForFinished(killAfterMs)) {
+                p.kill();  // SIGKILL
+                p.waitForFinished(10000);
+                return -1;
+            }
+            p.waitForFinished(60000);
+            return p.exitCode();
+        };
+        QElapsedTimer clock;
+        clock.start();
+        QCOMPARE(run(-1), 0);  // a whole run: its length spreads the kills
+        const qint64 whole = clock.elapsed();
+        QFile::remove(out);
+        auto opens = [&](const QString& file) {
+            auto window = std::make_unique<app::MainWindow>(m_registry, QString());
+            QSignalSpy opened(&window->session(), &app::SessionController::opened);
+            QSignalSpy failed(&window->session(), &app::SessionController::failed);
+            window->session().open(file);
+            return opened.wait(20000) && failed.isEmpty();
+        };
+        int killed = 0, replaced = 0;
+        // from the window opening to past its save and exit (the save comes last)
+        const int kills = 12;
+        for (int i = 0; i < kills; ++i) {
+            if (run(int(whole * (0.4 + 0.8 * i / (kills - 1)))) == -1) ++killed;
+            if (QFile::exists(out)) {
+                ++replaced;
+                QVERIFY2(opens(out), "a killed save left a file the window does not open");
+            }
+        }
+        qInfo("saveSurvivesKill: %d of %d runs killed, the file there after %d (a run takes %lld ms)", killed, kills, replaced,
+              static_cast<long long>(whole));
+        QVERIFY(killed > 0);
+        QCOMPARE(run(-1), 0);
+        QVERIFY(opens(out));
+        const QStringList leftovers = QDir(QFileInfo(out).absolutePath()).entryList({"kill-out.session.json.tmp-*"}, QDir::Files);
+        QVERIFY2(leftovers.isEmpty(), qPrintable(leftovers.join(", ")));
     }
 
     // a mobile base: its annular sectors load in the background, show on the floor, and the
