@@ -10,5 +10,15 @@ set_target_properties(sinergia_python PROPERTIES
 if(SINERGIA_BUILD_TESTS)
   add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
   # the CLI cross-checks collisions when it is built
-  set_tests_properties(python PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SINERGIA_CLI=$<TARGET_FILE:sinergia-cli>")
+  set(_python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SINERGIA_CLI=$<TARGET_FILE:sinergia-cli>")
+  # an instrumented module needs its sanitizer's runtime loaded first into the (plain) interpreter;
+  # the interpreter's own allocations are not this project's, so leaks are not reported there
+  if(SINERGIA_SANITIZE STREQUAL "address")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND _python_env "LD_PRELOAD=${_runtime}" "ASAN_OPTIONS=detect_leaks=0")
+  elseif(SINERGIA_SANITIZE STREQUAL "thread")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libtsan.so OUTPUT_VARIABLE _runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND _python_env "LD_PRELOAD=${_runtime}")
+  endif()
+  set_tests_properties(python PROPERTIES ENVIRONMENT "${_python_env}")
 endif()
