@@ -1,5 +1,6 @@
 #include "core/common/input_limits.h"
 
+#include "core/common/atomic_file.h"
 #include "core/common/error.h"
 
 #include <algorithm>
@@ -114,6 +115,16 @@ int xmlNestingDepth(const std::string& text)
         }
     }
     return deepest;
+}
+
+std::string readXmlText(const std::string& path, std::uintmax_t maxBytes)
+{
+    std::string text = readTextFile(path, maxBytes);
+    if (const int depth = xmlNestingDepth(text); depth > limits::kMaxXmlDepth)
+        throw InputError(path, 0, "", "elements nested " + std::to_string(depth) + " deep, more than the limit of " +
+                                          std::to_string(limits::kMaxXmlDepth));
+    if (!isValidUtf8(text)) throw InputError(path, 0, "", "is not valid UTF-8 text");
+    return text;
 }
 
 }  // namespace sinergia

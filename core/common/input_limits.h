@@ -63,6 +63,11 @@ bool isValidUtf8(const std::string& text);
 /// document must be refused (limits::kMaxXmlDepth) before it sees it.
 int xmlNestingDepth(const std::string& text);
 
+/// An XML file's text, after the checks every XML reader makes before its (recursive) parser
+/// sees it: a regular file of at most `maxBytes`, nesting within limits::kMaxXmlDepth, UTF-8.
+/// @throws InputError naming the file.
+std::string readXmlText(const std::string& path, std::uintmax_t maxBytes);
+
 /// @throws InputError naming file, line and field when `text` is not valid UTF-8.
 void requireUtf8(const std::string& text, const std::string& file, int line, const std::string& field);
 

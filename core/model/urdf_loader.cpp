@@ -258,11 +258,7 @@ std::string resolveMeshPath(const std::string& uri, const std::string& urdfDirec
 
 std::shared_ptr<const RobotModel> loadUrdf(const std::string& path, const MeshSearchPaths& searchPaths)
 {
-    const std::string text = readTextFile(path, limits::kMaxUrdfBytes);
-    if (const int depth = xmlNestingDepth(text); depth > limits::kMaxXmlDepth)
-        throw InputError(path, 0, "", "elements nested " + std::to_string(depth) + " deep, more than the limit of " +
-                                          std::to_string(limits::kMaxXmlDepth));
-    if (!isValidUtf8(text)) throw InputError(path, 0, "", "is not valid UTF-8 text");
+    const std::string text = readXmlText(path, limits::kMaxUrdfBytes);
     const std::string checkedText = checkJointGraph(text, path);
 
     // console_bridge's handler is process-wide: one parse at a time.

@@ -30,11 +30,7 @@ struct XmlFile {
 
     explicit XmlFile(const std::string& file) : path(file)
     {
-        const std::string text = readTextFile(file, limits::kMaxUrdfBytes);
-        if (const int depth = xmlNestingDepth(text); depth > limits::kMaxXmlDepth)
-            throw InputError(file, 0, "", "elements nested " + std::to_string(depth) + " deep, more than the limit of " +
-                                              std::to_string(limits::kMaxXmlDepth));
-        if (!isValidUtf8(text)) throw InputError(file, 0, "", "is not valid UTF-8 text");
+        const std::string text = readXmlText(file, limits::kMaxUrdfBytes);
         document.Parse(text.c_str());
         if (document.Error())
             throw InputError(file, document.ErrorRow(), "", std::string("not valid XML: ") + document.ErrorDesc());

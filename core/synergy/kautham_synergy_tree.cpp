@@ -61,11 +61,7 @@ class Reader {
 public:
     explicit Reader(const std::string& path) : m_path(path)
     {
-        const std::string text = readTextFile(path, limits::kMaxJsonBytes);
-        if (const int depth = xmlNestingDepth(text); depth > limits::kMaxXmlDepth)
-            throw InputError(path, 0, "", "elements nested " + std::to_string(depth) + " deep, more than the limit of " +
-                                              std::to_string(limits::kMaxXmlDepth));
-        if (!isValidUtf8(text)) throw InputError(path, 0, "", "is not valid UTF-8 text");
+        const std::string text = readXmlText(path, limits::kMaxJsonBytes);
         m_doc.Parse(text.c_str());
         if (m_doc.Error()) throw InputError(path, m_doc.ErrorRow(), "", std::string("not valid XML: ") + m_doc.ErrorDesc());
     }
