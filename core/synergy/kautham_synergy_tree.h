@@ -18,7 +18,8 @@ void writeKauthamSynergyTree(const std::string& path, const VelocityPartition& p
 /// Reads Kautham's synergy-tree XML as a velocity partition: the tree's splits become joint
 /// splits (its position controls must be axis-aligned: each moves one joint), each leaf's
 /// synergy a mean L_v b and covariance L_v U diag(a^2) U^T L_v. Kautham's files name no joints:
-/// they are "dof0", "dof1", ... Kautham's checks hold (eigenvalues non-negative and
+/// they are "dof0", "dof1", ..., which the human-likeness index takes in the path's joint order.
+/// Kautham's checks hold (eigenvalues non-negative and
 /// non-increasing, unit and orthogonal controls, offsets in [0, 1] and [-1, 1]); the tree's
 /// depth is bounded (limits::kMaxXmlDepth).
 /// @throws InputError naming the file, line and element.

@@ -70,6 +70,16 @@ TEST(CliKautham, ImportWritesFilesThatPlanTheSameQuery)
     EXPECT_EQ(plan.json()["status"], "exact");
 }
 
+TEST(CliKautham, QpOfAPathAgainstKauthamsSynergyTree)
+{
+    SINERGIA_REQUIRE_SHARED(kCube);
+    const std::string out = scratchFile("kautham_cube.path.json");
+    ASSERT_EQ(runCli("plan " + kCube + " --query 1 --seed 2 --out " + out).exitCode, 0);
+    const CliRun q = runCli("humanlike " + kCube + " " + out + " --partition " + kDemos + "/Synergies/controls/artificialSynergyTree.xml");
+    ASSERT_EQ(q.exitCode, 0) << q.err;
+    EXPECT_GT(q.json()["segments"].get<int>(), 0) << q.out;
+}
+
 TEST(CliKautham, ModelsFolderForAProblemAwayFromItsModels)
 {
     SINERGIA_REQUIRE_SHARED(kCube);
