@@ -4,6 +4,11 @@
 // The hands (issue 14): the same dual-arm scene with a 16-joint Allegro hand on each arm, and the
 // right arm-hand alone at its table (scenes/hand_arm); the issue bounds the dual-arm check with
 // hands at well under 3x the check without them (the ratio of BM_DualArmHands to BM_DualArmPrimitives).
+// Issue 17: the default search (PairSearch::Hierarchy: tight boxes, a box hierarchy along the
+// kinematic trees) against the listed pairs (PairSearch::PairList, the search before it): the
+// *PairList benchmarks run the same checks through the listed pairs, and every benchmark of the
+// default search reports `vs_pair_list`, the listed pairs' time over its own on the same
+// configurations, timed in alternation in the same run (> 1: the default search is faster).
 // Run: build/bench/bench_collision   (Release; the binary says which build it is)
 
 #include "core/collision/collision_context.h"
@@ -13,6 +18,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -48,8 +55,33 @@ std::vector<Eigen::VectorXd> freeConfigurations(const scene::Scene& scene, const
     return qs;
 }
 
+// seconds per check of `search` over qs, the better of several alternating rounds
+double secondsPerCheck(collision::CollisionContext& context, const std::vector<Eigen::VectorXd>& qs, bool fullReport)
+{
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    int colliding = 0;
+    for (int round = 0; round < 8; ++round)
+        for (const auto& q : qs) colliding += fullReport ? context.check(q).inCollision : context.inCollision(q);
+    benchmark::DoNotOptimize(colliding);
+    return std::chrono::duration<double>(Clock::now() - start).count() / double(8 * qs.size());
+}
+
+// the listed pairs' time over `search`'s on the same configurations, each the best of 5 alternating tries
+double ratioToPairList(const collision::CollisionWorld& world, collision::PairSearch search,
+                       const std::vector<Eigen::VectorXd>& qs, bool fullReport)
+{
+    collision::CollisionContext listed(world, collision::PairSearch::PairList), other(world, search);
+    double bestListed = 1e9, bestOther = 1e9;
+    for (int k = 0; k < 5; ++k) {
+        bestListed = std::min(bestListed, secondsPerCheck(listed, qs, fullReport));
+        bestOther = std::min(bestOther, secondsPerCheck(other, qs, fullReport));
+    }
+    return bestListed / bestOther;
+}
+
 void runChecks(benchmark::State& state, const std::string& path, bool fullReport,
-               collision::PairSearch search = collision::PairSearch::PairList, bool onlyFree = false)
+               collision::PairSearch search = collision::PairSearch::Hierarchy, bool onlyFree = false)
 {
     if (path.empty()) {
         state.SkipWithError("shared/data not found: no real UR5 meshes");
@@ -68,6 +100,7 @@ void runChecks(benchmark::State& state, const std::string& path, bool fullReport
     }
     state.counters["colliding_share"] = double(colliding) / double(state.iterations());
     state.counters["checked_pairs"] = world.checkedPairCount();
+    if (search != collision::PairSearch::PairList) state.counters["vs_pair_list"] = ratioToPairList(world, search, qs, fullReport);
 }
 
 void BM_DualArmPrimitives(benchmark::State& state) { runChecks(state, kScene, false); }
@@ -81,9 +114,16 @@ void BM_DualArmHands(benchmark::State& state) { runChecks(state, kDualArmHands, 
 void BM_DualArmHandsAllPairs(benchmark::State& state) { runChecks(state, kDualArmHands, true); }
 void BM_HandArm(benchmark::State& state) { runChecks(state, kHandArm, false); }
 // the cost of a check that finds no contact: the one every free state of a plan pays
-void BM_DualArmFree(benchmark::State& state) { runChecks(state, kScene, false, collision::PairSearch::PairList, true); }
-void BM_DualArmHandsFree(benchmark::State& state) { runChecks(state, kDualArmHands, false, collision::PairSearch::PairList, true); }
-void BM_HandArmFree(benchmark::State& state) { runChecks(state, kHandArm, false, collision::PairSearch::PairList, true); }
+void BM_DualArmFree(benchmark::State& state) { runChecks(state, kScene, false, collision::PairSearch::Hierarchy, true); }
+void BM_DualArmHandsFree(benchmark::State& state) { runChecks(state, kDualArmHands, false, collision::PairSearch::Hierarchy, true); }
+void BM_HandArmFree(benchmark::State& state) { runChecks(state, kHandArm, false, collision::PairSearch::Hierarchy, true); }
+
+// the baseline of issue 17: the same checks through the listed pairs
+const auto kPairList = collision::PairSearch::PairList;
+void BM_DualArmHandsPairList(benchmark::State& state) { runChecks(state, kDualArmHands, false, kPairList); }
+void BM_DualArmFreePairList(benchmark::State& state) { runChecks(state, kScene, false, kPairList, true); }
+void BM_DualArmHandsFreePairList(benchmark::State& state) { runChecks(state, kDualArmHands, false, kPairList, true); }
+void BM_HandArmFreePairList(benchmark::State& state) { runChecks(state, kHandArm, false, kPairList, true); }
 
 // the baseline: FCL's broadphase trees instead of the listed pairs
 void BM_DualArmPrimitivesBroadphase(benchmark::State& state) { runChecks(state, kScene, false, collision::PairSearch::Broadphase); }
@@ -101,6 +141,10 @@ BENCHMARK(BM_HandArm)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DualArmFree)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DualArmHandsFree)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_HandArmFree)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DualArmHandsPairList)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DualArmFreePairList)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DualArmHandsFreePairList)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HandArmFreePairList)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 #include "core/collision/collision_context.h"
 
+#include "core/collision/body_tree.h"
 #include "core/model/kinematics.h"
 
 #include <fcl/fcl.h>
@@ -107,7 +108,20 @@ struct CollisionContext::Impl {
     /// fingers' capsule pairs are most of a hand's pairs (bench_collision: the free check with
     /// hands 2.6x the dual arm's with collide(), 1.8x of the check before hands with distance()).
     std::vector<char> capsule;
+    /// PairSearch::Hierarchy: the box hierarchy, the body pairs reported by this check
+    /// (flags [a * bodies + b] and their list, to clear them), and the leaf test that found the
+    /// last contact (tried first by the next stop-at-first check), or -1.
+    std::unique_ptr<BodyTree> tree;
+    std::vector<char> reportedFlags;
+    std::vector<int> reportedList;
+    int lastHit = -1;
 };
+
+namespace {
+/// Growth of the tight boxes [m]: pairs closer than this reach the narrow phase, so no
+/// narrow-phase tolerance can make the hierarchy miss a contact the listed pairs report.
+constexpr double kBoxMargin = 1e-5;
+}  // namespace
 
 namespace {
 
@@ -216,6 +230,28 @@ CollisionContext::CollisionContext(const CollisionWorld& world, PairSearch searc
         block.end = m_impl->pairs.size();
         m_impl->blocks.push_back(block);
     }
+    if (search == PairSearch::Hierarchy) {
+        const size_t n = m_impl->objects.size();
+        std::vector<int> objectRobot, objectLink;
+        for (const auto& tag : m_impl->tags) {
+            objectRobot.push_back(bodies[size_t(tag.body)].robot);
+            objectLink.push_back(bodies[size_t(tag.body)].link);
+        }
+        std::vector<std::vector<int>> parentLink;
+        for (const auto& robot : robots) {
+            const auto& links = robot.model->links();
+            parentLink.emplace_back(links.size(), -1);
+            for (size_t l = 1; l < links.size(); ++l)
+                parentLink.back()[l] = robot.model->joints()[size_t(links[l].parentJoint)].parentLink;
+        }
+        std::vector<char> paired(n * n, 0);
+        for (const auto& [a, b] : m_impl->pairs) paired[size_t(a) * n + size_t(b)] = paired[size_t(b) * n + size_t(a)] = 1;
+        m_impl->tree = std::make_unique<BodyTree>(objectRobot, objectLink, parentLink, paired);
+        assert(m_impl->tree->pairCount() == int(m_impl->pairs.size()));
+        for (size_t o = 0; o < n; ++o) m_impl->tree->boxes()[o] = tightBox(*m_impl->objects[o], kBoxMargin);
+        m_impl->tree->updateNodes();
+        m_impl->reportedFlags.assign(bodies.size() * bodies.size(), 0);
+    }
     m_impl->movingManager.registerObjects(m_impl->moving);
     m_impl->fixedManager.registerObjects(m_impl->fixed);
     m_impl->movingDistanceManager.registerObjects(m_impl->movingDistance);
@@ -245,6 +281,12 @@ void CollisionContext::update(const Eigen::VectorXd& q)
     };
     place(m_impl->moving);
     if (m_search == PairSearch::Broadphase) m_impl->movingManager.update();
+    if (m_search == PairSearch::Hierarchy) {
+        auto& boxes = m_impl->tree->boxes();
+        for (size_t o = 0; o < m_impl->objects.size(); ++o)
+            if (bodies[size_t(m_impl->tags[o].body)].moving) boxes[o] = tightBox(*m_impl->objects[o], kBoxMargin);
+        m_impl->tree->updateNodes();
+    }
 }
 
 void CollisionContext::collideListed(CollisionReport& report, bool stopAtFirst)
@@ -298,6 +340,66 @@ void CollisionContext::collideListed(CollisionReport& report, bool stopAtFirst)
     }
 }
 
+void CollisionContext::collideTree(CollisionReport& report, bool stopAtFirst)
+{
+    const auto& bodies = m_world.bodies();
+    const size_t bodyCount = bodies.size();
+    const fcl::CollisionRequestd request;
+    const fcl::DistanceRequestd distanceRequest;  // no nearest points: the distance alone
+    const auto& tests = m_impl->tree->tests();
+    const auto& boxes = m_impl->tree->boxes();
+    // the same narrow phase as collideListed, objects in the same order
+    auto contact = [&](int a, int b) {
+        const fcl::CollisionObjectd& oa = *m_impl->objects[size_t(a)];
+        const fcl::CollisionObjectd& ob = *m_impl->objects[size_t(b)];
+        if (m_impl->capsule[size_t(a)] && m_impl->capsule[size_t(b)]) {
+            fcl::DistanceResultd distance;
+            fcl::distance(&oa, &ob, distanceRequest, distance);
+            return distance.min_distance <= 0.0;
+        }
+        fcl::CollisionResultd result;
+        fcl::collide(&oa, &ob, request, result);
+        return result.isCollision();
+    };
+    auto record = [&](int a, int b) {
+        report.inCollision = true;
+        report.pairs.emplace_back(bodies[size_t(m_impl->tags[size_t(a)].body)].name, bodies[size_t(m_impl->tags[size_t(b)].body)].name);
+    };
+    // the pair of the last contact first: configurations a planner checks in a row tend to
+    // hit the same obstacle
+    if (stopAtFirst && m_impl->lastHit >= 0) {
+        const BodyTree::Test& test = tests[size_t(m_impl->lastHit)];
+        const int a = std::min(test.a, test.b), b = std::max(test.a, test.b);
+        if (boxes[size_t(a)].overlaps(boxes[size_t(b)]) && contact(a, b)) {
+            record(a, b);
+            return;
+        }
+        m_impl->lastHit = -1;
+    }
+    for (size_t i = 0; i < tests.size();) {
+        const BodyTree::Test& test = tests[i];
+        if (!boxes[size_t(test.a)].overlaps(boxes[size_t(test.b)])) {
+            i = size_t(test.skip);
+            continue;
+        }
+        ++i;
+        if (!test.leaf) continue;
+        const int a = std::min(test.a, test.b), b = std::max(test.a, test.b);
+        const int pair = m_impl->tags[size_t(a)].body * int(bodyCount) + m_impl->tags[size_t(b)].body;
+        if (m_impl->reportedFlags[size_t(pair)]) continue;  // several parts of one pair: reported once
+        if (!contact(a, b)) continue;
+        record(a, b);
+        if (stopAtFirst) {
+            m_impl->lastHit = int(i) - 1;
+            return;
+        }
+        m_impl->reportedFlags[size_t(pair)] = 1;
+        m_impl->reportedList.push_back(pair);
+    }
+    for (int pair : m_impl->reportedList) m_impl->reportedFlags[size_t(pair)] = 0;
+    m_impl->reportedList.clear();
+}
+
 CollisionReport CollisionContext::collide(const Eigen::VectorXd& q, bool stopAtFirst)
 {
     ++m_checks;
@@ -309,6 +411,10 @@ CollisionReport CollisionContext::collide(const Eigen::VectorXd& q, bool stopAtF
     data.stopAtFirst = stopAtFirst;
     if (m_search == PairSearch::PairList) {
         collideListed(report, stopAtFirst);
+        return report;
+    }
+    if (m_search == PairSearch::Hierarchy) {
+        collideTree(report, stopAtFirst);
         return report;
     }
     // moving bodies among themselves, then against everything fixed

@@ -25,8 +25,12 @@ struct DistanceReport {
 
 /// How a context finds the candidate pairs of a check.
 enum class PairSearch {
-    PairList,    ///< the checked pairs listed once, each tested by its bounding boxes (default)
+    PairList,    ///< the checked pairs listed once, each tested by FCL's boxes, hands as clusters
     Broadphase,  ///< FCL's dynamic AABB trees (moving bodies, fixed bodies), rebuilt per check
+    /// Tight boxes per shape and a box hierarchy along the kinematic trees (robot -> arm ->
+    /// hand -> finger, the scene's bodies apart): whole groups of pairs are skipped at once.
+    /// Same answers and colliding pairs as PairList (tests/core/test_collision.cpp) (default).
+    Hierarchy,
 };
 
 /// One thread's collision checker for a CollisionWorld: its own FCL objects (sharing the
@@ -34,7 +38,7 @@ enum class PairSearch {
 /// thread-safe; make one per thread. The world must outlive it.
 class CollisionContext {
 public:
-    explicit CollisionContext(const CollisionWorld& world, PairSearch search = PairSearch::PairList);
+    explicit CollisionContext(const CollisionWorld& world, PairSearch search = PairSearch::Hierarchy);
     ~CollisionContext();
     CollisionContext(const CollisionContext&) = delete;
     CollisionContext& operator=(const CollisionContext&) = delete;
@@ -61,6 +65,7 @@ private:
     void update(const Eigen::VectorXd& q);
     CollisionReport collide(const Eigen::VectorXd& q, bool stopAtFirst);
     void collideListed(CollisionReport& report, bool stopAtFirst);
+    void collideTree(CollisionReport& report, bool stopAtFirst);
 
     const CollisionWorld& m_world;
     PairSearch m_search;

@@ -479,3 +479,59 @@ TEST_F(DualArm, ContextsOnTwoThreadsAgreeWithOneThread)
 
 }  // namespace
 }  // namespace sinergia
+
+namespace sinergia {
+namespace {
+
+/// Seeded configurations of a scene: half uniform within the limits (mostly in contact), half
+/// the named configurations moved by a few tenths of a radian (mostly free, near contact).
+std::vector<Eigen::VectorXd> seededConfigurations(const scene::Scene& scene, int count, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::vector<Eigen::VectorXd> named;
+    for (const auto& [name, q] : scene.namedConfigurations()) named.push_back(q);
+    std::vector<Eigen::VectorXd> qs;
+    for (int k = 0; k < count; ++k) {
+        Eigen::VectorXd q(scene.dofCount());
+        const bool near = k % 2 == 1 && !named.empty();
+        const Eigen::VectorXd& centre = named.empty() ? q : named[size_t(k / 2) % named.size()];
+        for (int i = 0; i < scene.dofCount(); ++i) {
+            const double lo = scene.lowerLimits()[i], hi = scene.upperLimits()[i];
+            q[i] = near ? std::clamp(centre[i] + std::normal_distribution<double>(0.0, 0.3)(rng), lo, hi)
+                        : std::uniform_real_distribution<double>(lo, hi)(rng);
+        }
+        qs.push_back(q);
+    }
+    return qs;
+}
+
+// the hierarchy (the default search) against the listed pairs: the same answer and the same
+// colliding pairs, each reported once, on free, near-contact and deep-contact configurations
+TEST(PairSearches, HierarchyMatchesPairList)
+{
+    for (const char* name : {"dual_arm_hands", "hand_arm", "dual_arm"}) {
+        SCOPED_TRACE(name);
+        auto scene = scene::loadScene(std::string(SINERGIA_SOURCE_DIR) + "/scenes/" + name + "/scene.yaml");
+        CollisionWorld world(scene);
+        CollisionContext listed(world, collision::PairSearch::PairList);
+        CollisionContext tree(world);
+        CollisionContext treeFirst(world, collision::PairSearch::Hierarchy);
+        int free = 0, colliding = 0;
+        for (const auto& q : seededConfigurations(*scene, 6000, 17)) {
+            const auto expected = listed.check(q);
+            const auto found = tree.check(q);
+            ASSERT_EQ(found.inCollision, expected.inCollision);
+            ASSERT_EQ(found.pairs.size(), pairSet(found).size()) << "a pair reported twice";
+            ASSERT_EQ(pairSet(found), pairSet(expected));
+            // stop-at-first in a row: the last contact's pair is tried first
+            ASSERT_EQ(treeFirst.inCollision(q), expected.inCollision);
+            ASSERT_EQ(listed.inCollision(q), expected.inCollision);
+            (expected.inCollision ? colliding : free) += 1;
+        }
+        EXPECT_GT(free, 1000);
+        EXPECT_GT(colliding, 1000);
+    }
+}
+
+}  // namespace
+}  // namespace sinergia
