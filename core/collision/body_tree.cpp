@@ -1,53 +1,22 @@
 #include "core/collision/body_tree.h"
 
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
+#include "core/collision/shape_bounds.h"
 
 #include <algorithm>
 #include <cassert>
-#include <cmath>
 
 namespace sinergia::collision {
 
 WorldBox tightBox(const fcl::CollisionObjectd& object, double margin)
 {
     const fcl::AABBd& fclBox = object.getAABB();
-    const fcl::CollisionGeometryd* geometry = object.collisionGeometry().get();
-    const fcl::Matrix3d& R = object.getRotation();
-    const fcl::Vector3d& t = object.getTranslation();
-    // half extents of the shape's box along the world axes (the shape's frame is at its centre)
     double half[3];
-    switch (geometry->getNodeType()) {
-    case fcl::GEOM_BOX: {
-        const fcl::Vector3d h = static_cast<const fcl::Boxd*>(geometry)->side * 0.5;
-        for (int i = 0; i < 3; ++i) half[i] = std::abs(R(i, 0)) * h[0] + std::abs(R(i, 1)) * h[1] + std::abs(R(i, 2)) * h[2];
-        break;
-    }
-    case fcl::GEOM_SPHERE: {
-        const double r = static_cast<const fcl::Sphered*>(geometry)->radius;
-        half[0] = half[1] = half[2] = r;
-        break;
-    }
-    case fcl::GEOM_CAPSULE: {
-        const auto* capsule = static_cast<const fcl::Capsuled*>(geometry);
-        for (int i = 0; i < 3; ++i) half[i] = std::abs(R(i, 2)) * 0.5 * capsule->lz + capsule->radius;
-        break;
-    }
-    case fcl::GEOM_CYLINDER: {
-        // the end discs: radius * sin(angle between the axis and world axis i)
-        const auto* cylinder = static_cast<const fcl::Cylinderd*>(geometry);
-        for (int i = 0; i < 3; ++i)
-            half[i] = std::abs(R(i, 2)) * 0.5 * cylinder->lz + cylinder->radius * std::sqrt(std::max(0.0, 1.0 - R(i, 2) * R(i, 2)));
-        break;
-    }
-    default: {
+    if (!shapeHalfExtents(*object.collisionGeometry(), object.getRotation(), half)) {
         WorldBox box;
         for (int i = 0; i < 3; ++i) box.lo[i] = fclBox.min_[i], box.hi[i] = fclBox.max_[i];
         return box;
     }
-    }
+    const fcl::Vector3d& t = object.getTranslation();
     WorldBox box;
     for (int i = 0; i < 3; ++i) {
         box.lo[i] = std::max(t[i] - half[i] - margin, fclBox.min_[i]);

@@ -1,6 +1,7 @@
 #include "core/collision/collision_context.h"
 
 #include "core/collision/body_tree.h"
+#include "core/collision/shape_bounds.h"
 #include "core/model/kinematics.h"
 
 #include <fcl/fcl.h>
@@ -115,6 +116,11 @@ struct CollisionContext::Impl {
     std::vector<char> reportedFlags;
     std::vector<int> reportedList;
     int lastHit = -1;
+    /// Per object: its bounds and the check they were computed for (computed when a pair of
+    /// the object passes its box test).
+    std::vector<ShapeBounds> bounds;
+    std::vector<std::uint64_t> boundsCheck;
+    std::uint64_t poses = 0;  ///< the poses of update(), counted from 1
 };
 
 namespace {
@@ -251,6 +257,8 @@ CollisionContext::CollisionContext(const CollisionWorld& world, PairSearch searc
         for (size_t o = 0; o < n; ++o) m_impl->tree->boxes()[o] = tightBox(*m_impl->objects[o], kBoxMargin);
         m_impl->tree->updateNodes();
         m_impl->reportedFlags.assign(bodies.size() * bodies.size(), 0);
+        m_impl->bounds.resize(n);
+        m_impl->boundsCheck.assign(n, 0);
     }
     m_impl->movingManager.registerObjects(m_impl->moving);
     m_impl->fixedManager.registerObjects(m_impl->fixed);
@@ -282,6 +290,7 @@ void CollisionContext::update(const Eigen::VectorXd& q)
     place(m_impl->moving);
     if (m_search == PairSearch::Broadphase) m_impl->movingManager.update();
     if (m_search == PairSearch::Hierarchy) {
+        ++m_impl->poses;
         auto& boxes = m_impl->tree->boxes();
         for (size_t o = 0; o < m_impl->objects.size(); ++o)
             if (bodies[size_t(m_impl->tags[o].body)].moving) boxes[o] = tightBox(*m_impl->objects[o], kBoxMargin);
@@ -348,10 +357,20 @@ void CollisionContext::collideTree(CollisionReport& report, bool stopAtFirst)
     const fcl::DistanceRequestd distanceRequest;  // no nearest points: the distance alone
     const auto& tests = m_impl->tree->tests();
     const auto& boxes = m_impl->tree->boxes();
-    // the same narrow phase as collideListed, objects in the same order
+    // bounds at the poses of this check
+    auto bounds = [&](int o) -> const ShapeBounds& {
+        if (m_impl->boundsCheck[size_t(o)] != m_impl->poses) {
+            m_impl->bounds[size_t(o)] = shapeBounds(*m_impl->objects[size_t(o)]);
+            m_impl->boundsCheck[size_t(o)] = m_impl->poses;
+        }
+        return m_impl->bounds[size_t(o)];
+    };
+    // the same narrow phase as collideListed, objects in the same order, after the cheap
+    // proofs that the pair is apart
     auto contact = [&](int a, int b) {
         const fcl::CollisionObjectd& oa = *m_impl->objects[size_t(a)];
         const fcl::CollisionObjectd& ob = *m_impl->objects[size_t(b)];
+        if (provenApart(bounds(a), oa, bounds(b), ob, kBoxMargin)) return false;
         if (m_impl->capsule[size_t(a)] && m_impl->capsule[size_t(b)]) {
             fcl::DistanceResultd distance;
             fcl::distance(&oa, &ob, distanceRequest, distance);
