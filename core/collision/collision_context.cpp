@@ -121,6 +121,10 @@ struct CollisionContext::Impl {
     std::vector<ShapeBounds> bounds;
     std::vector<std::uint64_t> boundsCheck;
     std::uint64_t poses = 0;  ///< the poses of update(), counted from 1
+    /// Per robot: its configuration at the last update (empty before the first) and whether
+    /// that update moved it; an unmoved robot's links, objects and boxes are not recomputed.
+    std::vector<Eigen::VectorXd> robotQ;
+    std::vector<char> robotMoved;
 };
 
 namespace {
@@ -276,13 +280,23 @@ void CollisionContext::update(const Eigen::VectorXd& q)
 {
     assert(q.size() == m_world.scene().dofCount());
     const auto& robots = m_world.scene().robots();
-    for (size_t r = 0; r < robots.size(); ++r)
-        model::computeLinkPoses(*robots[r].model, robots[r].base, q.data() + robots[r].dofOffset, m_linkPoses[r]);
+    auto& moved = m_impl->robotMoved;
+    moved.resize(robots.size());
+    m_impl->robotQ.resize(robots.size());
+    for (size_t r = 0; r < robots.size(); ++r) {
+        const Eigen::Map<const Eigen::VectorXd> qr(q.data() + robots[r].dofOffset, robots[r].model->dofCount());
+        auto& last = m_impl->robotQ[r];
+        moved[r] = last.size() != qr.size() || !std::equal(qr.begin(), qr.end(), last.begin());
+        if (!moved[r]) continue;
+        model::computeLinkPoses(*robots[r].model, robots[r].base, qr.data(), m_linkPoses[r]);
+        last = qr;
+    }
     const auto& bodies = m_world.bodies();
     auto place = [&](const std::vector<fcl::CollisionObjectd*>& objects) {
         for (auto* object : objects) {
             const auto* tag = static_cast<const ObjectTag*>(object->getUserData());
             const auto& body = bodies[tag->body];
+            if (!moved[size_t(body.robot)]) continue;
             object->setTransform(m_linkPoses[body.robot][body.link] * body.parts[tag->part].offset);
             object->computeAABB();
         }
@@ -292,8 +306,10 @@ void CollisionContext::update(const Eigen::VectorXd& q)
     if (m_search == PairSearch::Hierarchy) {
         ++m_impl->poses;
         auto& boxes = m_impl->tree->boxes();
-        for (size_t o = 0; o < m_impl->objects.size(); ++o)
-            if (bodies[size_t(m_impl->tags[o].body)].moving) boxes[o] = tightBox(*m_impl->objects[o], kBoxMargin);
+        for (size_t o = 0; o < m_impl->objects.size(); ++o) {
+            const auto& body = bodies[size_t(m_impl->tags[o].body)];
+            if (body.moving && moved[size_t(body.robot)]) boxes[o] = tightBox(*m_impl->objects[o], kBoxMargin);
+        }
         m_impl->tree->updateNodes();
     }
 }

@@ -516,8 +516,19 @@ TEST(PairSearches, HierarchyMatchesPairList)
         CollisionContext listed(world, collision::PairSearch::PairList);
         CollisionContext tree(world);
         CollisionContext treeFirst(world, collision::PairSearch::Hierarchy);
-        int free = 0, colliding = 0;
+        // and each configuration again with the first robot where it was: the other robot moves alone
+        std::vector<Eigen::VectorXd> qs;
+        const int firstDofs = scene->robots().front().model->dofCount();
         for (const auto& q : seededConfigurations(*scene, 6000, 17)) {
+            if (!qs.empty() && scene->robots().size() > 1) {
+                Eigen::VectorXd moved = q;
+                moved.head(firstDofs) = qs.back().head(firstDofs);
+                qs.push_back(moved);
+            }
+            qs.push_back(q);
+        }
+        int free = 0, colliding = 0;
+        for (const auto& q : qs) {
             const auto expected = listed.check(q);
             const auto found = tree.check(q);
             ASSERT_EQ(found.inCollision, expected.inCollision);
