@@ -2,6 +2,8 @@
 
 #include "core/collision/shape_bounds.h"
 
+#include <fcl/geometry/bvh/BVH_model.h>
+
 #include <algorithm>
 #include <cassert>
 
@@ -10,13 +12,22 @@ namespace sinergia::collision {
 WorldBox tightBox(const fcl::CollisionObjectd& object, double margin)
 {
     const fcl::AABBd& fclBox = object.getAABB();
+    const fcl::CollisionGeometryd& geometry = *object.collisionGeometry();
+    const fcl::Matrix3d& R = object.getRotation();
+    fcl::Vector3d t = object.getTranslation();
     double half[3];
-    if (!shapeHalfExtents(*object.collisionGeometry(), object.getRotation(), half)) {
+    if (geometry.getNodeType() == fcl::BV_OBB) {
+        // a mesh: the box of the oriented box at the root of its hierarchy
+        const fcl::OBBd& root = static_cast<const fcl::BVHModel<fcl::OBBd>&>(geometry).getBV(0).bv;
+        const fcl::Matrix3d axes = R * root.axis;
+        t += R * root.To;
+        for (int i = 0; i < 3; ++i)
+            half[i] = std::abs(axes(i, 0)) * root.extent[0] + std::abs(axes(i, 1)) * root.extent[1] + std::abs(axes(i, 2)) * root.extent[2];
+    } else if (!shapeHalfExtents(geometry, R, half)) {
         WorldBox box;
         for (int i = 0; i < 3; ++i) box.lo[i] = fclBox.min_[i], box.hi[i] = fclBox.max_[i];
         return box;
     }
-    const fcl::Vector3d& t = object.getTranslation();
     WorldBox box;
     for (int i = 0; i < 3; ++i) {
         box.lo[i] = std::max(t[i] - half[i] - margin, fclBox.min_[i]);

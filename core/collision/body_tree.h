@@ -19,7 +19,7 @@ struct WorldBox {
 };
 
 /// The box of an object at its current transform: for boxes, spheres, cylinders and capsules
-/// the tight box of the shape grown by `margin` [m], clipped to the box FCL computes
+/// the tight box of the shape, for OBB meshes the box of their root OBB, grown by `margin` [m], clipped to the box FCL computes
 /// (CollisionObject::computeAABB, which bounds the shape's bounding sphere, must have been
 /// called); for other geometry FCL's box. Clipping keeps every pair the FCL box rejects
 /// rejected; the margin keeps every pair a narrow-phase tolerance could call in contact.

@@ -110,12 +110,12 @@ struct CollisionContext::Impl {
     /// hands 2.6x the dual arm's with collide(), 1.8x of the check before hands with distance()).
     std::vector<char> capsule;
     /// PairSearch::Hierarchy: the box hierarchy, the body pairs reported by this check
-    /// (flags [a * bodies + b] and their list, to clear them), and the leaf test that found the
-    /// last contact (tried first by the next stop-at-first check), or -1.
+    /// (flags [a * bodies + b] and their list, to clear them), and the leaf tests of the last
+    /// contacts, most recent first (tried first by stop-at-first checks).
     std::unique_ptr<BodyTree> tree;
     std::vector<char> reportedFlags;
     std::vector<int> reportedList;
-    int lastHit = -1;
+    std::vector<int> recentHits;
     /// Per object: its bounds and the check they were computed for (computed when a pair of
     /// the object passes its box test).
     std::vector<ShapeBounds> bounds;
@@ -131,6 +131,8 @@ namespace {
 /// Growth of the tight boxes [m]: pairs closer than this reach the narrow phase, so no
 /// narrow-phase tolerance can make the hierarchy miss a contact the listed pairs report.
 constexpr double kBoxMargin = 1e-5;
+/// Pairs of recent contacts a stop-at-first check tries before the hierarchy.
+constexpr size_t kRecentHits = 8;
 }  // namespace
 
 namespace {
@@ -400,16 +402,23 @@ void CollisionContext::collideTree(CollisionReport& report, bool stopAtFirst)
         report.inCollision = true;
         report.pairs.emplace_back(bodies[size_t(m_impl->tags[size_t(a)].body)].name, bodies[size_t(m_impl->tags[size_t(b)].body)].name);
     };
-    // the pair of the last contact first: configurations a planner checks in a row tend to
-    // hit the same obstacle
-    if (stopAtFirst && m_impl->lastHit >= 0) {
-        const BodyTree::Test& test = tests[size_t(m_impl->lastHit)];
-        const int a = std::min(test.a, test.b), b = std::max(test.a, test.b);
-        if (boxes[size_t(a)].overlaps(boxes[size_t(b)]) && contact(a, b)) {
-            record(a, b);
-            return;
+    // the pairs of the last contacts first: configurations a planner checks in a row tend to
+    // hit the same obstacle (results do not depend on the order)
+    auto& recent = m_impl->recentHits;
+    auto remember = [&](size_t at, int leaf) {
+        recent.erase(recent.begin() + long(std::min(at, recent.size() - 1)));
+        recent.insert(recent.begin(), leaf);
+    };
+    if (stopAtFirst) {
+        for (size_t k = 0; k < recent.size(); ++k) {
+            const BodyTree::Test& test = tests[size_t(recent[k])];
+            const int a = std::min(test.a, test.b), b = std::max(test.a, test.b);
+            if (boxes[size_t(a)].overlaps(boxes[size_t(b)]) && contact(a, b)) {
+                record(a, b);
+                remember(k, recent[k]);
+                return;
+            }
         }
-        m_impl->lastHit = -1;
     }
     for (size_t i = 0; i < tests.size();) {
         const BodyTree::Test& test = tests[i];
@@ -425,7 +434,8 @@ void CollisionContext::collideTree(CollisionReport& report, bool stopAtFirst)
         if (!contact(a, b)) continue;
         record(a, b);
         if (stopAtFirst) {
-            m_impl->lastHit = int(i) - 1;
+            if (recent.size() < kRecentHits) recent.push_back(int(i) - 1);
+            remember(recent.size() - 1, int(i) - 1);
             return;
         }
         m_impl->reportedFlags[size_t(pair)] = 1;

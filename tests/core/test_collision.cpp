@@ -7,6 +7,8 @@
 #include "core/scene/scene.h"
 #include "core/scene/scene_loader.h"
 
+#include "bench/bench_scenes.h"
+
 #include <fcl/fcl.h>
 #include <gtest/gtest.h>
 
@@ -509,9 +511,14 @@ std::vector<Eigen::VectorXd> seededConfigurations(const scene::Scene& scene, int
 // colliding pairs, each reported once, on free, near-contact and deep-contact configurations
 TEST(PairSearches, HierarchyMatchesPairList)
 {
-    for (const char* name : {"dual_arm_hands", "hand_arm", "dual_arm"}) {
-        SCOPED_TRACE(name);
-        auto scene = scene::loadScene(std::string(SINERGIA_SOURCE_DIR) + "/scenes/" + name + "/scene.yaml");
+    // and the real UR5 meshes (OBB hierarchies) in the dual-arm mount, when shared/data is there
+    std::vector<std::pair<std::string, int>> scenes;
+    for (const char* name : {"dual_arm_hands", "hand_arm", "dual_arm"})
+        scenes.emplace_back(std::string(SINERGIA_SOURCE_DIR) + "/scenes/" + name + "/scene.yaml", 6000);
+    if (const std::string meshes = bench::meshScene(); !meshes.empty()) scenes.emplace_back(meshes, 1500);
+    for (const auto& [path, count] : scenes) {
+        SCOPED_TRACE(path);
+        auto scene = scene::loadScene(path);
         CollisionWorld world(scene);
         CollisionContext listed(world, collision::PairSearch::PairList);
         CollisionContext tree(world);
@@ -519,7 +526,7 @@ TEST(PairSearches, HierarchyMatchesPairList)
         // and each configuration again with the first robot where it was: the other robot moves alone
         std::vector<Eigen::VectorXd> qs;
         const int firstDofs = scene->robots().front().model->dofCount();
-        for (const auto& q : seededConfigurations(*scene, 6000, 17)) {
+        for (const auto& q : seededConfigurations(*scene, count, 17)) {
             if (!qs.empty() && scene->robots().size() > 1) {
                 Eigen::VectorXd moved = q;
                 moved.head(firstDofs) = qs.back().head(firstDofs);
@@ -539,8 +546,8 @@ TEST(PairSearches, HierarchyMatchesPairList)
             ASSERT_EQ(listed.inCollision(q), expected.inCollision);
             (expected.inCollision ? colliding : free) += 1;
         }
-        EXPECT_GT(free, 1000);
-        EXPECT_GT(colliding, 1000);
+        EXPECT_GT(free, count / 6);
+        EXPECT_GT(colliding, count / 6);
     }
 }
 
