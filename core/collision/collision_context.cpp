@@ -1,5 +1,7 @@
 #include "core/collision/collision_context.h"
 
+#include "core/collision/body_tree.h"
+#include "core/collision/shape_bounds.h"
 #include "core/model/kinematics.h"
 
 #include <fcl/fcl.h>
@@ -107,7 +109,31 @@ struct CollisionContext::Impl {
     /// fingers' capsule pairs are most of a hand's pairs (bench_collision: the free check with
     /// hands 2.6x the dual arm's with collide(), 1.8x of the check before hands with distance()).
     std::vector<char> capsule;
+    /// PairSearch::Hierarchy: the box hierarchy, the body pairs reported by this check
+    /// (flags [a * bodies + b] and their list, to clear them), and the leaf tests of the last
+    /// contacts, most recent first (tried first by stop-at-first checks).
+    std::unique_ptr<BodyTree> tree;
+    std::vector<char> reportedFlags;
+    std::vector<int> reportedList;
+    std::vector<int> recentHits;
+    /// Per object: its bounds and the check they were computed for (computed when a pair of
+    /// the object passes its box test).
+    std::vector<ShapeBounds> bounds;
+    std::vector<std::uint64_t> boundsCheck;
+    std::uint64_t poses = 0;  ///< the poses of update(), counted from 1
+    /// Per robot: its configuration at the last update (empty before the first) and whether
+    /// that update moved it; an unmoved robot's links, objects and boxes are not recomputed.
+    std::vector<Eigen::VectorXd> robotQ;
+    std::vector<char> robotMoved;
 };
+
+namespace {
+/// Growth of the tight boxes [m]: pairs closer than this reach the narrow phase, so no
+/// narrow-phase tolerance can make the hierarchy miss a contact the listed pairs report.
+constexpr double kBoxMargin = 1e-5;
+/// Pairs of recent contacts a stop-at-first check tries before the hierarchy.
+constexpr size_t kRecentHits = 8;
+}  // namespace
 
 namespace {
 
@@ -216,6 +242,30 @@ CollisionContext::CollisionContext(const CollisionWorld& world, PairSearch searc
         block.end = m_impl->pairs.size();
         m_impl->blocks.push_back(block);
     }
+    if (search == PairSearch::Hierarchy) {
+        const size_t n = m_impl->objects.size();
+        std::vector<int> objectRobot, objectLink;
+        for (const auto& tag : m_impl->tags) {
+            objectRobot.push_back(bodies[size_t(tag.body)].robot);
+            objectLink.push_back(bodies[size_t(tag.body)].link);
+        }
+        std::vector<std::vector<int>> parentLink;
+        for (const auto& robot : robots) {
+            const auto& links = robot.model->links();
+            parentLink.emplace_back(links.size(), -1);
+            for (size_t l = 1; l < links.size(); ++l)
+                parentLink.back()[l] = robot.model->joints()[size_t(links[l].parentJoint)].parentLink;
+        }
+        std::vector<char> paired(n * n, 0);
+        for (const auto& [a, b] : m_impl->pairs) paired[size_t(a) * n + size_t(b)] = paired[size_t(b) * n + size_t(a)] = 1;
+        m_impl->tree = std::make_unique<BodyTree>(objectRobot, objectLink, parentLink, paired);
+        assert(m_impl->tree->pairCount() == int(m_impl->pairs.size()));
+        for (size_t o = 0; o < n; ++o) m_impl->tree->boxes()[o] = tightBox(*m_impl->objects[o], kBoxMargin);
+        m_impl->tree->updateNodes();
+        m_impl->reportedFlags.assign(bodies.size() * bodies.size(), 0);
+        m_impl->bounds.resize(n);
+        m_impl->boundsCheck.assign(n, 0);
+    }
     m_impl->movingManager.registerObjects(m_impl->moving);
     m_impl->fixedManager.registerObjects(m_impl->fixed);
     m_impl->movingDistanceManager.registerObjects(m_impl->movingDistance);
@@ -232,19 +282,38 @@ void CollisionContext::update(const Eigen::VectorXd& q)
 {
     assert(q.size() == m_world.scene().dofCount());
     const auto& robots = m_world.scene().robots();
-    for (size_t r = 0; r < robots.size(); ++r)
-        model::computeLinkPoses(*robots[r].model, robots[r].base, q.data() + robots[r].dofOffset, m_linkPoses[r]);
+    auto& moved = m_impl->robotMoved;
+    moved.resize(robots.size());
+    m_impl->robotQ.resize(robots.size());
+    for (size_t r = 0; r < robots.size(); ++r) {
+        const Eigen::Map<const Eigen::VectorXd> qr(q.data() + robots[r].dofOffset, robots[r].model->dofCount());
+        auto& last = m_impl->robotQ[r];
+        moved[r] = last.size() != qr.size() || !std::equal(qr.begin(), qr.end(), last.begin());
+        if (!moved[r]) continue;
+        model::computeLinkPoses(*robots[r].model, robots[r].base, qr.data(), m_linkPoses[r]);
+        last = qr;
+    }
     const auto& bodies = m_world.bodies();
     auto place = [&](const std::vector<fcl::CollisionObjectd*>& objects) {
         for (auto* object : objects) {
             const auto* tag = static_cast<const ObjectTag*>(object->getUserData());
             const auto& body = bodies[tag->body];
+            if (!moved[size_t(body.robot)]) continue;
             object->setTransform(m_linkPoses[body.robot][body.link] * body.parts[tag->part].offset);
             object->computeAABB();
         }
     };
     place(m_impl->moving);
     if (m_search == PairSearch::Broadphase) m_impl->movingManager.update();
+    if (m_search == PairSearch::Hierarchy) {
+        ++m_impl->poses;
+        auto& boxes = m_impl->tree->boxes();
+        for (size_t o = 0; o < m_impl->objects.size(); ++o) {
+            const auto& body = bodies[size_t(m_impl->tags[o].body)];
+            if (body.moving && moved[size_t(body.robot)]) boxes[o] = tightBox(*m_impl->objects[o], kBoxMargin);
+        }
+        m_impl->tree->updateNodes();
+    }
 }
 
 void CollisionContext::collideListed(CollisionReport& report, bool stopAtFirst)
@@ -298,6 +367,84 @@ void CollisionContext::collideListed(CollisionReport& report, bool stopAtFirst)
     }
 }
 
+void CollisionContext::collideTree(CollisionReport& report, bool stopAtFirst)
+{
+    const auto& bodies = m_world.bodies();
+    const size_t bodyCount = bodies.size();
+    const fcl::CollisionRequestd request;
+    const fcl::DistanceRequestd distanceRequest;  // no nearest points: the distance alone
+    const auto& tests = m_impl->tree->tests();
+    const auto& boxes = m_impl->tree->boxes();
+    // bounds at the poses of this check
+    auto bounds = [&](int o) -> const ShapeBounds& {
+        if (m_impl->boundsCheck[size_t(o)] != m_impl->poses) {
+            m_impl->bounds[size_t(o)] = shapeBounds(*m_impl->objects[size_t(o)]);
+            m_impl->boundsCheck[size_t(o)] = m_impl->poses;
+        }
+        return m_impl->bounds[size_t(o)];
+    };
+    // the same narrow phase as collideListed, objects in the same order, after the cheap
+    // proofs that the pair is apart
+    auto contact = [&](int a, int b) {
+        const fcl::CollisionObjectd& oa = *m_impl->objects[size_t(a)];
+        const fcl::CollisionObjectd& ob = *m_impl->objects[size_t(b)];
+        if (provenApart(bounds(a), oa, bounds(b), ob, kBoxMargin)) return false;
+        if (m_impl->capsule[size_t(a)] && m_impl->capsule[size_t(b)]) {
+            fcl::DistanceResultd distance;
+            fcl::distance(&oa, &ob, distanceRequest, distance);
+            return distance.min_distance <= 0.0;
+        }
+        fcl::CollisionResultd result;
+        fcl::collide(&oa, &ob, request, result);
+        return result.isCollision();
+    };
+    auto record = [&](int a, int b) {
+        report.inCollision = true;
+        report.pairs.emplace_back(bodies[size_t(m_impl->tags[size_t(a)].body)].name, bodies[size_t(m_impl->tags[size_t(b)].body)].name);
+    };
+    // the pairs of the last contacts first: configurations a planner checks in a row tend to
+    // hit the same obstacle (results do not depend on the order)
+    auto& recent = m_impl->recentHits;
+    auto remember = [&](size_t at, int leaf) {
+        recent.erase(recent.begin() + long(std::min(at, recent.size() - 1)));
+        recent.insert(recent.begin(), leaf);
+    };
+    if (stopAtFirst) {
+        for (size_t k = 0; k < recent.size(); ++k) {
+            const BodyTree::Test& test = tests[size_t(recent[k])];
+            const int a = std::min(test.a, test.b), b = std::max(test.a, test.b);
+            if (boxes[size_t(a)].overlaps(boxes[size_t(b)]) && contact(a, b)) {
+                record(a, b);
+                remember(k, recent[k]);
+                return;
+            }
+        }
+    }
+    for (size_t i = 0; i < tests.size();) {
+        const BodyTree::Test& test = tests[i];
+        if (!boxes[size_t(test.a)].overlaps(boxes[size_t(test.b)])) {
+            i = size_t(test.skip);
+            continue;
+        }
+        ++i;
+        if (!test.leaf) continue;
+        const int a = std::min(test.a, test.b), b = std::max(test.a, test.b);
+        const int pair = m_impl->tags[size_t(a)].body * int(bodyCount) + m_impl->tags[size_t(b)].body;
+        if (m_impl->reportedFlags[size_t(pair)]) continue;  // several parts of one pair: reported once
+        if (!contact(a, b)) continue;
+        record(a, b);
+        if (stopAtFirst) {
+            if (recent.size() < kRecentHits) recent.push_back(int(i) - 1);
+            remember(recent.size() - 1, int(i) - 1);
+            return;
+        }
+        m_impl->reportedFlags[size_t(pair)] = 1;
+        m_impl->reportedList.push_back(pair);
+    }
+    for (int pair : m_impl->reportedList) m_impl->reportedFlags[size_t(pair)] = 0;
+    m_impl->reportedList.clear();
+}
+
 CollisionReport CollisionContext::collide(const Eigen::VectorXd& q, bool stopAtFirst)
 {
     ++m_checks;
@@ -309,6 +456,10 @@ CollisionReport CollisionContext::collide(const Eigen::VectorXd& q, bool stopAtF
     data.stopAtFirst = stopAtFirst;
     if (m_search == PairSearch::PairList) {
         collideListed(report, stopAtFirst);
+        return report;
+    }
+    if (m_search == PairSearch::Hierarchy) {
+        collideTree(report, stopAtFirst);
         return report;
     }
     // moving bodies among themselves, then against everything fixed

@@ -7,6 +7,8 @@
 #include "core/scene/scene.h"
 #include "core/scene/scene_loader.h"
 
+#include "bench/bench_scenes.h"
+
 #include <fcl/fcl.h>
 #include <gtest/gtest.h>
 
@@ -474,6 +476,78 @@ TEST_F(DualArm, ContextsOnTwoThreadsAgreeWithOneThread)
         // same order as the reference: bit-identical; the reverse order: same up to GJK noise
         EXPECT_TRUE(sameAnswer(forward[i], reference[i], 0.0)) << "configuration " << i << " (first thread)";
         EXPECT_TRUE(sameAnswer(backward[i], reference[i], 1e-5)) << "configuration " << i << " (second thread)";
+    }
+}
+
+}  // namespace
+}  // namespace sinergia
+
+namespace sinergia {
+namespace {
+
+/// Seeded configurations of a scene: half uniform within the limits (mostly in contact), half
+/// the named configurations moved by a few tenths of a radian (mostly free, near contact).
+std::vector<Eigen::VectorXd> seededConfigurations(const scene::Scene& scene, int count, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::vector<Eigen::VectorXd> named;
+    for (const auto& [name, q] : scene.namedConfigurations()) named.push_back(q);
+    std::vector<Eigen::VectorXd> qs;
+    for (int k = 0; k < count; ++k) {
+        Eigen::VectorXd q(scene.dofCount());
+        const bool near = k % 2 == 1 && !named.empty();
+        const Eigen::VectorXd& centre = named.empty() ? q : named[size_t(k / 2) % named.size()];
+        for (int i = 0; i < scene.dofCount(); ++i) {
+            const double lo = scene.lowerLimits()[i], hi = scene.upperLimits()[i];
+            q[i] = near ? std::clamp(centre[i] + std::normal_distribution<double>(0.0, 0.3)(rng), lo, hi)
+                        : std::uniform_real_distribution<double>(lo, hi)(rng);
+        }
+        qs.push_back(q);
+    }
+    return qs;
+}
+
+// the hierarchy (the default search) against the listed pairs: the same answer and the same
+// colliding pairs, each reported once, on free, near-contact and deep-contact configurations
+TEST(PairSearches, HierarchyMatchesPairList)
+{
+    // and the real UR5 meshes (OBB hierarchies) in the dual-arm mount, when shared/data is there
+    std::vector<std::pair<std::string, int>> scenes;
+    for (const char* name : {"dual_arm_hands", "hand_arm", "dual_arm"})
+        scenes.emplace_back(std::string(SINERGIA_SOURCE_DIR) + "/scenes/" + name + "/scene.yaml", 6000);
+    if (const std::string meshes = bench::meshScene(); !meshes.empty()) scenes.emplace_back(meshes, 1500);
+    for (const auto& [path, count] : scenes) {
+        SCOPED_TRACE(path);
+        auto scene = scene::loadScene(path);
+        CollisionWorld world(scene);
+        CollisionContext listed(world, collision::PairSearch::PairList);
+        CollisionContext tree(world);
+        CollisionContext treeFirst(world, collision::PairSearch::Hierarchy);
+        // and each configuration again with the first robot where it was: the other robot moves alone
+        std::vector<Eigen::VectorXd> qs;
+        const int firstDofs = scene->robots().front().model->dofCount();
+        for (const auto& q : seededConfigurations(*scene, count, 17)) {
+            if (!qs.empty() && scene->robots().size() > 1) {
+                Eigen::VectorXd moved = q;
+                moved.head(firstDofs) = qs.back().head(firstDofs);
+                qs.push_back(moved);
+            }
+            qs.push_back(q);
+        }
+        int free = 0, colliding = 0;
+        for (const auto& q : qs) {
+            const auto expected = listed.check(q);
+            const auto found = tree.check(q);
+            ASSERT_EQ(found.inCollision, expected.inCollision);
+            ASSERT_EQ(found.pairs.size(), pairSet(found).size()) << "a pair reported twice";
+            ASSERT_EQ(pairSet(found), pairSet(expected));
+            // stop-at-first in a row: the last contact's pair is tried first
+            ASSERT_EQ(treeFirst.inCollision(q), expected.inCollision);
+            ASSERT_EQ(listed.inCollision(q), expected.inCollision);
+            (expected.inCollision ? colliding : free) += 1;
+        }
+        EXPECT_GT(free, count / 6);
+        EXPECT_GT(colliding, count / 6);
     }
 }
 
