@@ -4,11 +4,11 @@
 // The hands (issue 14): the same dual-arm scene with a 16-joint Allegro hand on each arm, and the
 // right arm-hand alone at its table (scenes/hand_arm); the issue bounds the dual-arm check with
 // hands at well under 3x the check without them (the ratio of BM_DualArmHands to BM_DualArmPrimitives).
-// Issue 17: the default search (PairSearch::Hierarchy: tight boxes, a box hierarchy along the
-// kinematic trees) against the listed pairs (PairSearch::PairList, the search before it): the
-// *PairList benchmarks run the same checks through the listed pairs, and every benchmark of the
-// default search reports `vs_pair_list`, the listed pairs' time over its own on the same
-// configurations, timed in alternation in the same run (> 1: the default search is faster).
+// Issue 17: the box hierarchy (PairSearch::Hierarchy: tight boxes, a box hierarchy along the
+// kinematic trees; the default unless robot links collide with meshes) against the listed pairs
+// (PairSearch::PairList, the search before it): the *PairList benchmarks run the same checks
+// through the listed pairs, and every benchmark of the hierarchy reports `vs_pair_list`, the listed pairs' time over its own on the same
+// configurations, timed in alternation in the same run (> 1: the hierarchy is faster).
 // Run: build/bench/bench_collision   (Release; the binary says which build it is)
 
 #include "core/collision/collision_context.h"

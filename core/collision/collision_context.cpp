@@ -162,8 +162,23 @@ std::vector<int> clusterRoots(const model::RobotModel& model)
 
 }  // namespace
 
+namespace {
+
+/// The search PairSearch::Automatic stands for in this world.
+PairSearch resolveSearch(const CollisionWorld& world, PairSearch search)
+{
+    if (search != PairSearch::Automatic) return search;
+    for (const auto& robot : world.scene().robots())
+        for (const auto& link : robot.model->links())
+            for (const auto& shape : link.collisions)
+                if (shape.shape.kind == geometry::ShapeKind::Mesh) return PairSearch::PairList;
+    return PairSearch::Hierarchy;
+}
+
+}  // namespace
+
 CollisionContext::CollisionContext(const CollisionWorld& world, PairSearch search)
-    : m_world(world), m_search(search), m_impl(std::make_unique<Impl>())
+    : m_world(world), m_search(resolveSearch(world, search)), m_impl(std::make_unique<Impl>())
 {
     const auto& bodies = world.bodies();
     size_t partCount = 0;
@@ -242,7 +257,7 @@ CollisionContext::CollisionContext(const CollisionWorld& world, PairSearch searc
         block.end = m_impl->pairs.size();
         m_impl->blocks.push_back(block);
     }
-    if (search == PairSearch::Hierarchy) {
+    if (m_search == PairSearch::Hierarchy) {
         const size_t n = m_impl->objects.size();
         std::vector<int> objectRobot, objectLink;
         for (const auto& tag : m_impl->tags) {

@@ -29,8 +29,12 @@ enum class PairSearch {
     Broadphase,  ///< FCL's dynamic AABB trees (moving bodies, fixed bodies), rebuilt per check
     /// Tight boxes per shape and a box hierarchy along the kinematic trees (robot -> arm ->
     /// hand -> finger, the scene's bodies apart): whole groups of pairs are skipped at once.
-    /// Same answers and colliding pairs as PairList (tests/core/test_collision.cpp) (default).
+    /// Same answers and colliding pairs as PairList (tests/core/test_collision.cpp).
     Hierarchy,
+    /// Hierarchy, or PairList when robot links collide with meshes: a mesh test is costly, and
+    /// PairList's order (the last colliding pair and its group first) finds a contact sooner
+    /// (bench_collision: BM_DualArmRealMeshes 0.87x with Hierarchy) (default).
+    Automatic,
 };
 
 /// One thread's collision checker for a CollisionWorld: its own FCL objects (sharing the
@@ -38,7 +42,7 @@ enum class PairSearch {
 /// thread-safe; make one per thread. The world must outlive it.
 class CollisionContext {
 public:
-    explicit CollisionContext(const CollisionWorld& world, PairSearch search = PairSearch::Hierarchy);
+    explicit CollisionContext(const CollisionWorld& world, PairSearch search = PairSearch::Automatic);
     ~CollisionContext();
     CollisionContext(const CollisionContext&) = delete;
     CollisionContext& operator=(const CollisionContext&) = delete;
