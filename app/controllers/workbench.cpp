@@ -88,14 +88,23 @@ void Workbench::setScene(std::shared_ptr<const scene::Scene> scene, std::shared_
                 emit warning(tr("the scene's velocity partition was not read, so runs get no Q_P: %1").arg(QString::fromUtf8(e.what())));
             }
         }
-        const Eigen::VectorXd home = m_scene->namedConfiguration("home").value_or(Eigen::VectorXd::Zero(m_scene->dofCount()));
+        // "home", else the scene's first configuration (a Kautham problem's query1_init), else zero
+        const auto& named = m_scene->namedConfigurations();
+        const Eigen::VectorXd home = m_scene->namedConfiguration("home").value_or(
+            named.empty() ? Eigen::VectorXd::Zero(m_scene->dofCount()) : named.front().second);
         for (auto& q : m_configs) q = home;
-        for (const auto& [name, q] : m_scene->namedConfigurations()) {
-            if (name.size() > 6 && name.compare(name.size() - 6, 6, "_start") == 0) {
-                m_configs[size_t(ConfigSlot::Start)] = q;
-                m_configs[size_t(ConfigSlot::Goal)] = m_scene->namedConfiguration(name.substr(0, name.size() - 6) + "_goal").value_or(home);
-                break;
+        // the first start and its goal: a task's NAME_start/NAME_goal, a Kautham query's NAME_init/NAME_goal
+        for (const auto& [name, q] : named) {
+            std::string base;
+            for (const char* suffix : {"_start", "_init"}) {
+                const std::string s(suffix);
+                if (base.empty() && name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0)
+                    base = name.substr(0, name.size() - s.size());
             }
+            if (base.empty()) continue;
+            m_configs[size_t(ConfigSlot::Start)] = q;
+            m_configs[size_t(ConfigSlot::Goal)] = m_scene->namedConfiguration(base + "_goal").value_or(home);
+            break;
         }
     }
     updateCollision();
