@@ -37,7 +37,7 @@ sinergia_core_module(scene
 target_link_libraries(sinergia_scene PRIVATE yaml-cpp tinyxml)
 
 sinergia_core_module(collision
-  SOURCES collision/collision_world.cpp collision/collision_context.cpp collision/body_tree.cpp
+  SOURCES collision/collision_world.cpp collision/collision_context.cpp collision/collision_context_search.cpp collision/body_tree.cpp
           collision/shape_bounds.cpp
           collision/allowed_pairs.cpp
   DEPS sinergia::scene)
