@@ -9,16 +9,19 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <unistd.h>
 
 namespace sinergia::fuzz {
 
-/// Writes the input to /tmp/sinergia-fuzz-PID<extension> and returns the path.
+/// Writes the input to sinergia-fuzz-PID<extension> in the system's temporary folder ($TMPDIR)
+/// and returns the path.
 inline std::string writeInput(const std::uint8_t* data, std::size_t size, const std::string& extension)
 {
-    const std::string path = "/tmp/sinergia-fuzz-" + std::to_string(::getpid()) + extension;
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("sinergia-fuzz-" + std::to_string(::getpid()) + extension)).string();
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
     return path;

@@ -38,6 +38,21 @@ PlanStatus planStatusFromName(const std::string& name)
     throw InputError("", 0, "status", "unknown plan status '" + name + "'");
 }
 
+namespace {
+
+/// A run refused before planning (its start or a goal is not valid): the status and why, at the
+/// scene's motion resolution.
+PlanResult refused(const collision::CollisionWorld& world, PlanStatus status, const std::string& message)
+{
+    PlanResult result;
+    result.status = status;
+    result.message = message;
+    result.motionResolution = world.scene().motionResolution();
+    return result;
+}
+
+}  // namespace
+
 PlanResult planMotionToGoals(const collision::CollisionWorld& world, const PlanningSpace& space,
                              const PlannerRegistry& registry, const Eigen::VectorXd& start,
                              const std::vector<Eigen::VectorXd>& goals, const PlanRequest& request, const StopToken& stop,
@@ -46,13 +61,8 @@ PlanResult planMotionToGoals(const collision::CollisionWorld& world, const Plann
     if (!(request.timeLimit > 0.0)) throw InputError("", 0, "time-limit", "must be positive");
     if (goals.empty()) throw InputError("", 0, "goals", "a multi-goal query needs at least one goal");
     const ResolvedPlanner planner = registry.resolve(request.planner, request.params);
-    PlanResult invalid;
-    invalid.motionResolution = world.scene().motionResolution();
-    if (std::string why = whyInvalid(world, space, start); !why.empty()) {
-        invalid.status = PlanStatus::InvalidStart;
-        invalid.message = "start " + why;
-        return invalid;
-    }
+    if (std::string why = whyInvalid(world, space, start); !why.empty())
+        return refused(world, PlanStatus::InvalidStart, "start " + why);
     // the valid goals, and their guidance boxes
     std::vector<Eigen::VectorXd> valid;
     std::vector<int> index;
@@ -65,11 +75,7 @@ PlanResult planMotionToGoals(const collision::CollisionWorld& world, const Plann
         valid.push_back(goals[k]);
         index.push_back(int(k));
     }
-    if (valid.empty()) {
-        invalid.status = PlanStatus::InvalidGoal;
-        invalid.message = reasons;
-        return invalid;
-    }
+    if (valid.empty()) return refused(world, PlanStatus::InvalidGoal, reasons);
     PlanRequest used = request;
     if (request.guidance && valid.size() != goals.size()) {
         auto guidance = std::make_shared<SynergyGuidance>(*request.guidance);
@@ -107,18 +113,10 @@ PlanResult planMotion(const collision::CollisionWorld& world, const PlanningSpac
 {
     if (!(request.timeLimit > 0.0)) throw InputError("", 0, "time-limit", "must be positive");
     const ResolvedPlanner planner = registry.resolve(request.planner, request.params);  // bad input first
-    PlanResult invalid;
-    invalid.motionResolution = world.scene().motionResolution();
-    if (std::string why = whyInvalid(world, space, start); !why.empty()) {
-        invalid.status = PlanStatus::InvalidStart;
-        invalid.message = "start " + why;
-        return invalid;
-    }
-    if (std::string why = whyInvalid(world, space, goal); !why.empty()) {
-        invalid.status = PlanStatus::InvalidGoal;
-        invalid.message = "goal " + why;
-        return invalid;
-    }
+    if (std::string why = whyInvalid(world, space, start); !why.empty())
+        return refused(world, PlanStatus::InvalidStart, "start " + why);
+    if (std::string why = whyInvalid(world, space, goal); !why.empty())
+        return refused(world, PlanStatus::InvalidGoal, "goal " + why);
     PlannerInstance instance(world, space, planner, start, goal, request);
     if (progress) instance.setProgress(progress);
     const StopToken limited = stop.withTimeLimit(request.timeLimit);

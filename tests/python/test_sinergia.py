@@ -242,6 +242,8 @@ def test_collisions_agree_with_the_cli(single):
     for q in qs:
         report = cli_check(SINGLE, q)
         if report is None:
+            if os.environ.get("CI"):
+                pytest.fail("CI builds sinergia-cli, but SINERGIA_CLI does not name it")
             pytest.skip("sinergia-cli is not built")
         assert (len(report["collisions"]) > 0) == single.in_collision(q)
         assert sorted(map(sorted, report["collisions"])) == sorted(map(sorted, single.collisions(q)))
