@@ -22,14 +22,14 @@ add_library(sinergia_controllers STATIC
   controllers/workbench.cpp controllers/plan_run.cpp controllers/plan_controller.cpp
   controllers/analysis_controller.cpp controllers/session_controller.cpp controllers/path_preview.cpp
   controllers/ompl_log.cpp controllers/hand_ik.cpp controllers/job_runner.cpp controllers/run_export.cpp
-  controllers/arm_controller.cpp controllers/arm_playback_builder.cpp controllers/sector_overlay.cpp
+  controllers/arm_controller.cpp controllers/arm_playback_builder.cpp controllers/sector_overlay.cpp controllers/grasp_set.cpp
   controllers/workbench.h controllers/plan_controller.h controllers/analysis_controller.h
   controllers/session_controller.h controllers/job_runner.h controllers/arm_controller.h)
 target_include_directories(sinergia_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sinergia_controllers PUBLIC sinergia_widgets sinergia::trajectory sinergia::experiments sinergia::motion_scene sinergia::motion sinergia::demos sinergia::planning
   sinergia::collision sinergia::synergy Qt6::Widgets PRIVATE sinergia::warnings)
 
-add_library(sinergia_window STATIC gui/main_window.cpp gui/main_window_panels.cpp gui/main_window_runs.cpp gui/main_window_arm.cpp gui/main_window_sectors.cpp gui/main_window.h)
+add_library(sinergia_window STATIC gui/main_window.cpp gui/main_window_panels.cpp gui/main_window_runs.cpp gui/main_window_arm.cpp gui/main_window_sectors.cpp gui/main_window_grasps.cpp gui/main_window.h)
 target_link_libraries(sinergia_window PUBLIC sinergia_controllers PRIVATE sinergia::warnings)
 target_compile_definitions(sinergia_window PRIVATE SINERGIA_ARM_SCENE="${PROJECT_SOURCE_DIR}/scenes/pepper_arm/scene.yaml")
 

@@ -67,6 +67,7 @@ endfunction()
 
 sinergia_gui_test(test_gui_widgets SOURCES gui/test_widgets.cpp DEPS sinergia_widgets sinergia_plots sinergia::scene)
 sinergia_gui_test(test_gui_workbench SOURCES gui/test_workbench.cpp DEPS sinergia_window sinergia::base sinergia::demos)
+sinergia_gui_test(test_gui_hand_arm SOURCES gui/test_hand_arm_window.cpp DEPS sinergia_window sinergia::experiments)
 target_compile_definitions(test_gui_workbench PRIVATE SINERGIA_WINDOW="$<TARGET_FILE:sinergia>")
 add_dependencies(test_gui_workbench sinergia)
 

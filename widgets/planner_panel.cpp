@@ -10,15 +10,21 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QListWidget>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QStandardItemModel>
 #include <QThread>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace sinergia::widgets {
 namespace {
 const QString kPointToPoint = QObject::tr("start → goal");
+const QString kGraspGoals = QObject::tr("start → grasp goals");
+constexpr int kKindRole = Qt::UserRole;  ///< the Plan items that are not tasks: "p2p", "goals" (tasks have none)
+const char* const kGuidance[] = {"proper", "mismatched", "none"};
 const QString kNoBasis = QObject::tr("(none: full space)");
 const QString kMostAlikeBasis = QObject::tr("(most alike)");
 }  // namespace
@@ -35,9 +41,22 @@ PlannerPanel::PlannerPanel(const planning::PlannerRegistry& registry, QWidget* p
     m_description->setStyleSheet("color: gray");
     form->addRow(m_description);
     m_task = new QComboBox;
-    m_task->addItem(kPointToPoint);
-    m_task->setToolTip(tr("Plan from the start to the goal configuration, or a task's sampled queries"));
+    m_task->addItem(kPointToPoint, "p2p");
+    m_task->setToolTip(tr("Plan from the start to the goal configuration, to any of the grasp goals, or a task's sampled queries"));
     form->addRow(tr("Plan"), m_task);
+    m_goals = new QListWidget;
+    m_goals->setToolTip(tr("The grasp goals of the run: the path ends at whichever is reached first"));
+    m_goals->setMaximumHeight(110);
+    m_goalsLabel = new QLabel(tr("Goals"));
+    form->addRow(m_goalsLabel, m_goals);
+    m_guidance = new QComboBox;
+    m_guidance->addItem(tr("proper synergies"), kGuidance[0]);
+    m_guidance->addItem(tr("mismatched synergies"), kGuidance[1]);
+    m_guidance->addItem(tr("none"), kGuidance[2]);
+    m_guidance->setToolTip(tr("SynergyRRTConnect: the start tree steers along the pre-grasp synergies, each goal tree along its family's "
+                              "grasp synergies (proper) or the next family's (mismatched, seed 000's control case)"));
+    m_guidanceLabel = new QLabel(tr("Guidance"));
+    form->addRow(m_guidanceLabel, m_guidance);
     m_basis = new QComboBox;
     m_basis->addItem(kNoBasis);
     m_basis->addItem(kMostAlikeBasis);
@@ -94,6 +113,7 @@ PlannerPanel::PlannerPanel(const planning::PlannerRegistry& registry, QWidget* p
         const auto* info = m_registry.find(planner());
         m_params->setDeclarations(info ? info->params : std::vector<planning::ParamDecl>());
         m_description->setText(info ? QString::fromStdString(info->description) : QString());
+        updateModeWidgets();
     };
     connect(m_planner, &QComboBox::currentTextChanged, this, plannerChanged);
     connect(m_task, &QComboBox::currentTextChanged, this, [this] { updateModeWidgets(); });
@@ -107,6 +127,11 @@ PlannerPanel::PlannerPanel(const planning::PlannerRegistry& registry, QWidget* p
 void PlannerPanel::updateModeWidgets()
 {
     const bool taskRun = !task().empty();
+    const bool goalsRun = multiGoal();
+    for (QWidget* w : {static_cast<QWidget*>(m_goals), static_cast<QWidget*>(m_goalsLabel)}) w->setVisible(goalsRun);
+    for (QWidget* w : {static_cast<QWidget*>(m_guidance), static_cast<QWidget*>(m_guidanceLabel)})
+        w->setVisible(goalsRun && planner() == "SynergyRRTConnect");
+    m_basis->setEnabled(!goalsRun);
     for (QWidget* w : {static_cast<QWidget*>(m_threads), static_cast<QWidget*>(m_queries), static_cast<QWidget*>(m_select)})
         w->setEnabled(taskRun);
     // start -> goal plans in a basis too; the new-task procedure needs a task
@@ -119,10 +144,69 @@ void PlannerPanel::updateModeWidgets()
 void PlannerPanel::setTasks(const QStringList& tasks)
 {
     const QString current = m_task->currentText();
+    const bool goals = multiGoal();
+    const QSignalBlocker block(m_task);
     m_task->clear();
-    m_task->addItem(kPointToPoint);
+    m_task->addItem(kPointToPoint, "p2p");
+    if (m_goals->count() > 0) m_task->addItem(kGraspGoals, "goals");
     m_task->addItems(tasks);
-    m_task->setCurrentText(current);
+    if (goals) setMultiGoal(true);
+    else m_task->setCurrentText(current);
+    updateModeWidgets();
+}
+
+void PlannerPanel::setGoalCandidates(const QStringList& names, const std::vector<bool>& usable, const QStringList& why)
+{
+    const std::vector<std::string> checked = goals();
+    m_goals->clear();
+    for (int i = 0; i < names.size(); ++i) {
+        auto* item = new QListWidgetItem(names[i], m_goals);
+        const bool ok = size_t(i) < usable.size() && usable[size_t(i)];
+        item->setFlags(ok ? Qt::ItemIsEnabled | Qt::ItemIsUserCheckable : Qt::ItemIsUserCheckable);
+        item->setCheckState(ok ? Qt::Checked : Qt::Unchecked);
+        if (!ok && i < why.size()) item->setToolTip(why[i]);
+    }
+    if (!checked.empty()) setGoals(checked);
+    // the Plan choice follows: "start → grasp goals" while there are candidates
+    const int at = m_task->findData("goals", kKindRole);
+    if (names.isEmpty() && at >= 0) m_task->removeItem(at);
+    if (!names.isEmpty() && at < 0) m_task->insertItem(1, kGraspGoals, "goals");
+    updateModeWidgets();
+}
+
+bool PlannerPanel::multiGoal() const { return m_task->currentData(kKindRole).toString() == "goals"; }
+
+void PlannerPanel::setMultiGoal(bool multiGoal)
+{
+    const int at = m_task->findData(multiGoal ? "goals" : "p2p", kKindRole);
+    if (at >= 0) m_task->setCurrentIndex(at);
+}
+
+std::vector<std::string> PlannerPanel::goals() const
+{
+    std::vector<std::string> out;
+    for (int i = 0; i < m_goals->count(); ++i)
+        if (m_goals->item(i)->checkState() == Qt::Checked && (m_goals->item(i)->flags() & Qt::ItemIsEnabled))
+            out.push_back(m_goals->item(i)->text().toStdString());
+    return out;
+}
+
+void PlannerPanel::setGoals(const std::vector<std::string>& goals)
+{
+    for (int i = 0; i < m_goals->count(); ++i) {
+        QListWidgetItem* item = m_goals->item(i);
+        if (!(item->flags() & Qt::ItemIsEnabled)) continue;
+        const bool on = std::find(goals.begin(), goals.end(), item->text().toStdString()) != goals.end();
+        item->setCheckState(on ? Qt::Checked : Qt::Unchecked);
+    }
+}
+
+std::string PlannerPanel::guidance() const { return m_guidance->currentData().toString().toStdString(); }
+
+void PlannerPanel::setGuidance(const std::string& guidance)
+{
+    const int at = m_guidance->findData(QString::fromStdString(guidance));
+    if (at >= 0) m_guidance->setCurrentIndex(at);
 }
 
 void PlannerPanel::setBases(const QStringList& bases)
@@ -144,7 +228,7 @@ void PlannerPanel::setParams(const std::map<std::string, std::string>& params) {
 
 std::string PlannerPanel::task() const
 {
-    return m_task->currentIndex() <= 0 ? std::string() : m_task->currentText().toStdString();
+    return m_task->currentIndex() < 0 || m_task->currentData(kKindRole).isValid() ? std::string() : m_task->currentText().toStdString();
 }
 
 void PlannerPanel::setTask(const std::string& task)

@@ -5,11 +5,13 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QListWidget;
 class QPushButton;
 class QSpinBox;
 
@@ -21,8 +23,9 @@ namespace sinergia::widgets {
 
 class ParameterEditor;
 
-/// The planner from the registry with its parameter editor, what to plan (start -> goal or a
-/// task's queries), the basis, seed, time limit, threads; Run and Cancel with live progress.
+/// The planner from the registry with its parameter editor, what to plan (start -> goal, a
+/// task's queries, or start -> any of the checked grasp goals with SynergyRRTConnect's
+/// guidance), the basis, seed, time limit, threads; Run and Cancel with live progress.
 class PlannerPanel : public QWidget {
     Q_OBJECT
 public:
@@ -36,8 +39,20 @@ public:
     void setPlanner(const std::string& name);
     std::map<std::string, std::string> params() const;
     void setParams(const std::map<std::string, std::string>& params);
-    std::string task() const;  ///< empty: start -> goal
+    std::string task() const;  ///< empty: start -> goal, or start -> grasp goals (multiGoal)
     void setTask(const std::string& task);
+    /// The grasp goals a multi-goal run may take (the session's GraspSet): each with whether it
+    /// can be chosen and, when not, why. Empty: no multi-goal runs.
+    void setGoalCandidates(const QStringList& names, const std::vector<bool>& usable, const QStringList& why);
+    /// "start → grasp goals" chosen: plan from the start to any of goals().
+    bool multiGoal() const;
+    void setMultiGoal(bool multiGoal);
+    std::vector<std::string> goals() const;  ///< the checked goals
+    void setGoals(const std::vector<std::string>& goals);
+    /// SynergyRRTConnect's guidance of a multi-goal run: proper, mismatched or none.
+    std::string guidance() const;
+    void setGuidance(const std::string& guidance);
+    QListWidget* goalList() const { return m_goals; }
     std::string basis() const;  ///< the chosen session basis; empty: full space or most alike
     /// The new-task procedure chosen: plan with the "free" basis, then with the most alike one.
     bool mostAlike() const;
@@ -73,6 +88,10 @@ private:
     ParameterEditor* m_params = nullptr;
     QComboBox* m_task = nullptr;
     QComboBox* m_basis = nullptr;
+    QListWidget* m_goals = nullptr;
+    QComboBox* m_guidance = nullptr;
+    QLabel* m_goalsLabel = nullptr;
+    QLabel* m_guidanceLabel = nullptr;
     QSpinBox* m_seed = nullptr;
     QDoubleSpinBox* m_timeLimit = nullptr;
     QSpinBox* m_threads = nullptr;

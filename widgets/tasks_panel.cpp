@@ -1,12 +1,16 @@
 #include "widgets/tasks_panel.h"
 
+#include <QComboBox>
 #include <QFormLayout>
+#include <QGroupBox>
+#include <QHeaderView>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QTableWidget>
 #include <QVBoxLayout>
 
 namespace sinergia::widgets {
@@ -54,6 +58,35 @@ TasksPanel::TasksPanel(QWidget* parent) : QWidget(parent)
     m_status = new QLabel;
     m_status->setWordWrap(true);
     layout->addWidget(m_status);
+
+    m_grasps = new QGroupBox(tr("Grasps: phases and families"));
+    auto* graspLayout = new QVBoxLayout(m_grasps);
+    auto* graspForm = new QFormLayout;
+    m_graspObject = new QComboBox;
+    m_graspObject->setToolTip(tr("The object the grasp goals take (one goal per family)"));
+    m_repetitions = new QSpinBox;
+    m_repetitions->setRange(1, 50);
+    m_repetitions->setValue(4);
+    m_repetitions->setToolTip(tr("Virtual glove demonstrations per operator and grasp type (seed and operators as above)"));
+    graspForm->addRow(tr("Goal object"), m_graspObject);
+    graspForm->addRow(tr("Repetitions each"), m_repetitions);
+    graspLayout->addLayout(graspForm);
+    m_grasp = new QPushButton(tr("Demonstrate grasps"));
+    m_grasp->setToolTip(tr("Virtual glove demonstrations of the 15 grasp types, mapped onto the arm and hand: the phase split per type, "
+                           "the pre-grasp and family synergies (sliders in Synergies) and the grasp goals (Planner)"));
+    graspLayout->addWidget(m_grasp);
+    m_graspTable = new QTableWidget;
+    m_graspTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_graspTable->verticalHeader()->setVisible(false);
+    m_graspTable->horizontalHeader()->setStretchLastSection(true);
+    m_graspTable->setMinimumHeight(160);
+    graspLayout->addWidget(m_graspTable, 1);
+    m_graspSummary = new QLabel;
+    m_graspSummary->setWordWrap(true);
+    graspLayout->addWidget(m_graspSummary);
+    m_grasps->setVisible(false);
+    layout->addWidget(m_grasps, 1);
+    connect(m_grasp, &QPushButton::clicked, this, &TasksPanel::graspsRequested);
     connect(m_compute, &QPushButton::clicked, this, [this] {
         if (!selectedTasks().isEmpty()) emit computeRequested(selectedTasks());
     });
@@ -72,6 +105,9 @@ void TasksPanel::setTasks(const QStringList& tasks)
     m_list->clear();
     m_list->addItems(tasks);
     if (m_list->count() > 0) m_list->setCurrentRow(0);
+    // a scene without tasks (the hand-arm one) has nothing to demonstrate there
+    for (QWidget* w : {static_cast<QWidget*>(m_list), static_cast<QWidget*>(m_compute), static_cast<QWidget*>(m_all)})
+        w->setVisible(!tasks.isEmpty());
 }
 
 QStringList TasksPanel::selectedTasks() const
@@ -83,6 +119,7 @@ QStringList TasksPanel::selectedTasks() const
 
 quint32 TasksPanel::seed() const { return quint32(m_seed->value()); }
 int TasksPanel::operators() const { return m_operators->value(); }
+void TasksPanel::setOperators(int operators) { m_operators->setValue(operators); }
 int TasksPanel::executions() const { return m_executions->value(); }
 
 void TasksPanel::setBusy(bool busy)
@@ -91,6 +128,7 @@ void TasksPanel::setBusy(bool busy)
     m_all->setEnabled(!busy);
     m_open->setEnabled(!busy);
     m_import->setEnabled(!busy);
+    m_grasp->setEnabled(!busy);
     m_cancel->setEnabled(busy);
     m_progress->setVisible(busy);
 }
@@ -103,5 +141,30 @@ void TasksPanel::showProgress(int done, int total, const QString& current)
 }
 
 void TasksPanel::showStatus(const QString& text) { m_status->setText(text); }
+
+void TasksPanel::setGraspObjects(const QStringList& objects)
+{
+    const QString current = m_graspObject->currentText();
+    m_graspObject->clear();
+    m_graspObject->addItems(objects);
+    if (objects.contains(current)) m_graspObject->setCurrentText(current);
+    m_grasps->setVisible(!objects.isEmpty());
+}
+
+QString TasksPanel::graspObject() const { return m_graspObject->currentText(); }
+int TasksPanel::graspRepetitions() const { return m_repetitions->value(); }
+void TasksPanel::setGraspRepetitions(int repetitions) { m_repetitions->setValue(repetitions); }
+
+void TasksPanel::showGraspTable(const QStringList& headers, const std::vector<QStringList>& rows, const QString& summary)
+{
+    m_graspTable->clear();
+    m_graspTable->setColumnCount(int(headers.size()));
+    m_graspTable->setHorizontalHeaderLabels(headers);
+    m_graspTable->setRowCount(int(rows.size()));
+    for (size_t r = 0; r < rows.size(); ++r)
+        for (int c = 0; c < rows[r].size() && c < headers.size(); ++c) m_graspTable->setItem(int(r), c, new QTableWidgetItem(rows[r][c]));
+    m_graspTable->resizeColumnsToContents();
+    m_graspSummary->setText(summary);
+}
 
 }  // namespace sinergia::widgets

@@ -9,6 +9,7 @@
 #include "core/demos/recording.h"
 #include "core/demos/task_basis.h"
 #include "core/demos/virtual_demonstrator.h"
+#include "core/experiments/hand_arm_study.h"
 #include "core/scene/scene.h"
 
 #include <QFileInfo>
@@ -21,6 +22,7 @@ namespace sinergia::app {
 AnalysisController::AnalysisController(QObject* parent) : QObject(parent), m_runner(this)
 {
     qRegisterMetaType<std::vector<sinergia::app::BasisSource>>();
+    qRegisterMetaType<sinergia::app::GraspAnalysis>();
     connect(&m_runner, &JobRunner::progress, this, &AnalysisController::progress);
 }
 
@@ -68,6 +70,43 @@ bool AnalysisController::computeBases(std::shared_ptr<const scene::Scene> scene,
             }
         }
     });
+}
+
+bool AnalysisController::analyseGrasps(std::shared_ptr<const scene::Scene> scene, const GraspAnalysisOptions& options)
+{
+    auto analysis = std::make_shared<GraspAnalysis>();
+    return m_runner.start(
+        [scene, options, analysis](const StopToken& stop, const JobRunner::Report& report) {
+            experiments::HandArmStudyOptions study;
+            study.robot = options.robot;
+            study.object = options.object;
+            study.glove.seed = options.seed;
+            study.glove.operators = options.operators;
+            study.glove.repetitions = options.repetitions;
+            int stage = 0;
+            try {
+                const experiments::HandArmSetup setup = experiments::prepareHandArm(
+                    *scene, study, [&](const std::string& line) { report(JobProgress::ofSteps(stage++, 4, QString::fromStdString(line))); },
+                    stop);
+                if (setup.cancelled) {
+                    analysis->error = tr("cancelled");
+                    return;
+                }
+                const nlohmann::json made = {{"source", "virtual glove"}, {"seed", options.seed}, {"operators", options.operators},
+                                             {"repetitions", options.repetitions}, {"samples", setup.mapping.mapped}};
+                for (synergy::SynergyBasis& b : graspBasesOf(setup)) analysis->bases.push_back({std::move(b), made, QString()});
+                analysis->grasps = graspSetOf(setup, options.object);
+                analysis->start = setup.start;
+                int valid = 0;
+                for (const auto& g : analysis->grasps.goals) valid += g.valid ? 1 : 0;
+                analysis->summary = tr("grasps: %1 glove samples mapped (%2 unreachable), %3 families, %4 of %5 grasp goals on %6 collision-free")
+                                        .arg(setup.mapping.mapped).arg(setup.mapping.unreachable).arg(setup.synergies.families.size())
+                                        .arg(valid).arg(analysis->grasps.goals.size()).arg(QString::fromStdString(options.object));
+            } catch (const std::exception& e) {
+                analysis->error = QString::fromUtf8(e.what());
+            }
+        },
+        [this, analysis] { emit graspsAnalysed(*analysis); });
 }
 
 bool AnalysisController::loadBases(const QStringList& files)

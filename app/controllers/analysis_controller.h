@@ -1,9 +1,11 @@
 #pragma once
 
+#include "app/controllers/grasp_set.h"
 #include "app/controllers/job_runner.h"
 #include "core/common/stop_token.h"
 #include "core/synergy/synergy_basis.h"
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include <QObject>
@@ -27,6 +29,25 @@ struct BasisSource {
     QString summary;  ///< one line for the log: what the mapping kept, in how many runs, and why it split
 };
 
+/// A hand-arm scene's grasp analysis (the hand-arm study's demonstration stage): the hand's
+/// phase and family bases, the grasp set, the study's start; or why it failed.
+struct GraspAnalysis {
+    std::vector<BasisSource> bases;  ///< kPreGraspBasis, then "grasp <family>" per family
+    GraspSet grasps;
+    Eigen::VectorXd start;           ///< home with the hand at its rest posture
+    QString summary;                 ///< one line for the log
+    QString error;                   ///< empty when it went well ("cancelled" when cancelled)
+};
+
+/// What the grasp analysis is asked to do.
+struct GraspAnalysisOptions {
+    std::string robot = "right";
+    std::string object = "soda_can";  ///< the object the goals grasp
+    std::uint32_t seed = 1;
+    int operators = 3;
+    int repetitions = 4;               ///< per operator and grasp type
+};
+
 /// Demonstrations and synergy bases off the GUI thread: for each task, the virtual
 /// demonstrator records executions, they are mapped onto the robot (collision-aware IK
 /// branches) and the basis is computed; or a basis file is read. One job at a time; Cancel
@@ -46,6 +67,10 @@ public:
     /// each one's basis, named after its task (or the file); a joint-space table (`demo map`'s
     /// CSV) gives its basis directly. False while a job runs.
     bool importRecordings(std::shared_ptr<const scene::Scene> scene, const QStringList& files);
+    /// Virtual glove demonstrations of the 15 grasp types, mapped onto the arm-hand: phases,
+    /// families, their synergies and the grasp goals on options.object (`graspsAnalysed`).
+    /// False while a job runs.
+    bool analyseGrasps(std::shared_ptr<const scene::Scene> scene, const GraspAnalysisOptions& options);
     void cancel() { m_runner.cancel(); }
     bool running() const { return m_runner.running(); }
 
@@ -54,6 +79,7 @@ signals:
     void progress(const sinergia::app::JobProgress& progress);
     /// The bases made, and one message per failure (empty when all went well).
     void finished(const std::vector<sinergia::app::BasisSource>& bases, const QStringList& errors);
+    void graspsAnalysed(const sinergia::app::GraspAnalysis& analysis);
 
 private:
     /// Runs `work` in the background; its bases and errors are delivered by `finished`.
@@ -65,3 +91,4 @@ private:
 }  // namespace sinergia::app
 
 Q_DECLARE_METATYPE(std::vector<sinergia::app::BasisSource>)
+Q_DECLARE_METATYPE(sinergia::app::GraspAnalysis)

@@ -53,7 +53,12 @@ PlanRun PlanController::run(const PlanJob& job, const planning::PlannerRegistry&
             live.collisionChecks = p.collisionChecks;
             report(live);
         };
-        if (job.settings.task.empty()) {
+        if (!job.goals.empty()) {
+            query.kind = experiments::PlanQuery::Kind::MultiGoal;
+            query.start = job.start;
+            query.goals = job.goals;
+            query.plan.guidance = job.guidance;
+        } else if (job.settings.task.empty()) {
             query.kind = experiments::PlanQuery::Kind::PointToPoint;
             query.start = job.start;
             query.goal = job.goal;

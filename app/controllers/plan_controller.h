@@ -21,6 +21,7 @@ struct SectorPartition;
 }
 namespace sinergia::planning {
 class PlannerRegistry;
+struct SynergyGuidance;
 }
 
 namespace sinergia::app {
@@ -36,6 +37,9 @@ struct PlanJob {
     /// A mobile base's annular sectors: point-to-point runs plan with the arms in the B_p of
     /// the sector the base is in (seed 000, "Including base movements"); null: not
     std::shared_ptr<const synergy::SectorPartition> sectors;
+    /// Multi-goal runs (settings.goals): the goals' configurations and SynergyRRTConnect's guidance (may be null).
+    std::vector<Eigen::VectorXd> goals;
+    std::shared_ptr<const planning::SynergyGuidance> guidance;
 };
 
 /// Runs one planning job at a time off the GUI thread (through the core's one planning entry

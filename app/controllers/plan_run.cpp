@@ -9,7 +9,7 @@ nlohmann::json planSettingsToJson(const PlanSettings& s)
 {
     return {{"planner", s.planner}, {"params", s.params},  {"seed", s.seed},       {"time_limit_s", s.timeLimit}, {"simplify", s.simplify},
             {"threads", s.threads}, {"task", s.task},      {"basis", s.basis},     {"queries", s.queries},
-            {"select", s.select}};
+            {"select", s.select},   {"goals", s.goals},        {"guidance", s.guidance}};
 }
 
 PlanSettings planSettingsFromJson(const nlohmann::json& j)
@@ -25,6 +25,8 @@ PlanSettings planSettingsFromJson(const nlohmann::json& j)
     s.basis = j.value("basis", s.basis);
     s.queries = j.value("queries", s.queries);
     s.select = j.value("select", s.select);
+    s.goals = j.value("goals", s.goals);
+    s.guidance = j.value("guidance", s.guidance);
     return s;
 }
 

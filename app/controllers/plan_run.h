@@ -14,7 +14,8 @@
 
 namespace sinergia::app {
 
-/// What a user asked a planning run to do: point to point (start -> goal) or a task's queries.
+/// What a user asked a planning run to do: point to point (start -> goal), a task's queries, or
+/// start -> any of several goals.
 struct PlanSettings {
     std::string planner = "RRTConnect";
     std::map<std::string, std::string> params;  ///< as edited; checked by the registry
@@ -26,6 +27,10 @@ struct PlanSettings {
     std::string basis;        ///< name of a session basis to plan in its subspace, kMostAlike, or empty: full space
     int queries = 100;        ///< task runs: N_c
     int select = 10;          ///< task runs: n_c
+    /// Grasp goals of the session (GraspSet) to plan to, any of them: a multi-goal run from the
+    /// start (seed 000's grasps); empty: not. `task` and `basis` are not used then.
+    std::vector<std::string> goals;
+    std::string guidance = "proper";  ///< multi-goal SynergyRRTConnect runs: proper, mismatched or none
 };
 
 /// PlanSettings::basis for the new-task procedure: plan with the "free" basis, then with the

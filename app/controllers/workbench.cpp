@@ -10,6 +10,8 @@
 #include <QDateTime>
 #include <QUndoStack>
 
+#include <map>
+
 namespace sinergia::app {
 namespace {
 
@@ -75,6 +77,7 @@ void Workbench::setScene(std::shared_ptr<const scene::Scene> scene, std::shared_
     m_demonstrations.clear();
     m_likeness.reset();
     m_taskMap.reset();
+    m_grasps = {};
     m_runs.clear();
     m_undo->clear();
     if (m_scene) {
@@ -112,6 +115,7 @@ void Workbench::setScene(std::shared_ptr<const scene::Scene> scene, std::shared_
     for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) emit configurationChanged(slot);
     emit collisionChanged(m_colliding);
     emit basesChanged();
+    emit graspsChanged();
     emit runsReset();
     setModified(false);
 }
@@ -154,8 +158,7 @@ QStringList Workbench::collidingBodies() const
 void Workbench::addBasis(synergy::SynergyBasis basis, nlohmann::json demonstrations)
 {
     if (!m_scene) return;
-    if (basis.jointNames != m_scene->jointNames())
-        throw InputError(basis.name, 0, "joint_names", "the basis is for other joints than the scene's");
+    synergy::basisColumns(basis, m_scene->jointNames());  // throws for a joint the scene does not have
     auto it = std::find_if(m_bases.begin(), m_bases.end(), [&](const auto& b) { return b.name == basis.name; });
     if (it != m_bases.end()) {
         m_demonstrations[size_t(it - m_bases.begin())] = std::move(demonstrations);
@@ -187,11 +190,20 @@ void Workbench::recomputeLikeness()
 {
     m_likeness.reset();
     m_taskMap.reset();
-    if (m_bases.size() < 2) return;
+    // L compares bases of the same joints: the group of the scene's joints, or, with fewer than
+    // two of those, the joint set most bases share (a hand's phases and families)
+    std::map<std::vector<std::string>, std::vector<synergy::SynergyBasis>> groups;
+    for (const auto& b : m_bases) groups[b.jointNames].push_back(b);
+    const std::vector<synergy::SynergyBasis>* group = nullptr;
+    if (m_scene && groups[m_scene->jointNames()].size() >= 2) group = &groups[m_scene->jointNames()];
+    else
+        for (const auto& [joints, members] : groups)
+            if (!group || members.size() > group->size()) group = &members;
+    if (!group || group->size() < 2) return;
     std::vector<std::string> names;
-    for (const auto& b : m_bases) names.push_back(b.name);
-    m_likeness = synergy::likenessMatrix(m_bases, names);
-    if (m_bases.size() < 3) return;
+    for (const auto& b : *group) names.push_back(b.name);
+    m_likeness = synergy::likenessMatrix(*group, names);
+    if (group->size() < 3) return;
     try {
         m_taskMap = synergy::computeTaskMap(*m_likeness, 3, basis("free") ? "free" : "");
     } catch (const std::exception& e) {
@@ -201,13 +213,31 @@ void Workbench::recomputeLikeness()
 
 void Workbench::moveInSubspace(const std::string& name, const Eigen::VectorXd& z)
 {
-    if (const synergy::SynergyBasis* b = basis(name)) setConfiguration(ConfigSlot::Current, synergy::SubspaceBox(*b).lift(z));
+    const synergy::SynergyBasis* b = basis(name);
+    if (!b || !m_scene) return;
+    // the basis's joints move, the others keep their values
+    Eigen::VectorXd q = configuration(ConfigSlot::Current);
+    const Eigen::VectorXd lifted = synergy::SubspaceBox(*b).lift(z);
+    const std::vector<int> columns = synergy::basisColumns(*b, m_scene->jointNames());
+    for (size_t i = 0; i < columns.size(); ++i) q(columns[i]) = lifted(Eigen::Index(i));
+    setConfiguration(ConfigSlot::Current, q);
 }
 
 double Workbench::distanceToSubspace(const std::string& name, const Eigen::VectorXd& q) const
 {
     const synergy::SynergyBasis* b = basis(name);
-    return b && q.size() == b->dimension() ? synergy::SubspaceBox(*b).project(q).distance : -1.0;
+    if (!b || !m_scene || q.size() != m_scene->dofCount()) return -1.0;
+    const std::vector<int> columns = synergy::basisColumns(*b, m_scene->jointNames());
+    Eigen::VectorXd part(Eigen::Index(columns.size()));
+    for (size_t i = 0; i < columns.size(); ++i) part(Eigen::Index(i)) = q(columns[i]);
+    return synergy::SubspaceBox(*b).project(part).distance;
+}
+
+void Workbench::setGrasps(GraspSet grasps)
+{
+    m_grasps = std::move(grasps);
+    setModified(true);
+    emit graspsChanged();
 }
 
 int Workbench::addRun(PlanRun run)
@@ -249,6 +279,7 @@ nlohmann::json Workbench::toJson() const
         for (Eigen::Index r = 0; r < m_likeness->values.rows(); ++r)
             j["likeness"]["values"].push_back(toStd(m_likeness->values.row(r).transpose()));
     }
+    if (!m_grasps.empty()) j["grasps"] = graspSetToJson(m_grasps);
     j["runs"] = nlohmann::json::array();
     for (const auto& r : m_runs) j["runs"].push_back(planRunToJson(r));
     j["next_run_id"] = m_nextRunId;
@@ -277,10 +308,14 @@ void Workbench::fromJson(const nlohmann::json& j, const std::string& source)
         for (const auto& b : j.value("bases", nlohmann::json::array())) {
             if (!b.is_object() || !b.contains("basis")) throw InputError(source, 0, "bases", "each entry needs a basis");
             bases.push_back(synergy::basisFromJson(b["basis"], source));
-            if (bases.back().jointNames != m_scene->jointNames())
-                throw InputError(source, 0, "bases", "basis '" + bases.back().name + "' is for other joints than the scene's");
+            try {
+                synergy::basisColumns(bases.back(), m_scene->jointNames());
+            } catch (const InputError& e) {
+                throw InputError(source, 0, "bases", e.message());
+            }
             demonstrations.push_back(b.value("demonstrations", nlohmann::json::object()));
         }
+        GraspSet grasps = j.contains("grasps") ? graspSetFromJson(j["grasps"], source, n) : GraspSet();
         std::vector<PlanRun> runs;
         for (const auto& r : j.value("runs", nlohmann::json::array())) runs.push_back(planRunFromJson(r, source));
 
@@ -292,6 +327,7 @@ void Workbench::fromJson(const nlohmann::json& j, const std::string& source)
         m_bases = std::move(bases);
         m_demonstrations = std::move(demonstrations);
         recomputeLikeness();
+        m_grasps = std::move(grasps);
         m_runs = std::move(runs);
         m_nextRunId = nextRunId;
         m_planSettings = settings;
@@ -299,6 +335,7 @@ void Workbench::fromJson(const nlohmann::json& j, const std::string& source)
         updateCollision();
         for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) emit configurationChanged(slot);
         emit basesChanged();
+        emit graspsChanged();
         emit runsReset();
         setModified(false);
     };

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "app/controllers/grasp_set.h"
 #include "app/controllers/plan_run.h"
 #include "core/scene/scene_meshes.h"
 #include "core/synergy/likeness.h"
@@ -67,11 +68,15 @@ public:
     const std::vector<synergy::SynergyBasis>& bases() const { return m_bases; }
     /// Adds or replaces (same name) a basis, with how it was made (demonstrations: source, task,
     /// seed, files); recomputes the likeness matrix.
-    /// @throws InputError for a basis of other joints than the scene's.
+    /// A basis may cover part of the scene's joints (a hand's phases and families): its sliders
+    /// move those joints only.
+    /// @throws InputError for a basis with a joint the scene does not have.
     void addBasis(synergy::SynergyBasis basis, nlohmann::json demonstrations = nlohmann::json::object());
     /// How the named basis was made (an empty object when unknown).
     nlohmann::json demonstrations(const std::string& basis) const;
     const synergy::SynergyBasis* basis(const std::string& name) const;
+    /// The likeness of the bases over the scene's joints or, with fewer than two of those, of
+    /// the largest group of bases over the same joints.
     const std::optional<synergy::LikenessMatrix>& likeness() const { return m_likeness; }
     /// The task map of the likeness (3-D, origin at "free" when the session has it), once there
     /// are three bases or more; empty otherwise or when it cannot be made (the warning says why).
@@ -79,8 +84,13 @@ public:
     /// Distance [rad] of `q` from B_q of the named basis, or -1 when there is no such basis.
     double distanceToSubspace(const std::string& basis, const Eigen::VectorXd& q) const;
     /// Sets the current configuration to the point of B_q of the named basis at coordinates z
-    /// (mu + sum z_j sigma_j u_j, z of the PMDs kept); does nothing for an unknown basis.
+    /// (mu + sum z_j sigma_j u_j, z of the PMDs kept; joints the basis does not cover keep their
+    /// values); does nothing for an unknown basis.
     void moveInSubspace(const std::string& basis, const Eigen::VectorXd& z);
+
+    /// The grasp analysis of a hand-arm session: goals, guidance bases, phases and families.
+    const GraspSet& grasps() const { return m_grasps; }
+    void setGrasps(GraspSet grasps);
 
     const std::vector<PlanRun>& runs() const { return m_runs; }
     /// Adds a run, numbering it; returns its id.
@@ -102,6 +112,7 @@ signals:
     void configurationChanged(sinergia::app::ConfigSlot slot);
     void collisionChanged(const QStringList& pairs);
     void basesChanged();
+    void graspsChanged();
     void runAdded(int id);
     void runsReset();
     void modifiedChanged(bool modified);
@@ -124,6 +135,7 @@ private:
     std::vector<nlohmann::json> m_demonstrations;  ///< per basis
     std::optional<synergy::LikenessMatrix> m_likeness;
     std::optional<synergy::TaskMap> m_taskMap;
+    GraspSet m_grasps;
     std::vector<PlanRun> m_runs;
     int m_nextRunId = 1;
     PlanSettings m_planSettings;

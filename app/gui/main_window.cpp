@@ -59,6 +59,15 @@ widgets::ResultRow rowOf(const PlanRun& run)
     row.query = run.settings.task.empty() ? QObject::tr("start → goal") : QString::fromStdString(run.settings.task);
     row.planner = QString::fromStdString(run.settings.planner);
     row.basis = run.settings.basis.empty() ? QObject::tr("full space") : QString::fromStdString(run.settings.basis);
+    if (!run.settings.goals.empty()) {
+        // a multi-goal run: the goal it reached, and the synergies that guided it
+        const int reached = run.metrics.value("goal_index", -1);
+        row.query = reached >= 0 && size_t(reached) < run.settings.goals.size()
+                        ? QObject::tr("start → %1").arg(QString::fromStdString(run.settings.goals[size_t(reached)]))
+                        : QObject::tr("start → grasp goals");
+        if (run.settings.planner == "SynergyRRTConnect" && run.settings.guidance != "none")
+            row.basis = QObject::tr("%1 synergies").arg(QString::fromStdString(run.settings.guidance));
+    }
     row.seed = run.settings.seed;
     row.timeSeconds = run.metrics.value("time_s", 0.0);
     row.iterations = run.metrics.value("iterations", 0ull);
@@ -125,6 +134,7 @@ MainWindow::MainWindow(const planning::PlannerRegistry& registry, const QString&
     connectWorkbench();
     connectPlanning();
     connectAnalysis();
+    connectGrasps();
     connectKinematics();
     updateTitle();
     resize(1500, 950);
@@ -369,6 +379,11 @@ void MainWindow::connectWorkbench()
         m_plannerPanel->setThreads(s.threads);
         m_plannerPanel->setTask(s.task);
         m_plannerPanel->setBasis(s.basis == kMostAlike ? std::string() : s.basis, s.basis == kMostAlike);
+        m_plannerPanel->setGuidance(s.guidance);
+        if (!s.goals.empty()) {
+            m_plannerPanel->setGoals(s.goals);
+            m_plannerPanel->setMultiGoal(true);
+        }
         updateRecentMenu();
         updateTitle();
     });

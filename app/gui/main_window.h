@@ -88,6 +88,8 @@ private:
     void connectAnalysis();
     void connectKinematics();
     void refreshSynergyViews();
+    void connectGrasps();       ///< main_window_grasps.cpp: a hand-arm scene's grasps
+    void refreshGraspViews();
     void refreshJointPanel();
     void startRun();
     bool confirmDiscard();

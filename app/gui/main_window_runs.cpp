@@ -58,6 +58,31 @@ void MainWindow::startRun()
     job.goal = m_workbench->configuration(ConfigSlot::Goal);
     job.partition = m_workbench->partition();
     if (job.settings.task.empty()) job.sectors = planningSectors();
+    job.settings.guidance = m_plannerPanel->guidance();
+    if (m_plannerPanel->multiGoal()) {
+        // start -> any of the checked grasp goals, guided along the session's hand synergies
+        job.settings.task.clear();
+        job.settings.basis.clear();
+        job.basis.reset();
+        job.sectors.reset();
+        job.settings.goals = m_plannerPanel->goals();
+        const GraspSet& set = m_workbench->grasps();
+        for (const std::string& name : job.settings.goals)
+            if (const GoalCandidate* g = set.goal(name)) job.goals.push_back(g->q);
+        if (job.goals.empty()) {
+            m_log->append(widgets::LogView::Level::Warning, tr("check at least one grasp goal"));
+            return;
+        }
+        if (job.settings.planner == "SynergyRRTConnect" && job.settings.guidance != "none") {
+            try {
+                job.guidance = graspGuidance(set, job.settings.goals, job.settings.guidance == "mismatched", m_workbench->bases(),
+                                             job.scene->jointNames());
+            } catch (const std::exception& e) {
+                m_log->append(widgets::LogView::Level::Error, QString::fromUtf8(e.what()));
+                return;
+            }
+        }
+    }
     m_workbench->planSettings() = job.settings;
     m_plan->start(std::move(job));
 }

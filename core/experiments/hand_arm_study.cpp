@@ -59,27 +59,34 @@ std::shared_ptr<const planning::SynergyGuidance> handArmGuidance(const hands::Gr
     return guidance;
 }
 
-HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::PlannerRegistry& registry,
-                                   const HandArmStudyOptions& options, const std::function<void(const std::string&)>& progress)
+HandArmSetup prepareHandArm(const scene::Scene& scene, const HandArmStudyOptions& options,
+                            const std::function<void(const std::string&)>& progress, const StopToken& stop)
 {
     auto say = [&](const std::string& line) {
         if (progress) progress(line);
     };
-    if (options.runs < 1 || options.runs > 10000) throw InputError("", 0, "runs", "must be in [1, 10000]");
-    if (!(options.timeLimit > 0.0)) throw InputError("", 0, "time-limit", "must be positive");
     if (scene.robots().size() != 1 || scene.robotIndex(options.robot) != 0)
         throw InputError(scene.sourcePath(), 0, "robots", "the hand-arm study plans a scene whose only robot is '" + options.robot + "'");
     const auto home = scene.namedConfiguration("home");
     if (!home) throw InputError(scene.sourcePath(), 0, "configurations", "the hand-arm study starts from a configuration named 'home'");
 
-    HandArmStudyResult out;
+    HandArmSetup out;
+    // false when cancelled: `out` is returned as far as it got
+    auto stage = [&](const std::string& line) {
+        if (stop.stopRequested()) {
+            out.cancelled = true;
+            return false;
+        }
+        say(line);
+        return true;
+    };
     const auto begin = Clock::now();
-    say("recording the grasp demonstrations");
+    if (!stage("recording the grasp demonstrations")) return out;
     out.recording = options.recording ? *options.recording : hands::recordGraspDemonstrations(scene, options.robot, *home, options.glove);
-    say("mapping " + std::to_string(out.recording.samples.size()) + " glove samples onto the arm and hand");
+    if (!stage("mapping " + std::to_string(out.recording.samples.size()) + " glove samples onto the arm and hand")) return out;
     out.mapping = hands::mapGloveRecording(scene, options.robot, out.recording, *home);
     if (out.mapping.mapped < 2) throw InputError("", 0, "glove", "no glove sample could be mapped onto the arm");
-    say("phases, families and their synergies");
+    if (!stage("phases, families and their synergies")) return out;
     out.synergies = hands::computeGraspSynergies(out.mapping, options.families, options.phases);
     out.partition = synergy::buildVelocityPartition(synergy::jointVelocities(out.mapping.joints, out.recording.rate),
                                                     std::min<int>(options.partitionMinSamples, int(out.mapping.mapped / 2)));
@@ -103,6 +110,7 @@ HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::Pl
             throw InputError(scene.sourcePath(), 0, "configurations", "the study's start (home with the hand's rest posture) is in collision: " +
                                                                           report.pairs.front().first + " - " + report.pairs.front().second);
     }
+    if (!stage("the start and the grasp goals on " + options.object)) return out;
     out.goals = graspGoals(scene, options.robot, options.object, out.mapping, options.families, out.start);
     {
         // how hard the query is: the straight segment from the start to each goal
@@ -121,6 +129,19 @@ HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::Pl
         }
     }
     out.demonstrationSeconds = std::chrono::duration<double>(Clock::now() - begin).count();
+    return out;
+}
+
+HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::PlannerRegistry& registry,
+                                   const HandArmStudyOptions& options, const std::function<void(const std::string&)>& progress)
+{
+    auto say = [&](const std::string& line) {
+        if (progress) progress(line);
+    };
+    if (options.runs < 1 || options.runs > 10000) throw InputError("", 0, "runs", "must be in [1, 10000]");
+    if (!(options.timeLimit > 0.0)) throw InputError("", 0, "time-limit", "must be positive");
+    HandArmStudyResult out;
+    static_cast<HandArmSetup&>(out) = prepareHandArm(scene, options, progress);
 
     std::vector<Eigen::VectorXd> goals;
     for (const auto& g : out.goals)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/common/stop_token.h"
 #include "core/experiments/grasp_goals.h"
 #include "core/experiments/plan_query.h"
 #include "core/hands/glove_mapping.h"
@@ -64,16 +65,34 @@ struct HandArmCase {
     std::vector<nlohmann::json> records;                  ///< per run: seed, status and metrics
 };
 
-struct HandArmStudyResult {
+/// What the study stands on before it plans: the grasp demonstrations, their mapping onto the
+/// arm-hand, phases, families and synergies, the Q_P partition, and the multi-goal query (the
+/// start and one grasp goal per family). The window's grasp analysis is this too.
+struct HandArmSetup {
     hands::GloveRecording recording;
     hands::GraspMapping mapping;
     hands::GraspSynergies synergies;
     synergy::VelocityPartition partition;
     Eigen::VectorXd start;
     std::vector<GraspGoal> goals;
-    std::vector<HandArmCase> cases;   ///< kHandArmCases' order, then kHandArmAblationCases' when asked
-    double demonstrationSeconds = 0.0, planningSeconds = 0.0;
+    double demonstrationSeconds = 0.0;
+    bool cancelled = false;  ///< stopped between two stages: what follows the last one done is empty
 };
+
+struct HandArmStudyResult : HandArmSetup {
+    std::vector<HandArmCase> cases;   ///< kHandArmCases' order, then kHandArmAblationCases' when asked
+    double planningSeconds = 0.0;
+};
+
+/// The study's demonstration stage on a hand-arm scene: records (or takes options.recording),
+/// maps, splits the phases, computes the synergies and the partition, and finds the start (home
+/// with the hand at its rest posture) and the grasp goals on options.object (invalid ones too,
+/// with why). Only options.glove, recording, families, phases, robot, object and
+/// partitionMinSamples are used. `stop` is asked between the stages (then `cancelled`).
+/// @throws InputError for a scene without the robot, its `home` or the object, a start that
+///         collides, or demonstrations that cannot be mapped or split.
+HandArmSetup prepareHandArm(const scene::Scene& scene, const HandArmStudyOptions& options,
+                            const std::function<void(const std::string&)>& progress = {}, const StopToken& stop = {});
 
 /// Runs the study on a hand-arm scene (scenes/hand_arm). `progress` gets a line per step.
 /// @throws InputError for a scene without the robot or object, or options out of range.

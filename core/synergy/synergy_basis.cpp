@@ -199,4 +199,17 @@ SynergyBasis basisFromJson(const nlohmann::json& json, const std::string& path)
     return b;
 }
 
+std::vector<int> basisColumns(const SynergyBasis& basis, const std::vector<std::string>& names)
+{
+    std::vector<int> columns;
+    columns.reserve(basis.jointNames.size());
+    for (const std::string& joint : basis.jointNames) {
+        const auto it = std::find(names.begin(), names.end(), joint);
+        if (it == names.end())
+            throw InputError(basis.name, 0, "joint_names", "the basis's joint '" + joint + "' is not one of the configuration's");
+        columns.push_back(int(it - names.begin()));
+    }
+    return columns;
+}
+
 }  // namespace sinergia::synergy

@@ -64,4 +64,9 @@ SynergyBasis readBasisJson(const std::string& path);
 nlohmann::json basisToJson(const SynergyBasis& basis);
 SynergyBasis basisFromJson(const nlohmann::json& json, const std::string& source);
 
+/// Where the basis's joints are in a configuration with joint names `names`: one column per
+/// basis joint, in basis order. A basis may cover part of the joints (a hand's among an arm-hand's).
+/// @throws InputError (naming the basis, field joint_names) for a joint that `names` does not have.
+std::vector<int> basisColumns(const SynergyBasis& basis, const std::vector<std::string>& names);
+
 }  // namespace sinergia::synergy

@@ -19,6 +19,7 @@
 #include "core/synergy/sector_partition.h"
 #include "core/trajectory/exporters.h"
 #include "tests/support/screenshots.h"
+#include "tests/support/window_parts.h"
 #include "tests/support/temp_dir.h"
 #include "widgets/animation_bar.h"
 #include "widgets/ik_panel.h"
@@ -64,14 +65,7 @@ const QString kScene = SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml";
 
 using test::saveScreenshot;
 
-/// A part of the window, found by its object name (the window exposes its controllers only).
-template <typename T>
-T* part(const QWidget& window, const char* name)
-{
-    T* found = window.findChild<T*>(QString::fromLatin1(name));
-    if (!found) qFatal("the window has no %s named %s", T::staticMetaObject.className(), name);
-    return found;
-}
+using test::part;
 
 }  // namespace
 
@@ -83,14 +77,7 @@ private:
 
     std::unique_ptr<app::MainWindow> openWindow(const QString& file = kScene, const QString& recovery = {})
     {
-        auto window = std::make_unique<app::MainWindow>(m_registry, recovery);
-        window->show();
-        QSignalSpy opened(&window->session(), &app::SessionController::opened);
-        QSignalSpy failed(&window->session(), &app::SessionController::failed);
-        window->session().open(file);
-        if (!opened.wait(20000))
-            qWarning("the file did not open: %s", failed.isEmpty() ? "" : qPrintable(failed.first().at(0).toString()));
-        return window;
+        return test::openWindow(m_registry, file, recovery);
     }
 
     /// Runs a plan through the panel and waits for the result.
