@@ -262,6 +262,12 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
                               {"clustering", {{"agreement", syn.clustering.agreement}, {"rand_index", syn.clustering.randIndex}}},
                               {"shape_breaks", breaks}};
     for (const auto& s : syn.splits) summary["phase_split"].push_back({{"grasp_type", hands::graspTypes()[size_t(s.graspType)].name}, {"tau", s.tau}});
+    // the query itself, so that it can be planned again (plan --start/--goal, Python)
+    summary["start"] = std::vector<double>(r.start.data(), r.start.data() + r.start.size());
+    summary["goals"] = nlohmann::json::array();
+    for (const auto& g : r.goals)
+        summary["goals"].push_back({{"family", syn.grouping.names[size_t(g.family)]}, {"valid", g.valid}, {"why", g.why},
+                                    {"q", std::vector<double>(g.q.data(), g.q.data() + g.q.size())}});
     for (const auto& cs : r.cases) {
         summary[cs.name] = caseJson(cs);
         records[cs.name] = cs.records;

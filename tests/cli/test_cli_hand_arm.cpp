@@ -45,6 +45,13 @@ TEST(CliHandArm, ReproducesTheStudyOnASmallConfiguration)
         EXPECT_EQ(summary[c]["runs"], 2);
     }
     EXPECT_EQ(summary["q"].size(), 5u);
+    // the query, to plan it again: the start and one goal per family, 22 joints each
+    EXPECT_EQ(summary["start"].size(), 22u);
+    ASSERT_EQ(summary["goals"].size(), 4u);
+    for (const auto& g : summary["goals"]) {
+        EXPECT_TRUE(g.contains("family"));
+        if (g.value("valid", false)) EXPECT_EQ(g["q"].size(), 22u);
+    }
     const std::string readme = readAll((fs::path(out) / "README.md").string());
     for (const char* section : {"Accumulated variance", "Phase split", "Clustering check", "classic", "mismatched"})
         EXPECT_NE(readme.find(section), std::string::npos) << section;
