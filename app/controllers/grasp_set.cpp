@@ -5,6 +5,7 @@
 #include "core/hands/grasp_taxonomy.h"
 #include "core/planning/synergy_guidance.h"
 #include "core/synergy/subspace.h"
+#include "core/synergy/velocity_partition.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,6 +58,7 @@ GraspSet graspSetOf(const experiments::HandArmSetup& setup, const std::string& o
                   {"hand_joints", s.preGrasp.jointNames.size()},
                   {"clustering_agreement", s.clustering.agreement},
                   {"samples", setup.mapping.mapped}};
+    set.partition = std::make_shared<const synergy::VelocityPartition>(setup.partition);
     return set;
 }
 
@@ -77,7 +79,9 @@ nlohmann::json graspSetToJson(const GraspSet& set)
     for (const auto& g : set.goals)
         goals.push_back({{"name", g.name}, {"family", g.family}, {"valid", g.valid}, {"why", g.why}, {"basis", g.basis},
                          {"q", std::vector<double>(g.q.data(), g.q.data() + g.q.size())}});
-    return {{"object", set.object}, {"start_basis", set.startBasis}, {"goals", goals}, {"phases", set.phases}};
+    nlohmann::json j = {{"object", set.object}, {"start_basis", set.startBasis}, {"goals", goals}, {"phases", set.phases}};
+    if (set.partition) j["partition"] = synergy::partitionToJson(*set.partition);
+    return j;
 }
 
 GraspSet graspSetFromJson(const nlohmann::json& j, const std::string& source, int dof)
@@ -106,6 +110,13 @@ GraspSet graspSetFromJson(const nlohmann::json& j, const std::string& source, in
             if (c.valid) c.q = Eigen::Map<const Eigen::VectorXd>(q.data(), Eigen::Index(q.size()));
             if (set.goal(c.name)) fail("goals.name", "goal '" + c.name + "' is named twice");
             set.goals.push_back(std::move(c));
+        }
+        if (j.contains("partition")) {
+            try {
+                set.partition = std::make_shared<const synergy::VelocityPartition>(synergy::partitionFromJson(j["partition"], source));
+            } catch (const InputError& e) {
+                fail("partition." + e.field(), e.message());
+            }
         }
     } catch (const nlohmann::json::exception& e) {
         fail("", std::string("malformed: ") + e.what());

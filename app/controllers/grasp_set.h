@@ -15,6 +15,9 @@ struct HandArmSetup;
 namespace sinergia::planning {
 struct SynergyGuidance;
 }
+namespace sinergia::synergy {
+struct VelocityPartition;
+}
 
 namespace sinergia::app {
 
@@ -40,6 +43,8 @@ struct GraspSet {
     /// samples, q), `families` (name, types, q), `pre_grasp_q`, `hand_joints`,
     /// `clustering_agreement`, `samples`.
     nlohmann::json phases = nlohmann::json::object();
+    /// The velocity synergies of the grasp demonstrations (22-D): Q_P of the runs when the scene names no partition.
+    std::shared_ptr<const synergy::VelocityPartition> partition;
 
     bool empty() const { return goals.empty(); }
     const GoalCandidate* goal(const std::string& name) const;

@@ -54,8 +54,9 @@ public:
     std::shared_ptr<const scene::MeshLibrary> meshes() const { return m_meshes; }
     std::shared_ptr<const scene::Scene> scene() const { return m_scene; }
     const collision::CollisionWorld* world() const { return m_world.get(); }
-    /// The Free-movement velocity partition the scene names, or nullptr.
-    std::shared_ptr<const synergy::VelocityPartition> partition() const { return m_partition; }
+    /// The Free-movement velocity partition the scene names, else the grasp demonstrations'
+    /// (grasps()), or nullptr.
+    std::shared_ptr<const synergy::VelocityPartition> partition() const { return m_partition ? m_partition : m_grasps.partition; }
 
     const Eigen::VectorXd& configuration(ConfigSlot slot) const { return m_configs[size_t(slot)]; }
     /// Sets a configuration; undoable edits go through the undo stack (merging a slider drag).

@@ -5,6 +5,7 @@
 #include "core/hands/allegro_hand.h"
 #include "core/scene/scene.h"
 #include "widgets/log_view.h"
+#include "widgets/partition_panel.h"
 #include "widgets/planner_panel.h"
 #include "widgets/synergy_panel.h"
 #include "widgets/tasks_panel.h"
@@ -84,6 +85,7 @@ void MainWindow::refreshGraspViews()
         why << QString::fromStdString(g.why);
     }
     m_plannerPanel->setGoalCandidates(names, usable, why);
+    m_partition->setPartition(m_workbench->partition());  // the grasp demonstrations' when the scene names none
 
     const nlohmann::json& p = set.phases;
     std::vector<QStringList> rows;

@@ -210,7 +210,7 @@ Eigen::VectorXd readVec(const nlohmann::json& j, size_t size, const std::string&
 
 }  // namespace
 
-void writePartitionJson(const std::string& path, const VelocityPartition& p)
+nlohmann::json partitionToJson(const VelocityPartition& p)
 {
     nlohmann::json json;
     json["joint_names"] = p.jointNames;
@@ -221,12 +221,18 @@ void writePartitionJson(const std::string& path, const VelocityPartition& p)
                                  {"covariance", mat(c.covariance)}, {"sigma", vec(c.sigma)}, {"vectors", mat(c.vectors.transpose())},
                                  {"axis", c.axis}, {"split", c.split}, {"left", c.left}, {"right", c.right},
                                  {"split_likeness", c.splitLikeness}});
-    writeFileAtomically(path, dumpJson(json, 1) + "\n");
+    return json;
 }
 
-VelocityPartition readPartitionJson(const std::string& path)
+void writePartitionJson(const std::string& path, const VelocityPartition& p)
 {
-    const nlohmann::json json = readJsonFile(path);
+    writeFileAtomically(path, dumpJson(partitionToJson(p), 1) + "\n");
+}
+
+VelocityPartition readPartitionJson(const std::string& path) { return partitionFromJson(readJsonFile(path), path); }
+
+VelocityPartition partitionFromJson(const nlohmann::json& json, const std::string& path)
+{
     VelocityPartition p;
     try {
         const JsonFields fields(path);

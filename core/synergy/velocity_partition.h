@@ -3,6 +3,7 @@
 #include "core/synergy/joint_table.h"
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,9 @@ VelocityPartition buildVelocityPartition(const VelocitySamples& samples, int min
 void writePartitionJson(const std::string& path, const VelocityPartition& partition);
 /// @throws InputError naming the file and field.
 VelocityPartition readPartitionJson(const std::string& path);
+/// The partition file's JSON object, and back (errors name `source` as the file).
+nlohmann::json partitionToJson(const VelocityPartition& partition);
+VelocityPartition partitionFromJson(const nlohmann::json& json, const std::string& source);
 /// A partition file: Sinergia's JSON, or Kautham's synergy-tree XML (".xml",
 /// readKauthamSynergyTree()). @throws InputError naming the file and field.
 VelocityPartition readVelocityPartition(const std::string& path);

@@ -35,6 +35,8 @@
 #include <QTableWidget>
 #include <QTest>
 
+#include <cmath>
+
 using namespace sinergia;
 
 namespace {
@@ -150,6 +152,9 @@ private slots:
         j = app::graspSetToJson(set);
         j["goals"][0]["name"] = 3;
         QVERIFY(refused(j, "grasps"));
+        j = app::graspSetToJson(set);
+        j["partition"] = {{"cells", 3}};
+        QVERIFY(refused(j, "grasps.partition"));
 
         // guidance: proper takes each goal's basis, mismatched the next family's; a missing basis is named
         const std::vector<std::string> names = scene::loadScene(kHandArmScene.toStdString())->jointNames();
@@ -233,6 +238,7 @@ private slots:
         bool atAGoal = false;
         for (const auto& name : valid) atAGoal = atAGoal || (guided.path.waypoints.back() - set.goal(name)->q).norm() < 1e-9;
         QVERIFY(atAGoal);
+        QVERIFY(std::isfinite(guided.humanLikeness));  // Q_P against the grasp demonstrations' velocity synergies
         // the results name the goal reached and the guidance
         auto* results = part<QAbstractItemModel>(*window, "resultsModel");
         QVERIFY(results->data(results->index(results->rowCount() - 1, 2)).toString().startsWith("start → grasp "));
