@@ -11,6 +11,7 @@
 #include "core/planning/synergy_space.h"
 #include "core/scene/scene.h"
 
+#include <functional>
 #include <memory>
 
 namespace sinergia::experiments {
@@ -87,13 +88,23 @@ planning::TaskPlanRequest taskRequest(const PlanQuery& query)
     return request;
 }
 
-/// Point to point in the sector synergy space (SEED_SPECS S5.6): from the start with its arms
-/// on its sector's B_p to the goal's likewise, joined by straight segments.
-void planInSectors(PlanOutcome& out, const collision::CollisionWorld& world, const planning::PlannerRegistry& registry,
-                   const PlanQuery& query, const StopToken& stop)
+/// An end of a point-to-point run moved onto the space: the configuration, the space's
+/// coordinates of it and how far it moved [rad].
+struct Projected {
+    Eigen::VectorXd point, z;
+    double distance = 0.0;
+};
+
+/// Point to point in a subspace or steering space: from the start's projection to the goal's,
+/// joined to them by straight segments, as a task query of one member. An end that is invalid, or
+/// whose projection cannot be joined to it, makes the run invalid_start / invalid_goal; with
+/// `rootUnjoined` (a space whose coordinates are the configuration) such an end that is valid
+/// itself roots its tree instead (metrics start_snapped, goal_snapped).
+void planBetweenProjections(PlanOutcome& out, const collision::CollisionWorld& world, const planning::PlanningSpace& space,
+                            const planning::PlannerRegistry& registry, const PlanQuery& query, const StopToken& stop,
+                            const std::function<Projected(const Eigen::VectorXd&)>& project, const std::string& onto, bool rootUnjoined)
 {
     const scene::Scene& scene = world.scene();
-    const planning::SectorSpace space(scene, *query.sectors);
     out.space = space.kind();
     out.motionResolution = scene.motionResolution();
     registry.resolve(query.plan.planner, query.plan.params);  // bad input before any check
@@ -101,35 +112,44 @@ void planInSectors(PlanOutcome& out, const collision::CollisionWorld& world, con
     planning::TaskQuery member;
     member.start = query.start;
     member.goal = query.goal;
-    member.startProjected = member.zStart = space.projected(query.start);
-    member.goalProjected = member.zGoal = space.projected(query.goal);
-    // a start or goal that cannot be snapped to its sector's B_p (its projection or the straight
-    // segment collides: a grasp 5 mm from its object) roots its tree itself; the trees' other
-    // states are all projected
-    const std::string onto = "its sector's B_p";
-    bool snapped[2] = {true, true};
     for (int end = 0; end < 2; ++end) {
         const Eigen::VectorXd& q = end == 0 ? query.start : query.goal;
-        Eigen::VectorXd& projected = end == 0 ? member.startProjected : member.goalProjected;
-        const char* name = end == 0 ? "start" : "goal";
-        if (!scene.withinLimits(q) || context.inCollision(q)) {
+        Projected p = project(q);
+        std::string why = whyNotJoined(world, context, scene, q, p.point, end == 0, onto);
+        const bool valid = scene.withinLimits(q) && !context.inCollision(q);
+        if (rootUnjoined) out.metrics[end == 0 ? "start_snapped" : "goal_snapped"] = why.empty();
+        if (!why.empty() && rootUnjoined && valid) {
+            p = {q, q, 0.0};
+            why.clear();
+        }
+        if (!why.empty()) {
             out.status = end == 0 ? PlanStatus::InvalidStart : PlanStatus::InvalidGoal;
-            out.message = std::string(name) + (scene.withinLimits(q) ? " is in collision" : " is outside the joint limits");
+            out.message = std::string(end == 0 ? "start " : "goal ") + why;
             return;
         }
-        if (!whyNotJoined(world, context, scene, q, projected, end == 0, onto).empty()) {
-            projected = q;
-            snapped[end] = false;
-        }
+        (end == 0 ? member.startProjected : member.goalProjected) = p.point;
+        (end == 0 ? member.zStart : member.zGoal) = p.z;
+        member.distance += p.distance;
     }
-    member.zStart = member.startProjected;
-    member.zGoal = member.goalProjected;
-    out.metrics["start_snapped"] = snapped[0];
-    out.metrics["goal_snapped"] = snapped[1];
-    member.distance = (member.start - member.startProjected).norm() + (member.goal - member.goalProjected).norm();
-    out.metrics["start_sector"] = space.sector(member.startProjected);
-    out.metrics["goal_sector"] = space.sector(member.goalProjected);
     planMember(out, world, space, registry, member, query, stop);
+}
+
+/// Point to point in the sector synergy space (SEED_SPECS S5.6): from the start with its arms
+/// on its sector's B_p to the goal's likewise. A start or goal that cannot be snapped to its
+/// sector's B_p (its projection or the straight segment collides: a grasp 5 mm from its object)
+/// roots its tree itself; the trees' other states are all projected.
+void planInSectors(PlanOutcome& out, const collision::CollisionWorld& world, const planning::PlannerRegistry& registry,
+                   const PlanQuery& query, const StopToken& stop)
+{
+    const planning::SectorSpace space(world.scene(), *query.sectors);
+    planBetweenProjections(out, world, space, registry, query, stop, [&space](const Eigen::VectorXd& q) {
+        const Eigen::VectorXd p = space.projected(q);
+        return Projected{p, p, (q - p).norm()};
+    }, "its sector's B_p", true);
+    if (out.queries && !out.queries->queries.empty()) {
+        out.metrics["start_sector"] = space.sector(out.queries->queries.front().startProjected);
+        out.metrics["goal_sector"] = space.sector(out.queries->queries.front().goalProjected);
+    }
 }
 
 void planMember(PlanOutcome& out, const collision::CollisionWorld& world, const planning::PlanningSpace& space,
@@ -163,30 +183,10 @@ void planPointToPoint(PlanOutcome& out, const scene::Scene& scene, const plannin
     }
     // in B_q: one query whose members are the start and the goal themselves
     const planning::SynergySpace space(scene, *query.basis, query.pmds);
-    out.space = space.kind();
-    out.motionResolution = scene.motionResolution();
-    registry.resolve(query.plan.planner, query.plan.params);  // bad input before any check
-    collision::CollisionContext context(world);
-    planning::TaskQuery member;
-    member.start = query.start;
-    member.goal = query.goal;
-    const synergy::SubspaceProjection ps = space.box().project(query.start), pg = space.box().project(query.goal);
-    if (std::string why = whyNotJoined(world, context, scene, query.start, ps.point, true); !why.empty()) {
-        out.status = PlanStatus::InvalidStart;
-        out.message = "start " + why;
-        return;
-    }
-    if (std::string why = whyNotJoined(world, context, scene, query.goal, pg.point, false); !why.empty()) {
-        out.status = PlanStatus::InvalidGoal;
-        out.message = "goal " + why;
-        return;
-    }
-    member.startProjected = ps.point;
-    member.goalProjected = pg.point;
-    member.zStart = ps.z;
-    member.zGoal = pg.z;
-    member.distance = ps.distance + pg.distance;
-    planMember(out, world, space, registry, member, query, stop);
+    planBetweenProjections(out, world, space, registry, query, stop, [&space](const Eigen::VectorXd& q) {
+        const synergy::SubspaceProjection p = space.box().project(q);
+        return Projected{p.point, p.z, p.distance};
+    }, "B_q", false);
 }
 
 void planMultiGoal(PlanOutcome& out, const scene::Scene& scene, const planning::PlannerRegistry& registry, const PlanQuery& query,
