@@ -37,7 +37,7 @@ sinergia_test(test_benchmark SOURCES core/test_benchmark.cpp DEPS sinergia::expe
 sinergia_test(test_human_likeness SOURCES core/test_human_likeness.cpp DEPS sinergia::synergy sinergia::demos)
 sinergia_test(test_trajectory SOURCES core/test_trajectory.cpp DEPS sinergia::trajectory sinergia::synergy sinergia::scene)
 sinergia_test(test_interop SOURCES core/test_interop.cpp DEPS sinergia::interop)
-sinergia_test(test_kautham SOURCES core/test_kautham.cpp DEPS sinergia::interop sinergia::collision)
+sinergia_test(test_kautham SOURCES core/test_kautham.cpp DEPS sinergia::interop sinergia::experiments sinergia::collision)
 sinergia_test(test_time_optimal SOURCES core/test_time_optimal.cpp DEPS sinergia::trajectory)
 sinergia_test(test_bullet_cross_check SOURCES core/test_bullet_cross_check.cpp DEPS sinergia::collision_bullet sinergia::scene)
 sinergia_test(test_sim SOURCES core/test_sim.cpp DEPS sinergia::sim sinergia::planning)

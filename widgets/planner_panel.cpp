@@ -169,7 +169,10 @@ void PlannerPanel::setGoalCandidates(const QStringList& names, const std::vector
     if (!checked.empty()) setGoals(checked);
     // the Plan choice follows: "start → grasp goals" while there are candidates
     const int at = m_task->findData("goals", kKindRole);
-    if (names.isEmpty() && at >= 0) m_task->removeItem(at);
+    if (names.isEmpty() && at >= 0) {
+        if (m_task->currentIndex() == at) m_task->setCurrentIndex(0);  // back to start -> goal, not to whatever follows
+        m_task->removeItem(at);
+    }
     if (!names.isEmpty() && at < 0) m_task->insertItem(1, kGraspGoals, "goals");
     updateModeWidgets();
 }

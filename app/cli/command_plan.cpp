@@ -72,6 +72,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     std::optional<synergy::SynergyBasis> basis;
     std::shared_ptr<const scene::Scene> scene;
     nlohmann::json kautham;
+    std::shared_ptr<const synergy::VelocityPartition> kauthamTree;  // the problem's SynergyTree
     if (cli.option("query")) {
         // a Kautham problem's query, planned as Kautham plans it: its planner and its controls
         for (const char* other : {"task", "start", "goal", "sectors", "basis"})
@@ -92,6 +93,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
         if (!cli.flag("simplify")) query.plan.simplify = settings.plan.simplify;
         scene = prepared.scene;
         basis = prepared.basis;
+        kauthamTree = prepared.synergyTree;
         kautham = {{"problem", path},
                     {"query", n},
                     {"planner", settings.mapping},
@@ -113,7 +115,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     }
     query.sectors = sectors ? &*sectors : nullptr;
     const std::optional<synergy::VelocityPartition> partition = partitionFor(cli, *scene);
-    query.partition = partition ? &*partition : nullptr;
+    query.partition = partition ? &*partition : kauthamTree.get();
     const bool task = cli.option("task").has_value();
     if (task) {
         query.kind = experiments::PlanQuery::Kind::Task;

@@ -75,6 +75,7 @@ bool AnalysisController::computeBases(std::shared_ptr<const scene::Scene> scene,
 bool AnalysisController::analyseGrasps(std::shared_ptr<const scene::Scene> scene, const GraspAnalysisOptions& options)
 {
     auto analysis = std::make_shared<GraspAnalysis>();
+    analysis->scene = scene;
     return m_runner.start(
         [scene, options, analysis](const StopToken& stop, const JobRunner::Report& report) {
             experiments::HandArmStudyOptions study;
@@ -88,7 +89,7 @@ bool AnalysisController::analyseGrasps(std::shared_ptr<const scene::Scene> scene
                 const experiments::HandArmSetup setup = experiments::prepareHandArm(
                     *scene, study, [&](const std::string& line) { report(JobProgress::ofSteps(stage++, 4, QString::fromStdString(line))); },
                     stop);
-                if (setup.cancelled) {
+                if (setup.cancelled || stop.stopRequested()) {
                     analysis->error = tr("cancelled");
                     return;
                 }

@@ -32,6 +32,7 @@ struct BasisSource {
 /// A hand-arm scene's grasp analysis (the hand-arm study's demonstration stage): the hand's
 /// phase and family bases, the grasp set, the study's start; or why it failed.
 struct GraspAnalysis {
+    std::shared_ptr<const scene::Scene> scene;  ///< the scene it was made for
     std::vector<BasisSource> bases;  ///< kPreGraspBasis, then "grasp <family>" per family
     GraspSet grasps;
     Eigen::VectorXd start;           ///< home with the hand at its rest posture

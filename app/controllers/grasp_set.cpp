@@ -86,7 +86,29 @@ nlohmann::json graspSetToJson(const GraspSet& set)
 
 GraspSet graspSetFromJson(const nlohmann::json& j, const std::string& source, int dof)
 {
-    auto fail = [&](const std::string& field, const std::string& why) { throw InputError(source, 0, "grasps." + field, why); };
+    auto fail = [&](const std::string& field, const std::string& why) {
+        throw InputError(source, 0, field.empty() ? "grasps" : "grasps." + field, why);
+    };
+    // the table is shown as it is: every field of the type the panel reads
+    auto checkTable = [&](const nlohmann::json& phases) {
+        auto expect = [&](const nlohmann::json& o, const char* key, bool text, const std::string& field) {
+            if (!o.contains(key)) return;
+            const nlohmann::json& v = o[key];
+            if (text ? !v.is_string() : !(v.is_number() && std::isfinite(v.get<double>())))
+                fail(field + "." + key, text ? "must be text" : "must be a finite number");
+        };
+        for (const char* list : {"types", "families"}) {
+            if (!phases.contains(list)) continue;
+            if (!phases[list].is_array()) fail(std::string("phases.") + list, "must be a list");
+            for (const auto& row : phases[list]) {
+                const std::string field = std::string("phases.") + list;
+                if (!row.is_object()) fail(field, "each entry must be an object");
+                for (const char* key : {"type", "label", "family", "name"}) expect(row, key, true, field);
+                for (const char* key : {"tau", "log_likeness", "samples", "q", "types"}) expect(row, key, false, field);
+            }
+        }
+        for (const char* key : {"pre_grasp_q", "hand_joints", "clustering_agreement", "samples"}) expect(phases, key, false, "phases");
+    };
     if (!j.is_object()) fail("", "must be an object");
     GraspSet set;
     try {
@@ -94,6 +116,7 @@ GraspSet graspSetFromJson(const nlohmann::json& j, const std::string& source, in
         set.startBasis = j.value("start_basis", std::string(kPreGraspBasis));
         set.phases = j.value("phases", nlohmann::json::object());
         if (!set.phases.is_object()) fail("phases", "must be an object");
+        checkTable(set.phases);
         const nlohmann::json goals = j.value("goals", nlohmann::json::array());
         if (!goals.is_array()) fail("goals", "must be a list");
         for (const auto& g : goals) {

@@ -205,7 +205,8 @@ void Workbench::recomputeLikeness()
     m_likeness = synergy::likenessMatrix(*group, names);
     if (group->size() < 3) return;
     try {
-        m_taskMap = synergy::computeTaskMap(*m_likeness, 3, basis("free") ? "free" : "");
+        const bool free = std::find(names.begin(), names.end(), "free") != names.end();
+        m_taskMap = synergy::computeTaskMap(*m_likeness, 3, free ? "free" : "");
     } catch (const std::exception& e) {
         emit warning(tr("task map: %1").arg(QString::fromUtf8(e.what())));
     }
@@ -279,7 +280,7 @@ nlohmann::json Workbench::toJson() const
         for (Eigen::Index r = 0; r < m_likeness->values.rows(); ++r)
             j["likeness"]["values"].push_back(toStd(m_likeness->values.row(r).transpose()));
     }
-    if (!m_grasps.empty()) j["grasps"] = graspSetToJson(m_grasps);
+    if (!m_grasps.empty() || m_grasps.partition) j["grasps"] = graspSetToJson(m_grasps);
     j["runs"] = nlohmann::json::array();
     for (const auto& r : m_runs) j["runs"].push_back(planRunToJson(r));
     j["next_run_id"] = m_nextRunId;
@@ -316,6 +317,8 @@ void Workbench::fromJson(const nlohmann::json& j, const std::string& source)
             demonstrations.push_back(b.value("demonstrations", nlohmann::json::object()));
         }
         GraspSet grasps = j.contains("grasps") ? graspSetFromJson(j["grasps"], source, n) : GraspSet();
+        if (grasps.partition && !synergy::partitionMatches(*grasps.partition, m_scene->jointNames()))
+            throw InputError(source, 0, "grasps.partition.joint_names", "the partition is not over the scene's joints");
         std::vector<PlanRun> runs;
         for (const auto& r : j.value("runs", nlohmann::json::array())) runs.push_back(planRunFromJson(r, source));
 

@@ -53,6 +53,10 @@ void MainWindow::connectGrasps()
     });
     connect(m_analysis, &AnalysisController::graspsAnalysed, this, [this](const GraspAnalysis& analysis) {
         m_tasks->setBusy(false);
+        if (analysis.scene != m_workbench->scene()) {
+            m_log->append(widgets::LogView::Level::Warning, tr("grasps: the scene changed while they were analysed; not applied"));
+            return;
+        }
         if (!analysis.error.isEmpty()) {
             m_log->append(widgets::LogView::Level::Warning, tr("grasps: %1").arg(analysis.error));
             m_tasks->showStatus(tr("grasps: %1").arg(analysis.error));

@@ -92,10 +92,14 @@ void MainWindow::connectAnalysis()
 void MainWindow::refreshSynergyViews()
 {
     QStringList names;
-    for (const auto& b : m_workbench->bases()) names << QString::fromStdString(b.name);
+    QStringList whole;  // planning subspaces: the bases over all the scene's joints
+    for (const auto& b : m_workbench->bases()) {
+        names << QString::fromStdString(b.name);
+        if (m_workbench->scene() && b.jointNames == m_workbench->scene()->jointNames()) whole << QString::fromStdString(b.name);
+    }
     m_synergy->setBasisNames(names);
     m_synergy->showBasis(m_workbench->basis(m_synergy->basisName().toStdString()));
-    m_plannerPanel->setBases(names);
+    m_plannerPanel->setBases(whole);
     const auto& likeness = m_workbench->likeness();
     if (likeness) m_heatmap->setPainter([copy = *likeness](QPaintDevice& d) { plots::paintLikenessHeatmap(d, copy); });
     else m_heatmap->setPainter({});

@@ -53,7 +53,9 @@ void MainWindow::startRun()
     job.settings.select = m_plannerPanel->select();
     job.settings.basis = !job.settings.task.empty() && m_plannerPanel->mostAlike() ? kMostAlike : m_plannerPanel->basis();
     if (const auto* basis = m_workbench->basis(job.settings.basis)) job.basis = *basis;
-    if (job.settings.basis == kMostAlike) job.library = m_workbench->bases();
+    if (job.settings.basis == kMostAlike)
+        for (const auto& b : m_workbench->bases())
+            if (b.jointNames == job.scene->jointNames()) job.library.push_back(b);  // not the hand's bases
     job.start = m_workbench->configuration(ConfigSlot::Start);
     job.goal = m_workbench->configuration(ConfigSlot::Goal);
     job.partition = m_workbench->partition();

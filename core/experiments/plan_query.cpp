@@ -8,6 +8,7 @@
 #include "core/planning/planner_registry.h"
 #include "core/planning/planning_space.h"
 #include "core/planning/sector_space.h"
+#include "core/planning/synergy_field.h"
 #include "core/planning/synergy_space.h"
 #include "core/scene/scene.h"
 
@@ -289,12 +290,16 @@ PlanOutcome runPlanQuery(const scene::Scene& scene, const planning::PlannerRegis
     if (query.motionResolution < 0.0) throw InputError("", 0, "resolution", "must be positive");
     const std::shared_ptr<const scene::Scene> checked =
         query.motionResolution > 0.0 ? scene.withMotionResolution(query.motionResolution) : scene.shared_from_this();
+    // the FOS planners follow the partition Q_P is measured against, unless told another
+    PlanQuery run = query;
+    if (!run.plan.synergyField && run.partition)
+        run.plan.synergyField = std::shared_ptr<const synergy::VelocityPartition>(std::shared_ptr<void>(), run.partition);  // borrowed
     PlanOutcome out;
-    switch (query.kind) {
-    case PlanQuery::Kind::PointToPoint: planPointToPoint(out, *checked, registry, query, stop); break;
-    case PlanQuery::Kind::Task: planTaskQueries(out, *checked, registry, query, stop); break;
-    case PlanQuery::Kind::NewTask: planNewTaskQuery(out, *checked, registry, query, stop); break;
-    case PlanQuery::Kind::MultiGoal: planMultiGoal(out, *checked, registry, query, stop); break;
+    switch (run.kind) {
+    case PlanQuery::Kind::PointToPoint: planPointToPoint(out, *checked, registry, run, stop); break;
+    case PlanQuery::Kind::Task: planTaskQueries(out, *checked, registry, run, stop); break;
+    case PlanQuery::Kind::NewTask: planNewTaskQuery(out, *checked, registry, run, stop); break;
+    case PlanQuery::Kind::MultiGoal: planMultiGoal(out, *checked, registry, run, stop); break;
     }
     out.metrics["space"] = out.space;
     out.metrics["motion_resolution"] = out.motionResolution;
@@ -302,6 +307,10 @@ PlanOutcome runPlanQuery(const scene::Scene& scene, const planning::PlannerRegis
     if (query.partition && out.solved() && out.path.waypoints.size() >= 2 && out.path.lengthL1() > 0) {
         out.humanLikeness = synergy::humanLikeness(*query.partition, out.path.waypoints, out.path.jointNames);
         out.metrics["human_likeness"] = out.humanLikeness->index;
+        // what FOSRRTstar minimises, for every planner (in joint space, at the motion resolution)
+        const planning::JointSpace joints(*checked);
+        const planning::SynergyField field(*query.partition, joints, checked->jointNames());
+        out.metrics["upstream_criterion"] = planning::upstreamCriterion(field, out.path.waypoints, checked->motionResolution());
     }
     return out;
 }

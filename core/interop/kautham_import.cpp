@@ -1,9 +1,12 @@
 #include "core/interop/kautham_import.h"
 
+#include "core/synergy/velocity_partition.h"
+
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/interop/kautham_controls.h"
 #include "core/scene/scene_writer.h"
+#include "core/synergy/velocity_partition.h"
 
 #include <Eigen/QR>
 
@@ -39,11 +42,11 @@ constexpr PlannerMapping kPlanners[] = {
     {"omplLazyRRT", "LazyRRT", nullptr},
     {"omplTRRT", "BiTRRT", "T-RRT runs as the bidirectional BiTRRT, on a uniform cost"},
     {"omplTRRTConnect", "BiTRRT", "T-RRT-Connect runs as BiTRRT, on a uniform cost"},
-    {"omplFOSRRTStar", "RRTstar", "the synergy tree's upstream-criterion objective is not reproduced: RRT* on path length"},
+    {"omplFOSRRTStar", "FOSRRTstar", nullptr},
     {"omplFOSRRT", "RRT", "the synergy tree's guidance is not reproduced"},
     {"omplFOSRRTConnect", "RRTConnect", "the synergy tree's guidance is not reproduced"},
-    {"omplFOSVFRRT", "RRT", "the synergy tree's vector field (VF-RRT) is not reproduced: plain RRT"},
-    {"omplMyFOSVFRRT", "RRT", "the synergy tree's vector field (VF-RRT) is not reproduced: plain RRT"},
+    {"omplFOSVFRRT", "VFRRT", nullptr},
+    {"omplMyFOSVFRRT", "VFRRT", "Kautham's own variant of VF-RRT runs as OMPL's VFRRT"},
     {"omplDefault", "RRTConnect", "OMPL's default planner for the space is RRTConnect here"},
 };
 
@@ -100,6 +103,12 @@ KauthamPlanSettings kauthamPlanSettings(const scene::KauthamProblem& problem, co
             s.plan.params["range"] = trimmed();
         } else if (name == "Goal Bias" && declares("goal_bias")) {
             s.plan.params["goal_bias"] = trimmed();
+        } else if (name == "Exploration" && declares("exploration")) {
+            s.plan.params["exploration"] = trimmed();
+        } else if (name == "Initial Lambda" && declares("initial_lambda")) {
+            s.plan.params["initial_lambda"] = trimmed();
+        } else if (name == "Update Frequency" && declares("update_freq")) {
+            s.plan.params["update_freq"] = trimmed();
         } else if (name == "Speed Factor" || name == "Cspace Drawn" || name == "Path Drawn") {
             s.warnings.push_back(where + "parameter '" + name + "' is Kautham's display setting, no effect on planning");
         } else if (name == "Incremental (0/1)") {
@@ -179,6 +188,39 @@ KauthamPlan prepareKauthamPlan(const scene::KauthamProblem& problem, const plann
     plan.controlNames = imported.controls.names;
     plan.scene = std::make_shared<const scene::Scene>(std::move(imported.description));
     plan.basis = kauthamControlBasis(imported.controls, *plan.scene, &plan.controlsNote);
+    // the FOS planners follow the problem's synergy tree, and Q_P is measured against it
+    std::string without;  // why the tree cannot be followed
+    if (!problem.synergyTreePath.empty()) {
+        try {
+            auto tree = std::make_shared<const synergy::VelocityPartition>(synergy::readVelocityPartition(problem.synergyTreePath));
+            if (!synergy::partitionMatches(*tree, plan.scene->jointNames()))
+                throw InputError(problem.synergyTreePath, 0, "Position", "the tree has " + std::to_string(tree->jointNames.size()) +
+                                                                           " DOFs, the problem's robot moves " + std::to_string(plan.scene->dofCount()));
+            plan.synergyTree = tree;
+            plan.settings.plan.synergyField = tree;
+        } catch (const InputError& e) {
+            without = e.what();
+        }
+    } else {
+        without = "the problem names no SynergyTree";
+    }
+    const planning::PlannerInfo* info = registry.find(plan.settings.plan.planner);
+    if (!plan.synergyTree && info && info->field != planning::PlannerInfo::Field::None) {
+        // the base planner, as Kautham would need the tree for the synergy variant
+        const std::string base = info->field == planning::PlannerInfo::Field::Objective ? "RRTstar" : "RRT";
+        const planning::PlannerInfo* baseInfo = registry.find(base);
+        for (auto it = plan.settings.plan.params.begin(); it != plan.settings.plan.params.end();) {
+            const bool declared = std::any_of(baseInfo->params.begin(), baseInfo->params.end(), [&](const auto& d) { return d.name == it->first; });
+            it = declared ? std::next(it) : plan.settings.plan.params.erase(it);
+        }
+        const std::string note = problem.path + ": Planner: " + problem.plannerName + " runs as " + base + " without its synergy tree: " + without;
+        plan.warnings.push_back(note);
+        plan.settings.warnings.push_back(note);
+        plan.settings.plan.planner = base;
+        plan.settings.mapping = problem.plannerName + " -> " + base + " (without its synergy tree)";
+    } else if (!plan.synergyTree && !problem.synergyTreePath.empty()) {
+        plan.warnings.push_back(problem.path + ": Planner: SynergyTree not used (no Q_P against it): " + without);
+    }
     return plan;
 }
 
@@ -203,7 +245,9 @@ KauthamImportFiles writeKauthamImport(const std::string& folder, const scene::Ka
     std::vector<std::string> written;
     const std::string stem = fs::path(problem.path).filename().string();
     const std::string scenePath = (fs::path(folder) / "scene.yaml").string();
-    scene::writeSceneYaml(scenePath, scene->description(),
+    scene::Scene::Description description = scene->description();
+    if (plan.synergyTree) description.velocityPartitionPath = fs::absolute(problem.synergyTreePath).string();  // its FOS planner follows it
+    scene::writeSceneYaml(scenePath, description,
                           "Imported from the Kautham problem " + fs::absolute(problem.path).string() +
                               " by sinergia-cli kautham import.\nThe queries are the configurations queryN_init and queryN_goal; see IMPORT.md.");
     written.push_back(scenePath);

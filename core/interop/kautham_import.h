@@ -19,8 +19,9 @@ struct KauthamPlanSettings {
 };
 
 /// Kautham's planner names map to the registry's (omplRRT -> RRT, omplRRTConnect -> RRTConnect,
-/// omplRRTStar -> RRTstar, omplPRM -> PRM, omplKPIECE -> KPIECE1, ...; the synergy-tree variants
-/// omplFOS* to their base planner, named in a warning), and its parameters too ("Range" ->
+/// omplRRTStar -> RRTstar, omplPRM -> PRM, omplKPIECE -> KPIECE1, ...; omplFOSRRTStar -> FOSRRTstar
+/// and omplFOSVFRRT -> VFRRT follow the problem's synergy tree; the other omplFOS* run as their
+/// base planner, named in a warning), and its parameters too ("Range" ->
 /// range, "Goal Bias" -> goal_bias, "Max Planning Time" -> the time limit, "Simplify Solution" ->
 /// simplify; a leading '_' is dropped). Kautham's defaults hold where the file gives none:
 /// a 10 s limit, simplification on, Range 0.05 for its RRTs.
@@ -41,6 +42,9 @@ struct KauthamPlan {
     std::string controlsNote;                    ///< why there is no basis, or ""
     std::vector<std::string> controlNames;       ///< the problem's controls, in file order
     KauthamPlanSettings settings;
+    /// The problem's SynergyTree as a velocity partition (its planner follows it, Q_P is measured
+    /// against it); null when the problem names none.
+    std::shared_ptr<const synergy::VelocityPartition> synergyTree;
     double kauthamMotionStep = 0.0;
     int queryCount = 0;
     std::vector<std::string> warnings;           ///< the problem's and the planner's

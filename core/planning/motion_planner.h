@@ -10,6 +10,9 @@
 #include <memory>
 #include <string>
 
+namespace sinergia::synergy {
+struct VelocityPartition;
+}
 namespace sinergia::collision {
 class CollisionWorld;
 }
@@ -50,6 +53,9 @@ struct PlanRequest {
     /// The synergies a SynergyRRTConnect steers along (one box for the start tree, one per goal);
     /// other planners ignore it. nullptr: none.
     std::shared_ptr<const SynergyGuidance> guidance;
+    /// The velocity partition whose vector field the FOS planners follow (FOSRRTstar minimises its
+    /// upstream criterion, VFRRT steers along it; PlannerInfo::field); other planners ignore it.
+    std::shared_ptr<const synergy::VelocityPartition> synergyField;
 };
 
 /// Metrics of one run, as the seeds define them.

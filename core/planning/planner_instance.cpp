@@ -5,6 +5,7 @@
 #include "core/common/memory.h"
 #include "core/planning/ompl_setup.h"
 #include "core/planning/planner_registry.h"
+#include "core/planning/synergy_field.h"
 #include "core/planning/synergy_rrt_connect.h"
 #include "core/scene/scene.h"
 
@@ -12,6 +13,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/objectives/VFUpstreamCriterionOptimizationObjective.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 
@@ -97,6 +99,7 @@ struct PlannerInstance::Impl {
     std::shared_ptr<detail::SceneValidityChecker> checker;
     std::shared_ptr<ob::ProblemDefinition> pdef;
     std::shared_ptr<ob::Planner> planner;
+    std::shared_ptr<const SynergyField> field;  ///< FOS planners' vector field (PlannerInfo::field), else null
     std::unique_ptr<og::PathSimplifier> simplifier;
     std::map<std::string, std::string> usedParams;
     double seconds = 0.0;
@@ -122,6 +125,16 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
     const std::map<std::string, double>& params = planner.params;
     Impl& d = *m_impl;
     const int dim = space.dimension();
+    PlannerContext context;
+    context.params = &params;
+    if (info->field != PlannerInfo::Field::None) {
+        // the field of a velocity partition over the space's coordinates (SynergyField)
+        if (!request.synergyField)
+            throw InputError("", 0, "planner", request.planner + " follows the velocity synergies of a partition: give one (plan "
+                             "--partition, the scene's velocity_partition, or a Kautham problem's SynergyTree)");
+        d.field = std::make_shared<const SynergyField>(*request.synergyField, space, world.scene().jointNames());
+        context.field = [field = d.field, dim](const ob::State* state) { return (*field)(detail::fromState(state, dim)); };
+    }
     d.stateSpace = space.steers() ? std::make_shared<detail::SteeredStateSpace>(space)
                                   : std::make_shared<ob::RealVectorStateSpace>(dim);
     ob::RealVectorBounds bounds(dim);
@@ -164,9 +177,11 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
     std::lock_guard<std::mutex> lock(detail::omplSeedMutex());
     detail::seedOmpl(seed);
     d.si->setup();
-    d.planner = info->factory(d.si);
+    d.planner = info->factory(d.si, context);
+    if (info->field == PlannerInfo::Field::Objective)
+        d.pdef->setOptimizationObjective(std::make_shared<ob::VFUpstreamCriterionOptimizationObjective>(d.si, context.field));
     for (const auto& decl : info->params) {
-        if (request.params.count(decl.name) == 0) continue;  // OMPL's own default
+        if (request.params.count(decl.name) == 0 || decl.atConstruction) continue;  // OMPL's own default, or the factory's
         if (!d.planner->params().setParam(decl.name, formatParam(params.at(decl.name), decl.type)))
             throw InputError("", 0, "param " + decl.name, "rejected by " + request.planner);
     }
@@ -175,6 +190,8 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
     d.planner->setup();
     if (request.simplify) d.simplifier = std::make_unique<og::PathSimplifier>(d.si);
     d.planner->params().getParams(d.usedParams);
+    for (const auto& decl : info->params)
+        if (decl.atConstruction) d.usedParams[decl.name] = formatParam(params.at(decl.name), decl.type);
     // what set-up sampled and checked is not the run's
     d.counters.samples = 0;
     d.counters.states = 0;

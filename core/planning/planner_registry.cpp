@@ -13,6 +13,7 @@
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/VFRRT.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 
@@ -52,7 +53,7 @@ ParamDecl goalBiasParam(double value)
 template <typename P>
 PlannerInfo::Factory make()
 {
-    return [](const std::shared_ptr<ompl::base::SpaceInformation>& si) { return std::make_shared<P>(si); };
+    return [](const std::shared_ptr<ompl::base::SpaceInformation>& si, const PlannerContext&) { return std::make_shared<P>(si); };
 }
 
 /// Planners that grid a projection of the space (KPIECE1, BKPIECE1, SBL). In 1- and 2-D
@@ -62,7 +63,7 @@ PlannerInfo::Factory make()
 template <typename P>
 PlannerInfo::Factory makeProjected()
 {
-    return [](const std::shared_ptr<ompl::base::SpaceInformation>& si) {
+    return [](const std::shared_ptr<ompl::base::SpaceInformation>& si, const PlannerContext&) {
         auto planner = std::make_shared<P>(si);
         const unsigned dimension = si->getStateDimension();
         if (dimension <= 2) {
@@ -102,6 +103,25 @@ PlannerRegistry PlannerRegistry::withOmplPlanners()
                    {"rewire_factor", ParamType::Real, 1.0, 10.0, 1.1, "scales the rewiring radius"},
                    {"delay_collision_checking", ParamType::Bool, 0, 1, 1, "check collisions only for the best neighbour"}},
                   make<og::RRTstar>()});
+    registry.add({"FOSRRTstar",
+                  "RRT* minimising the upstream criterion of a velocity-synergy field: the path follows the demonstrated "
+                  "velocities (Kautham's omplFOSRRTStar); needs a velocity partition; uses the whole time limit",
+                  {rangeParam(), goalBiasParam(0.05),
+                   {"rewire_factor", ParamType::Real, 1.0, 10.0, 1.1, "scales the rewiring radius"},
+                   {"delay_collision_checking", ParamType::Bool, 0, 1, 1, "check collisions only for the best neighbour"}},
+                  make<og::RRTstar>(), PlannerInfo::Field::Objective});
+    registry.add({"VFRRT",
+                  "vector-field RRT (Ko et al. 2014) along a velocity-synergy field (Kautham's omplFOSVFRRT); needs a velocity partition",
+                  {rangeParam(), goalBiasParam(0.05),
+                   {"exploration", ParamType::Real, 0.0, 1.0, 0.5, "share of inefficient (upstream) extensions aimed at (omega)", "", true},
+                   {"initial_lambda", ParamType::Real, 1e-6, 1e6, 1.0, "initial gain of the field's pull", "", true},
+                   {"update_freq", ParamType::Integer, 1, 1000000, 100, "extensions between updates of the gain", "", true}},
+                  [](const std::shared_ptr<ompl::base::SpaceInformation>& si, const PlannerContext& context) {
+                      const auto& p = *context.params;
+                      return std::make_shared<og::VFRRT>(si, context.field, p.at("exploration"), p.at("initial_lambda"),
+                                                         unsigned(p.at("update_freq")));
+                  },
+                  PlannerInfo::Field::Steering});
     registry.add({"PRM", "probabilistic roadmap; grows until a solution or the time limit",
                   {{"max_nearest_neighbors", ParamType::Integer, 1, 1000, 10, "neighbours tried per new milestone"}},
                   make<og::PRM>()});

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <functional>
 #include <map>
 #include <memory>
@@ -9,6 +10,7 @@
 namespace ompl::base {
 class Planner;
 class SpaceInformation;
+class State;
 }  // namespace ompl::base
 
 namespace sinergia::planning {
@@ -28,16 +30,31 @@ struct ParamDecl {
     /// What the minimum means when it is not a value but a choice left to the planner ("auto":
     /// OMPL picks the value itself); empty when the minimum is an ordinary value.
     std::string minimumMeans = {};
+    /// Taken by the factory when it builds the planner (PlannerContext::params), not set through
+    /// OMPL's ParamSet (a value the OMPL planner has only as a constructor argument).
+    bool atConstruction = false;
+};
+
+/// What a factory builds a planner with besides the space: the velocity-synergy vector field
+/// over the space's coordinates (empty unless the planner follows one) and the resolved
+/// parameters (for those a planner takes only at construction).
+struct PlannerContext {
+    std::function<Eigen::VectorXd(const ompl::base::State*)> field;
+    const std::map<std::string, double>* params = nullptr;
 };
 
 /// A planner that the registry can build.
 struct PlannerInfo {
     using Factory = std::function<std::shared_ptr<ompl::base::Planner>(
-        const std::shared_ptr<ompl::base::SpaceInformation>&)>;
+        const std::shared_ptr<ompl::base::SpaceInformation>&, const PlannerContext&)>;
+    /// How the planner uses a velocity-synergy vector field (PlanRequest::synergyField):
+    /// not at all, as the objective it minimises (the upstream criterion), or to steer its growth.
+    enum class Field { None, Objective, Steering };
     std::string name;
     std::string description;
     std::vector<ParamDecl> params;
     Factory factory;
+    Field field = Field::None;
 };
 
 /// A planner and its parameters checked against its declarations: what a run builds its

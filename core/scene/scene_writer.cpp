@@ -125,6 +125,8 @@ void writeSceneYaml(const std::string& path, const Scene::Description& d, const 
         }
         out << YAML::EndMap;
     }
+    if (!d.velocityPartitionPath.empty())
+        out << YAML::Key << "velocity_partition" << YAML::Value << relativeTo(d.velocityPartitionPath, folder);
     out << YAML::EndMap;
     std::ostringstream text;
     std::istringstream lines(header);

@@ -106,9 +106,7 @@ private:
 void checkJoints(const VelocityPartition& partition, const std::vector<std::string>& jointNames)
 {
     // Kautham's synergy trees name no joints (readKauthamSynergyTree: dof0, dof1, ...): by position
-    bool positional = partition.jointNames.size() == jointNames.size();
-    for (size_t j = 0; positional && j < jointNames.size(); ++j) positional = partition.jointNames[j] == "dof" + std::to_string(j);
-    if (jointNames != partition.jointNames && !positional)
+    if (!partitionMatches(partition, jointNames))
         throw InputError("", 0, "joint_names", "the path's joints are not the partition's (another robot or another order)");
 }
 

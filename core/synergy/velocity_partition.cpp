@@ -210,6 +210,14 @@ Eigen::VectorXd readVec(const nlohmann::json& j, size_t size, const std::string&
 
 }  // namespace
 
+bool partitionMatches(const VelocityPartition& partition, const std::vector<std::string>& jointNames)
+{
+    if (partition.jointNames == jointNames) return true;
+    bool positional = partition.jointNames.size() == jointNames.size();
+    for (size_t j = 0; positional && j < jointNames.size(); ++j) positional = partition.jointNames[j] == "dof" + std::to_string(j);
+    return positional;
+}
+
 nlohmann::json partitionToJson(const VelocityPartition& p)
 {
     nlohmann::json json;

@@ -58,6 +58,10 @@ struct VelocityPartition {
 /// the tree. @throws InputError for minSamples < 2 or fewer samples than minSamples.
 VelocityPartition buildVelocityPartition(const VelocitySamples& samples, int minSamples = 500, int maxDepth = 12);
 
+/// Whether the partition is over these joints (a configuration's, in order): the same names, or
+/// a Kautham synergy tree's positional dof0, dof1, ... (readKauthamSynergyTree) of as many.
+bool partitionMatches(const VelocityPartition& partition, const std::vector<std::string>& jointNames);
+
 /// JSON: joint_names, min_samples, cells (bounds, sample counts, mu, Sigma, PMDs, split), written atomically.
 void writePartitionJson(const std::string& path, const VelocityPartition& partition);
 /// @throws InputError naming the file and field.

@@ -5,13 +5,17 @@
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
 #include "core/geometry/inventor_loader.h"
+#include "core/experiments/plan_query.h"
 #include "core/interop/kautham_import.h"
+#include "core/planning/planner_registry.h"
+#include "core/planning/synergy_field.h"
 #include "core/model/kinematics.h"
 #include "core/model/model_edit.h"
 #include "core/model/urdf_loader.h"
 #include "core/scene/kautham_problem.h"
 #include "core/scene/scene_loader.h"
 #include "core/synergy/subspace.h"
+#include "core/synergy/velocity_partition.h"
 #include "tests/support/shared_data.h"
 #include "tests/support/temp_dir.h"
 
@@ -30,6 +34,9 @@ namespace fs = std::filesystem;
 const std::string kUr5Problem = test::sharedData("kautham/demos/OMPL_geo_demos/UR5/ur5_table.xml");
 const std::string kCubeProblem = test::sharedData("kautham/demos/OMPL_geo_demos/Synergies/artificialRRT.xml");
 const std::string kEllipseProblem = test::sharedData("kautham/demos/OMPL_geo_demos/Synergies/ellipseVFRRT.xml");
+const std::string kFosProblem = test::sharedData("kautham/demos/OMPL_geo_demos/Synergies/artificialRRTStar.xml");
+const std::string kVfProblem = test::sharedData("kautham/demos/OMPL_geo_demos/Synergies/artificialVFRRT.xml");
+const std::string kEllipseFosProblem = test::sharedData("kautham/demos/OMPL_geo_demos/Synergies/ellipseRRTStar.xml");
 const std::string kModels = test::sharedData("kautham/demos/models");
 
 using test::TempDir;
@@ -330,6 +337,74 @@ TEST(KauthamFixtures, FreeFlyingCubeInThePlane)
     collision::CollisionWorld world(scene);
     collision::CollisionContext context(world);
     EXPECT_FALSE(context.inCollision(init));
+}
+
+// omplFOSRRTStar is FOSRRTstar on the problem's synergy tree: its path follows the tree's field
+// (a lower upstream criterion than RRT*'s on the same query) and Q_P is measured against the tree
+TEST(KauthamFixtures, FosRrtStarFollowsTheSynergyTree)
+{
+    SINERGIA_REQUIRE_SHARED(kFosProblem);
+    const auto planners = planning::PlannerRegistry::withOmplPlanners();
+    const interop::KauthamPlan plan = interop::prepareKauthamPlan(scene::readKauthamProblem(kFosProblem), planners);
+    EXPECT_EQ(plan.settings.plan.planner, "FOSRRTstar");
+    ASSERT_TRUE(plan.synergyTree);
+    EXPECT_EQ(plan.settings.plan.synergyField, plan.synergyTree);
+    for (const auto& w : plan.warnings) EXPECT_EQ(w.find("not reproduced"), std::string::npos) << w;
+    // RRT* runs improve until the time limit: over three seeds
+    auto cost = [&](const std::string& planner) {
+        double sum = 0.0;
+        for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+            experiments::PlanQuery query;
+            std::tie(query.start, query.goal) = plan.query(1);
+            query.basis = plan.basis ? &*plan.basis : nullptr;
+            query.partition = plan.synergyTree.get();
+            query.plan = plan.settings.plan;
+            query.plan.planner = planner;
+            query.plan.seed = seed;
+            query.plan.timeLimit = 0.3;
+            const auto outcome = experiments::runPlanQuery(*plan.scene, planners, query);
+            EXPECT_TRUE(outcome.solved()) << planner << ": " << outcome.message;
+            EXPECT_TRUE(outcome.metrics.contains("human_likeness"));
+            sum += outcome.metrics.value("upstream_criterion", 1e9);
+        }
+        return sum;
+    };
+    const double fos = cost("FOSRRTstar"), length = cost("RRTstar");
+    EXPECT_LT(fos, 0.8 * length) << "FOSRRTstar " << fos << ", RRTstar " << length;
+}
+
+// omplFOSVFRRT is VFRRT with Kautham's parameters; a tree that is no joint partition (the
+// ellipse's rotated controls) leaves the base planner, said in a warning
+TEST(KauthamFixtures, VfRrtAndATreeThatCannotBeFollowed)
+{
+    SINERGIA_REQUIRE_SHARED(kVfProblem);
+    const auto planners = planning::PlannerRegistry::withOmplPlanners();
+    const interop::KauthamPlan vf = interop::prepareKauthamPlan(scene::readKauthamProblem(kVfProblem), planners);
+    EXPECT_EQ(vf.settings.plan.planner, "VFRRT");
+    EXPECT_EQ(vf.settings.plan.params.at("exploration"), "0.5");
+    EXPECT_EQ(vf.settings.plan.params.at("initial_lambda"), "100");
+    ASSERT_TRUE(vf.synergyTree);
+    for (const std::string& problem : {kEllipseProblem, kEllipseFosProblem}) {
+        const interop::KauthamPlan plan = interop::prepareKauthamPlan(scene::readKauthamProblem(problem), planners);
+        EXPECT_FALSE(plan.synergyTree);
+        EXPECT_TRUE(plan.settings.plan.planner == "RRT" || plan.settings.plan.planner == "RRTstar") << plan.settings.plan.planner;
+        EXPECT_FALSE(plan.settings.plan.params.count("exploration"));
+        EXPECT_TRUE(std::any_of(plan.warnings.begin(), plan.warnings.end(),
+                                [](const std::string& w) { return w.find("without its synergy tree") != std::string::npos; }));
+    }
+}
+
+// the import names the tree as the scene's velocity partition: FOSRRTstar plans the imported scene too
+TEST(KauthamFixtures, ImportedSceneKeepsTheSynergyTree)
+{
+    SINERGIA_REQUIRE_SHARED(kFosProblem);
+    const auto planners = planning::PlannerRegistry::withOmplPlanners();
+    test::TempDir dir;
+    interop::writeKauthamImport(dir.path("fos"), scene::readKauthamProblem(kFosProblem), planners);
+    const auto scene = scene::loadScene(dir.path("fos") + "/scene.yaml");
+    ASSERT_FALSE(scene->velocityPartitionPath().empty());
+    const auto tree = synergy::readVelocityPartition(scene->velocityPartitionPath());
+    EXPECT_TRUE(synergy::partitionMatches(tree, scene->jointNames()));
 }
 
 TEST(KauthamFixtures, HomeFrameLimits)

@@ -11,6 +11,8 @@
 #include "core/planning/path_validator.h"
 #include "core/planning/planner_registry.h"
 #include "core/planning/planning_space.h"
+#include "core/planning/synergy_field.h"
+#include "core/synergy/velocity_partition.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_loader.h"
 
@@ -93,10 +95,16 @@ TEST(PlannerRegistry, DeclaredParamsExistInOmpl)
     si->setStateValidityChecker([](const ob::State*) { return true; });
     si->setup();
     for (const planning::PlannerInfo& info : registry.planners()) {
-        std::shared_ptr<ob::Planner> planner = info.factory(si);
+        const std::map<std::string, double> defaults = registry.resolveParams(info.name, {});
+        planning::PlannerContext context;
+        context.params = &defaults;
+        context.field = [](const ob::State*) { return Eigen::VectorXd::Zero(2); };
+        std::shared_ptr<ob::Planner> planner = info.factory(si, context);
         ASSERT_NE(planner, nullptr) << info.name;
         for (const planning::ParamDecl& decl : info.params) {
-            EXPECT_TRUE(planner->params().hasParam(decl.name)) << info.name << " has no parameter '" << decl.name << "'";
+            if (!decl.atConstruction) {  // the others are the factory's, set through PlannerContext
+                EXPECT_TRUE(planner->params().hasParam(decl.name)) << info.name << " has no parameter '" << decl.name << "'";
+            }
             EXPECT_LE(decl.minimum, decl.defaultValue) << info.name << "." << decl.name;
             EXPECT_LE(decl.defaultValue, decl.maximum) << info.name << "." << decl.name;
             EXPECT_FALSE(decl.help.empty()) << info.name << "." << decl.name;
@@ -609,6 +617,81 @@ TEST(JointPathTest, LengthL1)
     EXPECT_EQ(path.lengthL1(), 0.0);
     path.waypoints = {a, b, c};
     EXPECT_DOUBLE_EQ(path.lengthL1(), 3.5);
+}
+
+
+// The field of a velocity partition: the unit mean velocity of the leaf holding the
+// configuration, zero where it is; the upstream criterion along, against and across it
+TEST(SynergyField, UnitMeanVelocityOfTheLeafAndItsUpstreamCriterion)
+{
+    const auto scene = scene::loadScene(SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml");
+    const int n = scene->dofCount();
+    synergy::VelocityPartition partition;
+    partition.jointNames = scene->jointNames();
+    synergy::PartitionCell root, left, right;
+    root.axis = 0;
+    root.split = 0.0;
+    root.left = 1;
+    root.right = 2;
+    for (auto* c : {&root, &left, &right}) {
+        c->lower = scene->lowerLimits();
+        c->upper = scene->upperLimits();
+        c->mean = Eigen::VectorXd::Zero(n);
+    }
+    left.mean[1] = 3.0;  // q0 < 0: along +q1
+    partition.nodes = {root, left, right};  // q0 >= 0: no motion (zero field)
+    const planning::JointSpace space(*scene);
+    const planning::SynergyField field(partition, space, scene->jointNames());
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+    q[0] = -0.5;
+    EXPECT_TRUE(field(q).isApprox(Eigen::VectorXd::Unit(n, 1)));
+    q[0] = 0.5;
+    EXPECT_EQ(field(q).norm(), 0.0);
+    Eigen::VectorXd a = Eigen::VectorXd::Zero(n), b = a;
+    a[0] = b[0] = -0.5;
+    b[1] = 0.4;
+    EXPECT_NEAR(planning::upstreamCriterion(field, {a, b}, 0.01), 0.0, 1e-12);  // along
+    EXPECT_NEAR(planning::upstreamCriterion(field, {b, a}, 0.01), 0.8, 1e-9);   // against: 2 |dq|
+    Eigen::VectorXd c = a;
+    c[2] = 0.3;
+    EXPECT_NEAR(planning::upstreamCriterion(field, {a, c}, 0.01), 0.3, 1e-9);   // across: |dq|
+    // another robot's partition is refused
+    synergy::VelocityPartition other = partition;
+    other.jointNames.pop_back();
+    EXPECT_THROW(planning::SynergyField(other, space, scene->jointNames()), InputError);
+}
+
+// FOSRRTstar and VFRRT need a partition to follow; with one they plan
+TEST(SynergyField, FosPlannersNeedAPartition)
+{
+    const auto scene = scene::loadScene(SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml");
+    const collision::CollisionWorld world(scene);
+    const planning::JointSpace space(*scene);
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
+    planning::PlanRequest request;
+    request.planner = "FOSRRTstar";
+    request.timeLimit = 0.2;
+    const Eigen::VectorXd start = *scene->namedConfiguration("home"), goal = *scene->namedConfiguration("assembly_goal");
+    try {
+        planning::planMotion(world, space, registry, start, goal, request);
+        FAIL() << "planned without a partition";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("FOSRRTstar"), std::string::npos) << e.what();
+    }
+    synergy::VelocityPartition partition;
+    partition.jointNames = scene->jointNames();
+    synergy::PartitionCell cell;
+    cell.lower = scene->lowerLimits();
+    cell.upper = scene->upperLimits();
+    cell.mean = goal - start;  // the field points at the goal
+    partition.nodes = {cell};
+    request.synergyField = std::make_shared<const synergy::VelocityPartition>(partition);
+    for (const char* planner : {"FOSRRTstar", "VFRRT"}) {
+        request.planner = planner;
+        request.timeLimit = 2.0;
+        const planning::PlanResult r = planning::planMotion(world, space, registry, start, goal, request);
+        EXPECT_EQ(r.status, planning::PlanStatus::Exact) << planner << ": " << r.message;
+    }
 }
 
 }  // namespace

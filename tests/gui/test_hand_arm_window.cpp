@@ -155,6 +155,15 @@ private slots:
         j = app::graspSetToJson(set);
         j["partition"] = {{"cells", 3}};
         QVERIFY(refused(j, "grasps.partition"));
+        j = app::graspSetToJson(set);
+        j["phases"] = {{"types", {1}}};
+        QVERIFY(refused(j, "grasps.phases.types"));
+        j["phases"] = {{"types", {{{"label", 3}}}}};
+        QVERIFY(refused(j, "grasps.phases.types.label"));
+        j["phases"] = {{"families", "x"}};
+        QVERIFY(refused(j, "grasps.phases.families"));
+        j["phases"] = {{"pre_grasp_q", "six"}};
+        QVERIFY(refused(j, "grasps.phases.pre_grasp_q"));
 
         // guidance: proper takes each goal's basis, mismatched the next family's; a missing basis is named
         const std::vector<std::string> names = scene::loadScene(kHandArmScene.toStdString())->jointNames();
@@ -241,7 +250,10 @@ private slots:
         QVERIFY(std::isfinite(guided.humanLikeness));  // Q_P against the grasp demonstrations' velocity synergies
         // the results name the goal reached and the guidance
         auto* results = part<QAbstractItemModel>(*window, "resultsModel");
-        QVERIFY(results->data(results->index(results->rowCount() - 1, 2)).toString().startsWith("start → grasp "));
+        const int reached = guided.metrics.value("goal_index", -1);
+        QVERIFY(reached >= 0 && size_t(reached) < valid.size());
+        QCOMPARE(results->data(results->index(results->rowCount() - 1, 2)).toString(),
+                 QString::fromStdString("start → " + valid[size_t(reached)]));
         QCOMPARE(results->data(results->index(results->rowCount() - 1, 4)).toString(), QString("proper synergies"));
         window->showRun(w.runs().back().id);
         QTest::qWait(200);
