@@ -11,6 +11,7 @@
 #include "core/planning/planner_registry.h"
 #include "core/planning/planning_space.h"
 #include "core/scene/scene_loader.h"
+#include "core/synergy/velocity_partition.h"
 
 #include <algorithm>
 #include <chrono>
@@ -88,6 +89,9 @@ int main(int argc, char** argv)
                 request.planner = name;
                 request.seed = std::uint32_t(run + 1);
                 request.timeLimit = limit;
+                if (registry.find(name)->field != planning::PlannerInfo::Field::None)  // a field along start -> goal
+                    request.synergyField = std::make_shared<const synergy::VelocityPartition>(
+                        synergy::uniformPartition(scene->jointNames(), scene->lowerLimits(), scene->upperLimits(), goal - start));
                 const auto begin = std::chrono::steady_clock::now();
                 const planning::PlanResult result = planning::planMotion(world, space, registry, start, goal, request);
                 const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();

@@ -210,6 +210,23 @@ Eigen::VectorXd readVec(const nlohmann::json& j, size_t size, const std::string&
 
 }  // namespace
 
+VelocityPartition uniformPartition(const std::vector<std::string>& jointNames, const Eigen::VectorXd& lower,
+                                   const Eigen::VectorXd& upper, const Eigen::VectorXd& mean)
+{
+    const Eigen::Index n = Eigen::Index(jointNames.size());
+    VelocityPartition p;
+    p.jointNames = jointNames;
+    PartitionCell cell;
+    cell.lower = lower;
+    cell.upper = upper;
+    cell.mean = mean;
+    cell.covariance = Eigen::MatrixXd::Zero(n, n);
+    cell.sigma = Eigen::VectorXd::Zero(n);
+    cell.vectors = Eigen::MatrixXd::Identity(n, n);
+    p.nodes = {cell};
+    return p;
+}
+
 bool partitionMatches(const VelocityPartition& partition, const std::vector<std::string>& jointNames)
 {
     if (partition.jointNames == jointNames) return true;

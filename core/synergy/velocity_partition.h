@@ -58,6 +58,11 @@ struct VelocityPartition {
 /// the tree. @throws InputError for minSamples < 2 or fewer samples than minSamples.
 VelocityPartition buildVelocityPartition(const VelocitySamples& samples, int minSamples = 500, int maxDepth = 12);
 
+/// A partition of one cell (the box lower..upper) whose velocity synergy has mean `mean` and no
+/// spread: a uniform vector field along `mean` (what the FOS planners follow), for checks and benches.
+VelocityPartition uniformPartition(const std::vector<std::string>& jointNames, const Eigen::VectorXd& lower,
+                                   const Eigen::VectorXd& upper, const Eigen::VectorXd& mean);
+
 /// Whether the partition is over these joints (a configuration's, in order): the same names, or
 /// a Kautham synergy tree's positional dof0, dof1, ... (readKauthamSynergyTree) of as many.
 bool partitionMatches(const VelocityPartition& partition, const std::vector<std::string>& jointNames);

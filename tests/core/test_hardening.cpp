@@ -15,6 +15,7 @@
 #include "core/planning/planner_registry.h"
 #include "core/planning/planning_space.h"
 #include "core/scene/scene_loader.h"
+#include "core/synergy/velocity_partition.h"
 #include "core/trajectory/exporters.h"
 #include "tests/support/temp_dir.h"
 
@@ -61,6 +62,9 @@ TEST(LowDimensionalSpaces, EveryPlannerPlansIn1And2Dimensions)
             planning::PlanRequest request;
             request.planner = name;
             request.timeLimit = 0.5;
+            if (registry.find(name)->field != planning::PlannerInfo::Field::None)  // a field along start -> goal
+                request.synergyField = std::make_shared<const synergy::VelocityPartition>(
+                    synergy::uniformPartition(scene->jointNames(), scene->lowerLimits(), scene->upperLimits(), goal - start));
             const planning::PlanResult result = planning::planMotion(world, space, registry, start, goal, request);
             EXPECT_TRUE(result.status == planning::PlanStatus::Exact || result.status == planning::PlanStatus::Timeout ||
                         result.status == planning::PlanStatus::Approximate)

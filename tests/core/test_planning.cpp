@@ -678,14 +678,8 @@ TEST(SynergyField, FosPlannersNeedAPartition)
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("FOSRRTstar"), std::string::npos) << e.what();
     }
-    synergy::VelocityPartition partition;
-    partition.jointNames = scene->jointNames();
-    synergy::PartitionCell cell;
-    cell.lower = scene->lowerLimits();
-    cell.upper = scene->upperLimits();
-    cell.mean = goal - start;  // the field points at the goal
-    partition.nodes = {cell};
-    request.synergyField = std::make_shared<const synergy::VelocityPartition>(partition);
+    request.synergyField = std::make_shared<const synergy::VelocityPartition>(  // the field points at the goal
+        synergy::uniformPartition(scene->jointNames(), scene->lowerLimits(), scene->upperLimits(), goal - start));
     for (const char* planner : {"FOSRRTstar", "VFRRT"}) {
         request.planner = planner;
         request.timeLimit = 2.0;
