@@ -40,7 +40,7 @@ constexpr PlannerMapping kPlanners[] = {
     {"omplSBL", "SBL", nullptr},
     {"omplEST", "EST", nullptr},
     {"omplLazyRRT", "LazyRRT", nullptr},
-    {"omplTRRT", "BiTRRT", "T-RRT runs as the bidirectional BiTRRT, on a uniform cost"},
+    {"omplTRRT", "TRRT", "T-RRT runs on a uniform cost (Kautham's cost map is not reproduced)"},
     {"omplTRRTConnect", "BiTRRT", "T-RRT-Connect runs as BiTRRT, on a uniform cost"},
     {"omplFOSRRTStar", "FOSRRTstar", nullptr},
     {"omplFOSRRT", "RRT", "the synergy tree's guidance is not reproduced"},

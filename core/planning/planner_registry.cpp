@@ -13,6 +13,7 @@
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/rrt/VFRRT.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
@@ -148,6 +149,14 @@ PlannerRegistry PlannerRegistry::withOmplPlanners()
                    {"frontier_node_ratio", ParamType::Real, 0.0, 1.0, 0.1, "ratio of frontier to refinement nodes"},
                    {"cost_threshold", ParamType::Real, 0.0, 1e300, 1e300, "cost above which states are rejected"}},
                   make<og::BiTRRT>()});
+    registry.add({"TRRT", "transition-based RRT (Jaillet et al. 2010; uniform cost here: every state costs the same)",
+                  {rangeParam(), goalBiasParam(0.05),
+                   {"temp_change_factor", ParamType::Real, 0.0, 1.0, 0.1, "how fast the temperature changes"},
+                   {"init_temperature", ParamType::Real, 1e-6, 1e6, 100.0, "initial temperature"},
+                   {"frontier_threshold", ParamType::Real, 0.0, 100.0, 0.0, "distance separating frontier and refinement nodes; 0 = default"},
+                   {"frontier_node_ratio", ParamType::Real, 0.0, 1.0, 0.1, "ratio of frontier to refinement nodes"},
+                   {"cost_threshold", ParamType::Real, 0.0, 1e300, 1e300, "cost above which states are rejected"}},
+                  make<og::TRRT>()});
     registry.add({"EST", "expansive space trees",
                   {rangeParam(), goalBiasParam(0.05)},
                   make<og::EST>()});
