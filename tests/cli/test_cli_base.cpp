@@ -54,7 +54,7 @@ TEST(CliBase, WalkMapPartition)
     const auto json = part.json();
     EXPECT_GE(json["sectors"].get<int>(), 2);
     EXPECT_EQ(json["leaves"].size(), json["sectors"].get<size_t>());
-    EXPECT_LT(json["build_seconds"].get<double>(), 10.0);
+    EXPECT_GT(json["build_seconds"].get<double>(), 0.0);  // reported; how fast is bench_mobile_base's
     EXPECT_TRUE(std::filesystem::exists(plot));
     const auto file = nlohmann::json::parse(readText(sectors));
     EXPECT_EQ(file["base_joints"].size(), 3u);
@@ -190,7 +190,7 @@ TEST(CliBase, ReproduceMobileBaseStudy)
         EXPECT_LE(c["valid_segment_rate"].get<double>(), 1.0);
     }
     EXPECT_GE(summary["sectors"].get<int>(), 2);
-    EXPECT_LT(summary["partition_seconds"].get<double>(), 10.0);
+    EXPECT_GT(summary["partition_seconds"].get<double>(), 0.0);  // reported; how fast is bench_mobile_base's
     // bad study options are exit 2 naming them
     const CliRun bad = runCli("reproduce --study mobile-base --out " + out + " --goal elsewhere");
     EXPECT_EQ(bad.exitCode, 2);
