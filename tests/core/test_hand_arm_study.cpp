@@ -97,9 +97,12 @@ TEST(HandArmStudy, MismatchedGuidanceIsACyclicDerangementOfTheFamilies)
     for (const auto& g : r.goals) {
         if (!g.valid) continue;
         ASSERT_LT(k, proper->goals.size());
-        const Eigen::VectorXd centre = Eigen::VectorXd::Zero(proper->goals[k]->dimension());
-        EXPECT_TRUE(proper->goals[k]->lift(centre).isApprox(r.synergies.families[size_t(g.family)].mean));
-        EXPECT_TRUE(mismatched->goals[k]->lift(centre).isApprox(r.synergies.families[size_t((g.family + 1) % families)].mean));
+        // each box's centre has its own q (the mismatched family's q differs: ThreadSanitizer saw
+        // the proper box's centre read past its end by the mismatched box)
+        const auto centre = [](const synergy::SubspaceBox& box) { return Eigen::VectorXd::Zero(box.dimension()).eval(); };
+        EXPECT_TRUE(proper->goals[k]->lift(centre(*proper->goals[k])).isApprox(r.synergies.families[size_t(g.family)].mean));
+        EXPECT_TRUE(mismatched->goals[k]->lift(centre(*mismatched->goals[k]))
+                        .isApprox(r.synergies.families[size_t((g.family + 1) % families)].mean));
         ++k;
     }
     EXPECT_EQ(k, proper->goals.size());
