@@ -159,7 +159,7 @@ private slots:
         QSignalSpy ticks(bar, &widgets::AnimationBar::timeChanged);
         bar->setSpeed(4.0);
         bar->play();
-        QTRY_VERIFY_WITH_TIMEOUT(ticks.count() > 5 && bar->time() > 1.2, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(ticks.count() > 5 && bar->time() > 1.2, 30000);  // a sanitizer build renders slowly
         bar->pause();
         QVERIFY(w.panel->decisionLabel()->text() != label);
         bar->setTime(0.45 * bar->duration());
