@@ -50,7 +50,9 @@ TEST(CliHandArm, ReproducesTheStudyOnASmallConfiguration)
     ASSERT_EQ(summary["goals"].size(), 4u);
     for (const auto& g : summary["goals"]) {
         EXPECT_TRUE(g.contains("family"));
-        if (g.value("valid", false)) EXPECT_EQ(g["q"].size(), 22u);
+        if (g.value("valid", false)) {
+            EXPECT_EQ(g["q"].size(), 22u);
+        }
     }
     const std::string readme = readAll((fs::path(out) / "README.md").string());
     for (const char* section : {"Accumulated variance", "Phase split", "Clustering check", "classic", "mismatched"})
