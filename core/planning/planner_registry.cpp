@@ -51,6 +51,27 @@ ParamDecl goalBiasParam(double value)
     return {"goal_bias", ParamType::Real, 0.0, 1.0, value, "probability of sampling the goal"};
 }
 
+/// RRT*'s parameters (RRTstar, FOSRRTstar).
+std::vector<ParamDecl> rrtStarParams()
+{
+    return {rangeParam(), goalBiasParam(0.05),
+            {"rewire_factor", ParamType::Real, 1.0, 10.0, 1.1, "scales the rewiring radius"},
+            {"delay_collision_checking", ParamType::Bool, 0, 1, 1, "check collisions only for the best neighbour"}};
+}
+
+/// The transition test's parameters after `first` (TRRT, BiTRRT).
+std::vector<ParamDecl> transitionParams(std::vector<ParamDecl> first)
+{
+    for (ParamDecl p : std::vector<ParamDecl>{
+             {"temp_change_factor", ParamType::Real, 0.0, 1.0, 0.1, "how fast the temperature changes"},
+             {"init_temperature", ParamType::Real, 1e-6, 1e6, 100.0, "initial temperature"},
+             {"frontier_threshold", ParamType::Real, 0.0, 100.0, 0.0, "distance separating frontier and refinement nodes; 0 = default"},
+             {"frontier_node_ratio", ParamType::Real, 0.0, 1.0, 0.1, "ratio of frontier to refinement nodes"},
+             {"cost_threshold", ParamType::Real, 0.0, 1e300, 1e300, "cost above which states are rejected"}})
+        first.push_back(std::move(p));
+    return first;
+}
+
 template <typename P>
 PlannerInfo::Factory make()
 {
@@ -100,16 +121,12 @@ PlannerRegistry PlannerRegistry::withOmplPlanners()
                   {rangeParam(), goalBiasParam(0.05), {"intermediate_states", ParamType::Bool, 0, 1, 0, "add intermediate states to the tree"}},
                   make<og::RRT>()});
     registry.add({"RRTstar", "asymptotically optimal RRT (path length); uses the whole time limit",
-                  {rangeParam(), goalBiasParam(0.05),
-                   {"rewire_factor", ParamType::Real, 1.0, 10.0, 1.1, "scales the rewiring radius"},
-                   {"delay_collision_checking", ParamType::Bool, 0, 1, 1, "check collisions only for the best neighbour"}},
+                  rrtStarParams(),
                   make<og::RRTstar>()});
     registry.add({"FOSRRTstar",
                   "RRT* minimising the upstream criterion of a velocity-synergy field: the path follows the demonstrated "
                   "velocities (Kautham's omplFOSRRTStar); needs a velocity partition; uses the whole time limit",
-                  {rangeParam(), goalBiasParam(0.05),
-                   {"rewire_factor", ParamType::Real, 1.0, 10.0, 1.1, "scales the rewiring radius"},
-                   {"delay_collision_checking", ParamType::Bool, 0, 1, 1, "check collisions only for the best neighbour"}},
+                  rrtStarParams(),
                   make<og::RRTstar>(), PlannerInfo::Field::Objective});
     registry.add({"VFRRT",
                   "vector-field RRT (Ko et al. 2014) along a velocity-synergy field (Kautham's omplFOSVFRRT); needs a velocity partition",
@@ -142,20 +159,10 @@ PlannerRegistry PlannerRegistry::withOmplPlanners()
                    {"min_valid_path_fraction", ParamType::Real, 0.0, 1.0, 0.5, "shortest valid part of a motion kept"}},
                   makeProjected<og::BKPIECE1>()});
     registry.add({"BiTRRT", "bidirectional transition-based RRT (uniform cost here)",
-                  {rangeParam(),
-                   {"temp_change_factor", ParamType::Real, 0.0, 1.0, 0.1, "how fast the temperature changes"},
-                   {"init_temperature", ParamType::Real, 1e-6, 1e6, 100.0, "initial temperature"},
-                   {"frontier_threshold", ParamType::Real, 0.0, 100.0, 0.0, "distance separating frontier and refinement nodes; 0 = default"},
-                   {"frontier_node_ratio", ParamType::Real, 0.0, 1.0, 0.1, "ratio of frontier to refinement nodes"},
-                   {"cost_threshold", ParamType::Real, 0.0, 1e300, 1e300, "cost above which states are rejected"}},
+                  transitionParams({rangeParam()}),
                   make<og::BiTRRT>()});
     registry.add({"TRRT", "transition-based RRT (Jaillet et al. 2010; uniform cost here: every state costs the same)",
-                  {rangeParam(), goalBiasParam(0.05),
-                   {"temp_change_factor", ParamType::Real, 0.0, 1.0, 0.1, "how fast the temperature changes"},
-                   {"init_temperature", ParamType::Real, 1e-6, 1e6, 100.0, "initial temperature"},
-                   {"frontier_threshold", ParamType::Real, 0.0, 100.0, 0.0, "distance separating frontier and refinement nodes; 0 = default"},
-                   {"frontier_node_ratio", ParamType::Real, 0.0, 1.0, 0.1, "ratio of frontier to refinement nodes"},
-                   {"cost_threshold", ParamType::Real, 0.0, 1e300, 1e300, "cost above which states are rejected"}},
+                  transitionParams({rangeParam(), goalBiasParam(0.05)}),
                   make<og::TRRT>()});
     registry.add({"EST", "expansive space trees",
                   {rangeParam(), goalBiasParam(0.05)},
