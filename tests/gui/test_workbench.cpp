@@ -464,6 +464,9 @@ private slots:
                 return -1;
             }
             p.waitForFinished(60000);
+            // a child that fails says why (a sanitizer's report, a Qt warning)
+            if (p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0)
+                qWarning("saveSurvivesKill: the child exited %d:\n%s", p.exitCode(), p.readAll().constData());
             return p.exitCode();
         };
         QElapsedTimer clock;
