@@ -75,7 +75,7 @@ sinergia_core_module(planning
   SOURCES planning/planner_registry.cpp planning/joint_path.cpp planning/path_io.cpp
           planning/planning_space.cpp planning/motion_planner.cpp planning/planner_instance.cpp planning/ompl_setup.cpp planning/path_validator.cpp
           planning/synergy_space.cpp planning/synergy_field.cpp planning/sector_space.cpp planning/task_queries.cpp planning/task_planner.cpp planning/scene_task_plan.cpp planning/plan_report.cpp
-          planning/synergy_rrt_connect.cpp
+          planning/synergy_rrt_connect.cpp planning/vector_field_rrt.cpp
   DEPS sinergia::collision sinergia::synergy nlohmann_json::nlohmann_json)
 target_include_directories(sinergia_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(sinergia_planning PRIVATE ${OMPL_LIBRARIES})

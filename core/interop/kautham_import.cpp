@@ -109,6 +109,8 @@ KauthamPlanSettings kauthamPlanSettings(const scene::KauthamProblem& problem, co
             s.plan.params["initial_lambda"] = trimmed();
         } else if (name == "Update Frequency" && declares("update_freq")) {
             s.plan.params["update_freq"] = trimmed();
+        } else if (name == "Use Original Extend (0/1)" && declares("original_extend")) {
+            s.plan.params["original_extend"] = number() != 0.0 ? "1" : "0";
         } else if (name == "Speed Factor" || name == "Cspace Drawn" || name == "Path Drawn") {
             s.warnings.push_back(where + "parameter '" + name + "' is Kautham's display setting, no effect on planning");
         } else if (name == "Incremental (0/1)") {

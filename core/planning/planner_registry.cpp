@@ -2,6 +2,7 @@
 
 #include "core/common/error.h"
 #include "core/planning/synergy_rrt_connect.h"
+#include "core/planning/vector_field_rrt.h"
 
 #include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
@@ -14,7 +15,6 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
-#include <ompl/geometric/planners/rrt/VFRRT.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 
@@ -133,11 +133,14 @@ PlannerRegistry PlannerRegistry::withOmplPlanners()
                   {rangeParam(), goalBiasParam(0.05),
                    {"exploration", ParamType::Real, 0.0, 1.0, 0.5, "share of inefficient (upstream) extensions aimed at (omega)", "", true},
                    {"initial_lambda", ParamType::Real, 1e-6, 1e6, 1.0, "initial gain of the field's pull", "", true},
-                   {"update_freq", ParamType::Integer, 1, 1000000, 100, "extensions between updates of the gain", "", true}},
+                   {"update_freq", ParamType::Integer, 1, 1000000, 100, "extensions between updates of the gain", "", true},
+                   {"original_extend", ParamType::Bool, 0, 1, 1,
+                    "1: OMPL's extension, always along the field-bent direction; 0: a goal sample within the range is stepped to (Kautham's 'Use Original Extend' 0)",
+                    "", true}},
                   [](const std::shared_ptr<ompl::base::SpaceInformation>& si, const PlannerContext& context) {
                       const auto& p = *context.params;
-                      return std::make_shared<og::VFRRT>(si, context.field, p.at("exploration"), p.at("initial_lambda"),
-                                                         unsigned(p.at("update_freq")));
+                      return std::make_shared<VectorFieldRRT>(si, context.field, p.at("exploration"), p.at("initial_lambda"),
+                                                              unsigned(p.at("update_freq")), p.at("original_extend") != 0.0);
                   },
                   PlannerInfo::Field::Steering});
     registry.add({"PRM", "probabilistic roadmap; grows until a solution or the time limit",

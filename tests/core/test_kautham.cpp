@@ -384,7 +384,21 @@ TEST(KauthamFixtures, VfRrtAndATreeThatCannotBeFollowed)
     EXPECT_EQ(vf.settings.plan.planner, "VFRRT");
     EXPECT_EQ(vf.settings.plan.params.at("exploration"), "0.5");
     EXPECT_EQ(vf.settings.plan.params.at("initial_lambda"), "100");
+    EXPECT_EQ(vf.settings.plan.params.at("original_extend"), "0");  // "Use Original Extend (0/1)" 0
+    for (const auto& w : vf.warnings) EXPECT_EQ(w.find("Original Extend"), std::string::npos) << w;
     ASSERT_TRUE(vf.synergyTree);
+    // as Kautham plans it (a goal sample within the range stepped to), every seed reaches the
+    // goal well inside the problem's 5 s; OMPL's own extension passes the goal by (exact in 6 of 20
+    // seeds, each of the others using the whole limit)
+    for (std::uint32_t seed = 1; seed <= 5; ++seed) {
+        experiments::PlanQuery query;
+        std::tie(query.start, query.goal) = vf.query(1);
+        query.partition = vf.synergyTree.get();
+        query.plan = vf.settings.plan;
+        query.plan.seed = seed;
+        const auto outcome = experiments::runPlanQuery(*vf.scene, planners, query);
+        EXPECT_TRUE(outcome.solved()) << "seed " << seed << ": " << outcome.message;
+    }
     for (const std::string& problem : {kEllipseProblem, kEllipseFosProblem}) {
         const interop::KauthamPlan plan = interop::prepareKauthamPlan(scene::readKauthamProblem(problem), planners);
         EXPECT_FALSE(plan.synergyTree);

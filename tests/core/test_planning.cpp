@@ -686,6 +686,12 @@ TEST(SynergyField, FosPlannersNeedAPartition)
         const planning::PlanResult r = planning::planMotion(world, space, registry, start, goal, request);
         EXPECT_EQ(r.status, planning::PlanStatus::Exact) << planner << ": " << r.message;
     }
+    request.planner = "VFRRT";  // Kautham's extension: a goal sample within the range stepped to
+    request.params["original_extend"] = "0";
+    const planning::PlanResult kautham = planning::planMotion(world, space, registry, start, goal, request);
+    EXPECT_EQ(kautham.status, planning::PlanStatus::Exact) << kautham.message;
+    ASSERT_FALSE(kautham.path.empty());
+    EXPECT_TRUE(kautham.path.waypoints.back().isApprox(goal, 1e-9));
 }
 
 }  // namespace
