@@ -195,19 +195,19 @@ CountingSampler::CountingSampler(const ob::StateSpace* space, std::uint32_t seed
 
 void CountingSampler::sampleUniform(ob::State* state)
 {
-    m_counters.samples.fetch_add(1, std::memory_order_relaxed);
+    if (m_counting) m_counters.samples.fetch_add(1, std::memory_order_relaxed);
     ob::RealVectorStateSampler::sampleUniform(state);
 }
 
 void CountingSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance)
 {
-    m_counters.samples.fetch_add(1, std::memory_order_relaxed);
+    if (m_counting) m_counters.samples.fetch_add(1, std::memory_order_relaxed);
     ob::RealVectorStateSampler::sampleUniformNear(state, near, distance);
 }
 
 void CountingSampler::sampleGaussian(ob::State* state, const ob::State* mean, double stdDev)
 {
-    m_counters.samples.fetch_add(1, std::memory_order_relaxed);
+    if (m_counting) m_counters.samples.fetch_add(1, std::memory_order_relaxed);
     ob::RealVectorStateSampler::sampleGaussian(state, mean, stdDev);
 }
 
@@ -231,7 +231,7 @@ SteeredSampler::SteeredSampler(const ob::StateSpace* stateSpace, const PlanningS
 
 void SteeredSampler::sampleUniform(ob::State* state)
 {
-    m_runCounters.samples.fetch_add(1, std::memory_order_relaxed);
+    if (counting()) m_runCounters.samples.fetch_add(1, std::memory_order_relaxed);
     Eigen::VectorXd z;
     m_space.sample([this](double low, double high) { return rng_.uniformReal(low, high); }, z);
     toState(z, state);

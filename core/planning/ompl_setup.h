@@ -86,9 +86,16 @@ public:
     void sampleUniform(ob::State* state) override;
     void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override;
     void sampleGaussian(ob::State* state, const ob::State* mean, double stdDev) override;
+    /// Off while a planner samples for its own set-up (VFRRT's mean field norm): those draws
+    /// are no iterations of the search.
+    void setCounting(bool on) { m_counting = on; }
+
+protected:
+    bool counting() const { return m_counting; }
 
 private:
     RunCounters& m_counters;
+    bool m_counting = true;
 };
 
 /// A space that steers the planner (PlanningSpace::steers): every state a planner creates by

@@ -1,5 +1,7 @@
 #include "core/planning/vector_field_rrt.h"
 
+#include "core/planning/ompl_setup.h"
+
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -13,16 +15,29 @@ VectorFieldRRT::VectorFieldRRT(const ob::SpaceInformationPtr& si, VectorField fi
                                double initialLambda, unsigned int updateFrequency, bool originalExtend)
     : og::VFRRT(si, std::move(field), exploration, initialLambda, updateFrequency), m_originalExtend(originalExtend)
 {
+    setRange(0.0);  // chosen at setup from the space's extent, unless the caller sets one
 }
 
 ob::PlannerStatus VectorFieldRRT::solve(const ob::PlannerTerminationCondition& ptc)
 {
-    if (m_originalExtend) return og::VFRRT::solve(ptc);
     // OMPL's own solve under a condition already met takes the start states into the tree and
-    // works out the field's mean norm, which the direction draws below scale by, then returns
+    // works out the field's mean norm, which the direction draws below are scaled by; its
+    // samples are set-up, not iterations
+    if (!sampler_) sampler_ = si_->allocStateSampler();
+    auto* counting = dynamic_cast<detail::CountingSampler*>(sampler_.get());
+    struct CountAgain {
+        detail::CountingSampler* sampler;
+        ~CountAgain()
+        {
+            if (sampler) sampler->setCounting(true);
+        }
+    } countAgain{counting};
+    if (counting) counting->setCounting(false);
     const ob::PlannerStatus setUp = og::VFRRT::solve(ob::plannerAlwaysTerminatingCondition());
+    if (counting) counting->setCounting(true);
     if (setUp == ob::PlannerStatus::INVALID_START || nn_->size() == 0) return ob::PlannerStatus::INVALID_START;
 
+    // OMPL's loop, with Kautham's step to a goal sample within reach
     ob::Goal* goal = pdef_->getGoal().get();
     auto* sampleable = dynamic_cast<ob::GoalSampleableRegion*>(goal);
     Motion* solution = nullptr;
@@ -41,10 +56,10 @@ ob::PlannerStatus VectorFieldRRT::solve(const ob::PlannerTerminationCondition& p
         else
             sampler_->sampleUniform(sample.state);
         Motion* near = nn_->nearest(&sample);
-        // drawn for every sample, as in Kautham: the draw advances the gain's update count
+        // drawn for every sample, as in both: the draw advances the gain's update count
         const Eigen::VectorXd direction = getNewDirection(near->state, sample.state);
         Motion* motion = nullptr;
-        if (towardGoal && si_->distance(near->state, sample.state) < maxDistance_) {
+        if (!m_originalExtend && towardGoal && si_->distance(near->state, sample.state) < maxDistance_) {
             if (si_->checkMotion(near->state, sample.state)) {
                 motion = new Motion(si_);
                 si_->copyState(motion->state, sample.state);

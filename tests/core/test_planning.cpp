@@ -686,12 +686,16 @@ TEST(SynergyField, FosPlannersNeedAPartition)
         const planning::PlanResult r = planning::planMotion(world, space, registry, start, goal, request);
         EXPECT_EQ(r.status, planning::PlanStatus::Exact) << planner << ": " << r.message;
     }
-    request.planner = "VFRRT";  // Kautham's extension: a goal sample within the range stepped to
-    request.params["original_extend"] = "0";
-    const planning::PlanResult kautham = planning::planMotion(world, space, registry, start, goal, request);
-    EXPECT_EQ(kautham.status, planning::PlanStatus::Exact) << kautham.message;
-    ASSERT_FALSE(kautham.path.empty());
-    EXPECT_TRUE(kautham.path.waypoints.back().isApprox(goal, 1e-9));
+    // both extensions (OMPL's; Kautham's, a goal sample within the range stepped to) solve it, and
+    // VFRRT's 1000 draws for the field's mean norm are not counted as iterations (a planner run
+    // in slices of iterations, as the task planner runs them, would otherwise never search)
+    request.planner = "VFRRT";
+    for (const char* originalExtend : {"1", "0"}) {
+        request.params["original_extend"] = originalExtend;
+        const planning::PlanResult r = planning::planMotion(world, space, registry, start, goal, request);
+        EXPECT_EQ(r.status, planning::PlanStatus::Exact) << originalExtend << ": " << r.message;
+        EXPECT_LT(r.metrics.iterations, 1000u) << originalExtend << ": " << r.metrics.iterations << " iterations";
+    }
 }
 
 }  // namespace
