@@ -34,5 +34,6 @@ target_link_libraries(sinergia_window PUBLIC sinergia_controllers PRIVATE sinerg
 target_compile_definitions(sinergia_window PRIVATE SINERGIA_ARM_SCENE="${PROJECT_SOURCE_DIR}/scenes/pepper_arm/scene.yaml")
 
 add_executable(sinergia gui/main.cpp)
+sinergia_keep_modules_loaded(sinergia)
 target_link_libraries(sinergia PRIVATE sinergia_window sinergia::warnings)
 target_compile_definitions(sinergia PRIVATE SINERGIA_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scenes/dual_arm/scene.yaml")

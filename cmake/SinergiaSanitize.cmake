@@ -14,3 +14,13 @@ elseif(SINERGIA_SANITIZE STREQUAL "thread")
 elseif(NOT SINERGIA_SANITIZE STREQUAL "")
   message(FATAL_ERROR "SINERGIA_SANITIZE must be empty, 'address' or 'thread', not '${SINERGIA_SANITIZE}'")
 endif()
+
+# A program that draws with OpenGL (the window, the GUI tests): in an ASan build its modules stay
+# loaded until exit (scripts/sanitizers/keep_modules_loaded.cpp), so that the GL driver's blocks,
+# referenced from its own data, are not reported as leaks of "<unknown module>" once it is unloaded.
+function(sinergia_keep_modules_loaded target)
+  if(SINERGIA_SANITIZE STREQUAL "address")
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/scripts/sanitizers/keep_modules_loaded.cpp)
+    target_link_options(${target} PRIVATE -Wl,--export-dynamic-symbol=dlclose)
+  endif()
+endfunction()

@@ -14,8 +14,11 @@ if(SINERGIA_BUILD_TESTS)
   # an instrumented module needs its sanitizer's runtime loaded first into the (plain) interpreter;
   # the interpreter's own allocations are not this project's, so leaks are not reported there
   if(SINERGIA_SANITIZE STREQUAL "address")
+    # libstdc++ too: ASan looks up the real __cxa_throw when it starts, and the interpreter has not
+    # loaded libstdc++ then ("CHECK failed ... real___cxa_throw" at the module's first exception)
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND _python_env "LD_PRELOAD=${_runtime}" "ASAN_OPTIONS=detect_leaks=0")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE _cxx OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND _python_env "LD_PRELOAD=${_runtime}:${_cxx}" "ASAN_OPTIONS=detect_leaks=0")
   elseif(SINERGIA_SANITIZE STREQUAL "thread")
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libtsan.so OUTPUT_VARIABLE _runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
     list(APPEND _python_env "LD_PRELOAD=${_runtime}")

@@ -16,6 +16,7 @@
 #include "core/scene/scene_loader.h"
 #include "core/synergy/subspace.h"
 #include "core/synergy/velocity_partition.h"
+#include "tests/support/sanitized.h"
 #include "tests/support/shared_data.h"
 #include "tests/support/temp_dir.h"
 
@@ -361,7 +362,7 @@ TEST(KauthamFixtures, FosRrtStarFollowsTheSynergyTree)
             query.plan = plan.settings.plan;
             query.plan.planner = planner;
             query.plan.seed = seed;
-            query.plan.timeLimit = 0.3;
+            query.plan.timeLimit = 0.3 * test::kTimeScale;
             const auto outcome = experiments::runPlanQuery(*plan.scene, planners, query);
             EXPECT_TRUE(outcome.solved()) << planner << ": " << outcome.message;
             EXPECT_TRUE(outcome.metrics.contains("human_likeness"));
