@@ -49,6 +49,8 @@ nlohmann::json caseJson(const HandArmCase& c)
             {"mean_length_rad", c.meanLength},
             {"median_human_likeness", c.medianHumanLikeness},
             {"mean_human_likeness", c.meanHumanLikeness},
+            {"median_human_likeness_hand", c.medianHandLikeness},
+            {"mean_human_likeness_hand", c.meanHandLikeness},
             {"goals_reached", c.goalsReached}};
 }
 
@@ -224,15 +226,17 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
            << (r.goals[g].valid ? fixed(r.goals[g].straightLength, 2) + (r.goals[g].straightBlocked.empty() ? ", free" : ", blocked: " + r.goals[g].straightBlocked)
                                 : std::string("-"))
            << " |\n";
-    md << "\n| case | success | time [s] mean / median | iterations | collision checks | valid motions [%] | length [rad] | Q_P [%] |\n"
-          "|---|---|---|---|---|---|---|---|\n";
+    md << "\n| case | success | time [s] mean / median | iterations | collision checks | valid motions [%] | length [rad] | Q_P [%] | hand Q_P [%] |\n"
+          "|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& c : r.cases)
         md << "| " << c.name << " (" << c.planner << ") | " << fixed(100 * c.successRate, 0) << " % | " << fixed(c.meanTime, 3) << " / "
            << fixed(c.medianTime, 3) << " | " << fixed(c.meanIterations, 0) << " / " << fixed(c.medianIterations, 0) << " | "
            << fixed(c.meanChecks, 0) << " / " << fixed(c.medianChecks, 0) << " | " << fixed(c.meanValidRate, 1) << " / "
            << fixed(c.medianValidRate, 1) << " | " << fixed(c.meanLength, 2) << " / " << fixed(c.medianLength, 2) << " | "
-           << fixed(100 * c.meanHumanLikeness, 1) << " / " << fixed(100 * c.medianHumanLikeness, 1) << " |\n";
-    md << "\nMean / median over the solved runs. Seed 000 (averages): classic 97 %, 51.80 s, 1834 iterations, 32231 checks, 68.3 %, "
+           << fixed(100 * c.meanHumanLikeness, 1) << " / " << fixed(100 * c.medianHumanLikeness, 1) << " | "
+           << fixed(100 * c.meanHandLikeness, 1) << " / " << fixed(100 * c.medianHandLikeness, 1) << " |\n";
+    md << "\nMean / median over the solved runs. Q_P is over the 22 arm-hand joints (the seed's); hand Q_P over the hand's 16 "
+          "joints alone, against a partition of the hand's velocities only (SEED_SPECS S4.8's option). Seed 000 (averages): classic 97 %, 51.80 s, 1834 iterations, 32231 checks, 68.3 %, "
           "14.18 rad, 73.6 %; proper 100 %, 6.21 s, 274, 10649, 80.0 %, 7.79 rad, 83.1 %; mismatched 100 %, 11.79 s, 484, 13667, "
           "75.3 %, 8.35 rad, 81.9 %.\n\n";
     const HandArmCase &a = r.cases[0], &b = r.cases[1], &c = r.cases[2];
@@ -240,7 +244,9 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     md << "Median time ratios: classic / proper " << fixed(ratio(a.medianTime, b.medianTime), 2) << " (seed 8.34), mismatched / proper "
        << fixed(ratio(c.medianTime, b.medianTime), 2) << " (seed 1.90). Q_P: proper minus classic "
        << fixed(100 * (b.medianHumanLikeness - a.medianHumanLikeness), 1) << " points (seed 9.5), proper minus mismatched "
-       << fixed(100 * (b.medianHumanLikeness - c.medianHumanLikeness), 1) << " (seed 1.2).\n\n";
+       << fixed(100 * (b.medianHumanLikeness - c.medianHumanLikeness), 1) << " (seed 1.2); hand Q_P: proper minus classic "
+       << fixed(100 * (b.medianHandLikeness - a.medianHandLikeness), 1) << ", proper minus mismatched "
+       << fixed(100 * (b.medianHandLikeness - c.medianHandLikeness), 1) << ".\n\n";
     const auto breaks = shapeBreaks(r.cases);
     if (breaks.empty()) md << "The seed's shape holds: proper < mismatched < classic in time, iterations, checks and length, the reverse in valid motions and Q_P, both proposed cases always succeed.\n";
     else {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 namespace sinergia::experiments {
 namespace {
@@ -18,7 +19,7 @@ using Clock = std::chrono::steady_clock;
 
 void summarise(HandArmCase& c, const std::vector<PlanOutcome>& outcomes)
 {
-    std::vector<double> time, iterations, checks, valid, length, likeness;
+    std::vector<double> time, iterations, checks, valid, length, likeness, hand;
     for (const auto& o : outcomes) {
         if (!o.solved()) continue;
         ++c.solved;
@@ -28,6 +29,7 @@ void summarise(HandArmCase& c, const std::vector<PlanOutcome>& outcomes)
         valid.push_back(o.metrics.value("valid_segments", 0.0));
         length.push_back(o.metrics.value("length_rad", 0.0));
         if (o.humanLikeness) likeness.push_back(o.humanLikeness->index);
+        if (o.metrics.contains("human_likeness_hand")) hand.push_back(o.metrics["human_likeness_hand"].get<double>());
         const int goal = o.metrics.value("goal_index", -1);
         if (goal >= 0 && size_t(goal) < c.goalsReached.size()) ++c.goalsReached[size_t(goal)];
     }
@@ -39,6 +41,42 @@ void summarise(HandArmCase& c, const std::vector<PlanOutcome>& outcomes)
     c.meanValidRate = mean(valid), c.medianValidRate = median(valid);
     c.meanLength = mean(length), c.medianLength = median(length);
     c.meanHumanLikeness = mean(likeness), c.medianHumanLikeness = median(likeness);
+    c.meanHandLikeness = mean(hand), c.medianHandLikeness = median(hand);
+}
+
+/// The hand's columns of a joint table (times and runs kept).
+synergy::JointTable handColumns(const synergy::JointTable& table, const std::vector<int>& columns)
+{
+    synergy::JointTable out;
+    out.times = table.times;
+    out.runs = table.runs;
+    out.samples.resize(table.samples.rows(), Eigen::Index(columns.size()));
+    for (size_t j = 0; j < columns.size(); ++j) {
+        out.jointNames.push_back(table.jointNames[size_t(columns[j])]);
+        out.samples.col(Eigen::Index(j)) = table.samples.col(columns[j]);
+    }
+    return out;
+}
+
+/// Q_P of a solved path's hand joints against the hand's own partition, when the hand moves.
+std::optional<double> handLikeness(const synergy::VelocityPartition& partition, const planning::JointPath& path)
+{
+    std::vector<int> columns;
+    for (const auto& name : partition.jointNames) {
+        const auto it = std::find(path.jointNames.begin(), path.jointNames.end(), name);
+        if (it == path.jointNames.end()) return std::nullopt;
+        columns.push_back(int(it - path.jointNames.begin()));
+    }
+    std::vector<Eigen::VectorXd> waypoints;
+    double length = 0.0;
+    for (const auto& q : path.waypoints) {
+        Eigen::VectorXd h(Eigen::Index(columns.size()));
+        for (size_t j = 0; j < columns.size(); ++j) h[Eigen::Index(j)] = q[columns[j]];
+        if (!waypoints.empty()) length += (h - waypoints.back()).cwiseAbs().sum();
+        waypoints.push_back(std::move(h));
+    }
+    if (waypoints.size() < 2 || !(length > 0.0)) return std::nullopt;
+    return synergy::humanLikeness(partition, waypoints, partition.jointNames).index;
 }
 
 }  // namespace
@@ -90,6 +128,9 @@ HandArmSetup prepareHandArm(const scene::Scene& scene, const HandArmStudyOptions
     out.synergies = hands::computeGraspSynergies(out.mapping, options.families, options.phases);
     out.partition = synergy::buildVelocityPartition(synergy::jointVelocities(out.mapping.joints, out.recording.rate),
                                                     std::min<int>(options.partitionMinSamples, int(out.mapping.mapped / 2)));
+    out.handPartition = synergy::buildVelocityPartition(
+        synergy::jointVelocities(handColumns(out.mapping.joints, out.mapping.handColumns), out.recording.rate),
+        std::min<int>(options.partitionMinSamples, int(out.mapping.mapped / 2)));
     // the start: home with the hand at the mean of the first 5% of the pre-grasp samples
     const hands::AllegroHand hand(*scene.robots()[0].model);
     std::vector<int> all;
@@ -177,6 +218,8 @@ HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::Pl
         for (int run = 1; run <= options.runs; ++run) {
             query.plan.seed = std::uint32_t(run);
             PlanOutcome o = runPlanQuery(scene, registry, query);
+            if (o.solved())
+                if (const auto hand = handLikeness(out.handPartition, o.path)) o.metrics["human_likeness_hand"] = *hand;
             // goal_index counts the valid goals: back to the study's goals
             if (int k = o.metrics.value("goal_index", -1); k >= 0) {
                 int valid = -1;

@@ -61,6 +61,7 @@ struct HandArmCase {
     double meanValidRate = 0.0, medianValidRate = 0.0;    ///< [%] collision-free local motions
     double meanLength = 0.0, medianLength = 0.0;          ///< [rad]
     double meanHumanLikeness = 0.0, medianHumanLikeness = 0.0;  ///< Q_P in [0, 1]
+    double meanHandLikeness = 0.0, medianHandLikeness = 0.0;    ///< Q_P of the hand's 16 joints alone
     std::vector<int> goalsReached;                        ///< per goal: solved runs ending there
     std::vector<nlohmann::json> records;                  ///< per run: seed, status and metrics
 };
@@ -73,6 +74,9 @@ struct HandArmSetup {
     hands::GraspMapping mapping;
     hands::GraspSynergies synergies;
     synergy::VelocityPartition partition;
+    /// The same over the hand's 16 joints alone (SEED_SPECS S4.8's option, "hand-only Q_P"): the
+    /// 22-D partition mixes the arm's velocities into every cell.
+    synergy::VelocityPartition handPartition;
     Eigen::VectorXd start;
     std::vector<GraspGoal> goals;
     double demonstrationSeconds = 0.0;

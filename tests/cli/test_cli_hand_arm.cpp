@@ -40,7 +40,7 @@ TEST(CliHandArm, ReproducesTheStudyOnASmallConfiguration)
     for (const char* c : {"classic", "proper", "mismatched"}) {
         ASSERT_TRUE(summary.contains(c)) << c;
         for (const char* key : {"success_rate", "median_time_s", "mean_time_s", "median_iterations", "median_collision_checks",
-                                "valid_motion_rate", "median_length_rad", "median_human_likeness", "runs"})
+                                "valid_motion_rate", "median_length_rad", "median_human_likeness", "median_human_likeness_hand", "runs"})
             EXPECT_TRUE(summary[c].contains(key)) << c << "." << key;
         EXPECT_EQ(summary[c]["runs"], 2);
     }

@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace {
 using namespace sinergia;
 
@@ -160,6 +162,12 @@ TEST(HandArmStudy, RunsTheThreeCasesOnTheSameGoals)
     const auto planners = planning::PlannerRegistry::withOmplPlanners();
     const auto r = experiments::runHandArmStudy(*scene, planners, smallStudy());
     ASSERT_EQ(r.cases.size(), 3u);
+    // the hand-only Q_P partition: the hand's 16 joints, of the 22 the study's is over
+    ASSERT_EQ(r.handPartition.jointNames.size(), 16u);
+    EXPECT_EQ(r.partition.jointNames.size(), 22u);
+    for (int column : r.mapping.handColumns)
+        EXPECT_NE(std::find(r.handPartition.jointNames.begin(), r.handPartition.jointNames.end(), r.mapping.joints.jointNames[size_t(column)]),
+                  r.handPartition.jointNames.end());
     for (size_t c = 0; c < 3; ++c) {
         const auto& cs = r.cases[c];
         EXPECT_EQ(cs.name, experiments::kHandArmCases[c]);
@@ -175,6 +183,10 @@ TEST(HandArmStudy, RunsTheThreeCasesOnTheSameGoals)
             ASSERT_LT(size_t(goal), r.goals.size());
             EXPECT_TRUE(r.goals[size_t(goal)].valid);
             EXPECT_GT(record.value("length_rad", 0.0), 0.0);
+            // every path here moves the hand (from rest to a grasp): its hand-only Q_P is there
+            ASSERT_TRUE(record.contains("human_likeness_hand")) << cs.name;
+            EXPECT_GT(record["human_likeness_hand"].get<double>(), 0.0);
+            EXPECT_LE(record["human_likeness_hand"].get<double>(), 1.0);
         }
         for (int n : cs.goalsReached) reached += n;
         EXPECT_EQ(reached, 2);
@@ -182,6 +194,8 @@ TEST(HandArmStudy, RunsTheThreeCasesOnTheSameGoals)
         EXPECT_GT(cs.medianChecks, cs.medianIterations);
         EXPECT_GT(cs.medianHumanLikeness, 0.0);
         EXPECT_LE(cs.medianHumanLikeness, 1.0);
+        EXPECT_GT(cs.medianHandLikeness, 0.0);
+        EXPECT_NE(cs.medianHandLikeness, cs.medianHumanLikeness);  // another partition, over other joints
     }
 }
 
