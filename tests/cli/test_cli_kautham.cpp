@@ -45,9 +45,11 @@ TEST(CliKautham, PlansAQueryAsKauthamDoesAndTheResultValidates)
     EXPECT_NE(plan.err.find("Speed Factor"), std::string::npos) << "a parameter with no effect is named";
     const CliRun validate = runCli("validate " + kUr5 + " " + out);
     EXPECT_EQ(validate.exitCode, 0) << validate.out << validate.err;
-    // the same seed, the same path
-    const CliRun again = runCli("plan " + kUr5 + " --query 1 --seed 3");
-    EXPECT_EQ(again.json()["length_rad"], json["length_rad"]);
+    // the same seed, the same path: the planner's (the shortcutting after it stops at its own time
+    // limit, which a slow build, a sanitizer's, can reach); a longer limit cannot change a path found
+    const CliRun again = runCli("plan " + kUr5 + " --query 1 --seed 3 --time-limit 30");
+    EXPECT_EQ(again.json()["status"], "exact");
+    EXPECT_EQ(again.json()["length_before_simplify_rad"], json["length_before_simplify_rad"]);
     // a query the problem does not have
     const CliRun missing = runCli("plan " + kCube + " --query 2");
     EXPECT_EQ(missing.exitCode, 2);
