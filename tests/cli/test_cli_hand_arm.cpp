@@ -43,6 +43,8 @@ TEST(CliHandArm, ReproducesTheStudyOnASmallConfiguration)
                                 "valid_motion_rate", "median_length_rad", "median_human_likeness", "median_human_likeness_hand", "runs"})
             EXPECT_TRUE(summary[c].contains(key)) << c << "." << key;
         EXPECT_EQ(summary[c]["runs"], 2);
+        EXPECT_GT(summary[c]["median_human_likeness_hand"].get<double>(), 0.0) << c;  // 0 when never computed
+        EXPECT_LE(summary[c]["median_human_likeness_hand"].get<double>(), 1.0) << c;
     }
     EXPECT_EQ(summary["q"].size(), 5u);
     // the query, to plan it again: the start and one goal per family, 22 joints each
@@ -55,7 +57,7 @@ TEST(CliHandArm, ReproducesTheStudyOnASmallConfiguration)
         }
     }
     const std::string readme = readAll((fs::path(out) / "README.md").string());
-    for (const char* section : {"Accumulated variance", "Phase split", "Clustering check", "classic", "mismatched"})
+    for (const char* section : {"Accumulated variance", "Phase split", "Clustering check", "classic", "mismatched", "hand Q_P"})
         EXPECT_NE(readme.find(section), std::string::npos) << section;
 }
 

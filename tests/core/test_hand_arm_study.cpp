@@ -168,6 +168,18 @@ TEST(HandArmStudy, RunsTheThreeCasesOnTheSameGoals)
     for (int column : r.mapping.handColumns)
         EXPECT_NE(std::find(r.handPartition.jointNames.begin(), r.handPartition.jointNames.end(), r.mapping.joints.jointNames[size_t(column)]),
                   r.handPartition.jointNames.end());
+    // the same velocities as the 22-D partition's, restricted to the hand: the roots agree on the
+    // hand's columns (samples, box and mean velocity)
+    ASSERT_EQ(r.partition.jointNames, r.mapping.joints.jointNames);
+    const auto &root = r.partition.nodes.at(0), &handRoot = r.handPartition.nodes.at(0);
+    EXPECT_EQ(handRoot.samples, root.samples);
+    for (size_t j = 0; j < r.mapping.handColumns.size(); ++j) {
+        const Eigen::Index c = r.mapping.handColumns[j], h = Eigen::Index(j);
+        EXPECT_EQ(r.handPartition.jointNames[j], r.partition.jointNames[size_t(c)]);
+        EXPECT_NEAR(handRoot.mean[h], root.mean[c], 1e-12) << j;
+        EXPECT_NEAR(handRoot.lower[h], root.lower[c], 1e-12) << j;
+        EXPECT_NEAR(handRoot.upper[h], root.upper[c], 1e-12) << j;
+    }
     for (size_t c = 0; c < 3; ++c) {
         const auto& cs = r.cases[c];
         EXPECT_EQ(cs.name, experiments::kHandArmCases[c]);
