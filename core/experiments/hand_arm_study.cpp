@@ -58,15 +58,11 @@ synergy::JointTable handColumns(const synergy::JointTable& table, const std::vec
     return out;
 }
 
-/// Q_P of a solved path's hand joints against the hand's own partition, when the hand moves.
-std::optional<double> handLikeness(const synergy::VelocityPartition& partition, const planning::JointPath& path)
+/// Q_P of a solved path's hand joints (`columns`: the robot is the scene's only one, so the
+/// mapping's columns are the path's) against the hand's own partition, when the hand moves.
+std::optional<double> handLikeness(const synergy::VelocityPartition& partition, const planning::JointPath& path,
+                                   const std::vector<int>& columns)
 {
-    std::vector<int> columns;
-    for (const auto& name : partition.jointNames) {
-        const auto it = std::find(path.jointNames.begin(), path.jointNames.end(), name);
-        if (it == path.jointNames.end()) return std::nullopt;
-        columns.push_back(int(it - path.jointNames.begin()));
-    }
     std::vector<Eigen::VectorXd> waypoints;
     double length = 0.0;
     for (const auto& q : path.waypoints) {
@@ -128,9 +124,6 @@ HandArmSetup prepareHandArm(const scene::Scene& scene, const HandArmStudyOptions
     out.synergies = hands::computeGraspSynergies(out.mapping, options.families, options.phases);
     out.partition = synergy::buildVelocityPartition(synergy::jointVelocities(out.mapping.joints, out.recording.rate),
                                                     std::min<int>(options.partitionMinSamples, int(out.mapping.mapped / 2)));
-    out.handPartition = synergy::buildVelocityPartition(
-        synergy::jointVelocities(handColumns(out.mapping.joints, out.mapping.handColumns), out.recording.rate),
-        std::min<int>(options.partitionMinSamples, int(out.mapping.mapped / 2)));
     // the start: home with the hand at the mean of the first 5% of the pre-grasp samples
     const hands::AllegroHand hand(*scene.robots()[0].model);
     std::vector<int> all;
@@ -192,6 +185,9 @@ HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::Pl
         for (const auto& g : out.goals) why += "; family " + options.families.names[size_t(g.family)] + ": " + g.why;
         throw InputError(scene.sourcePath(), 0, "object", "no grasp of '" + options.object + "' is collision-free" + why);
     }
+    out.handPartition = synergy::buildVelocityPartition(
+        synergy::jointVelocities(handColumns(out.mapping.joints, out.mapping.handColumns), out.recording.rate),
+        std::min<int>(options.partitionMinSamples, int(out.mapping.mapped / 2)));
     const auto planningBegin = Clock::now();
     std::vector<std::string> caseNames = kHandArmCases;
     if (options.ablation) caseNames.insert(caseNames.end(), kHandArmAblationCases.begin(), kHandArmAblationCases.end());
@@ -219,7 +215,7 @@ HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::Pl
             query.plan.seed = std::uint32_t(run);
             PlanOutcome o = runPlanQuery(scene, registry, query);
             if (o.solved())
-                if (const auto hand = handLikeness(out.handPartition, o.path)) o.metrics["human_likeness_hand"] = *hand;
+                if (const auto hand = handLikeness(out.handPartition, o.path, out.mapping.handColumns)) o.metrics["human_likeness_hand"] = *hand;
             // goal_index counts the valid goals: back to the study's goals
             if (int k = o.metrics.value("goal_index", -1); k >= 0) {
                 int valid = -1;

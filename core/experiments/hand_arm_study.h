@@ -74,9 +74,6 @@ struct HandArmSetup {
     hands::GraspMapping mapping;
     hands::GraspSynergies synergies;
     synergy::VelocityPartition partition;
-    /// The same over the hand's 16 joints alone (SEED_SPECS S4.8's option, "hand-only Q_P"): the
-    /// 22-D partition mixes the arm's velocities into every cell.
-    synergy::VelocityPartition handPartition;
     Eigen::VectorXd start;
     std::vector<GraspGoal> goals;
     double demonstrationSeconds = 0.0;
@@ -84,6 +81,9 @@ struct HandArmSetup {
 };
 
 struct HandArmStudyResult : HandArmSetup {
+    /// `partition` over the hand's 16 joints alone (SEED_SPECS S4.8's option, "hand-only Q_P"):
+    /// the 22-D partition mixes the arm's velocities into every cell.
+    synergy::VelocityPartition handPartition;
     std::vector<HandArmCase> cases;   ///< kHandArmCases' order, then kHandArmAblationCases' when asked
     double planningSeconds = 0.0;
 };

@@ -24,17 +24,21 @@ ob::PlannerStatus VectorFieldRRT::solve(const ob::PlannerTerminationCondition& p
     // works out the field's mean norm, which the direction draws below are scaled by; its
     // samples are set-up, not iterations
     if (!sampler_) sampler_ = si_->allocStateSampler();
-    auto* counting = dynamic_cast<detail::CountingSampler*>(sampler_.get());
-    struct CountAgain {
-        detail::CountingSampler* sampler;
-        ~CountAgain()
-        {
-            if (sampler) sampler->setCounting(true);
-        }
-    } countAgain{counting};
-    if (counting) counting->setCounting(false);
-    const ob::PlannerStatus setUp = og::VFRRT::solve(ob::plannerAlwaysTerminatingCondition());
-    if (counting) counting->setCounting(true);
+    ob::PlannerStatus setUp;
+    {
+        struct Uncounted {  // for the set-up only, whichever way it ends
+            detail::CountingSampler* sampler;
+            explicit Uncounted(detail::CountingSampler* s) : sampler(s)
+            {
+                if (sampler) sampler->setCounting(false);
+            }
+            ~Uncounted()
+            {
+                if (sampler) sampler->setCounting(true);
+            }
+        } uncounted(dynamic_cast<detail::CountingSampler*>(sampler_.get()));
+        setUp = og::VFRRT::solve(ob::plannerAlwaysTerminatingCondition());
+    }
     if (setUp == ob::PlannerStatus::INVALID_START || nn_->size() == 0) return ob::PlannerStatus::INVALID_START;
 
     // OMPL's loop, with Kautham's step to a goal sample within reach
