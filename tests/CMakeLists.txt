@@ -14,7 +14,7 @@ endfunction()
 sinergia_test(test_cli
   SOURCES cli/test_cli.cpp cli/test_cli_synergy.cpp cli/test_cli_bench.cpp cli/test_cli_arm.cpp cli/test_cli_usage.cpp cli/test_cli_hand_arm.cpp cli/test_cli_faults.cpp
           cli/test_cli_base.cpp cli/test_cli_kautham.cpp cli/cli_runner.cpp
-  DEPS nlohmann_json::nlohmann_json sinergia::motion)
+  DEPS nlohmann_json::nlohmann_json sinergia::motion sinergia::synergy)
 target_compile_definitions(test_cli PRIVATE SINERGIA_CLI="$<TARGET_FILE:sinergia-cli>")
 add_dependencies(test_cli sinergia-cli)
 

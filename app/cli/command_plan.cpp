@@ -106,7 +106,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     services.planners.resolveParams(query.plan.planner, query.plan.params);  // bad input before any work
     query.basis = basis ? &*basis : nullptr;
     query.pmds = static_cast<int>(cli.integer("pmds", 0, 0, 1000));
-    // a mobile base: the arms in the B_p of the annular sector the base is in (seed 000)
+    // a mobile base: the arms in the synergies of the annular sector the base is in (seed 000)
     std::optional<synergy::SectorPartition> sectors;
     if (auto file = cli.option("sectors")) {
         if (basis) throw InputError("", 0, "--sectors", "plans in the sectors' bases: drop --basis");

@@ -36,12 +36,13 @@ void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyRes
 {
     std::ostringstream csv;
     csv << std::setprecision(10)
-        << "case,query,demonstration,seed,status,time_s,iterations,collision_checks,connect_collision_checks,motion_checks,tree_nodes,connect_time_s,start_snapped,goal_snapped,valid_segments_pct,arm_length_rad,base_path_m,sector_changes,message\n";
+        << "case,query,demonstration,seed,status,time_s,iterations,collision_checks,connect_collision_checks,motion_checks,tree_nodes,connect_time_s,start_snapped,goal_snapped,valid_segments_pct,arm_length_rad,base_path_m,sector_changes,sector_change_motions,sector_change_valid_motions,sector_change_collision_checks,message\n";
     for (const auto& run : r.runs)
         csv << run.planner << "," << run.query << "," << r.queries[size_t(run.query)].demonstration + 1 << "," << run.seed << ","
             << planning::planStatusName(run.status) << "," << run.timeSeconds << "," << run.iterations << "," << run.collisionChecks
             << "," << run.connectChecks << "," << run.motionChecks << "," << run.treeNodes << "," << run.connectSeconds << "," << run.startSnapped << "," << run.goalSnapped
-            << "," << run.validSegments << "," << run.armLengthRad << "," << run.basePathM << "," << run.sectorChanges << ",\"" << run.message << "\"\n";
+            << "," << run.validSegments << "," << run.armLengthRad << "," << run.basePathM << "," << run.sectorChanges << ","
+            << run.sectorChangeMotions << "," << run.sectorChangeValidMotions << "," << run.sectorChangeChecks << ",\"" << run.message << "\"\n";
     writeFileAtomically(path, csv.str());
 }
 
@@ -49,9 +50,9 @@ void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyRes
 
 int runReproduceMobileBase(const std::vector<std::string>& args, const Services& services)
 {
-    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "likeness-stop", "f", "goal"}, {}, {}, 0, 1,
+    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "likeness-stop", "f", "pca", "goal"}, {}, {}, 0, 1,
                        "sinergia-cli reproduce [SCENE] --study mobile-base --out DIR [--runs 100] [--time-limit 100] [--seed 1] "
-                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4] [--likeness-stop 0] [--f parent|siblings]"});
+                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4] [--likeness-stop 0] [--f parent|siblings] [--pca base+arms|arms]"});
     experiments::MobileBaseStudyOptions options;
     options.scene = cli.positionals().empty() ? std::string(SINERGIA_MOBILE_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
@@ -60,13 +61,8 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     options.seed = std::uint32_t(cli.integer("seed", 1, 0, 2147483647));
     options.walker.seed = std::uint32_t(cli.integer("walker-seed", 1, 0, 4294967295LL));
     options.queries = int(cli.integer("queries", 10, 1, 216));
-    options.rules.minSamples = int(cli.integer("min-samples", options.rules.minSamples, 2, 100000000));
+    options.baseAndArms = readSectorRuleOptions(cli, options.rules);
     options.rules.rhoMin = cli.number("rho-min", options.rules.rhoMin, 0.0, 3.0);
-    options.rules.likenessStop = cli.number("likeness-stop", options.rules.likenessStop, 0.0, 1.0);
-    if (const auto f = cli.option("f")) {
-        if (*f != "parent" && *f != "siblings") throw InputError("", 0, "--f", "'" + *f + "' is not parent or siblings");
-        options.rules.siblingLikeness = *f == "siblings";
-    }
     const std::string goal = cli.option("goal").value_or("grasp");
     if (goal != "pre-grasp" && goal != "grasp") throw InputError("", 0, "--goal", "'" + goal + "' is not pre-grasp or grasp");
     options.goal = goal == "grasp" ? experiments::MobileBaseStudyOptions::Goal::Grasp : experiments::MobileBaseStudyOptions::Goal::PreGrasp;
@@ -127,13 +123,19 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
        << "] m, phi in [" << fixed(r.partition.rules.phiMin, 2) << ", " << fixed(r.partition.rules.phiMax, 2) << "] rad), built in "
        << fixed(r.partition.buildSeconds, 2) << " s; rules: N_min " << r.partition.rules.minSamples << ", aspect ratio in ["
        << fixed(r.partition.rules.aspectMin, 3) << ", " << fixed(r.partition.rules.aspectMax, 3) << "], " << r.partition.rules.cuts
-       << " cuts per axis, Sigma + " << r.partition.rules.regulariser << " I. The planner uses the partition without the "
+       << " cuts per axis, Sigma + " << r.partition.rules.regulariser << " I, f "
+       << (r.partition.rules.siblingLikeness ? "L(Q-, Q+) between the halves" : "max(L(Q, Q-), L(Q, Q+)) against the parent") << ", L_stop "
+       << (r.partition.rules.likenessStop > 0 ? fixed(r.partition.rules.likenessStop, 3) : std::string("off")) << "; "
+       << (r.partition.hasBaseAndArmBases() ? "each sector also has a basis of its base position (x, y) and arms (`--pca base+arms`; p_c by the same 95% rule)"
+                                         : "the arms alone (`--pca arms`)")
+       << ". The planner uses the partition without the "
        << r.queries.size() << " held-out demonstrations (" << r.training.leaves().size() << " sectors, `training_sectors.json`).\n\n"
-       << "![sectors](fig_sectors.png)\n\n| sector | rho [m] | phi [rad] | samples | p (95%) |\n|---|---|---|---|---|\n";
+       << "![sectors](fig_sectors.png)\n\n| sector | rho [m] | phi [rad] | samples | p (95%) | p_c (base + arms) |\n|---|---|---|---|---|---|\n";
     for (int leaf : r.partition.leaves()) {
         const auto& s = r.partition.nodes[size_t(leaf)];
         md << "| " << leaf << " | " << fixed(s.rho0, 2) << " - " << fixed(s.rho1, 2) << " | " << fixed(s.phi0, 2) << " - "
-           << fixed(s.phi1, 2) << " | " << s.samples << " | " << s.basis.q << " |\n";
+           << fixed(s.phi1, 2) << " | " << s.samples << " | " << s.basis.q << " | "
+           << (s.coupled.dimension() > 0 ? std::to_string(s.coupled.q) : std::string("-")) << " |\n";
     }
     md << "\nLikeness between neighbouring sectors:\n\n| a | b | L |\n|---|---|---|\n";
     for (const auto& n : r.partition.neighbours()) md << "| " << n.a << " | " << n.b << " | " << likenessText(n.likeness) << " |\n";
@@ -143,8 +145,14 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
        << "), " << options.runs << " runs per case (query = run mod "
        << r.queries.size() << ", seed " << options.seed << " + run / " << r.queries.size() << "), time limit "
        << fixed(options.timeLimit, 1) << " s, motions checked every " << r.motionResolution << " rad of the joints and "
-       << r.motionResolution << " m of the base. Classic: the full 15-D space, uniform samples. Proposed: the arms in the B_p "
-       << "of the sector the base is in (samples and every step projected). Times, counts and lengths over solved runs; "
+       << r.motionResolution << " m of the base. Classic: the full 15-D space, uniform samples. Proposed: "
+       << (r.training.hasBaseAndArmBases()
+               ? "samples drawn in the box of the sector's base-and-arms basis (base position and arms together), every step's arms "
+                 "those of that box's point closest to its base and arms (the base kept)"
+               : "the arms in the B_p of the sector the base is in (samples and every step projected)")
+       << ". Motions between two sectors: " << fixed(100 * proposed.sectorChangeMotionShare, 1) << "% of the proposed planner's motions, "
+       << fixed(100 * proposed.sectorChangeValidRate, 1) << "% of them free, " << fixed(100 * proposed.sectorChangeCheckShare, 1)
+       << "% of its collision checks. Times, counts and lengths over solved runs; "
        << "arm path length = sum of |delta theta| of the 12 arm joints.\n\n"
        << "| planner | success | time [s] mean / median | iterations mean / median | collision checks mean / median | "
           "valid segments [%] mean / median | arm path [rad] mean / median | base path [m] mean / median |\n"

@@ -7,8 +7,13 @@
 namespace sinergia::planning {
 class PlannerRegistry;
 }
+namespace sinergia::synergy {
+struct SectorRules;
+}
 
 namespace sinergia::cli {
+
+class CliArgs;
 
 /// Services built once in main() and handed to the commands.
 struct Services {
@@ -38,6 +43,10 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
 int runKautham(const std::vector<std::string>& args, const Services& services);
 /// `base walk|map|partition`: the mobile base of seed 000.
 int runBase(const std::vector<std::string>& args, const Services& services);
+/// `--min-samples`, `--likeness-stop`, `--f parent|siblings` and `--pca base+arms|arms` of the
+/// annular-sector partition, for `base partition` and `reproduce --study mobile-base`.
+/// @return false for `--pca arms` (the arms' bases alone), true for base+arms (the default)
+bool readSectorRuleOptions(const CliArgs& cli, synergy::SectorRules& rules);
 /// `reproduce --study mobile-base` (the arguments without --study).
 int runReproduceMobileBase(const std::vector<std::string>& args, const Services& services);
 

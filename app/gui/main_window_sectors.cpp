@@ -33,7 +33,7 @@ void MainWindow::buildSectorActions(QMenu* view)
     connect(m_showSectors, &QAction::toggled, this, [this] { refreshTraces(); });
     m_planInSectors = view->addAction(tr("&Plan in the annular sectors"));
     m_planInSectors->setObjectName("planInSectors");
-    m_planInSectors->setToolTip(tr("Start -> goal runs with the arms in the B_p of the sector the base is in (the basis choice is not used)"));
+    m_planInSectors->setToolTip(tr("Start -> goal runs with the arms in the synergies of the sector the base is in (the basis choice is not used)"));
     m_planInSectors->setCheckable(true);
     m_planInSectors->setChecked(true);
     m_planInSectors->setEnabled(false);

@@ -7,7 +7,8 @@
 namespace sinergia::base {
 
 synergy::SectorPartition partitionJointTable(const MobileDualArm& robot, const TargetLayout& layout, const synergy::JointTable& table,
-                                             const synergy::SectorRules& rules, const std::set<int>& leftOut, const std::string& source)
+                                             const synergy::SectorRules& rules, const std::set<int>& leftOut, const std::string& source,
+                                             bool baseAndArms)
 {
     auto column = [&](const std::string& name) {
         const auto it = std::find(table.jointNames.begin(), table.jointNames.end(), name);
@@ -35,6 +36,7 @@ synergy::SectorPartition partitionJointTable(const MobileDualArm& robot, const T
     }
     synergy::SectorPartition partition = synergy::buildSectorPartition(rho, phi, armSamples, armNames, rules, frame);
     partition.baseJoints = baseNames;
+    if (baseAndArms) synergy::addBaseAndArmBases(partition, rho, phi, armSamples);
     return partition;
 }
 

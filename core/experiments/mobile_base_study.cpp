@@ -28,9 +28,15 @@ MobileBaseCase summariseMobileBaseCase(const std::string& name, const std::vecto
     MobileBaseCase c;
     c.name = name;
     std::vector<double> time, iterations, checks, valid, length, basePath;
+    double motions = 0, allChecks = 0, changes = 0, changesValid = 0, changeChecks = 0;
     for (const auto& r : runs) {
         if (r.planner != name) continue;
         ++c.runs;
+        motions += double(r.motionChecks);
+        allChecks += double(r.collisionChecks);
+        changes += double(r.sectorChangeMotions);
+        changesValid += double(r.sectorChangeValidMotions);
+        changeChecks += double(r.sectorChangeChecks);
         if (r.status != planning::PlanStatus::Exact) continue;
         ++c.solved;
         time.push_back(r.timeSeconds);
@@ -47,6 +53,9 @@ MobileBaseCase summariseMobileBaseCase(const std::string& name, const std::vecto
     c.meanValidSegments = mean(valid), c.medianValidSegments = median(valid);
     c.meanLength = mean(length), c.medianLength = median(length);
     c.meanBasePath = mean(basePath), c.medianBasePath = median(basePath);
+    c.sectorChangeMotionShare = motions > 0 ? changes / motions : 0.0;
+    c.sectorChangeValidRate = changes > 0 ? changesValid / changes : 0.0;
+    c.sectorChangeCheckShare = allChecks > 0 ? changeChecks / allChecks : 0.0;
     return c;
 }
 
@@ -98,8 +107,8 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
         heldOut.insert(execution);
         out.queries.push_back(q);
     }
-    out.partition = base::partitionJointTable(robot, layout, table, options.rules);
-    out.training = base::partitionJointTable(robot, layout, table, options.rules, heldOut);
+    out.partition = base::partitionJointTable(robot, layout, table, options.rules, {}, "", options.baseAndArms);
+    out.training = base::partitionJointTable(robot, layout, table, options.rules, heldOut, "", options.baseAndArms);
 
     // the runs: each query in its scene (the pedestals at its heights), both planners alike
     std::vector<std::shared_ptr<const scene::Scene>> scenes;
@@ -145,6 +154,9 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
             run.startSnapped = m.value("start_snapped", true);
             run.goalSnapped = m.value("goal_snapped", true);
             run.validSegments = m.value("valid_segments", 0.0);
+            run.sectorChangeMotions = m.value("region_change_motions", std::uint64_t(0));
+            run.sectorChangeValidMotions = m.value("region_change_valid_motions", std::uint64_t(0));
+            run.sectorChangeChecks = m.value("region_change_collision_checks", std::uint64_t(0));
             out.motionResolution = outcome.motionResolution;
             if (outcome.solved()) {
                 run.path = outcome.path.waypoints;
@@ -184,6 +196,9 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
                          {"mean_length_rad", c.meanLength},
                          {"median_base_path_m", c.medianBasePath},
                          {"mean_base_path_m", c.meanBasePath},
+                         {"sector_change_motion_share", c.sectorChangeMotionShare},
+                         {"sector_change_valid_rate", c.sectorChangeValidRate},
+                         {"sector_change_check_share", c.sectorChangeCheckShare},
                          {"runs", c.runs},
                          {"solved", c.solved}};
     const auto& classic = r.cases.at(0);
@@ -196,6 +211,7 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
             {"time_limit_s", options.timeLimit},
             {"planner", options.planner},
             {"goal", options.goal == MobileBaseStudyOptions::Goal::Grasp ? "grasp" : "pre-grasp"},
+            {"pca", r.training.hasBaseAndArmBases() ? "base+arms" : "arms"},
             {"motion_resolution", {{"joints_rad", r.motionResolution}, {"base_m", r.motionResolution}}},
             {"cases", cases},
             {"speedup_median_time", proposed.medianTime > 0 ? classic.medianTime / proposed.medianTime : 0.0},

@@ -25,6 +25,10 @@ struct MobileBaseStudyOptions {
     std::string scene;                  ///< the mobile-base scene file (scenes/mobile_base/scene.yaml)
     base::WalkerOptions walker;         ///< the virtual walker (its seed: the demonstrations')
     synergy::SectorRules rules;         ///< the partition's rules
+    /// Each sector also gets its base-and-arms basis (synergy::addBaseAndArmBases), in which the
+    /// proposed planner draws base and arms together (`--pca base+arms`, the default); false:
+    /// the arms' B_p alone, SEED_SPECS S5.6's sampler (`--pca arms`).
+    bool baseAndArms = true;
     int queries = 10;                   ///< held-out demonstrations planned (SEED_SPECS S5.6: 10)
     /// Each query's goal: the demonstration's grasp (its last sample: the palms 5 mm from the
     /// cylinders; its projection onto B_p touches them, so the proposed planner roots its goal
@@ -61,6 +65,9 @@ struct MobileBaseRun {
     double armLengthRad = 0.0;          ///< sum of |delta theta| of the 12 arm joints along the path
     double basePathM = 0.0;             ///< length of the base's path on the floor [m]
     int sectorChanges = 0;              ///< proposed: times the path's base enters another sector
+    /// proposed: the checked motions whose ends are in different sectors, those found free, and
+    /// the configurations they checked (of motionChecks and collisionChecks)
+    std::uint64_t sectorChangeMotions = 0, sectorChangeValidMotions = 0, sectorChangeChecks = 0;
     std::vector<Eigen::VectorXd> path;  ///< waypoints (scene configurations) when solved
 };
 
@@ -75,6 +82,9 @@ struct MobileBaseCase {
     double meanValidSegments = 0.0, medianValidSegments = 0.0;  ///< [%]
     double meanLength = 0.0, medianLength = 0.0;                ///< arm path [rad]
     double meanBasePath = 0.0, medianBasePath = 0.0;            ///< [m]
+    /// Over all runs: of the motions checked, the share between two sectors, the share of
+    /// those that were free, and their share of the collision checks (0 for the full space)
+    double sectorChangeMotionShare = 0.0, sectorChangeValidRate = 0.0, sectorChangeCheckShare = 0.0;
 };
 
 /// A held-out query: a demonstration's first mapped sample (walking in) and its pre-grasp or grasp.

@@ -37,7 +37,7 @@ struct PlanQuery {
     std::string task;                               ///< Task, NewTask: a task of the scene
     const synergy::SynergyBasis* basis = nullptr;   ///< plan in its B_q; nullptr: the full joint space
     /// PointToPoint for a mobile base: plan in the sector synergy space of this annular-sector
-    /// partition (planning::SectorSpace: the arms in the B_p of the sector the base is in), from
+    /// partition (planning::SectorSpace: the arms in the synergies of the sector the base is in), from
     /// the start's projection to the goal's, joined by straight segments (an end whose projection
     /// or segment collides roots its tree itself: metrics start_snapped, goal_snapped). Takes
     /// precedence over `basis`.

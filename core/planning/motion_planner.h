@@ -66,6 +66,12 @@ struct PlanMetrics {
     std::uint64_t collisionChecks = 0;  ///< configurations checked (planning only)
     std::uint64_t motionChecks = 0;  ///< segments (tree extensions) checked
     double validSegments = 0.0;      ///< [%] of checked segments that were collision-free
+    /// Segments between two regions of the space (PlanningSpace::region: the annular sectors
+    /// of a SectorSpace), of those checked: their count, how many were free, and the
+    /// configurations they checked; 0 in a space of one region.
+    std::uint64_t regionChangeMotions = 0;
+    std::uint64_t regionChangeValidMotions = 0;
+    std::uint64_t regionChangeChecks = 0;
     double lengthRad = 0.0;          ///< sum of absolute joint displacements along the path
     double peakMemoryMb = 0.0;       ///< peak resident memory of the process during the run
     double simplifySeconds = 0.0;    ///< path simplification wall time (not in timeSeconds)

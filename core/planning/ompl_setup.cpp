@@ -165,10 +165,21 @@ bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
     m_checker.lift(s1, q1);
     m_checker.lift(s2, q2);
     const long long steps = stepsBetween(q1, q2);
+    const PlanningSpace& space = m_checker.space();
+    const int dimension = space.dimension();
+    const bool regionChange = space.region(fromState(s1, dimension)) != space.region(fromState(s2, dimension));
+    std::uint64_t checked = 0;
+    auto countRegionChange = [&](bool valid) {
+        if (!regionChange) return;
+        m_counters.regionMotions.fetch_add(1, std::memory_order_relaxed);
+        if (valid) m_counters.regionValidMotions.fetch_add(1, std::memory_order_relaxed);
+        m_counters.regionStates.fetch_add(checked, std::memory_order_relaxed);
+    };
     auto invalidAfter = [&](long long i) {
         if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, double(i - 1) / double(steps), lastValid.first);
         lastValid.second = double(i - 1) / double(steps);
         ++invalid_;
+        countRegionChange(false);
         return false;
     };
     // too long to check at the resolution: not free (never "free" unchecked)
@@ -180,10 +191,12 @@ bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
         if ((i == 1 || (i & 15) == 0) && m_counters.abort && m_counters.abort()) return invalidAfter(i);
         const double t = static_cast<double>(i) / double(steps);
         const Eigen::VectorXd q = q1 + t * (q2 - q1);
+        ++checked;
         if (!m_checker.isValidConfiguration(q)) return invalidAfter(i);
     }
     ++valid_;
     m_counters.validMotions.fetch_add(1, std::memory_order_relaxed);
+    countRegionChange(true);
     return true;
 }
 

@@ -27,6 +27,11 @@ struct RunCounters {
     std::atomic<std::uint64_t> motions{0};
     std::atomic<std::uint64_t> validMotions{0};
     std::atomic<std::uint64_t> samples{0};
+    /// Motions between two regions of the space (PlanningSpace::region): checked, found free,
+    /// and the states they checked.
+    std::atomic<std::uint64_t> regionMotions{0};
+    std::atomic<std::uint64_t> regionValidMotions{0};
+    std::atomic<std::uint64_t> regionStates{0};
     /// While a planner runs: true once the run must end (deadline or cancel). Motion checks
     /// ask it every few states, so that one long check cannot hold the run past its time limit;
     /// a motion whose check is cut short counts as not free.
@@ -47,6 +52,7 @@ public:
 
     /// Full configuration of a state.
     void lift(const ob::State* state, Eigen::VectorXd& q) const;
+    const PlanningSpace& space() const { return m_space; }
 
     /// Called from isValid about every 100 ms with the run's live figures.
     void setProgress(PlanProgressCallback callback);

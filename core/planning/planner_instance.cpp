@@ -197,6 +197,9 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
     d.counters.states = 0;
     d.counters.motions = 0;
     d.counters.validMotions = 0;
+    d.counters.regionMotions = 0;
+    d.counters.regionValidMotions = 0;
+    d.counters.regionStates = 0;
 }
 
 PlannerInstance::~PlannerInstance() = default;
@@ -257,6 +260,9 @@ PlanResult PlannerInstance::result(PlanStatus status, const StopToken& stop) con
     result.metrics.iterations = d.counters.samples.load();
     result.metrics.collisionChecks = d.counters.states.load();
     result.metrics.motionChecks = d.counters.motions.load();
+    result.metrics.regionChangeMotions = d.counters.regionMotions.load();
+    result.metrics.regionChangeValidMotions = d.counters.regionValidMotions.load();
+    result.metrics.regionChangeChecks = d.counters.regionStates.load();
     result.metrics.validSegments = d.counters.motions.load() == 0
                                        ? 100.0
                                        : 100.0 * double(d.counters.validMotions.load()) / double(d.counters.motions.load());

@@ -27,7 +27,28 @@ SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartiti
     for (int i = 0; i < 3; ++i) m_base[size_t(i)] = indexOf(scene, partition.baseJoints[size_t(i)], "base_joints");
     for (const auto& name : partition.jointNames) m_arms.push_back(indexOf(scene, name, "joint_names"));
     m_boxes.resize(partition.nodes.size());
-    for (int leaf : partition.leaves()) m_boxes[size_t(leaf)] = std::make_unique<synergy::SubspaceBox>(partition.nodes[size_t(leaf)].basis);
+    m_coupled.resize(partition.nodes.size());
+    for (int leaf : partition.leaves()) {
+        const synergy::Sector& s = partition.nodes[size_t(leaf)];
+        m_boxes[size_t(leaf)] = std::make_unique<synergy::SubspaceBox>(s.basis);
+        if (!partition.hasBaseAndArmBases()) continue;
+        if (s.coupled.dimension() != int(m_arms.size()) + 2)
+            throw InputError("", 0, "coupled_basis", "a sector's base-and-arms basis is not of the base's position and the arms");
+        m_coupled[size_t(leaf)] = std::make_unique<synergy::SubspaceBox>(s.coupled);
+    }
+}
+
+Eigen::VectorXd SectorSpace::coupledVector(const Eigen::VectorXd& z) const
+{
+    Eigen::VectorXd v(Eigen::Index(m_arms.size()) + 2);
+    m_partition.frame.local(z[m_base[0]], z[m_base[1]], v[0], v[1]);
+    for (size_t i = 0; i < m_arms.size(); ++i) v[Eigen::Index(i) + 2] = z[m_arms[i]];
+    return v;
+}
+
+void SectorSpace::setArms(const Eigen::VectorXd& arms, Eigen::VectorXd& z) const
+{
+    for (size_t i = 0; i < m_arms.size(); ++i) z[m_arms[i]] = std::clamp(arms[Eigen::Index(i)], m_lower[m_arms[i]], m_upper[m_arms[i]]);
 }
 
 int SectorSpace::sector(const Eigen::VectorXd& q) const
@@ -39,12 +60,15 @@ int SectorSpace::sector(const Eigen::VectorXd& q) const
 
 void SectorSpace::project(Eigen::VectorXd& z) const
 {
-    const synergy::SubspaceBox& box = *m_boxes[size_t(sector(z))];
+    const int k = sector(z);
+    // within the joint limits (where the box reaches beyond them)
+    if (const auto& coupled = m_coupled[size_t(k)]) {
+        setArms(coupled->project(coupledVector(z)).point.tail(Eigen::Index(m_arms.size())), z);
+        return;
+    }
     Eigen::VectorXd arms(Eigen::Index(m_arms.size()));
     for (size_t i = 0; i < m_arms.size(); ++i) arms[Eigen::Index(i)] = z[m_arms[i]];
-    const Eigen::VectorXd point = box.project(arms).point;
-    // within the joint limits (where the box reaches beyond them)
-    for (size_t i = 0; i < m_arms.size(); ++i) z[m_arms[i]] = std::clamp(point[Eigen::Index(i)], m_lower[m_arms[i]], m_upper[m_arms[i]]);
+    setArms(m_boxes[size_t(k)]->project(arms).point, z);
 }
 
 Eigen::VectorXd SectorSpace::projected(const Eigen::VectorXd& q) const
@@ -72,9 +96,33 @@ void SectorSpace::sample(const UniformSource& uniform, Eigen::VectorXd& z) const
             break;
         }
     }
+    const int k = sector(z);
+    if (const auto& coupled = m_coupled[size_t(k)]) {
+        // base position and arms together in the sector's base-and-arms box, redrawn (a few times)
+        // until the base is in the sector and within its limits and the arms within theirs
+        Eigen::VectorXd u(coupled->dimension());
+        for (int attempt = 0; attempt < 16; ++attempt) {
+            for (int j = 0; j < coupled->dimension(); ++j) u[j] = uniform(-coupled->lambda(), coupled->lambda());
+            const Eigen::VectorXd v = coupled->lift(u);
+            double x = 0, y = 0, rho = 0, phi = 0;
+            m_partition.frame.global(v[0], v[1], x, y);
+            m_partition.frame.polar(x, y, rho, phi);
+            bool inside = m_partition.locate(rho, phi) == k && x >= m_lower[m_base[0]] && x <= m_upper[m_base[0]] &&
+                          y >= m_lower[m_base[1]] && y <= m_upper[m_base[1]];
+            for (size_t i = 0; i < m_arms.size() && inside; ++i)
+                inside = v[Eigen::Index(i) + 2] >= m_lower[m_arms[i]] && v[Eigen::Index(i) + 2] <= m_upper[m_arms[i]];
+            if (!inside) continue;
+            z[m_base[0]] = x;
+            z[m_base[1]] = y;
+            setArms(v.tail(Eigen::Index(m_arms.size())), z);
+            return;
+        }
+        project(z);
+        return;
+    }
     // the arms: uniform in the box of the base's sector, redrawn (a few times) where the box
     // reaches beyond the joint limits, else clamped to them
-    const synergy::SubspaceBox& box = *m_boxes[size_t(sector(z))];
+    const synergy::SubspaceBox& box = *m_boxes[size_t(k)];
     Eigen::VectorXd u(box.dimension());
     Eigen::VectorXd arms;
     for (int attempt = 0; attempt < 16; ++attempt) {
@@ -85,7 +133,7 @@ void SectorSpace::sample(const UniformSource& uniform, Eigen::VectorXd& z) const
             inside = arms[Eigen::Index(i)] >= m_lower[m_arms[i]] && arms[Eigen::Index(i)] <= m_upper[m_arms[i]];
         if (inside) break;
     }
-    for (size_t i = 0; i < m_arms.size(); ++i) z[m_arms[i]] = std::clamp(arms[Eigen::Index(i)], m_lower[m_arms[i]], m_upper[m_arms[i]]);
+    setArms(arms, z);
 }
 
 }  // namespace sinergia::planning

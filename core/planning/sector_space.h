@@ -22,6 +22,11 @@ namespace sinergia::planning {
 /// - every state a planner steps to has its arms projected onto the B_p of the sector its base
 ///   is in (the closest point of the box, clamped to the joint limits), so the trees follow the
 ///   sectors as the base moves.
+/// With a partition whose leaves have base-and-arms bases (synergy::addBaseAndArmBases), a
+/// sample's base position and arms are drawn together in the box of its sector's base-and-arms
+/// basis, its yaw uniform (redrawn up to 16 times until its base is in that sector and it is
+/// within the limits; else the uniform base with the arms projected), and a state's arms are
+/// those of that box's point closest to its base position and arms (its base is kept).
 /// Joints of the scene that are neither the partition's base nor its arms are left as sampled
 /// (uniform within their limits) and as stepped.
 class SectorSpace final : public PlanningSpace {
@@ -41,15 +46,22 @@ public:
 
     /// The leaf (node index of the partition) whose sector holds the base of q.
     int sector(const Eigen::VectorXd& q) const;
+    int region(const Eigen::VectorXd& z) const override { return sector(z); }
     /// q with its arms moved to the closest point of its sector's B_p.
     Eigen::VectorXd projected(const Eigen::VectorXd& q) const;
     const synergy::SectorPartition& partition() const { return m_partition; }
 
 private:
+    /// The base position of z in the frame's axes, then its arms (a coupled basis's vector).
+    Eigen::VectorXd coupledVector(const Eigen::VectorXd& z) const;
+    /// Sets z's arms from a vector of the arms' joint order, clamped to the joint limits.
+    void setArms(const Eigen::VectorXd& arms, Eigen::VectorXd& z) const;
+
     const synergy::SectorPartition& m_partition;
     std::array<int, 3> m_base{};
     std::vector<int> m_arms;
     std::vector<std::unique_ptr<synergy::SubspaceBox>> m_boxes;  ///< per node; leaves only
+    std::vector<std::unique_ptr<synergy::SubspaceBox>> m_coupled;  ///< per node; leaves with a coupled basis
     Eigen::VectorXd m_lower, m_upper;
 };
 

@@ -198,6 +198,20 @@ void PolarFrame::point(double rho, double phi, double& x, double& y) const
     y = centreY + rho * std::sin(azimuth + phi);
 }
 
+void PolarFrame::local(double x, double y, double& u, double& v) const
+{
+    const double dx = x - centreX, dy = y - centreY, c = std::cos(azimuth), s = std::sin(azimuth);
+    u = c * dx + s * dy;
+    v = -s * dx + c * dy;
+}
+
+void PolarFrame::global(double u, double v, double& x, double& y) const
+{
+    const double c = std::cos(azimuth), s = std::sin(azimuth);
+    x = centreX + c * u - s * v;
+    y = centreY + s * u + c * v;
+}
+
 void SectorRules::check() const
 {
     auto fail = [](const std::string& field, const std::string& why) { throw InputError("", 0, field, why); };
@@ -232,6 +246,12 @@ int SectorPartition::locate(double rho, double phi) const
         n = (s.axis == 0 ? rho : phi) < s.cut ? s.lower : s.upper;
     }
     return n;
+}
+
+bool SectorPartition::hasBaseAndArmBases() const
+{
+    const std::vector<int> leafList = leaves();
+    return !leafList.empty() && std::all_of(leafList.begin(), leafList.end(), [&](int leaf) { return nodes[size_t(leaf)].coupled.dimension() > 0; });
 }
 
 std::vector<SectorNeighbours> SectorPartition::neighbours() const
@@ -283,6 +303,33 @@ SectorPartition buildSectorPartition(const Eigen::VectorXd& rho, const Eigen::Ve
     builder.build(std::move(rows), rules.rhoMin, rules.rhoMax, rules.phiMin, rules.phiMax, -1, 0);
     out.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     return out;
+}
+
+void addBaseAndArmBases(SectorPartition& partition, const Eigen::VectorXd& rho, const Eigen::VectorXd& phi, const Eigen::MatrixXd& arms)
+{
+    if (rho.size() != phi.size() || rho.size() != arms.rows())
+        throw InputError("", 0, "samples", "rho, phi and the arm joints have different sample counts");
+    if (Eigen::Index(partition.jointNames.size()) != arms.cols()) throw InputError("", 0, "joint_names", "one name per arm joint is needed");
+    const SectorRules& rules = partition.rules;
+    std::vector<std::vector<Eigen::Index>> members(partition.nodes.size());
+    for (Eigen::Index i = 0; i < rho.size(); ++i) {
+        const bool inside = std::isfinite(rho[i]) && std::isfinite(phi[i]) && rho[i] >= rules.rhoMin && rho[i] <= rules.rhoMax &&
+                            phi[i] >= rules.phiMin && phi[i] <= rules.phiMax;
+        if (inside) members[size_t(partition.locate(rho[i], phi[i]))].push_back(i);
+    }
+    std::vector<std::string> names = {kFrameX, kFrameY};
+    names.insert(names.end(), partition.jointNames.begin(), partition.jointNames.end());
+    for (int leaf : partition.leaves()) {
+        const std::vector<Eigen::Index>& m = members[size_t(leaf)];
+        Eigen::MatrixXd samples(Eigen::Index(m.size()), arms.cols() + 2);
+        for (size_t r = 0; r < m.size(); ++r) {
+            const Eigen::Index i = m[r];
+            samples(Eigen::Index(r), 0) = rho[i] * std::cos(phi[i]);
+            samples(Eigen::Index(r), 1) = rho[i] * std::sin(phi[i]);
+            samples.row(Eigen::Index(r)).tail(arms.cols()) = arms.row(i);
+        }
+        partition.nodes[size_t(leaf)].coupled = computeSynergyBasis(samples, names, rules.alpha, rules.beta, "");
+    }
 }
 
 }  // namespace sinergia::synergy

@@ -19,6 +19,10 @@ struct PolarFrame {
     void polar(double x, double y, double& rho, double& phi) const;
     /// The floor point (x, y) [m] of (rho, phi).
     void point(double rho, double phi, double& x, double& y) const;
+    /// The floor point (x, y) [m] in the frame's axes: origin at the centre, x along phi = 0.
+    void local(double x, double y, double& u, double& v) const;
+    /// The floor point (x, y) [m] of (u, v) in the frame's axes (the inverse of local).
+    void global(double u, double v, double& x, double& y) const;
 };
 
 /// The rules of the recursive annular-sector partition (seed 000, "Synergies"; SEED_SPECS S5.5).
@@ -54,8 +58,17 @@ struct Sector {
     int lower = -1, upper = -1;
     double f = 1.0;           ///< of the split: max(L(Q, Q-), L(Q, Q+))
     double logF = 0.0;        ///< ln f (f itself may underflow to 0)
+    /// Leaves of a partition with base-and-arms bases (addBaseAndArmBases): PCA of the samples'
+    /// base position and arm joints (names kFrameX, kFrameY, then the arms); p_c =
+    /// coupled.q by the same 95% rule. Empty otherwise.
+    SynergyBasis coupled;
     double aspectRatio() const;
 };
+
+/// Names of the base's position in the frame's axes [m], first in a base-and-arms basis
+/// (Sector::coupled).
+inline const char* const kFrameX = "frame_x";
+inline const char* const kFrameY = "frame_y";
 
 /// Two leaves that share a stretch of boundary, and the likeness of their bases.
 struct SectorNeighbours {
@@ -80,6 +93,8 @@ struct SectorPartition {
     int locate(double rho, double phi) const;
     /// Every pair of leaves that share boundary, with their likeness.
     std::vector<SectorNeighbours> neighbours() const;
+    /// True when the leaves have base-and-arms bases (Sector::coupled).
+    bool hasBaseAndArmBases() const;
 };
 
 /// Builds the partition (SEED_SPECS S5.5): from the root, a sector is split by rho or by phi
@@ -94,6 +109,16 @@ struct SectorPartition {
 SectorPartition buildSectorPartition(const Eigen::VectorXd& rho, const Eigen::VectorXd& phi, const Eigen::MatrixXd& arms,
                                      const std::vector<std::string>& names, const SectorRules& rules = {},
                                      const PolarFrame& frame = {});
+
+/// Gives every leaf its base-and-arms basis (Sector::coupled): SEED_SPECS S5.5's option "(rho,
+/// phi, yaw) in the PCA vector", after seed 000's "synergies (correlations) between robot
+/// position and torso configurations". The vector is the base's position in the frame's axes
+/// [m] and the arm joints (the yaw is left out: with it the planner did worse, README); the
+/// leaves, their splits, f and p (the arms' B_p) stay as built. planning::SectorSpace then
+/// draws base position and arms together and sets a state's arms from where its base stands.
+/// @param rho, phi, arms  as given to buildSectorPartition
+/// @throws InputError for sizes that disagree.
+void addBaseAndArmBases(SectorPartition& partition, const Eigen::VectorXd& rho, const Eigen::VectorXd& phi, const Eigen::MatrixXd& arms);
 
 /// JSON: frame, rules, joint names, every node (bounds, samples, split, basis), the leaves and
 /// the neighbours' likeness. Written atomically.

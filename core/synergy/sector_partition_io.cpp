@@ -3,6 +3,7 @@
 #include "core/common/json_file.h"
 #include "core/synergy/sector_partition.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sinergia::synergy {
@@ -49,6 +50,7 @@ json sectorPartitionToJson(const SectorPartition& p)
     for (const Sector& s : p.nodes) {
         json node = {{"rho", {s.rho0, s.rho1}}, {"phi", {s.phi0, s.phi1}}, {"samples", s.samples}, {"parent", s.parent},
                      {"aspect_ratio", s.aspectRatio()}, {"p", s.basis.q}, {"basis", basisToJson(s.basis)}};
+        if (s.coupled.dimension() > 0) node["coupled_basis"] = basisToJson(s.coupled);
         if (s.axis >= 0)
             node["split"] = {{"axis", s.axis == 0 ? "rho" : "phi"}, {"cut", s.cut}, {"f", s.f}, {"log_f", s.logF},
                              {"lower", s.lower}, {"upper", s.upper}};
@@ -142,6 +144,13 @@ SectorPartition readSectorPartitionJson(const std::string& path)
         if (!n.contains("basis")) throw InputError(path, 0, field + "basis", "missing");
         s.basis = basisFromJson(n["basis"], path);
         if (s.basis.jointNames != p.jointNames) throw InputError(path, 0, field + "basis.joint_names", "not the partition's joints");
+        if (n.contains("coupled_basis")) {
+            s.coupled = basisFromJson(n["coupled_basis"], path);
+            std::vector<std::string> names = {kFrameX, kFrameY};
+            names.insert(names.end(), p.jointNames.begin(), p.jointNames.end());
+            if (s.coupled.jointNames != names)
+                throw InputError(path, 0, field + "coupled_basis.joint_names", "must be frame_x, frame_y and the partition's joints");
+        }
         if (n.contains("split") && !n["split"].is_null()) {
             const json& sp = n["split"];
             const std::string axis = sp.value("axis", "");
@@ -159,6 +168,12 @@ SectorPartition readSectorPartitionJson(const std::string& path)
         if ((i == 0) != (s.parent < 0) || s.parent >= i) throw InputError(path, 0, field + "parent", "must be an earlier node (-1 for the root)");
         p.nodes.push_back(std::move(s));
     }
+    // base-and-arms bases: on every leaf or on none
+    const std::vector<int> leafList = p.leaves();
+    const auto withBase = std::count_if(leafList.begin(), leafList.end(), [&](int leaf) { return p.nodes[size_t(leaf)].coupled.dimension() > 0; });
+    for (int leaf : leafList)
+        if (withBase > 0 && p.nodes[size_t(leaf)].coupled.dimension() == 0)
+            throw InputError(path, 0, "nodes[" + std::to_string(leaf) + "].coupled_basis", "missing where other leaves have one");
     return p;
 }
 

@@ -1,6 +1,7 @@
 // End-to-end: the mobile base of seed 000 (base walk, base map, base partition) and
 // reproduce --study mobile-base.
 
+#include "core/synergy/sector_partition.h"
 #include "tests/cli/cli_runner.h"
 
 #include <gtest/gtest.h>
@@ -161,6 +162,33 @@ TEST(CliBase, BadPartitionInputIsExit2)
     const CliRun f = runCli("base partition " + walked().joints + " --f sibling --out " + scratchFile("s.json"));
     EXPECT_EQ(f.exitCode, 2);
     EXPECT_NE(f.err.find("--f"), std::string::npos) << f.err;
+    const CliRun pca = runCli("base partition " + walked().joints + " --pca base --out " + scratchFile("s.json"));
+    EXPECT_EQ(pca.exitCode, 2);
+    EXPECT_NE(pca.err.find("--pca"), std::string::npos) << pca.err;
+}
+
+// The partition's sectors get their base-and-arms bases by default (frame_x, frame_y, then the
+// arms), and none with --pca arms.
+TEST(CliBase, PartitionWithAndWithoutBaseAndArmBases)
+{
+    for (const char* pca : {"", " --pca arms"}) {
+        const std::string out = scratchFile("pca_sectors.json");
+        const CliRun run = runCli("base partition " + walked().joints + pca + " --out " + out);
+        ASSERT_EQ(run.exitCode, 0) << run.err;
+        const synergy::SectorPartition p = synergy::readSectorPartitionJson(out);
+        EXPECT_EQ(p.hasBaseAndArmBases(), std::string(pca).empty()) << pca;
+        for (int leaf : p.leaves()) {
+            const synergy::SynergyBasis& c = p.nodes[size_t(leaf)].coupled;
+            if (!p.hasBaseAndArmBases()) {
+                EXPECT_EQ(c.dimension(), 0);
+                continue;
+            }
+            ASSERT_EQ(c.dimension(), 14);
+            EXPECT_EQ(c.jointNames[0], "frame_x");
+            EXPECT_EQ(c.jointNames[1], "frame_y");
+            EXPECT_EQ(c.samples, p.nodes[size_t(leaf)].samples);
+        }
+    }
 }
 
 }  // namespace
@@ -189,6 +217,15 @@ TEST(CliBase, ReproduceMobileBaseStudy)
         EXPECT_GT(c["valid_segment_rate"].get<double>(), 0.0);
         EXPECT_LE(c["valid_segment_rate"].get<double>(), 1.0);
     }
+    EXPECT_EQ(summary["pca"], "base+arms");
+    // the proposed planner's motions between two sectors, counted apart
+    const auto& proposed = summary["cases"]["proposed"];
+    for (const char* key : {"sector_change_motion_share", "sector_change_valid_rate", "sector_change_check_share"}) {
+        EXPECT_GE(proposed[key].get<double>(), 0.0) << key;
+        EXPECT_LE(proposed[key].get<double>(), 1.0) << key;
+        EXPECT_EQ(summary["cases"]["classic"][key].get<double>(), 0.0) << key;  // one region: the full space
+    }
+    EXPECT_GT(proposed["sector_change_motion_share"].get<double>(), 0.0);  // every query walks in from another sector
     EXPECT_GE(summary["sectors"].get<int>(), 2);
     EXPECT_GT(summary["partition_seconds"].get<double>(), 0.0);  // reported; how fast is bench_mobile_base's
     // bad study options are exit 2 naming them

@@ -1,6 +1,7 @@
 // The mobile base of seed 000 ("Including base movements"; SEED_SPECS S5): the planar base,
 // the virtual walker's grid, marker files, the annular-sector partition and planning in it.
 
+#include "core/base/base_partition.h"
 #include "core/base/marker_mapping.h"
 #include "core/base/marker_recording.h"
 #include "core/base/mobile_robot.h"
@@ -538,6 +539,68 @@ TEST(SectorPartition, DeterministicAndJsonRoundTrip)
     EXPECT_EQ(back.locate(2.0, 0.3), a.locate(2.0, 0.3));
 }
 
+// A base-and-arms basis finds the coupling of the arms to where the base stands: in planted
+// data whose first two joints follow the base's distance along the frame's x, each sector's
+// basis moves those joints with frame_x and not with frame_y; the bases survive the
+// JSON round trip, and a file with them on some leaves only is refused naming the leaf.
+TEST(SectorPartition, BaseAndArmBasesCoupleTheArmsToTheBase)
+{
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    const int count = 6000;
+    Eigen::VectorXd rho(count), phi(count);
+    Eigen::MatrixXd arms(count, 4);
+    for (int i = 0; i < count; ++i) {
+        rho[i] = 0.4 + 2.9 * unit(rng);
+        phi[i] = -M_PI / 2 + M_PI * unit(rng);
+        const double x = rho[i] * std::cos(phi[i]);
+        arms.row(i) << 0.8 * x + 0.01 * normal(rng), -0.8 * x + 0.01 * normal(rng), 0.05 * normal(rng), 0.05 * normal(rng);
+    }
+    synergy::SectorRules rules;
+    rules.minSamples = 1500;
+    synergy::SectorPartition p = synergy::buildSectorPartition(rho, phi, arms, {"j1", "j2", "j3", "j4"}, rules);
+    EXPECT_FALSE(p.hasBaseAndArmBases());
+    synergy::addBaseAndArmBases(p, rho, phi, arms);
+    ASSERT_TRUE(p.hasBaseAndArmBases());
+    long long total = 0;
+    for (int leaf : p.leaves()) {
+        const synergy::SynergyBasis& c = p.nodes[size_t(leaf)].coupled;
+        ASSERT_EQ(c.dimension(), 6);
+        EXPECT_EQ(c.jointNames, (std::vector<std::string>{"frame_x", "frame_y", "j1", "j2", "j3", "j4"}));
+        EXPECT_EQ(c.samples, p.nodes[size_t(leaf)].samples);
+        total += c.samples;
+        // the arms' regression on the base position in the basis's covariance: j1 and j2 move
+        // by +-0.8 per metre of frame_x, not with frame_y; j3 and j4 with neither
+        const Eigen::MatrixXd sigma = c.covariance();
+        const Eigen::MatrixXd beta = sigma.block(2, 0, 4, 2) * sigma.topLeftCorner(2, 2).inverse();
+        EXPECT_NEAR(beta(0, 0), 0.8, 0.02) << leaf;
+        EXPECT_NEAR(beta(1, 0), -0.8, 0.02) << leaf;
+        EXPECT_NEAR(beta(0, 1), 0.0, 0.02) << leaf;
+        EXPECT_NEAR(beta(2, 0), 0.0, 0.1) << leaf;
+    }
+    EXPECT_EQ(total, p.samples);
+
+    test::TempDir dir;
+    const std::string path = dir.path("coupled.json");
+    synergy::writeSectorPartitionJson(path, p);
+    const synergy::SectorPartition back = synergy::readSectorPartitionJson(path);
+    ASSERT_TRUE(back.hasBaseAndArmBases());
+    for (int leaf : p.leaves())
+        EXPECT_LT((back.nodes[size_t(leaf)].coupled.mean - p.nodes[size_t(leaf)].coupled.mean).norm(), 1e-12);
+    nlohmann::json json = synergy::sectorPartitionToJson(p);
+    const int dropped = p.leaves().back();
+    json["nodes"][size_t(dropped)].erase("coupled_basis");
+    const std::string partial = dir.write("partial.json", json.dump());
+    try {
+        synergy::readSectorPartitionJson(partial);
+        FAIL() << "a partition with base-and-arms bases on some leaves only was read";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "nodes[" + std::to_string(dropped) + "].coupled_basis") << e.what();
+    }
+    EXPECT_THROW(synergy::addBaseAndArmBases(p, rho.head(10), phi, arms), InputError);
+}
+
 // Rules out of range and too few samples are bad input naming the field.
 TEST(SectorPartition, BadInput)
 {
@@ -641,6 +704,70 @@ TEST(SectorSpace, SamplesAndProjectionsLieInTheirSectorsBp)
         EXPECT_EQ(space.sector(on), space.sector(off));  // the base is not moved
         for (int d : robot.baseDofs()) EXPECT_EQ(on[d], off[d]);
     }
+}
+
+// With base-and-arms bases, samples have base position and arms from their sector's box and
+// the arms follow the base: a state's projection keeps its base, is idempotent, and moving
+// the base within the sector moves the projected arms.
+TEST(SectorSpace, BaseAndArmSamplesAndProjections)
+{
+    const auto scene = mobileScene();
+    const base::MobileDualArm robot(*scene);
+    const demos::MappingResult m = mappedWalks(robot, 0, 36);
+    const synergy::SectorPartition& arms = walkPartition();
+    synergy::SectorPartition partition = base::partitionJointTable(robot, base::TargetLayout{}, m.joints, arms.rules);
+    ASSERT_TRUE(partition.hasBaseAndArmBases());
+    const planning::SectorSpace space(*scene, partition);
+    std::mt19937 rng(8);
+    auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    int inTheirBox = 0, moved = 0;
+    for (int k = 0; k < 200; ++k) {
+        Eigen::VectorXd z;
+        space.sample(uniform, z);
+        ASSERT_TRUE(scene->withinLimits(z));
+        const synergy::SubspaceBox box(partition.nodes[size_t(space.sector(z))].coupled);
+        Eigen::VectorXd v(14);
+        partition.frame.local(z[robot.baseDofs()[0]], z[robot.baseDofs()[1]], v[0], v[1]);
+        for (int j = 0; j < 12; ++j) v[j + 2] = z[robot.armDofs()[size_t(j)]];
+        if (box.contains(v, 1e-9)) ++inTheirBox;
+        const Eigen::VectorXd once = space.projected(z);
+        EXPECT_LT((space.projected(once) - once).norm(), 1e-9);
+        for (int d : robot.baseDofs()) EXPECT_EQ(once[d], z[d]);
+        // the base 5 cm further along x, in the same sector: the arms follow it
+        Eigen::VectorXd shifted = once;
+        shifted[robot.baseDofs()[0]] += 0.05;
+        if (space.sector(shifted) != space.sector(once)) continue;
+        const Eigen::VectorXd follow = space.projected(shifted);
+        double change = 0;
+        for (int d : robot.armDofs()) change = std::max(change, std::abs(follow[d] - once[d]));
+        if (change > 1e-6) ++moved;
+    }
+    EXPECT_GT(inTheirBox, 150);  // the rest: no draw in 16 had its base in the sector and its joints within limits
+    EXPECT_GT(moved, 100);
+}
+
+// The motions between two sectors are counted apart: some in a walk's query (it starts far from
+// the table), none in the full joint space.
+TEST(SectorPlanning, CountsTheMotionsBetweenSectors)
+{
+    const auto scene = mobileScene();
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
+    const MobileQuery q = walkQuery();
+    const experiments::PlanOutcome sectors = experiments::runPlanQuery(*scene, registry, sectorQuery(q, 5, 30.0));
+    ASSERT_TRUE(sectors.solved());
+    const auto motions = sectors.metrics.value("motion_checks", std::uint64_t(0));
+    const auto changes = sectors.metrics.value("region_change_motions", std::uint64_t(0));
+    EXPECT_GT(changes, 0u);
+    EXPECT_LE(changes, motions);
+    EXPECT_LE(sectors.metrics.value("region_change_valid_motions", std::uint64_t(0)), changes);
+    EXPECT_LE(sectors.metrics.value("region_change_collision_checks", std::uint64_t(0)),
+              sectors.metrics.value("collision_checks", std::uint64_t(0)));
+    experiments::PlanQuery full = sectorQuery(q, 5, 30.0);
+    full.sectors = nullptr;
+    const experiments::PlanOutcome joint = experiments::runPlanQuery(*scene, registry, full);
+    ASSERT_TRUE(joint.solved());
+    EXPECT_GT(joint.metrics.value("motion_checks", std::uint64_t(0)), 0u);
+    EXPECT_EQ(joint.metrics.value("region_change_motions", std::uint64_t(1)), 0u);
 }
 
 // The proposed planner solves a walk's query with a validated path, and the same seed gives
