@@ -160,10 +160,13 @@ bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2)
 bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
                                        std::pair<ob::State*, double>& lastValid) const
 {
-    m_counters.motions.fetch_add(1, std::memory_order_relaxed);
     Eigen::VectorXd q1, q2;
     m_checker.lift(s1, q1);
     m_checker.lift(s2, q2);
+    // a space that steers makes a step it takes back a motion of no length (SteeredStateSpace):
+    // no progress, not a segment
+    if (m_checker.space().steers() && q1 == q2) return false;
+    m_counters.motions.fetch_add(1, std::memory_order_relaxed);
     const long long steps = stepsBetween(q1, q2);
     const PlanningSpace& space = m_checker.space();
     const int dimension = space.dimension();
@@ -234,6 +237,13 @@ void SteeredStateSpace::interpolate(const ob::State* from, const ob::State* to, 
     Eigen::VectorXd z = fromState(state, m_space.dimension());
     m_space.project(z);
     toState(z, state);
+    // A step that the projection takes back (no nearer `to` by 1% of the step asked) stays at
+    // `from`, and JointMotionValidator refuses that motion: RRTConnect's connect step extends
+    // from the state nearest its target for as long as its motions are free, so a step that made
+    // no progress would be taken again and again, each time a new tree state, until the run's
+    // time limit.
+    const double before = distance(from, to);
+    if (distance(state, to) > before - 0.01 * t * before) copyState(state, from);
 }
 
 SteeredSampler::SteeredSampler(const ob::StateSpace* stateSpace, const PlanningSpace& space, std::uint32_t seed,

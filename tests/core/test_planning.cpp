@@ -24,6 +24,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
@@ -265,6 +266,42 @@ TEST_F(DualArmPlanning, ExactPathAndMetrics)
 }
 
 // The same seed in the same process gives the same path, waypoint for waypoint.
+/// A space that steers every state a planner steps to 0.3 rad back along the first joint
+/// (within its limits): a step of 0.1 rad ends further from where it was going than it began.
+class PushedBackSpace final : public planning::PlanningSpace {
+public:
+    explicit PushedBackSpace(const scene::Scene& scene) : m_lower(scene.lowerLimits()), m_upper(scene.upperLimits()) {}
+    int dimension() const override { return static_cast<int>(m_lower.size()); }
+    const Eigen::VectorXd& lowerBounds() const override { return m_lower; }
+    const Eigen::VectorXd& upperBounds() const override { return m_upper; }
+    void lift(const Eigen::VectorXd& z, Eigen::VectorXd& q) const override { q = z; }
+    const char* kind() const override { return "pushed-back joint space"; }
+    bool isSubspace() const override { return false; }
+    bool steers() const override { return true; }
+    void project(Eigen::VectorXd& z) const override { z[0] = std::max(m_lower[0], z[0] - 0.3); }
+
+private:
+    Eigen::VectorXd m_lower, m_upper;
+};
+
+// A step the space's projection takes back makes no tree state. Otherwise RRTConnect's
+// connect step, which extends from the tree state nearest its target for as long as the
+// motions are free, would step from the same state to the same state again and again, a new
+// tree state each time, until the time limit (in the mobile-base study, 100 000 copies of one
+// state, whose nearest-neighbour structure then overflowed the stack).
+TEST_F(DualArmPlanning, StepsAProjectionTakesBackAddNoStates)
+{
+    const PushedBackSpace space(sceneRef());
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
+    PlanRequest r = request(3, 0.5);
+    r.params["range"] = "0.1";
+    const PlanResult result = planning::planMotion(world(), space, registry, named("home"), named("assembly_goal"), r);
+    EXPECT_NE(result.status, PlanStatus::Error) << result.message;
+    EXPECT_GT(result.metrics.iterations, 0u);
+    // at most one state per sample and a few more: no copies
+    EXPECT_LT(result.metrics.treeNodes, result.metrics.iterations + 10) << planning::planStatusName(result.status);
+}
+
 TEST_F(DualArmPlanning, SameSeedSamePath)
 {
     const PlanResult first = plan(named("home"), named("assembly_goal"), request(5, 10.0));
