@@ -147,8 +147,9 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
        << fixed(options.timeLimit, 1) << " s, motions checked every " << r.motionResolution << " rad of the joints and "
        << r.motionResolution << " m of the base. Classic: the full 15-D space, uniform samples. Proposed: "
        << (r.training.hasBaseAndArmBases()
-               ? "samples drawn in the box of the sector's base-and-arms basis (base position and arms together), every step's arms "
-                 "those of that box's point closest to its base and arms (the base kept)"
+               ? "samples drawn where the demonstrations were (a sector with its share of their samples, then base position and arms "
+                 "together in its base-and-arms box), every step's arms those of its sector's box point closest to its base and arms "
+                 "(the base kept)"
                : "the arms in the B_p of the sector the base is in (samples and every step projected)")
        << ". Motions between two sectors: " << fixed(100 * proposed.sectorChangeMotionShare, 1) << "% of the proposed planner's motions, "
        << fixed(100 * proposed.sectorChangeValidRate, 1) << "% of them free, " << fixed(100 * proposed.sectorChangeCheckShare, 1)

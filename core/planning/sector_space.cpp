@@ -35,6 +35,8 @@ SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartiti
         if (s.coupled.dimension() != int(m_arms.size()) + 2)
             throw InputError("", 0, "coupled_basis", "a sector's base-and-arms basis is not of the base's position and the arms");
         m_coupled[size_t(leaf)] = std::make_unique<synergy::SubspaceBox>(s.coupled);
+        m_leaves.push_back(leaf);
+        m_cumulativeSamples.push_back((m_cumulativeSamples.empty() ? 0.0 : m_cumulativeSamples.back()) + double(s.samples));
     }
 }
 
@@ -82,6 +84,33 @@ void SectorSpace::sample(const UniformSource& uniform, Eigen::VectorXd& z) const
 {
     z.resize(dimension());
     for (int i = 0; i < dimension(); ++i) z[i] = uniform(m_lower[i], m_upper[i]);
+    if (!m_leaves.empty() && m_cumulativeSamples.back() > 0.0) {
+        // base position and arms together where the demonstrations were: the sector drawn with
+        // its share of their samples, then a point of its base-and-arms box (redrawn a few times
+        // until the base is in the sector and within its limits and the arms within theirs)
+        const double pick = uniform(0.0, m_cumulativeSamples.back());
+        const size_t i = size_t(std::upper_bound(m_cumulativeSamples.begin(), m_cumulativeSamples.end(), pick) - m_cumulativeSamples.begin());
+        const int k = m_leaves[std::min(i, m_leaves.size() - 1)];
+        const synergy::SubspaceBox& coupled = *m_coupled[size_t(k)];
+        Eigen::VectorXd u(coupled.dimension());
+        for (int attempt = 0; attempt < 16; ++attempt) {
+            for (int j = 0; j < coupled.dimension(); ++j) u[j] = uniform(-coupled.lambda(), coupled.lambda());
+            const Eigen::VectorXd v = coupled.lift(u);
+            double x = 0, y = 0, rho = 0, phi = 0;
+            m_partition.frame.global(v[0], v[1], x, y);
+            m_partition.frame.polar(x, y, rho, phi);
+            bool inside = m_partition.locate(rho, phi) == k && x >= m_lower[m_base[0]] && x <= m_upper[m_base[0]] &&
+                          y >= m_lower[m_base[1]] && y <= m_upper[m_base[1]];
+            for (size_t a = 0; a < m_arms.size() && inside; ++a)
+                inside = v[Eigen::Index(a) + 2] >= m_lower[m_arms[a]] && v[Eigen::Index(a) + 2] <= m_upper[m_arms[a]];
+            if (!inside) continue;
+            z[m_base[0]] = x;
+            z[m_base[1]] = y;
+            setArms(v.tail(Eigen::Index(m_arms.size())), z);
+            return;
+        }
+        // none of the draws fitted: the base uniform over the root sector, the arms projected
+    }
     // the base: uniform over the root sector's area, within the base's limits (bounded retries)
     const synergy::SectorRules& r = m_partition.rules;
     for (int attempt = 0; attempt < 64; ++attempt) {
@@ -97,26 +126,7 @@ void SectorSpace::sample(const UniformSource& uniform, Eigen::VectorXd& z) const
         }
     }
     const int k = sector(z);
-    if (const auto& coupled = m_coupled[size_t(k)]) {
-        // base position and arms together in the sector's base-and-arms box, redrawn (a few times)
-        // until the base is in the sector and within its limits and the arms within theirs
-        Eigen::VectorXd u(coupled->dimension());
-        for (int attempt = 0; attempt < 16; ++attempt) {
-            for (int j = 0; j < coupled->dimension(); ++j) u[j] = uniform(-coupled->lambda(), coupled->lambda());
-            const Eigen::VectorXd v = coupled->lift(u);
-            double x = 0, y = 0, rho = 0, phi = 0;
-            m_partition.frame.global(v[0], v[1], x, y);
-            m_partition.frame.polar(x, y, rho, phi);
-            bool inside = m_partition.locate(rho, phi) == k && x >= m_lower[m_base[0]] && x <= m_upper[m_base[0]] &&
-                          y >= m_lower[m_base[1]] && y <= m_upper[m_base[1]];
-            for (size_t i = 0; i < m_arms.size() && inside; ++i)
-                inside = v[Eigen::Index(i) + 2] >= m_lower[m_arms[i]] && v[Eigen::Index(i) + 2] <= m_upper[m_arms[i]];
-            if (!inside) continue;
-            z[m_base[0]] = x;
-            z[m_base[1]] = y;
-            setArms(v.tail(Eigen::Index(m_arms.size())), z);
-            return;
-        }
+    if (m_coupled[size_t(k)]) {
         project(z);
         return;
     }

@@ -23,10 +23,11 @@ namespace sinergia::planning {
 ///   is in (the closest point of the box, clamped to the joint limits), so the trees follow the
 ///   sectors as the base moves.
 /// With a partition whose leaves have base-and-arms bases (synergy::addBaseAndArmBases), a
-/// sample's base position and arms are drawn together in the box of its sector's base-and-arms
-/// basis, its yaw uniform (redrawn up to 16 times until its base is in that sector and it is
-/// within the limits; else the uniform base with the arms projected), and a state's arms are
-/// those of that box's point closest to its base position and arms (its base is kept).
+/// sample is drawn where the demonstrations were: its sector with the sector's share of their
+/// samples, its base position and arms together in that sector's base-and-arms box, its yaw
+/// uniform (redrawn up to 16 times until its base is in that sector and it is within the limits;
+/// else the uniform base with the arms projected); a state's arms are those of its sector's box
+/// point closest to its base position and arms (its base is kept).
 /// Joints of the scene that are neither the partition's base nor its arms are left as sampled
 /// (uniform within their limits) and as stepped.
 class SectorSpace final : public PlanningSpace {
@@ -62,6 +63,8 @@ private:
     std::vector<int> m_arms;
     std::vector<std::unique_ptr<synergy::SubspaceBox>> m_boxes;  ///< per node; leaves only
     std::vector<std::unique_ptr<synergy::SubspaceBox>> m_coupled;  ///< per node; leaves with a coupled basis
+    std::vector<int> m_leaves;                ///< the leaves with a coupled basis
+    std::vector<double> m_cumulativeSamples;  ///< their demonstration samples, accumulated
     Eigen::VectorXd m_lower, m_upper;
 };
 

@@ -25,6 +25,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <map>
 #include <mutex>
 #include <cmath>
 #include <fstream>
@@ -744,6 +745,18 @@ TEST(SectorSpace, BaseAndArmSamplesAndProjections)
     }
     EXPECT_GT(inTheirBox, 150);  // the rest: no draw in 16 had its base in the sector and its joints within limits
     EXPECT_GT(moved, 100);
+    // the samples go where the demonstrations were: each sector with its share of their samples
+    std::map<int, int> drawn;
+    const int draws = 2000;
+    for (int k = 0; k < draws; ++k) {
+        Eigen::VectorXd z;
+        space.sample(uniform, z);
+        ++drawn[space.sector(z)];
+    }
+    for (int leaf : partition.leaves()) {
+        const double share = double(partition.nodes[size_t(leaf)].samples) / double(partition.samples);
+        EXPECT_NEAR(double(drawn[leaf]) / draws, share, 0.05) << "sector " << leaf;
+    }
 }
 
 // The motions between two sectors are counted apart: some in a walk's query (it starts far from
