@@ -163,14 +163,14 @@ bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
     Eigen::VectorXd q1, q2;
     m_checker.lift(s1, q1);
     m_checker.lift(s2, q2);
+    const PlanningSpace& space = m_checker.space();
     // a space that steers makes a step it takes back a motion of no length (SteeredStateSpace):
     // no progress, not a segment
-    if (m_checker.space().steers() && q1 == q2) return false;
+    if (space.steers() && q1 == q2) return false;
     m_counters.motions.fetch_add(1, std::memory_order_relaxed);
     const long long steps = stepsBetween(q1, q2);
-    const PlanningSpace& space = m_checker.space();
-    const int dimension = space.dimension();
-    const bool regionChange = space.region(fromState(s1, dimension)) != space.region(fromState(s2, dimension));
+    // regions are those of a space that steers (PlanningSpace::region)
+    const bool regionChange = space.steers() && space.region(fromState(s1, space.dimension())) != space.region(fromState(s2, space.dimension()));
     std::uint64_t checked = 0;
     auto countRegionChange = [&](bool valid) {
         if (!regionChange) return;

@@ -43,8 +43,9 @@ public:
     /// Moves z onto the states the space admits (in place); only called when steers().
     virtual void project(Eigen::VectorXd& z) const { (void)z; }
     /// The region of z whose subspace steers the planner (SectorSpace: the sector its base is
-    /// in); the same for every z in a space of one region (the default). Motions whose ends
-    /// are in different regions are counted apart (PlanMetrics::regionChangeMotions).
+    /// in); the same for every z in a space of one region (the default). Asked only when
+    /// steers(): motions whose ends are in different regions are counted apart
+    /// (PlanMetrics::regionChangeMotions).
     virtual int region(const Eigen::VectorXd& z) const
     {
         (void)z;

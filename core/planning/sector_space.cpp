@@ -28,10 +28,11 @@ SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartiti
     for (const auto& name : partition.jointNames) m_arms.push_back(indexOf(scene, name, "joint_names"));
     m_boxes.resize(partition.nodes.size());
     m_coupled.resize(partition.nodes.size());
+    const bool baseAndArms = partition.hasBaseAndArmBases();
     for (int leaf : partition.leaves()) {
         const synergy::Sector& s = partition.nodes[size_t(leaf)];
         m_boxes[size_t(leaf)] = std::make_unique<synergy::SubspaceBox>(s.basis);
-        if (!partition.hasBaseAndArmBases()) continue;
+        if (!baseAndArms) continue;
         if (s.coupled.dimension() != int(m_arms.size()) + 2)
             throw InputError("", 0, "coupled_basis", "a sector's base-and-arms basis is not of the base's position and the arms");
         m_coupled[size_t(leaf)] = std::make_unique<synergy::SubspaceBox>(s.coupled);
@@ -46,6 +47,13 @@ Eigen::VectorXd SectorSpace::coupledVector(const Eigen::VectorXd& z) const
     m_partition.frame.local(z[m_base[0]], z[m_base[1]], v[0], v[1]);
     for (size_t i = 0; i < m_arms.size(); ++i) v[Eigen::Index(i) + 2] = z[m_arms[i]];
     return v;
+}
+
+bool SectorSpace::armsWithinLimits(const Eigen::VectorXd& v, Eigen::Index first) const
+{
+    for (size_t i = 0; i < m_arms.size(); ++i)
+        if (v[first + Eigen::Index(i)] < m_lower[m_arms[i]] || v[first + Eigen::Index(i)] > m_upper[m_arms[i]]) return false;
+    return true;
 }
 
 void SectorSpace::setArms(const Eigen::VectorXd& arms, Eigen::VectorXd& z) const
@@ -99,10 +107,8 @@ void SectorSpace::sample(const UniformSource& uniform, Eigen::VectorXd& z) const
             double x = 0, y = 0, rho = 0, phi = 0;
             m_partition.frame.global(v[0], v[1], x, y);
             m_partition.frame.polar(x, y, rho, phi);
-            bool inside = m_partition.locate(rho, phi) == k && x >= m_lower[m_base[0]] && x <= m_upper[m_base[0]] &&
-                          y >= m_lower[m_base[1]] && y <= m_upper[m_base[1]];
-            for (size_t a = 0; a < m_arms.size() && inside; ++a)
-                inside = v[Eigen::Index(a) + 2] >= m_lower[m_arms[a]] && v[Eigen::Index(a) + 2] <= m_upper[m_arms[a]];
+            const bool inside = m_partition.locate(rho, phi) == k && x >= m_lower[m_base[0]] && x <= m_upper[m_base[0]] &&
+                                y >= m_lower[m_base[1]] && y <= m_upper[m_base[1]] && armsWithinLimits(v, 2);
             if (!inside) continue;
             z[m_base[0]] = x;
             z[m_base[1]] = y;
@@ -138,10 +144,7 @@ void SectorSpace::sample(const UniformSource& uniform, Eigen::VectorXd& z) const
     for (int attempt = 0; attempt < 16; ++attempt) {
         for (int j = 0; j < box.dimension(); ++j) u[j] = uniform(-box.lambda(), box.lambda());
         arms = box.lift(u);
-        bool inside = true;
-        for (size_t i = 0; i < m_arms.size() && inside; ++i)
-            inside = arms[Eigen::Index(i)] >= m_lower[m_arms[i]] && arms[Eigen::Index(i)] <= m_upper[m_arms[i]];
-        if (inside) break;
+        if (armsWithinLimits(arms, 0)) break;
     }
     setArms(arms, z);
 }

@@ -55,6 +55,8 @@ public:
 private:
     /// The base position of z in the frame's axes, then its arms (a coupled basis's vector).
     Eigen::VectorXd coupledVector(const Eigen::VectorXd& z) const;
+    /// True when v's entries from `first` on, in the arms' joint order, are within their limits.
+    bool armsWithinLimits(const Eigen::VectorXd& v, Eigen::Index first) const;
     /// Sets z's arms from a vector of the arms' joint order, clamped to the joint limits.
     void setArms(const Eigen::VectorXd& arms, Eigen::VectorXd& z) const;
 

@@ -227,6 +227,11 @@ void SectorRules::check() const
     if (maxSectors < 1 || maxSectors > 100000) fail("max-sectors", "must be in [1, 100000]");
 }
 
+bool SectorRules::inRoot(double rho, double phi) const
+{
+    return std::isfinite(rho) && std::isfinite(phi) && rho >= rhoMin && rho <= rhoMax && phi >= phiMin && phi <= phiMax;
+}
+
 double Sector::aspectRatio() const { return aspect(rho0, rho1, phi0, phi1); }
 
 std::vector<int> SectorPartition::leaves() const
@@ -290,9 +295,7 @@ SectorPartition buildSectorPartition(const Eigen::VectorXd& rho, const Eigen::Ve
     out.frame = frame;
     std::vector<int> rows;
     for (Eigen::Index i = 0; i < rho.size(); ++i) {
-        const bool inside = std::isfinite(rho[i]) && std::isfinite(phi[i]) && rho[i] >= rules.rhoMin && rho[i] <= rules.rhoMax &&
-                            phi[i] >= rules.phiMin && phi[i] <= rules.phiMax;
-        if (inside) rows.push_back(static_cast<int>(i));
+        if (rules.inRoot(rho[i], phi[i])) rows.push_back(static_cast<int>(i));
     }
     out.samples = static_cast<long long>(rows.size());
     out.outside = static_cast<long long>(rho.size()) - out.samples;
@@ -313,9 +316,7 @@ void addBaseAndArmBases(SectorPartition& partition, const Eigen::VectorXd& rho, 
     const SectorRules& rules = partition.rules;
     std::vector<std::vector<Eigen::Index>> members(partition.nodes.size());
     for (Eigen::Index i = 0; i < rho.size(); ++i) {
-        const bool inside = std::isfinite(rho[i]) && std::isfinite(phi[i]) && rho[i] >= rules.rhoMin && rho[i] <= rules.rhoMax &&
-                            phi[i] >= rules.phiMin && phi[i] <= rules.phiMax;
-        if (inside) members[size_t(partition.locate(rho[i], phi[i]))].push_back(i);
+        if (rules.inRoot(rho[i], phi[i])) members[size_t(partition.locate(rho[i], phi[i]))].push_back(i);
     }
     std::vector<std::string> names = {kFrameX, kFrameY};
     names.insert(names.end(), partition.jointNames.begin(), partition.jointNames.end());

@@ -44,6 +44,8 @@ struct SectorRules {
 
     /// @throws InputError naming the rule that is out of range.
     void check() const;
+    /// True when (rho, phi) is finite and inside the root sector.
+    bool inRoot(double rho, double phi) const;
 };
 
 /// One node of the partition: an annular sector [rho0, rho1] x [phi0, phi1], its samples'
