@@ -11,7 +11,7 @@ endfunction()
 configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/common/version.h @ONLY)
 
 sinergia_core_module(common
-  SOURCES common/error.cpp common/input_limits.cpp common/stop_token.cpp common/memory.cpp common/atomic_file.cpp common/csv.cpp common/json_file.cpp
+  SOURCES common/error.cpp common/input_limits.cpp common/stop_token.cpp common/memory.cpp common/atomic_file.cpp common/csv.cpp common/json_file.cpp common/recording_rows.cpp
   DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_include_directories(sinergia_common PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 

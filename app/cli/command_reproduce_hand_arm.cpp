@@ -7,6 +7,7 @@
 #include "widgets/plots/motion_plots.h"
 #include "widgets/plots/plot_canvas.h"
 #include "core/common/atomic_file.h"
+#include "core/common/json_file.h"
 #include "core/common/version.h"
 #include "core/experiments/hand_arm_study.h"
 #include "core/hands/glove_recording.h"
@@ -33,25 +34,20 @@ const double kSeedVariance[7][5] = {{65.575, 79.474, 64.234, 63.280, 88.568}, {7
 
 nlohmann::json caseJson(const HandArmCase& c)
 {
-    return {{"planner", c.planner},
-            {"runs", c.runs},
-            {"solved", c.solved},
-            {"success_rate", c.successRate},
-            {"median_time_s", c.medianTime},
-            {"mean_time_s", c.meanTime},
-            {"median_iterations", c.medianIterations},
-            {"mean_iterations", c.meanIterations},
-            {"median_collision_checks", c.medianChecks},
-            {"mean_collision_checks", c.meanChecks},
-            {"valid_motion_rate", c.medianValidRate / 100.0},
-            {"mean_valid_motion_rate", c.meanValidRate / 100.0},
-            {"median_length_rad", c.medianLength},
-            {"mean_length_rad", c.meanLength},
-            {"median_human_likeness", c.medianHumanLikeness},
-            {"mean_human_likeness", c.meanHumanLikeness},
-            {"median_human_likeness_hand", c.medianHandLikeness},
-            {"mean_human_likeness_hand", c.meanHandLikeness},
-            {"goals_reached", c.goalsReached}};
+    nlohmann::json j = {{"planner", c.planner},
+                        {"runs", c.runs},
+                        {"solved", c.solved},
+                        {"success_rate", c.successRate},
+                        {"valid_motion_rate", c.validRate.median / 100.0},
+                        {"mean_valid_motion_rate", c.validRate.mean / 100.0},
+                        {"goals_reached", c.goalsReached}};
+    putSpread(j, "time_s", c.time);
+    putSpread(j, "iterations", c.iterations);
+    putSpread(j, "collision_checks", c.checks);
+    putSpread(j, "length_rad", c.length);
+    putSpread(j, "human_likeness", c.humanLikeness);
+    putSpread(j, "human_likeness_hand", c.handLikeness);
+    return j;
 }
 
 /// "b < c < a" style checks of the seed's shape; each entry names what failed.
@@ -65,12 +61,12 @@ std::vector<std::string> shapeBreaks(const std::vector<HandArmCase>& cases)
     auto above = [&](const char* what, double pb, double pc, double pa) {
         if (!(pb > pc && pc > pa)) breaks.push_back(std::string(what) + ": proper > mismatched > classic does not hold");
     };
-    below("median time", b.medianTime, c.medianTime, a.medianTime);
-    below("median iterations", b.medianIterations, c.medianIterations, a.medianIterations);
-    below("median collision checks", b.medianChecks, c.medianChecks, a.medianChecks);
-    below("median length", b.medianLength, c.medianLength, a.medianLength);
-    above("valid motion rate", b.medianValidRate, c.medianValidRate, a.medianValidRate);
-    above("median Q_P", b.medianHumanLikeness, c.medianHumanLikeness, a.medianHumanLikeness);
+    below("median time", b.time.median, c.time.median, a.time.median);
+    below("median iterations", b.iterations.median, c.iterations.median, a.iterations.median);
+    below("median collision checks", b.checks.median, c.checks.median, a.checks.median);
+    below("median length", b.length.median, c.length.median, a.length.median);
+    above("valid motion rate", b.validRate.median, c.validRate.median, a.validRate.median);
+    above("median Q_P", b.humanLikeness.median, c.humanLikeness.median, a.humanLikeness.median);
     if (b.successRate < 1.0 || c.successRate < 1.0) breaks.push_back("success: the proposed cases are not both 100%");
     return breaks;
 }
@@ -110,9 +106,9 @@ void writeFigures(const std::string& out, const experiments::HandArmStudyResult&
     auto ratio = [](double x, double y) { return y > 0 ? x / y : 0.0; };
     for (const auto& c : r.cases) {
         series.push_back(c.name);
-        means.push_back({ratio(c.medianTime, a.medianTime), ratio(c.medianIterations, a.medianIterations), ratio(c.medianChecks, a.medianChecks),
-                         ratio(c.medianLength, a.medianLength), ratio(c.medianValidRate, a.medianValidRate),
-                         ratio(c.medianHumanLikeness, a.medianHumanLikeness)});
+        means.push_back({ratio(c.time.median, a.time.median), ratio(c.iterations.median, a.iterations.median), ratio(c.checks.median, a.checks.median),
+                         ratio(c.length.median, a.length.median), ratio(c.validRate.median, a.validRate.median),
+                         ratio(c.humanLikeness.median, a.humanLikeness.median)});
         sds.push_back(std::vector<double>(groups.size(), 0.0));
     }
     double top = 1.0;
@@ -229,24 +225,24 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     md << "\n| case | success | time [s] mean / median | iterations | collision checks | valid motions [%] | length [rad] | Q_P [%] | hand Q_P [%] |\n"
           "|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& c : r.cases)
-        md << "| " << c.name << " (" << c.planner << ") | " << fixed(100 * c.successRate, 0) << " % | " << fixed(c.meanTime, 3) << " / "
-           << fixed(c.medianTime, 3) << " | " << fixed(c.meanIterations, 0) << " / " << fixed(c.medianIterations, 0) << " | "
-           << fixed(c.meanChecks, 0) << " / " << fixed(c.medianChecks, 0) << " | " << fixed(c.meanValidRate, 1) << " / "
-           << fixed(c.medianValidRate, 1) << " | " << fixed(c.meanLength, 2) << " / " << fixed(c.medianLength, 2) << " | "
-           << fixed(100 * c.meanHumanLikeness, 1) << " / " << fixed(100 * c.medianHumanLikeness, 1) << " | "
-           << fixed(100 * c.meanHandLikeness, 1) << " / " << fixed(100 * c.medianHandLikeness, 1) << " |\n";
+        md << "| " << c.name << " (" << c.planner << ") | " << fixed(100 * c.successRate, 0) << " % | " << fixed(c.time.mean, 3) << " / "
+           << fixed(c.time.median, 3) << " | " << fixed(c.iterations.mean, 0) << " / " << fixed(c.iterations.median, 0) << " | "
+           << fixed(c.checks.mean, 0) << " / " << fixed(c.checks.median, 0) << " | " << fixed(c.validRate.mean, 1) << " / "
+           << fixed(c.validRate.median, 1) << " | " << fixed(c.length.mean, 2) << " / " << fixed(c.length.median, 2) << " | "
+           << fixed(100 * c.humanLikeness.mean, 1) << " / " << fixed(100 * c.humanLikeness.median, 1) << " | "
+           << fixed(100 * c.handLikeness.mean, 1) << " / " << fixed(100 * c.handLikeness.median, 1) << " |\n";
     md << "\nMean / median over the solved runs. Q_P is over the 22 arm-hand joints (the seed's); hand Q_P over the hand's 16 "
           "joints alone, against a partition of the hand's velocities only (SEED_SPECS S4.8's option). Seed 000 (averages): classic 97 %, 51.80 s, 1834 iterations, 32231 checks, 68.3 %, "
           "14.18 rad, 73.6 %; proper 100 %, 6.21 s, 274, 10649, 80.0 %, 7.79 rad, 83.1 %; mismatched 100 %, 11.79 s, 484, 13667, "
           "75.3 %, 8.35 rad, 81.9 %.\n\n";
     const HandArmCase &a = r.cases[0], &b = r.cases[1], &c = r.cases[2];
     auto ratio = [](double x, double y) { return y > 0 ? x / y : 0.0; };
-    md << "Median time ratios: classic / proper " << fixed(ratio(a.medianTime, b.medianTime), 2) << " (seed 8.34), mismatched / proper "
-       << fixed(ratio(c.medianTime, b.medianTime), 2) << " (seed 1.90). Q_P: proper minus classic "
-       << fixed(100 * (b.medianHumanLikeness - a.medianHumanLikeness), 1) << " points (seed 9.5), proper minus mismatched "
-       << fixed(100 * (b.medianHumanLikeness - c.medianHumanLikeness), 1) << " (seed 1.2); hand Q_P: proper minus classic "
-       << fixed(100 * (b.medianHandLikeness - a.medianHandLikeness), 1) << ", proper minus mismatched "
-       << fixed(100 * (b.medianHandLikeness - c.medianHandLikeness), 1) << ".\n\n";
+    md << "Median time ratios: classic / proper " << fixed(ratio(a.time.median, b.time.median), 2) << " (seed 8.34), mismatched / proper "
+       << fixed(ratio(c.time.median, b.time.median), 2) << " (seed 1.90). Q_P: proper minus classic "
+       << fixed(100 * (b.humanLikeness.median - a.humanLikeness.median), 1) << " points (seed 9.5), proper minus mismatched "
+       << fixed(100 * (b.humanLikeness.median - c.humanLikeness.median), 1) << " (seed 1.2); hand Q_P: proper minus classic "
+       << fixed(100 * (b.handLikeness.median - a.handLikeness.median), 1) << ", proper minus mismatched "
+       << fixed(100 * (b.handLikeness.median - c.handLikeness.median), 1) << ".\n\n";
     const auto breaks = shapeBreaks(r.cases);
     if (breaks.empty()) md << "The seed's shape holds: proper < mismatched < classic in time, iterations, checks and length, the reverse in valid motions and Q_P, both proposed cases always succeed.\n";
     else {

@@ -160,11 +160,11 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
        << "|---|---|---|---|---|---|---|---|\n";
     for (const auto* c : {&proposed, &classic})
         md << "| " << (c == &proposed ? "proposed (sectors' B_p)" : "RRT-Connect (15-D)") << " | " << fixed(100 * c->successRate, 0)
-           << "% (" << c->solved << "/" << c->runs << ") | " << fixed(c->meanTime, 3) << " / " << fixed(c->medianTime, 3) << " | "
-           << fixed(c->meanIterations, 0) << " / " << fixed(c->medianIterations, 0) << " | " << fixed(c->meanChecks, 0) << " / "
-           << fixed(c->medianChecks, 0) << " | " << fixed(c->meanValidSegments, 2) << " / " << fixed(c->medianValidSegments, 2)
-           << " | " << fixed(c->meanLength, 3) << " / " << fixed(c->medianLength, 3) << " | " << fixed(c->meanBasePath, 3) << " / "
-           << fixed(c->medianBasePath, 3) << " |\n";
+           << "% (" << c->solved << "/" << c->runs << ") | " << fixed(c->time.mean, 3) << " / " << fixed(c->time.median, 3) << " | "
+           << fixed(c->iterations.mean, 0) << " / " << fixed(c->iterations.median, 0) << " | " << fixed(c->checks.mean, 0) << " / "
+           << fixed(c->checks.median, 0) << " | " << fixed(c->validSegments.mean, 2) << " / " << fixed(c->validSegments.median, 2)
+           << " | " << fixed(c->length.mean, 3) << " / " << fixed(c->length.median, 3) << " | " << fixed(c->basePath.mean, 3) << " / "
+           << fixed(c->basePath.median, 3) << " |\n";
     md << "| seed 000, proposed | 100% | 2.923 | 290 | 2156 | 74.09 | 4.378 | - |\n"
        << "| seed 000, RRT-Connect | 100% | 11.378 | 1940 | 6532 | 63.32 | 4.731 | - |\n\n"
        << "Median time ratio classic / proposed: " << fixed(summary.value("speedup_median_time", 0.0), 2)
@@ -172,17 +172,17 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     // the seed's shape, checked on these figures
     auto yesNo = [](bool b) { return b ? "yes" : "no"; };
     md << "\nThe seed's shape on these runs: both 100% successful: " << yesNo(classic.successRate == 1.0 && proposed.successRate == 1.0)
-       << "; proposed faster (median): " << yesNo(proposed.medianTime < classic.medianTime)
-       << "; fewer iterations: " << yesNo(proposed.medianIterations < classic.medianIterations)
-       << "; fewer collision checks: " << yesNo(proposed.medianChecks < classic.medianChecks)
-       << "; higher valid-segment rate: " << yesNo(proposed.meanValidSegments > classic.meanValidSegments)
-       << "; arm path no longer: " << yesNo(proposed.medianLength <= classic.medianLength) << ".\n";
+       << "; proposed faster (median): " << yesNo(proposed.time.median < classic.time.median)
+       << "; fewer iterations: " << yesNo(proposed.iterations.median < classic.iterations.median)
+       << "; fewer collision checks: " << yesNo(proposed.checks.median < classic.checks.median)
+       << "; higher valid-segment rate: " << yesNo(proposed.validSegments.mean > classic.validSegments.mean)
+       << "; arm path no longer: " << yesNo(proposed.length.median <= classic.length.median) << ".\n";
     writeFileAtomically((fs::path(out) / "README.md").string(), md.str());
     printJson({{"out", out},
                {"report", (fs::path(out) / "README.md").string()},
                {"sectors", r.partition.leaves().size()},
-               {"classic_median_time_s", classic.medianTime},
-               {"proposed_median_time_s", proposed.medianTime},
+               {"classic_median_time_s", classic.time.median},
+               {"proposed_median_time_s", proposed.time.median},
                {"speedup_median_time", summary.value("speedup_median_time", 0.0)},
                {"classic_success_rate", classic.successRate},
                {"proposed_success_rate", proposed.successRate}});

@@ -4,11 +4,11 @@
 #include "core/common/csv.h"
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
+#include "core/common/recording_rows.h"
 
 #include <cmath>
 #include <fstream>
 #include <iomanip>
-#include <map>
 #include <sstream>
 
 namespace sinergia::base {
@@ -104,7 +104,7 @@ MarkerRecording readMarkerCsv(const std::string& path)
             for (int x = 0; x < 3; ++x) positions[a][p][x] = need(std::string(kArms[a]) + "_" + kPoints[p] + "_" + kAxes[x]);
         for (int q = 0; q < 4; ++q) quaternion[a][q] = need(std::string(kArms[a]) + "_" + kQuaternion[q]);
     }
-    std::map<std::pair<int, int>, double> lastTime;
+    RunClock<std::pair<int, int>> clock;
     recording.samples.reserve(csv.rows.size());
     for (size_t r = 0; r < csv.rows.size(); ++r) {
         MarkerSample s;
@@ -128,17 +128,10 @@ MarkerRecording readMarkerCsv(const std::string& path)
                 }
             double q[4];
             for (int k = 0; k < 4; ++k) q[k] = csv.number(r, quaternion[a][k]);
-            const Eigen::Quaterniond palm(q[0], q[1], q[2], q[3]);
-            if (std::abs(palm.norm() - 1.0) > 1e-3)
-                throw InputError(path, csv.lines[r], std::string(kArms[a]) + "_palm_q",
-                                 "not a unit quaternion (norm " + std::to_string(palm.norm()) + ")");
-            m.palm = palm.normalized();
+            m.palm = unitQuaternion(q[0], q[1], q[2], q[3], path, csv.lines[r], std::string(kArms[a]) + "_palm_q");
         }
-        const auto key = std::pair{s.operatorId, s.execution};
-        if (auto it = lastTime.find(key); it != lastTime.end() && s.time < it->second)
-            throw InputError(path, csv.lines[r], "time", "goes backwards within operator " + std::to_string(s.operatorId) +
-                                                             ", execution " + std::to_string(s.execution));
-        lastTime[key] = s.time;
+        clock.advance({s.operatorId, s.execution}, s.time, path, csv.lines[r],
+                      "operator " + std::to_string(s.operatorId) + ", execution " + std::to_string(s.execution));
         recording.samples.push_back(s);
     }
     if (recording.samples.empty()) throw InputError(path, csv.headerLine, "", "no samples after the header");

@@ -23,6 +23,12 @@ std::string typeName(const nlohmann::json& node) { return node.type_name(); }
 
 }  // namespace
 
+void putSpread(nlohmann::json& object, const std::string& key, const Spread& spread, double scale)
+{
+    object["median_" + key] = spread.median * scale;
+    object["mean_" + key] = spread.mean * scale;
+}
+
 nlohmann::json parseJsonText(const std::string& text, const std::string& path)
 {
     try {

@@ -24,4 +24,11 @@ inline double mean(const std::vector<double>& values)
     return values.empty() ? 0.0 : sum / double(values.size());
 }
 
+/// One figure of a case over its runs.
+struct Spread {
+    double mean = 0.0, median = 0.0;
+};
+
+inline Spread spreadOf(const std::vector<double>& values) { return {mean(values), median(values)}; }
+
 }  // namespace sinergia

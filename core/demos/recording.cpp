@@ -4,11 +4,11 @@
 #include "core/common/csv.h"
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
+#include "core/common/recording_rows.h"
 
 #include <cmath>
 #include <fstream>
 #include <iomanip>
-#include <map>
 #include <sstream>
 
 namespace sinergia::demos {
@@ -92,7 +92,7 @@ Recording readRecordingCsv(const std::string& path)
             throw InputError(path, csv.lines[r], csv.header[size_t(column)], "is outside +-" + formatNumber(limit));
         return v;
     };
-    std::map<std::pair<int, int>, double> lastTime;
+    RunClock<std::pair<int, int>> clock;
     for (size_t r = 0; r < csv.rows.size(); ++r) {
         RecordingSample s;
         s.id = static_cast<long long>(whole(r, sample, 1e15));
@@ -105,19 +105,12 @@ Recording readRecordingCsv(const std::string& path)
             for (int f = 0; f < 9; ++f) v[f] = bounded(r, columns[h][f], f < 3 ? limits::kMaxCoordinate : 1e3);
             WristSample& w = s.wrists[size_t(h)];
             w.position = Eigen::Vector3d(v[0], v[1], v[2]);
-            Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
-            if (std::abs(q.norm() - 1.0) > 1e-3)
-                throw InputError(path, csv.lines[r], std::string(kHands[h]) + "_q",
-                                 "not a unit quaternion (norm " + std::to_string(q.norm()) + ")");
-            w.orientation = q.normalized();
+            w.orientation = unitQuaternion(v[3], v[4], v[5], v[6], path, csv.lines[r], std::string(kHands[h]) + "_q");
             w.flexion = v[7];
             w.abduction = v[8];
         }
-        auto key = std::pair{s.operatorId, s.execution};
-        if (auto it = lastTime.find(key); it != lastTime.end() && s.time < it->second)
-            throw InputError(path, csv.lines[r], "time", "goes backwards within operator " + std::to_string(s.operatorId) +
-                                                             ", execution " + std::to_string(s.execution));
-        lastTime[key] = s.time;
+        clock.advance({s.operatorId, s.execution}, s.time, path, csv.lines[r],
+                      "operator " + std::to_string(s.operatorId) + ", execution " + std::to_string(s.execution));
         recording.samples.push_back(s);
     }
     if (recording.samples.empty()) throw InputError(path, csv.headerLine, "", "no samples after the header");

@@ -35,13 +35,9 @@ void summarise(HandArmCase& c, const std::vector<PlanOutcome>& outcomes)
     }
     c.runs = int(outcomes.size());
     c.successRate = c.runs ? double(c.solved) / c.runs : 0.0;
-    c.meanTime = mean(time), c.medianTime = median(time);
-    c.meanIterations = mean(iterations), c.medianIterations = median(iterations);
-    c.meanChecks = mean(checks), c.medianChecks = median(checks);
-    c.meanValidRate = mean(valid), c.medianValidRate = median(valid);
-    c.meanLength = mean(length), c.medianLength = median(length);
-    c.meanHumanLikeness = mean(likeness), c.medianHumanLikeness = median(likeness);
-    c.meanHandLikeness = mean(hand), c.medianHandLikeness = median(hand);
+    c.time = spreadOf(time), c.iterations = spreadOf(iterations), c.checks = spreadOf(checks);
+    c.validRate = spreadOf(valid), c.length = spreadOf(length);
+    c.humanLikeness = spreadOf(likeness), c.handLikeness = spreadOf(hand);
 }
 
 /// The hand's columns of a joint table (times and runs kept).

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/common/statistics.h"
 #include "core/common/stop_token.h"
 #include "core/experiments/grasp_goals.h"
 #include "core/experiments/plan_query.h"
@@ -55,13 +56,13 @@ struct HandArmCase {
     std::string planner;
     int runs = 0, solved = 0;
     double successRate = 0.0;
-    double meanTime = 0.0, medianTime = 0.0;              ///< [s]
-    double meanIterations = 0.0, medianIterations = 0.0;
-    double meanChecks = 0.0, medianChecks = 0.0;
-    double meanValidRate = 0.0, medianValidRate = 0.0;    ///< [%] collision-free local motions
-    double meanLength = 0.0, medianLength = 0.0;          ///< [rad]
-    double meanHumanLikeness = 0.0, medianHumanLikeness = 0.0;  ///< Q_P in [0, 1]
-    double meanHandLikeness = 0.0, medianHandLikeness = 0.0;    ///< Q_P of the hand's 16 joints alone
+    Spread time;               ///< [s]
+    Spread iterations;
+    Spread checks;
+    Spread validRate;          ///< [%] collision-free local motions
+    Spread length;             ///< [rad]
+    Spread humanLikeness;      ///< Q_P in [0, 1]
+    Spread handLikeness;       ///< Q_P of the hand's 16 joints alone
     std::vector<int> goalsReached;                        ///< per goal: solved runs ending there
     std::vector<nlohmann::json> records;                  ///< per run: seed, status and metrics
 };

@@ -3,6 +3,7 @@
 #include "core/base/base_partition.h"
 #include "core/base/marker_mapping.h"
 #include "core/common/error.h"
+#include "core/common/json_file.h"
 #include "core/common/statistics.h"
 #include "core/experiments/plan_query.h"
 #include "core/planning/sector_space.h"
@@ -47,12 +48,8 @@ MobileBaseCase summariseMobileBaseCase(const std::string& name, const std::vecto
         basePath.push_back(r.basePathM);
     }
     c.successRate = c.runs ? double(c.solved) / double(c.runs) : 0.0;
-    c.meanTime = mean(time), c.medianTime = median(time);
-    c.meanIterations = mean(iterations), c.medianIterations = median(iterations);
-    c.meanChecks = mean(checks), c.medianChecks = median(checks);
-    c.meanValidSegments = mean(valid), c.medianValidSegments = median(valid);
-    c.meanLength = mean(length), c.medianLength = median(length);
-    c.meanBasePath = mean(basePath), c.medianBasePath = median(basePath);
+    c.time = spreadOf(time), c.iterations = spreadOf(iterations), c.checks = spreadOf(checks);
+    c.validSegments = spreadOf(valid), c.length = spreadOf(length), c.basePath = spreadOf(basePath);
     c.sectorChangeMotionShare = motions > 0 ? changes / motions : 0.0;
     c.sectorChangeValidRate = changes > 0 ? changesValid / changes : 0.0;
     c.sectorChangeCheckShare = allChecks > 0 ? changeChecks / allChecks : 0.0;
@@ -181,26 +178,22 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
 nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const MobileBaseStudyOptions& options)
 {
     nlohmann::json cases = nlohmann::json::object();
-    for (const auto& c : r.cases)
-        cases[c.name] = {{"success_rate", c.successRate},
-                         {"median_time_s", c.medianTime},
-                         {"mean_time_s", c.meanTime},
-                         {"median_iterations", c.medianIterations},
-                         {"mean_iterations", c.meanIterations},
-                         {"median_collision_checks", c.medianChecks},
-                         {"mean_collision_checks", c.meanChecks},
-                         {"valid_segment_rate", c.meanValidSegments / 100.0},
-                         {"mean_valid_segments_pct", c.meanValidSegments},
-                         {"median_valid_segments_pct", c.medianValidSegments},
-                         {"median_length_rad", c.medianLength},
-                         {"mean_length_rad", c.meanLength},
-                         {"median_base_path_m", c.medianBasePath},
-                         {"mean_base_path_m", c.meanBasePath},
-                         {"sector_change_motion_share", c.sectorChangeMotionShare},
-                         {"sector_change_valid_rate", c.sectorChangeValidRate},
-                         {"sector_change_check_share", c.sectorChangeCheckShare},
-                         {"runs", c.runs},
-                         {"solved", c.solved}};
+    for (const auto& c : r.cases) {
+        nlohmann::json& j = cases[c.name];
+        j = {{"success_rate", c.successRate},
+             {"valid_segment_rate", c.validSegments.mean / 100.0},
+             {"sector_change_motion_share", c.sectorChangeMotionShare},
+             {"sector_change_valid_rate", c.sectorChangeValidRate},
+             {"sector_change_check_share", c.sectorChangeCheckShare},
+             {"runs", c.runs},
+             {"solved", c.solved}};
+        putSpread(j, "time_s", c.time);
+        putSpread(j, "iterations", c.iterations);
+        putSpread(j, "collision_checks", c.checks);
+        putSpread(j, "valid_segments_pct", c.validSegments);
+        putSpread(j, "length_rad", c.length);
+        putSpread(j, "base_path_m", c.basePath);
+    }
     const auto& classic = r.cases.at(0);
     const auto& proposed = r.cases.at(1);
     return {{"study", "mobile-base"},
@@ -214,7 +207,7 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
             {"pca", r.training.hasBaseAndArmBases() ? "base+arms" : "arms"},
             {"motion_resolution", {{"joints_rad", r.motionResolution}, {"base_m", r.motionResolution}}},
             {"cases", cases},
-            {"speedup_median_time", proposed.medianTime > 0 ? classic.medianTime / proposed.medianTime : 0.0},
+            {"speedup_median_time", proposed.time.median > 0 ? classic.time.median / proposed.time.median : 0.0},
             {"sectors", r.partition.leaves().size()},
             {"training_sectors", r.training.leaves().size()},
             {"partition_seconds", r.partition.buildSeconds},

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/base/virtual_walker.h"
+#include "core/common/statistics.h"
 #include "core/common/stop_token.h"
 #include "core/demos/mapping.h"
 #include "core/planning/motion_planner.h"
@@ -76,12 +77,12 @@ struct MobileBaseCase {
     std::string name;
     int runs = 0, solved = 0;
     double successRate = 0.0;            ///< [0, 1]
-    double meanTime = 0.0, medianTime = 0.0;
-    double meanIterations = 0.0, medianIterations = 0.0;
-    double meanChecks = 0.0, medianChecks = 0.0;
-    double meanValidSegments = 0.0, medianValidSegments = 0.0;  ///< [%]
-    double meanLength = 0.0, medianLength = 0.0;                ///< arm path [rad]
-    double meanBasePath = 0.0, medianBasePath = 0.0;            ///< [m]
+    Spread time;           ///< [s]
+    Spread iterations;
+    Spread checks;
+    Spread validSegments;  ///< [%]
+    Spread length;         ///< arm path [rad]
+    Spread basePath;       ///< [m]
     /// Over all runs: of the motions checked, the share between two sectors, the share of
     /// those that were free, and their share of the collision checks (0 for the full space)
     double sectorChangeMotionShare = 0.0, sectorChangeValidRate = 0.0, sectorChangeCheckShare = 0.0;

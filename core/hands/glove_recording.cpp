@@ -4,11 +4,11 @@
 #include "core/common/csv.h"
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
+#include "core/common/recording_rows.h"
 #include "core/hands/grasp_taxonomy.h"
 
 #include <cmath>
 #include <iomanip>
-#include <map>
 #include <sstream>
 #include <tuple>
 
@@ -71,7 +71,7 @@ GloveRecording readGloveCsv(const std::string& path)
 
     GloveRecording recording;
     recording.samples.reserve(csv.rows.size());
-    std::map<std::tuple<int, int, int>, double> lastTime;
+    RunClock<std::tuple<int, int, int>> clock;
     auto index = [&](size_t r, int column, const std::string& field) {
         const double v = csv.number(r, column);
         if (v != std::floor(v) || v < 0 || v >= kMaxGloveIndex)
@@ -93,10 +93,7 @@ GloveRecording readGloveCsv(const std::string& path)
         for (int k = 0; k < 3; ++k)
             if (!finiteWithin(s.position[k], limits::kMaxCoordinate))
                 throw InputError(path, line, csv.header[size_t(pose[k])], "beyond " + std::to_string(limits::kMaxCoordinate) + " m");
-        Eigen::Quaterniond q(csv.number(r, pose[3]), csv.number(r, pose[4]), csv.number(r, pose[5]), csv.number(r, pose[6]));
-        if (std::abs(q.norm() - 1.0) > 1e-3)
-            throw InputError(path, line, "qw", "not a unit quaternion (norm " + std::to_string(q.norm()) + ")");
-        s.orientation = q.normalized();
+        s.orientation = unitQuaternion(csv.number(r, pose[3]), csv.number(r, pose[4]), csv.number(r, pose[5]), csv.number(r, pose[6]), path, line, "qw");
         for (int k = 0; k < kGloveSensors; ++k) {
             s.sensors[size_t(k)] = csv.number(r, sensors[size_t(k)]);
             if (!finiteWithin(s.sensors[size_t(k)], limits::kMaxCoordinate))
@@ -104,10 +101,7 @@ GloveRecording readGloveCsv(const std::string& path)
         }
         if (!finiteWithin(s.time, limits::kMaxRecordingSeconds))
             throw InputError(path, line, "time", "beyond a day (" + std::to_string(limits::kMaxRecordingSeconds) + " s)");
-        const auto key = std::make_tuple(s.operatorId, s.graspType, s.repetition);
-        if (auto at = lastTime.find(key); at != lastTime.end() && s.time < at->second)
-            throw InputError(path, line, "time", "goes backwards within the demonstration");
-        lastTime[key] = s.time;
+        clock.advance(std::make_tuple(s.operatorId, s.graspType, s.repetition), s.time, path, line, "the demonstration");
         recording.samples.push_back(s);
     }
     // the rate from the median step

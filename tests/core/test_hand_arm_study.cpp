@@ -202,12 +202,12 @@ TEST(HandArmStudy, RunsTheThreeCasesOnTheSameGoals)
         }
         for (int n : cs.goalsReached) reached += n;
         EXPECT_EQ(reached, 2);
-        EXPECT_GT(cs.medianIterations, 0.0);
-        EXPECT_GT(cs.medianChecks, cs.medianIterations);
-        EXPECT_GT(cs.medianHumanLikeness, 0.0);
-        EXPECT_LE(cs.medianHumanLikeness, 1.0);
-        EXPECT_GT(cs.medianHandLikeness, 0.0);
-        EXPECT_NE(cs.medianHandLikeness, cs.medianHumanLikeness);  // another partition, over other joints
+        EXPECT_GT(cs.iterations.median, 0.0);
+        EXPECT_GT(cs.checks.median, cs.iterations.median);
+        EXPECT_GT(cs.humanLikeness.median, 0.0);
+        EXPECT_LE(cs.humanLikeness.median, 1.0);
+        EXPECT_GT(cs.handLikeness.median, 0.0);
+        EXPECT_NE(cs.handLikeness.median, cs.humanLikeness.median);  // another partition, over other joints
     }
 }
 
