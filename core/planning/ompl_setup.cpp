@@ -10,6 +10,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 namespace sinergia::planning {
 namespace {
@@ -153,12 +154,16 @@ long long JointMotionValidator::stepsBetween(const Eigen::VectorXd& q1, const Ei
 
 bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const
 {
-    std::pair<ob::State*, double> unused{nullptr, 0.0};
-    return checkMotion(s1, s2, unused);
+    return check(s1, s2, nullptr);
 }
 
 bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
                                        std::pair<ob::State*, double>& lastValid) const
+{
+    return check(s1, s2, &lastValid);
+}
+
+bool JointMotionValidator::check(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>* lastValid) const
 {
     Eigen::VectorXd q1, q2;
     m_checker.lift(s1, q1);
@@ -178,24 +183,44 @@ bool JointMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
         if (valid) m_counters.regionValidMotions.fetch_add(1, std::memory_order_relaxed);
         m_counters.regionStates.fetch_add(checked, std::memory_order_relaxed);
     };
+    // the states in order before `i` are free (1 when the order is not along the motion)
     auto invalidAfter = [&](long long i) {
-        if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, double(i - 1) / double(steps), lastValid.first);
-        lastValid.second = double(i - 1) / double(steps);
+        if (lastValid) {
+            if (lastValid->first) si_->getStateSpace()->interpolate(s1, s2, double(i - 1) / double(steps), lastValid->first);
+            lastValid->second = double(i - 1) / double(steps);
+        }
         ++invalid_;
         countRegionChange(false);
         return false;
     };
     // too long to check at the resolution: not free (never "free" unchecked)
     if (steps > limits::kMaxMotionSteps) return invalidAfter(1);
-    // s1 is valid (it is in the tree); check the states after it in order
-    for (long long i = 1; i <= steps; ++i) {
-        // at the first state and every 16th: planners also loop over many short motions without
-        // asking their termination condition (RRTConnect's connect step)
-        if ((i == 1 || (i & 15) == 0) && m_counters.abort && m_counters.abort()) return invalidAfter(i);
-        const double t = static_cast<double>(i) / double(steps);
-        const Eigen::VectorXd q = q1 + t * (q2 - q1);
+    // s1 is valid (it is in the tree). The abort is asked at the first state and every 16th:
+    // planners also loop over many short motions without asking their termination condition
+    // (RRTConnect's connect step).
+    auto blocked = [&](long long i, long long n) {
+        if ((n == 0 || (n & 15) == 15) && m_counters.abort && m_counters.abort()) return true;
         ++checked;
-        if (!m_checker.isValidConfiguration(q)) return invalidAfter(i);
+        return !m_checker.isValidConfiguration(q1 + (double(i) / double(steps)) * (q2 - q1));
+    };
+    if (lastValid) {
+        // the last free state asked for: the states after s1 in order
+        for (long long i = 1; i <= steps; ++i)
+            if (blocked(i, i - 1)) return invalidAfter(i);
+    } else {
+        // the end first, then the middles of ever shorter intervals (OMPL's DiscreteMotionValidator):
+        // the same states as in order, so the same answer, but a blocked motion is found sooner
+        if (blocked(steps, 0)) return invalidAfter(1);
+        std::vector<std::pair<long long, long long>> intervals{{1, steps - 1}};
+        long long n = 1;
+        for (size_t head = 0; head < intervals.size(); ++head) {
+            const auto [lo, hi] = intervals[head];
+            if (lo > hi) continue;
+            const long long mid = lo + (hi - lo) / 2;
+            if (blocked(mid, n++)) return invalidAfter(1);
+            intervals.emplace_back(lo, mid - 1);
+            intervals.emplace_back(mid + 1, hi);
+        }
     }
     ++valid_;
     m_counters.validMotions.fetch_add(1, std::memory_order_relaxed);

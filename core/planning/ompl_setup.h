@@ -79,6 +79,7 @@ public:
 
 private:
     long long stepsBetween(const Eigen::VectorXd& q1, const Eigen::VectorXd& q2) const;
+    bool check(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>* lastValid) const;
 
     const SceneValidityChecker& m_checker;
     double m_resolution;

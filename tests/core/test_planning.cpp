@@ -7,6 +7,7 @@
 #include "core/common/stop_token.h"
 #include "core/planning/joint_path.h"
 #include "core/planning/motion_planner.h"
+#include "core/planning/ompl_setup.h"
 #include "core/planning/path_io.h"
 #include "core/planning/path_validator.h"
 #include "core/planning/planner_registry.h"
@@ -300,6 +301,70 @@ TEST_F(DualArmPlanning, StepsAProjectionTakesBackAddNoStates)
     EXPECT_GT(result.metrics.iterations, 0u);
     // at most one state per sample and a few more: no copies
     EXPECT_LT(result.metrics.treeNodes, result.metrics.iterations + 10) << planning::planStatusName(result.status);
+}
+
+// A motion's states are checked end first, then at the middles of ever shorter intervals (OMPL's
+// DiscreteMotionValidator): the same answer as in order along the motion (as when the last
+// free state is asked for), the same states when it is free, and a blocked motion found with
+// far fewer checks when its contact is not near its start.
+TEST_F(DualArmPlanning, MotionChecksHalveTheMotion)
+{
+    namespace ob = ompl::base;
+    const scene::Scene& scene = sceneRef();
+    const planning::JointSpace space(scene);
+    auto stateSpace = std::make_shared<ob::RealVectorStateSpace>(unsigned(scene.dofCount()));
+    ob::RealVectorBounds bounds(unsigned(scene.dofCount()));
+    for (int i = 0; i < scene.dofCount(); ++i) bounds.setLow(unsigned(i), scene.lowerLimits()[i]), bounds.setHigh(unsigned(i), scene.upperLimits()[i]);
+    stateSpace->setBounds(bounds);
+    auto si = std::make_shared<ob::SpaceInformation>(stateSpace);
+    planning::detail::RunCounters counters;
+    planning::detail::SceneValidityChecker checker(si, world(), space, counters);
+    const double resolution = 0.01;
+    planning::detail::JointMotionValidator validator(si, checker, resolution, counters);
+    ob::State* a = si->allocState();
+    ob::State* b = si->allocState();
+    ob::State* last = si->allocState();
+    // each check with both orders: the same answer; the states each one checked
+    auto both = [&](const Eigen::VectorXd& from, const Eigen::VectorXd& to, std::uint64_t& halving, std::uint64_t& inOrder, double& lastFree) {
+        planning::detail::toState(from, a);
+        planning::detail::toState(to, b);
+        const std::uint64_t s0 = counters.states.load();
+        const bool free = validator.checkMotion(a, b);
+        const std::uint64_t s1 = counters.states.load();
+        std::pair<ob::State*, double> lastValid{last, 0.0};
+        const bool freeInOrder = validator.checkMotion(a, b, lastValid);
+        halving = s1 - s0;
+        inOrder = counters.states.load() - s1;
+        lastFree = free ? 1.0 : lastValid.second;
+        EXPECT_EQ(free, freeInOrder);
+        return free;
+    };
+    const Eigen::VectorXd home = named("home");
+    const Eigen::VectorXd goal = named("assembly_goal");
+    std::uint64_t halving = 0, inOrder = 0;
+    double lastFree = 0.0;
+    // free: every state, in either order
+    const Eigen::VectorXd nearHome = home + 0.05 * (goal - home);
+    ASSERT_TRUE(both(home, nearHome, halving, inOrder, lastFree));
+    EXPECT_EQ(halving, inOrder);
+    // blocked: the straight line from home to a colliding state, continued as far again past it
+    // (so that the contact is about the middle of the motion)
+    bool found = false;
+    for (const auto& [name, q] : scene.namedConfigurations()) {
+        if (!checker.isValidConfiguration(q)) continue;
+        for (int k = 1; k <= 12 && !found; ++k) {
+            Eigen::VectorXd to = home + (double(k) / 4.0) * (q - home);
+            to = to.cwiseMax(scene.lowerLimits()).cwiseMin(scene.upperLimits());
+            if (both(home, to, halving, inOrder, lastFree) || lastFree < 0.3) continue;
+            found = true;
+            EXPECT_LT(halving * 4, inOrder) << name << ": contact at " << lastFree << " of the motion";
+        }
+        if (found) break;
+    }
+    EXPECT_TRUE(found) << "no blocked straight motion from home among the named configurations";
+    si->freeState(a);
+    si->freeState(b);
+    si->freeState(last);
 }
 
 TEST_F(DualArmPlanning, SameSeedSamePath)
