@@ -1,7 +1,8 @@
 // A batch of seeded dual-arm queries with RRTConnect in the full joint space: medians per
 // query of planning time, collision checks, tree nodes and path length, and the share of
 // planning time per collision check, next to the cost of one isolated check measured here
-// (their ratio is the share of planning time spent checking).
+// (their ratio is the share of planning time spent checking); and the same runs with motions
+// checked in order along them, the baseline of the default halving order (in-order / halving).
 // Run: build/bench/bench_planning [runs-per-query = 10] [time-limit-s = 10]
 
 #include "core/collision/collision_context.h"
@@ -64,33 +65,47 @@ int main(int argc, char** argv)
     std::printf("bench_planning: RRTConnect, dual_arm, %d seeded runs per query, time limit %.1f s, %s build\n", runs,
                 timeLimit, build);
     std::printf("one collision check: %.2f us (mean over the named configurations)\n\n", cost * 1e6);
-    std::printf("%-32s %8s %12s %12s %10s %12s %10s %12s\n", "query", "success", "median_ms", "median_chk",
-                "med_nodes", "med_len_rad", "valid_%", "us_per_check");
-    std::vector<double> allTimes;
-    for (const auto& [start, goal] : queries) {
+    std::printf("%-32s %8s %12s %12s %10s %12s %10s %12s %14s %10s %10s\n", "query", "success", "median_ms", "median_chk",
+                "med_nodes", "med_len_rad", "valid_%", "us_per_check", "in_order_chk", "chk_ratio", "ms_ratio");
+    struct Figures {
         std::vector<double> times, checks, nodes, lengths, valid;
         int solved = 0;
+    };
+    // the same runs with the motions' states checked in order along them: the baseline of the
+    // halving order (the same plans; the ratios are in-order / halving)
+    auto runQuery = [&](const std::string& start, const std::string& goal, planning::MotionCheckOrder order) {
+        Figures f;
         for (int seed = 1; seed <= runs; ++seed) {
             planning::PlanRequest request;
             request.seed = static_cast<std::uint32_t>(seed);
             request.timeLimit = timeLimit;
+            request.motionOrder = order;
             const auto result = planning::planMotion(world, space, registry, *scene->namedConfiguration(start),
                                                      *scene->namedConfiguration(goal), request);
-            times.push_back(result.metrics.timeSeconds);
-            checks.push_back(double(result.metrics.collisionChecks));
-            nodes.push_back(double(result.metrics.treeNodes));
-            valid.push_back(result.metrics.validSegments);
+            f.times.push_back(result.metrics.timeSeconds);
+            f.checks.push_back(double(result.metrics.collisionChecks));
+            f.nodes.push_back(double(result.metrics.treeNodes));
+            f.valid.push_back(result.metrics.validSegments);
             if (result.solved()) {
-                ++solved;
-                lengths.push_back(result.metrics.lengthRad);
+                ++f.solved;
+                f.lengths.push_back(result.metrics.lengthRad);
             }
         }
-        allTimes.insert(allTimes.end(), times.begin(), times.end());
-        const double perCheck = median(checks) > 0 ? median(times) / median(checks) : 0.0;
-        std::printf("%-32s %7.0f%% %12.2f %12.0f %10.0f %12.2f %10.1f %12.2f\n", (start + " -> " + goal).c_str(),
-                    100.0 * solved / runs, median(times) * 1e3, median(checks), median(nodes), median(lengths),
-                    median(valid), perCheck * 1e6);
+        return f;
+    };
+    std::vector<double> allTimes, allInOrder;
+    for (const auto& [start, goal] : queries) {
+        const Figures f = runQuery(start, goal, planning::MotionCheckOrder::Halving);
+        const Figures base = runQuery(start, goal, planning::MotionCheckOrder::InOrder);
+        allTimes.insert(allTimes.end(), f.times.begin(), f.times.end());
+        allInOrder.insert(allInOrder.end(), base.times.begin(), base.times.end());
+        const double perCheck = median(f.checks) > 0 ? median(f.times) / median(f.checks) : 0.0;
+        std::printf("%-32s %7.0f%% %12.2f %12.0f %10.0f %12.2f %10.1f %12.2f %14.0f %10.2f %10.2f\n", (start + " -> " + goal).c_str(),
+                    100.0 * f.solved / runs, median(f.times) * 1e3, median(f.checks), median(f.nodes), median(f.lengths),
+                    median(f.valid), perCheck * 1e6, median(base.checks), median(base.checks) / std::max(1.0, median(f.checks)),
+                    median(base.times) / std::max(1e-12, median(f.times)));
     }
-    std::printf("\nmedian over all runs: %.2f ms\n", median(allTimes) * 1e3);
+    std::printf("\nmedian over all runs: %.2f ms (motions checked in order: %.2f ms, %.2fx)\n", median(allTimes) * 1e3,
+                median(allInOrder) * 1e3, median(allInOrder) / std::max(1e-12, median(allTimes)));
     return 0;
 }

@@ -48,14 +48,14 @@ std::optional<synergy::VelocityPartition> partitionFor(const CliArgs& cli, const
 int runPlan(const std::vector<std::string>& args, const Services& services)
 {
     CliArgs cli(args, {{"start", "goal", "planner", "seed", "time-limit", "out", "task", "basis", "pmds", "queries",
-                        "select", "threads", "partition", "resolution", "sectors", "query"},
+                        "select", "threads", "partition", "resolution", "motion-order", "sectors", "query"},
                        {"param"},
                        {"simplify"},
                        1,
                        1,
                        "sinergia-cli plan SCENE --start NAME|q --goal NAME|q [--basis basis.json [--pmds Q] | --sectors sectors.json] [--planner NAME] "
                        "[--param k=v]... [--seed N] [--time-limit S] [--simplify] [--resolution RAD] "
-                       "[--partition velocity.json] [--out path.json]\n"
+                       "[--motion-order halving|in-order] [--partition velocity.json] [--out path.json]\n"
                        "   or: sinergia-cli plan SCENE --task NAME [--basis basis.json] [--pmds Q] [--queries 100] "
                        "[--select 10] [--threads N] [--planner NAME] [--param k=v]... [--seed N] [--time-limit S] "
                        "[--resolution RAD] [--partition velocity.json] [--out path.json]\n"
@@ -69,6 +69,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     query.plan.timeLimit = cli.number("time-limit", 10.0, 1e-3, 1e6);
     query.plan.simplify = cli.flag("simplify");
     query.motionResolution = cli.option("resolution") ? cli.number("resolution", 0.02, 1e-4, 10.0) : 0.0;
+    query.plan.motionOrder = planning::motionCheckOrderFromName(cli.option("motion-order").value_or("halving"), "--motion-order");
     std::optional<synergy::SynergyBasis> basis;
     std::shared_ptr<const scene::Scene> scene;
     nlohmann::json kautham;

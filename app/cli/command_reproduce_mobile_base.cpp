@@ -50,9 +50,9 @@ void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyRes
 
 int runReproduceMobileBase(const std::vector<std::string>& args, const Services& services)
 {
-    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "likeness-stop", "f", "pca", "goal"}, {}, {}, 0, 1,
+    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "likeness-stop", "f", "pca", "goal", "motion-order"}, {}, {}, 0, 1,
                        "sinergia-cli reproduce [SCENE] --study mobile-base --out DIR [--runs 100] [--time-limit 100] [--seed 1] "
-                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4] [--likeness-stop 0] [--f parent|siblings] [--pca base+arms|arms]"});
+                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4] [--likeness-stop 0] [--f parent|siblings] [--pca base+arms|arms] [--motion-order halving|in-order]"});
     experiments::MobileBaseStudyOptions options;
     options.scene = cli.positionals().empty() ? std::string(SINERGIA_MOBILE_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
@@ -61,6 +61,7 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     options.seed = std::uint32_t(cli.integer("seed", 1, 0, 2147483647));
     options.walker.seed = std::uint32_t(cli.integer("walker-seed", 1, 0, 4294967295LL));
     options.queries = int(cli.integer("queries", 10, 1, 216));
+    options.motionOrder = planning::motionCheckOrderFromName(cli.option("motion-order").value_or("halving"), "--motion-order");
     options.baseAndArms = readSectorRuleOptions(cli, options.rules);
     options.rules.rhoMin = cli.number("rho-min", options.rules.rhoMin, 0.0, 3.0);
     const std::string goal = cli.option("goal").value_or("grasp");

@@ -131,6 +131,7 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
             query.plan.timeLimit = options.timeLimit;
             query.threads = 1;
             query.motionResolution = options.motionResolution;
+            query.plan.motionOrder = options.motionOrder;
             const bool proposed = std::string(name) == "proposed";
             if (proposed) query.sectors = &out.training;
             const PlanOutcome outcome = runPlanQuery(*scenes[size_t(qi)], registry, query, stop);
@@ -206,6 +207,7 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
             {"goal", options.goal == MobileBaseStudyOptions::Goal::Grasp ? "grasp" : "pre-grasp"},
             {"pca", r.training.hasBaseAndArmBases() ? "base+arms" : "arms"},
             {"motion_resolution", {{"joints_rad", r.motionResolution}, {"base_m", r.motionResolution}}},
+            {"motion_order", planning::motionCheckOrderName(options.motionOrder)},
             {"cases", cases},
             {"speedup_median_time", proposed.time.median > 0 ? classic.time.median / proposed.time.median : 0.0},
             {"sectors", r.partition.leaves().size()},

@@ -43,6 +43,7 @@ struct MobileBaseStudyOptions {
     std::string planner = "RRTConnect"; ///< both cases: the same planner, parameters and resolution
     std::map<std::string, std::string> params;  ///< the planner's parameters (both cases)
     double motionResolution = 0.0;      ///< [rad and m] 0: the scene's (0.01)
+    planning::MotionCheckOrder motionOrder = planning::MotionCheckOrder::Halving;  ///< both cases
     /// Called after each run with (run index, runs in all, case name, status name).
     std::function<void(int, int, const std::string&, const std::string&)> progress;
 };

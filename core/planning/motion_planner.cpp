@@ -38,6 +38,18 @@ PlanStatus planStatusFromName(const std::string& name)
     throw InputError("", 0, "status", "unknown plan status '" + name + "'");
 }
 
+const char* motionCheckOrderName(MotionCheckOrder order)
+{
+    return order == MotionCheckOrder::InOrder ? "in-order" : "halving";
+}
+
+MotionCheckOrder motionCheckOrderFromName(const std::string& name, const std::string& field)
+{
+    for (MotionCheckOrder o : {MotionCheckOrder::Halving, MotionCheckOrder::InOrder})
+        if (name == motionCheckOrderName(o)) return o;
+    throw InputError("", 0, field, "'" + name + "' is not halving or in-order");
+}
+
 namespace {
 
 /// A run refused before planning (its start or a goal is not valid): the status and why, at the

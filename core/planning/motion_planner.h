@@ -43,6 +43,17 @@ PlanStatus planStatusFromName(const std::string& name);
 
 struct SynergyGuidance;
 
+/// The order in which a motion's states are checked at the motion resolution. The answer is the
+/// same either way, so are the plans; the checks a blocked motion costs are not.
+enum class MotionCheckOrder {
+    Halving,  ///< the end, then the middles of ever shorter intervals (OMPL's DiscreteMotionValidator)
+    InOrder,  ///< from the start along the motion (this project's before 2026-12-24: older figures)
+};
+/// "halving", "in-order".
+const char* motionCheckOrderName(MotionCheckOrder order);
+/// @throws InputError (field `field`) for any other name.
+MotionCheckOrder motionCheckOrderFromName(const std::string& name, const std::string& field);
+
 struct PlanRequest {
     std::string planner = "RRTConnect";
     std::map<std::string, std::string> params;  ///< as given by the user, checked by the registry
@@ -50,6 +61,9 @@ struct PlanRequest {
     double timeLimit = 10.0;                    ///< [s] of planning (simplification not included)
     bool simplify = false;                      ///< shortcut the path after planning
     double simplifyTimeLimit = 1.0;             ///< [s]
+    /// How motions are checked (a planner that asks for the last free state gets the states in
+    /// order whatever this says).
+    MotionCheckOrder motionOrder = MotionCheckOrder::Halving;
     /// The synergies a SynergyRRTConnect steers along (one box for the start tree, one per goal);
     /// other planners ignore it. nullptr: none.
     std::shared_ptr<const SynergyGuidance> guidance;

@@ -142,8 +142,8 @@ bool SceneValidityChecker::isValid(const ob::State* state) const
 }
 
 JointMotionValidator::JointMotionValidator(const ob::SpaceInformationPtr& si, const SceneValidityChecker& checker,
-                                           double resolution, RunCounters& counters)
-    : ob::MotionValidator(si), m_checker(checker), m_resolution(resolution), m_counters(counters)
+                                           double resolution, RunCounters& counters, MotionCheckOrder order)
+    : ob::MotionValidator(si), m_checker(checker), m_resolution(resolution), m_counters(counters), m_order(order)
 {
 }
 
@@ -203,8 +203,8 @@ bool JointMotionValidator::check(const ob::State* s1, const ob::State* s2, std::
         ++checked;
         return !m_checker.isValidConfiguration(q1 + (double(i) / double(steps)) * (q2 - q1));
     };
-    if (lastValid) {
-        // the last free state asked for: the states after s1 in order
+    if (lastValid || m_order == MotionCheckOrder::InOrder) {
+        // the states after s1 in order (the last free state asked for, or that order chosen)
         for (long long i = 1; i <= steps; ++i)
             if (blocked(i, i - 1)) return invalidAfter(i);
     } else {

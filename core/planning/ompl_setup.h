@@ -73,7 +73,7 @@ private:
 class JointMotionValidator : public ob::MotionValidator {
 public:
     JointMotionValidator(const ob::SpaceInformationPtr& si, const SceneValidityChecker& checker,
-                         double resolution, RunCounters& counters);
+                         double resolution, RunCounters& counters, MotionCheckOrder order = MotionCheckOrder::Halving);
     bool checkMotion(const ob::State* s1, const ob::State* s2) const override;
     bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& lastValid) const override;
 
@@ -84,6 +84,7 @@ private:
     const SceneValidityChecker& m_checker;
     double m_resolution;
     RunCounters& m_counters;
+    MotionCheckOrder m_order;
 };
 
 /// Uniform sampler with its own seed that counts what it draws (a planner's iterations).

@@ -154,7 +154,8 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
     d.checker = std::make_shared<detail::SceneValidityChecker>(d.si, world, space, d.counters);
     d.si->setStateValidityChecker(d.checker);
     d.si->setMotionValidator(std::make_shared<detail::JointMotionValidator>(d.si, *d.checker,
-                                                                             world.scene().motionResolution(), d.counters));
+                                                                             world.scene().motionResolution(), d.counters,
+                                                                             request.motionOrder));
     ob::ScopedState<> startState(d.stateSpace);
     detail::toState(start, startState.get());
     d.pdef = std::make_shared<ob::ProblemDefinition>(d.si);

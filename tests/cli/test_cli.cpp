@@ -163,6 +163,26 @@ TEST(CliPlan, StartToGoalInABasisAndAResolution)
     EXPECT_EQ(runCli("plan " + kDual + " --start home --goal assembly_goal --resolution 0").exitCode, 2);
 }
 
+// --motion-order: the same plan either way, fewer checks with halving where motions are blocked
+// (pouring_start -> pouring_goal: RRTConnect finds 80 % of its motions blocked).
+TEST(CliPlan, MotionOrderChangesTheChecksNotThePlan)
+{
+    const std::string dir = scratchDir("motion-order");
+    CliRun halving = runCli("plan " + kDual + " --start pouring_start --goal pouring_goal --seed 3 --out " + dir + "/h.json");
+    CliRun inOrder = runCli("plan " + kDual + " --start pouring_start --goal pouring_goal --seed 3 --motion-order in-order --out " + dir + "/o.json");
+    ASSERT_EQ(halving.exitCode, 0) << halving.err;
+    ASSERT_EQ(inOrder.exitCode, 0) << inOrder.err;
+    EXPECT_EQ(halving.json()["motion_order"], "halving");
+    EXPECT_EQ(inOrder.json()["motion_order"], "in-order");
+    EXPECT_EQ(readJson(dir + "/h.json")["waypoints"], readJson(dir + "/o.json")["waypoints"]);
+    EXPECT_EQ(halving.json()["iterations"], inOrder.json()["iterations"]);
+    EXPECT_EQ(halving.json()["valid_segments"], inOrder.json()["valid_segments"]);
+    EXPECT_LT(halving.json()["collision_checks"].get<double>(), inOrder.json()["collision_checks"].get<double>());
+    CliRun bad = runCli("plan " + kDual + " --start home --goal assembly_goal --motion-order sideways");
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("--motion-order"), std::string::npos) << bad.err;
+}
+
 TEST(CliPlan, SameSeedSamePath)
 {
     const std::string dir = scratchDir("seed");

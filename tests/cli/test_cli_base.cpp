@@ -218,6 +218,7 @@ TEST(CliBase, ReproduceMobileBaseStudy)
         EXPECT_LE(c["valid_segment_rate"].get<double>(), 1.0);
     }
     EXPECT_EQ(summary["pca"], "base+arms");
+    EXPECT_EQ(summary["motion_order"], "halving");
     // the proposed planner's motions between two sectors, counted apart
     const auto& proposed = summary["cases"]["proposed"];
     for (const char* key : {"sector_change_motion_share", "sector_change_valid_rate", "sector_change_check_share"}) {
@@ -232,6 +233,9 @@ TEST(CliBase, ReproduceMobileBaseStudy)
     const CliRun bad = runCli("reproduce --study mobile-base --out " + out + " --goal elsewhere");
     EXPECT_EQ(bad.exitCode, 2);
     EXPECT_NE(bad.err.find("--goal"), std::string::npos) << bad.err;
+    const CliRun badOrder = runCli("reproduce --study mobile-base --out " + out + " --motion-order sideways");
+    EXPECT_EQ(badOrder.exitCode, 2);
+    EXPECT_NE(badOrder.err.find("--motion-order"), std::string::npos) << badOrder.err;
 }
 
 }  // namespace
