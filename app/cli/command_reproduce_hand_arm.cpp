@@ -41,10 +41,7 @@ nlohmann::json caseJson(const HandArmCase& c)
                         {"valid_motion_rate", c.validRate.median / 100.0},
                         {"mean_valid_motion_rate", c.validRate.mean / 100.0},
                         {"goals_reached", c.goalsReached}};
-    putSpread(j, "time_s", c.time);
-    putSpread(j, "iterations", c.iterations);
-    putSpread(j, "collision_checks", c.checks);
-    putSpread(j, "length_rad", c.length);
+    experiments::putRunFigures(j, c);
     putSpread(j, "human_likeness", c.humanLikeness);
     putSpread(j, "human_likeness_hand", c.handLikeness);
     return j;

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "core/common/statistics.h"
 #include "core/common/stop_token.h"
+#include "core/experiments/case_figures.h"
 #include "core/experiments/grasp_goals.h"
 #include "core/experiments/plan_query.h"
 #include "core/hands/glove_mapping.h"
@@ -51,16 +51,12 @@ inline const std::vector<std::string> kHandArmCases = {"classic", "proper", "mis
 inline const std::vector<std::string> kHandArmAblationCases = {"unguided", "proper_uniform", "proper_nearest"};
 
 /// One case's figures over its runs: means and medians over the solved runs (success over all).
-struct HandArmCase {
+struct HandArmCase : RunFigures {
     std::string name;
     std::string planner;
     int runs = 0, solved = 0;
     double successRate = 0.0;
-    Spread time;               ///< [s]
-    Spread iterations;
-    Spread checks;
     Spread validRate;          ///< [%] collision-free local motions
-    Spread length;             ///< [rad]
     Spread humanLikeness;      ///< Q_P in [0, 1]
     Spread handLikeness;       ///< Q_P of the hand's 16 joints alone
     std::vector<int> goalsReached;                        ///< per goal: solved runs ending there

@@ -188,11 +188,8 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
              {"sector_change_check_share", c.sectorChangeCheckShare},
              {"runs", c.runs},
              {"solved", c.solved}};
-        putSpread(j, "time_s", c.time);
-        putSpread(j, "iterations", c.iterations);
-        putSpread(j, "collision_checks", c.checks);
+        putRunFigures(j, c);
         putSpread(j, "valid_segments_pct", c.validSegments);
-        putSpread(j, "length_rad", c.length);
         putSpread(j, "base_path_m", c.basePath);
     }
     const auto& classic = r.cases.at(0);

@@ -1,8 +1,8 @@
 #pragma once
 
 #include "core/base/virtual_walker.h"
-#include "core/common/statistics.h"
 #include "core/common/stop_token.h"
+#include "core/experiments/case_figures.h"
 #include "core/demos/mapping.h"
 #include "core/planning/motion_planner.h"
 #include "core/synergy/sector_partition.h"
@@ -73,16 +73,13 @@ struct MobileBaseRun {
     std::vector<Eigen::VectorXd> path;  ///< waypoints (scene configurations) when solved
 };
 
-/// The figures of one case over its runs (solved runs for times, counts and lengths).
-struct MobileBaseCase {
+/// The figures of one case over its runs (solved runs for times, counts and lengths; `length` is
+/// the arm path [rad]).
+struct MobileBaseCase : RunFigures {
     std::string name;
     int runs = 0, solved = 0;
     double successRate = 0.0;            ///< [0, 1]
-    Spread time;           ///< [s]
-    Spread iterations;
-    Spread checks;
     Spread validSegments;  ///< [%]
-    Spread length;         ///< arm path [rad]
     Spread basePath;       ///< [m]
     /// Over all runs: of the motions checked, the share between two sectors, the share of
     /// those that were free, and their share of the collision checks (0 for the full space)
