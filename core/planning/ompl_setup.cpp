@@ -10,7 +10,6 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <vector>
 
 namespace sinergia::planning {
 namespace {
@@ -208,19 +207,17 @@ bool JointMotionValidator::check(const ob::State* s1, const ob::State* s2, std::
         for (long long i = 1; i <= steps; ++i)
             if (blocked(i, i - 1)) return invalidAfter(i);
     } else {
-        // the end first, then the middles of ever shorter intervals (OMPL's DiscreteMotionValidator):
-        // the same states as in order, so the same answer, but a blocked motion is found sooner
+        // the end first, then coarse to fine as OMPL's DiscreteMotionValidator checks, without its
+        // queue: every 2^k-th state for k from the largest down (each state once, at its odd
+        // multiple of 2^k). The same states as in order, so the same answer, but a blocked motion
+        // is found sooner.
         if (blocked(steps, 0)) return invalidAfter(1);
-        std::vector<std::pair<long long, long long>> intervals{{1, steps - 1}};
+        long long stride = 1;
+        while (stride * 2 < steps) stride *= 2;
         long long n = 1;
-        for (size_t head = 0; head < intervals.size(); ++head) {
-            const auto [lo, hi] = intervals[head];
-            if (lo > hi) continue;
-            const long long mid = lo + (hi - lo) / 2;
-            if (blocked(mid, n++)) return invalidAfter(1);
-            intervals.emplace_back(lo, mid - 1);
-            intervals.emplace_back(mid + 1, hi);
-        }
+        for (; stride >= 1; stride /= 2)
+            for (long long i = stride; i < steps; i += 2 * stride)
+                if (blocked(i, n++)) return invalidAfter(1);
     }
     ++valid_;
     m_counters.validMotions.fetch_add(1, std::memory_order_relaxed);

@@ -303,8 +303,8 @@ TEST_F(DualArmPlanning, StepsAProjectionTakesBackAddNoStates)
     EXPECT_LT(result.metrics.treeNodes, result.metrics.iterations + 10) << planning::planStatusName(result.status);
 }
 
-// A motion's states are checked end first, then at the middles of ever shorter intervals (OMPL's
-// DiscreteMotionValidator): the same answer as in order along the motion (as when the last
+// A motion's states are checked end first, then coarse to fine (every 2^k-th state, k from the
+// largest down, as OMPL's DiscreteMotionValidator halves a motion): the same answer as in order along the motion (as when the last
 // free state is asked for), the same states when it is free, and a blocked motion found with
 // far fewer checks when its contact is not near its start.
 TEST_F(DualArmPlanning, MotionChecksHalveTheMotion)
