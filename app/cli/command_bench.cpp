@@ -37,7 +37,7 @@ nlohmann::json experimentJson(const experiments::Experiment& e)
     for (const auto& c : e.cases) cases.push_back(c.name());
     return {{"name", e.name}, {"path", e.path}, {"scene", e.scenePath}, {"runs", e.runs}, {"time_limit_s", e.timeLimit},
             {"seed", e.seed}, {"threads", e.threads}, {"jobs", e.jobs}, {"queries", e.queries}, {"select", e.select},
-            {"cases", cases}};
+            {"motion_order", planning::motionCheckOrderName(e.motionOrder)}, {"cases", cases}};
 }
 
 std::string provenance(const experiments::Experiment& e, const std::string& shard)
@@ -46,7 +46,8 @@ std::string provenance(const experiments::Experiment& e, const std::string& shar
     text << "Made by sinergia-cli " << kVersion << " from " << e.path << " (scene " << e.scenePath << "): " << e.runs
          << " runs per case, time limit " << e.timeLimit << " s, seed " << e.seed << ", " << e.select << " of "
          << e.queries << " task queries, planner threads " << e.threads << ", jobs " << e.jobs << ", machine threads "
-         << std::thread::hardware_concurrency() << (shard.empty() ? "" : ", shard " + shard) << ".";
+         << std::thread::hardware_concurrency() << ", motions checked " << planning::motionCheckOrderDescription(e.motionOrder)
+         << (shard.empty() ? "" : ", shard " + shard) << ".";
     return text.str();
 }
 
@@ -89,6 +90,7 @@ int runMerge(const std::vector<std::string>& args)
         e.queries = experiment.at("queries");
         e.select = experiment.at("select");
         e.motionResolution = experiment.value("motion_resolution", 0.0);
+        e.motionOrder = planning::motionCheckOrderFromName(experiment.value("motion_order", std::string("halving")), "motion_order");
         if (!experiment.at("cases").is_array()) throw InputError("", 0, "cases", "expected a list");
     } catch (const nlohmann::json::exception& error) {
         throw InputError((fs::path(cli.positionals().front()) / "experiment.json").string(), 0, "",
@@ -106,15 +108,16 @@ int runMerge(const std::vector<std::string>& args)
 int runBench(const std::vector<std::string>& args, const Services& services)
 {
     if (!args.empty() && args[0] == "merge") return runMerge({args.begin() + 1, args.end()});
-    CliArgs cli(args, {{"out", "shard", "threads", "jobs", "runs", "time-limit", "resolution"}, {}, {"quiet"}, 1, 1,
+    CliArgs cli(args, {{"out", "shard", "threads", "jobs", "runs", "time-limit", "resolution", "motion-order"}, {}, {"quiet"}, 1, 1,
                        "sinergia-cli bench EXPERIMENT.yaml --out DIR [--shard K/N] [--threads N] [--jobs N] [--runs N] "
-                       "[--time-limit S] [--resolution RAD] [--quiet]\n   or: sinergia-cli bench merge DIR... --out DIR"});
+                       "[--time-limit S] [--resolution RAD] [--motion-order halving|in-order] [--quiet]\n   or: sinergia-cli bench merge DIR... --out DIR"});
     experiments::Experiment experiment = experiments::readExperiment(cli.positionals()[0]);
     experiment.threads = static_cast<int>(cli.integer("threads", experiment.threads, 0, 1024));
     experiment.jobs = static_cast<int>(cli.integer("jobs", experiment.jobs, 1, 1024));
     experiment.runs = static_cast<int>(cli.integer("runs", experiment.runs, 1, 1000000));
     experiment.timeLimit = cli.number("time-limit", experiment.timeLimit, 1e-3, 1e6);
     if (cli.option("resolution")) experiment.motionResolution = cli.number("resolution", 0.02, 1e-4, 10.0);
+    if (const auto order = cli.option("motion-order")) experiment.motionOrder = planning::motionCheckOrderFromName(*order, "--motion-order");
     const std::string shardText = cli.option("shard").value_or("");
     const experiments::Shard shard = shardText.empty() ? experiments::Shard{} : parseShard(shardText);
     const std::string out = cli.required("out");

@@ -117,12 +117,13 @@ private:
 /// seed 001's study on the dual-arm scene (`reproduce`, `reproduce --study dual-arm`).
 int runDualArmStudy(const std::vector<std::string>& args, const Services& services)
 {
-    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "operators", "executions", "threads", "queries", "select"}, {}, {},
+    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "operators", "executions", "threads", "queries", "select", "motion-order"}, {}, {},
                        0, 1,
                        "sinergia-cli reproduce [SCENE] --out DIR [--runs 3] [--time-limit 5] [--seed 1] [--operators 3] "
-                       "[--executions 10] [--threads 1] [--queries 100] [--select 10]"});
+                       "[--executions 10] [--threads 1] [--queries 100] [--select 10] [--motion-order halving|in-order]"});
     const std::string scenePath = cli.positionals().empty() ? std::string(SINERGIA_DEFAULT_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
+    const auto motionOrder = planning::motionCheckOrderFromName(cli.option("motion-order").value_or("halving"), "--motion-order");
     auto scene = scene::loadScene(scenePath);
     {
         std::error_code error;
@@ -227,10 +228,11 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
     }
 
     // Table II
-    const experiments::Experiment experiment = experiments::dualArmExperiment(
+    experiments::Experiment experiment = experiments::dualArmExperiment(
         scenePath, demo.seed, static_cast<int>(cli.integer("runs", 3, 1, 100000)), cli.number("time-limit", 5.0, 1e-3, 1e6),
         static_cast<int>(cli.integer("threads", 1, 0, 1024)), static_cast<int>(cli.integer("queries", 100, 1, 100000)),
         static_cast<int>(cli.integer("select", 10, 1, 100000)));
+    experiment.motionOrder = motionOrder;
     std::vector<experiments::RunRecord> records;
     {
         Step step("benchmark (Table II)");
@@ -246,7 +248,8 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
         const std::string provenance = "RRTConnect, " + std::to_string(experiment.runs) + " runs per case, time limit " +
                                        fixed(experiment.timeLimit, 1) + " s, seed " + std::to_string(experiment.seed) + ", " +
                                        std::to_string(experiment.select) + " of " + std::to_string(experiment.queries) +
-                                       " task queries, planner threads " + std::to_string(experiment.threads) + ".";
+                                       " task queries, planner threads " + std::to_string(experiment.threads) + ", motions checked " +
+                                       planning::motionCheckOrderDescription(experiment.motionOrder) + ".";
         experiments::writeBenchmarkResults((fs::path(out) / "table2").string(), experiment, records, provenance);
         const std::string table = readTextFile((fs::path(out) / "table2" / "summary.md").string());
         report << "## Table II: planning without PMDs, with the task's PMDs and with other tasks' PMDs\n\n"

@@ -120,10 +120,10 @@ void writeFigures(const std::string& out, const experiments::HandArmStudyResult&
 
 int runReproduceHandArm(const std::vector<std::string>& args, const Services& services)
 {
-    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "operators", "repetitions", "glove", "families", "steer", "range"}, {}, {"ablation"},
+    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "operators", "repetitions", "glove", "families", "steer", "range", "motion-order"}, {}, {"ablation"},
                        0, 1,
                        "sinergia-cli reproduce [SCENE] --study hand-arm --out DIR [--runs 20] [--time-limit 60] [--seed 1] "
-                       "[--operators 3] [--repetitions 4] [--glove glove.csv] [--families families.csv] [--steer 0.5] [--range 0.2] [--ablation]\n"
+                       "[--operators 3] [--repetitions 4] [--glove glove.csv] [--families families.csv] [--steer 0.5] [--range 0.2] [--motion-order halving|in-order] [--ablation]\n"
                        "  SCENE: a hand-arm scene (default scenes/hand_arm/scene.yaml); --glove: imported CyberGlove demonstrations\n"
                        "  instead of the virtual glove (--seed, --operators, --repetitions); --families: grasp_type,family CSV\n"
                        "  --ablation: three more cases, SynergyRRTConnect without synergies (unguided: one tree per goal and the\n"
@@ -140,6 +140,7 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     options.glove.repetitions = int(cli.integer("repetitions", 4, 1, 1000));
     options.steer = cli.number("steer", 0.5, 0.0, 1.0);
     options.range = cli.number("range", 0.2, 0.01, 10.0);
+    options.motionOrder = planning::motionCheckOrderFromName(cli.option("motion-order").value_or("halving"), "--motion-order");
     options.ablation = cli.flag("ablation");
     if (auto glove = cli.option("glove")) options.recording = hands::readGloveCsv(*glove);
     if (auto families = cli.option("families")) options.families = hands::readGraspFamilies(*families);
@@ -207,7 +208,8 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
           "steps where that collides, then the fingers tilted down, the family's mean final posture). "
        << options.runs << " runs per case (seeds 1 ... " << options.runs << "), " << fixed(options.timeLimit, 0)
        << " s limit, extension " << fixed(options.range, 2) << " rad for every planner, motions checked every "
-       << fixed(scene->motionResolution(), 3) << " rad; the proposed planner pulls the hand " << fixed(options.steer, 2)
+       << fixed(scene->motionResolution(), 3) << " rad (" << planning::motionCheckOrderDescription(options.motionOrder)
+       << "); the proposed planner pulls the hand " << fixed(options.steer, 2)
        << " of the way to the tree's B_q. Mismatched: goal k's tree uses family (f(k) + 1) mod F's synergies. Q_P against the "
           "velocity synergies of the mapped demonstrations (22-D, a k-d partition of " << r.partition.leaves().size() << " cells).\n\n"
           "| goal | family | valid | backed off [cm] | approach turned [deg] | fingers tilted down [deg] | straight from the start [rad] |\n"
@@ -256,6 +258,7 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
                               {"scene", scenePath},
                               {"runs", options.runs},
                               {"time_limit_s", options.timeLimit},
+                              {"motion_order", planning::motionCheckOrderName(options.motionOrder)},
                               {"q", syn.q},
                               {"phase_split", nlohmann::json::array()},
                               {"clustering", {{"agreement", syn.clustering.agreement}, {"rand_index", syn.clustering.randIndex}}},

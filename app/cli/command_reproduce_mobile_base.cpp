@@ -146,7 +146,8 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
        << "), " << options.runs << " runs per case (query = run mod "
        << r.queries.size() << ", seed " << options.seed << " + run / " << r.queries.size() << "), time limit "
        << fixed(options.timeLimit, 1) << " s, motions checked every " << r.motionResolution << " rad of the joints and "
-       << r.motionResolution << " m of the base. Classic: the full 15-D space, uniform samples. Proposed: "
+       << r.motionResolution << " m of the base (" << planning::motionCheckOrderDescription(options.motionOrder)
+       << "). Classic: the full 15-D space, uniform samples. Proposed: "
        << (r.training.hasBaseAndArmBases()
                ? "samples drawn where the demonstrations were (a sector with its share of their samples, then base position and arms "
                  "together in its base-and-arms box), every step's arms those of its sector's box point closest to its base and arms "

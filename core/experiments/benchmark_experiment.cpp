@@ -34,7 +34,7 @@ Experiment readExperiment(const std::string& path)
     const YAML::Node root = scene::loadYamlFile(path);
     const scene::YamlReader reader(path);
     reader.rejectUnknownKeys(root, {"name", "scene", "runs", "time_limit", "seed", "threads", "jobs", "queries", "select",
-                                    "motion_resolution", "planners", "bases", "demonstrations", "tasks"},
+                                    "motion_resolution", "motion_order", "planners", "bases", "demonstrations", "tasks"},
                              "");
     Experiment e;
     e.path = path;
@@ -62,6 +62,11 @@ Experiment readExperiment(const std::string& path)
         e.motionResolution = reader.number(root["motion_resolution"], "motion_resolution");
         if (!(e.motionResolution >= 1e-4 && e.motionResolution <= 10.0))
             reader.fail(root["motion_resolution"], "motion_resolution", "expected a resolution in [1e-4, 10] rad");
+    }
+    if (const YAML::Node order = root["motion_order"]) {
+        const std::string name = reader.text(order, "motion_order");
+        if (name != "halving" && name != "in-order") reader.fail(order, "motion_order", "expected halving or in-order");
+        e.motionOrder = planning::motionCheckOrderFromName(name, "motion_order");
     }
     if (const YAML::Node d = root["demonstrations"]) {
         reader.rejectUnknownKeys(d, {"operators", "executions", "seed"}, "demonstrations");
@@ -211,6 +216,7 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
             query.queries.sampled = experiment.queries;
             query.queries.selected = experiment.select;
             query.motionResolution = experiment.motionResolution;
+            query.plan.motionOrder = experiment.motionOrder;
             query.partition = partition;
             const PlanOutcome outcome = runPlanQuery(*scene, registry, query, stop);
             const planning::TaskQuerySet& queries = *outcome.queries;

@@ -102,6 +102,7 @@ std::vector<std::pair<std::string, NewTaskResult>> planDualArmNewTasks(const sce
     query.kind = PlanQuery::Kind::NewTask;
     query.plan.seed = experiment.seed;
     query.plan.timeLimit = experiment.timeLimit;
+    query.plan.motionOrder = experiment.motionOrder;
     query.threads = experiment.threads;
     query.queries.sampled = experiment.queries;
     query.queries.selected = experiment.select;

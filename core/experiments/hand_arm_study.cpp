@@ -199,6 +199,7 @@ HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::Pl
         query.partition = &out.partition;
         query.plan.planner = c.planner;
         query.plan.timeLimit = options.timeLimit;
+        query.plan.motionOrder = options.motionOrder;
         query.plan.params = {{"range", std::to_string(options.range)}};
         if (name != "classic" && name != "unguided") {
             query.plan.params["steer"] = std::to_string(options.steer);

@@ -35,6 +35,7 @@ struct HandArmStudyOptions {
     double timeLimit = 60.0;                     ///< [s] per run
     double range = 0.2;                          ///< [rad] extension of every planner (epsilon)
     double steer = 0.5;                          ///< SynergyRRTConnect's gamma
+    planning::MotionCheckOrder motionOrder = planning::MotionCheckOrder::Halving;  ///< every case
     int partitionMinSamples = 500;               ///< the velocity partition of Q_P
     /// Also run kHandArmAblationCases after the three (where the proposed planner's samples
     /// and checks go: its multi-goal alternating connect alone, and its guidance without the

@@ -43,6 +43,11 @@ const char* motionCheckOrderName(MotionCheckOrder order)
     return order == MotionCheckOrder::InOrder ? "in-order" : "halving";
 }
 
+const char* motionCheckOrderDescription(MotionCheckOrder order)
+{
+    return order == MotionCheckOrder::InOrder ? "in order" : "end first, then coarse to fine";
+}
+
 MotionCheckOrder motionCheckOrderFromName(const std::string& name, const std::string& field)
 {
     for (MotionCheckOrder o : {MotionCheckOrder::Halving, MotionCheckOrder::InOrder})

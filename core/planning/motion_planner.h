@@ -51,6 +51,8 @@ enum class MotionCheckOrder {
 };
 /// "halving", "in-order".
 const char* motionCheckOrderName(MotionCheckOrder order);
+/// For reports: "end first, then coarse to fine", "in order".
+const char* motionCheckOrderDescription(MotionCheckOrder order);
 /// @throws InputError (field `field`) for any other name.
 MotionCheckOrder motionCheckOrderFromName(const std::string& name, const std::string& field);
 

@@ -47,6 +47,7 @@ TEST(CliHandArm, ReproducesTheStudyOnASmallConfiguration)
         EXPECT_LE(summary[c]["median_human_likeness_hand"].get<double>(), 1.0) << c;
     }
     EXPECT_EQ(summary["q"].size(), 5u);
+    EXPECT_EQ(summary["motion_order"], "halving");
     // the query, to plan it again: the start and one goal per family, 22 joints each
     EXPECT_EQ(summary["start"].size(), 22u);
     ASSERT_EQ(summary["goals"].size(), 4u);

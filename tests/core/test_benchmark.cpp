@@ -47,6 +47,41 @@ TEST(Experiment, ReadsCasesAndRejectsUnknownFields)
     EXPECT_THROW(readExperiment(file), InputError);
 }
 
+// motion_order: halving by default, in-order on request (the same plans, each case's motions
+// checked in order); any other value names the file, line and field.
+TEST(Experiment, MotionOrder)
+{
+    EXPECT_EQ(smallExperiment().motionOrder, planning::MotionCheckOrder::Halving);
+    const std::string dir = test::scratchDir("exp-order");
+    const std::string head = "name: o\nscene: " SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml\nruns: 1\ntime_limit: 3\n"
+                             "queries: 12\nselect: 2\ntasks: [pouring]\n";
+    std::ofstream(dir + "/in_order.yaml") << head << "motion_order: in-order\n";
+    const Experiment inOrder = readExperiment(dir + "/in_order.yaml");
+    EXPECT_EQ(inOrder.motionOrder, planning::MotionCheckOrder::InOrder);
+    std::ofstream(dir + "/bad.yaml") << head << "motion_order: sideways\n";
+    try {
+        readExperiment(dir + "/bad.yaml");
+        FAIL() << "a bad motion_order was read";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.line(), 8);
+        EXPECT_EQ(e.field(), "motion_order");
+    }
+    // the same plans either way: iterations, nodes and lengths equal, checks no fewer in order
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
+    Experiment halving = inOrder;
+    halving.motionOrder = planning::MotionCheckOrder::Halving;
+    const auto a = runExperiment(halving, registry);
+    const auto b = runExperiment(inOrder, registry);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].status, b[i].status);
+        EXPECT_EQ(a[i].iterations, b[i].iterations);
+        EXPECT_EQ(a[i].treeNodes, b[i].treeNodes);
+        EXPECT_EQ(a[i].lengthRad, b[i].lengthRad);
+        EXPECT_LE(a[i].collisionChecks, b[i].collisionChecks);
+    }
+}
+
 // The summary is recomputed here from the run records.
 TEST(Benchmark, SummaryRecomputedFromRecords)
 {
