@@ -135,7 +135,11 @@ int runBench(const std::vector<std::string>& args, const Services& services)
     if (error) throw InputError(out, 0, "--out", "cannot create the folder: " + error.message());
     std::vector<experiments::RunRecord> previous;
     if (fs::exists(experimentFile, error)) {
-        if (readJsonFile(experimentFile) != e)
+        nlohmann::json existing = readJsonFile(experimentFile);
+        // a folder from before the order was recorded counted its checks in order
+        if (existing.is_object() && !existing.contains("motion_order"))
+            existing["motion_order"] = planning::motionCheckOrderName(planning::MotionCheckOrder::InOrder);
+        if (existing != e)
             throw InputError(out, 0, "--out",
                              "holds results of another experiment or other settings (its experiment.json differs): "
                              "give another --out, or remove the folder to start again");

@@ -83,6 +83,21 @@ TEST(CliBench, ShardsMergeToOneRun)
         std::ofstream(dir + "/file") << "x";
         EXPECT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/file --quiet").exitCode, 2);
     }
+    // a folder from before the motion order was recorded counted its checks in order: it resumes
+    // with --motion-order in-order, and not with the default
+    {
+        std::filesystem::create_directories(dir + "/old");
+        auto experiment = nlohmann::json::parse(readText(dir + "/all/experiment.json"));
+        EXPECT_EQ(experiment["motion_order"], "halving");
+        experiment.erase("motion_order");
+        std::ofstream(dir + "/old/experiment.json") << experiment.dump(2);
+        std::filesystem::copy_file(dir + "/all/records.jsonl", dir + "/old/records.jsonl");
+        EXPECT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/old --quiet").exitCode, 2);
+        CliRun resumed = runCli("bench " + dir + "/exp.yaml --out " + dir + "/old --quiet --motion-order in-order");
+        ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+        EXPECT_EQ(resumed.json()["resumed_runs"], 4);
+        EXPECT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/x --motion-order sideways --quiet").exitCode, 2);
+    }
     ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/s0 --shard 0/2 --quiet").exitCode, 0);
     ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/s1 --shard 1/2 --quiet").exitCode, 0);
     CliRun merge = runCli("bench merge " + dir + "/s0 " + dir + "/s1 --out " + dir + "/merged");
