@@ -72,7 +72,7 @@ demos::MappingResult mapMarkers(const MobileDualArm& robot, const MarkerRecordin
     result.samples = static_cast<long long>(recording.samples.size());
     synergy::JointTable& table = result.joints;
     table.jointNames = scene.jointNames();
-    std::vector<Eigen::VectorXd> rows;
+    demos::RunTableBuilder runs(result, scene.dofCount());
     const std::array<model::Ur5Joints, 2> restArms = {robot.armJoints(reference, 0), robot.armJoints(reference, 1)};
 
     for (size_t begin = 0; begin < recording.samples.size();) {
@@ -94,7 +94,7 @@ demos::MappingResult mapMarkers(const MobileDualArm& robot, const MarkerRecordin
                                      ": the elbow marker is within 5 cm of the shoulder (no arm length)");
             scale[size_t(side)] = robot.upperArmLength() / upper;
         }
-        int run = -1;
+        runs.beginExecution();
         bool gap = true;
         demos::RunSplit pending;
         std::optional<Mapped> last;
@@ -171,31 +171,18 @@ demos::MappingResult mapMarkers(const MobileDualArm& robot, const MarkerRecordin
                 }
             }
             if (gap || breaks) {
-                if (run >= 0) {
-                    demos::RunSplit done = gap ? pending : split;
-                    done.operatorId = s.operatorId;
-                    done.execution = s.execution;
-                    ++result.splitsBy[size_t(done.reason)];
-                    result.splitList.push_back(done);
-                }
-                ++run;
-                ++result.runs;
+                runs.newRun(gap ? pending : split, s.operatorId, s.execution);
                 gap = false;
             }
             last = m;
-            rows.push_back(q);
-            table.times.push_back(s.time);
-            table.runs.push_back({s.operatorId, s.execution, run});
+            runs.add(q, s.time, s.operatorId, s.execution);
         }
         begin = end;
     }
-    result.mapped = static_cast<long long>(rows.size());
-    result.splits = static_cast<long long>(result.splitList.size());
-    table.samples.resize(static_cast<Eigen::Index>(rows.size()), scene.dofCount());
-    for (size_t r = 0; r < rows.size(); ++r) table.samples.row(Eigen::Index(r)) = rows[r].transpose();
+    runs.finish();
 
     // 5: seed 000's adjustment on the angles (the arms and the yaw; not the base's metres)
-    if (options.circularAdjust && !rows.empty()) {
+    if (options.circularAdjust && result.mapped > 0) {
         std::vector<int> angles(robot.armDofs().begin(), robot.armDofs().end());
         angles.push_back(robot.baseDofs()[2]);
         synergy::JointTable part;

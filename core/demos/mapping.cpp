@@ -198,7 +198,7 @@ MappingResult mapRecording(const scene::Scene& scene, const Recording& recording
     result.samples = static_cast<long long>(recording.samples.size());
     synergy::JointTable& table = result.joints;
     table.jointNames = scene.jointNames();
-    std::vector<Eigen::VectorXd> rows;
+    RunTableBuilder runs(result, scene.dofCount());
 
     // execution by execution: each arm follows one IK branch continuously from its first
     // sample; the execution's kept samples form runs, split where an arm could not go on
@@ -208,7 +208,7 @@ MappingResult mapRecording(const scene::Scene& scene, const Recording& recording
                recording.samples[end].execution == recording.samples[begin].execution)
             ++end;
         const std::array<Track, 2> tracks = followExecution(scene, chains, recording, begin, end, reference, options, context.get());
-        int run = -1;
+        runs.beginExecution();
         bool gap = true;  // samples were left out since the last kept one (or none kept yet)
         RunSplit pending;
         for (size_t k = begin; k < end; ++k) {
@@ -237,40 +237,55 @@ MappingResult mapRecording(const scene::Scene& scene, const Recording& recording
             }
             // a new run: the execution's first, after left-out samples, or where an arm jumps
             if (gap || left.breaks || right.breaks) {
-                if (run >= 0) {
-                    RunSplit split = pending;
-                    if (!gap) {
-                        const int hand = left.breaks && right.breaks ? (left.step >= right.step ? 0 : 1) : left.breaks ? 0 : 1;
-                        const ArmSample& arm = hand == 0 ? left : right;
-                        const auto& robot = scene.robots()[size_t(chains.robot(hand))];
-                        split = {sample.id, 0, 0, arm.reason, left.breaks && right.breaks ? -1 : hand,
-                                 scene.jointNames()[size_t(robot.dofOffset + chains.arm(hand).dofIndices()[size_t(arm.joint)])], arm.step};
-                    }
-                    split.operatorId = sample.operatorId;
-                    split.execution = sample.execution;
-                    ++result.splitsBy[size_t(split.reason)];
-                    result.splitList.push_back(split);
+                RunSplit split = pending;
+                if (!gap) {
+                    const int hand = left.breaks && right.breaks ? (left.step >= right.step ? 0 : 1) : left.breaks ? 0 : 1;
+                    const ArmSample& arm = hand == 0 ? left : right;
+                    const auto& robot = scene.robots()[size_t(chains.robot(hand))];
+                    split = {sample.id, 0, 0, arm.reason, left.breaks && right.breaks ? -1 : hand,
+                             scene.jointNames()[size_t(robot.dofOffset + chains.arm(hand).dofIndices()[size_t(arm.joint)])], arm.step};
                 }
-                ++run;
-                ++result.runs;
+                runs.newRun(split, sample.operatorId, sample.execution);
                 gap = false;
             }
-            rows.push_back(q);
-            table.times.push_back(sample.time);
-            table.runs.push_back({sample.operatorId, sample.execution, run});
+            runs.add(q, sample.time, sample.operatorId, sample.execution);
         }
         begin = end;
     }
-    result.mapped = static_cast<long long>(rows.size());
-    result.splits = static_cast<long long>(result.splitList.size());
-    table.samples.resize(static_cast<Eigen::Index>(rows.size()), scene.dofCount());
-    for (size_t r = 0; r < rows.size(); ++r) table.samples.row(Eigen::Index(r)) = rows[r].transpose();
+    runs.finish();
 
     // seed 000, "joint angle adjustment": consistent angles around the circular mean
-    if (options.circularAdjust && !rows.empty())
+    if (options.circularAdjust && result.mapped > 0)
         result.adjusted = adjustRunsAroundCircularMean(table, scene.lowerLimits(), scene.upperLimits());
     result.largestStep = synergy::largestStepWithinRuns(table);
     return result;
+}
+
+void RunTableBuilder::newRun(RunSplit split, int operatorId, int execution)
+{
+    if (m_run >= 0) {
+        split.operatorId = operatorId;
+        split.execution = execution;
+        ++m_result.splitsBy[size_t(split.reason)];
+        m_result.splitList.push_back(split);
+    }
+    ++m_run;
+    ++m_result.runs;
+}
+
+void RunTableBuilder::add(const Eigen::VectorXd& q, double time, int operatorId, int execution)
+{
+    m_rows.push_back(q);
+    m_result.joints.times.push_back(time);
+    m_result.joints.runs.push_back({operatorId, execution, m_run});
+}
+
+void RunTableBuilder::finish()
+{
+    m_result.mapped = static_cast<long long>(m_rows.size());
+    m_result.splits = static_cast<long long>(m_result.splitList.size());
+    m_result.joints.samples.resize(static_cast<Eigen::Index>(m_rows.size()), m_dofCount);
+    for (size_t r = 0; r < m_rows.size(); ++r) m_result.joints.samples.row(Eigen::Index(r)) = m_rows[r].transpose();
 }
 
 long long adjustRunsAroundCircularMean(synergy::JointTable& table, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper)

@@ -97,4 +97,28 @@ MappingResult mapRecording(const scene::Scene& scene, const Recording& recording
 /// seed states it, would tear a run that crosses theta_bar +- pi. Returns the values shifted.
 long long adjustRunsAroundCircularMean(synergy::JointTable& table, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
 
+/// Fills a mapping's joint table run by run (the demonstrations' mapping and the markers'
+/// alike): every kept sample continues the current run, or starts the next one, which ends
+/// the current run with the split that says why.
+class RunTableBuilder {
+public:
+    /// `result.joints.jointNames` is the scene's; the table's rows have `dofCount` columns.
+    RunTableBuilder(MappingResult& result, int dofCount) : m_result(result), m_dofCount(dofCount) {}
+    /// A new execution: its first run is no split.
+    void beginExecution() { m_run = -1; }
+    /// Ends the current run, if the execution has one, with `split` (counted, with this
+    /// operator and execution), and starts the next.
+    void newRun(RunSplit split, int operatorId, int execution);
+    /// A kept sample of the current run.
+    void add(const Eigen::VectorXd& q, double time, int operatorId, int execution);
+    /// The table's samples and the counts of kept samples and splits, once every sample is in.
+    void finish();
+
+private:
+    MappingResult& m_result;
+    int m_dofCount;
+    std::vector<Eigen::VectorXd> m_rows;
+    int m_run = -1;
+};
+
 }  // namespace sinergia::demos

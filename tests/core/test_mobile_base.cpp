@@ -224,6 +224,48 @@ TEST(VirtualWalker, SeededAndWalksToTheTable)
     }
 }
 
+// A run ends where the base jumps (every marker moved 1 m from one frame on) and where a frame
+// cannot be mapped (the wrist markers far out of reach): each split is counted with its reason,
+// operator and execution, and the table's run identity counts on.
+TEST(MarkerMapping, SplitsWhereTheBaseJumpsAndWhereAFrameIsUnreachable)
+{
+    const auto scene = mobileScene();
+    const base::MobileDualArm robot(*scene);
+    const auto grid = base::walkParameterGrid();
+    const base::WalkRecording walks = base::recordWalks(robot, base::TargetLayout{}, {grid[80]});
+    base::MarkerRecording markers = walks.markers;
+    const size_t n = markers.samples.size();
+    ASSERT_GT(n, 60u);
+    for (size_t k = n / 3; k < n; ++k)
+        for (auto& arm : markers.samples[k].arms)
+            for (Eigen::Vector3d* p : {&arm.shoulder, &arm.elbow, &arm.wrist}) p->x() += 1.0;
+    markers.samples[2 * n / 3].arms[1].wrist += Eigen::Vector3d(0.0, 0.0, 5.0);
+    Eigen::VectorXd reference = Eigen::VectorXd::Zero(scene->dofCount());
+    const auto rest = base::restPosture(robot);
+    robot.setArmJoints(reference, 0, rest[0]);
+    robot.setArmJoints(reference, 1, rest[1]);
+    const demos::MappingResult m = base::mapMarkers(robot, markers, reference);
+    EXPECT_EQ(m.runs, 3);
+    EXPECT_EQ(m.splits, 2);
+    EXPECT_EQ(m.unreachable, 1);
+    EXPECT_EQ(m.mapped, static_cast<long long>(n) - 1);
+    ASSERT_EQ(m.splitList.size(), 2u);
+    EXPECT_EQ(m.splitList[0].reason, demos::SplitReason::Jump);
+    EXPECT_EQ(m.splitList[0].joint, robot.baseJointNames()[0]);
+    EXPECT_EQ(m.splitList[0].sampleId, markers.samples[n / 3].id);
+    EXPECT_EQ(m.splitList[1].reason, demos::SplitReason::Unreachable);
+    EXPECT_EQ(m.splitsBy[size_t(demos::SplitReason::Jump)], 1);
+    EXPECT_EQ(m.splitsBy[size_t(demos::SplitReason::Unreachable)], 1);
+    for (const auto& split : m.splitList) {
+        EXPECT_EQ(split.operatorId, markers.samples.front().operatorId);
+        EXPECT_EQ(split.execution, markers.samples.front().execution);
+    }
+    ASSERT_EQ(m.joints.runs.size(), size_t(m.mapped));
+    EXPECT_EQ(m.joints.runs.front().run, 0);
+    EXPECT_EQ(m.joints.runs[n / 3].run, 1);
+    EXPECT_EQ(m.joints.runs.back().run, 2);
+}
+
 // The mapping recovers the walked base within centimetres (demonstrations with theta_t = 0,
 // whose frame the mapping keeps) and its arms' elbows, and keeps each demonstration one
 // continuous run (no jumps: no joint moves more than the speed rule between samples).
