@@ -108,6 +108,17 @@ def test_same_seed_same_path(single):
     np.testing.assert_array_equal(a, b)
 
 
+def test_motion_order_changes_the_checks_not_the_path(dual):
+    a, ma = dual.plan("pouring_start", "pouring_goal", seed=3)
+    b, mb = dual.plan("pouring_start", "pouring_goal", seed=3, motion_order="in-order")
+    np.testing.assert_array_equal(a, b)
+    assert ma["motion_order"] == "halving" and mb["motion_order"] == "in-order"
+    assert ma["iterations"] == mb["iterations"]
+    assert ma["collision_checks"] < mb["collision_checks"]
+    with pytest.raises(sinergia.InputError, match="motion_order"):
+        dual.plan("home", "assembly_goal", motion_order="sideways")
+
+
 def test_plan_in_a_basis(dual):
     rng = np.random.default_rng(1)
     home, goal = dual.configurations["home"], dual.configurations["assembly_goal"]
