@@ -60,6 +60,16 @@ void printProgress(const experiments::BenchmarkProgress& p)
     if (p.done == p.total) std::cerr << "\n";
 }
 
+/// A bench folder's experiment.json. A folder from before the motion order was recorded
+/// counted its checks in order: it reads as "in-order".
+nlohmann::json readFolderExperiment(const std::string& file)
+{
+    nlohmann::json e = readJsonFile(file);
+    if (!e.is_object()) throw InputError(file, 0, "", "not a bench experiment.json (expected an object)");
+    if (!e.contains("motion_order")) e["motion_order"] = planning::motionCheckOrderName(planning::MotionCheckOrder::InOrder);
+    return e;
+}
+
 int runMerge(const std::vector<std::string>& args)
 {
     CliArgs cli(args, {{"out"}, {}, {}, 1, 10000, "sinergia-cli bench merge DIR... --out DIR"});
@@ -69,8 +79,7 @@ int runMerge(const std::vector<std::string>& args)
     std::set<int> seen;
     for (const auto& dir : cli.positionals()) {
         const std::string file = (fs::path(dir) / "experiment.json").string();
-        nlohmann::json e = readJsonFile(file);
-        if (!e.is_object()) throw InputError(file, 0, "", "not a bench experiment.json (expected an object)");
+        nlohmann::json e = readFolderExperiment(file);
         e.erase("shard");
         if (experiment.is_null()) experiment = e;
         else if (e != experiment) throw InputError(file, 0, "", "a shard of another experiment (settings differ)");
@@ -90,11 +99,13 @@ int runMerge(const std::vector<std::string>& args)
         e.queries = experiment.at("queries");
         e.select = experiment.at("select");
         e.motionResolution = experiment.value("motion_resolution", 0.0);
-        e.motionOrder = planning::motionCheckOrderFromName(experiment.value("motion_order", std::string("halving")), "motion_order");
+        e.motionOrder = planning::motionCheckOrderFromName(experiment.at("motion_order").get<std::string>(), "motion_order");
         if (!experiment.at("cases").is_array()) throw InputError("", 0, "cases", "expected a list");
     } catch (const nlohmann::json::exception& error) {
         throw InputError((fs::path(cli.positionals().front()) / "experiment.json").string(), 0, "",
                          std::string("not a bench experiment.json: ") + error.what());
+    } catch (const InputError& error) {
+        throw InputError((fs::path(cli.positionals().front()) / "experiment.json").string(), 0, error.field(), error.message());
     }
     experiments::writeBenchmarkResults(out, e, records, provenance(e, ""));
     writeFileAtomically((fs::path(out) / "experiment.json").string(), dumpJson(experiment, 2) + "\n");
@@ -135,14 +146,16 @@ int runBench(const std::vector<std::string>& args, const Services& services)
     if (error) throw InputError(out, 0, "--out", "cannot create the folder: " + error.message());
     std::vector<experiments::RunRecord> previous;
     if (fs::exists(experimentFile, error)) {
-        nlohmann::json existing = readJsonFile(experimentFile);
-        // a folder from before the order was recorded counted its checks in order
-        if (existing.is_object() && !existing.contains("motion_order"))
-            existing["motion_order"] = planning::motionCheckOrderName(planning::MotionCheckOrder::InOrder);
-        if (existing != e)
+        const nlohmann::json existing = readFolderExperiment(experimentFile);
+        if (existing != e) {
+            const std::string order = existing["motion_order"].is_string() ? existing["motion_order"].get<std::string>() : "";
+            const std::string hint = order != e["motion_order"].get<std::string>() ? "; its motions were checked " + order +
+                                                                                         ": --motion-order " + order + " resumes it"
+                                                                                   : "";
             throw InputError(out, 0, "--out",
-                             "holds results of another experiment or other settings (its experiment.json differs): "
-                             "give another --out, or remove the folder to start again");
+                             "holds results of another experiment or other settings (its experiment.json differs" + hint +
+                                 "): give another --out, or remove the folder to start again");
+        }
         if (fs::exists(recordsFile, error)) previous = experiments::readRunRecords(out, true);
         for (const auto& r : previous) experiment.completedRuns.insert(r.index);
     } else if (fs::exists(recordsFile, error)) {

@@ -58,9 +58,9 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
                        "[--motion-order halving|in-order] [--partition velocity.json] [--out path.json]\n"
                        "   or: sinergia-cli plan SCENE --task NAME [--basis basis.json] [--pmds Q] [--queries 100] "
                        "[--select 10] [--threads N] [--planner NAME] [--param k=v]... [--seed N] [--time-limit S] "
-                       "[--resolution RAD] [--partition velocity.json] [--out path.json]\n"
+                       "[--resolution RAD] [--motion-order halving|in-order] [--partition velocity.json] [--out path.json]\n"
                        "   or: sinergia-cli plan PROBLEM.xml --query N [--planner NAME] [--param k=v]... [--seed N] "
-                       "[--time-limit S] [--resolution RAD] [--out path.json]   (a Kautham problem's query N: its "
+                       "[--time-limit S] [--resolution RAD] [--motion-order halving|in-order] [--out path.json]   (a Kautham problem's query N: its "
                        "planner, parameters and controls unless given)"});
     experiments::PlanQuery query;
     query.plan.planner = cli.option("planner").value_or("RRTConnect");

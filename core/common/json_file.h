@@ -13,10 +13,10 @@ namespace sinergia {
 /// Parses JSON text read from `path` (named in errors): nesting deeper than
 /// limits::kMaxNestingDepth, syntax errors (with their line), numbers that overflow (1e400)
 /// and invalid UTF-8 are InputErrors, never a library exception.
+nlohmann::json parseJsonText(const std::string& text, const std::string& path);
+
 /// A case's figure as the studies' summary.json write it: `median_<key>` and `mean_<key>`, scaled.
 void putSpread(nlohmann::json& object, const std::string& key, const Spread& spread, double scale = 1.0);
-
-nlohmann::json parseJsonText(const std::string& text, const std::string& path);
 
 /// Reads and parses a JSON file (special files and files over `maxBytes` refused first).
 /// @throws InputError naming the file when it cannot be read or parsed.

@@ -65,7 +65,7 @@ Experiment readExperiment(const std::string& path)
     }
     if (const YAML::Node order = root["motion_order"]) {
         const std::string name = reader.text(order, "motion_order");
-        if (name != "halving" && name != "in-order") reader.fail(order, "motion_order", "expected halving or in-order");
+        if (name != "halving" && name != "in-order") reader.fail(order, "motion_order", "'" + name + "' is not halving or in-order");
         e.motionOrder = planning::motionCheckOrderFromName(name, "motion_order");
     }
     if (const YAML::Node d = root["demonstrations"]) {

@@ -46,7 +46,7 @@ struct SynergyGuidance;
 /// The order in which a motion's states are checked at the motion resolution. The answer is the
 /// same either way, so are the plans; the checks a blocked motion costs are not.
 enum class MotionCheckOrder {
-    Halving,  ///< the end, then coarse to fine: every 2^k-th state, k from the largest down (as OMPL halves a motion)
+    Halving,  ///< the end, then coarse to fine: every 2^k-th state, k from the largest down (OMPL's midpoints, in spirit)
     InOrder,  ///< from the start along the motion (this project's before 2026-12-24: older figures)
 };
 /// "halving", "in-order".

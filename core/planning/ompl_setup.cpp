@@ -207,10 +207,10 @@ bool JointMotionValidator::check(const ob::State* s1, const ob::State* s2, std::
         for (long long i = 1; i <= steps; ++i)
             if (blocked(i, i - 1)) return invalidAfter(i);
     } else {
-        // the end first, then coarse to fine as OMPL's DiscreteMotionValidator checks, without its
-        // queue: every 2^k-th state for k from the largest down (each state once, at its odd
-        // multiple of 2^k). The same states as in order, so the same answer, but a blocked motion
-        // is found sooner.
+        // the end first, then coarse to fine without a queue: every 2^k-th state for k from the
+        // largest down (each state once, at its odd multiple of 2^k; OMPL's DiscreteMotionValidator
+        // checks interval midpoints in the same spirit, the same order when steps is a power of
+        // two). The same states as in order, so the same answer, but a blocked motion is found sooner.
         if (blocked(steps, 0)) return invalidAfter(1);
         long long stride = 1;
         while (stride * 2 < steps) stride *= 2;

@@ -92,10 +92,16 @@ TEST(CliBench, ShardsMergeToOneRun)
         experiment.erase("motion_order");
         std::ofstream(dir + "/old/experiment.json") << experiment.dump(2);
         std::filesystem::copy_file(dir + "/all/records.jsonl", dir + "/old/records.jsonl");
-        EXPECT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/old --quiet").exitCode, 2);
+        CliRun refused = runCli("bench " + dir + "/exp.yaml --out " + dir + "/old --quiet");
+        EXPECT_EQ(refused.exitCode, 2);
+        EXPECT_NE(refused.err.find("--motion-order in-order resumes it"), std::string::npos) << refused.err;
         CliRun resumed = runCli("bench " + dir + "/exp.yaml --out " + dir + "/old --quiet --motion-order in-order");
         ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
         EXPECT_EQ(resumed.json()["resumed_runs"], 4);
+        // merged, it says how its checks were counted
+        ASSERT_EQ(runCli("bench merge " + dir + "/old --out " + dir + "/old_merged").exitCode, 0);
+        EXPECT_EQ(nlohmann::json::parse(readText(dir + "/old_merged/experiment.json"))["motion_order"], "in-order");
+        EXPECT_NE(readText(dir + "/old_merged/summary.md").find("motions checked in order"), std::string::npos);
         EXPECT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/x --motion-order sideways --quiet").exitCode, 2);
     }
     ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/s0 --shard 0/2 --quiet").exitCode, 0);

@@ -304,9 +304,10 @@ TEST_F(DualArmPlanning, StepsAProjectionTakesBackAddNoStates)
 }
 
 // A motion's states are checked end first, then coarse to fine (every 2^k-th state, k from the
-// largest down, as OMPL's DiscreteMotionValidator halves a motion): the same answer as in order along the motion (as when the last
-// free state is asked for), the same states when it is free, and a blocked motion found with
-// far fewer checks when its contact is not near its start.
+// largest down, in the spirit of OMPL's DiscreteMotionValidator): the same answer as in order
+// along the motion (as when the last free state is asked for), every state once when it is free
+// (motions of 1, 2, 3, 5 and more states), and a blocked motion found with far fewer checks when
+// its contact is not near its start.
 TEST_F(DualArmPlanning, MotionChecksHalveTheMotion)
 {
     namespace ob = ompl::base;
@@ -343,10 +344,17 @@ TEST_F(DualArmPlanning, MotionChecksHalveTheMotion)
     const Eigen::VectorXd goal = named("assembly_goal");
     std::uint64_t halving = 0, inOrder = 0;
     double lastFree = 0.0;
-    // free: every state, in either order
+    // free: every state, in either order, for short motions too (1, 2, 3, 5, 8, 13 states)
     const Eigen::VectorXd nearHome = home + 0.05 * (goal - home);
     ASSERT_TRUE(both(home, nearHome, halving, inOrder, lastFree));
     EXPECT_EQ(halving, inOrder);
+    const double largest = (goal - home).cwiseAbs().maxCoeff();
+    for (int n : {1, 2, 3, 5, 8, 13}) {
+        const Eigen::VectorXd to = home + ((n - 0.5) * resolution / largest) * (goal - home);
+        ASSERT_TRUE(both(home, to, halving, inOrder, lastFree)) << n;
+        EXPECT_EQ(halving, std::uint64_t(n)) << n << " states";
+        EXPECT_EQ(inOrder, std::uint64_t(n)) << n << " states";
+    }
     // blocked: the straight line from home to a colliding state, continued as far again past it
     // (so that the contact is about the middle of the motion)
     bool found = false;
