@@ -14,13 +14,15 @@ namespace sinergia::cli {
 
 int runPlanNewTask(const std::vector<std::string>& args, const Services& services)
 {
-    CliArgs cli(args, {{"task", "free", "seed", "threads", "time-limit", "queries", "select", "planner", "out"},
+    CliArgs cli(args, {{"task", "free", "seed", "threads", "time-limit", "queries", "select", "planner", "out", "motion-order"},
                        {"library"},
                        {},
                        1,
                        1,
                        "sinergia-cli plan-new-task SCENE --task NAME --free BASIS --library BASIS [--library BASIS]... "
-                       "[--planner NAME] [--seed N] [--threads N] [--time-limit S] [--queries 100] [--select 10] [--out path.json]"});
+                       "[--planner NAME] [--seed N] [--threads N] [--time-limit S] [--queries 100] [--select 10] "
+                       "[--motion-order halving|in-order] [--out path.json]"});
+    const auto motionOrder = planning::motionCheckOrderFromName(cli.option("motion-order").value_or("halving"), "--motion-order");
     auto scene = scene::loadScene(cli.positionals()[0]);
     const std::string taskName = cli.required("task");
     const scene::TaskDefinition* task = scene->task(taskName);
@@ -37,6 +39,7 @@ int runPlanNewTask(const std::vector<std::string>& args, const Services& service
     if (library.empty()) throw InputError("", 0, "--library", "give at least one demonstrated basis");
 
     experiments::PlanQuery query;
+    query.plan.motionOrder = motionOrder;
     query.kind = experiments::PlanQuery::Kind::NewTask;
     query.task = taskName;
     query.free = &free;

@@ -360,16 +360,17 @@ int runReproduce(const std::vector<std::string>& allArgs, const Services& servic
         name = allArgs[++i];
     }
     if (name == "all") {
-        // every study into DIR/<study>; --runs and --time-limit go to the studies that take them
-        CliArgs cli(args, {{"out", "runs", "time-limit"}, {}, {}, 0, 0,
-                           "sinergia-cli reproduce --study all --out DIR [--runs N] [--time-limit S]\n"
-                           "  every study, each into DIR/<study>; --runs and --time-limit go to dual-arm and hand-arm\n"});
+        // every study into DIR/<study>; --runs, --time-limit and --motion-order go to the studies that plan
+        CliArgs cli(args, {{"out", "runs", "time-limit", "motion-order"}, {}, {}, 0, 0,
+                           "sinergia-cli reproduce --study all --out DIR [--runs N] [--time-limit S] [--motion-order halving|in-order]\n"
+                           "  every study, each into DIR/<study>; --runs, --time-limit and --motion-order go to every study but human-like-ik\n"});
+        if (const auto order = cli.option("motion-order")) planning::motionCheckOrderFromName(*order, "--motion-order");  // before any study runs
         const std::string out = cli.required("out");
         int code = kExitSuccess;
         for (const Study& study : studies()) {
             std::vector<std::string> own = {"--out", (fs::path(out) / study.name).string()};
             if (study.name != "human-like-ik")
-                for (const char* option : {"runs", "time-limit"})
+                for (const char* option : {"runs", "time-limit", "motion-order"})
                     if (auto value = cli.option(option)) own.insert(own.end(), {std::string("--") + option, *value});
             code = std::max(code, study.run(own, services));
         }

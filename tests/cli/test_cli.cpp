@@ -181,6 +181,14 @@ TEST(CliPlan, MotionOrderChangesTheChecksNotThePlan)
     CliRun bad = runCli("plan " + kDual + " --start home --goal assembly_goal --motion-order sideways");
     EXPECT_EQ(bad.exitCode, 2);
     EXPECT_NE(bad.err.find("--motion-order"), std::string::npos) << bad.err;
+    // every command that plans takes it, and refuses a bad one before any work
+    for (const std::string& command : {"plan-new-task " + kDual + " --task bottle --free f.json --library l.json",
+                                       "reproduce --study all --out " + dir + "/all", "reproduce --out " + dir + "/dual",
+                                       "reproduce --study hand-arm --out " + dir + "/hand"}) {
+        CliRun refused = runCli(command + " --motion-order sideways");
+        EXPECT_EQ(refused.exitCode, 2) << command;
+        EXPECT_NE(refused.err.find("--motion-order"), std::string::npos) << command << ": " << refused.err;
+    }
 }
 
 TEST(CliPlan, SameSeedSamePath)
