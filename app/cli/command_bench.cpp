@@ -128,7 +128,7 @@ int runBench(const std::vector<std::string>& args, const Services& services)
     experiment.runs = static_cast<int>(cli.integer("runs", experiment.runs, 1, 1000000));
     experiment.timeLimit = cli.number("time-limit", experiment.timeLimit, 1e-3, 1e6);
     if (cli.option("resolution")) experiment.motionResolution = cli.number("resolution", 0.02, 1e-4, 10.0);
-    if (const auto order = cli.option("motion-order")) experiment.motionOrder = planning::motionCheckOrderFromName(*order, "--motion-order");
+    if (cli.option("motion-order")) experiment.motionOrder = readMotionOrder(cli);
     const std::string shardText = cli.option("shard").value_or("");
     const experiments::Shard shard = shardText.empty() ? experiments::Shard{} : parseShard(shardText);
     const std::string out = cli.required("out");

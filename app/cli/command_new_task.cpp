@@ -22,7 +22,7 @@ int runPlanNewTask(const std::vector<std::string>& args, const Services& service
                        "sinergia-cli plan-new-task SCENE --task NAME --free BASIS --library BASIS [--library BASIS]... "
                        "[--planner NAME] [--seed N] [--threads N] [--time-limit S] [--queries 100] [--select 10] "
                        "[--motion-order halving|in-order] [--out path.json]"});
-    const auto motionOrder = planning::motionCheckOrderFromName(cli.option("motion-order").value_or("halving"), "--motion-order");
+    const auto motionOrder = readMotionOrder(cli);
     auto scene = scene::loadScene(cli.positionals()[0]);
     const std::string taskName = cli.required("task");
     const scene::TaskDefinition* task = scene->task(taskName);

@@ -45,6 +45,11 @@ std::optional<synergy::VelocityPartition> partitionFor(const CliArgs& cli, const
 
 }  // namespace
 
+planning::MotionCheckOrder readMotionOrder(const CliArgs& cli)
+{
+    return planning::motionCheckOrderFromName(cli.option("motion-order").value_or("halving"), "--motion-order");
+}
+
 int runPlan(const std::vector<std::string>& args, const Services& services)
 {
     CliArgs cli(args, {{"start", "goal", "planner", "seed", "time-limit", "out", "task", "basis", "pmds", "queries",
@@ -69,7 +74,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     query.plan.timeLimit = cli.number("time-limit", 10.0, 1e-3, 1e6);
     query.plan.simplify = cli.flag("simplify");
     query.motionResolution = cli.option("resolution") ? cli.number("resolution", 0.02, 1e-4, 10.0) : 0.0;
-    query.plan.motionOrder = planning::motionCheckOrderFromName(cli.option("motion-order").value_or("halving"), "--motion-order");
+    query.plan.motionOrder = readMotionOrder(cli);
     std::optional<synergy::SynergyBasis> basis;
     std::shared_ptr<const scene::Scene> scene;
     nlohmann::json kautham;

@@ -123,7 +123,7 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
                        "[--executions 10] [--threads 1] [--queries 100] [--select 10] [--motion-order halving|in-order]"});
     const std::string scenePath = cli.positionals().empty() ? std::string(SINERGIA_DEFAULT_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
-    const auto motionOrder = planning::motionCheckOrderFromName(cli.option("motion-order").value_or("halving"), "--motion-order");
+    const auto motionOrder = readMotionOrder(cli);
     auto scene = scene::loadScene(scenePath);
     {
         std::error_code error;
@@ -364,7 +364,7 @@ int runReproduce(const std::vector<std::string>& allArgs, const Services& servic
         CliArgs cli(args, {{"out", "runs", "time-limit", "motion-order"}, {}, {}, 0, 0,
                            "sinergia-cli reproduce --study all --out DIR [--runs N] [--time-limit S] [--motion-order halving|in-order]\n"
                            "  every study, each into DIR/<study>; --runs, --time-limit and --motion-order go to every study but human-like-ik\n"});
-        if (const auto order = cli.option("motion-order")) planning::motionCheckOrderFromName(*order, "--motion-order");  // before any study runs
+        readMotionOrder(cli);  // a bad value before any study runs
         const std::string out = cli.required("out");
         int code = kExitSuccess;
         for (const Study& study : studies()) {

@@ -140,7 +140,7 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     options.glove.repetitions = int(cli.integer("repetitions", 4, 1, 1000));
     options.steer = cli.number("steer", 0.5, 0.0, 1.0);
     options.range = cli.number("range", 0.2, 0.01, 10.0);
-    options.motionOrder = planning::motionCheckOrderFromName(cli.option("motion-order").value_or("halving"), "--motion-order");
+    options.motionOrder = readMotionOrder(cli);
     options.ablation = cli.flag("ablation");
     if (auto glove = cli.option("glove")) options.recording = hands::readGloveCsv(*glove);
     if (auto families = cli.option("families")) options.families = hands::readGraspFamilies(*families);

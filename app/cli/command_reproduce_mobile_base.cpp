@@ -61,7 +61,7 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     options.seed = std::uint32_t(cli.integer("seed", 1, 0, 2147483647));
     options.walker.seed = std::uint32_t(cli.integer("walker-seed", 1, 0, 4294967295LL));
     options.queries = int(cli.integer("queries", 10, 1, 216));
-    options.motionOrder = planning::motionCheckOrderFromName(cli.option("motion-order").value_or("halving"), "--motion-order");
+    options.motionOrder = readMotionOrder(cli);
     options.baseAndArms = readSectorRuleOptions(cli, options.rules);
     options.rules.rhoMin = cli.number("rho-min", options.rules.rhoMin, 0.0, 3.0);
     const std::string goal = cli.option("goal").value_or("grasp");

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/planning/motion_planner.h"
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -47,6 +49,9 @@ int runBase(const std::vector<std::string>& args, const Services& services);
 /// annular-sector partition, for `base partition` and `reproduce --study mobile-base`.
 /// @return false for `--pca arms` (the arms' bases alone), true for base+arms (the default)
 bool readSectorRuleOptions(const CliArgs& cli, synergy::SectorRules& rules);
+/// `--motion-order halving|in-order` of every command that plans (halving when not given).
+/// @throws InputError naming --motion-order for any other value.
+planning::MotionCheckOrder readMotionOrder(const CliArgs& cli);
 /// `reproduce --study mobile-base` (the arguments without --study).
 int runReproduceMobileBase(const std::vector<std::string>& args, const Services& services);
 

@@ -64,9 +64,12 @@ Experiment readExperiment(const std::string& path)
             reader.fail(root["motion_resolution"], "motion_resolution", "expected a resolution in [1e-4, 10] rad");
     }
     if (const YAML::Node order = root["motion_order"]) {
-        const std::string name = reader.text(order, "motion_order");
-        if (name != "halving" && name != "in-order") reader.fail(order, "motion_order", "'" + name + "' is not halving or in-order");
-        e.motionOrder = planning::motionCheckOrderFromName(name, "motion_order");
+        try {
+            e.motionOrder = planning::motionCheckOrderFromName(reader.text(order, "motion_order"), "motion_order");
+        } catch (const InputError& error) {
+            if (!error.file().empty()) throw;
+            reader.fail(order, "motion_order", error.message());
+        }
     }
     if (const YAML::Node d = root["demonstrations"]) {
         reader.rejectUnknownKeys(d, {"operators", "executions", "seed"}, "demonstrations");
