@@ -53,20 +53,22 @@ planning::MotionCheckOrder readMotionOrder(const CliArgs& cli)
 int runPlan(const std::vector<std::string>& args, const Services& services)
 {
     CliArgs cli(args, {{"start", "goal", "planner", "seed", "time-limit", "out", "task", "basis", "pmds", "queries",
-                        "select", "threads", "partition", "resolution", "motion-order", "sectors", "query"},
+                        "select", "threads", "partition", "resolution", "motion-order", "metric", "sectors", "query"},
                        {"param"},
                        {"simplify"},
                        1,
                        1,
                        "sinergia-cli plan SCENE --start NAME|q --goal NAME|q [--basis basis.json [--pmds Q] | --sectors sectors.json] [--planner NAME] "
                        "[--param k=v]... [--seed N] [--time-limit S] [--simplify] [--resolution RAD] "
-                       "[--motion-order halving|in-order] [--partition velocity.json] [--out path.json]\n"
+                       "[--motion-order halving|in-order] [--metric radians|ranges] [--partition velocity.json] [--out path.json]\n"
                        "   or: sinergia-cli plan SCENE --task NAME [--basis basis.json] [--pmds Q] [--queries 100] "
                        "[--select 10] [--threads N] [--planner NAME] [--param k=v]... [--seed N] [--time-limit S] "
-                       "[--resolution RAD] [--motion-order halving|in-order] [--partition velocity.json] [--out path.json]\n"
+                       "[--resolution RAD] [--motion-order halving|in-order] [--metric radians|ranges] [--partition velocity.json] [--out path.json]\n"
                        "   or: sinergia-cli plan PROBLEM.xml --query N [--planner NAME] [--param k=v]... [--seed N] "
-                       "[--time-limit S] [--resolution RAD] [--motion-order halving|in-order] [--out path.json]   (a Kautham problem's query N: its "
-                       "planner, parameters and controls unless given)"});
+                       "[--time-limit S] [--resolution RAD] [--motion-order halving|in-order] [--metric radians|ranges] [--out path.json]   (a Kautham "
+                       "problem's query N: its planner, parameters and controls unless given, distances over its normalized controls)\n"
+                       "  --metric: the distance of nearest nodes and of a planner's range: radians (default), or ranges (each joint or\n"
+                       "  coordinate divided by its range, as Kautham's controls in [0, 1]; a Kautham problem's default)"});
     experiments::PlanQuery query;
     query.plan.planner = cli.option("planner").value_or("RRTConnect");
     query.plan.params = parseParams(cli.all("param"));
@@ -75,6 +77,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     query.plan.simplify = cli.flag("simplify");
     query.motionResolution = cli.option("resolution") ? cli.number("resolution", 0.02, 1e-4, 10.0) : 0.0;
     query.plan.motionOrder = readMotionOrder(cli);
+    query.plan.metric = planning::jointMetricFromName(cli.option("metric").value_or("radians"), "--metric");
     std::optional<synergy::SynergyBasis> basis;
     std::shared_ptr<const scene::Scene> scene;
     nlohmann::json kautham;
@@ -97,6 +100,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
         }
         if (!cli.option("time-limit")) query.plan.timeLimit = settings.plan.timeLimit;
         if (!cli.flag("simplify")) query.plan.simplify = settings.plan.simplify;
+        if (!cli.option("metric")) query.plan.metric = settings.plan.metric;  // its Range is in its controls' units
         scene = prepared.scene;
         basis = prepared.basis;
         kauthamTree = prepared.synergyTree;
@@ -143,6 +147,8 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     json["planner"] = query.plan.planner;
     json["seed"] = query.plan.seed;
     json["time_limit_s"] = query.plan.timeLimit;
+    json["motion_order"] = planning::motionCheckOrderName(query.plan.motionOrder);
+    json["metric"] = planning::jointMetricName(query.plan.metric);
     json["basis"] = basis ? nlohmann::json(basis->name.empty() ? *cli.option("basis") : basis->name) : nlohmann::json(nullptr);
     if (!kautham.is_null()) json["kautham"] = kautham;
     if (sectors) json["sectors"] = *cli.option("sectors");
@@ -164,6 +170,8 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
                          {"seed", query.plan.seed},
                          {"time_limit_s", query.plan.timeLimit},
                          {"motion_resolution", outcome.motionResolution},
+                         {"motion_order", planning::motionCheckOrderName(query.plan.motionOrder)},
+                         {"metric", planning::jointMetricName(query.plan.metric)},
                          {"simplified", query.plan.simplify},
                          {"status", planning::planStatusName(outcome.status)},
                          {"metrics", outcome.metrics},

@@ -7,6 +7,7 @@
 #include "widgets/plots/motion_plots.h"
 #include "widgets/plots/plot_canvas.h"
 #include "core/common/atomic_file.h"
+#include "core/common/error.h"
 #include "core/common/json_file.h"
 #include "core/common/version.h"
 #include "core/experiments/hand_arm_study.h"
@@ -116,19 +117,32 @@ void writeFigures(const std::string& out, const experiments::HandArmStudyResult&
     });
 }
 
+/// "index +0.42, thumb +0.10" (each closed that fraction of its mean closing motion further), or "none".
+std::string digitsOnObject(const experiments::GraspGoal& goal)
+{
+    std::string out;
+    for (int d = 0; d < hands::kDigits; ++d)
+        if (goal.onObject[size_t(d)]) out += (out.empty() ? "" : ", ") + std::string(hands::digitName(d)) + " +" + fixed(goal.closedPast[size_t(d)], 2);
+    return out.empty() ? "none" : out;
+}
+
 }  // namespace
 
 int runReproduceHandArm(const std::vector<std::string>& args, const Services& services)
 {
-    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "operators", "repetitions", "glove", "families", "steer", "range", "motion-order"}, {}, {"ablation"},
+    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "operators", "repetitions", "glove", "families", "steer", "range", "motion-order", "goal-hand", "metric"}, {}, {"ablation"},
                        0, 1,
                        "sinergia-cli reproduce [SCENE] --study hand-arm --out DIR [--runs 20] [--time-limit 60] [--seed 1] "
-                       "[--operators 3] [--repetitions 4] [--glove glove.csv] [--families families.csv] [--steer 0.5] [--range 0.2] [--motion-order halving|in-order] [--ablation]\n"
+                       "[--operators 3] [--repetitions 4] [--glove glove.csv] [--families families.csv] [--steer 0.5] [--range 0.2] [--motion-order halving|in-order] [--goal-hand contact|mean] [--metric radians|ranges] [--ablation]\n"
                        "  SCENE: a hand-arm scene (default scenes/hand_arm/scene.yaml); --glove: imported CyberGlove demonstrations\n"
                        "  instead of the virtual glove (--seed, --operators, --repetitions); --families: grasp_type,family CSV\n"
                        "  --ablation: three more cases, SynergyRRTConnect without synergies (unguided: one tree per goal and the\n"
                        "  alternating connect alone), with the proper synergies but uniform samples (proper_uniform), and with the\n"
-                       "  proper synergies and the goal tree nearest each sample extending (proper_nearest)\n"});
+                       "  proper synergies and the goal tree nearest each sample extending (proper_nearest)\n"
+                       "  --goal-hand: contact (default) closes each digit the family's mean posture leaves short of the object on\n"
+                       "  until it would touch it; mean keeps the mean posture\n"
+                       "  --metric: ranges measures distances (nearest nodes, --range) over the joints each divided by its range, as\n"
+                       "  Kautham's normalized controls do; radians (default) in rad\n"});
     const std::string scenePath = cli.positionals().empty() ? std::string(SINERGIA_HAND_ARM_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
     const auto scene = scene::loadScene(scenePath);
@@ -141,7 +155,12 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     options.steer = cli.number("steer", 0.5, 0.0, 1.0);
     options.range = cli.number("range", 0.2, 0.01, 10.0);
     options.motionOrder = readMotionOrder(cli);
+    options.metric = planning::jointMetricFromName(cli.option("metric").value_or("radians"), "--metric");
     options.ablation = cli.flag("ablation");
+    const std::string goalHand = cli.option("goal-hand").value_or("contact");
+    const auto hand = experiments::graspHandFromName(goalHand);
+    if (!hand) throw InputError("", 0, "--goal-hand", "'" + goalHand + "' is not contact or mean");
+    options.goalHand = *hand;
     if (auto glove = cli.option("glove")) options.recording = hands::readGloveCsv(*glove);
     if (auto families = cli.option("families")) options.families = hands::readGraspFamilies(*families);
     fs::create_directories(out);
@@ -205,19 +224,28 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     md << "\n## Planning: classic RRT-Connect against the synergy-guided planner\n\nThe right arm-hand (22 joints) from home with "
           "the hand at its mean of the first 5% of pre-grasp samples to any of the grasp goals on `" << options.object << "` (one per family "
           "whose goal is collision-free: the palm as the demonstrations approach, turned about the object's vertical axis in 15 degree "
-          "steps where that collides, then the fingers tilted down, the family's mean final posture). "
-       << options.runs << " runs per case (seeds 1 ... " << options.runs << "), " << fixed(options.timeLimit, 0)
-       << " s limit, extension " << fixed(options.range, 2) << " rad for every planner, motions checked every "
+          "steps where that collides, then the fingers tilted down; the hand at "
+       << (options.goalHand == experiments::GraspHand::Contact
+               ? "the family's mean final posture with every digit that stops short of the object closed on along its closing motion "
+                 "until it would touch it (--goal-hand contact)"
+               : "the family's mean final posture (--goal-hand mean)")
+       << "). " << options.runs << " runs per case (seeds 1 ... " << options.runs << "), " << fixed(options.timeLimit, 0)
+       << " s limit, extension " << fixed(options.range, 2)
+       << (options.metric == planning::JointMetric::Ranges ? " (distances over the joints each divided by its range, --metric ranges)"
+                                                            : " rad")
+       << " for every planner, motions checked every "
        << fixed(scene->motionResolution(), 3) << " rad (" << planning::motionCheckOrderDescription(options.motionOrder)
        << "); the proposed planner pulls the hand " << fixed(options.steer, 2)
        << " of the way to the tree's B_q. Mismatched: goal k's tree uses family (f(k) + 1) mod F's synergies. Q_P against the "
           "velocity synergies of the mapped demonstrations (22-D, a k-d partition of " << r.partition.leaves().size() << " cells).\n\n"
-          "| goal | family | valid | backed off [cm] | approach turned [deg] | fingers tilted down [deg] | straight from the start [rad] |\n"
-          "|---|---|---|---|---|---|---|\n";
+          "Valid motions: free local motions over attempted ones, an extension refused by its end before its motion is checked "
+          "(OMPL's RRTConnect does so on its goal tree) counted as a motion that failed.\n\n"
+          "| goal | family | valid | backed off [cm] | approach turned [deg] | fingers tilted down [deg] | digits on the object | straight from the start [rad] |\n"
+          "|---|---|---|---|---|---|---|---|\n";
     for (size_t g = 0; g < r.goals.size(); ++g)
         md << "| " << g << " | " << syn.grouping.names[size_t(r.goals[g].family)] << " | " << (r.goals[g].valid ? "yes" : "no: " + r.goals[g].why)
            << " | " << fixed(100 * r.goals[g].backedOff, 0) << " | " << fixed(r.goals[g].azimuth * 180.0 / 3.14159265358979323846, 0)
-           << " | " << fixed(r.goals[g].tilt * 180.0 / 3.14159265358979323846, 0) << " | "
+           << " | " << fixed(r.goals[g].tilt * 180.0 / 3.14159265358979323846, 0) << " | " << digitsOnObject(r.goals[g]) << " | "
            << (r.goals[g].valid ? fixed(r.goals[g].straightLength, 2) + (r.goals[g].straightBlocked.empty() ? ", free" : ", blocked: " + r.goals[g].straightBlocked)
                                 : std::string("-"))
            << " |\n";
@@ -259,6 +287,9 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
                               {"runs", options.runs},
                               {"time_limit_s", options.timeLimit},
                               {"motion_order", planning::motionCheckOrderName(options.motionOrder)},
+                              {"metric", planning::jointMetricName(options.metric)},
+                              {"range", options.range},
+                              {"goal_hand", experiments::graspHandName(options.goalHand)},
                               {"q", syn.q},
                               {"phase_split", nlohmann::json::array()},
                               {"clustering", {{"agreement", syn.clustering.agreement}, {"rand_index", syn.clustering.randIndex}}},
@@ -268,8 +299,13 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     summary["start"] = std::vector<double>(r.start.data(), r.start.data() + r.start.size());
     summary["goals"] = nlohmann::json::array();
     for (const auto& g : r.goals)
-        summary["goals"].push_back({{"family", syn.grouping.names[size_t(g.family)]}, {"valid", g.valid}, {"why", g.why},
+    {
+        nlohmann::json digits = nlohmann::json::object();
+        for (int d = 0; d < hands::kDigits; ++d)
+            digits[hands::digitName(d)] = {{"on_object", g.onObject[size_t(d)]}, {"closed_past_mean", g.closedPast[size_t(d)]}};
+        summary["goals"].push_back({{"family", syn.grouping.names[size_t(g.family)]}, {"valid", g.valid}, {"why", g.why}, {"digits", digits},
                                     {"q", std::vector<double>(g.q.data(), g.q.data() + g.q.size())}});
+    }
     for (const auto& cs : r.cases) {
         summary[cs.name] = caseJson(cs);
         records[cs.name] = cs.records;

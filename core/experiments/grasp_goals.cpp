@@ -12,8 +12,94 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cctype>
 
 namespace sinergia::experiments {
+
+const char* graspHandName(GraspHand hand)
+{
+    return hand == GraspHand::Contact ? "contact" : "mean";
+}
+
+std::optional<GraspHand> graspHandFromName(const std::string& name)
+{
+    if (name == "contact") return GraspHand::Contact;
+    if (name == "mean") return GraspHand::Mean;
+    return std::nullopt;
+}
+
+namespace {
+
+/// The digit (0 index ... 3 thumb) of a body "<robot>/link_N.0" or "<robot>/link_N.0_tip", else -1.
+int digitOf(const std::string& body, const std::string& prefix)
+{
+    const std::string link = prefix + "link_";
+    if (body.compare(0, link.size(), link) != 0) return -1;
+    int n = 0;
+    size_t i = link.size();
+    for (; i < body.size() && std::isdigit(static_cast<unsigned char>(body[i])); ++i) n = 10 * n + (body[i] - '0');
+    if (i == link.size() || n >= hands::kHandJoints) return -1;
+    return n / 4;
+}
+
+/// GraspHand::Contact: the digits of a valid goal (the mean posture `mean`) closed further
+/// along (mean - open), all at once, each stopping at the last free step before it touches
+/// something; those that stop at the object keep it, the others go back to the mean.
+void closeOntoObject(GraspGoal& goal, collision::CollisionContext& context, const hands::AllegroHand& hand,
+                     const scene::SceneRobot& robot, const std::string& object, const hands::HandVector& open,
+                     const hands::HandVector& mean)
+{
+    using Steps = std::array<int, hands::kDigits>;
+    const std::string prefix = robot.name + "/";
+    const hands::HandVector step = (mean - open) / double(kGraspClosingSteps);
+    Eigen::VectorXd q = goal.q;
+    const auto pose = [&](const Steps& k) {
+        hands::HandVector h = mean;
+        for (int j = 0; j < hands::kHandJoints; ++j) h[j] += double(k[size_t(j / 4)]) * step[j];
+        Eigen::VectorXd robotQ = q.segment(robot.dofOffset, robot.model->dofCount());
+        hand.toRobot(hand.clamp(h), robotQ);
+        q.segment(robot.dofOffset, robot.model->dofCount()) = robotQ;
+        return context.check(q);
+    };
+    Steps at{};
+    std::array<bool, hands::kDigits> moving{true, true, true, true}, onObject{};
+    for (int i = 1; i <= kGraspClosingSteps;) {
+        Steps trial = at;
+        bool any = false;
+        for (int d = 0; d < hands::kDigits; ++d)
+            if (moving[size_t(d)]) trial[size_t(d)] = i, any = true;
+        if (!any) break;
+        const auto report = pose(trial);
+        if (!report.inCollision) {
+            at = trial;
+            ++i;
+            continue;
+        }
+        // the digits in the contact stop where they were; the others try step i again
+        bool stopped = false;
+        for (const auto& [a, b] : report.pairs)
+            for (const auto& [body, other] : {std::pair{a, b}, std::pair{b, a}})
+                if (const int d = digitOf(body, prefix); d >= 0 && moving[size_t(d)]) {
+                    moving[size_t(d)] = false;
+                    onObject[size_t(d)] = other == object;
+                    stopped = true;
+                }
+        if (!stopped) break;  // a contact no digit is in: cannot come from closing them
+    }
+    // a digit that reaches nothing on the object keeps the mean, if the others allow it
+    Steps kept = at;
+    for (int d = 0; d < hands::kDigits; ++d)
+        if (!onObject[size_t(d)]) kept[size_t(d)] = 0;
+    if (pose(kept).inCollision) kept = at;
+    pose(kept);
+    goal.q = q;
+    for (int d = 0; d < hands::kDigits; ++d) {
+        goal.closedPast[size_t(d)] = double(kept[size_t(d)]) / double(kGraspClosingSteps);
+        goal.onObject[size_t(d)] = onObject[size_t(d)] && kept[size_t(d)] == at[size_t(d)];
+    }
+}
+
+}  // namespace
 
 hands::HandVector meanHandPosture(const hands::GraspMapping& mapping, const std::vector<int>& types, double from, double until)
 {
@@ -31,7 +117,7 @@ hands::HandVector meanHandPosture(const hands::GraspMapping& mapping, const std:
 
 std::vector<GraspGoal> graspGoals(const scene::Scene& scene, const std::string& robotName, const std::string& objectName,
                                   const hands::GraspMapping& mapping, const hands::GraspFamilies& families,
-                                  const Eigen::VectorXd& reference)
+                                  const Eigen::VectorXd& reference, GraspHand handPose)
 {
     const int r = scene.robotIndex(robotName);
     if (r < 0) throw InputError(scene.sourcePath(), 0, "robot", "the scene has no robot '" + robotName + "'");
@@ -61,6 +147,7 @@ std::vector<GraspGoal> graspGoals(const scene::Scene& scene, const std::string& 
         goal.graspType = members.empty() ? 0 : members.front();
         goal.standoff = hands::graspStandoff(goal.graspType, width);
         const hands::HandVector h = hand.clamp(meanHandPosture(mapping, members, 0.95, 1.01));
+        const hands::HandVector open = hand.clamp(meanHandPosture(mapping, members, kGraspPreShape.first, kGraspPreShape.second));
         goal.why = "no IK solution within the limits";
         bool collided = false;
         // the object is a body of revolution about its vertical axis: the approach turned about
@@ -105,6 +192,7 @@ std::vector<GraspGoal> graspGoals(const scene::Scene& scene, const std::string& 
             if (goal.valid) break;
         }
         if (goal.valid) goal.why.clear();
+        if (goal.valid && handPose == GraspHand::Contact) closeOntoObject(goal, context, hand, robot, objectName, open, h);
         goals.push_back(goal);
     }
     return goals;

@@ -4,7 +4,10 @@
 #include "core/hands/grasp_synergies.h"
 
 #include <Eigen/Core>
+#include <array>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sinergia::scene {
@@ -12,6 +15,23 @@ class Scene;
 }
 
 namespace sinergia::experiments {
+
+/// How a grasp goal's hand is posed (SEED_SPECS S4.7's K [C]).
+enum class GraspHand {
+    /// The family's mean final posture, then every digit that stops short of the object closed
+    /// further along its own closing motion (from the family's pre-shape, t^ in [0.55, 0.65), to
+    /// that mean), up to as far again, to the last step before it touches the object: the
+    /// fingers on the object, as a grasp holds it. A digit that would touch nothing else first
+    /// or reaches nothing keeps the mean.
+    Contact,
+    /// The family's mean final posture: the virtual glove does not model contact, and its
+    /// postures leave the digits up to a few centimetres off the object.
+    Mean,
+};
+
+const char* graspHandName(GraspHand hand);
+/// "contact" or "mean"; nullopt otherwise.
+std::optional<GraspHand> graspHandFromName(const std::string& name);
 
 /// One candidate grasp of the hand-arm query (SEED_SPECS S4.7-4.8 [C]).
 struct GraspGoal {
@@ -22,6 +42,10 @@ struct GraspGoal {
     double backedOff = 0.0;     ///< [m] moved further back than the standoff to be free of collisions
     double azimuth = 0.0;       ///< [rad] the approach turned about the object's vertical axis (world z) from hands::graspOrientation
     double tilt = 0.0;          ///< [rad] the fingers turned down about the palm normal: world <- tcp = Rz(azimuth) graspOrientation Rz(-tilt)
+    /// Per digit (index, middle, ring, thumb): how far it was closed past the mean posture, as a
+    /// fraction of its mean closing motion (0 with GraspHand::Mean), and whether it stops at the object.
+    std::array<double, 4> closedPast{};
+    std::array<bool, 4> onObject{};
     bool valid = false;         ///< collision-free within limits (else `why`)
     double straightLength = 0.0;  ///< [rad] sum of |dq| of the straight segment from the study's start (a valid goal)
     std::string straightBlocked;  ///< that segment checked at the motion resolution: empty when free, else the first pair hit
@@ -36,6 +60,13 @@ constexpr int kGraspAzimuthTurns = 9;
 /// (0, 15, 30, 45 degrees) [C].
 constexpr int kGraspTilts = 4;
 
+/// GraspHand::Contact: a digit closes past the mean posture in steps of 1 / kGraspClosingSteps of
+/// its mean closing motion (a fingertip moves a few millimetres a step), up to kGraspClosingSteps
+/// steps; the motion runs from the family's pre-shape, its mean over t^ in kGraspPreShape (the
+/// virtual glove's widest aperture, at t^ = 0.6), to its mean final posture [C].
+constexpr int kGraspClosingSteps = 100;
+constexpr std::pair<double, double> kGraspPreShape{0.55, 0.65};
+
 /// The hand's mean posture [rad] (Allegro order) over the samples with t^ >= `from` of the
 /// grasp types in `types` (the final grasp posture; t^ < `until` for the start posture).
 hands::HandVector meanHandPosture(const hands::GraspMapping& mapping, const std::vector<int>& types, double from, double until);
@@ -45,10 +76,11 @@ hands::HandVector meanHandPosture(const hands::GraspMapping& mapping, const std:
 /// UR5's analytic IK (the collision-free solution nearest `reference`), the hand at the family's
 /// mean final posture; moved back along the palm normal in 1 cm steps (at most 8 cm) while it
 /// collides, the whole approach turned about the object's vertical axis (kGraspAzimuthStep)
-/// while no distance is free, and the fingers tilted down while no azimuth is. Invalid goals are returned too, with why.
+/// while no distance is free, and the fingers tilted down while no azimuth is; with
+/// GraspHand::Contact the digits then closed onto the object. Invalid goals are returned too, with why.
 /// @throws InputError when the scene has no such robot or object.
 std::vector<GraspGoal> graspGoals(const scene::Scene& scene, const std::string& robot, const std::string& object,
                                   const hands::GraspMapping& mapping, const hands::GraspFamilies& families,
-                                  const Eigen::VectorXd& reference);
+                                  const Eigen::VectorXd& reference, GraspHand handPose = GraspHand::Contact);
 
 }  // namespace sinergia::experiments

@@ -26,7 +26,7 @@ void summarise(HandArmCase& c, const std::vector<PlanOutcome>& outcomes)
         time.push_back(o.metrics.value("time_s", 0.0));
         iterations.push_back(o.metrics.value("iterations", 0.0));
         checks.push_back(o.metrics.value("collision_checks", 0.0));
-        valid.push_back(o.metrics.value("valid_segments", 0.0));
+        valid.push_back(o.metrics.value("valid_motions", 0.0));  // extensions refused by their end included
         length.push_back(o.metrics.value("length_rad", 0.0));
         if (o.humanLikeness) likeness.push_back(o.humanLikeness->index);
         if (o.metrics.contains("human_likeness_hand")) hand.push_back(o.metrics["human_likeness_hand"].get<double>());
@@ -141,7 +141,7 @@ HandArmSetup prepareHandArm(const scene::Scene& scene, const HandArmStudyOptions
                                                                           report.pairs.front().first + " - " + report.pairs.front().second);
     }
     if (!stage("the start and the grasp goals on " + options.object)) return out;
-    out.goals = graspGoals(scene, options.robot, options.object, out.mapping, options.families, out.start);
+    out.goals = graspGoals(scene, options.robot, options.object, out.mapping, options.families, out.start, options.goalHand);
     {
         // how hard the query is: the straight segment from the start to each goal
         const collision::CollisionWorld world(scene.shared_from_this());
@@ -200,6 +200,7 @@ HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::Pl
         query.plan.planner = c.planner;
         query.plan.timeLimit = options.timeLimit;
         query.plan.motionOrder = options.motionOrder;
+        query.plan.metric = options.metric;
         query.plan.params = {{"range", std::to_string(options.range)}};
         if (name != "classic" && name != "unguided") {
             query.plan.params["steer"] = std::to_string(options.steer);

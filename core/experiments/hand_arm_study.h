@@ -31,11 +31,13 @@ struct HandArmStudyOptions {
     hands::PhaseSplitOptions phases;
     std::string robot = "right";
     std::string object = "soda_can";             ///< the object the goals grasp
+    GraspHand goalHand = GraspHand::Contact;     ///< how the goals' hands are posed
     int runs = 20;                               ///< per case, seeds 1 ... runs
     double timeLimit = 60.0;                     ///< [s] per run
     double range = 0.2;                          ///< [rad] extension of every planner (epsilon)
     double steer = 0.5;                          ///< SynergyRRTConnect's gamma
     planning::MotionCheckOrder motionOrder = planning::MotionCheckOrder::Halving;  ///< every case
+    planning::JointMetric metric = planning::JointMetric::Radians;                ///< every case; `range` is in it
     int partitionMinSamples = 500;               ///< the velocity partition of Q_P
     /// Also run kHandArmAblationCases after the three (where the proposed planner's samples
     /// and checks go: its multi-goal alternating connect alone, and its guidance without the
@@ -89,8 +91,8 @@ struct HandArmStudyResult : HandArmSetup {
 /// The study's demonstration stage on a hand-arm scene: records (or takes options.recording),
 /// maps, splits the phases, computes the synergies and the partition, and finds the start (home
 /// with the hand at its rest posture) and the grasp goals on options.object (invalid ones too,
-/// with why). Only options.glove, recording, families, phases, robot, object and
-/// partitionMinSamples are used. `stop` is asked between the stages (then `cancelled`).
+/// with why). Only options.glove, recording, families, phases, robot, object, goalHand
+/// and partitionMinSamples are used. `stop` is asked between the stages (then `cancelled`).
 /// @throws InputError for a scene without the robot, its `home` or the object, a start that
 ///         collides, or demonstrations that cannot be mapped or split.
 HandArmSetup prepareHandArm(const scene::Scene& scene, const HandArmStudyOptions& options,

@@ -55,6 +55,18 @@ MotionCheckOrder motionCheckOrderFromName(const std::string& name, const std::st
     throw InputError("", 0, field, "'" + name + "' is not halving or in-order");
 }
 
+const char* jointMetricName(JointMetric metric)
+{
+    return metric == JointMetric::Ranges ? "ranges" : "radians";
+}
+
+JointMetric jointMetricFromName(const std::string& name, const std::string& field)
+{
+    for (JointMetric m : {JointMetric::Radians, JointMetric::Ranges})
+        if (name == jointMetricName(m)) return m;
+    throw InputError("", 0, field, "'" + name + "' is not radians or ranges");
+}
+
 namespace {
 
 /// A run refused before planning (its start or a goal is not valid): the status and why, at the

@@ -43,6 +43,20 @@ PlanStatus planStatusFromName(const std::string& name);
 
 struct SynergyGuidance;
 
+/// The distance a planner measures between two states: its nearest neighbours, and how far one
+/// extension goes (`range`). Motions are checked at the scene's resolution in radians either way.
+enum class JointMetric {
+    Radians,  ///< Euclidean over the space's coordinates (rad)
+    /// Euclidean over the coordinates each divided by its range (upper - lower bound): every
+    /// coordinate counts as a unit interval, as Kautham plans in its controls normalized to
+    /// [0, 1]. `range` is then a fraction of those intervals.
+    Ranges,
+};
+/// "radians", "ranges".
+const char* jointMetricName(JointMetric metric);
+/// @throws InputError (field `field`) for any other name.
+JointMetric jointMetricFromName(const std::string& name, const std::string& field);
+
 /// The order in which a motion's states are checked at the motion resolution. The answer is the
 /// same either way, so are the plans; the checks a blocked motion costs are not.
 enum class MotionCheckOrder {
@@ -66,6 +80,7 @@ struct PlanRequest {
     /// How motions are checked (a planner that asks for the last free state gets the states in
     /// order whatever this says).
     MotionCheckOrder motionOrder = MotionCheckOrder::Halving;
+    JointMetric metric = JointMetric::Radians;
     /// The synergies a SynergyRRTConnect steers along (one box for the start tree, one per goal);
     /// other planners ignore it. nullptr: none.
     std::shared_ptr<const SynergyGuidance> guidance;
@@ -82,6 +97,14 @@ struct PlanMetrics {
     std::uint64_t collisionChecks = 0;  ///< configurations checked (planning only)
     std::uint64_t motionChecks = 0;  ///< segments (tree extensions) checked
     double validSegments = 0.0;      ///< [%] of checked segments that were collision-free
+    /// States the planner tested itself, outside a motion check, and found invalid. For the
+    /// RRT-Connects these are extensions refused by their end before their motion is checked
+    /// (OMPL's RRTConnect does so on its goal tree): local motions that failed, not segments.
+    std::uint64_t refusedEnds = 0;
+    /// [%] of attempted local motions that were free: free segments / (checked segments +
+    /// refusedEnds). For planners that test their random samples (PRM), refusedEnds are samples
+    /// and this rate means little; validSegments is the segments' rate.
+    double validMotions = 0.0;
     /// Segments between two regions of the space (PlanningSpace::region: the annular sectors
     /// of a SectorSpace), of those checked: their count, how many were free, and the
     /// configurations they checked; 0 in a space of one region.

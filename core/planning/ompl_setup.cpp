@@ -137,7 +137,10 @@ bool SceneValidityChecker::isValid(const ob::State* state) const
 {
     thread_local Eigen::VectorXd q;
     lift(state, q);
-    return isValidConfiguration(q);
+    // the motion validator checks its states through isValidConfiguration: here a planner asks
+    if (isValidConfiguration(q)) return true;
+    m_counters.refusedStates.fetch_add(1, std::memory_order_relaxed);
+    return false;
 }
 
 JointMotionValidator::JointMotionValidator(const ob::SpaceInformationPtr& si, const SceneValidityChecker& checker,
@@ -249,11 +252,54 @@ void CountingSampler::sampleGaussian(ob::State* state, const ob::State* mean, do
     ob::RealVectorStateSampler::sampleGaussian(state, mean, stdDev);
 }
 
-SteeredStateSpace::SteeredStateSpace(const PlanningSpace& space) : ob::RealVectorStateSpace(space.dimension()), m_space(space) {}
+WeightedStateSpace::WeightedStateSpace(int dimension, Eigen::VectorXd weights)
+    : ob::RealVectorStateSpace(unsigned(dimension)), m_weights(std::move(weights))
+{
+}
+
+double WeightedStateSpace::distance(const ob::State* a, const ob::State* b) const
+{
+    if (m_weights.size() == 0) return ob::RealVectorStateSpace::distance(a, b);
+    const double* x = a->as<StateType>()->values;
+    const double* y = b->as<StateType>()->values;
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < m_weights.size(); ++i) {
+        const double d = m_weights[i] * (x[i] - y[i]);
+        sum += d * d;
+    }
+    return std::sqrt(sum);
+}
+
+double WeightedStateSpace::getMaximumExtent() const
+{
+    if (m_weights.size() == 0) return ob::RealVectorStateSpace::getMaximumExtent();
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < m_weights.size(); ++i) {
+        const double d = m_weights[i] * (bounds_.high[size_t(i)] - bounds_.low[size_t(i)]);
+        sum += d * d;
+    }
+    return std::sqrt(sum);
+}
+
+Eigen::VectorXd metricWeights(JointMetric metric, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper)
+{
+    if (metric == JointMetric::Radians) return {};
+    Eigen::VectorXd w(lower.size());
+    for (Eigen::Index i = 0; i < w.size(); ++i) {
+        const double range = upper[i] - lower[i];
+        w[i] = range > 1e-12 ? 1.0 / range : 1.0;
+    }
+    return w;
+}
+
+SteeredStateSpace::SteeredStateSpace(const PlanningSpace& space, Eigen::VectorXd weights)
+    : WeightedStateSpace(space.dimension(), std::move(weights)), m_space(space)
+{
+}
 
 void SteeredStateSpace::interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const
 {
-    ob::RealVectorStateSpace::interpolate(from, to, t, state);
+    WeightedStateSpace::interpolate(from, to, t, state);
     // the ends themselves are kept: they are states of the trees (or samples) already
     if (t <= 0.0 || t >= 1.0) return;
     Eigen::VectorXd z = fromState(state, m_space.dimension());

@@ -27,6 +27,8 @@ struct RunCounters {
     std::atomic<std::uint64_t> motions{0};
     std::atomic<std::uint64_t> validMotions{0};
     std::atomic<std::uint64_t> samples{0};
+    /// isValid() asked by the planner (not a motion check) and false: PlanMetrics::refusedEnds.
+    std::atomic<std::uint64_t> refusedStates{0};
     /// Motions between two regions of the space (PlanningSpace::region): checked, found free,
     /// and the states they checked.
     std::atomic<std::uint64_t> regionMotions{0};
@@ -106,11 +108,28 @@ private:
     bool m_counting = true;
 };
 
+/// The planners' state space: OMPL's real vector space whose distance weighs each coordinate
+/// (JointMetric::Ranges: by 1 / its range); no weights, OMPL's own Euclidean distance.
+class WeightedStateSpace : public ob::RealVectorStateSpace {
+public:
+    WeightedStateSpace(int dimension, Eigen::VectorXd weights);
+    double distance(const ob::State* a, const ob::State* b) const override;
+    double getMaximumExtent() const override;
+    /// Empty when unweighted.
+    const Eigen::VectorXd& weights() const { return m_weights; }
+
+private:
+    Eigen::VectorXd m_weights;
+};
+
+/// The weights JointMetric gives a space of bounds [lower, upper]: empty for Radians.
+Eigen::VectorXd metricWeights(JointMetric metric, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
+
 /// A space that steers the planner (PlanningSpace::steers): every state a planner creates by
 /// interpolation (an RRT's step towards a sample or the other tree) is projected by the space.
-class SteeredStateSpace : public ob::RealVectorStateSpace {
+class SteeredStateSpace : public WeightedStateSpace {
 public:
-    explicit SteeredStateSpace(const PlanningSpace& space);
+    SteeredStateSpace(const PlanningSpace& space, Eigen::VectorXd weights);
     void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const override;
 
 private:

@@ -14,6 +14,8 @@ nlohmann::json metricsJson(const PlanResult& result)
             {"collision_checks", m.collisionChecks},
             {"motion_checks", m.motionChecks},
             {"valid_segments", m.validSegments},
+            {"refused_ends", m.refusedEnds},
+            {"valid_motions", m.validMotions},
             {"region_change_motions", m.regionChangeMotions},
             {"region_change_valid_motions", m.regionChangeValidMotions},
             {"region_change_collision_checks", m.regionChangeChecks},

@@ -135,8 +135,9 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
         d.field = std::make_shared<const SynergyField>(*request.synergyField, space, world.scene().jointNames());
         context.field = [field = d.field, dim](const ob::State* state) { return (*field)(detail::fromState(state, dim)); };
     }
-    d.stateSpace = space.steers() ? std::make_shared<detail::SteeredStateSpace>(space)
-                                  : std::make_shared<ob::RealVectorStateSpace>(dim);
+    Eigen::VectorXd weights = detail::metricWeights(request.metric, space.lowerBounds(), space.upperBounds());
+    d.stateSpace = space.steers() ? std::make_shared<detail::SteeredStateSpace>(space, std::move(weights))
+                                  : std::make_shared<detail::WeightedStateSpace>(dim, std::move(weights));
     ob::RealVectorBounds bounds(dim);
     for (int i = 0; i < dim; ++i) {
         bounds.setLow(i, space.lowerBounds()[i]);
@@ -267,6 +268,9 @@ PlanResult PlannerInstance::result(PlanStatus status, const StopToken& stop) con
     result.metrics.validSegments = d.counters.motions.load() == 0
                                        ? 100.0
                                        : 100.0 * double(d.counters.validMotions.load()) / double(d.counters.motions.load());
+    result.metrics.refusedEnds = d.counters.refusedStates.load();
+    const std::uint64_t attempted = d.counters.motions.load() + result.metrics.refusedEnds;
+    result.metrics.validMotions = attempted == 0 ? 100.0 : 100.0 * double(d.counters.validMotions.load()) / double(attempted);
     if (status == PlanStatus::Exact || status == PlanStatus::Approximate) {
         // a copy: result() may be called again and must give the same answer
         og::PathGeometric solution(*d.pdef->getSolutionPath()->as<og::PathGeometric>());

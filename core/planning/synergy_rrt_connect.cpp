@@ -20,12 +20,13 @@ struct SynergyRRTConnect::Tree {
     std::vector<int> parents;
     const synergy::SubspaceBox* box = nullptr;  ///< the tree's synergies, or nullptr
 
-    int nearest(const Eigen::VectorXd& x) const
+    /// The node nearest x in the metric of `weights` (per coordinate).
+    int nearest(const Eigen::VectorXd& x, const Eigen::VectorXd& weights) const
     {
         int best = 0;
         double bestDistance = std::numeric_limits<double>::infinity();
         for (size_t i = 0; i < nodes.size(); ++i)
-            if (const double d = (nodes[i] - x).squaredNorm(); d < bestDistance) bestDistance = d, best = int(i);
+            if (const double d = (nodes[i] - x).cwiseProduct(weights).squaredNorm(); d < bestDistance) bestDistance = d, best = int(i);
         return best;
     }
     int add(const Eigen::VectorXd& q, int parent)
@@ -60,6 +61,9 @@ void SynergyRRTConnect::setup()
     m_lower.resize(n);
     m_upper.resize(n);
     for (int i = 0; i < n; ++i) m_lower[i] = bounds.low[size_t(i)], m_upper[i] = bounds.high[size_t(i)];
+    // the space's metric (JointMetric): distances, nearest nodes and the range in it
+    const auto* weighted = dynamic_cast<const detail::WeightedStateSpace*>(space);
+    m_weights = weighted && weighted->weights().size() == n ? weighted->weights() : Eigen::VectorXd::Ones(n);
     if (!(m_range > 0.0)) m_range = 0.2;
 }
 
@@ -106,13 +110,20 @@ void SynergyRRTConnect::placeHand(const Tree& tree, Eigen::VectorXd& x)
     for (size_t j = 0; j < coords.size(); ++j) x[coords[j]] = h[Eigen::Index(j)];
 }
 
+double SynergyRRTConnect::distance(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
+{
+    return (a - b).cwiseProduct(m_weights).norm();
+}
+
 bool SynergyRRTConnect::motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const
 {
     ob::State* sa = si_->allocState();
     ob::State* sb = si_->allocState();
     detail::toState(a, sa);
     detail::toState(b, sb);
-    const bool free = si_->isValid(sb) && si_->checkMotion(sa, sb);
+    // the motion check tests the end first (MotionCheckOrder::Halving): no separate end test,
+    // which would check every free end twice and keep the blocked ones out of the motions
+    const bool free = si_->checkMotion(sa, sb);
     si_->freeState(sa);
     si_->freeState(sb);
     return free;
@@ -120,9 +131,9 @@ bool SynergyRRTConnect::motionFree(const Eigen::VectorXd& a, const Eigen::Vector
 
 int SynergyRRTConnect::extend(Tree& tree, const Eigen::VectorXd& x, bool connecting)
 {
-    const int near = tree.nearest(x);
+    const int near = tree.nearest(x, m_weights);
     const Eigen::VectorXd& from = tree.nodes[size_t(near)];
-    const double d = (x - from).norm();
+    const double d = distance(x, from);
     if (d < 1e-12) return -1;
     const Eigen::VectorXd step = d <= m_range ? x : Eigen::VectorXd(from + (m_range / d) * (x - from));
     Eigen::VectorXd q = step;
@@ -131,7 +142,7 @@ int SynergyRRTConnect::extend(Tree& tree, const Eigen::VectorXd& x, bool connect
     // back more than half of the step's progress (the target lies away from this tree's B_q,
     // e.g. beyond a box that does not overlap the other tree's), the step goes unpulled, so
     // that two trees with different synergies still meet
-    if (connecting && (q - x).norm() > d - 0.5 * std::min(d, m_range)) q = step;
+    if (connecting && distance(q, x) > d - 0.5 * std::min(d, m_range)) q = step;
     q = q.cwiseMax(m_lower).cwiseMin(m_upper);
     if ((q - from).squaredNorm() < 1e-16) return -1;
     if (!motionFree(from, q)) return -1;
@@ -149,7 +160,7 @@ bool SynergyRRTConnect::connect(Tree& a, Tree& b, int newInA, const ob::PlannerT
         const int added = extend(*mover, goal, true);
         if (added < 0) return false;
         const Eigen::VectorXd& y = mover->nodes[size_t(added)];
-        if ((y - goal).norm() <= m_range + 1e-12 && ((y - goal).squaredNorm() < 1e-18 || motionFree(y, goal))) {
+        if (distance(y, goal) <= m_range + 1e-12 && ((y - goal).squaredNorm() < 1e-18 || motionFree(y, goal))) {
             joinA = mover == &a ? added : target;
             joinB = mover == &a ? target : added;
             return true;
@@ -219,7 +230,7 @@ ob::PlannerStatus SynergyRRTConnect::solve(const ob::PlannerTerminationCondition
             double best = std::numeric_limits<double>::infinity();
             for (size_t k = 1; k < m_trees.size(); ++k) {
                 const Tree& t = *m_trees[k];
-                if (const double d = (t.nodes[size_t(t.nearest(x))] - x).squaredNorm(); d < best) best = d, chosen = m_trees[k].get();
+                if (const double d = distance(t.nodes[size_t(t.nearest(x, m_weights))], x); d < best) best = d, chosen = m_trees[k].get();
             }
             placeHand(*chosen, x);
         }
@@ -232,7 +243,7 @@ ob::PlannerStatus SynergyRRTConnect::solve(const ob::PlannerTerminationCondition
             double best = std::numeric_limits<double>::infinity();
             for (size_t k = 1; k < m_trees.size(); ++k) {
                 const Tree& t = *m_trees[k];
-                if (const double d = (t.nodes[size_t(t.nearest(active.nodes[size_t(added)]))] - active.nodes[size_t(added)]).norm(); d < best)
+                if (const double d = distance(t.nodes[size_t(t.nearest(active.nodes[size_t(added)], m_weights))], active.nodes[size_t(added)]); d < best)
                     best = d, target = m_trees[k].get();
             }
         }

@@ -67,6 +67,8 @@ private:
     void placeHand(const Tree& tree, Eigen::VectorXd& x);
     void pull(const Tree& tree, Eigen::VectorXd& q) const;
     bool motionFree(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+    /// In the space's metric (m_weights).
+    double distance(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
     bool connect(Tree& a, Tree& b, int newInA, const ompl::base::PlannerTerminationCondition& ptc, int& joinA, int& joinB);
     void storeSolution(const Tree& a, int nodeA, const Tree& b, int nodeB);
 
@@ -75,6 +77,7 @@ private:
     ompl::base::StateSamplerPtr m_sampler;
     ompl::RNG m_rng;
     Eigen::VectorXd m_lower, m_upper;
+    Eigen::VectorXd m_weights;  ///< per coordinate: ones in radians, 1 / range in JointMetric::Ranges
     double m_range = 0.2;
     double m_steer = 0.5;
     int m_alternations = 100;

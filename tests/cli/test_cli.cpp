@@ -191,6 +191,26 @@ TEST(CliPlan, MotionOrderChangesTheChecksNotThePlan)
     }
 }
 
+// --metric ranges: nearest nodes and the range over the joints each divided by its range
+TEST(CliPlan, MetricIsRecordedAndABadOneRefused)
+{
+    const std::string dir = scratchDir("metric");
+    CliRun radians = runCli("plan " + kDual + " --start pouring_start --goal pouring_goal --seed 3 --out " + dir + "/r.json");
+    CliRun ranges = runCli("plan " + kDual + " --start pouring_start --goal pouring_goal --seed 3 --metric ranges --param range=0.05 --out " +
+                           dir + "/n.json");
+    ASSERT_EQ(radians.exitCode, 0) << radians.err;
+    ASSERT_EQ(ranges.exitCode, 0) << ranges.err;
+    EXPECT_EQ(radians.json()["metric"], "radians");
+    EXPECT_EQ(ranges.json()["metric"], "ranges");
+    EXPECT_EQ(readJson(dir + "/n.json")["metadata"]["metric"], "ranges");
+    EXPECT_NE(readJson(dir + "/r.json")["waypoints"], readJson(dir + "/n.json")["waypoints"]);
+    for (const std::string& command : {"plan " + kDual + " --start home --goal assembly_goal", "reproduce --study hand-arm --out " + dir + "/hand"}) {
+        CliRun bad = runCli(command + " --metric normalized");
+        EXPECT_EQ(bad.exitCode, 2) << command;
+        EXPECT_NE(bad.err.find("--metric"), std::string::npos) << command << ": " << bad.err;
+    }
+}
+
 TEST(CliPlan, SameSeedSamePath)
 {
     const std::string dir = scratchDir("seed");

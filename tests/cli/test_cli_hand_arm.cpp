@@ -48,6 +48,8 @@ TEST(CliHandArm, ReproducesTheStudyOnASmallConfiguration)
     }
     EXPECT_EQ(summary["q"].size(), 5u);
     EXPECT_EQ(summary["motion_order"], "halving");
+    EXPECT_EQ(summary["metric"], "radians");
+    EXPECT_EQ(summary["goal_hand"], "contact");
     // the query, to plan it again: the start and one goal per family, 22 joints each
     EXPECT_EQ(summary["start"].size(), 22u);
     ASSERT_EQ(summary["goals"].size(), 4u);
@@ -56,6 +58,7 @@ TEST(CliHandArm, ReproducesTheStudyOnASmallConfiguration)
         if (g.value("valid", false)) {
             EXPECT_EQ(g["q"].size(), 22u);
         }
+        for (const char* digit : {"index", "middle", "ring", "thumb"}) EXPECT_TRUE(g["digits"][digit].contains("on_object")) << digit;
     }
     const std::string readme = readAll((fs::path(out) / "README.md").string());
     for (const char* section : {"Accumulated variance", "Phase split", "Clustering check", "classic", "mismatched", "hand Q_P"})
@@ -77,6 +80,27 @@ TEST(CliHandArm, AblationOnTheTallBoxesScene)
         EXPECT_NE(readme.find(std::string("| ") + c + " ("), std::string::npos) << c;
     }
     EXPECT_NE(readme.find("straight from the start"), std::string::npos);
+}
+
+// --goal-hand mean and --metric ranges, recorded; a bad value of either is exit 2 naming it
+TEST(CliHandArm, GoalHandAndMetricOptions)
+{
+    const std::string out = scratch("options");
+    const CliRun run = runCli("reproduce --study hand-arm --out " + out +
+                              " --runs 1 --time-limit 5 --operators 1 --repetitions 2 --goal-hand mean --metric ranges --range 0.05");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const auto summary = nlohmann::json::parse(readAll((fs::path(out) / "summary.json").string()));
+    EXPECT_EQ(summary["goal_hand"], "mean");
+    EXPECT_EQ(summary["metric"], "ranges");
+    EXPECT_DOUBLE_EQ(summary["range"].get<double>(), 0.05);
+    for (const auto& g : summary["goals"])
+        for (const char* digit : {"index", "middle", "ring", "thumb"}) EXPECT_FALSE(g["digits"][digit]["on_object"].get<bool>()) << digit;
+    const std::string readme = readAll((fs::path(out) / "README.md").string());
+    EXPECT_NE(readme.find("--goal-hand mean"), std::string::npos);
+    EXPECT_NE(readme.find("--metric ranges"), std::string::npos);
+    const CliRun bad = runCli("reproduce --study hand-arm --out " + out + " --goal-hand open");
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("--goal-hand"), std::string::npos) << bad.err;
 }
 
 // record, analyse, and the bad inputs: file, line and field, exit 2

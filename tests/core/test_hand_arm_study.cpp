@@ -37,17 +37,18 @@ experiments::HandArmStudyOptions smallStudy()
 
 // every valid goal: within limits, collision-free, the tcp at the grasp (the demonstrations'
 // approach, kGraspHeight above the can, backed off along the palm normal), the hand at its family's
-// mean final posture
+// mean final posture (GraspHand::Mean) or, by default, that posture with the digits that stop
+// short of the can closed on until one more step would touch it (GraspHand::Contact)
 TEST(HandArmStudy, GraspGoalsAreCollisionFreeGraspsOfTheCan)
 {
     const auto scene = handArmScene();
-    const auto planners = planning::PlannerRegistry::withOmplPlanners();
-    const experiments::HandArmStudyResult r = experiments::runHandArmStudy(*scene, planners, [] {
-        auto o = smallStudy();
-        o.runs = 1;
-        return o;
-    }());
+    auto options = smallStudy();
+    options.goalHand = experiments::GraspHand::Mean;
+    const experiments::HandArmSetup mean = experiments::prepareHandArm(*scene, options);
+    options.goalHand = experiments::GraspHand::Contact;
+    const experiments::HandArmSetup r = experiments::prepareHandArm(*scene, options);
     ASSERT_EQ(r.goals.size(), r.synergies.grouping.names.size());
+    ASSERT_EQ(mean.goals.size(), r.goals.size());
     const collision::CollisionWorld world(scene);
     collision::CollisionContext context(world);
     const auto& robot = scene->robots()[0];
@@ -57,8 +58,9 @@ TEST(HandArmStudy, GraspGoalsAreCollisionFreeGraspsOfTheCan)
     for (const auto& o : scene->objects())
         if (o.name == "soda_can") can = &o;
     ASSERT_NE(can, nullptr);
-    int valid = 0;
-    for (const auto& g : r.goals) {
+    int valid = 0, digitsOnCan = 0;
+    for (size_t k = 0; k < r.goals.size(); ++k) {
+        const auto& g = r.goals[k];
         if (!g.valid) {
             EXPECT_FALSE(g.why.empty());
             continue;
@@ -76,12 +78,50 @@ TEST(HandArmStudy, GraspGoalsAreCollisionFreeGraspsOfTheCan)
         const Eigen::Vector3d expected = can->shape.origin.translation() + Eigen::Vector3d(0, 0, hands::kGraspHeight) -
                                          grasp.col(2) * (g.standoff + g.backedOff);
         EXPECT_LT((pose.translation() - expected).norm(), 1e-6);
-        const hands::HandVector h =
-            hand.clamp(experiments::meanHandPosture(r.mapping, r.synergies.grouping.members(g.family), 0.95, 1.01));
-        EXPECT_LT((hand.fromRobot(g.q) - h).cwiseAbs().maxCoeff(), 1e-12);
+
+        // the mean posture, and the same placement of the arm with either hand
+        const std::vector<int> members = r.synergies.grouping.members(g.family);
+        const hands::HandVector h = hand.clamp(experiments::meanHandPosture(r.mapping, members, 0.95, 1.01));
+        ASSERT_TRUE(mean.goals[k].valid);
+        EXPECT_LT((hand.fromRobot(mean.goals[k].q) - h).cwiseAbs().maxCoeff(), 1e-12);
+        Eigen::VectorXd arm = g.q;
+        hand.toRobot(h, arm);
+        EXPECT_LT((arm - mean.goals[k].q).cwiseAbs().maxCoeff(), 1e-12);
+
+        // each digit closed k/100 of its mean closing motion further; one more step of a digit
+        // on the can touches it
+        const hands::HandVector open = hand.clamp(experiments::meanHandPosture(r.mapping, members, experiments::kGraspPreShape.first,
+                                                                               experiments::kGraspPreShape.second));
+        const hands::HandVector step = (h - open) / double(experiments::kGraspClosingSteps);
+        const hands::HandVector actual = hand.fromRobot(g.q);
+        for (int d = 0; d < hands::kDigits; ++d) {
+            const double past = g.closedPast[size_t(d)];
+            EXPECT_GE(past, 0.0);
+            EXPECT_LE(past, 1.0);
+            if (!g.onObject[size_t(d)]) {
+                EXPECT_EQ(past, 0.0) << "digit " << d << " of goal " << k << " touches nothing on the can: it keeps the mean";
+                continue;
+            }
+            ++digitsOnCan;
+            hands::HandVector further = h, next = h;
+            for (int j = 4 * d; j < 4 * d + 4; ++j) {
+                further[j] += past * double(experiments::kGraspClosingSteps) * step[j];
+                next[j] = further[j] + step[j];
+            }
+            for (int j = 4 * d; j < 4 * d + 4; ++j) EXPECT_NEAR(actual[j], hand.clamp(further)[j], 1e-9);
+            hands::HandVector closer = actual;
+            for (int j = 4 * d; j < 4 * d + 4; ++j) closer[j] = hand.clamp(next)[j];
+            Eigen::VectorXd touching = g.q;
+            hand.toRobot(closer, touching);
+            const auto report = context.check(touching);
+            EXPECT_TRUE(std::any_of(report.pairs.begin(), report.pairs.end(), [](const auto& p) {
+                return p.first == "soda_can" || p.second == "soda_can";
+            })) << "digit " << d << " of goal " << k << " one step further does not touch the can";
+        }
     }
-    // the bundled scene leaves every family's grasp room
+    // the bundled scene leaves every family's grasp room, and the fingers of most grasps reach the can
     EXPECT_EQ(valid, int(r.goals.size()));
+    EXPECT_GE(digitsOnCan, 6);
 }
 
 // proper: goal k's tree steers along its family's grasp synergies; mismatched along the next family's

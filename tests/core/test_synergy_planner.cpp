@@ -173,4 +173,78 @@ TEST(SynergyRRTConnect, IsARegistryPlannerWithDeclaredParameters)
     EXPECT_EQ(result.usedParams.at("nearest_goal_tree"), "1");
 }
 
+// JointMetric::Ranges: both RRT-Connects measure nearness and their range over the joints each
+// divided by its range (Kautham's normalized controls); Radians, in the joints' own units
+TEST(SynergyRRTConnect, BothRRTConnectsStepByTheirRangeInTheMetric)
+{
+    // y's range is four times x's: 0.05 of the ranges lets y move 0.4 m in a step, x 0.1 m
+    test::TempDir dir;
+    std::string urdf = kUrdf;
+    const std::string y = R"(<axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1")";
+    urdf.replace(urdf.find(y), y.size(), R"(<axis xyz="0 1 0"/>
+    <limit lower="-1" upper="7")");
+    dir.write("point.urdf", urdf);
+    const auto scene = scene::loadScene(dir.write("scene.yaml", "scene: long\nmotion_resolution: 0.01\nrobots:\n  - {name: point, urdf: point.urdf}\n"
+                                                                  "obstacles:\n  - {name: wall, shape: box, size: [1.2, 0.1, 0.2], pose: {position: [-0.4, 3.0, 0.0]}}\n"));
+    const collision::CollisionWorld world(scene);
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
+    const planning::JointSpace space(*scene);
+    const Eigen::Vector2d start(-0.8, -0.8), goal(-0.8, 6.5), ranges(2.0, 8.0);
+    for (const char* planner : {"RRTConnect", "SynergyRRTConnect"})
+        for (const auto metric : {planning::JointMetric::Radians, planning::JointMetric::Ranges}) {
+            planning::PlanRequest r;
+            r.planner = planner;
+            r.seed = 4;
+            r.metric = metric;
+            r.params = {{"range", "0.05"}};
+            const auto result = planning::planMotionToGoals(world, space, registry, start, {goal}, r);
+            ASSERT_EQ(result.status, PlanStatus::Exact) << planner << ": " << result.message;
+            double longest = 0.0, longestRad = 0.0;
+            for (size_t i = 1; i < result.path.waypoints.size(); ++i) {
+                const Eigen::VectorXd d = result.path.waypoints[i] - result.path.waypoints[i - 1];
+                longest = std::max(longest, metric == planning::JointMetric::Ranges ? d.cwiseQuotient(ranges).norm() : d.norm());
+                longestRad = std::max(longestRad, d.norm());
+            }
+            EXPECT_LE(longest, 0.05 + 1e-9) << planner << " " << planning::jointMetricName(metric);
+            if (metric == planning::JointMetric::Ranges) {
+                EXPECT_GT(longestRad, 0.1) << planner << ": the steps are not in the ranges' metric";
+            }
+            EXPECT_TRUE(planning::validatePath(world, result.path, scene->motionResolution()).valid);
+        }
+    EXPECT_EQ(planning::jointMetricFromName("ranges", "--metric"), planning::JointMetric::Ranges);
+    EXPECT_THROW(planning::jointMetricFromName("normalized", "--metric"), InputError);
+}
+
+// an extension refused by its end before its motion is checked (OMPL's RRTConnect on its goal
+// tree) is an attempted motion that failed: validMotions counts it, validSegments does not;
+// SynergyRRTConnect checks every extension as a motion
+TEST(SynergyRRTConnect, ExtensionsRefusedByTheirEndCountAsFailedMotions)
+{
+    Walls w;
+    const planning::JointSpace space(*w.scene);
+    bool refused = false;
+    for (const char* planner : {"RRTConnect", "SynergyRRTConnect"})
+        for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+            planning::PlanRequest r = request(seed, false);
+            r.planner = planner;
+            r.params = {{"range", "0.05"}};
+            // across the wall at x = 0
+            const auto result = planning::planMotionToGoals(*w.world, space, w.registry, Eigen::Vector2d(-0.5, -0.5),
+                                                            {Eigen::Vector2d(0.5, -0.5)}, r);
+            ASSERT_EQ(result.status, PlanStatus::Exact);
+            const auto& m = result.metrics;
+            const double free = m.validSegments * double(m.motionChecks) / 100.0;
+            EXPECT_NEAR(m.validMotions, 100.0 * free / double(m.motionChecks + m.refusedEnds), 1e-9);
+            if (std::string(planner) == "SynergyRRTConnect") {
+                EXPECT_EQ(m.refusedEnds, 0u);
+                EXPECT_DOUBLE_EQ(m.validMotions, m.validSegments);
+            } else if (m.refusedEnds > 0) {
+                refused = true;
+                EXPECT_LT(m.validMotions, m.validSegments);
+            }
+        }
+    EXPECT_TRUE(refused) << "RRTConnect's goal tree never met the wall: the test does not test";
+}
+
 }  // namespace
