@@ -66,9 +66,9 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
                        "[--resolution RAD] [--motion-order halving|in-order] [--metric radians|ranges] [--partition velocity.json] [--out path.json]\n"
                        "   or: sinergia-cli plan PROBLEM.xml --query N [--planner NAME] [--param k=v]... [--seed N] "
                        "[--time-limit S] [--resolution RAD] [--motion-order halving|in-order] [--metric radians|ranges] [--out path.json]   (a Kautham "
-                       "problem's query N: its planner, parameters and controls unless given, distances over its normalized controls)\n"
+                       "problem's query N: its planner, parameters and controls unless given)\n"
                        "  --metric: the distance of nearest nodes and of a planner's range: radians (default), or ranges (each joint or\n"
-                       "  coordinate divided by its range, as Kautham's controls in [0, 1]; a Kautham problem's default)"});
+                       "  coordinate divided by its range: every coordinate a unit interval)"});
     experiments::PlanQuery query;
     query.plan.planner = cli.option("planner").value_or("RRTConnect");
     query.plan.params = parseParams(cli.all("param"));
@@ -100,7 +100,6 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
         }
         if (!cli.option("time-limit")) query.plan.timeLimit = settings.plan.timeLimit;
         if (!cli.flag("simplify")) query.plan.simplify = settings.plan.simplify;
-        if (!cli.option("metric")) query.plan.metric = settings.plan.metric;  // its Range is in its controls' units
         scene = prepared.scene;
         basis = prepared.basis;
         kauthamTree = prepared.synergyTree;

@@ -141,8 +141,8 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
                        "  proper synergies and the goal tree nearest each sample extending (proper_nearest)\n"
                        "  --goal-hand: contact (default) closes each digit the family's mean posture leaves short of the object on\n"
                        "  until it would touch it; mean keeps the mean posture\n"
-                       "  --metric: ranges measures distances (nearest nodes, --range) over the joints each divided by its range, as\n"
-                       "  Kautham's normalized controls do; radians (default) in rad\n"});
+                       "  --metric: ranges measures distances (nearest nodes, --range) over the joints each divided by its range;\n"
+                       "  radians (default) in rad\n"});
     const std::string scenePath = cli.positionals().empty() ? std::string(SINERGIA_HAND_ARM_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
     const auto scene = scene::loadScene(scenePath);

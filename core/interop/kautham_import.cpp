@@ -74,8 +74,6 @@ KauthamPlanSettings kauthamPlanSettings(const scene::KauthamProblem& problem, co
     auto declares = [&](const std::string& name) {
         return info && std::any_of(info->params.begin(), info->params.end(), [&](const auto& p) { return p.name == name; });
     };
-    // Kautham plans in its controls normalized to [0, 1]: its Range is a distance there
-    s.plan.metric = planning::JointMetric::Ranges;
     // Kautham's RRT and RRT-Connect wrappers extend by 0.05 unless told otherwise
     if ((s.plan.planner == "RRT" || s.plan.planner == "RRTConnect") && declares("range")) s.plan.params["range"] = "0.05";
     for (auto [name, value] : problem.parameters) {
@@ -271,7 +269,6 @@ KauthamImportFiles writeKauthamImport(const std::string& folder, const scene::Ka
     if (settings.plan.params.empty()) planner << " {}";
     planner << "\n";
     for (const auto& [k, v] : settings.plan.params) planner << "  " << k << ": " << v << "\n";
-    planner << "metric: " << planning::jointMetricName(settings.plan.metric) << "   # distances over the controls in [0, 1] (plan --metric)\n";
     planner << "time_limit: " << settings.plan.timeLimit << "\nsimplify: " << (settings.plan.simplify ? "true" : "false") << "\n";
     planner << "kautham_motion_step: " << plan.kauthamMotionStep << "   # OMPL's longest valid segment in Kautham's C-space\n";
     planner << "queries:\n";

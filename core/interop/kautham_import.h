@@ -24,9 +24,7 @@ struct KauthamPlanSettings {
 /// base planner, named in a warning), and its parameters too ("Range" ->
 /// range, "Goal Bias" -> goal_bias, "Max Planning Time" -> the time limit, "Simplify Solution" ->
 /// simplify; a leading '_' is dropped). Kautham's defaults hold where the file gives none:
-/// a 10 s limit, simplification on, Range 0.05 for its RRTs. Distances are over the space's
-/// coordinates each divided by its range (planning::JointMetric::Ranges): Kautham's controls in
-/// [0, 1], in which its Range is given.
+/// a 10 s limit, simplification on, Range 0.05 for its RRTs.
 KauthamPlanSettings kauthamPlanSettings(const scene::KauthamProblem& problem, const planning::PlannerRegistry& registry);
 
 /// The controls as a synergy basis over the scene's joints: mean = the configuration at

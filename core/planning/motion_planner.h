@@ -48,8 +48,10 @@ struct SynergyGuidance;
 enum class JointMetric {
     Radians,  ///< Euclidean over the space's coordinates (rad)
     /// Euclidean over the coordinates each divided by its range (upper - lower bound): every
-    /// coordinate counts as a unit interval, as Kautham plans in its controls normalized to
-    /// [0, 1]. `range` is then a fraction of those intervals.
+    /// coordinate counts as a unit interval, so a UR5 joint (2 pi) weighs less per radian than
+    /// an Allegro finger joint (about 1.5 rad). `range` is then a fraction of those intervals.
+    /// (Kautham samples its controls in [0, 1] but measures distances in the joints' own units,
+    /// with per-link weights of 1 by default: Radians.)
     Ranges,
 };
 /// "radians", "ranges".
