@@ -36,12 +36,12 @@ void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyRes
 {
     std::ostringstream csv;
     csv << std::setprecision(10)
-        << "case,query,demonstration,seed,status,time_s,iterations,collision_checks,connect_collision_checks,motion_checks,tree_nodes,connect_time_s,start_snapped,goal_snapped,valid_segments_pct,arm_length_rad,base_path_m,sector_changes,sector_change_motions,sector_change_valid_motions,sector_change_collision_checks,message\n";
+        << "case,query,demonstration,seed,status,time_s,iterations,collision_checks,connect_collision_checks,motion_checks,tree_nodes,connect_time_s,start_snapped,goal_snapped,valid_segments_pct,valid_motions_pct,arm_length_rad,base_path_m,sector_changes,sector_change_motions,sector_change_valid_motions,sector_change_collision_checks,message\n";
     for (const auto& run : r.runs)
         csv << run.planner << "," << run.query << "," << r.queries[size_t(run.query)].demonstration + 1 << "," << run.seed << ","
             << planning::planStatusName(run.status) << "," << run.timeSeconds << "," << run.iterations << "," << run.collisionChecks
             << "," << run.connectChecks << "," << run.motionChecks << "," << run.treeNodes << "," << run.connectSeconds << "," << run.startSnapped << "," << run.goalSnapped
-            << "," << run.validSegments << "," << run.armLengthRad << "," << run.basePathM << "," << run.sectorChanges << ","
+            << "," << run.validSegments << "," << run.validMotions << "," << run.armLengthRad << "," << run.basePathM << "," << run.sectorChanges << ","
             << run.sectorChangeMotions << "," << run.sectorChangeValidMotions << "," << run.sectorChangeChecks << ",\"" << run.message << "\"\n";
     writeFileAtomically(path, csv.str());
 }

@@ -28,7 +28,7 @@ MobileBaseCase summariseMobileBaseCase(const std::string& name, const std::vecto
 {
     MobileBaseCase c;
     c.name = name;
-    std::vector<double> time, iterations, checks, valid, length, basePath;
+    std::vector<double> time, iterations, checks, valid, validMotions, length, basePath;
     double motions = 0, allChecks = 0, changes = 0, changesValid = 0, changeChecks = 0;
     for (const auto& r : runs) {
         if (r.planner != name) continue;
@@ -44,12 +44,13 @@ MobileBaseCase summariseMobileBaseCase(const std::string& name, const std::vecto
         iterations.push_back(double(r.iterations));
         checks.push_back(double(r.collisionChecks));
         valid.push_back(r.validSegments);
+        validMotions.push_back(r.validMotions);
         length.push_back(r.armLengthRad);
         basePath.push_back(r.basePathM);
     }
     c.successRate = c.runs ? double(c.solved) / double(c.runs) : 0.0;
     c.time = spreadOf(time), c.iterations = spreadOf(iterations), c.checks = spreadOf(checks);
-    c.validSegments = spreadOf(valid), c.length = spreadOf(length), c.basePath = spreadOf(basePath);
+    c.validSegments = spreadOf(valid), c.validMotions = spreadOf(validMotions), c.length = spreadOf(length), c.basePath = spreadOf(basePath);
     c.sectorChangeMotionShare = motions > 0 ? changes / motions : 0.0;
     c.sectorChangeValidRate = changes > 0 ? changesValid / changes : 0.0;
     c.sectorChangeCheckShare = allChecks > 0 ? changeChecks / allChecks : 0.0;
@@ -152,6 +153,7 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
             run.startSnapped = m.value("start_snapped", true);
             run.goalSnapped = m.value("goal_snapped", true);
             run.validSegments = m.value("valid_segments", 0.0);
+            run.validMotions = m.value("valid_motions", 0.0);
             run.sectorChangeMotions = m.value("region_change_motions", std::uint64_t(0));
             run.sectorChangeValidMotions = m.value("region_change_valid_motions", std::uint64_t(0));
             run.sectorChangeChecks = m.value("region_change_collision_checks", std::uint64_t(0));
@@ -183,6 +185,7 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
         nlohmann::json& j = cases[c.name];
         j = {{"success_rate", c.successRate},
              {"valid_segment_rate", c.validSegments.mean / 100.0},
+             {"valid_motion_rate", c.validMotions.mean / 100.0},
              {"sector_change_motion_share", c.sectorChangeMotionShare},
              {"sector_change_valid_rate", c.sectorChangeValidRate},
              {"sector_change_check_share", c.sectorChangeCheckShare},

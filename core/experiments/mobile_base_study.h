@@ -64,6 +64,7 @@ struct MobileBaseRun {
     double connectSeconds = 0.0;        ///< of timeSeconds: checking the connecting segments
     bool startSnapped = true, goalSnapped = true;  ///< proposed: the start (goal) joined to its sector's B_p (else it roots its tree itself)
     double validSegments = 0.0;         ///< [%]
+    double validMotions = 0.0;          ///< [%] extensions refused by their end included (PlanMetrics::validMotions)
     double armLengthRad = 0.0;          ///< sum of |delta theta| of the 12 arm joints along the path
     double basePathM = 0.0;             ///< length of the base's path on the floor [m]
     int sectorChanges = 0;              ///< proposed: times the path's base enters another sector
@@ -80,6 +81,7 @@ struct MobileBaseCase : RunFigures {
     int runs = 0, solved = 0;
     double successRate = 0.0;            ///< [0, 1]
     Spread validSegments;  ///< [%]
+    Spread validMotions;   ///< [%] PlanMetrics::validMotions
     Spread basePath;       ///< [m]
     /// Over all runs: of the motions checked, the share between two sectors, the share of
     /// those that were free, and their share of the collision checks (0 for the full space)

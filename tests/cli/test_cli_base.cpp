@@ -216,6 +216,9 @@ TEST(CliBase, ReproduceMobileBaseStudy)
         EXPECT_EQ(c["success_rate"], 1.0) << name;
         EXPECT_GT(c["valid_segment_rate"].get<double>(), 0.0);
         EXPECT_LE(c["valid_segment_rate"].get<double>(), 1.0);
+        // extensions refused by their end count as failed motions: never a higher rate
+        EXPECT_GT(c["valid_motion_rate"].get<double>(), 0.0) << name;
+        EXPECT_LE(c["valid_motion_rate"].get<double>(), c["valid_segment_rate"].get<double>() + 1e-12) << name;
     }
     EXPECT_EQ(summary["pca"], "base+arms");
     EXPECT_EQ(summary["motion_order"], "halving");
