@@ -22,6 +22,7 @@ struct PlanSettings {
     double resolution;
     bool humanLikeness;
     std::string motionOrder;  ///< "halving" or "in-order"
+    std::string metric;       ///< "radians" or "ranges"
 };
 
 /// Planner parameters as text, as the CLI's --param k=v gives them (numbers and bools accepted).
@@ -48,6 +49,7 @@ py::tuple runQuery(PyScene& self, experiments::PlanQuery& query, const PlanSetti
     if (settings.resolution < 0.0) throw InputError("", 0, "resolution", "must not be negative");
     query.motionResolution = settings.resolution;
     query.plan.motionOrder = planning::motionCheckOrderFromName(settings.motionOrder, "motion_order");
+    query.plan.metric = planning::jointMetricFromName(settings.metric, "metric");
     query.partition = settings.humanLikeness ? self.freePartition() : nullptr;
     self.planners().resolveParams(query.plan.planner, query.plan.params);  // bad input before any work
 
@@ -77,25 +79,26 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
 {
     scene.def("plan", [](PyScene& self, const py::handle& start, const py::handle& goal, const std::string& planner, std::uint32_t seed,
                          const py::object& basis, int pmds, double timeLimit, bool simplify, const py::dict& params, double resolution,
-                         bool humanLikeness, const std::string& motionOrder) {
+                         bool humanLikeness, const std::string& motionOrder, const std::string& metric) {
         experiments::PlanQuery query;
         query.kind = experiments::PlanQuery::Kind::PointToPoint;
         query.start = configurationArg(self.scene(), start, "start");
         query.goal = configurationArg(self.scene(), goal, "goal");
         query.basis = basisArg(basis);
         query.pmds = pmds;
-        return runQuery(self, query, {planner, seed, timeLimit, simplify, params, resolution, humanLikeness, motionOrder});
+        return runQuery(self, query, {planner, seed, timeLimit, simplify, params, resolution, humanLikeness, motionOrder, metric});
     }, py::arg("start"), py::arg("goal"), py::arg("planner") = "RRTConnect", py::arg("seed") = 1, py::arg("basis") = py::none(),
        py::arg("pmds") = 0, py::arg("time_limit") = 10.0, py::arg("simplify") = false, py::arg("params") = py::dict(),
-       py::arg("resolution") = 0.0, py::arg("human_likeness") = true, py::arg("motion_order") = "halving",
+       py::arg("resolution") = 0.0, py::arg("human_likeness") = true, py::arg("motion_order") = "halving", py::arg("metric") = "radians",
        "Plans start -> goal (names or arrays) as sinergia-cli plan does: (path (k, dof), metrics dict).\n"
        "With a basis, in its B_q (pmds of them, 0: its q) from the start's projection to the goal's, joined by\n"
        "straight segments. The path is empty unless a solution was found (metrics['status']). Same seed, same\n"
        "path. Q_P against the scene's Free-movement partition when it names one and human_likeness is set.\n"
-       "motion_order: 'halving' (the end first, then coarse to fine) or 'in-order' (the same plan, more checks).");
+       "motion_order: 'halving' (the end first, then coarse to fine) or 'in-order' (the same plan, more checks).\n"
+       "metric: 'radians', or 'ranges' (nearest nodes and the range over the joints each divided by its range).");
     scene.def("plan_task", [](PyScene& self, const std::string& task, const py::object& basis, int pmds, int queries, int select,
                               int threads, const std::string& planner, std::uint32_t seed, double timeLimit, const py::dict& params,
-                              double resolution, bool humanLikeness, const std::string& motionOrder) {
+                              double resolution, bool humanLikeness, const std::string& motionOrder, const std::string& metric) {
         if (!self.scene().task(task)) throw InputError("", 0, "task", "no task '" + task + "' in the scene");
         experiments::PlanQuery query;
         query.kind = experiments::PlanQuery::Kind::Task;
@@ -105,11 +108,11 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
         query.threads = threads;
         query.queries.sampled = queries;
         query.queries.selected = select;
-        return runQuery(self, query, {planner, seed, timeLimit, false, params, resolution, humanLikeness, motionOrder});
+        return runQuery(self, query, {planner, seed, timeLimit, false, params, resolution, humanLikeness, motionOrder, metric});
     }, py::arg("task"), py::arg("basis") = py::none(), py::arg("pmds") = 0, py::arg("queries") = 100, py::arg("select") = 10,
        py::arg("threads") = 1, py::arg("planner") = "RRTConnect", py::arg("seed") = 1, py::arg("time_limit") = 10.0,
        py::arg("params") = py::dict(), py::arg("resolution") = 0.0, py::arg("human_likeness") = true,
-       py::arg("motion_order") = "halving",
+       py::arg("motion_order") = "halving", py::arg("metric") = "radians",
        "Plans a task's queries (seed 001, §III-B) as sinergia-cli plan --task does: (path, metrics).");
     scene.def("demonstrate", [](PyScene& self, const std::string& task, int operators, int executions, std::uint32_t seed,
                                 bool collisionAware) {

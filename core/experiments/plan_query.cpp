@@ -304,6 +304,7 @@ PlanOutcome runPlanQuery(const scene::Scene& scene, const planning::PlannerRegis
     out.metrics["space"] = out.space;
     out.metrics["motion_resolution"] = out.motionResolution;
     out.metrics["motion_order"] = planning::motionCheckOrderName(query.plan.motionOrder);
+    out.metrics["metric"] = planning::jointMetricName(query.plan.metric);
     if (out.status != PlanStatus::Exact && out.status != PlanStatus::Approximate) out.path = {};
     if (query.partition && out.solved() && out.path.waypoints.size() >= 2 && out.path.lengthL1() > 0) {
         out.humanLikeness = synergy::humanLikeness(*query.partition, out.path.waypoints, out.path.jointNames);

@@ -119,6 +119,17 @@ def test_motion_order_changes_the_checks_not_the_path(dual):
         dual.plan("home", "assembly_goal", motion_order="sideways")
 
 
+def test_metric_is_passed_and_a_bad_one_refused(dual):
+    a, ma = dual.plan("pouring_start", "pouring_goal", seed=3)
+    b, mb = dual.plan("pouring_start", "pouring_goal", seed=3, metric="ranges", params={"range": 0.05})
+    assert ma["metric"] == "radians" and mb["metric"] == "ranges"
+    assert mb["solved"]
+    assert a.shape != b.shape or not np.array_equal(a, b)
+    assert 0.0 <= mb["valid_motions"] <= mb["valid_segments"]
+    with pytest.raises(sinergia.InputError, match="metric"):
+        dual.plan("home", "assembly_goal", metric="normalized")
+
+
 def test_plan_in_a_basis(dual):
     rng = np.random.default_rng(1)
     home, goal = dual.configurations["home"], dual.configurations["assembly_goal"]
