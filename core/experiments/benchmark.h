@@ -78,6 +78,9 @@ struct RunRecord {
     double connectChecks = 0;   ///< checks of the connecting segments (included in collisionChecks)
     double iterations = 0, treeNodes = 0, collisionChecks = 0, totalCollisionChecks = 0;
     double validSegments = 0.0, lengthRad = 0.0, pathInSubspace = 0.0, peakMemoryMb = 0.0;
+    /// [%] PlanMetrics::validMotions (extensions refused by their end count as failed); -1 in
+    /// records written before it was kept
+    double validMotions = -1.0;
     int dimension = 0, pmds = 0, winner = -1, threads = 1, jobs = 1, queriesKept = 0;
     /// Of the N_c sampled queries: with collision-free IK at start and goal; rejected as
     /// farther than the threshold, with c'_s or c'_g in collision, with a colliding c -> c' segment.
@@ -126,7 +129,7 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
 struct CaseSummary {
     BenchmarkCase benchCase;
     int runs = 0, solved = 0, pmds = 0, dimension = 0;
-    std::map<std::string, double> mean, median;  ///< time_ms, cpu_ms, tree_nodes, length_rad, valid_segments, collision_checks, path_in_subspace, human_likeness
+    std::map<std::string, double> mean, median;  ///< time_ms, cpu_ms, tree_nodes, length_rad, valid_segments, valid_motions, collision_checks, path_in_subspace, human_likeness
 };
 std::vector<CaseSummary> summarize(const std::vector<RunRecord>& records);
 

@@ -246,6 +246,7 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
                 record.collisionChecks = double(m.collisionChecks);
                 record.totalCollisionChecks = double(result.totalCollisionChecks);
                 record.validSegments = m.validSegments;
+                record.validMotions = m.validMotions;
                 record.lengthRad = m.lengthRad;
                 record.peakMemoryMb = m.peakMemoryMb;
                 record.pathInSubspace = result.pathInSubspace;

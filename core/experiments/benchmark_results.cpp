@@ -69,7 +69,7 @@ nlohmann::json RunRecord::toJson() const
             {"params", benchCase.params}, {"run", run}, {"seed", seed}, {"status", status}, {"time_s", timeSeconds}, {"cpu_s", cpuSeconds},
             {"planning_cpu_s", planningCpuSeconds}, {"connect_checks", connectChecks},
             {"iterations", iterations}, {"tree_nodes", treeNodes}, {"collision_checks", collisionChecks},
-            {"total_collision_checks", totalCollisionChecks}, {"valid_segments", validSegments}, {"length_rad", lengthRad},
+            {"total_collision_checks", totalCollisionChecks}, {"valid_segments", validSegments}, {"valid_motions", validMotions}, {"length_rad", lengthRad},
             {"path_in_subspace", pathInSubspace}, {"peak_memory_mb", peakMemoryMb}, {"dimension", dimension},
             {"pmds", pmds}, {"winner", winner}, {"threads", threads}, {"jobs", jobs}, {"queries_kept", queriesKept},
             {"queries_valid", queriesValid}, {"queries_too_far", queriesTooFar},
@@ -100,6 +100,7 @@ RunRecord RunRecord::fromJson(const nlohmann::json& j, const std::string& file)
         r.collisionChecks = j.at("collision_checks");
         r.totalCollisionChecks = j.at("total_collision_checks");
         r.validSegments = j.at("valid_segments");
+        r.validMotions = j.value("valid_motions", -1.0);
         r.lengthRad = j.at("length_rad");
         r.pathInSubspace = j.at("path_in_subspace");
         r.peakMemoryMb = j.at("peak_memory_mb");
@@ -145,6 +146,7 @@ std::vector<CaseSummary> summarize(const std::vector<RunRecord>& records)
         v["tree_nodes"].push_back(r.treeNodes);
         v["length_rad"].push_back(r.lengthRad);
         v["valid_segments"].push_back(r.validSegments);
+        if (r.validMotions >= 0) v["valid_motions"].push_back(r.validMotions);
         v["collision_checks"].push_back(r.collisionChecks);
         v["path_in_subspace"].push_back(r.pathInSubspace);
         if (r.humanLikeness >= 0) v["human_likeness"].push_back(r.humanLikeness);
@@ -203,6 +205,9 @@ void writeBenchmarkResults(const std::string& directory, const Experiment& exper
         {"# of tree nodes", metric("tree_nodes", 2)},
         {"Solution length [rad]", metric("length_rad", 3)},
         {"Valid segments [%]", metric("valid_segments", 2)},
+        {"Valid motions, refused ends counted [%]", [metric](const CaseSummary& s, bool median) {
+             return (median ? s.median : s.mean).count("valid_motions") ? metric("valid_motions", 2)(s, median) : std::string("-");
+         }},
         {"# of collision checks", metric("collision_checks", 2)},
         {"of which on c_s -> c'_s, c'_g -> c_g", metric("connect_checks", 2)},
         {"Path in B_q [%]", metric("path_in_subspace", 2)},

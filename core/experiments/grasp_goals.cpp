@@ -86,11 +86,14 @@ void closeOntoObject(GraspGoal& goal, collision::CollisionContext& context, cons
                 }
         if (!stopped) break;  // a contact no digit is in: cannot come from closing them
     }
-    // a digit that reaches nothing on the object keeps the mean, if the others allow it
+    // a digit that reaches nothing on the object goes back to the mean, unless that touches
+    // something (another digit closed past it): each kept configuration is free
     Steps kept = at;
-    for (int d = 0; d < hands::kDigits; ++d)
-        if (!onObject[size_t(d)]) kept[size_t(d)] = 0;
-    if (pose(kept).inCollision) kept = at;
+    for (int d = 0; d < hands::kDigits; ++d) {
+        if (onObject[size_t(d)] || kept[size_t(d)] == 0) continue;
+        kept[size_t(d)] = 0;
+        if (pose(kept).inCollision) kept[size_t(d)] = at[size_t(d)];
+    }
     pose(kept);
     goal.q = q;
     for (int d = 0; d < hands::kDigits; ++d) {
@@ -101,7 +104,8 @@ void closeOntoObject(GraspGoal& goal, collision::CollisionContext& context, cons
 
 }  // namespace
 
-hands::HandVector meanHandPosture(const hands::GraspMapping& mapping, const std::vector<int>& types, double from, double until)
+hands::HandVector meanHandPosture(const hands::GraspMapping& mapping, const std::vector<int>& types, double from, double until,
+                                  long long* samples)
 {
     hands::HandVector sum = hands::HandVector::Zero();
     long long count = 0;
@@ -112,6 +116,7 @@ hands::HandVector meanHandPosture(const hands::GraspMapping& mapping, const std:
         for (int j = 0; j < hands::kHandJoints; ++j) sum[j] += mapping.joints.samples(r, mapping.handColumns[size_t(j)]);
         ++count;
     }
+    if (samples) *samples = count;
     return count > 0 ? hands::HandVector(sum / double(count)) : sum;
 }
 
@@ -147,7 +152,9 @@ std::vector<GraspGoal> graspGoals(const scene::Scene& scene, const std::string& 
         goal.graspType = members.empty() ? 0 : members.front();
         goal.standoff = hands::graspStandoff(goal.graspType, width);
         const hands::HandVector h = hand.clamp(meanHandPosture(mapping, members, 0.95, 1.01));
-        const hands::HandVector open = hand.clamp(meanHandPosture(mapping, members, kGraspPreShape.first, kGraspPreShape.second));
+        long long preShapeSamples = 0;
+        const hands::HandVector open =
+            hand.clamp(meanHandPosture(mapping, members, kGraspPreShape.first, kGraspPreShape.second, &preShapeSamples));
         goal.why = "no IK solution within the limits";
         bool collided = false;
         // the object is a body of revolution about its vertical axis: the approach turned about
@@ -192,7 +199,9 @@ std::vector<GraspGoal> graspGoals(const scene::Scene& scene, const std::string& 
             if (goal.valid) break;
         }
         if (goal.valid) goal.why.clear();
-        if (goal.valid && handPose == GraspHand::Contact) closeOntoObject(goal, context, hand, robot, objectName, open, h);
+        // no pre-shape samples (an imported recording without them): no closing motion to follow
+        if (goal.valid && handPose == GraspHand::Contact && preShapeSamples > 0)
+            closeOntoObject(goal, context, hand, robot, objectName, open, h);
         goals.push_back(goal);
     }
     return goals;

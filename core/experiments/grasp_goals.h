@@ -21,8 +21,9 @@ enum class GraspHand {
     /// The family's mean final posture, then every digit that stops short of the object closed
     /// further along its own closing motion (from the family's pre-shape, t^ in [0.55, 0.65), to
     /// that mean), up to as far again, to the last step before it touches the object: the
-    /// fingers on the object, as a grasp holds it. A digit that would touch nothing else first
-    /// or reaches nothing keeps the mean.
+    /// fingers on the object, as a grasp holds it. A digit that touches something else first,
+    /// or nothing, goes back to the mean (unless a digit closed past it is then in the way).
+    /// Without samples in the pre-shape window there is no closing motion: the mean is kept.
     Contact,
     /// The family's mean final posture: the virtual glove does not model contact, and its
     /// postures leave the digits up to a few centimetres off the object.
@@ -68,8 +69,10 @@ constexpr int kGraspClosingSteps = 100;
 constexpr std::pair<double, double> kGraspPreShape{0.55, 0.65};
 
 /// The hand's mean posture [rad] (Allegro order) over the samples with t^ >= `from` of the
-/// grasp types in `types` (the final grasp posture; t^ < `until` for the start posture).
-hands::HandVector meanHandPosture(const hands::GraspMapping& mapping, const std::vector<int>& types, double from, double until);
+/// grasp types in `types` (the final grasp posture; t^ < `until` for the start posture); zero
+/// when no sample falls there. `samples`, when given, gets how many did.
+hands::HandVector meanHandPosture(const hands::GraspMapping& mapping, const std::vector<int>& types, double from, double until,
+                                  long long* samples = nullptr);
 
 /// One goal per family on the scene object `object`: the palm as the demonstrations approach it (hands::graspOrientation, kGraspHeight above the centre)
 /// (hands::graspStandoff of the family's first type, object width 2 x its radius), the arm by the

@@ -50,6 +50,9 @@ enum class JointMetric {
     /// Euclidean over the coordinates each divided by its range (upper - lower bound): every
     /// coordinate counts as a unit interval, so a UR5 joint (2 pi) weighs less per radian than
     /// an Allegro finger joint (about 1.5 rad). `range` is then a fraction of those intervals.
+    /// Every use of the space's distance follows: RRT*'s and BiTRRT's costs and the path
+    /// simplifier's shortening are weighted lengths too; OMPL's samplers near a state (EST, SBL,
+    /// KPIECE1) still draw within a box of that distance in the coordinates' own units.
     /// (Kautham samples its controls in [0, 1] but measures distances in the joints' own units,
     /// with per-link weights of 1 by default: Radians.)
     Ranges,

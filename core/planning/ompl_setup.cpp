@@ -10,6 +10,8 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 namespace sinergia::planning {
 namespace {
@@ -255,6 +257,16 @@ void CountingSampler::sampleGaussian(ob::State* state, const ob::State* mean, do
 WeightedStateSpace::WeightedStateSpace(int dimension, Eigen::VectorXd weights)
     : ob::RealVectorStateSpace(unsigned(dimension)), m_weights(std::move(weights))
 {
+    if (m_weights.size() != 0 && m_weights.size() != dimension)
+        throw std::logic_error("WeightedStateSpace: " + std::to_string(m_weights.size()) + " weights for " + std::to_string(dimension) +
+                               " coordinates");
+}
+
+double WeightedStateSpace::getMeasure() const
+{
+    double measure = ob::RealVectorStateSpace::getMeasure();
+    for (Eigen::Index i = 0; i < m_weights.size(); ++i) measure *= m_weights[i];
+    return measure;
 }
 
 double WeightedStateSpace::distance(const ob::State* a, const ob::State* b) const

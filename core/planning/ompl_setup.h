@@ -115,6 +115,8 @@ public:
     WeightedStateSpace(int dimension, Eigen::VectorXd weights);
     double distance(const ob::State* a, const ob::State* b) const override;
     double getMaximumExtent() const override;
+    /// The bounds' volume in the weighted metric (RRT*'s connection radius, informed sampling).
+    double getMeasure() const override;
     /// Empty when unweighted.
     const Eigen::VectorXd& weights() const { return m_weights; }
 

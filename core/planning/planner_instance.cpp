@@ -199,6 +199,7 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
     d.counters.states = 0;
     d.counters.motions = 0;
     d.counters.validMotions = 0;
+    d.counters.refusedStates = 0;
     d.counters.regionMotions = 0;
     d.counters.regionValidMotions = 0;
     d.counters.regionStates = 0;
@@ -300,7 +301,7 @@ PlanResult PlannerInstance::result(PlanStatus status, const StopToken& stop) con
                 throw;
             }
             m_impl->counters.abort = nullptr;
-            // OMPL shortens in its Euclidean metric; keep the result only when it is not longer
+            // OMPL shortens in the space's metric (JointMetric); keep the result only when it is not longer
             // in the seeds' (sum of joint changes)
             if (lifted(shortened).lengthL1() <= result.metrics.lengthBeforeSimplifyRad) solution = shortened;
             result.metrics.simplifySeconds = std::chrono::duration<double>(Clock::now() - begin).count();

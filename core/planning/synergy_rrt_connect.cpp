@@ -121,8 +121,9 @@ bool SynergyRRTConnect::motionFree(const Eigen::VectorXd& a, const Eigen::Vector
     ob::State* sb = si_->allocState();
     detail::toState(a, sa);
     detail::toState(b, sb);
-    // the motion check tests the end first (MotionCheckOrder::Halving): no separate end test,
-    // which would check every free end twice and keep the blocked ones out of the motions
+    // the motion check tests the end first (MotionCheckOrder::Halving; InOrder: last): no
+    // separate end test, which would check every free end twice and keep the blocked ones out
+    // of the motions
     const bool free = si_->checkMotion(sa, sb);
     si_->freeState(sa);
     si_->freeState(sb);

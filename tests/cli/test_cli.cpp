@@ -195,7 +195,7 @@ TEST(CliPlan, MotionOrderChangesTheChecksNotThePlan)
 TEST(CliPlan, MetricIsRecordedAndABadOneRefused)
 {
     const std::string dir = scratchDir("metric");
-    CliRun radians = runCli("plan " + kDual + " --start pouring_start --goal pouring_goal --seed 3 --out " + dir + "/r.json");
+    CliRun radians = runCli("plan " + kDual + " --start pouring_start --goal pouring_goal --seed 3 --param range=0.05 --out " + dir + "/r.json");
     CliRun ranges = runCli("plan " + kDual + " --start pouring_start --goal pouring_goal --seed 3 --metric ranges --param range=0.05 --out " +
                            dir + "/n.json");
     ASSERT_EQ(radians.exitCode, 0) << radians.err;

@@ -53,13 +53,15 @@ TEST(CliHandArm, ReproducesTheStudyOnASmallConfiguration)
     // the query, to plan it again: the start and one goal per family, 22 joints each
     EXPECT_EQ(summary["start"].size(), 22u);
     ASSERT_EQ(summary["goals"].size(), 4u);
+    int onObject = 0;
     for (const auto& g : summary["goals"]) {
         EXPECT_TRUE(g.contains("family"));
         if (g.value("valid", false)) {
             EXPECT_EQ(g["q"].size(), 22u);
         }
-        for (const char* digit : {"index", "middle", "ring", "thumb"}) EXPECT_TRUE(g["digits"][digit].contains("on_object")) << digit;
+        for (const char* digit : {"index", "middle", "ring", "thumb"}) onObject += g["digits"][digit]["on_object"].get<bool>() ? 1 : 0;
     }
+    EXPECT_GE(onObject, 3) << "the default goals close the fingers onto the can";
     const std::string readme = readAll((fs::path(out) / "README.md").string());
     for (const char* section : {"Accumulated variance", "Phase split", "Clustering check", "classic", "mismatched", "hand Q_P"})
         EXPECT_NE(readme.find(section), std::string::npos) << section;

@@ -99,7 +99,14 @@ TEST(HandArmStudy, GraspGoalsAreCollisionFreeGraspsOfTheCan)
             EXPECT_GE(past, 0.0);
             EXPECT_LE(past, 1.0);
             if (!g.onObject[size_t(d)]) {
-                EXPECT_EQ(past, 0.0) << "digit " << d << " of goal " << k << " touches nothing on the can: it keeps the mean";
+                // touches nothing on the can: back at the mean, unless that collides
+                if (past > 0.0) {
+                    hands::HandVector back = actual;
+                    for (int j = 4 * d; j < 4 * d + 4; ++j) back[j] = h[j];
+                    Eigen::VectorXd q = g.q;
+                    hand.toRobot(back, q);
+                    EXPECT_TRUE(context.inCollision(q)) << "digit " << d << " of goal " << k << " could go back to the mean";
+                }
                 continue;
             }
             ++digitsOnCan;

@@ -174,7 +174,7 @@ TEST(SynergyRRTConnect, IsARegistryPlannerWithDeclaredParameters)
 }
 
 // JointMetric::Ranges: both RRT-Connects measure nearness and their range over the joints each
-// divided by its range (Kautham's normalized controls); Radians, in the joints' own units
+// divided by its range; Radians, in the joints' own units
 TEST(SynergyRRTConnect, BothRRTConnectsStepByTheirRangeInTheMetric)
 {
     // y's range is four times x's: 0.05 of the ranges lets y move 0.4 m in a step, x 0.1 m

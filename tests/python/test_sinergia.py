@@ -120,7 +120,7 @@ def test_motion_order_changes_the_checks_not_the_path(dual):
 
 
 def test_metric_is_passed_and_a_bad_one_refused(dual):
-    a, ma = dual.plan("pouring_start", "pouring_goal", seed=3)
+    a, ma = dual.plan("pouring_start", "pouring_goal", seed=3, params={"range": 0.05})
     b, mb = dual.plan("pouring_start", "pouring_goal", seed=3, metric="ranges", params={"range": 0.05})
     assert ma["metric"] == "radians" and mb["metric"] == "ranges"
     assert mb["solved"]
