@@ -105,6 +105,8 @@ struct PlanMetrics {
     /// States the planner tested itself, outside a motion check, and found invalid. For the
     /// RRT-Connects these are extensions refused by their end before their motion is checked
     /// (OMPL's RRTConnect does so on its goal tree): local motions that failed, not segments.
+    /// In a space that steers (SectorSpace), also the steps its projection takes back to where
+    /// they began (no motion to check).
     std::uint64_t refusedEnds = 0;
     /// [%] of attempted local motions that were free: free segments / (checked segments +
     /// refusedEnds). For planners that test their random samples (PRM), refusedEnds are samples

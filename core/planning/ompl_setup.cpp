@@ -174,8 +174,11 @@ bool JointMotionValidator::check(const ob::State* s1, const ob::State* s2, std::
     m_checker.lift(s2, q2);
     const PlanningSpace& space = m_checker.space();
     // a space that steers makes a step it takes back a motion of no length (SteeredStateSpace):
-    // no progress, not a segment
-    if (space.steers() && q1 == q2) return false;
+    // no progress, not a segment, but an extension that failed (PlanMetrics::refusedEnds)
+    if (space.steers() && q1 == q2) {
+        m_counters.refusedStates.fetch_add(1, std::memory_order_relaxed);
+        return false;
+    }
     m_counters.motions.fetch_add(1, std::memory_order_relaxed);
     const long long steps = stepsBetween(q1, q2);
     // regions are those of a space that steers (PlanningSpace::region)
