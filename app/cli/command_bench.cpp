@@ -37,7 +37,8 @@ nlohmann::json experimentJson(const experiments::Experiment& e)
     for (const auto& c : e.cases) cases.push_back(c.name());
     return {{"name", e.name}, {"path", e.path}, {"scene", e.scenePath}, {"runs", e.runs}, {"time_limit_s", e.timeLimit},
             {"seed", e.seed}, {"threads", e.threads}, {"jobs", e.jobs}, {"queries", e.queries}, {"select", e.select},
-            {"motion_order", planning::motionCheckOrderName(e.motionOrder)}, {"cases", cases}};
+            {"motion_order", planning::motionCheckOrderName(e.motionOrder)}, {"metric", planning::jointMetricName(e.metric)},
+            {"cases", cases}};
 }
 
 std::string provenance(const experiments::Experiment& e, const std::string& shard)
@@ -47,7 +48,7 @@ std::string provenance(const experiments::Experiment& e, const std::string& shar
          << " runs per case, time limit " << e.timeLimit << " s, seed " << e.seed << ", " << e.select << " of "
          << e.queries << " task queries, planner threads " << e.threads << ", jobs " << e.jobs << ", machine threads "
          << std::thread::hardware_concurrency() << ", motions checked " << planning::motionCheckOrderDescription(e.motionOrder)
-         << (shard.empty() ? "" : ", shard " + shard) << ".";
+         << ", distances in " << planning::jointMetricName(e.metric) << (shard.empty() ? "" : ", shard " + shard) << ".";
     return text.str();
 }
 
@@ -61,12 +62,14 @@ void printProgress(const experiments::BenchmarkProgress& p)
 }
 
 /// A bench folder's experiment.json. A folder from before the motion order was recorded
-/// counted its checks in order: it reads as "in-order".
+/// counted its checks in order: it reads as "in-order"; one from before the metric was
+/// recorded measured in radians.
 nlohmann::json readFolderExperiment(const std::string& file)
 {
     nlohmann::json e = readJsonFile(file);
     if (!e.is_object()) throw InputError(file, 0, "", "not a bench experiment.json (expected an object)");
     if (!e.contains("motion_order")) e["motion_order"] = planning::motionCheckOrderName(planning::MotionCheckOrder::InOrder);
+    if (!e.contains("metric")) e["metric"] = planning::jointMetricName(planning::JointMetric::Radians);
     return e;
 }
 
@@ -100,6 +103,7 @@ int runMerge(const std::vector<std::string>& args)
         e.select = experiment.at("select");
         e.motionResolution = experiment.value("motion_resolution", 0.0);
         e.motionOrder = planning::motionCheckOrderFromName(experiment.at("motion_order").get<std::string>(), "motion_order");
+        e.metric = planning::jointMetricFromName(experiment.at("metric").get<std::string>(), "metric");
         if (!experiment.at("cases").is_array()) throw InputError("", 0, "cases", "expected a list");
     } catch (const nlohmann::json::exception& error) {
         throw InputError((fs::path(cli.positionals().front()) / "experiment.json").string(), 0, "",
@@ -119,9 +123,9 @@ int runMerge(const std::vector<std::string>& args)
 int runBench(const std::vector<std::string>& args, const Services& services)
 {
     if (!args.empty() && args[0] == "merge") return runMerge({args.begin() + 1, args.end()});
-    CliArgs cli(args, {{"out", "shard", "threads", "jobs", "runs", "time-limit", "resolution", "motion-order"}, {}, {"quiet"}, 1, 1,
+    CliArgs cli(args, {{"out", "shard", "threads", "jobs", "runs", "time-limit", "resolution", "motion-order", "metric"}, {}, {"quiet"}, 1, 1,
                        "sinergia-cli bench EXPERIMENT.yaml --out DIR [--shard K/N] [--threads N] [--jobs N] [--runs N] "
-                       "[--time-limit S] [--resolution RAD] [--motion-order halving|in-order] [--quiet]\n   or: sinergia-cli bench merge DIR... --out DIR"});
+                       "[--time-limit S] [--resolution RAD] [--motion-order halving|in-order] [--metric radians|ranges] [--quiet]\n   or: sinergia-cli bench merge DIR... --out DIR"});
     experiments::Experiment experiment = experiments::readExperiment(cli.positionals()[0]);
     experiment.threads = static_cast<int>(cli.integer("threads", experiment.threads, 0, 1024));
     experiment.jobs = static_cast<int>(cli.integer("jobs", experiment.jobs, 1, 1024));
@@ -129,6 +133,7 @@ int runBench(const std::vector<std::string>& args, const Services& services)
     experiment.timeLimit = cli.number("time-limit", experiment.timeLimit, 1e-3, 1e6);
     if (cli.option("resolution")) experiment.motionResolution = cli.number("resolution", 0.02, 1e-4, 10.0);
     if (cli.option("motion-order")) experiment.motionOrder = readMotionOrder(cli);
+    experiment.metric = readMetric(cli, experiment.metric);
     const std::string shardText = cli.option("shard").value_or("");
     const experiments::Shard shard = shardText.empty() ? experiments::Shard{} : parseShard(shardText);
     const std::string out = cli.required("out");

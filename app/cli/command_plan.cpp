@@ -50,6 +50,12 @@ planning::MotionCheckOrder readMotionOrder(const CliArgs& cli)
     return planning::motionCheckOrderFromName(cli.option("motion-order").value_or("halving"), "--motion-order");
 }
 
+planning::JointMetric readMetric(const CliArgs& cli, planning::JointMetric fallback)
+{
+    const auto name = cli.option("metric");
+    return name ? planning::jointMetricFromName(*name, "--metric") : fallback;
+}
+
 int runPlan(const std::vector<std::string>& args, const Services& services)
 {
     CliArgs cli(args, {{"start", "goal", "planner", "seed", "time-limit", "out", "task", "basis", "pmds", "queries",
@@ -77,7 +83,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     query.plan.simplify = cli.flag("simplify");
     query.motionResolution = cli.option("resolution") ? cli.number("resolution", 0.02, 1e-4, 10.0) : 0.0;
     query.plan.motionOrder = readMotionOrder(cli);
-    query.plan.metric = planning::jointMetricFromName(cli.option("metric").value_or("radians"), "--metric");
+    query.plan.metric = readMetric(cli);
     std::optional<synergy::SynergyBasis> basis;
     std::shared_ptr<const scene::Scene> scene;
     nlohmann::json kautham;

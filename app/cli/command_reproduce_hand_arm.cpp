@@ -155,7 +155,7 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     options.steer = cli.number("steer", 0.5, 0.0, 1.0);
     options.range = cli.number("range", 0.2, 0.01, 10.0);
     options.motionOrder = readMotionOrder(cli);
-    options.metric = planning::jointMetricFromName(cli.option("metric").value_or("radians"), "--metric");
+    options.metric = readMetric(cli);
     options.ablation = cli.flag("ablation");
     const std::string goalHand = cli.option("goal-hand").value_or("contact");
     const auto hand = experiments::graspHandFromName(goalHand);

@@ -52,6 +52,8 @@ bool readSectorRuleOptions(const CliArgs& cli, synergy::SectorRules& rules);
 /// `--motion-order halving|in-order` of every command that plans (halving when not given).
 /// @throws InputError naming --motion-order for any other value.
 planning::MotionCheckOrder readMotionOrder(const CliArgs& cli);
+/// --metric radians|ranges, `fallback` when not given; exit 2 naming --metric otherwise.
+planning::JointMetric readMetric(const CliArgs& cli, planning::JointMetric fallback = planning::JointMetric::Radians);
 /// `reproduce --study mobile-base` (the arguments without --study).
 int runReproduceMobileBase(const std::vector<std::string>& args, const Services& services);
 

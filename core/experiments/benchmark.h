@@ -48,6 +48,7 @@ struct Experiment {
     int select = 10;
     double motionResolution = 0.0;  ///< [rad] motions checked at this in every case; 0: the scene's
     planning::MotionCheckOrder motionOrder = planning::MotionCheckOrder::Halving;  ///< in every case
+    planning::JointMetric metric = planning::JointMetric::Radians;                ///< in every case
     /// Bases by name: a basis file, or "" for one computed from the virtual demonstrator.
     std::map<std::string, std::string> basisFiles;
     demos::DemonstratorOptions demonstrations;
@@ -58,7 +59,7 @@ struct Experiment {
 
 /// Reads an experiment file:
 ///   name, scene, runs, time_limit, seed, threads, jobs, queries, select, motion_resolution,
-///   motion_order (halving | in-order),
+///   motion_order (halving | in-order), metric (radians | ranges),
 ///   planners: [{name: RRTConnect, params: {range: 1.0}}],
 ///   bases: {assembly: file.json | demonstrate, ...}, demonstrations: {operators, executions, seed},
 ///   tasks: [assembly, pouring, box]   (each task x (none + every basis) x every planner)

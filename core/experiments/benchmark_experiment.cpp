@@ -34,7 +34,7 @@ Experiment readExperiment(const std::string& path)
     const YAML::Node root = scene::loadYamlFile(path);
     const scene::YamlReader reader(path);
     reader.rejectUnknownKeys(root, {"name", "scene", "runs", "time_limit", "seed", "threads", "jobs", "queries", "select",
-                                    "motion_resolution", "motion_order", "planners", "bases", "demonstrations", "tasks"},
+                                    "motion_resolution", "motion_order", "metric", "planners", "bases", "demonstrations", "tasks"},
                              "");
     Experiment e;
     e.path = path;
@@ -69,6 +69,14 @@ Experiment readExperiment(const std::string& path)
         } catch (const InputError& error) {
             if (!error.file().empty()) throw;
             reader.fail(order, "motion_order", error.message());
+        }
+    }
+    if (const YAML::Node metric = root["metric"]) {
+        try {
+            e.metric = planning::jointMetricFromName(reader.text(metric, "metric"), "metric");
+        } catch (const InputError& error) {
+            if (!error.file().empty()) throw;
+            reader.fail(metric, "metric", error.message());
         }
     }
     if (const YAML::Node d = root["demonstrations"]) {
@@ -220,6 +228,7 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
             query.queries.selected = experiment.select;
             query.motionResolution = experiment.motionResolution;
             query.plan.motionOrder = experiment.motionOrder;
+            query.plan.metric = experiment.metric;
             query.partition = partition;
             const PlanOutcome outcome = runPlanQuery(*scene, registry, query, stop);
             const planning::TaskQuerySet& queries = *outcome.queries;

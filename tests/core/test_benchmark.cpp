@@ -82,6 +82,36 @@ TEST(Experiment, MotionOrder)
     }
 }
 
+// metric: ranges reaches every case's planner; a bad value names the file's line and field
+TEST(Experiment, Metric)
+{
+    EXPECT_EQ(smallExperiment().metric, planning::JointMetric::Radians);
+    const std::string dir = test::scratchDir("exp-metric");
+    const std::string head = "name: m\nscene: " SINERGIA_SOURCE_DIR "/scenes/dual_arm/scene.yaml\nruns: 1\ntime_limit: 3\n"
+                             "queries: 12\nselect: 2\ntasks: [pouring]\nplanners: [{name: RRTConnect, params: {range: 0.05}}]\n";
+    std::ofstream(dir + "/ranges.yaml") << head << "metric: ranges\n";
+    const Experiment ranges = readExperiment(dir + "/ranges.yaml");
+    EXPECT_EQ(ranges.metric, planning::JointMetric::Ranges);
+    std::ofstream(dir + "/bad.yaml") << head << "metric: normalized\n";
+    try {
+        readExperiment(dir + "/bad.yaml");
+        FAIL() << "a bad metric was read";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.line(), 9);
+        EXPECT_EQ(e.field(), "metric");
+    }
+    // the same experiment in radians plans differently at the same range
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
+    Experiment radians = ranges;
+    radians.metric = planning::JointMetric::Radians;
+    const auto a = runExperiment(radians, registry);
+    const auto b = runExperiment(ranges, registry);
+    ASSERT_EQ(a.size(), b.size());
+    bool differ = false;
+    for (size_t i = 0; i < a.size(); ++i) differ = differ || a[i].iterations != b[i].iterations || a[i].lengthRad != b[i].lengthRad;
+    EXPECT_TRUE(differ) << "metric: ranges did not reach the planners";
+}
+
 // The summary is recomputed here from the run records.
 TEST(Benchmark, SummaryRecomputedFromRecords)
 {
