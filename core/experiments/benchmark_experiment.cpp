@@ -63,22 +63,19 @@ Experiment readExperiment(const std::string& path)
         if (!(e.motionResolution >= 1e-4 && e.motionResolution <= 10.0))
             reader.fail(root["motion_resolution"], "motion_resolution", "expected a resolution in [1e-4, 10] rad");
     }
-    if (const YAML::Node order = root["motion_order"]) {
+    // a key naming one of a few values: a bad one is the file's error at the key's line
+    auto named = [&](const char* key, const auto& parse) {
+        const YAML::Node node = root[key];
+        if (!node) return;
         try {
-            e.motionOrder = planning::motionCheckOrderFromName(reader.text(order, "motion_order"), "motion_order");
+            parse(reader.text(node, key));
         } catch (const InputError& error) {
             if (!error.file().empty()) throw;
-            reader.fail(order, "motion_order", error.message());
+            reader.fail(node, key, error.message());
         }
-    }
-    if (const YAML::Node metric = root["metric"]) {
-        try {
-            e.metric = planning::jointMetricFromName(reader.text(metric, "metric"), "metric");
-        } catch (const InputError& error) {
-            if (!error.file().empty()) throw;
-            reader.fail(metric, "metric", error.message());
-        }
-    }
+    };
+    named("motion_order", [&](const std::string& t) { e.motionOrder = planning::motionCheckOrderFromName(t, "motion_order"); });
+    named("metric", [&](const std::string& t) { e.metric = planning::jointMetricFromName(t, "metric"); });
     if (const YAML::Node d = root["demonstrations"]) {
         reader.rejectUnknownKeys(d, {"operators", "executions", "seed"}, "demonstrations");
         if (d["operators"])
