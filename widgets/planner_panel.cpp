@@ -1,5 +1,6 @@
 #include "widgets/planner_panel.h"
 
+#include "core/planning/motion_planner.h"
 #include "core/planning/planner_registry.h"
 #include "widgets/parameter_editor.h"
 
@@ -75,6 +76,18 @@ PlannerPanel::PlannerPanel(const planning::PlannerRegistry& registry, QWidget* p
     m_simplify = new QCheckBox(tr("shortcut the path"));
     m_simplify->setToolTip(tr("Shortcut the solution after planning; kept only when it does not lengthen the path"));
     form->addRow(QString(), m_simplify);
+    m_motionOrder = new QComboBox;
+    for (const auto order : {planning::MotionCheckOrder::Halving, planning::MotionCheckOrder::InOrder})
+        m_motionOrder->addItem(QString::fromUtf8(planning::motionCheckOrderDescription(order)), int(order));
+    m_motionOrder->setToolTip(tr("The order in which a motion's states are checked: the same plans either way, fewer checks on "
+                                 "blocked motions end first (sinergia-cli --motion-order)"));
+    form->addRow(tr("Motion checks"), m_motionOrder);
+    m_metric = new QComboBox;
+    m_metric->addItem(tr("radians"), int(planning::JointMetric::Radians));
+    m_metric->addItem(tr("joint ranges"), int(planning::JointMetric::Ranges));
+    m_metric->setToolTip(tr("The distance of nearest nodes and of the range: in radians, or over the joints each divided by its "
+                            "range (sinergia-cli --metric)"));
+    form->addRow(tr("Distance"), m_metric);
     m_threads = new QSpinBox;
     m_threads->setRange(1, 256);
     m_threads->setValue(1);
@@ -261,6 +274,12 @@ void PlannerPanel::setTimeLimit(double seconds) { m_timeLimit->setValue(seconds)
 int PlannerPanel::threads() const { return m_threads->value(); }
 bool PlannerPanel::simplify() const { return m_simplify->isChecked(); }
 void PlannerPanel::setSimplify(bool simplify) { m_simplify->setChecked(simplify); }
+
+planning::MotionCheckOrder PlannerPanel::motionOrder() const { return planning::MotionCheckOrder(m_motionOrder->currentData().toInt()); }
+void PlannerPanel::setMotionOrder(planning::MotionCheckOrder order) { m_motionOrder->setCurrentIndex(m_motionOrder->findData(int(order))); }
+
+planning::JointMetric PlannerPanel::metric() const { return planning::JointMetric(m_metric->currentData().toInt()); }
+void PlannerPanel::setMetric(planning::JointMetric metric) { m_metric->setCurrentIndex(m_metric->findData(int(metric))); }
 void PlannerPanel::setThreads(int threads) { m_threads->setValue(threads); }
 int PlannerPanel::queries() const { return m_queries->value(); }
 int PlannerPanel::select() const { return m_select->value(); }

@@ -17,6 +17,8 @@ class QSpinBox;
 
 namespace sinergia::planning {
 class PlannerRegistry;
+enum class MotionCheckOrder;
+enum class JointMetric;
 }
 
 namespace sinergia::widgets {
@@ -63,6 +65,11 @@ public:
     void setTimeLimit(double seconds);
     bool simplify() const;
     void setSimplify(bool simplify);
+    /// How motions are checked (the same plans either way) and the distance the planner measures.
+    planning::MotionCheckOrder motionOrder() const;
+    void setMotionOrder(planning::MotionCheckOrder order);
+    planning::JointMetric metric() const;
+    void setMetric(planning::JointMetric metric);
     int threads() const;
     void setThreads(int threads);
     int queries() const;
@@ -96,6 +103,8 @@ private:
     QDoubleSpinBox* m_timeLimit = nullptr;
     QSpinBox* m_threads = nullptr;
     QCheckBox* m_simplify = nullptr;
+    QComboBox* m_motionOrder = nullptr;
+    QComboBox* m_metric = nullptr;
     QSpinBox* m_queries = nullptr;
     QSpinBox* m_select = nullptr;
     QPushButton* m_run = nullptr;

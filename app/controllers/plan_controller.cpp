@@ -40,6 +40,8 @@ PlanRun PlanController::run(const PlanJob& job, const planning::PlannerRegistry&
         query.plan.seed = job.settings.seed;
         query.plan.timeLimit = job.settings.timeLimit;
         query.plan.simplify = job.settings.simplify;
+        query.plan.motionOrder = job.settings.motionOrder;
+        query.plan.metric = job.settings.metric;
         query.threads = job.settings.threads;
         query.queries.sampled = job.settings.queries;
         query.queries.selected = job.settings.select;

@@ -9,7 +9,8 @@ nlohmann::json planSettingsToJson(const PlanSettings& s)
 {
     return {{"planner", s.planner}, {"params", s.params},  {"seed", s.seed},       {"time_limit_s", s.timeLimit}, {"simplify", s.simplify},
             {"threads", s.threads}, {"task", s.task},      {"basis", s.basis},     {"queries", s.queries},
-            {"select", s.select},   {"goals", s.goals},        {"guidance", s.guidance}};
+            {"select", s.select},   {"goals", s.goals},        {"guidance", s.guidance},
+            {"motion_order", planning::motionCheckOrderName(s.motionOrder)}, {"metric", planning::jointMetricName(s.metric)}};
 }
 
 PlanSettings planSettingsFromJson(const nlohmann::json& j)
@@ -27,6 +28,9 @@ PlanSettings planSettingsFromJson(const nlohmann::json& j)
     s.select = j.value("select", s.select);
     s.goals = j.value("goals", s.goals);
     s.guidance = j.value("guidance", s.guidance);
+    // sessions saved before these were kept planned with the defaults
+    s.motionOrder = planning::motionCheckOrderFromName(j.value("motion_order", std::string("halving")), "motion_order");
+    s.metric = planning::jointMetricFromName(j.value("metric", std::string("radians")), "metric");
     return s;
 }
 

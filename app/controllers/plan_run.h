@@ -31,6 +31,8 @@ struct PlanSettings {
     /// start (seed 000's grasps); empty: not. `task` and `basis` are not used then.
     std::vector<std::string> goals;
     std::string guidance = "proper";  ///< multi-goal SynergyRRTConnect runs: proper, mismatched or none
+    planning::MotionCheckOrder motionOrder = planning::MotionCheckOrder::Halving;
+    planning::JointMetric metric = planning::JointMetric::Radians;
 };
 
 /// PlanSettings::basis for the new-task procedure: plan with the "free" basis, then with the

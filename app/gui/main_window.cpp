@@ -376,6 +376,8 @@ void MainWindow::connectWorkbench()
         m_plannerPanel->setSeed(s.seed);
         m_plannerPanel->setTimeLimit(s.timeLimit);
         m_plannerPanel->setSimplify(s.simplify);
+        m_plannerPanel->setMotionOrder(s.motionOrder);
+        m_plannerPanel->setMetric(s.metric);
         m_plannerPanel->setThreads(s.threads);
         m_plannerPanel->setTask(s.task);
         m_plannerPanel->setBasis(s.basis == kMostAlike ? std::string() : s.basis, s.basis == kMostAlike);

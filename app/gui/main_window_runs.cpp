@@ -47,6 +47,8 @@ void MainWindow::startRun()
     job.settings.seed = m_plannerPanel->seed();
     job.settings.timeLimit = m_plannerPanel->timeLimit();
     job.settings.simplify = m_plannerPanel->simplify();
+    job.settings.motionOrder = m_plannerPanel->motionOrder();
+    job.settings.metric = m_plannerPanel->metric();
     job.settings.threads = m_plannerPanel->threads();
     job.settings.task = m_plannerPanel->task();
     job.settings.queries = m_plannerPanel->queries();

@@ -9,6 +9,7 @@
 #include "app/controllers/workbench.h"
 #include "app/gui/main_window.h"
 #include "core/base/base_partition.h"
+#include "core/common/error.h"
 #include "core/base/marker_mapping.h"
 #include "core/base/virtual_walker.h"
 #include "core/demos/mapping.h"
@@ -207,6 +208,35 @@ private slots:
         QVERIFY(QFileInfo(script).size() > 100);
         QVERIFY(!window->exportShownRun(QString::fromStdString(m_dir.path("x.txt")), "pdf", &message));
         QVERIFY(message.contains("unknown format"));
+    }
+
+    // the panel's motion checks and distance reach the planner, and the session keeps them
+    void motionOrderAndDistanceReachThePlanner()
+    {
+        auto window = openWindow();
+        auto* panel = part<widgets::PlannerPanel>(*window, "plannerPanel");
+        QCOMPARE(panel->motionOrder(), planning::MotionCheckOrder::Halving);
+        QCOMPARE(panel->metric(), planning::JointMetric::Radians);
+        panel->setTimeLimit(20);
+        panel->setSeed(3);
+        panel->setParams({{"range", "0.05"}});
+        panel->setMetric(planning::JointMetric::Ranges);
+        panel->setMotionOrder(planning::MotionCheckOrder::InOrder);
+        const app::PlanRun run = runPlan(*window);
+        QCOMPARE(run.status, planning::PlanStatus::Exact);
+        QCOMPARE(QString::fromStdString(run.metrics.value("metric", "")), QString("ranges"));
+        QCOMPARE(QString::fromStdString(run.metrics.value("motion_order", "")), QString("in-order"));
+        const app::PlanSettings back = app::planSettingsFromJson(app::planSettingsToJson(run.settings));
+        QCOMPARE(back.metric, planning::JointMetric::Ranges);
+        QCOMPARE(back.motionOrder, planning::MotionCheckOrder::InOrder);
+        nlohmann::json bad = app::planSettingsToJson(run.settings);
+        bad["metric"] = "normalized";
+        QVERIFY_THROWS_EXCEPTION(InputError, app::planSettingsFromJson(bad));
+        // a session saved before the two were kept plans with the defaults
+        bad.erase("metric");
+        bad.erase("motion_order");
+        QCOMPARE(app::planSettingsFromJson(bad).metric, planning::JointMetric::Radians);
+        QCOMPARE(app::planSettingsFromJson(bad).motionOrder, planning::MotionCheckOrder::Halving);
     }
 
     void cancelStopsARunningPlan()
