@@ -68,7 +68,13 @@ TasksPanel::TasksPanel(QWidget* parent) : QWidget(parent)
     m_repetitions->setRange(1, 50);
     m_repetitions->setValue(4);
     m_repetitions->setToolTip(tr("Virtual glove demonstrations per operator and grasp type (seed and operators as above)"));
+    m_graspHand = new QComboBox;
+    m_graspHand->addItem(tr("closed onto the object"));
+    m_graspHand->addItem(tr("the family's mean posture"));
+    m_graspHand->setToolTip(tr("Each goal's hand: the family's mean final posture with the fingers that stop short of the object "
+                               "closed on until they touch it, or the mean posture itself (sinergia-cli --goal-hand contact|mean)"));
     graspForm->addRow(tr("Goal object"), m_graspObject);
+    graspForm->addRow(tr("Goal hands"), m_graspHand);
     graspForm->addRow(tr("Repetitions each"), m_repetitions);
     graspLayout->addLayout(graspForm);
     m_grasp = new QPushButton(tr("Demonstrate grasps"));
@@ -153,6 +159,8 @@ void TasksPanel::setGraspObjects(const QStringList& objects)
 
 QString TasksPanel::graspObject() const { return m_graspObject->currentText(); }
 int TasksPanel::graspRepetitions() const { return m_repetitions->value(); }
+bool TasksPanel::graspContact() const { return m_graspHand->currentIndex() == 0; }
+void TasksPanel::setGraspContact(bool contact) { m_graspHand->setCurrentIndex(contact ? 0 : 1); }
 void TasksPanel::setGraspRepetitions(int repetitions) { m_repetitions->setValue(repetitions); }
 
 void TasksPanel::showGraspTable(const QStringList& headers, const std::vector<QStringList>& rows, const QString& summary)

@@ -39,6 +39,9 @@ public:
     QString graspObject() const;
     int graspRepetitions() const;
     void setGraspRepetitions(int repetitions);
+    /// The goals' hands closed onto the object (true, the default) or at the families' mean postures.
+    bool graspContact() const;
+    void setGraspContact(bool contact);
     /// The phases-and-families table: one row per demonstrated grasp type, and a summary line.
     void showGraspTable(const QStringList& headers, const std::vector<QStringList>& rows, const QString& summary);
     QPushButton* graspButton() const { return m_grasp; }
@@ -66,6 +69,7 @@ private:
     QLabel* m_status = nullptr;
     QGroupBox* m_grasps = nullptr;
     QComboBox* m_graspObject = nullptr;
+    QComboBox* m_graspHand = nullptr;
     QSpinBox* m_repetitions = nullptr;
     QPushButton* m_grasp = nullptr;
     QTableWidget* m_graspTable = nullptr;

@@ -84,6 +84,7 @@ bool AnalysisController::analyseGrasps(std::shared_ptr<const scene::Scene> scene
             study.glove.seed = options.seed;
             study.glove.operators = options.operators;
             study.glove.repetitions = options.repetitions;
+            study.goalHand = options.goalHand;
             int stage = 0;
             try {
                 const experiments::HandArmSetup setup = experiments::prepareHandArm(

@@ -3,6 +3,7 @@
 #include "app/controllers/grasp_set.h"
 #include "app/controllers/job_runner.h"
 #include "core/common/stop_token.h"
+#include "core/experiments/grasp_goals.h"
 #include "core/synergy/synergy_basis.h"
 
 #include <Eigen/Core>
@@ -47,6 +48,7 @@ struct GraspAnalysisOptions {
     std::uint32_t seed = 1;
     int operators = 3;
     int repetitions = 4;               ///< per operator and grasp type
+    experiments::GraspHand goalHand = experiments::GraspHand::Contact;  ///< how the goals' hands are posed
 };
 
 /// Demonstrations and synergy bases off the GUI thread: for each task, the virtual

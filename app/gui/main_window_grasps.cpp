@@ -46,6 +46,7 @@ void MainWindow::connectGrasps()
         options.seed = m_tasks->seed();
         options.operators = m_tasks->operators();
         options.repetitions = m_tasks->graspRepetitions();
+        options.goalHand = m_tasks->graspContact() ? experiments::GraspHand::Contact : experiments::GraspHand::Mean;
         if (m_analysis->analyseGrasps(scene, options)) {
             m_tasks->setBusy(true);
             m_tasks->showStatus(tr("demonstrating the grasps"));

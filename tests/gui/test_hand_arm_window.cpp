@@ -290,6 +290,23 @@ private slots:
         QCOMPARE(again->goals(), valid);
         QCOMPARE(again->guidance(), std::string("mismatched"));
         QCOMPARE(part<widgets::TasksPanel>(*reopened, "tasksPanel")->graspTable()->rowCount(), 15);
+
+        // the goals' hands at the families' mean postures: the same arm, the fingers less closed
+        QVERIFY(tasks->graspContact());
+        const app::GraspSet contact = set;  // `set` is the workbench's, replaced by the next analysis
+        tasks->setGraspContact(false);
+        QSignalSpy again2(&window->analysis(), &app::AnalysisController::graspsAnalysed);
+        QTest::mouseClick(tasks->graspButton(), Qt::LeftButton);
+        QVERIFY(again2.wait(180000));
+        const app::GraspSet& mean = window->workbench().grasps();
+        QCOMPARE(mean.goals.size(), contact.goals.size());
+        bool handDiffers = false;
+        for (size_t k = 0; k < contact.goals.size(); ++k) {
+            if (!contact.goals[k].valid || !mean.goals[k].valid) continue;
+            QCOMPARE((mean.goals[k].q.head(6) - contact.goals[k].q.head(6)).norm(), 0.0);
+            handDiffers = handDiffers || (mean.goals[k].q.tail(16) - contact.goals[k].q.tail(16)).norm() > 1e-6;
+        }
+        QVERIFY(handDiffers);
     }
 };
 
