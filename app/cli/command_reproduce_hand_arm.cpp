@@ -7,7 +7,6 @@
 #include "widgets/plots/motion_plots.h"
 #include "widgets/plots/plot_canvas.h"
 #include "core/common/atomic_file.h"
-#include "core/common/error.h"
 #include "core/common/json_file.h"
 #include "core/common/version.h"
 #include "core/experiments/hand_arm_study.h"
@@ -157,10 +156,7 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     options.motionOrder = readMotionOrder(cli);
     options.metric = readMetric(cli);
     options.ablation = cli.flag("ablation");
-    const std::string goalHand = cli.option("goal-hand").value_or("contact");
-    const auto hand = experiments::graspHandFromName(goalHand);
-    if (!hand) throw InputError("", 0, "--goal-hand", "'" + goalHand + "' is not contact or mean");
-    options.goalHand = *hand;
+    options.goalHand = experiments::graspHandFromName(cli.option("goal-hand").value_or("contact"), "--goal-hand");
     if (auto glove = cli.option("glove")) options.recording = hands::readGloveCsv(*glove);
     if (auto families = cli.option("families")) options.families = hands::readGraspFamilies(*families);
     fs::create_directories(out);

@@ -21,11 +21,11 @@ const char* graspHandName(GraspHand hand)
     return hand == GraspHand::Contact ? "contact" : "mean";
 }
 
-std::optional<GraspHand> graspHandFromName(const std::string& name)
+GraspHand graspHandFromName(const std::string& name, const std::string& field)
 {
-    if (name == "contact") return GraspHand::Contact;
-    if (name == "mean") return GraspHand::Mean;
-    return std::nullopt;
+    for (GraspHand h : {GraspHand::Contact, GraspHand::Mean})
+        if (name == graspHandName(h)) return h;
+    throw InputError("", 0, field, "'" + name + "' is not contact or mean");
 }
 
 namespace {

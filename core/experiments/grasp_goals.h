@@ -5,7 +5,6 @@
 
 #include <Eigen/Core>
 #include <array>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,8 +30,8 @@ enum class GraspHand {
 };
 
 const char* graspHandName(GraspHand hand);
-/// "contact" or "mean"; nullopt otherwise.
-std::optional<GraspHand> graspHandFromName(const std::string& name);
+/// "contact" or "mean". @throws InputError (field `field`) for any other name.
+GraspHand graspHandFromName(const std::string& name, const std::string& field);
 
 /// One candidate grasp of the hand-arm query (SEED_SPECS S4.7-4.8 [C]).
 struct GraspGoal {
@@ -45,8 +44,8 @@ struct GraspGoal {
     double tilt = 0.0;          ///< [rad] the fingers turned down about the palm normal: world <- tcp = Rz(azimuth) graspOrientation Rz(-tilt)
     /// Per digit (index, middle, ring, thumb): how far it was closed past the mean posture, as a
     /// fraction of its mean closing motion (0 with GraspHand::Mean), and whether it stops at the object.
-    std::array<double, 4> closedPast{};
-    std::array<bool, 4> onObject{};
+    std::array<double, hands::kDigits> closedPast{};
+    std::array<bool, hands::kDigits> onObject{};
     bool valid = false;         ///< collision-free within limits (else `why`)
     double straightLength = 0.0;  ///< [rad] sum of |dq| of the straight segment from the study's start (a valid goal)
     std::string straightBlocked;  ///< that segment checked at the motion resolution: empty when free, else the first pair hit
