@@ -26,7 +26,7 @@ const char* kWalkUsage = "sinergia-cli base walk [SCENE] --out markers.csv [--se
 const char* kMapUsage = "sinergia-cli base map [SCENE] markers.csv --out joints.csv";
 const char* kPartitionUsage =
     "sinergia-cli base partition joints.csv --out sectors.json [--scene SCENE] [--min-samples 500] [--aspect-min 0.3333] "
-    "[--aspect-max 3] [--cuts 9] [--likeness-stop 0] [--f parent|siblings] [--pca base+arms|arms] [--rho-min 0.4] [--rho-max 3.3] [--plot sectors.png]";
+    "[--aspect-max 3] [--cuts 9] [--likeness-stop 0] [--f parent|siblings] [--pca base+arms|position+arms|arms] [--rho-min 0.4] [--rho-max 3.3] [--plot sectors.png]";
 
 std::string sceneOf(const CliArgs& cli, size_t positionalsWithout)
 {
@@ -93,7 +93,7 @@ int runPartition(const std::vector<std::string>& args)
     const std::string path = cli.positionals()[0];
     const synergy::JointTable table = synergy::readJointCsv(path);
     synergy::SectorRules rules;
-    const bool baseAndArms = readSectorRuleOptions(cli, rules);
+    const synergy::SectorPca pca = readSectorRuleOptions(cli, rules);
     rules.aspectMin = cli.number("aspect-min", rules.aspectMin, 1e-3, 1000.0);
     rules.aspectMax = cli.number("aspect-max", rules.aspectMax, 1e-3, 1000.0);
     rules.cuts = int(cli.integer("cuts", rules.cuts, 1, 99));
@@ -104,7 +104,7 @@ int runPartition(const std::vector<std::string>& args)
     const std::string out = cli.required("out");
     synergy::SectorPartition partition;
     try {
-        partition = base::partitionJointTable(robot, layout, table, rules, {}, path, baseAndArms);
+        partition = base::partitionJointTable(robot, layout, table, rules, {}, path, pca);
     } catch (const InputError& e) {
         // the partition's own errors concern the table's samples
         if (!e.file().empty()) throw;
@@ -141,7 +141,7 @@ int runPartition(const std::vector<std::string>& args)
 
 }  // namespace
 
-bool readSectorRuleOptions(const CliArgs& cli, synergy::SectorRules& rules)
+synergy::SectorPca readSectorRuleOptions(const CliArgs& cli, synergy::SectorRules& rules)
 {
     rules.minSamples = int(cli.integer("min-samples", rules.minSamples, 2, 100000000));
     rules.likenessStop = cli.number("likeness-stop", rules.likenessStop, 0.0, 1.0);
@@ -149,9 +149,7 @@ bool readSectorRuleOptions(const CliArgs& cli, synergy::SectorRules& rules)
         if (*f != "parent" && *f != "siblings") throw InputError("", 0, "--f", "'" + *f + "' is not parent or siblings");
         rules.siblingLikeness = *f == "siblings";
     }
-    const std::string pca = cli.option("pca").value_or("base+arms");
-    if (pca != "base+arms" && pca != "arms") throw InputError("", 0, "--pca", "'" + pca + "' is not base+arms or arms");
-    return pca == "base+arms";
+    return synergy::sectorPcaFromName(cli.option("pca").value_or("base+arms"), "--pca");
 }
 
 int runBase(const std::vector<std::string>& args, const Services&)

@@ -36,13 +36,14 @@ void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyRes
 {
     std::ostringstream csv;
     csv << std::setprecision(10)
-        << "case,query,demonstration,seed,status,time_s,iterations,collision_checks,connect_collision_checks,motion_checks,tree_nodes,connect_time_s,start_snapped,goal_snapped,valid_segments_pct,valid_motions_pct,arm_length_rad,base_path_m,sector_changes,sector_change_motions,sector_change_valid_motions,sector_change_collision_checks,message\n";
+        << "case,query,demonstration,seed,status,time_s,iterations,collision_checks,connect_collision_checks,motion_checks,tree_nodes,connect_time_s,start_snapped,goal_snapped,valid_segments_pct,valid_motions_pct,arm_length_rad,base_path_m,sector_changes,sector_change_motions,sector_change_valid_motions,sector_change_collision_checks,path_collision_checks,straight_collision_checks,message\n";
     for (const auto& run : r.runs)
         csv << run.planner << "," << run.query << "," << r.queries[size_t(run.query)].demonstration + 1 << "," << run.seed << ","
             << planning::planStatusName(run.status) << "," << run.timeSeconds << "," << run.iterations << "," << run.collisionChecks
             << "," << run.connectChecks << "," << run.motionChecks << "," << run.treeNodes << "," << run.connectSeconds << "," << run.startSnapped << "," << run.goalSnapped
             << "," << run.validSegments << "," << run.validMotions << "," << run.armLengthRad << "," << run.basePathM << "," << run.sectorChanges << ","
-            << run.sectorChangeMotions << "," << run.sectorChangeValidMotions << "," << run.sectorChangeChecks << ",\"" << run.message << "\"\n";
+            << run.sectorChangeMotions << "," << run.sectorChangeValidMotions << "," << run.sectorChangeChecks << ","
+            << run.pathChecks << "," << r.queries[size_t(run.query)].straightChecks << ",\"" << run.message << "\"\n";
     writeFileAtomically(path, csv.str());
 }
 
@@ -52,7 +53,7 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
 {
     CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "likeness-stop", "f", "pca", "goal", "motion-order"}, {}, {}, 0, 1,
                        "sinergia-cli reproduce [SCENE] --study mobile-base --out DIR [--runs 100] [--time-limit 100] [--seed 1] "
-                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4] [--likeness-stop 0] [--f parent|siblings] [--pca base+arms|arms] [--motion-order halving|in-order]"});
+                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4] [--likeness-stop 0] [--f parent|siblings] [--pca base+arms|position+arms|arms] [--motion-order halving|in-order]"});
     experiments::MobileBaseStudyOptions options;
     options.scene = cli.positionals().empty() ? std::string(SINERGIA_MOBILE_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
@@ -62,7 +63,7 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     options.walker.seed = std::uint32_t(cli.integer("walker-seed", 1, 0, 4294967295LL));
     options.queries = int(cli.integer("queries", 10, 1, 216));
     options.motionOrder = readMotionOrder(cli);
-    options.baseAndArms = readSectorRuleOptions(cli, options.rules);
+    options.pca = readSectorRuleOptions(cli, options.rules);
     options.rules.rhoMin = cli.number("rho-min", options.rules.rhoMin, 0.0, 3.0);
     const std::string goal = cli.option("goal").value_or("grasp");
     if (goal != "pre-grasp" && goal != "grasp") throw InputError("", 0, "--goal", "'" + goal + "' is not pre-grasp or grasp");
@@ -127,8 +128,11 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
        << " cuts per axis, Sigma + " << r.partition.rules.regulariser << " I, f "
        << (r.partition.rules.siblingLikeness ? "L(Q-, Q+) between the halves" : "max(L(Q, Q-), L(Q, Q+)) against the parent") << ", L_stop "
        << (r.partition.rules.likenessStop > 0 ? fixed(r.partition.rules.likenessStop, 3) : std::string("off")) << "; "
-       << (r.partition.hasBaseAndArmBases() ? "each sector also has a basis of its base position (x, y) and arms (`--pca base+arms`; p_c by the same 95% rule)"
-                                         : "the arms alone (`--pca arms`)")
+       << (r.partition.pca() == synergy::SectorPca::BaseAndArms
+               ? "each sector also has a basis of its base position (x, y), yaw relative to facing the table and arms (`--pca base+arms`; p_c by the same 95% rule)"
+           : r.partition.pca() == synergy::SectorPca::PositionAndArms
+               ? "each sector also has a basis of its base position (x, y) and arms (`--pca position+arms`; p_c by the same 95% rule)"
+               : "the arms alone (`--pca arms`)")
        << ". The planner uses the partition without the "
        << r.queries.size() << " held-out demonstrations (" << r.training.leaves().size() << " sectors, `training_sectors.json`).\n\n"
        << "![sectors](fig_sectors.png)\n\n| sector | rho [m] | phi [rad] | samples | p (95%) | p_c (base + arms) |\n|---|---|---|---|---|---|\n";
@@ -148,10 +152,14 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
        << fixed(options.timeLimit, 1) << " s, motions checked every " << r.motionResolution << " rad of the joints and "
        << r.motionResolution << " m of the base (" << planning::motionCheckOrderDescription(options.motionOrder)
        << "). Classic: the full 15-D space, uniform samples. Proposed: "
-       << (r.training.hasBaseAndArmBases()
+       << (r.training.pca() == synergy::SectorPca::BaseAndArms
+               ? "samples drawn where the demonstrations were (a sector with its share of their samples, then base position, yaw "
+                 "relative to facing the table and arms together in its base-and-arms box), every step's arms those of its sector's "
+                 "box point closest to its base, yaw and arms (the base kept)"
+           : r.training.pca() == synergy::SectorPca::PositionAndArms
                ? "samples drawn where the demonstrations were (a sector with its share of their samples, then base position and arms "
-                 "together in its base-and-arms box), every step's arms those of its sector's box point closest to its base and arms "
-                 "(the base kept)"
+                 "together in its base-and-arms box, the yaw uniform), every step's arms those of its sector's box point closest to "
+                 "its base and arms (the base kept)"
                : "the arms in the B_p of the sector the base is in (samples and every step projected)")
        << ". Motions between two sectors: " << fixed(100 * proposed.sectorChangeMotionShare, 1) << "% of the proposed planner's motions, "
        << fixed(100 * proposed.sectorChangeValidRate, 1) << "% of them free, " << fixed(100 * proposed.sectorChangeCheckShare, 1)
@@ -170,7 +178,11 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     md << "| seed 000, proposed | 100% | 2.923 | 290 | 2156 | 74.09 | 4.378 | - |\n"
        << "| seed 000, RRT-Connect | 100% | 11.378 | 1940 | 6532 | 63.32 | 4.731 | - |\n\n"
        << "Median time ratio classic / proposed: " << fixed(summary.value("speedup_median_time", 0.0), 2)
-       << " (seed: 3.89). Per-run records: `runs.csv`; figures: `summary.json`.\n";
+       << " (seed: 3.89). Per-run records: `runs.csv`; figures: `summary.json`.\n\n"
+       << "Checking the returned path alone at the resolution takes (median) " << fixed(proposed.pathChecks.median, 0)
+       << " configurations for the proposed planner and " << fixed(classic.pathChecks.median, 0) << " for RRT-Connect; the straight "
+       << "segment between a query's start and goal " << fixed(r.medianStraightChecks(), 0)
+       << " (no path between them checks fewer: a path's steps are at least its largest coordinate change over the resolution).\n";
     // the seed's shape, checked on these figures
     auto yesNo = [](bool b) { return b ? "yes" : "no"; };
     md << "\nThe seed's shape on these runs: both 100% successful: " << yesNo(classic.successRate == 1.0 && proposed.successRate == 1.0)

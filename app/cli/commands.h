@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/planning/motion_planner.h"
+#include "core/synergy/sector_partition.h"
 
 #include <functional>
 #include <string>
@@ -45,10 +46,11 @@ int runReproduce(const std::vector<std::string>& args, const Services& services)
 int runKautham(const std::vector<std::string>& args, const Services& services);
 /// `base walk|map|partition`: the mobile base of seed 000.
 int runBase(const std::vector<std::string>& args, const Services& services);
-/// `--min-samples`, `--likeness-stop`, `--f parent|siblings` and `--pca base+arms|arms` of the
-/// annular-sector partition, for `base partition` and `reproduce --study mobile-base`.
-/// @return false for `--pca arms` (the arms' bases alone), true for base+arms (the default)
-bool readSectorRuleOptions(const CliArgs& cli, synergy::SectorRules& rules);
+/// `--min-samples`, `--likeness-stop`, `--f parent|siblings` and `--pca
+/// base+arms|position+arms|arms` of the annular-sector partition, for `base partition` and
+/// `reproduce --study mobile-base`.
+/// @return what the sectors' bases hold (base+arms when not given)
+synergy::SectorPca readSectorRuleOptions(const CliArgs& cli, synergy::SectorRules& rules);
 /// `--motion-order halving|in-order` of every command that plans (halving when not given).
 /// @throws InputError naming --motion-order for any other value.
 planning::MotionCheckOrder readMotionOrder(const CliArgs& cli);

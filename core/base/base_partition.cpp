@@ -8,7 +8,7 @@ namespace sinergia::base {
 
 synergy::SectorPartition partitionJointTable(const MobileDualArm& robot, const TargetLayout& layout, const synergy::JointTable& table,
                                              const synergy::SectorRules& rules, const std::set<int>& leftOut, const std::string& source,
-                                             bool baseAndArms)
+                                             synergy::SectorPca pca)
 {
     auto column = [&](const std::string& name) {
         const auto it = std::find(table.jointNames.begin(), table.jointNames.end(), name);
@@ -17,7 +17,7 @@ synergy::SectorPartition partitionJointTable(const MobileDualArm& robot, const T
         return Eigen::Index(it - table.jointNames.begin());
     };
     const std::vector<std::string> baseNames = robot.baseJointNames(), armNames = robot.armJointNames();
-    const Eigen::Index cx = column(baseNames[0]), cy = column(baseNames[1]);
+    const Eigen::Index cx = column(baseNames[0]), cy = column(baseNames[1]), cyaw = column(baseNames[2]);
     std::vector<Eigen::Index> arms;
     for (const auto& name : armNames) arms.push_back(column(name));
     if (!leftOut.empty() && table.runs.size() != size_t(table.samples.rows()))
@@ -27,16 +27,18 @@ synergy::SectorPartition partitionJointTable(const MobileDualArm& robot, const T
         if (leftOut.empty() || !leftOut.count(table.runs[size_t(i)].execution)) rows.push_back(i);
     const synergy::PolarFrame frame = layout.frame(0.0);
     const Eigen::Index n = Eigen::Index(rows.size());
-    Eigen::VectorXd rho(n), phi(n);
+    Eigen::VectorXd rho(n), phi(n), yaw(n);
     Eigen::MatrixXd armSamples(n, Eigen::Index(arms.size()));
     for (Eigen::Index r = 0; r < n; ++r) {
         const auto row = table.samples.row(rows[size_t(r)]);
         frame.polar(row[cx], row[cy], rho[r], phi[r]);
+        yaw[r] = row[cyaw];
         for (size_t j = 0; j < arms.size(); ++j) armSamples(r, Eigen::Index(j)) = row[arms[j]];
     }
     synergy::SectorPartition partition = synergy::buildSectorPartition(rho, phi, armSamples, armNames, rules, frame);
     partition.baseJoints = baseNames;
-    if (baseAndArms) synergy::addBaseAndArmBases(partition, rho, phi, armSamples);
+    if (pca != synergy::SectorPca::Arms)
+        synergy::addBaseAndArmBases(partition, rho, phi, armSamples, pca == synergy::SectorPca::BaseAndArms ? yaw : Eigen::VectorXd());
     return partition;
 }
 

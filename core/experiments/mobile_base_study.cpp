@@ -3,6 +3,7 @@
 #include "core/base/base_partition.h"
 #include "core/base/marker_mapping.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/json_file.h"
 #include "core/common/statistics.h"
 #include "core/experiments/plan_query.h"
@@ -28,7 +29,7 @@ MobileBaseCase summariseMobileBaseCase(const std::string& name, const std::vecto
 {
     MobileBaseCase c;
     c.name = name;
-    std::vector<double> time, iterations, checks, valid, validMotions, length, basePath;
+    std::vector<double> time, iterations, checks, valid, validMotions, length, basePath, pathChecks;
     double motions = 0, allChecks = 0, changes = 0, changesValid = 0, changeChecks = 0;
     for (const auto& r : runs) {
         if (r.planner != name) continue;
@@ -47,14 +48,23 @@ MobileBaseCase summariseMobileBaseCase(const std::string& name, const std::vecto
         validMotions.push_back(r.validMotions);
         length.push_back(r.armLengthRad);
         basePath.push_back(r.basePathM);
+        pathChecks.push_back(double(r.pathChecks));
     }
     c.successRate = c.runs ? double(c.solved) / double(c.runs) : 0.0;
     c.time = spreadOf(time), c.iterations = spreadOf(iterations), c.checks = spreadOf(checks);
     c.validSegments = spreadOf(valid), c.validMotions = spreadOf(validMotions), c.length = spreadOf(length), c.basePath = spreadOf(basePath);
+    c.pathChecks = spreadOf(pathChecks);
     c.sectorChangeMotionShare = motions > 0 ? changes / motions : 0.0;
     c.sectorChangeValidRate = changes > 0 ? changesValid / changes : 0.0;
     c.sectorChangeCheckShare = allChecks > 0 ? changeChecks / allChecks : 0.0;
     return c;
+}
+
+double MobileBaseStudyResult::medianStraightChecks() const
+{
+    std::vector<double> straight;
+    for (const auto& q : queries) straight.push_back(double(q.straightChecks));
+    return spreadOf(straight).median;
 }
 
 MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& registry, const MobileBaseStudyOptions& options,
@@ -105,8 +115,8 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
         heldOut.insert(execution);
         out.queries.push_back(q);
     }
-    out.partition = base::partitionJointTable(robot, layout, table, options.rules, {}, "", options.baseAndArms);
-    out.training = base::partitionJointTable(robot, layout, table, options.rules, heldOut, "", options.baseAndArms);
+    out.partition = base::partitionJointTable(robot, layout, table, options.rules, {}, "", options.pca);
+    out.training = base::partitionJointTable(robot, layout, table, options.rules, heldOut, "", options.pca);
 
     // the runs: each query in its scene (the pedestals at its heights), both planners alike
     std::vector<std::shared_ptr<const scene::Scene>> scenes;
@@ -158,6 +168,7 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
             run.sectorChangeValidMotions = m.value("region_change_valid_motions", std::uint64_t(0));
             run.sectorChangeChecks = m.value("region_change_collision_checks", std::uint64_t(0));
             out.motionResolution = outcome.motionResolution;
+            out.queries[size_t(qi)].straightChecks = std::uint64_t(motionSteps((q.goal - q.start).cwiseAbs().maxCoeff(), outcome.motionResolution));
             if (outcome.solved()) {
                 run.path = outcome.path.waypoints;
                 const planning::SectorSpace sectors(*scenes[size_t(qi)], out.training);
@@ -167,6 +178,7 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
                     for (int dof : robot.armDofs()) run.armLengthRad += std::abs(b[dof] - a[dof]);
                     run.basePathM += std::hypot(b[robot.baseDofs()[0]] - a[robot.baseDofs()[0]], b[robot.baseDofs()[1]] - a[robot.baseDofs()[1]]);
                     run.sectorChanges += sectors.sector(a) != sectors.sector(b) ? 1 : 0;
+                    run.pathChecks += std::uint64_t(motionSteps((b - a).cwiseAbs().maxCoeff(), outcome.motionResolution));
                 }
             }
             if (outcome.status == planning::PlanStatus::Cancelled) out.cancelled = true;
@@ -194,6 +206,7 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
         putRunFigures(j, c);
         putSpread(j, "valid_segments_pct", c.validSegments);
         putSpread(j, "base_path_m", c.basePath);
+        putSpread(j, "path_collision_checks", c.pathChecks);
     }
     const auto& classic = r.cases.at(0);
     const auto& proposed = r.cases.at(1);
@@ -205,7 +218,7 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
             {"time_limit_s", options.timeLimit},
             {"planner", options.planner},
             {"goal", options.goal == MobileBaseStudyOptions::Goal::Grasp ? "grasp" : "pre-grasp"},
-            {"pca", r.training.hasBaseAndArmBases() ? "base+arms" : "arms"},
+            {"pca", synergy::sectorPcaName(r.training.pca())},
             {"motion_resolution", {{"joints_rad", r.motionResolution}, {"base_m", r.motionResolution}}},
             {"motion_order", planning::motionCheckOrderName(options.motionOrder)},
             {"cases", cases},
@@ -217,6 +230,7 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
             {"samples", r.mapping.mapped},
             {"mapping", {{"runs", r.mapping.runs}, {"splits", r.mapping.splits}, {"dropped", r.mapping.dropped}}},
             {"queries", r.queries.size()},
+            {"median_straight_collision_checks", r.medianStraightChecks()},
             {"cancelled", r.cancelled}};
 }
 

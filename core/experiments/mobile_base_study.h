@@ -27,9 +27,10 @@ struct MobileBaseStudyOptions {
     base::WalkerOptions walker;         ///< the virtual walker (its seed: the demonstrations')
     synergy::SectorRules rules;         ///< the partition's rules
     /// Each sector also gets its base-and-arms basis (synergy::addBaseAndArmBases), in which the
-    /// proposed planner draws base and arms together (`--pca base+arms`, the default); false:
-    /// the arms' B_p alone, SEED_SPECS S5.6's sampler (`--pca arms`).
-    bool baseAndArms = true;
+    /// proposed planner draws base and arms together: the base's position and yaw
+    /// (`--pca base+arms`, the default) or its position alone (`position+arms`); Arms: the arms'
+    /// B_p alone, SEED_SPECS S5.6's sampler (`--pca arms`).
+    synergy::SectorPca pca = synergy::SectorPca::BaseAndArms;
     int queries = 10;                   ///< held-out demonstrations planned (SEED_SPECS S5.6: 10)
     /// Each query's goal: the demonstration's grasp (its last sample: the palms 5 mm from the
     /// cylinders; its projection onto B_p touches them, so the proposed planner roots its goal
@@ -72,6 +73,9 @@ struct MobileBaseRun {
     /// the configurations they checked (of motionChecks and collisionChecks)
     std::uint64_t sectorChangeMotions = 0, sectorChangeValidMotions = 0, sectorChangeChecks = 0;
     std::vector<Eigen::VectorXd> path;  ///< waypoints (scene configurations) when solved
+    /// The configurations a check of the returned path at the motion resolution takes (the sum
+    /// over its segments of their steps): what the planner spent on the path it returned
+    std::uint64_t pathChecks = 0;
 };
 
 /// The figures of one case over its runs (solved runs for times, counts and lengths; `length` is
@@ -83,6 +87,7 @@ struct MobileBaseCase : RunFigures {
     Spread validSegments;  ///< [%]
     Spread validMotions;   ///< [%] PlanMetrics::validMotions
     Spread basePath;       ///< [m]
+    Spread pathChecks;     ///< MobileBaseRun::pathChecks
     /// Over all runs: of the motions checked, the share between two sectors, the share of
     /// those that were free, and their share of the collision checks (0 for the full space)
     double sectorChangeMotionShare = 0.0, sectorChangeValidRate = 0.0, sectorChangeCheckShare = 0.0;
@@ -93,6 +98,10 @@ struct MobileBaseQuery {
     int demonstration = 0;              ///< index into the parameter grid
     base::WalkParameters parameters;
     Eigen::VectorXd start, goal;        ///< in the normalised frame (theta_t = 0), scene configurations
+    /// The configurations a check of the straight segment start -> goal takes at the motion
+    /// resolution: no path between the two checks fewer (a path's steps are at least its largest
+    /// coordinate change over the resolution, and that is at least the straight segment's)
+    std::uint64_t straightChecks = 0;
 };
 
 struct MobileBaseStudyResult {
@@ -103,6 +112,8 @@ struct MobileBaseStudyResult {
     std::vector<MobileBaseQuery> queries;
     std::vector<MobileBaseRun> runs;
     std::vector<MobileBaseCase> cases;  ///< classic, proposed
+    /// The median over the queries of MobileBaseQuery::straightChecks
+    double medianStraightChecks() const;
     double motionResolution = 0.0;
     bool cancelled = false;
 };

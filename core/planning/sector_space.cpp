@@ -29,12 +29,13 @@ SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartiti
     m_boxes.resize(partition.nodes.size());
     m_coupled.resize(partition.nodes.size());
     const bool baseAndArms = partition.hasBaseAndArmBases();
+    m_coupledYaw = partition.pca() == synergy::SectorPca::BaseAndArms;
     for (int leaf : partition.leaves()) {
         const synergy::Sector& s = partition.nodes[size_t(leaf)];
         m_boxes[size_t(leaf)] = std::make_unique<synergy::SubspaceBox>(s.basis);
         if (!baseAndArms) continue;
-        if (s.coupled.dimension() != int(m_arms.size()) + 2)
-            throw InputError("", 0, "coupled_basis", "a sector's base-and-arms basis is not of the base's position and the arms");
+        if (s.coupled.dimension() != int(m_arms.size()) + coupledBase())
+            throw InputError("", 0, "coupled_basis", "a sector's base-and-arms basis is not of the base's position, its yaw like the others', and the arms");
         m_coupled[size_t(leaf)] = std::make_unique<synergy::SubspaceBox>(s.coupled);
         m_leaves.push_back(leaf);
         m_cumulativeSamples.push_back((m_cumulativeSamples.empty() ? 0.0 : m_cumulativeSamples.back()) + double(s.samples));
@@ -43,9 +44,11 @@ SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartiti
 
 Eigen::VectorXd SectorSpace::coupledVector(const Eigen::VectorXd& z) const
 {
-    Eigen::VectorXd v(Eigen::Index(m_arms.size()) + 2);
+    const Eigen::Index first = coupledBase();
+    Eigen::VectorXd v(Eigen::Index(m_arms.size()) + first);
     m_partition.frame.local(z[m_base[0]], z[m_base[1]], v[0], v[1]);
-    for (size_t i = 0; i < m_arms.size(); ++i) v[Eigen::Index(i) + 2] = z[m_arms[i]];
+    if (m_coupledYaw) v[2] = m_partition.frame.relativeYaw(z[m_base[0]], z[m_base[1]], z[m_base[2]]);
+    for (size_t i = 0; i < m_arms.size(); ++i) v[first + Eigen::Index(i)] = z[m_arms[i]];
     return v;
 }
 
@@ -107,11 +110,14 @@ void SectorSpace::sample(const UniformSource& uniform, Eigen::VectorXd& z) const
             double x = 0, y = 0, rho = 0, phi = 0;
             m_partition.frame.global(v[0], v[1], x, y);
             m_partition.frame.polar(x, y, rho, phi);
+            const double yaw = m_coupledYaw ? m_partition.frame.worldYaw(x, y, v[2]) : z[m_base[2]];
             const bool inside = m_partition.locate(rho, phi) == k && x >= m_lower[m_base[0]] && x <= m_upper[m_base[0]] &&
-                                y >= m_lower[m_base[1]] && y <= m_upper[m_base[1]] && armsWithinLimits(v, 2);
+                                y >= m_lower[m_base[1]] && y <= m_upper[m_base[1]] && yaw >= m_lower[m_base[2]] &&
+                                yaw <= m_upper[m_base[2]] && armsWithinLimits(v, coupledBase());
             if (!inside) continue;
             z[m_base[0]] = x;
             z[m_base[1]] = y;
+            z[m_base[2]] = yaw;
             setArms(v.tail(Eigen::Index(m_arms.size())), z);
             return;
         }

@@ -24,10 +24,11 @@ namespace sinergia::planning {
 ///   sectors as the base moves.
 /// With a partition whose leaves have base-and-arms bases (synergy::addBaseAndArmBases), a
 /// sample is drawn where the demonstrations were: its sector with the sector's share of their
-/// samples, its base position and arms together in that sector's base-and-arms box, its yaw
-/// uniform (redrawn up to 16 times until its base is in that sector and it is within the limits;
-/// else the uniform base with the arms projected); a state's arms are those of its sector's box
-/// point closest to its base position and arms (its base is kept).
+/// samples, its base position, its yaw (relative to facing the table, when the bases hold it:
+/// SectorPca::BaseAndArms; else uniform) and arms together in that sector's base-and-arms box
+/// (redrawn up to 16 times until its base is in that sector and it is within the limits; else
+/// the uniform base with the arms projected); a state's arms are those of its sector's box
+/// point closest to its base position, yaw and arms (its base is kept).
 /// Joints of the scene that are neither the partition's base nor its arms are left as sampled
 /// (uniform within their limits) and as stepped.
 class SectorSpace final : public PlanningSpace {
@@ -55,6 +56,8 @@ public:
 private:
     /// The base position of z in the frame's axes, then its arms (a coupled basis's vector).
     Eigen::VectorXd coupledVector(const Eigen::VectorXd& z) const;
+    /// The arms' first index in a coupled vector: after the base's position (and yaw).
+    Eigen::Index coupledBase() const { return m_coupledYaw ? 3 : 2; }
     /// True when v's entries from `first` on, in the arms' joint order, are within their limits.
     bool armsWithinLimits(const Eigen::VectorXd& v, Eigen::Index first) const;
     /// Sets z's arms from a vector of the arms' joint order, clamped to the joint limits.
@@ -65,6 +68,7 @@ private:
     std::vector<int> m_arms;
     std::vector<std::unique_ptr<synergy::SubspaceBox>> m_boxes;  ///< per node; leaves only
     std::vector<std::unique_ptr<synergy::SubspaceBox>> m_coupled;  ///< per node; leaves with a coupled basis
+    bool m_coupledYaw = false;                ///< the coupled bases hold the base's yaw (synergy::kFrameYaw)
     std::vector<int> m_leaves;                ///< the leaves with a coupled basis
     std::vector<double> m_cumulativeSamples;  ///< their demonstration samples, accumulated
     Eigen::VectorXd m_lower, m_upper;

@@ -212,6 +212,33 @@ void PolarFrame::global(double u, double v, double& x, double& y) const
     y = centreY + s * u + c * v;
 }
 
+const char* sectorPcaName(SectorPca pca)
+{
+    switch (pca) {
+    case SectorPca::Arms: return "arms";
+    case SectorPca::PositionAndArms: return "position+arms";
+    case SectorPca::BaseAndArms: return "base+arms";
+    }
+    return "base+arms";
+}
+
+SectorPca sectorPcaFromName(const std::string& name, const std::string& field)
+{
+    for (SectorPca pca : {SectorPca::BaseAndArms, SectorPca::PositionAndArms, SectorPca::Arms})
+        if (name == sectorPcaName(pca)) return pca;
+    throw InputError("", 0, field, "'" + name + "' is not base+arms, position+arms or arms");
+}
+
+double PolarFrame::relativeYaw(double x, double y, double yaw) const
+{
+    return wrapAngle(yaw - std::atan2(centreY - y, centreX - x));
+}
+
+double PolarFrame::worldYaw(double x, double y, double relative) const
+{
+    return wrapAngle(relative + std::atan2(centreY - y, centreX - x));
+}
+
 void SectorRules::check() const
 {
     auto fail = [](const std::string& field, const std::string& why) { throw InputError("", 0, field, why); };
@@ -257,6 +284,13 @@ bool SectorPartition::hasBaseAndArmBases() const
 {
     const std::vector<int> leafList = leaves();
     return !leafList.empty() && std::all_of(leafList.begin(), leafList.end(), [&](int leaf) { return nodes[size_t(leaf)].coupled.dimension() > 0; });
+}
+
+SectorPca SectorPartition::pca() const
+{
+    if (!hasBaseAndArmBases()) return SectorPca::Arms;
+    const auto& names = nodes[size_t(leaves().front())].coupled.jointNames;
+    return names.size() > 2 && names[2] == kFrameYaw ? SectorPca::BaseAndArms : SectorPca::PositionAndArms;
 }
 
 std::vector<SectorNeighbours> SectorPartition::neighbours() const
@@ -308,25 +342,33 @@ SectorPartition buildSectorPartition(const Eigen::VectorXd& rho, const Eigen::Ve
     return out;
 }
 
-void addBaseAndArmBases(SectorPartition& partition, const Eigen::VectorXd& rho, const Eigen::VectorXd& phi, const Eigen::MatrixXd& arms)
+void addBaseAndArmBases(SectorPartition& partition, const Eigen::VectorXd& rho, const Eigen::VectorXd& phi, const Eigen::MatrixXd& arms,
+                        const Eigen::VectorXd& yaw)
 {
-    if (rho.size() != phi.size() || rho.size() != arms.rows())
-        throw InputError("", 0, "samples", "rho, phi and the arm joints have different sample counts");
+    if (rho.size() != phi.size() || rho.size() != arms.rows() || (yaw.size() > 0 && yaw.size() != rho.size()))
+        throw InputError("", 0, "samples", "rho, phi, the yaw and the arm joints have different sample counts");
     if (Eigen::Index(partition.jointNames.size()) != arms.cols()) throw InputError("", 0, "joint_names", "one name per arm joint is needed");
     const SectorRules& rules = partition.rules;
     std::vector<std::vector<Eigen::Index>> members(partition.nodes.size());
     for (Eigen::Index i = 0; i < rho.size(); ++i) {
         if (rules.inRoot(rho[i], phi[i])) members[size_t(partition.locate(rho[i], phi[i]))].push_back(i);
     }
+    const bool withYaw = yaw.size() > 0;
     std::vector<std::string> names = {kFrameX, kFrameY};
+    if (withYaw) names.push_back(kFrameYaw);
     names.insert(names.end(), partition.jointNames.begin(), partition.jointNames.end());
     for (int leaf : partition.leaves()) {
         const std::vector<Eigen::Index>& m = members[size_t(leaf)];
-        Eigen::MatrixXd samples(Eigen::Index(m.size()), arms.cols() + 2);
+        Eigen::MatrixXd samples(Eigen::Index(m.size()), Eigen::Index(names.size()));
         for (size_t r = 0; r < m.size(); ++r) {
             const Eigen::Index i = m[r];
             samples(Eigen::Index(r), 0) = rho[i] * std::cos(phi[i]);
             samples(Eigen::Index(r), 1) = rho[i] * std::sin(phi[i]);
+            if (withYaw) {
+                double x = 0, y = 0;
+                partition.frame.point(rho[i], phi[i], x, y);
+                samples(Eigen::Index(r), 2) = partition.frame.relativeYaw(x, y, yaw[i]);
+            }
             samples.row(Eigen::Index(r)).tail(arms.cols()) = arms.row(i);
         }
         partition.nodes[size_t(leaf)].coupled = computeSynergyBasis(samples, names, rules.alpha, rules.beta, "");

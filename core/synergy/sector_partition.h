@@ -23,6 +23,10 @@ struct PolarFrame {
     void local(double x, double y, double& u, double& v) const;
     /// The floor point (x, y) [m] of (u, v) in the frame's axes (the inverse of local).
     void global(double u, double v, double& x, double& y) const;
+    /// A base at (x, y) with world yaw `yaw`: its yaw relative to facing the centre, in (-pi, pi].
+    double relativeYaw(double x, double y, double yaw) const;
+    /// The world yaw, in (-pi, pi], of a base at (x, y) whose yaw relative to facing the centre is `relative`.
+    double worldYaw(double x, double y, double relative) const;
 };
 
 /// The rules of the recursive annular-sector partition (seed 000, "Synergies"; SEED_SPECS S5.5).
@@ -61,8 +65,9 @@ struct Sector {
     double f = 1.0;           ///< of the split: max(L(Q, Q-), L(Q, Q+))
     double logF = 0.0;        ///< ln f (f itself may underflow to 0)
     /// Leaves of a partition with base-and-arms bases (addBaseAndArmBases): PCA of the samples'
-    /// base position and arm joints (names kFrameX, kFrameY, then the arms); p_c =
-    /// coupled.q by the same 95% rule. Empty otherwise.
+    /// base position, their yaw relative to facing the table (when built with it) and arm joints
+    /// (names kFrameX, kFrameY[, kFrameYaw], then the arms); p_c = coupled.q by the same 95% rule.
+    /// Empty otherwise.
     SynergyBasis coupled;
     double aspectRatio() const;
 };
@@ -71,6 +76,20 @@ struct Sector {
 /// (Sector::coupled).
 inline const char* const kFrameX = "frame_x";
 inline const char* const kFrameY = "frame_y";
+/// Name of the base's yaw relative to facing the table centre [rad], third in a base-and-arms
+/// basis built with the yaw (PolarFrame::relativeYaw).
+inline const char* const kFrameYaw = "frame_yaw";
+
+/// What each leaf's base-and-arms basis holds (Sector::coupled), besides the arms' own basis.
+enum class SectorPca {
+    Arms,             ///< none: the arms' B_p alone (SEED_SPECS S5.6's sampler; `--pca arms`)
+    PositionAndArms,  ///< the base's position and the arms (`--pca position+arms`)
+    BaseAndArms,      ///< the base's position and yaw relative to facing the table, and the arms (`--pca base+arms`)
+};
+/// "arms", "position+arms", "base+arms".
+const char* sectorPcaName(SectorPca pca);
+/// @throws InputError naming `field` for any other name.
+SectorPca sectorPcaFromName(const std::string& name, const std::string& field);
 
 /// Two leaves that share a stretch of boundary, and the likeness of their bases.
 struct SectorNeighbours {
@@ -97,6 +116,8 @@ struct SectorPartition {
     std::vector<SectorNeighbours> neighbours() const;
     /// True when the leaves have base-and-arms bases (Sector::coupled).
     bool hasBaseAndArmBases() const;
+    /// What those bases hold (from the leaves' names).
+    SectorPca pca() const;
 };
 
 /// Builds the partition (SEED_SPECS S5.5): from the root, a sector is split by rho or by phi
@@ -115,12 +136,15 @@ SectorPartition buildSectorPartition(const Eigen::VectorXd& rho, const Eigen::Ve
 /// Gives every leaf its base-and-arms basis (Sector::coupled): SEED_SPECS S5.5's option "(rho,
 /// phi, yaw) in the PCA vector", after seed 000's "synergies (correlations) between robot
 /// position and torso configurations". The vector is the base's position in the frame's axes
-/// [m] and the arm joints (the yaw is left out: with it the planner did worse, README); the
-/// leaves, their splits, f and p (the arms' B_p) stay as built. planning::SectorSpace then
-/// draws base position and arms together and sets a state's arms from where its base stands.
+/// [m], with `yaw` given its yaw relative to facing the table centre [rad], and the arm
+/// joints; the leaves, their splits, f and p (the arms' B_p) stay as built.
+/// planning::SectorSpace then draws base position (and yaw) and arms together and sets a
+/// state's arms from where its base stands (and how it is turned).
 /// @param rho, phi, arms  as given to buildSectorPartition
+/// @param yaw  each sample's world yaw [rad], in the partition's frame's world; empty: no yaw
 /// @throws InputError for sizes that disagree.
-void addBaseAndArmBases(SectorPartition& partition, const Eigen::VectorXd& rho, const Eigen::VectorXd& phi, const Eigen::MatrixXd& arms);
+void addBaseAndArmBases(SectorPartition& partition, const Eigen::VectorXd& rho, const Eigen::VectorXd& phi, const Eigen::MatrixXd& arms,
+                        const Eigen::VectorXd& yaw = {});
 
 /// JSON: frame, rules, joint names, every node (bounds, samples, split, basis), the leaves and
 /// the neighbours' likeness. Written atomically.

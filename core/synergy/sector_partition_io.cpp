@@ -147,9 +147,10 @@ SectorPartition readSectorPartitionJson(const std::string& path)
         if (n.contains("coupled_basis")) {
             s.coupled = basisFromJson(n["coupled_basis"], path);
             std::vector<std::string> names = {kFrameX, kFrameY};
+            if (s.coupled.jointNames.size() > 2 && s.coupled.jointNames[2] == kFrameYaw) names.push_back(kFrameYaw);
             names.insert(names.end(), p.jointNames.begin(), p.jointNames.end());
             if (s.coupled.jointNames != names)
-                throw InputError(path, 0, field + "coupled_basis.joint_names", "must be frame_x, frame_y and the partition's joints");
+                throw InputError(path, 0, field + "coupled_basis.joint_names", "must be frame_x, frame_y, optionally frame_yaw, and the partition's joints");
         }
         if (n.contains("split") && !n["split"].is_null()) {
             const json& sp = n["split"];
@@ -171,9 +172,14 @@ SectorPartition readSectorPartitionJson(const std::string& path)
     // base-and-arms bases: on every leaf or on none
     const std::vector<int> leafList = p.leaves();
     const auto withBase = std::count_if(leafList.begin(), leafList.end(), [&](int leaf) { return p.nodes[size_t(leaf)].coupled.dimension() > 0; });
-    for (int leaf : leafList)
-        if (withBase > 0 && p.nodes[size_t(leaf)].coupled.dimension() == 0)
+    for (int leaf : leafList) {
+        const SynergyBasis& c = p.nodes[size_t(leaf)].coupled;
+        if (withBase > 0 && c.dimension() == 0)
             throw InputError(path, 0, "nodes[" + std::to_string(leaf) + "].coupled_basis", "missing where other leaves have one");
+        // with the base's yaw on every leaf or on none
+        if (withBase > 0 && c.jointNames != p.nodes[size_t(leafList.front())].coupled.jointNames)
+            throw InputError(path, 0, "nodes[" + std::to_string(leaf) + "].coupled_basis.joint_names", "frame_yaw on some leaves only");
+    }
     return p;
 }
 

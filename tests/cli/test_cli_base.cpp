@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -167,25 +168,31 @@ TEST(CliBase, BadPartitionInputIsExit2)
     EXPECT_NE(pca.err.find("--pca"), std::string::npos) << pca.err;
 }
 
-// The partition's sectors get their base-and-arms bases by default (frame_x, frame_y, then the
-// arms), and none with --pca arms.
+// The partition's sectors get their base-and-arms bases by default (frame_x, frame_y, frame_yaw,
+// then the arms), without the yaw with --pca position+arms, and none with --pca arms.
 TEST(CliBase, PartitionWithAndWithoutBaseAndArmBases)
 {
-    for (const char* pca : {"", " --pca arms"}) {
+    for (const char* pca : {"", " --pca position+arms", " --pca arms"}) {
         const std::string out = scratchFile("pca_sectors.json");
         const CliRun run = runCli("base partition " + walked().joints + pca + " --out " + out);
         ASSERT_EQ(run.exitCode, 0) << run.err;
         const synergy::SectorPartition p = synergy::readSectorPartitionJson(out);
-        EXPECT_EQ(p.hasBaseAndArmBases(), std::string(pca).empty()) << pca;
+        const bool withYaw = std::string(pca).empty();
+        EXPECT_EQ(p.pca(), withYaw ? synergy::SectorPca::BaseAndArms
+                                   : std::string(pca).find("position") != std::string::npos ? synergy::SectorPca::PositionAndArms : synergy::SectorPca::Arms)
+            << pca;
         for (int leaf : p.leaves()) {
             const synergy::SynergyBasis& c = p.nodes[size_t(leaf)].coupled;
             if (!p.hasBaseAndArmBases()) {
                 EXPECT_EQ(c.dimension(), 0);
                 continue;
             }
-            ASSERT_EQ(c.dimension(), 14);
+            ASSERT_EQ(c.dimension(), withYaw ? 15 : 14);
             EXPECT_EQ(c.jointNames[0], "frame_x");
             EXPECT_EQ(c.jointNames[1], "frame_y");
+            if (withYaw) {
+                EXPECT_EQ(c.jointNames[2], "frame_yaw");
+            }
             EXPECT_EQ(c.samples, p.nodes[size_t(leaf)].samples);
         }
     }
@@ -221,6 +228,28 @@ TEST(CliBase, ReproduceMobileBaseStudy)
         EXPECT_LE(c["valid_motion_rate"].get<double>(), c["valid_segment_rate"].get<double>() + 1e-12) << name;
     }
     EXPECT_EQ(summary["pca"], "base+arms");
+    // checking a run's path costs at least the straight segment between its query's ends
+    std::istringstream csv(readText(out + "/runs.csv"));
+    std::string line;
+    std::getline(csv, line);
+    std::vector<std::string> header;
+    for (std::istringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+    const auto column = [&](const char* name) { return size_t(std::find(header.begin(), header.end(), name) - header.begin()); };
+    const size_t pathColumn = column("path_collision_checks"), straightColumn = column("straight_collision_checks"), statusColumn = column("status");
+    ASSERT_LT(straightColumn, header.size());
+    int rows = 0;
+    while (std::getline(csv, line)) {
+        std::vector<std::string> cells;
+        for (std::istringstream c(line); std::getline(c, line, ',');) cells.push_back(line);
+        ASSERT_GT(cells.size(), straightColumn);
+        if (cells[statusColumn] != "exact") continue;
+        ++rows;
+        EXPECT_GE(std::stoll(cells[pathColumn]), std::stoll(cells[straightColumn]));
+        EXPECT_GT(std::stoll(cells[straightColumn]), 0);
+    }
+    EXPECT_EQ(rows, 4);
+    EXPECT_GT(summary["median_straight_collision_checks"].get<double>(), 0.0);
+    EXPECT_GE(summary["cases"]["proposed"]["median_path_collision_checks"].get<double>(), summary["median_straight_collision_checks"].get<double>());
     EXPECT_EQ(summary["motion_order"], "halving");
     // the proposed planner's motions between two sectors, counted apart
     const auto& proposed = summary["cases"]["proposed"];

@@ -644,6 +644,71 @@ TEST(SectorPartition, BaseAndArmBasesCoupleTheArmsToTheBase)
     EXPECT_THROW(synergy::addBaseAndArmBases(p, rho.head(10), phi, arms), InputError);
 }
 
+// With the base's yaw (SectorPca::BaseAndArms) the base-and-arms bases hold it relative to
+// facing the table centre, third after the position; an arm coupled to that relative yaw shows
+// in their covariance; such a file reads back, and one with the yaw on some leaves only does not.
+TEST(SectorPartition, BaseAndArmBasesHoldTheYawRelativeToFacingTheTable)
+{
+    synergy::PolarFrame frame;
+    frame.centreX = 0.3, frame.centreY = -0.2, frame.azimuth = 0.4;
+    for (double yaw : {-3.0, -1.0, 0.0, 0.5, 3.1}) {
+        double x = 0, y = 0;
+        frame.point(2.0, 0.3, x, y);
+        EXPECT_NEAR(frame.worldYaw(x, y, frame.relativeYaw(x, y, yaw)), yaw, 1e-12);
+    }
+    double fx = 0, fy = 0;
+    frame.point(1.5, -0.7, fx, fy);
+    EXPECT_NEAR(frame.relativeYaw(fx, fy, std::atan2(frame.centreY - fy, frame.centreX - fx)), 0.0, 1e-12);  // facing the centre
+
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    const int count = 6000;
+    Eigen::VectorXd rho(count), phi(count), yaw(count);
+    Eigen::MatrixXd arms(count, 3);
+    for (int i = 0; i < count; ++i) {
+        rho[i] = 0.4 + 2.9 * unit(rng);
+        phi[i] = -M_PI / 2 + M_PI * unit(rng);
+        double x = 0, y = 0;
+        frame.point(rho[i], phi[i], x, y);
+        const double relative = 0.4 * normal(rng);
+        yaw[i] = frame.worldYaw(x, y, relative);
+        arms.row(i) << 0.5 * relative + 0.01 * normal(rng), 0.05 * normal(rng), 0.05 * normal(rng);
+    }
+    synergy::SectorRules rules;
+    rules.minSamples = 1500;
+    synergy::SectorPartition p = synergy::buildSectorPartition(rho, phi, arms, {"j1", "j2", "j3"}, rules, frame);
+    synergy::addBaseAndArmBases(p, rho, phi, arms, yaw);
+    ASSERT_EQ(p.pca(), synergy::SectorPca::BaseAndArms);
+    for (int leaf : p.leaves()) {
+        const synergy::SynergyBasis& c = p.nodes[size_t(leaf)].coupled;
+        EXPECT_EQ(c.jointNames, (std::vector<std::string>{"frame_x", "frame_y", "frame_yaw", "j1", "j2", "j3"}));
+        const Eigen::MatrixXd sigma = c.covariance();
+        EXPECT_NEAR(std::sqrt(sigma(2, 2)), 0.4, 0.03) << leaf;  // the relative yaw's spread, not the world yaw's
+        EXPECT_NEAR(sigma(3, 2) / sigma(2, 2), 0.5, 0.02) << leaf;  // j1 follows the relative yaw
+        EXPECT_NEAR(sigma(4, 2) / sigma(2, 2), 0.0, 0.05) << leaf;
+    }
+    test::TempDir dir;
+    const synergy::SectorPartition back = synergy::readSectorPartitionJson(dir.write("yaw.json", synergy::sectorPartitionToJson(p).dump()));
+    EXPECT_EQ(back.pca(), synergy::SectorPca::BaseAndArms);
+    // one leaf built without the yaw
+    synergy::SectorPartition without = p;
+    synergy::addBaseAndArmBases(without, rho, phi, arms);
+    EXPECT_EQ(without.pca(), synergy::SectorPca::PositionAndArms);
+    nlohmann::json json = synergy::sectorPartitionToJson(p);
+    const int mixed = p.leaves().back();
+    json["nodes"][size_t(mixed)]["coupled_basis"] = synergy::sectorPartitionToJson(without)["nodes"][size_t(mixed)]["coupled_basis"];
+    try {
+        synergy::readSectorPartitionJson(dir.write("mixed.json", json.dump()));
+        FAIL() << "a partition with the yaw on some leaves only was read";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "nodes[" + std::to_string(mixed) + "].coupled_basis.joint_names") << e.what();
+    }
+    EXPECT_THROW(synergy::addBaseAndArmBases(p, rho, phi, arms, yaw.head(10)), InputError);
+    EXPECT_EQ(synergy::sectorPcaFromName("position+arms", "--pca"), synergy::SectorPca::PositionAndArms);
+    EXPECT_THROW(synergy::sectorPcaFromName("base", "--pca"), InputError);
+}
+
 // Rules out of range and too few samples are bad input naming the field.
 TEST(SectorPartition, BadInput)
 {
@@ -758,35 +823,57 @@ TEST(SectorSpace, BaseAndArmSamplesAndProjections)
     const base::MobileDualArm robot(*scene);
     const demos::MappingResult m = mappedWalks(robot, 0, 36);
     const synergy::SectorPartition& arms = walkPartition();
-    synergy::SectorPartition partition = base::partitionJointTable(robot, base::TargetLayout{}, m.joints, arms.rules);
-    ASSERT_TRUE(partition.hasBaseAndArmBases());
+    for (synergy::SectorPca pca : {synergy::SectorPca::BaseAndArms, synergy::SectorPca::PositionAndArms}) {
+    SCOPED_TRACE(synergy::sectorPcaName(pca));
+    synergy::SectorPartition partition = base::partitionJointTable(robot, base::TargetLayout{}, m.joints, arms.rules, {}, "", pca);
+    ASSERT_EQ(partition.pca(), pca);
+    const bool withYaw = pca == synergy::SectorPca::BaseAndArms;
+    const Eigen::Index first = withYaw ? 3 : 2;
     const planning::SectorSpace space(*scene, partition);
     std::mt19937 rng(8);
     auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-    int inTheirBox = 0, moved = 0;
+    int inTheirBox = 0, moved = 0, turned = 0;
+    double relativeYaw = 0;
     for (int k = 0; k < 200; ++k) {
         Eigen::VectorXd z;
         space.sample(uniform, z);
         ASSERT_TRUE(scene->withinLimits(z));
         const synergy::SubspaceBox box(partition.nodes[size_t(space.sector(z))].coupled);
-        Eigen::VectorXd v(14);
-        partition.frame.local(z[robot.baseDofs()[0]], z[robot.baseDofs()[1]], v[0], v[1]);
-        for (int j = 0; j < 12; ++j) v[j + 2] = z[robot.armDofs()[size_t(j)]];
+        const int bx = robot.baseDofs()[0], by = robot.baseDofs()[1], byaw = robot.baseDofs()[2];
+        Eigen::VectorXd v(12 + first);
+        partition.frame.local(z[bx], z[by], v[0], v[1]);
+        if (withYaw) v[2] = partition.frame.relativeYaw(z[bx], z[by], z[byaw]);
+        for (int j = 0; j < 12; ++j) v[j + first] = z[robot.armDofs()[size_t(j)]];
         if (box.contains(v, 1e-9)) ++inTheirBox;
+        relativeYaw += std::abs(partition.frame.relativeYaw(z[bx], z[by], z[byaw])) / 200;
         const Eigen::VectorXd once = space.projected(z);
         EXPECT_LT((space.projected(once) - once).norm(), 1e-9);
         for (int d : robot.baseDofs()) EXPECT_EQ(once[d], z[d]);
+        auto armsChange = [&](const Eigen::VectorXd& other) {
+            const Eigen::VectorXd follow = space.projected(other);
+            double change = 0;
+            for (int d : robot.armDofs()) change = std::max(change, std::abs(follow[d] - once[d]));
+            return change > 1e-6;
+        };
+        // turned by 0.2 rad: with the yaw in the bases the arms follow how the base is turned
+        Eigen::VectorXd rotated = once;
+        rotated[byaw] += rotated[byaw] > 0 ? -0.2 : 0.2;
+        if (armsChange(rotated)) ++turned;
         // the base 5 cm further along x, in the same sector: the arms follow it
         Eigen::VectorXd shifted = once;
-        shifted[robot.baseDofs()[0]] += 0.05;
+        shifted[bx] += 0.05;
         if (space.sector(shifted) != space.sector(once)) continue;
-        const Eigen::VectorXd follow = space.projected(shifted);
-        double change = 0;
-        for (int d : robot.armDofs()) change = std::max(change, std::abs(follow[d] - once[d]));
-        if (change > 1e-6) ++moved;
+        if (armsChange(shifted)) ++moved;
     }
     EXPECT_GT(inTheirBox, 150);  // the rest: no draw in 16 had its base in the sector and its joints within limits
     EXPECT_GT(moved, 100);
+    if (withYaw) {
+        EXPECT_GT(turned, 150);
+        EXPECT_LT(relativeYaw, 0.8);  // drawn where the demonstrations faced (uniform: pi / 2 on average)
+    } else {
+        EXPECT_EQ(turned, 0);
+        EXPECT_GT(relativeYaw, 1.2);
+    }
     // the samples go where the demonstrations were: each sector with its share of their samples
     std::map<int, int> drawn;
     const int draws = 2000;
@@ -798,6 +885,7 @@ TEST(SectorSpace, BaseAndArmSamplesAndProjections)
     for (int leaf : partition.leaves()) {
         const double share = double(partition.nodes[size_t(leaf)].samples) / double(partition.samples);
         EXPECT_NEAR(double(drawn[leaf]) / draws, share, 0.05) << "sector " << leaf;
+    }
     }
 }
 
