@@ -44,6 +44,7 @@ nlohmann::json caseJson(const HandArmCase& c)
     experiments::putRunFigures(j, c);
     putSpread(j, "human_likeness", c.humanLikeness);
     putSpread(j, "human_likeness_hand", c.handLikeness);
+    putSpread(j, "path_collision_checks", c.pathChecks);
     return j;
 }
 
@@ -236,15 +237,15 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
           "velocity synergies of the mapped demonstrations (22-D, a k-d partition of " << r.partition.leaves().size() << " cells).\n\n"
           "Valid motions: free local motions over attempted ones, an extension refused by its end before its motion is checked "
           "(OMPL's RRTConnect does so on its goal tree) counted as a motion that failed.\n\n"
-          "| goal | family | valid | backed off [cm] | approach turned [deg] | fingers tilted down [deg] | digits on the object | straight from the start [rad] |\n"
-          "|---|---|---|---|---|---|---|---|\n";
+          "| goal | family | valid | backed off [cm] | approach turned [deg] | fingers tilted down [deg] | digits on the object | straight from the start [rad] | its checks |\n"
+          "|---|---|---|---|---|---|---|---|---|\n";
     for (size_t g = 0; g < r.goals.size(); ++g)
         md << "| " << g << " | " << syn.grouping.names[size_t(r.goals[g].family)] << " | " << (r.goals[g].valid ? "yes" : "no: " + r.goals[g].why)
            << " | " << fixed(100 * r.goals[g].backedOff, 0) << " | " << fixed(r.goals[g].azimuth * 180.0 / 3.14159265358979323846, 0)
            << " | " << fixed(r.goals[g].tilt * 180.0 / 3.14159265358979323846, 0) << " | " << digitsOnObject(r.goals[g]) << " | "
            << (r.goals[g].valid ? fixed(r.goals[g].straightLength, 2) + (r.goals[g].straightBlocked.empty() ? ", free" : ", blocked: " + r.goals[g].straightBlocked)
                                 : std::string("-"))
-           << " |\n";
+           << " | " << (r.goals[g].valid ? std::to_string(r.goals[g].straightChecks) : std::string("-")) << " |\n";
     md << "\n| case | success | time [s] mean / median | iterations | collision checks | valid motions [%] | length [rad] | Q_P [%] | hand Q_P [%] |\n"
           "|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& c : r.cases)
@@ -266,6 +267,16 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
        << fixed(100 * (b.humanLikeness.median - c.humanLikeness.median), 1) << " (seed 1.2); hand Q_P: proper minus classic "
        << fixed(100 * (b.handLikeness.median - a.handLikeness.median), 1) << ", proper minus mismatched "
        << fixed(100 * (b.handLikeness.median - c.handLikeness.median), 1) << ".\n\n";
+    // what checking a path costs: no path to a goal checks fewer configurations than the straight segment to it
+    std::uint64_t floor = 0;
+    for (const auto& g : r.goals)
+        if (g.valid && (floor == 0 || g.straightChecks < floor)) floor = g.straightChecks;
+    md << "Checking the returned path alone takes (median) ";
+    for (size_t i = 0; i < r.cases.size(); ++i)
+        md << (i ? ", " : "") << r.cases[i].name << " " << fixed(r.cases[i].pathChecks.median, 0);
+    md << " configurations; the straight segment from the start to the nearest goal " << floor
+       << " (no path to a goal checks fewer): a planner whose path was that segment and that checked nothing else would need "
+       << fixed(ratio(a.checks.median, double(floor)), 1) << "x fewer checks than classic.\n\n";
     const auto breaks = shapeBreaks(r.cases);
     if (breaks.empty()) md << "The seed's shape holds: proper < mismatched < classic in time, iterations, checks and length, the reverse in valid motions and Q_P, both proposed cases always succeed.\n";
     else {
@@ -286,6 +297,7 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
                               {"metric", planning::jointMetricName(options.metric)},
                               {"range", options.range},
                               {"goal_hand", experiments::graspHandName(options.goalHand)},
+                              {"straight_collision_checks", floor},
                               {"q", syn.q},
                               {"phase_split", nlohmann::json::array()},
                               {"clustering", {{"agreement", syn.clustering.agreement}, {"rand_index", syn.clustering.randIndex}}},
@@ -300,6 +312,7 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
         for (int d = 0; d < hands::kDigits; ++d)
             digits[hands::digitName(d)] = {{"on_object", g.onObject[size_t(d)]}, {"closed_past_mean", g.closedPast[size_t(d)]}};
         summary["goals"].push_back({{"family", syn.grouping.names[size_t(g.family)]}, {"valid", g.valid}, {"why", g.why}, {"digits", digits},
+                                    {"straight_collision_checks", g.straightChecks},
                                     {"q", std::vector<double>(g.q.data(), g.q.data() + g.q.size())}});
     }
     for (const auto& cs : r.cases) {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -49,6 +50,7 @@ struct GraspGoal {
     bool valid = false;         ///< collision-free within limits (else `why`)
     double straightLength = 0.0;  ///< [rad] sum of |dq| of the straight segment from the study's start (a valid goal)
     std::string straightBlocked;  ///< that segment checked at the motion resolution: empty when free, else the first pair hit
+    std::uint64_t straightChecks = 0;  ///< the configurations checking that segment at the resolution takes (planning::JointPath::checkedStates)
     std::string why;
 };
 

@@ -4,6 +4,7 @@
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
 #include "core/common/statistics.h"
+#include "core/planning/joint_path.h"
 #include "core/planning/synergy_guidance.h"
 #include "core/scene/scene.h"
 
@@ -19,7 +20,7 @@ using Clock = std::chrono::steady_clock;
 
 void summarise(HandArmCase& c, const std::vector<PlanOutcome>& outcomes)
 {
-    std::vector<double> time, iterations, checks, valid, length, likeness, hand;
+    std::vector<double> time, iterations, checks, valid, length, likeness, hand, pathChecks;
     for (const auto& o : outcomes) {
         if (!o.solved()) continue;
         ++c.solved;
@@ -28,6 +29,7 @@ void summarise(HandArmCase& c, const std::vector<PlanOutcome>& outcomes)
         checks.push_back(o.metrics.value("collision_checks", 0.0));
         valid.push_back(o.metrics.value("valid_motions", 0.0));  // extensions refused by their end included
         length.push_back(o.metrics.value("length_rad", 0.0));
+        pathChecks.push_back(o.metrics.value("path_collision_checks", 0.0));
         if (o.humanLikeness) likeness.push_back(o.humanLikeness->index);
         if (o.metrics.contains("human_likeness_hand")) hand.push_back(o.metrics["human_likeness_hand"].get<double>());
         const int goal = o.metrics.value("goal_index", -1);
@@ -37,7 +39,7 @@ void summarise(HandArmCase& c, const std::vector<PlanOutcome>& outcomes)
     c.successRate = c.runs ? double(c.solved) / c.runs : 0.0;
     c.time = spreadOf(time), c.iterations = spreadOf(iterations), c.checks = spreadOf(checks);
     c.validRate = spreadOf(valid), c.length = spreadOf(length);
-    c.humanLikeness = spreadOf(likeness), c.handLikeness = spreadOf(hand);
+    c.humanLikeness = spreadOf(likeness), c.handLikeness = spreadOf(hand), c.pathChecks = spreadOf(pathChecks);
 }
 
 /// The hand's columns of a joint table (times and runs kept).
@@ -150,7 +152,8 @@ HandArmSetup prepareHandArm(const scene::Scene& scene, const HandArmStudyOptions
             if (!g.valid) continue;
             const Eigen::VectorXd d = g.q - out.start;
             g.straightLength = d.cwiseAbs().sum();
-            const long long steps = std::max<long long>(1, (long long)std::ceil(d.cwiseAbs().maxCoeff() / scene.motionResolution()));
+            g.straightChecks = planning::JointPath{{}, {out.start, g.q}}.checkedStates(scene.motionResolution());
+            const long long steps = (long long)g.straightChecks;
             for (long long i = 1; i <= steps && g.straightBlocked.empty(); ++i) {
                 const Eigen::VectorXd q = out.start + (double(i) / double(steps)) * d;
                 if (const auto report = context.check(q); report.inCollision)

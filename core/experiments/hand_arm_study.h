@@ -62,6 +62,7 @@ struct HandArmCase : RunFigures {
     Spread validRate;          ///< [%] collision-free local motions
     Spread humanLikeness;      ///< Q_P in [0, 1]
     Spread handLikeness;       ///< Q_P of the hand's 16 joints alone
+    Spread pathChecks;         ///< the configurations checking the returned path takes (metric path_collision_checks)
     std::vector<int> goalsReached;                        ///< per goal: solved runs ending there
     std::vector<nlohmann::json> records;                  ///< per run: seed, status and metrics
 };

@@ -3,7 +3,6 @@
 #include "core/base/base_partition.h"
 #include "core/base/marker_mapping.h"
 #include "core/common/error.h"
-#include "core/common/input_limits.h"
 #include "core/common/json_file.h"
 #include "core/common/statistics.h"
 #include "core/experiments/plan_query.h"
@@ -167,8 +166,9 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
             run.sectorChangeMotions = m.value("region_change_motions", std::uint64_t(0));
             run.sectorChangeValidMotions = m.value("region_change_valid_motions", std::uint64_t(0));
             run.sectorChangeChecks = m.value("region_change_collision_checks", std::uint64_t(0));
+            run.pathChecks = m.value("path_collision_checks", std::uint64_t(0));
             out.motionResolution = outcome.motionResolution;
-            out.queries[size_t(qi)].straightChecks = std::uint64_t(motionSteps((q.goal - q.start).cwiseAbs().maxCoeff(), outcome.motionResolution));
+            out.queries[size_t(qi)].straightChecks = planning::JointPath{{}, {q.start, q.goal}}.checkedStates(outcome.motionResolution);
             if (outcome.solved()) {
                 run.path = outcome.path.waypoints;
                 const planning::SectorSpace sectors(*scenes[size_t(qi)], out.training);
@@ -178,7 +178,6 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
                     for (int dof : robot.armDofs()) run.armLengthRad += std::abs(b[dof] - a[dof]);
                     run.basePathM += std::hypot(b[robot.baseDofs()[0]] - a[robot.baseDofs()[0]], b[robot.baseDofs()[1]] - a[robot.baseDofs()[1]]);
                     run.sectorChanges += sectors.sector(a) != sectors.sector(b) ? 1 : 0;
-                    run.pathChecks += std::uint64_t(motionSteps((b - a).cwiseAbs().maxCoeff(), outcome.motionResolution));
                 }
             }
             if (outcome.status == planning::PlanStatus::Cancelled) out.cancelled = true;

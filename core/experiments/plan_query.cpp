@@ -306,6 +306,7 @@ PlanOutcome runPlanQuery(const scene::Scene& scene, const planning::PlannerRegis
     out.metrics["motion_order"] = planning::motionCheckOrderName(query.plan.motionOrder);
     out.metrics["metric"] = planning::jointMetricName(query.plan.metric);
     if (out.status != PlanStatus::Exact && out.status != PlanStatus::Approximate) out.path = {};
+    if (out.solved() && out.path.waypoints.size() >= 2) out.metrics["path_collision_checks"] = out.path.checkedStates(out.motionResolution);
     if (query.partition && out.solved() && out.path.waypoints.size() >= 2 && out.path.lengthL1() > 0) {
         out.humanLikeness = synergy::humanLikeness(*query.partition, out.path.waypoints, out.path.jointNames);
         out.metrics["human_likeness"] = out.humanLikeness->index;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,11 @@ struct JointPath {
     bool empty() const { return waypoints.empty(); }
     /// Sum over segments of the absolute joint displacements [rad] (the seeds' solution length).
     double lengthL1() const;
+    /// The configurations a check of its segments at `resolution` takes: the sum of their steps
+    /// (largest coordinate change over the resolution, rounded up), as the motion validators
+    /// count them. A planner that checks every segment of the path it returns spends at least
+    /// this; no path between two configurations takes fewer than their straight segment.
+    std::uint64_t checkedStates(double resolution) const;
 };
 
 }  // namespace sinergia::planning

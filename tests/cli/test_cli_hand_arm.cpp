@@ -45,7 +45,11 @@ TEST(CliHandArm, ReproducesTheStudyOnASmallConfiguration)
         EXPECT_EQ(summary[c]["runs"], 2);
         EXPECT_GT(summary[c]["median_human_likeness_hand"].get<double>(), 0.0) << c;  // 0 when never computed
         EXPECT_LE(summary[c]["median_human_likeness_hand"].get<double>(), 1.0) << c;
+        // checking the returned path costs no less than the straight segment to the nearest goal, nor more than all checks
+        EXPECT_GE(summary[c]["median_path_collision_checks"].get<double>(), summary["straight_collision_checks"].get<double>()) << c;
+        EXPECT_LE(summary[c]["median_path_collision_checks"].get<double>(), summary[c]["median_collision_checks"].get<double>()) << c;
     }
+    EXPECT_GT(summary["straight_collision_checks"].get<double>(), 0.0);
     EXPECT_EQ(summary["q"].size(), 5u);
     EXPECT_EQ(summary["motion_order"], "halving");
     EXPECT_EQ(summary["metric"], "radians");
@@ -58,6 +62,7 @@ TEST(CliHandArm, ReproducesTheStudyOnASmallConfiguration)
         EXPECT_TRUE(g.contains("family"));
         if (g.value("valid", false)) {
             EXPECT_EQ(g["q"].size(), 22u);
+            EXPECT_GE(g["straight_collision_checks"].get<double>(), summary["straight_collision_checks"].get<double>());
         }
         for (const char* digit : {"index", "middle", "ring", "thumb"}) onObject += g["digits"][digit]["on_object"].get<bool>() ? 1 : 0;
     }

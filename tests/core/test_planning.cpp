@@ -729,6 +729,20 @@ TEST(JointPathTest, LengthL1)
     EXPECT_DOUBLE_EQ(path.lengthL1(), 3.5);
 }
 
+// Checking a path takes each segment's steps (its largest change over the resolution, rounded
+// up): 20 + 5 here, never fewer than the straight segment between its ends (20).
+TEST(JointPathTest, CheckedStatesAreTheSegmentsSteps)
+{
+    Eigen::VectorXd a(2), b(2), c(2);
+    a << 0.0, 0.0;
+    b << 1.0, -2.0;
+    c << 1.5, -2.0;
+    EXPECT_EQ((planning::JointPath{{}, {a, b, c}}.checkedStates(0.1)), 25u);
+    EXPECT_EQ((planning::JointPath{{}, {a, c}}.checkedStates(0.1)), 20u);
+    EXPECT_EQ((planning::JointPath{{}, {a, b, c}}.checkedStates(0.3)), 7u + 2u);
+    EXPECT_EQ((planning::JointPath{{}, {a}}.checkedStates(0.1)), 0u);
+}
+
 
 // The field of a velocity partition: the unit mean velocity of the leaf holding the
 // configuration, zero where it is; the upstream criterion along, against and across it
