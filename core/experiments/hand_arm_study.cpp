@@ -210,7 +210,8 @@ HandArmStudyResult runHandArmStudy(const scene::Scene& scene, const planning::Pl
             query.plan.guidance = handArmGuidance(out.synergies, out.mapping, out.goals, name == "mismatched");
         }
         if (name == "proper_uniform") query.plan.params["synergy_sampling"] = "0";
-        if (name == "proper_nearest") query.plan.params["nearest_goal_tree"] = "1";
+        if (name == "proper_in_turn" || name == "proper_s47") query.plan.params["nearest_goal_tree"] = "0";
+        if (name == "proper_fail_trapped" || name == "proper_s47") query.plan.params["alone_when_trapped"] = "0";
         std::vector<PlanOutcome> outcomes;
         for (int run = 1; run <= options.runs; ++run) {
             query.plan.seed = std::uint32_t(run);

@@ -49,9 +49,11 @@ struct HandArmStudyOptions {
 inline const std::vector<std::string> kHandArmCases = {"classic", "proper", "mismatched"};
 /// The ablation: `unguided` is SynergyRRTConnect without synergies (one tree per goal, the
 /// alternating connect, uniform samples); `proper_uniform` is the proper guidance with uniform
-/// samples (the pull alone, synergy_sampling off); `proper_nearest` is the proper guidance with
-/// the goal tree nearest each sample extending instead of the goal trees in turn.
-inline const std::vector<std::string> kHandArmAblationCases = {"unguided", "proper_uniform", "proper_nearest"};
+/// samples (the pull alone, synergy_sampling off); `proper_in_turn` has the goal trees extend in
+/// turn instead of the one nearest each sample (nearest_goal_tree off); `proper_fail_trapped`
+/// ends a connection when either tree is trapped instead of letting the other go on alone
+/// (alone_when_trapped off); `proper_s47` has both, SEED_SPECS S4.7's planner as written.
+inline const std::vector<std::string> kHandArmAblationCases = {"unguided", "proper_uniform", "proper_in_turn", "proper_fail_trapped", "proper_s47"};
 
 /// One case's figures over its runs: means and medians over the solved runs (success over all).
 struct HandArmCase : RunFigures {

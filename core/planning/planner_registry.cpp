@@ -114,8 +114,10 @@ PlannerRegistry PlannerRegistry::withOmplPlanners()
                     "share of the way an extension's hand is pulled to its projection on the tree's B_q (gamma; 0: plain)"},
                    {"alternations", ParamType::Integer, 1, 10000, 100, "alternate extensions of a connection attempt (N_alt)"},
                    {"synergy_sampling", ParamType::Bool, 0, 1, 1, "draw the hand of a sample inside the tree's B_q"},
-                   {"nearest_goal_tree", ParamType::Bool, 0, 1, 0,
-                    "the goal tree nearest the sample extends (0: the goal trees in turn, SEED_SPECS S4.7)"}},
+                   {"nearest_goal_tree", ParamType::Bool, 0, 1, 1,
+                    "the goal tree nearest the sample extends (0: the goal trees in turn, SEED_SPECS S4.7)"},
+                   {"alone_when_trapped", ParamType::Bool, 0, 1, 1,
+                    "in a connection, a trapped tree stops and the other goes on alone (0: the connection fails, SEED_SPECS S4.7)"}},
                   make<SynergyRRTConnect>()});
     registry.add({"RRT", "rapidly-exploring random tree",
                   {rangeParam(), goalBiasParam(0.05), {"intermediate_states", ParamType::Bool, 0, 1, 0, "add intermediate states to the tree"}},

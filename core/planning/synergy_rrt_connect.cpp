@@ -46,6 +46,7 @@ SynergyRRTConnect::SynergyRRTConnect(const ob::SpaceInformationPtr& si) : ob::Pl
     declareParam<int>("alternations", this, &SynergyRRTConnect::setAlternations, &SynergyRRTConnect::alternations, "1:1:10000");
     declareParam<bool>("synergy_sampling", this, &SynergyRRTConnect::setSynergySampling, &SynergyRRTConnect::synergySampling, "0,1");
     declareParam<bool>("nearest_goal_tree", this, &SynergyRRTConnect::setNearestGoalTree, &SynergyRRTConnect::nearestGoalTree, "0,1");
+    declareParam<bool>("alone_when_trapped", this, &SynergyRRTConnect::setAloneWhenTrapped, &SynergyRRTConnect::aloneWhenTrapped, "0,1");
 }
 
 SynergyRRTConnect::~SynergyRRTConnect() = default;
@@ -152,22 +153,34 @@ int SynergyRRTConnect::extend(Tree& tree, const Eigen::VectorXd& x, bool connect
 
 bool SynergyRRTConnect::connect(Tree& a, Tree& b, int newInA, const ob::PlannerTerminationCondition& ptc, int& joinA, int& joinB)
 {
-    // b and a extend towards each other in turn, each along its own synergies
-    Tree* mover = &b;
-    Tree* other = &a;
-    int target = newInA;
+    // b and a extend towards each other's newest node in turn, each along its own synergies;
+    // with `alone_when_trapped`, a tree that is trapped stops and the other goes on alone
+    // towards its newest node (as RRT-Connect's greedy connect), until it is trapped too
+    Tree* trees[2] = {&a, &b};
+    int newest[2] = {newInA, -1};
+    bool trapped[2] = {false, false};
+    int m = 1;
     for (int k = 0; k < m_alternations && !ptc; ++k) {
-        const Eigen::VectorXd goal = other->nodes[size_t(target)];
-        const int added = extend(*mover, goal, true);
-        if (added < 0) return false;
-        const Eigen::VectorXd& y = mover->nodes[size_t(added)];
+        const int o = 1 - m;
+        const int target = newest[o] >= 0 ? newest[o] : trees[o]->nearest(trees[m]->nodes[size_t(newest[m])], m_weights);
+        const Eigen::VectorXd goal = trees[o]->nodes[size_t(target)];
+        const int added = extend(*trees[m], goal, true);
+        if (added < 0) {
+            if (!m_aloneWhenTrapped || trapped[o]) return false;
+            trapped[m] = true;
+            newest[o] = target;
+            m = o;
+            continue;
+        }
+        const Eigen::VectorXd& y = trees[m]->nodes[size_t(added)];
         if (distance(y, goal) <= m_range + 1e-12 && ((y - goal).squaredNorm() < 1e-18 || motionFree(y, goal))) {
-            joinA = mover == &a ? added : target;
-            joinB = mover == &a ? target : added;
+            joinA = m == 0 ? added : target;
+            joinB = m == 0 ? target : added;
             return true;
         }
-        std::swap(mover, other);
-        target = added;
+        newest[m] = added;
+        newest[o] = target;
+        if (!trapped[o]) m = o;
     }
     return false;
 }

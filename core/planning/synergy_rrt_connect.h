@@ -17,12 +17,18 @@ namespace sinergia::planning {
 ///   B_q (h' += steer (Pi_S(h') - h')); samples draw the hand inside the tree's B_q and the rest
 ///   uniformly (the "reduced dimension");
 /// - one tree per goal state (multi-goal): odd iterations grow the start tree and try the goal
-///   tree nearest the new node, even ones grow the goal trees in turn and try the start tree;
+///   tree nearest the new node, even ones grow the goal tree whose nearest node is closest to a
+///   uniform sample (`nearest_goal_tree`; off: the goal trees in turn, SEED_SPECS S4.7) and try
+///   the start tree;
 /// - a less greedy connection: the two trees alternately extend towards each other's newest
 ///   node, each along its own synergies, at most `alternations` times, until they are within
-///   `range` and the straight segment between them is free. In a connection the pull never takes
-///   back more than half of a step's progress towards the other tree (else the step goes
-///   unpulled): trees whose boxes do not overlap would otherwise settle apart and never meet.
+///   `range` and the straight segment between them is free. A tree whose step is trapped stops
+///   and the other goes on alone towards its newest node until it is trapped too
+///   (`alone_when_trapped`; off: the connection fails, SEED_SPECS S4.7). Around a grasp nearly
+///   every step of a goal tree collides, and a connection that waits for it to move fails. In a
+///   connection the pull never takes back more than half of a step's progress towards the other
+///   tree (else the step goes unpulled): trees whose boxes do not overlap would otherwise settle
+///   apart and never meet.
 /// Without guidance (or with steer 0 and synergy_sampling 0) it is a multi-goal RRT-Connect with
 /// the alternating connection. The path joins the two trees' branches and is not shortened.
 /// Motions are checked by the space information's motion validator; samples are drawn from its
@@ -50,10 +56,14 @@ public:
     void setAlternations(int n) { m_alternations = n; }
     bool synergySampling() const { return m_synergySampling; }
     void setSynergySampling(bool on) { m_synergySampling = on; }
-    /// Off (SEED_SPECS S4.7): the goal trees extend in turn. On: the goal tree whose nearest
-    /// node is closest to the (uniform) sample extends.
+    /// On (the default): the goal tree whose nearest node is closest to the (uniform) sample
+    /// extends. Off (SEED_SPECS S4.7): the goal trees extend in turn.
     bool nearestGoalTree() const { return m_nearestGoalTree; }
     void setNearestGoalTree(bool on) { m_nearestGoalTree = on; }
+    /// On (the default): in a connection, a trapped tree stops and the other goes on alone.
+    /// Off (SEED_SPECS S4.7): a trapped step ends the connection.
+    bool aloneWhenTrapped() const { return m_aloneWhenTrapped; }
+    void setAloneWhenTrapped(bool on) { m_aloneWhenTrapped = on; }
 
 private:
     struct Tree;
@@ -82,7 +92,8 @@ private:
     double m_steer = 0.5;
     int m_alternations = 100;
     bool m_synergySampling = true;
-    bool m_nearestGoalTree = false;
+    bool m_nearestGoalTree = true;
+    bool m_aloneWhenTrapped = true;
     std::size_t m_iteration = 0;
     std::size_t m_nextGoal = 0;
 };

@@ -81,7 +81,7 @@ TEST(CliHandArm, AblationOnTheTallBoxesScene)
     ASSERT_EQ(run.exitCode, 0) << run.err;
     const auto summary = nlohmann::json::parse(readAll((fs::path(out) / "summary.json").string()));
     const std::string readme = readAll((fs::path(out) / "README.md").string());
-    for (const char* c : {"classic", "proper", "mismatched", "unguided", "proper_uniform", "proper_nearest"}) {
+    for (const char* c : {"classic", "proper", "mismatched", "unguided", "proper_uniform", "proper_in_turn", "proper_fail_trapped", "proper_s47"}) {
         ASSERT_TRUE(summary.contains(c)) << c;
         EXPECT_EQ(summary[c]["runs"], 1) << c;
         EXPECT_NE(readme.find(std::string("| ") + c + " ("), std::string::npos) << c;

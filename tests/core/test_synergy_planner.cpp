@@ -113,7 +113,9 @@ TEST(SynergyRRTConnect, NeverReturnsAPathThroughACollision)
     Walls w;
     const planning::JointSpace space(*w.scene);
     for (std::uint32_t seed = 1; seed <= 10; ++seed) {
-        const auto result = planning::planMotionToGoals(*w.world, space, w.registry, kStart, kGoals, request(seed, seed % 2 == 0));
+        auto r = request(seed, seed % 2 == 0);
+        if (seed % 4 < 2) r.params = {{"alone_when_trapped", "0"}, {"nearest_goal_tree", "0"}};  // SEED_SPECS S4.7 as written
+        const auto result = planning::planMotionToGoals(*w.world, space, w.registry, kStart, kGoals, r);
         ASSERT_EQ(result.status, PlanStatus::Exact);
         const auto validation = planning::validatePath(*w.world, result.path, w.scene->motionResolution());
         EXPECT_TRUE(validation.valid) << "seed " << seed << ": " << validation.reason;
@@ -161,16 +163,22 @@ TEST(SynergyRRTConnect, IsARegistryPlannerWithDeclaredParameters)
     ASSERT_NE(info, nullptr);
     std::vector<std::string> names;
     for (const auto& p : info->params) names.push_back(p.name);
-    EXPECT_EQ(names, (std::vector<std::string>{"range", "steer", "alternations", "synergy_sampling", "nearest_goal_tree"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"range", "steer", "alternations", "synergy_sampling", "nearest_goal_tree", "alone_when_trapped"}));
     EXPECT_THROW(registry.resolve("SynergyRRTConnect", {{"steer", "1.5"}}), InputError);
     Walls w;
     const planning::JointSpace space(*w.scene);
     auto r = request(2, true);
-    r.params = {{"steer", "0.8"}, {"range", "0.1"}, {"alternations", "20"}, {"synergy_sampling", "0"}, {"nearest_goal_tree", "1"}};
+    r.params = {{"steer", "0.8"}, {"range", "0.1"}, {"alternations", "20"}, {"synergy_sampling", "0"}, {"nearest_goal_tree", "0"},
+                {"alone_when_trapped", "0"}};
     const auto result = planning::planMotionToGoals(*w.world, space, w.registry, kStart, kGoals, r);
     EXPECT_EQ(result.status, PlanStatus::Exact);
     EXPECT_EQ(result.usedParams.at("steer"), "0.8");
-    EXPECT_EQ(result.usedParams.at("nearest_goal_tree"), "1");
+    EXPECT_EQ(result.usedParams.at("nearest_goal_tree"), "0");
+    EXPECT_EQ(result.usedParams.at("alone_when_trapped"), "0");
+    // the defaults: the nearest goal tree extends, a trapped tree lets the other go on
+    const auto defaults = planning::planMotionToGoals(*w.world, space, w.registry, kStart, kGoals, request(2, true));
+    EXPECT_EQ(defaults.usedParams.at("nearest_goal_tree"), "1");
+    EXPECT_EQ(defaults.usedParams.at("alone_when_trapped"), "1");
 }
 
 // JointMetric::Ranges: both RRT-Connects measure nearness and their range over the joints each
@@ -214,6 +222,39 @@ TEST(SynergyRRTConnect, BothRRTConnectsStepByTheirRangeInTheMetric)
         }
     EXPECT_EQ(planning::jointMetricFromName("ranges", "--metric"), planning::JointMetric::Ranges);
     EXPECT_THROW(planning::jointMetricFromName("normalized", "--metric"), InputError);
+}
+
+// The goal at the end of a narrow corridor, as a grasp among obstacles: nearly every step of its
+// tree collides. A connection that lets the free tree go on alone when the other is trapped
+// (alone_when_trapped, the default) solves it in fewer samples than one that fails there
+// (SEED_SPECS S4.7 as written), over the same seeds, every path valid.
+TEST(SynergyRRTConnect, ATrappedTreeLetsTheOtherGoOnAlone)
+{
+    test::TempDir dir;
+    dir.write("point.urdf", kUrdf);
+    const auto scene = scene::loadScene(dir.write("scene.yaml", R"(scene: corridor
+motion_resolution: 0.01
+robots:
+  - {name: point, urdf: point.urdf}
+obstacles:
+  - {name: north, shape: box, size: [0.7, 0.05, 0.2], pose: {position: [0.62, 0.085, 0.0]}}
+  - {name: south, shape: box, size: [0.7, 0.05, 0.2], pose: {position: [0.62, -0.085, 0.0]}}
+  - {name: end, shape: box, size: [0.05, 0.25, 0.2], pose: {position: [0.995, 0.0, 0.0]}}
+)"));
+    const collision::CollisionWorld world(scene);
+    const planning::JointSpace space(*scene);
+    const auto registry = planning::PlannerRegistry::withOmplPlanners();
+    std::uint64_t samples[2] = {0, 0};
+    for (int alone = 0; alone < 2; ++alone)
+        for (std::uint32_t seed = 1; seed <= 10; ++seed) {
+            planning::PlanRequest r = request(seed, false);
+            r.params = {{"alone_when_trapped", alone ? "1" : "0"}};
+            const auto result = planning::planMotionToGoals(world, space, registry, Eigen::Vector2d(-0.8, 0.8), {Eigen::Vector2d(0.9, 0.0)}, r);
+            ASSERT_EQ(result.status, PlanStatus::Exact) << "seed " << seed;
+            EXPECT_TRUE(planning::validatePath(world, result.path, scene->motionResolution()).valid) << "seed " << seed;
+            samples[alone] += result.metrics.iterations;
+        }
+    EXPECT_LT(samples[1], samples[0]) << "alone " << samples[1] << ", failing when trapped " << samples[0];
 }
 
 // an extension refused by its end before its motion is checked (OMPL's RRTConnect on its goal
