@@ -59,12 +59,12 @@ planning::JointMetric readMetric(const CliArgs& cli, planning::JointMetric fallb
 int runPlan(const std::vector<std::string>& args, const Services& services)
 {
     CliArgs cli(args, {{"start", "goal", "planner", "seed", "time-limit", "out", "task", "basis", "pmds", "queries",
-                        "select", "threads", "partition", "resolution", "motion-order", "metric", "sectors", "query"},
+                        "select", "threads", "partition", "resolution", "motion-order", "metric", "sectors", "sector-draw", "query"},
                        {"param"},
                        {"simplify"},
                        1,
                        1,
-                       "sinergia-cli plan SCENE --start NAME|q --goal NAME|q [--basis basis.json [--pmds Q] | --sectors sectors.json] [--planner NAME] "
+                       "sinergia-cli plan SCENE --start NAME|q --goal NAME|q [--basis basis.json [--pmds Q] | --sectors sectors.json [--sector-draw gaussian|uniform]] [--planner NAME] "
                        "[--param k=v]... [--seed N] [--time-limit S] [--simplify] [--resolution RAD] "
                        "[--motion-order halving|in-order] [--metric radians|ranges] [--partition velocity.json] [--out path.json]\n"
                        "   or: sinergia-cli plan SCENE --task NAME [--basis basis.json] [--pmds Q] [--queries 100] "
@@ -129,6 +129,10 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
         sectors = synergy::readSectorPartitionJson(*file);
     }
     query.sectors = sectors ? &*sectors : nullptr;
+    if (const auto draw = cli.option("sector-draw")) {
+        if (!sectors) throw InputError("", 0, "--sector-draw", "draws from the sectors' boxes: give --sectors");
+        query.sectorDraw = planning::sectorDrawFromName(*draw, "--sector-draw");
+    }
     const std::optional<synergy::VelocityPartition> partition = partitionFor(cli, *scene);
     query.partition = partition ? &*partition : kauthamTree.get();
     const bool task = cli.option("task").has_value();
@@ -156,7 +160,10 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     json["metric"] = planning::jointMetricName(query.plan.metric);
     json["basis"] = basis ? nlohmann::json(basis->name.empty() ? *cli.option("basis") : basis->name) : nlohmann::json(nullptr);
     if (!kautham.is_null()) json["kautham"] = kautham;
-    if (sectors) json["sectors"] = *cli.option("sectors");
+    if (sectors) {
+        json["sectors"] = *cli.option("sectors");
+        json["sector_draw"] = planning::sectorDrawName(query.sectorDraw);
+    }
     if (task) json["task"] = query.task;
     else {
         json["waypoints"] = outcome.path.waypoints.size();

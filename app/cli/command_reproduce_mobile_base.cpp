@@ -51,9 +51,9 @@ void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyRes
 
 int runReproduceMobileBase(const std::vector<std::string>& args, const Services& services)
 {
-    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "likeness-stop", "f", "pca", "goal", "motion-order"}, {}, {}, 0, 1,
+    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "likeness-stop", "f", "pca", "goal", "motion-order", "sector-draw"}, {}, {}, 0, 1,
                        "sinergia-cli reproduce [SCENE] --study mobile-base --out DIR [--runs 100] [--time-limit 100] [--seed 1] "
-                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4] [--likeness-stop 0] [--f parent|siblings] [--pca base+arms|position+arms|arms] [--motion-order halving|in-order]"});
+                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4] [--likeness-stop 0] [--f parent|siblings] [--pca base+arms|position+arms|arms] [--sector-draw gaussian|uniform] [--motion-order halving|in-order]"});
     experiments::MobileBaseStudyOptions options;
     options.scene = cli.positionals().empty() ? std::string(SINERGIA_MOBILE_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
@@ -64,6 +64,7 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     options.queries = int(cli.integer("queries", 10, 1, 216));
     options.motionOrder = readMotionOrder(cli);
     options.pca = readSectorRuleOptions(cli, options.rules);
+    options.sectorDraw = planning::sectorDrawFromName(cli.option("sector-draw").value_or("gaussian"), "--sector-draw");
     options.rules.rhoMin = cli.number("rho-min", options.rules.rhoMin, 0.0, 3.0);
     const std::string goal = cli.option("goal").value_or("grasp");
     if (goal != "pre-grasp" && goal != "grasp") throw InputError("", 0, "--goal", "'" + goal + "' is not pre-grasp or grasp");
@@ -161,6 +162,9 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
                  "together in its base-and-arms box, the yaw uniform), every step's arms those of its sector's box point closest to "
                  "its base and arms (the base kept)"
                : "the arms in the B_p of the sector the base is in (samples and every step projected)")
+       << "; the boxes drawn from "
+       << (options.sectorDraw == planning::SectorDraw::Gaussian ? "the sectors' fitted Gaussians, within the boxes (`--sector-draw gaussian`)"
+                                                                : "uniformly over the boxes (`--sector-draw uniform`, SEED_SPECS S5.6)")
        << ". Motions between two sectors: " << fixed(100 * proposed.sectorChangeMotionShare, 1) << "% of the proposed planner's motions, "
        << fixed(100 * proposed.sectorChangeValidRate, 1) << "% of them free, " << fixed(100 * proposed.sectorChangeCheckShare, 1)
        << "% of its collision checks. Times, counts and lengths over solved runs; "

@@ -144,6 +144,7 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
             query.plan.motionOrder = options.motionOrder;
             const bool proposed = std::string(name) == "proposed";
             if (proposed) query.sectors = &out.training;
+            query.sectorDraw = options.sectorDraw;
             const PlanOutcome outcome = runPlanQuery(*scenes[size_t(qi)], registry, query, stop);
             MobileBaseRun run;
             run.planner = name;
@@ -218,6 +219,7 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
             {"planner", options.planner},
             {"goal", options.goal == MobileBaseStudyOptions::Goal::Grasp ? "grasp" : "pre-grasp"},
             {"pca", synergy::sectorPcaName(r.training.pca())},
+            {"sector_draw", planning::sectorDrawName(options.sectorDraw)},
             {"motion_resolution", {{"joints_rad", r.motionResolution}, {"base_m", r.motionResolution}}},
             {"motion_order", planning::motionCheckOrderName(options.motionOrder)},
             {"cases", cases},

@@ -5,6 +5,7 @@
 #include "core/experiments/case_figures.h"
 #include "core/demos/mapping.h"
 #include "core/planning/motion_planner.h"
+#include "core/planning/sector_space.h"
 #include "core/synergy/sector_partition.h"
 
 #include <nlohmann/json.hpp>
@@ -31,6 +32,8 @@ struct MobileBaseStudyOptions {
     /// (`--pca base+arms`, the default) or its position alone (`position+arms`); Arms: the arms'
     /// B_p alone, SEED_SPECS S5.6's sampler (`--pca arms`).
     synergy::SectorPca pca = synergy::SectorPca::BaseAndArms;
+    /// How the proposed planner draws from the sectors' boxes (`--sector-draw`)
+    planning::SectorDraw sectorDraw = planning::SectorDraw::Gaussian;
     int queries = 10;                   ///< held-out demonstrations planned (SEED_SPECS S5.6: 10)
     /// Each query's goal: the demonstration's grasp (its last sample: the palms 5 mm from the
     /// cylinders; its projection onto B_p touches them, so the proposed planner roots its goal

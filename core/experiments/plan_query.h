@@ -2,6 +2,7 @@
 
 #include "core/experiments/new_task.h"
 #include "core/planning/motion_planner.h"
+#include "core/planning/sector_space.h"
 #include "core/planning/task_planner.h"
 #include "core/planning/task_queries.h"
 #include "core/synergy/human_likeness.h"
@@ -42,6 +43,8 @@ struct PlanQuery {
     /// or segment collides roots its tree itself: metrics start_snapped, goal_snapped). Takes
     /// precedence over `basis`.
     const synergy::SectorPartition* sectors = nullptr;
+    /// How `sectors`' boxes are drawn from
+    planning::SectorDraw sectorDraw = planning::SectorDraw::Gaussian;
     int pmds = 0;                                   ///< PMDs of `basis` (0: its q)
     /// Task in the full space: the basis whose B_q picks each query's IK combination (Table II
     /// takes the task's own, so full-space and PMD runs start from comparable configurations);

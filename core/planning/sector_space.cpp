@@ -19,8 +19,17 @@ int indexOf(const scene::Scene& scene, const std::string& name, const std::strin
 
 }  // namespace
 
-SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartition& partition)
-    : m_partition(partition), m_lower(scene.lowerLimits()), m_upper(scene.upperLimits())
+const char* sectorDrawName(SectorDraw draw) { return draw == SectorDraw::Uniform ? "uniform" : "gaussian"; }
+
+SectorDraw sectorDrawFromName(const std::string& name, const std::string& field)
+{
+    for (SectorDraw draw : {SectorDraw::Gaussian, SectorDraw::Uniform})
+        if (name == sectorDrawName(draw)) return draw;
+    throw InputError("", 0, field, "'" + name + "' is not gaussian or uniform");
+}
+
+SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartition& partition, SectorDraw draw)
+    : m_partition(partition), m_draw(draw), m_lower(scene.lowerLimits()), m_upper(scene.upperLimits())
 {
     if (partition.baseJoints.size() != 3) throw InputError("", 0, "base_joints", "the partition does not name the base's x, y and yaw joints");
     if (partition.nodes.empty()) throw InputError("", 0, "nodes", "the partition has no sectors");
@@ -40,6 +49,18 @@ SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartiti
         m_leaves.push_back(leaf);
         m_cumulativeSamples.push_back((m_cumulativeSamples.empty() ? 0.0 : m_cumulativeSamples.back()) + double(s.samples));
     }
+}
+
+double SectorSpace::drawAlong(const UniformSource& uniform, double lambda) const
+{
+    if (m_draw == SectorDraw::Uniform) return uniform(-lambda, lambda);
+    // Box-Muller from two uniforms; outside the box (|u| > lambda, 0.3 % at the 95 % box's 2.95) drawn again
+    double u = 0.0;
+    for (int attempt = 0; attempt < 8; ++attempt) {
+        u = std::sqrt(-2.0 * std::log(uniform(0.0, 1.0) + 1e-300)) * std::cos(2.0 * M_PI * uniform(0.0, 1.0));
+        if (std::abs(u) <= lambda) return u;
+    }
+    return std::clamp(u, -lambda, lambda);
 }
 
 Eigen::VectorXd SectorSpace::coupledVector(const Eigen::VectorXd& z) const
@@ -105,7 +126,7 @@ void SectorSpace::sample(const UniformSource& uniform, Eigen::VectorXd& z) const
         const synergy::SubspaceBox& coupled = *m_coupled[size_t(k)];
         Eigen::VectorXd u(coupled.dimension());
         for (int attempt = 0; attempt < 16; ++attempt) {
-            for (int j = 0; j < coupled.dimension(); ++j) u[j] = uniform(-coupled.lambda(), coupled.lambda());
+            for (int j = 0; j < coupled.dimension(); ++j) u[j] = drawAlong(uniform, coupled.lambda());
             const Eigen::VectorXd v = coupled.lift(u);
             double x = 0, y = 0, rho = 0, phi = 0;
             m_partition.frame.global(v[0], v[1], x, y);
@@ -148,7 +169,7 @@ void SectorSpace::sample(const UniformSource& uniform, Eigen::VectorXd& z) const
     Eigen::VectorXd u(box.dimension());
     Eigen::VectorXd arms;
     for (int attempt = 0; attempt < 16; ++attempt) {
-        for (int j = 0; j < box.dimension(); ++j) u[j] = uniform(-box.lambda(), box.lambda());
+        for (int j = 0; j < box.dimension(); ++j) u[j] = drawAlong(uniform, box.lambda());
         arms = box.lift(u);
         if (armsWithinLimits(arms, 0)) break;
     }

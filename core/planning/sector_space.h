@@ -6,9 +6,25 @@
 
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace sinergia::planning {
+
+/// How SectorSpace draws a point of a sector's box (the coordinates u along its synergies).
+enum class SectorDraw {
+    /// from the sector's fitted Gaussian: u_k ~ N(0, 1) in units of sigma_k, redrawn (a few
+    /// times, then clamped) where it falls outside the box (|u_k| > lambda): as the
+    /// demonstrations are spread, most draws near the mean (the default)
+    Gaussian,
+    /// uniform over the box, u_k ~ U[-lambda, lambda] (SEED_SPECS S5.6's sampler): the box's far
+    /// corners as likely as its centre
+    Uniform,
+};
+/// "gaussian", "uniform".
+const char* sectorDrawName(SectorDraw draw);
+/// @throws InputError naming `field` for any other name.
+SectorDraw sectorDrawFromName(const std::string& name, const std::string& field);
 
 /// The full space of a mobile dual-arm robot whose arms live in the B_p of the annular sector
 /// its base is in (seed 000, "Motion planning": "each annular sector has a different B_p";
@@ -16,8 +32,8 @@ namespace sinergia::planning {
 /// bounds), so motions are checked in the full space at the scene's resolution, as for any
 /// space; the space steers the planner:
 /// - its samples: the base uniform over the root sector's area (within the base's limits), the
-///   yaw uniform over its limits, the arms mu_k + U_p (u . lambda sigma_k), u ~ U[-1, 1]^p, in
-///   the box of the sector k of that base (redrawn up to 16 times where the box reaches beyond
+///   yaw uniform over its limits, the arms mu_k + U_p (u . sigma_k) in the box of the sector k of
+///   that base, u drawn as SectorDraw says (redrawn up to 16 times where the box reaches beyond
 ///   the joint limits, then clamped to them);
 /// - every state a planner steps to has its arms projected onto the B_p of the sector its base
 ///   is in (the closest point of the box, clamped to the joint limits), so the trees follow the
@@ -34,7 +50,7 @@ namespace sinergia::planning {
 class SectorSpace final : public PlanningSpace {
 public:
     /// @throws InputError when the partition names base or arm joints the scene does not have.
-    SectorSpace(const scene::Scene& scene, const synergy::SectorPartition& partition);
+    SectorSpace(const scene::Scene& scene, const synergy::SectorPartition& partition, SectorDraw draw = SectorDraw::Gaussian);
 
     int dimension() const override { return static_cast<int>(m_lower.size()); }
     const Eigen::VectorXd& lowerBounds() const override { return m_lower; }
@@ -54,6 +70,8 @@ public:
     const synergy::SectorPartition& partition() const { return m_partition; }
 
 private:
+    /// One coordinate of a box point along a synergy, in units of its sigma (m_draw).
+    double drawAlong(const UniformSource& uniform, double lambda) const;
     /// The base position of z in the frame's axes, then its arms (a coupled basis's vector).
     Eigen::VectorXd coupledVector(const Eigen::VectorXd& z) const;
     /// The arms' first index in a coupled vector: after the base's position (and yaw).
@@ -64,6 +82,7 @@ private:
     void setArms(const Eigen::VectorXd& arms, Eigen::VectorXd& z) const;
 
     const synergy::SectorPartition& m_partition;
+    SectorDraw m_draw = SectorDraw::Gaussian;
     std::array<int, 3> m_base{};
     std::vector<int> m_arms;
     std::vector<std::unique_ptr<synergy::SubspaceBox>> m_boxes;  ///< per node; leaves only

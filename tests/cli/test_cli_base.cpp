@@ -92,9 +92,22 @@ TEST(CliBase, PlanInTheSectors)
     ASSERT_EQ(run.exitCode, 0) << run.err << run.out;
     EXPECT_EQ(run.json()["status"], "exact");
     EXPECT_EQ(run.json()["space"], "sector synergy space");
+    EXPECT_EQ(run.json()["sector_draw"], "gaussian");
+    EXPECT_GE(run.json()["path_collision_checks"].get<long long>(), 1);
     EXPECT_TRUE(std::filesystem::exists(out));
+    // uniformly over the boxes: another path, as solved
+    const CliRun boxes = runCli("plan scenes/mobile_base/scene.yaml --start " + first + " --goal " + last + " --sectors " + sectors +
+                                " --sector-draw uniform");
+    ASSERT_EQ(boxes.exitCode, 0) << boxes.err;
+    EXPECT_EQ(boxes.json()["sector_draw"], "uniform");
+    EXPECT_EQ(boxes.json()["status"], "exact");
     const CliRun both = runCli("plan scenes/mobile_base/scene.yaml --task x --sectors " + sectors);
     EXPECT_EQ(both.exitCode, 2);
+    for (const std::string& bad : {" --sectors " + sectors + " --sector-draw normal", std::string(" --sector-draw uniform")}) {
+        const CliRun refused = runCli("plan scenes/mobile_base/scene.yaml --start " + first + " --goal " + last + bad);
+        EXPECT_EQ(refused.exitCode, 2) << bad;
+        EXPECT_NE(refused.err.find("--sector-draw"), std::string::npos) << refused.err;
+    }
 }
 
 // Marker files with a missing marker or a non-finite position are bad input: exit 2 naming
@@ -251,6 +264,7 @@ TEST(CliBase, ReproduceMobileBaseStudy)
     EXPECT_GT(summary["median_straight_collision_checks"].get<double>(), 0.0);
     EXPECT_GE(summary["cases"]["proposed"]["median_path_collision_checks"].get<double>(), summary["median_straight_collision_checks"].get<double>());
     EXPECT_EQ(summary["motion_order"], "halving");
+    EXPECT_EQ(summary["sector_draw"], "gaussian");
     // the proposed planner's motions between two sectors, counted apart
     const auto& proposed = summary["cases"]["proposed"];
     for (const char* key : {"sector_change_motion_share", "sector_change_valid_rate", "sector_change_check_share"}) {
@@ -265,6 +279,9 @@ TEST(CliBase, ReproduceMobileBaseStudy)
     const CliRun bad = runCli("reproduce --study mobile-base --out " + out + " --goal elsewhere");
     EXPECT_EQ(bad.exitCode, 2);
     EXPECT_NE(bad.err.find("--goal"), std::string::npos) << bad.err;
+    const CliRun badDraw = runCli("reproduce --study mobile-base --out " + out + " --sector-draw normal");
+    EXPECT_EQ(badDraw.exitCode, 2);
+    EXPECT_NE(badDraw.err.find("--sector-draw"), std::string::npos) << badDraw.err;
     const CliRun badOrder = runCli("reproduce --study mobile-base --out " + out + " --motion-order sideways");
     EXPECT_EQ(badOrder.exitCode, 2);
     EXPECT_NE(badOrder.err.find("--motion-order"), std::string::npos) << badOrder.err;

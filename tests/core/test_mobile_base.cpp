@@ -889,6 +889,48 @@ TEST(SectorSpace, BaseAndArmSamplesAndProjections)
     }
 }
 
+// SectorDraw: the Gaussian draw spreads a sample's coordinates along its box's synergies as the
+// demonstrations are spread (about sigma), the uniform one over the whole box (lambda / sqrt(3),
+// 1.7 sigma at the 95 % box); both stay in the box. Bad names are refused naming the field.
+TEST(SectorSpace, DrawsFromTheSectorsGaussiansOrUniformlyOverTheirBoxes)
+{
+    const auto scene = mobileScene();
+    const base::MobileDualArm robot(*scene);
+    const demos::MappingResult m = mappedWalks(robot, 0, 36);
+    const synergy::SectorPartition partition = base::partitionJointTable(robot, base::TargetLayout{}, m.joints, walkPartition().rules);
+    double rms[2] = {0, 0};
+    for (planning::SectorDraw draw : {planning::SectorDraw::Gaussian, planning::SectorDraw::Uniform}) {
+        const planning::SectorSpace space(*scene, partition, draw);
+        std::mt19937 rng(9);
+        auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+        double sum = 0;
+        long long count = 0;
+        double lambda = 0;
+        for (int k = 0; k < 400; ++k) {
+            Eigen::VectorXd z;
+            space.sample(uniform, z);
+            const synergy::SubspaceBox box(partition.nodes[size_t(space.sector(z))].coupled);
+            lambda = box.lambda();
+            const int bx = robot.baseDofs()[0], by = robot.baseDofs()[1], byaw = robot.baseDofs()[2];
+            Eigen::VectorXd v(15);
+            partition.frame.local(z[bx], z[by], v[0], v[1]);
+            v[2] = partition.frame.relativeYaw(z[bx], z[by], z[byaw]);
+            for (int j = 0; j < 12; ++j) v[j + 3] = z[robot.armDofs()[size_t(j)]];
+            if (!box.contains(v, 1e-9)) continue;  // a fallback draw (no box point fitted the sector and the limits)
+            const Eigen::VectorXd u = box.project(v).z;
+            sum += u.squaredNorm();
+            count += u.size();
+        }
+        ASSERT_GT(count, 1000);
+        rms[draw == planning::SectorDraw::Uniform ? 1 : 0] = std::sqrt(sum / double(count));
+        EXPECT_GT(lambda, 2.0);
+    }
+    EXPECT_NEAR(rms[0], 1.0, 0.2) << "gaussian";
+    EXPECT_GT(rms[1], 1.4) << "uniform";
+    EXPECT_EQ(planning::sectorDrawFromName("uniform", "--sector-draw"), planning::SectorDraw::Uniform);
+    EXPECT_THROW(planning::sectorDrawFromName("normal", "--sector-draw"), InputError);
+}
+
 // The motions between two sectors are counted apart: some in a walk's query (it starts far from
 // the table), none in the full joint space.
 TEST(SectorPlanning, CountsTheMotionsBetweenSectors)
