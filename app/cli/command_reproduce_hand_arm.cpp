@@ -234,7 +234,9 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
        << " for every planner, motions checked every "
        << fixed(scene->motionResolution(), 3) << " rad (" << planning::motionCheckOrderDescription(options.motionOrder)
        << "); the proposed planner pulls the hand " << fixed(options.steer, 2)
-       << " of the way to the tree's B_q. Mismatched: goal k's tree uses family (f(k) + 1) mod F's synergies. Q_P against the "
+       << " of the way to the tree's B_q; on the goal side the goal tree nearest each sample extends, and in a connection a tree "
+          "whose step is trapped stops while the other goes on alone (`nearest_goal_tree`, `alone_when_trapped`; both off in "
+          "proper_s47, SEED_SPECS S4.7 as written). Mismatched: goal k's tree uses family (f(k) + 1) mod F's synergies. Q_P against the "
           "velocity synergies of the mapped demonstrations (22-D, a k-d partition of " << r.partition.leaves().size() << " cells).\n\n"
           "Valid motions: free local motions over attempted ones, an extension refused by its end before its motion is checked "
           "(OMPL's RRTConnect does so on its goal tree) counted as a motion that failed.\n\n"
