@@ -271,9 +271,7 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
        << fixed(100 * (b.handLikeness.median - a.handLikeness.median), 1) << ", proper minus mismatched "
        << fixed(100 * (b.handLikeness.median - c.handLikeness.median), 1) << ".\n\n";
     // what checking a path costs: no path to a goal checks fewer configurations than the straight segment to it
-    std::uint64_t floor = 0;
-    for (const auto& g : r.goals)
-        if (g.valid && (floor == 0 || g.straightChecks < floor)) floor = g.straightChecks;
+    const std::uint64_t floor = r.straightChecksToNearestGoal();
     md << "Checking the returned path alone takes (median) ";
     for (size_t i = 0; i < r.cases.size(); ++i)
         md << (i ? ", " : "") << r.cases[i].name << " " << fixed(r.cases[i].pathChecks.median, 0);

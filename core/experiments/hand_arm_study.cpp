@@ -91,6 +91,14 @@ std::shared_ptr<const planning::SynergyGuidance> handArmGuidance(const hands::Gr
     return guidance;
 }
 
+std::uint64_t HandArmSetup::straightChecksToNearestGoal() const
+{
+    std::uint64_t floor = 0;
+    for (const auto& g : goals)
+        if (g.valid && (floor == 0 || g.straightChecks < floor)) floor = g.straightChecks;
+    return floor;
+}
+
 HandArmSetup prepareHandArm(const scene::Scene& scene, const HandArmStudyOptions& options,
                             const std::function<void(const std::string&)>& progress, const StopToken& stop)
 {

@@ -9,6 +9,7 @@
 #include "core/hands/virtual_glove.h"
 #include "core/synergy/velocity_partition.h"
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -81,6 +82,10 @@ struct HandArmSetup {
     std::vector<GraspGoal> goals;
     double demonstrationSeconds = 0.0;
     bool cancelled = false;  ///< stopped between two stages: what follows the last one done is empty
+
+    /// GraspGoal::straightChecks of the nearest valid goal (0 without one): no path to a goal
+    /// checks fewer configurations, so it bounds what any planner can save on this query.
+    std::uint64_t straightChecksToNearestGoal() const;
 };
 
 struct HandArmStudyResult : HandArmSetup {

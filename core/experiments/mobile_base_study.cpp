@@ -119,8 +119,11 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
 
     // the runs: each query in its scene (the pedestals at its heights), both planners alike
     std::vector<std::shared_ptr<const scene::Scene>> scenes;
-    for (const auto& q : out.queries)
+    const double resolution = options.motionResolution > 0.0 ? options.motionResolution : bundled->motionResolution();
+    for (auto& q : out.queries) {
         scenes.push_back(layout.placeTargets(*bundled, 0.0, q.parameters.heightLeft, q.parameters.heightRight));
+        q.straightChecks = planning::JointPath{{}, {q.start, q.goal}}.checkedStates(resolution);
+    }
     const int total = 2 * options.runs;
     int done = 0;
     for (int r = 0; r < options.runs && !out.cancelled; ++r) {
@@ -169,7 +172,6 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
             run.sectorChangeChecks = m.value("region_change_collision_checks", std::uint64_t(0));
             run.pathChecks = m.value("path_collision_checks", std::uint64_t(0));
             out.motionResolution = outcome.motionResolution;
-            out.queries[size_t(qi)].straightChecks = planning::JointPath{{}, {q.start, q.goal}}.checkedStates(outcome.motionResolution);
             if (outcome.solved()) {
                 run.path = outcome.path.waypoints;
                 const planning::SectorSpace sectors(*scenes[size_t(qi)], out.training);
