@@ -3,6 +3,7 @@
 #include "core/collision/collision_context.h"
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
+#include "core/common/named_values.h"
 #include "core/hands/grasp_taxonomy.h"
 #include "core/hands/virtual_glove.h"
 #include "core/model/kinematics.h"
@@ -23,9 +24,7 @@ const char* graspHandName(GraspHand hand)
 
 GraspHand graspHandFromName(const std::string& name, const std::string& field)
 {
-    for (GraspHand h : {GraspHand::Contact, GraspHand::Mean})
-        if (name == graspHandName(h)) return h;
-    throw InputError("", 0, field, "'" + name + "' is not contact or mean");
+    return valueFromName(name, {GraspHand::Contact, GraspHand::Mean}, graspHandName, field);
 }
 
 namespace {

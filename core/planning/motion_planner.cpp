@@ -3,6 +3,7 @@
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
 #include "core/common/memory.h"
+#include "core/common/named_values.h"
 #include "core/planning/planner_instance.h"
 #include "core/planning/planner_registry.h"
 #include "core/planning/planning_space.h"
@@ -50,9 +51,7 @@ const char* motionCheckOrderDescription(MotionCheckOrder order)
 
 MotionCheckOrder motionCheckOrderFromName(const std::string& name, const std::string& field)
 {
-    for (MotionCheckOrder o : {MotionCheckOrder::Halving, MotionCheckOrder::InOrder})
-        if (name == motionCheckOrderName(o)) return o;
-    throw InputError("", 0, field, "'" + name + "' is not halving or in-order");
+    return valueFromName(name, {MotionCheckOrder::Halving, MotionCheckOrder::InOrder}, motionCheckOrderName, field);
 }
 
 const char* jointMetricName(JointMetric metric)
@@ -62,9 +61,7 @@ const char* jointMetricName(JointMetric metric)
 
 JointMetric jointMetricFromName(const std::string& name, const std::string& field)
 {
-    for (JointMetric m : {JointMetric::Radians, JointMetric::Ranges})
-        if (name == jointMetricName(m)) return m;
-    throw InputError("", 0, field, "'" + name + "' is not radians or ranges");
+    return valueFromName(name, {JointMetric::Radians, JointMetric::Ranges}, jointMetricName, field);
 }
 
 namespace {

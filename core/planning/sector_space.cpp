@@ -1,6 +1,7 @@
 #include "core/planning/sector_space.h"
 
 #include "core/common/error.h"
+#include "core/common/named_values.h"
 #include "core/scene/scene.h"
 
 #include <algorithm>
@@ -23,9 +24,7 @@ const char* sectorDrawName(SectorDraw draw) { return draw == SectorDraw::Uniform
 
 SectorDraw sectorDrawFromName(const std::string& name, const std::string& field)
 {
-    for (SectorDraw draw : {SectorDraw::Gaussian, SectorDraw::Uniform})
-        if (name == sectorDrawName(draw)) return draw;
-    throw InputError("", 0, field, "'" + name + "' is not gaussian or uniform");
+    return valueFromName(name, {SectorDraw::Gaussian, SectorDraw::Uniform}, sectorDrawName, field);
 }
 
 SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartition& partition, SectorDraw draw)

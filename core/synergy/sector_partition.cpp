@@ -1,6 +1,7 @@
 #include "core/synergy/sector_partition.h"
 
 #include "core/common/error.h"
+#include "core/common/named_values.h"
 #include "core/synergy/likeness.h"
 
 #include <algorithm>
@@ -224,9 +225,7 @@ const char* sectorPcaName(SectorPca pca)
 
 SectorPca sectorPcaFromName(const std::string& name, const std::string& field)
 {
-    for (SectorPca pca : {SectorPca::BaseAndArms, SectorPca::PositionAndArms, SectorPca::Arms})
-        if (name == sectorPcaName(pca)) return pca;
-    throw InputError("", 0, field, "'" + name + "' is not base+arms, position+arms or arms");
+    return valueFromName(name, {SectorPca::BaseAndArms, SectorPca::PositionAndArms, SectorPca::Arms}, sectorPcaName, field);
 }
 
 double PolarFrame::relativeYaw(double x, double y, double yaw) const
