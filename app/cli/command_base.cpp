@@ -152,6 +152,13 @@ synergy::SectorPca readSectorRuleOptions(const CliArgs& cli, synergy::SectorRule
     return synergy::sectorPcaFromName(cli.option("pca").value_or("base+arms"), "--pca");
 }
 
+double readKernelWidth(const CliArgs& cli, planning::SectorDraw draw)
+{
+    if (cli.option("kernel-width") && draw != planning::SectorDraw::Demonstrations)
+        throw InputError("", 0, "--kernel-width", "is the width of --sector-draw demonstrations's kernel");
+    return cli.number("kernel-width", 1.0, 1e-6, 100.0);
+}
+
 int runBase(const std::vector<std::string>& args, const Services&)
 {
     const std::string usage = std::string("usage:\n  ") + kWalkUsage + "\n  " + kMapUsage + "\n  " + kPartitionUsage + "\n";

@@ -59,12 +59,12 @@ planning::JointMetric readMetric(const CliArgs& cli, planning::JointMetric fallb
 int runPlan(const std::vector<std::string>& args, const Services& services)
 {
     CliArgs cli(args, {{"start", "goal", "planner", "seed", "time-limit", "out", "task", "basis", "pmds", "queries",
-                        "select", "threads", "partition", "resolution", "motion-order", "metric", "sectors", "sector-draw", "query"},
+                        "select", "threads", "partition", "resolution", "motion-order", "metric", "sectors", "sector-draw", "kernel-width", "query"},
                        {"param"},
                        {"simplify"},
                        1,
                        1,
-                       "sinergia-cli plan SCENE --start NAME|q --goal NAME|q [--basis basis.json [--pmds Q] | --sectors sectors.json [--sector-draw gaussian|uniform]] [--planner NAME] "
+                       "sinergia-cli plan SCENE --start NAME|q --goal NAME|q [--basis basis.json [--pmds Q] | --sectors sectors.json [--sector-draw demonstrations|gaussian|uniform] [--kernel-width 1]] [--planner NAME] "
                        "[--param k=v]... [--seed N] [--time-limit S] [--simplify] [--resolution RAD] "
                        "[--motion-order halving|in-order] [--metric radians|ranges] [--partition velocity.json] [--out path.json]\n"
                        "   or: sinergia-cli plan SCENE --task NAME [--basis basis.json] [--pmds Q] [--queries 100] "
@@ -133,6 +133,8 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
         if (!sectors) throw InputError("", 0, "--sector-draw", "draws from the sectors' boxes: give --sectors");
         query.sectorDraw = planning::sectorDrawFromName(*draw, "--sector-draw");
     }
+    if (cli.option("kernel-width") && !sectors) throw InputError("", 0, "--kernel-width", "widens the draw from the sectors' demonstrations: give --sectors");
+    query.sectorKernelWidth = readKernelWidth(cli, query.sectorDraw);
     const std::optional<synergy::VelocityPartition> partition = partitionFor(cli, *scene);
     query.partition = partition ? &*partition : kauthamTree.get();
     const bool task = cli.option("task").has_value();
@@ -163,6 +165,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     if (sectors) {
         json["sectors"] = *cli.option("sectors");
         json["sector_draw"] = planning::sectorDrawName(query.sectorDraw);
+        if (query.sectorDraw == planning::SectorDraw::Demonstrations) json["kernel_width"] = query.sectorKernelWidth;
     }
     if (task) json["task"] = query.task;
     else {

@@ -32,6 +32,19 @@ std::string likenessText(double v)
 }
 
 /// The runs, one row each.
+/// How the proposed planner drew from the sectors' boxes, for the report.
+std::string sectorDrawText(planning::SectorDraw draw, double kernelWidth, const synergy::SectorPartition& training)
+{
+    if (draw == planning::SectorDraw::Uniform) return "uniformly over the boxes (`--sector-draw uniform`, SEED_SPECS S5.6)";
+    if (draw == planning::SectorDraw::Demonstrations && training.hasBaseAndArmBases()) {
+        return "the demonstrations themselves: a kernel density over each sector's demonstrated points in its box (at most " +
+               std::to_string(synergy::kCoupledPoints) + " of its samples, evenly spaced), the kernel's width " +
+               (kernelWidth == 1.0 ? std::string("Silverman's rule") : fixed(kernelWidth, 3) + " x Silverman's rule") +
+               " (`--sector-draw demonstrations`)";
+    }
+    return "the sectors' fitted Gaussians, within the boxes (`--sector-draw gaussian`)";
+}
+
 void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyResult& r)
 {
     std::ostringstream csv;
@@ -51,9 +64,9 @@ void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyRes
 
 int runReproduceMobileBase(const std::vector<std::string>& args, const Services& services)
 {
-    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "likeness-stop", "f", "pca", "goal", "motion-order", "sector-draw"}, {}, {}, 0, 1,
+    CliArgs cli(args, {{"out", "runs", "time-limit", "seed", "walker-seed", "queries", "range", "min-samples", "rho-min", "likeness-stop", "f", "pca", "goal", "motion-order", "sector-draw", "kernel-width"}, {}, {}, 0, 1,
                        "sinergia-cli reproduce [SCENE] --study mobile-base --out DIR [--runs 100] [--time-limit 100] [--seed 1] "
-                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4] [--likeness-stop 0] [--f parent|siblings] [--pca base+arms|position+arms|arms] [--sector-draw gaussian|uniform] [--motion-order halving|in-order]"});
+                       "[--walker-seed 1] [--queries 10] [--goal grasp|pre-grasp] [--range 0] [--min-samples 500] [--rho-min 0.4] [--likeness-stop 0] [--f parent|siblings] [--pca base+arms|position+arms|arms] [--sector-draw demonstrations|gaussian|uniform] [--kernel-width 1] [--motion-order halving|in-order]"});
     experiments::MobileBaseStudyOptions options;
     options.scene = cli.positionals().empty() ? std::string(SINERGIA_MOBILE_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
@@ -64,7 +77,8 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     options.queries = int(cli.integer("queries", 10, 1, 216));
     options.motionOrder = readMotionOrder(cli);
     options.pca = readSectorRuleOptions(cli, options.rules);
-    options.sectorDraw = planning::sectorDrawFromName(cli.option("sector-draw").value_or("gaussian"), "--sector-draw");
+    options.sectorDraw = planning::sectorDrawFromName(cli.option("sector-draw").value_or("demonstrations"), "--sector-draw");
+    options.sectorKernelWidth = readKernelWidth(cli, options.sectorDraw);
     options.rules.rhoMin = cli.number("rho-min", options.rules.rhoMin, 0.0, 3.0);
     const std::string goal = cli.option("goal").value_or("grasp");
     if (goal != "pre-grasp" && goal != "grasp") throw InputError("", 0, "--goal", "'" + goal + "' is not pre-grasp or grasp");
@@ -163,8 +177,7 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
                  "its base and arms (the base kept)"
                : "the arms in the B_p of the sector the base is in (samples and every step projected)")
        << "; the boxes drawn from "
-       << (options.sectorDraw == planning::SectorDraw::Gaussian ? "the sectors' fitted Gaussians, within the boxes (`--sector-draw gaussian`)"
-                                                                : "uniformly over the boxes (`--sector-draw uniform`, SEED_SPECS S5.6)")
+       << sectorDrawText(options.sectorDraw, options.sectorKernelWidth, r.training)
        << ". Motions between two sectors: " << fixed(100 * proposed.sectorChangeMotionShare, 1) << "% of the proposed planner's motions, "
        << fixed(100 * proposed.sectorChangeValidRate, 1) << "% of them free, " << fixed(100 * proposed.sectorChangeCheckShare, 1)
        << "% of its collision checks. Times, counts and lengths over solved runs; "

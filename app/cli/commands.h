@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/planning/motion_planner.h"
+#include "core/planning/sector_space.h"
 #include "core/synergy/sector_partition.h"
 
 #include <functional>
@@ -51,6 +52,10 @@ int runBase(const std::vector<std::string>& args, const Services& services);
 /// `reproduce --study mobile-base`.
 /// @return what the sectors' bases hold (base+arms when not given)
 synergy::SectorPca readSectorRuleOptions(const CliArgs& cli, synergy::SectorRules& rules);
+/// `--kernel-width F` (a multiple of Silverman's rule, 1 when not given) of `plan --sectors` and
+/// `reproduce --study mobile-base`; exit 2 naming it for a value out of (0, 100] or with a draw
+/// other than demonstrations.
+double readKernelWidth(const CliArgs& cli, planning::SectorDraw draw);
 /// `--motion-order halving|in-order` of every command that plans (halving when not given).
 /// @throws InputError naming --motion-order for any other value.
 planning::MotionCheckOrder readMotionOrder(const CliArgs& cli);

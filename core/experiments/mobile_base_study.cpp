@@ -148,6 +148,7 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
             const bool proposed = std::string(name) == "proposed";
             if (proposed) query.sectors = &out.training;
             query.sectorDraw = options.sectorDraw;
+            query.sectorKernelWidth = options.sectorKernelWidth;
             const PlanOutcome outcome = runPlanQuery(*scenes[size_t(qi)], registry, query, stop);
             MobileBaseRun run;
             run.planner = name;
@@ -222,6 +223,7 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
             {"goal", options.goal == MobileBaseStudyOptions::Goal::Grasp ? "grasp" : "pre-grasp"},
             {"pca", synergy::sectorPcaName(r.training.pca())},
             {"sector_draw", planning::sectorDrawName(options.sectorDraw)},
+            {"kernel_width", options.sectorDraw == planning::SectorDraw::Demonstrations ? nlohmann::json(options.sectorKernelWidth) : nlohmann::json(nullptr)},
             {"motion_resolution", {{"joints_rad", r.motionResolution}, {"base_m", r.motionResolution}}},
             {"motion_order", planning::motionCheckOrderName(options.motionOrder)},
             {"cases", cases},

@@ -33,7 +33,9 @@ struct MobileBaseStudyOptions {
     /// B_p alone, SEED_SPECS S5.6's sampler (`--pca arms`).
     synergy::SectorPca pca = synergy::SectorPca::BaseAndArms;
     /// How the proposed planner draws from the sectors' boxes (`--sector-draw`)
-    planning::SectorDraw sectorDraw = planning::SectorDraw::Gaussian;
+    planning::SectorDraw sectorDraw = planning::SectorDraw::Demonstrations;
+    /// The kernel width of `--sector-draw demonstrations`, a multiple of Silverman's rule (`--kernel-width`)
+    double sectorKernelWidth = 1.0;
     int queries = 10;                   ///< held-out demonstrations planned (SEED_SPECS S5.6: 10)
     /// Each query's goal: the demonstration's grasp (its last sample: the palms 5 mm from the
     /// cylinders; its projection onto B_p touches them, so the proposed planner roots its goal

@@ -142,7 +142,7 @@ void planBetweenProjections(PlanOutcome& out, const collision::CollisionWorld& w
 void planInSectors(PlanOutcome& out, const collision::CollisionWorld& world, const planning::PlannerRegistry& registry,
                    const PlanQuery& query, const StopToken& stop)
 {
-    const planning::SectorSpace space(world.scene(), *query.sectors, query.sectorDraw);
+    const planning::SectorSpace space(world.scene(), *query.sectors, query.sectorDraw, query.sectorKernelWidth);
     planBetweenProjections(out, world, space, registry, query, stop, [&space](const Eigen::VectorXd& q) {
         const Eigen::VectorXd p = space.projected(q);
         return Projected{p, p, (q - p).norm()};

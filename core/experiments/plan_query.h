@@ -44,7 +44,9 @@ struct PlanQuery {
     /// precedence over `basis`.
     const synergy::SectorPartition* sectors = nullptr;
     /// How `sectors`' boxes are drawn from
-    planning::SectorDraw sectorDraw = planning::SectorDraw::Gaussian;
+    planning::SectorDraw sectorDraw = planning::SectorDraw::Demonstrations;
+    /// SectorDraw::Demonstrations's kernel width, a multiple of Silverman's rule
+    double sectorKernelWidth = 1.0;
     int pmds = 0;                                   ///< PMDs of `basis` (0: its q)
     /// Task in the full space: the basis whose B_q picks each query's IK combination (Table II
     /// takes the task's own, so full-space and PMD runs start from comparable configurations);

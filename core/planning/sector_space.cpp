@@ -18,24 +18,47 @@ int indexOf(const scene::Scene& scene, const std::string& name, const std::strin
     return static_cast<int>(it - names.begin());
 }
 
+/// centre + spread N(0, 1) by Box-Muller from two uniforms, drawn again (up to 8 times) where it
+/// falls outside [-lambda, lambda], then clamped to it (0.3 % of draws about the centre of a 95 %
+/// box, lambda = 2.95, fall outside).
+double truncatedNormal(const PlanningSpace::UniformSource& uniform, double centre, double spread, double lambda)
+{
+    double u = centre;
+    for (int attempt = 0; attempt < 8; ++attempt) {
+        u = centre + spread * std::sqrt(-2.0 * std::log(uniform(0.0, 1.0) + 1e-300)) * std::cos(2.0 * M_PI * uniform(0.0, 1.0));
+        if (std::abs(u) <= lambda) return u;
+    }
+    return std::clamp(u, -lambda, lambda);
+}
+
 }  // namespace
 
-const char* sectorDrawName(SectorDraw draw) { return draw == SectorDraw::Uniform ? "uniform" : "gaussian"; }
+const char* sectorDrawName(SectorDraw draw)
+{
+    switch (draw) {
+    case SectorDraw::Uniform: return "uniform";
+    case SectorDraw::Demonstrations: return "demonstrations";
+    case SectorDraw::Gaussian: break;
+    }
+    return "gaussian";
+}
 
 SectorDraw sectorDrawFromName(const std::string& name, const std::string& field)
 {
-    return valueFromName(name, {SectorDraw::Gaussian, SectorDraw::Uniform}, sectorDrawName, field);
+    return valueFromName(name, {SectorDraw::Gaussian, SectorDraw::Uniform, SectorDraw::Demonstrations}, sectorDrawName, field);
 }
 
-SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartition& partition, SectorDraw draw)
+SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartition& partition, SectorDraw draw, double kernelWidth)
     : m_partition(partition), m_draw(draw), m_lower(scene.lowerLimits()), m_upper(scene.upperLimits())
 {
+    if (!std::isfinite(kernelWidth) || kernelWidth <= 0.0) throw InputError("", 0, "kernel_width", "must be a positive number (a multiple of Silverman's width)");
     if (partition.baseJoints.size() != 3) throw InputError("", 0, "base_joints", "the partition does not name the base's x, y and yaw joints");
     if (partition.nodes.empty()) throw InputError("", 0, "nodes", "the partition has no sectors");
     for (int i = 0; i < 3; ++i) m_base[size_t(i)] = indexOf(scene, partition.baseJoints[size_t(i)], "base_joints");
     for (const auto& name : partition.jointNames) m_arms.push_back(indexOf(scene, name, "joint_names"));
     m_boxes.resize(partition.nodes.size());
     m_coupled.resize(partition.nodes.size());
+    m_bandwidth.assign(partition.nodes.size(), 0.0);
     const bool baseAndArms = partition.hasBaseAndArmBases();
     m_coupledYaw = partition.pca() == synergy::SectorPca::BaseAndArms;
     for (int leaf : partition.leaves()) {
@@ -45,6 +68,11 @@ SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartiti
         if (s.coupled.dimension() != int(m_arms.size()) + coupledBase())
             throw InputError("", 0, "coupled_basis", "a sector's base-and-arms basis is not of the base's position, its yaw like the others', and the arms");
         m_coupled[size_t(leaf)] = std::make_unique<synergy::SubspaceBox>(s.coupled);
+        if (s.coupledPoints.rows() > 0 && s.coupledPoints.cols() == m_coupled[size_t(leaf)]->dimension()) {
+            // Silverman's rule for a d-dimensional Gaussian kernel over n points of unit spread
+            const double d = double(s.coupledPoints.cols()), n = double(s.coupledPoints.rows());
+            m_bandwidth[size_t(leaf)] = kernelWidth * std::pow(4.0 / (d + 2.0), 1.0 / (d + 4.0)) * std::pow(n, -1.0 / (d + 4.0));
+        }
         m_leaves.push_back(leaf);
         m_cumulativeSamples.push_back((m_cumulativeSamples.empty() ? 0.0 : m_cumulativeSamples.back()) + double(s.samples));
     }
@@ -53,13 +81,22 @@ SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartiti
 double SectorSpace::drawAlong(const UniformSource& uniform, double lambda) const
 {
     if (m_draw == SectorDraw::Uniform) return uniform(-lambda, lambda);
-    // Box-Muller from two uniforms; outside the box (|u| > lambda, 0.3 % at the 95 % box's 2.95) drawn again
-    double u = 0.0;
-    for (int attempt = 0; attempt < 8; ++attempt) {
-        u = std::sqrt(-2.0 * std::log(uniform(0.0, 1.0) + 1e-300)) * std::cos(2.0 * M_PI * uniform(0.0, 1.0));
-        if (std::abs(u) <= lambda) return u;
+    return truncatedNormal(uniform, 0.0, 1.0, lambda);
+}
+
+void SectorSpace::drawCoupled(const UniformSource& uniform, int k, Eigen::VectorXd& u) const
+{
+    const synergy::SubspaceBox& coupled = *m_coupled[size_t(k)];
+    u.resize(coupled.dimension());
+    const double h = m_bandwidth[size_t(k)];
+    if (m_draw != SectorDraw::Demonstrations || h <= 0.0) {
+        for (int j = 0; j < coupled.dimension(); ++j) u[j] = drawAlong(uniform, coupled.lambda());
+        return;
     }
-    return std::clamp(u, -lambda, lambda);
+    // one demonstrated point, moved by the kernel
+    const Eigen::MatrixXd& points = m_partition.nodes[size_t(k)].coupledPoints;
+    const auto row = std::min<Eigen::Index>(Eigen::Index(uniform(0.0, double(points.rows()))), points.rows() - 1);
+    for (int j = 0; j < coupled.dimension(); ++j) u[j] = truncatedNormal(uniform, points(row, j), h, coupled.lambda());
 }
 
 Eigen::VectorXd SectorSpace::coupledVector(const Eigen::VectorXd& z) const
@@ -123,9 +160,9 @@ void SectorSpace::sample(const UniformSource& uniform, Eigen::VectorXd& z) const
         const size_t i = size_t(std::upper_bound(m_cumulativeSamples.begin(), m_cumulativeSamples.end(), pick) - m_cumulativeSamples.begin());
         const int k = m_leaves[std::min(i, m_leaves.size() - 1)];
         const synergy::SubspaceBox& coupled = *m_coupled[size_t(k)];
-        Eigen::VectorXd u(coupled.dimension());
+        Eigen::VectorXd u;
         for (int attempt = 0; attempt < 16; ++attempt) {
-            for (int j = 0; j < coupled.dimension(); ++j) u[j] = drawAlong(uniform, coupled.lambda());
+            drawCoupled(uniform, k, u);
             const Eigen::VectorXd v = coupled.lift(u);
             double x = 0, y = 0, rho = 0, phi = 0;
             m_partition.frame.global(v[0], v[1], x, y);

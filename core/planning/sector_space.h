@@ -15,13 +15,21 @@ namespace sinergia::planning {
 enum class SectorDraw {
     /// from the sector's fitted Gaussian: u_k ~ N(0, 1) in units of sigma_k, redrawn (a few
     /// times, then clamped) where it falls outside the box (|u_k| > lambda): as the
-    /// demonstrations are spread, most draws near the mean (the default)
+    /// demonstrations are spread, most draws near the mean
     Gaussian,
     /// uniform over the box, u_k ~ U[-lambda, lambda] (SEED_SPECS S5.6's sampler): the box's far
     /// corners as likely as its centre
     Uniform,
+    /// from the demonstrations themselves (the default): a kernel density over the sector's
+    /// demonstrated points in its box (synergy::Sector::coupledPoints), one of them drawn and
+    /// moved by N(0, h^2) per coordinate (h in units of sigma, Silverman's rule for the points'
+    /// count and dimension times the kernel width), redrawn (a few times, then clamped) outside
+    /// the box. Where a sector's demonstrations gather in several places (the reaches to two
+    /// pedestal heights), its draws do too; the Gaussian puts them between. Gaussian for a
+    /// partition without the points (files written before them).
+    Demonstrations,
 };
-/// "gaussian", "uniform".
+/// "gaussian", "uniform", "demonstrations".
 const char* sectorDrawName(SectorDraw draw);
 /// @throws InputError naming `field` for any other name.
 SectorDraw sectorDrawFromName(const std::string& name, const std::string& field);
@@ -49,8 +57,12 @@ SectorDraw sectorDrawFromName(const std::string& name, const std::string& field)
 /// (uniform within their limits) and as stepped.
 class SectorSpace final : public PlanningSpace {
 public:
-    /// @throws InputError when the partition names base or arm joints the scene does not have.
-    SectorSpace(const scene::Scene& scene, const synergy::SectorPartition& partition, SectorDraw draw = SectorDraw::Gaussian);
+    /// @param kernelWidth  SectorDraw::Demonstrations's kernel width, a multiple of Silverman's
+    ///                     rule for each sector's points (1: the rule)
+    /// @throws InputError when the partition names base or arm joints the scene does not have,
+    ///         or for a kernel width that is not positive.
+    SectorSpace(const scene::Scene& scene, const synergy::SectorPartition& partition, SectorDraw draw = SectorDraw::Demonstrations,
+                double kernelWidth = 1.0);
 
     int dimension() const override { return static_cast<int>(m_lower.size()); }
     const Eigen::VectorXd& lowerBounds() const override { return m_lower; }
@@ -72,6 +84,8 @@ public:
 private:
     /// One coordinate of a box point along a synergy, in units of its sigma (m_draw).
     double drawAlong(const UniformSource& uniform, double lambda) const;
+    /// A point of leaf k's coupled box (units of sigma) as m_draw says.
+    void drawCoupled(const UniformSource& uniform, int k, Eigen::VectorXd& u) const;
     /// The base position of z in the frame's axes, then its arms (a coupled basis's vector).
     Eigen::VectorXd coupledVector(const Eigen::VectorXd& z) const;
     /// The arms' first index in a coupled vector: after the base's position (and yaw).
@@ -90,6 +104,7 @@ private:
     bool m_coupledYaw = false;                ///< the coupled bases hold the base's yaw (synergy::kFrameYaw)
     std::vector<int> m_leaves;                ///< the leaves with a coupled basis
     std::vector<double> m_cumulativeSamples;  ///< their demonstration samples, accumulated
+    std::vector<double> m_bandwidth;          ///< per node: SectorDraw::Demonstrations's h [sigma]
     Eigen::VectorXd m_lower, m_upper;
 };
 

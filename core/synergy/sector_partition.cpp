@@ -3,6 +3,7 @@
 #include "core/common/error.h"
 #include "core/common/named_values.h"
 #include "core/synergy/likeness.h"
+#include "core/synergy/subspace.h"
 
 #include <algorithm>
 #include <chrono>
@@ -370,7 +371,14 @@ void addBaseAndArmBases(SectorPartition& partition, const Eigen::VectorXd& rho, 
             }
             samples.row(Eigen::Index(r)).tail(arms.cols()) = arms.row(i);
         }
-        partition.nodes[size_t(leaf)].coupled = computeSynergyBasis(samples, names, rules.alpha, rules.beta, "");
+        Sector& sector = partition.nodes[size_t(leaf)];
+        sector.coupled = computeSynergyBasis(samples, names, rules.alpha, rules.beta, "");
+        // an even subsample of the samples, as coordinates of the box
+        const SubspaceBox box(sector.coupled);
+        const Eigen::Index count = std::min<Eigen::Index>(samples.rows(), kCoupledPoints);
+        sector.coupledPoints.resize(count, box.dimension());
+        for (Eigen::Index r = 0; r < count; ++r)
+            sector.coupledPoints.row(r) = box.project(samples.row(r * samples.rows() / count).transpose()).z.transpose();
     }
 }
 

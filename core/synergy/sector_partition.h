@@ -69,6 +69,10 @@ struct Sector {
     /// (names kFrameX, kFrameY[, kFrameYaw], then the arms); p_c = coupled.q by the same 95% rule.
     /// Empty otherwise.
     SynergyBasis coupled;
+    /// Leaves with a base-and-arms basis: an even subsample of their samples (at most
+    /// kCoupledPoints) as coordinates of the coupled basis's box (rows, size p_c; units of sigma,
+    /// within +-lambda), what planning::SectorDraw::Demonstrations draws from. Empty otherwise.
+    Eigen::MatrixXd coupledPoints;
     double aspectRatio() const;
 };
 
@@ -76,6 +80,8 @@ struct Sector {
 /// (Sector::coupled).
 inline const char* const kFrameX = "frame_x";
 inline const char* const kFrameY = "frame_y";
+/// The most samples of a leaf kept as Sector::coupledPoints.
+inline constexpr int kCoupledPoints = 500;
 /// Name of the base's yaw relative to facing the table centre [rad], third in a base-and-arms
 /// basis built with the yaw (PolarFrame::relativeYaw).
 inline const char* const kFrameYaw = "frame_yaw";

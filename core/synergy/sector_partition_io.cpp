@@ -2,6 +2,7 @@
 #include "core/common/error.h"
 #include "core/common/json_file.h"
 #include "core/synergy/sector_partition.h"
+#include "core/synergy/subspace.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,7 @@ namespace {
 using nlohmann::json;
 
 constexpr size_t kMaxNodes = 200001;  ///< bound on a file's nodes (rules.maxSectors <= 100000)
+constexpr size_t kMaxPointsRead = 100000;  ///< bound on a leaf's coupled_points read (written: kCoupledPoints)
 
 double finite(const json& j, const std::string& key, const std::string& path, const std::string& field)
 {
@@ -28,6 +30,27 @@ std::pair<double, double> range(const json& j, const std::string& key, const std
     const double a = j[key][0].get<double>(), b = j[key][1].get<double>();
     if (!std::isfinite(a) || !std::isfinite(b) || !(a < b)) throw InputError(path, 0, field + key, "expected finite low < high");
     return {a, b};
+}
+
+/// A leaf's demonstrated points in its coupled box: rows of p_c finite coordinates within +-lambda.
+Eigen::MatrixXd coupledPointsFromJson(const json& j, const SynergyBasis& coupled, const std::string& path, const std::string& field)
+{
+    if (!j.is_array() || j.empty() || j.size() > kMaxPointsRead)
+        throw InputError(path, 0, field, "expected 1 to " + std::to_string(kMaxPointsRead) + " rows");
+    const SubspaceBox box(coupled);
+    const double bound = box.lambda() + 1e-3;  // written rounded to 1e-4
+    Eigen::MatrixXd points(Eigen::Index(j.size()), box.dimension());
+    for (size_t r = 0; r < j.size(); ++r) {
+        const std::string at = field + "[" + std::to_string(r) + "]";
+        if (!j[r].is_array() || j[r].size() != size_t(box.dimension()))
+            throw InputError(path, 0, at, "expected " + std::to_string(box.dimension()) + " coordinates (the coupled basis's p)");
+        for (size_t c = 0; c < j[r].size(); ++c) {
+            if (!j[r][c].is_number() || !std::isfinite(j[r][c].get<double>()) || std::abs(j[r][c].get<double>()) > bound)
+                throw InputError(path, 0, at, "coordinates must be finite numbers within the box (|z| <= lambda)");
+            points(Eigen::Index(r), Eigen::Index(c)) = j[r][c].get<double>();
+        }
+    }
+    return points;
 }
 
 }  // namespace
@@ -51,6 +74,16 @@ json sectorPartitionToJson(const SectorPartition& p)
         json node = {{"rho", {s.rho0, s.rho1}}, {"phi", {s.phi0, s.phi1}}, {"samples", s.samples}, {"parent", s.parent},
                      {"aspect_ratio", s.aspectRatio()}, {"p", s.basis.q}, {"basis", basisToJson(s.basis)}};
         if (s.coupled.dimension() > 0) node["coupled_basis"] = basisToJson(s.coupled);
+        if (s.coupledPoints.rows() > 0) {
+            // in units of sigma: 1e-4 is well below any kernel's width
+            json points = json::array();
+            for (Eigen::Index r = 0; r < s.coupledPoints.rows(); ++r) {
+                json row = json::array();
+                for (Eigen::Index c = 0; c < s.coupledPoints.cols(); ++c) row.push_back(std::round(s.coupledPoints(r, c) * 1e4) / 1e4);
+                points.push_back(std::move(row));
+            }
+            node["coupled_points"] = std::move(points);
+        }
         if (s.axis >= 0)
             node["split"] = {{"axis", s.axis == 0 ? "rho" : "phi"}, {"cut", s.cut}, {"f", s.f}, {"log_f", s.logF},
                              {"lower", s.lower}, {"upper", s.upper}};
@@ -151,6 +184,9 @@ SectorPartition readSectorPartitionJson(const std::string& path)
             names.insert(names.end(), p.jointNames.begin(), p.jointNames.end());
             if (s.coupled.jointNames != names)
                 throw InputError(path, 0, field + "coupled_basis.joint_names", "must be frame_x, frame_y, optionally frame_yaw, and the partition's joints");
+            if (n.contains("coupled_points")) s.coupledPoints = coupledPointsFromJson(n["coupled_points"], s.coupled, path, field + "coupled_points");
+        } else if (n.contains("coupled_points")) {
+            throw InputError(path, 0, field + "coupled_points", "given without a coupled_basis");
         }
         if (n.contains("split") && !n["split"].is_null()) {
             const json& sp = n["split"];

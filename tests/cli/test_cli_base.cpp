@@ -61,6 +61,13 @@ TEST(CliBase, WalkMapPartition)
     const auto file = nlohmann::json::parse(readText(sectors));
     EXPECT_EQ(file["base_joints"].size(), 3u);
     EXPECT_EQ(file["joint_names"].size(), 12u);
+    // every leaf's demonstrated points in its base-and-arms box, for the planner's draw
+    for (const auto& leaf : file["leaves"]) {
+        const auto& node = file["nodes"][leaf.get<size_t>()];
+        ASSERT_TRUE(node.contains("coupled_points")) << leaf;
+        EXPECT_EQ(node["coupled_points"].size(), std::min<size_t>(node["samples"].get<size_t>(), synergy::kCoupledPoints)) << leaf;
+        EXPECT_EQ(node["coupled_points"][0].size(), node["coupled_basis"]["q"].get<size_t>()) << leaf;
+    }
 }
 
 // plan --sectors plans a walk's start -> grasp in the sectors' B_p and writes the path.
@@ -92,7 +99,8 @@ TEST(CliBase, PlanInTheSectors)
     ASSERT_EQ(run.exitCode, 0) << run.err << run.out;
     EXPECT_EQ(run.json()["status"], "exact");
     EXPECT_EQ(run.json()["space"], "sector synergy space");
-    EXPECT_EQ(run.json()["sector_draw"], "gaussian");
+    EXPECT_EQ(run.json()["sector_draw"], "demonstrations");
+    EXPECT_EQ(run.json()["kernel_width"], 1.0);
     EXPECT_GE(run.json()["path_collision_checks"].get<long long>(), 1);
     EXPECT_TRUE(std::filesystem::exists(out));
     // uniformly over the boxes: another path, as solved
@@ -101,12 +109,28 @@ TEST(CliBase, PlanInTheSectors)
     ASSERT_EQ(boxes.exitCode, 0) << boxes.err;
     EXPECT_EQ(boxes.json()["sector_draw"], "uniform");
     EXPECT_EQ(boxes.json()["status"], "exact");
+    EXPECT_FALSE(boxes.json().contains("kernel_width"));
+    // the demonstrations' kernel twice as wide; the fitted Gaussians
+    const CliRun wide = runCli("plan scenes/mobile_base/scene.yaml --start " + first + " --goal " + last + " --sectors " + sectors +
+                               " --kernel-width 2");
+    ASSERT_EQ(wide.exitCode, 0) << wide.err;
+    EXPECT_EQ(wide.json()["kernel_width"], 2.0);
+    const CliRun gaussian = runCli("plan scenes/mobile_base/scene.yaml --start " + first + " --goal " + last + " --sectors " + sectors +
+                                   " --sector-draw gaussian");
+    ASSERT_EQ(gaussian.exitCode, 0) << gaussian.err;
+    EXPECT_EQ(gaussian.json()["sector_draw"], "gaussian");
     const CliRun both = runCli("plan scenes/mobile_base/scene.yaml --task x --sectors " + sectors);
     EXPECT_EQ(both.exitCode, 2);
     for (const std::string& bad : {" --sectors " + sectors + " --sector-draw normal", std::string(" --sector-draw uniform")}) {
         const CliRun refused = runCli("plan scenes/mobile_base/scene.yaml --start " + first + " --goal " + last + bad);
         EXPECT_EQ(refused.exitCode, 2) << bad;
         EXPECT_NE(refused.err.find("--sector-draw"), std::string::npos) << refused.err;
+    }
+    for (const std::string& bad : {" --sectors " + sectors + " --kernel-width 0", " --sectors " + sectors + " --sector-draw uniform --kernel-width 2",
+                                   std::string(" --kernel-width 2")}) {
+        const CliRun refused = runCli("plan scenes/mobile_base/scene.yaml --start " + first + " --goal " + last + bad);
+        EXPECT_EQ(refused.exitCode, 2) << bad;
+        EXPECT_NE(refused.err.find("--kernel-width"), std::string::npos) << refused.err;
     }
 }
 
@@ -264,7 +288,8 @@ TEST(CliBase, ReproduceMobileBaseStudy)
     EXPECT_GT(summary["median_straight_collision_checks"].get<double>(), 0.0);
     EXPECT_GE(summary["cases"]["proposed"]["median_path_collision_checks"].get<double>(), summary["median_straight_collision_checks"].get<double>());
     EXPECT_EQ(summary["motion_order"], "halving");
-    EXPECT_EQ(summary["sector_draw"], "gaussian");
+    EXPECT_EQ(summary["sector_draw"], "demonstrations");
+    EXPECT_EQ(summary["kernel_width"], 1.0);
     // the proposed planner's motions between two sectors, counted apart
     const auto& proposed = summary["cases"]["proposed"];
     for (const char* key : {"sector_change_motion_share", "sector_change_valid_rate", "sector_change_check_share"}) {
@@ -282,6 +307,9 @@ TEST(CliBase, ReproduceMobileBaseStudy)
     const CliRun badDraw = runCli("reproduce --study mobile-base --out " + out + " --sector-draw normal");
     EXPECT_EQ(badDraw.exitCode, 2);
     EXPECT_NE(badDraw.err.find("--sector-draw"), std::string::npos) << badDraw.err;
+    const CliRun badWidth = runCli("reproduce --study mobile-base --out " + out + " --kernel-width -1");
+    EXPECT_EQ(badWidth.exitCode, 2);
+    EXPECT_NE(badWidth.err.find("--kernel-width"), std::string::npos) << badWidth.err;
     const CliRun badOrder = runCli("reproduce --study mobile-base --out " + out + " --motion-order sideways");
     EXPECT_EQ(badOrder.exitCode, 2);
     EXPECT_NE(badOrder.err.find("--motion-order"), std::string::npos) << badOrder.err;

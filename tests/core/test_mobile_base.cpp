@@ -634,6 +634,7 @@ TEST(SectorPartition, BaseAndArmBasesCoupleTheArmsToTheBase)
     nlohmann::json json = synergy::sectorPartitionToJson(p);
     const int dropped = p.leaves().back();
     json["nodes"][size_t(dropped)].erase("coupled_basis");
+    json["nodes"][size_t(dropped)].erase("coupled_points");
     const std::string partial = dir.write("partial.json", json.dump());
     try {
         synergy::readSectorPartitionJson(partial);
@@ -697,7 +698,8 @@ TEST(SectorPartition, BaseAndArmBasesHoldTheYawRelativeToFacingTheTable)
     EXPECT_EQ(without.pca(), synergy::SectorPca::PositionAndArms);
     nlohmann::json json = synergy::sectorPartitionToJson(p);
     const int mixed = p.leaves().back();
-    json["nodes"][size_t(mixed)]["coupled_basis"] = synergy::sectorPartitionToJson(without)["nodes"][size_t(mixed)]["coupled_basis"];
+    for (const char* key : {"coupled_basis", "coupled_points"})
+        json["nodes"][size_t(mixed)][key] = synergy::sectorPartitionToJson(without)["nodes"][size_t(mixed)][key];
     try {
         synergy::readSectorPartitionJson(dir.write("mixed.json", json.dump()));
         FAIL() << "a partition with the yaw on some leaves only was read";
@@ -929,6 +931,94 @@ TEST(SectorSpace, DrawsFromTheSectorsGaussiansOrUniformlyOverTheirBoxes)
     EXPECT_GT(rms[1], 1.4) << "uniform";
     EXPECT_EQ(planning::sectorDrawFromName("uniform", "--sector-draw"), planning::SectorDraw::Uniform);
     EXPECT_THROW(planning::sectorDrawFromName("normal", "--sector-draw"), InputError);
+}
+
+// SectorDraw::Demonstrations draws where the demonstrations gathered: in planted data whose left
+// shoulder lift is at one of two postures (rest +- 0.4 rad, as reaches to two pedestal heights),
+// the Gaussian fitted to both puts a quarter of its draws between them, the kernel density over
+// the demonstrated points few; a wider kernel more. The points survive the JSON round trip;
+// points of the wrong width, outside the box or without a coupled basis are refused naming the
+// field, as is a kernel width that is not positive.
+TEST(SectorSpace, DrawsFromTheDemonstrationsWhereTheyGather)
+{
+    const auto scene = mobileScene();
+    const base::MobileDualArm robot(*scene);
+    const synergy::PolarFrame frame = base::TargetLayout{}.frame(0.0);
+    const auto rest = base::restPosture(robot);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    const int count = 4000, lift = 1;  // the left arm's shoulder lift (the arms' order: left, right)
+    Eigen::VectorXd rho(count), phi(count), yaw(count);
+    Eigen::MatrixXd arms(count, 12);
+    for (int i = 0; i < count; ++i) {
+        rho[i] = 0.6 + 1.0 * unit(rng);
+        phi[i] = -0.5 + 1.0 * unit(rng);
+        double x = 0, y = 0;
+        frame.point(rho[i], phi[i], x, y);
+        yaw[i] = frame.worldYaw(x, y, 0.05 * normal(rng));
+        for (int j = 0; j < 6; ++j) {
+            arms(i, j) = rest[0][size_t(j)] + 0.02 * normal(rng);
+            arms(i, j + 6) = rest[1][size_t(j)] + 0.02 * normal(rng);
+        }
+        arms(i, lift) += (i % 2 == 0 ? 0.4 : -0.4);
+    }
+    synergy::SectorRules rules;
+    rules.minSamples = 2000;
+    synergy::SectorPartition partition = synergy::buildSectorPartition(rho, phi, arms, robot.armJointNames(), rules, frame);
+    partition.baseJoints = robot.baseJointNames();
+    synergy::addBaseAndArmBases(partition, rho, phi, arms, yaw);
+    for (int leaf : partition.leaves()) {
+        const synergy::Sector& s = partition.nodes[size_t(leaf)];
+        EXPECT_EQ(s.coupledPoints.rows(), std::min<long long>(s.samples, synergy::kCoupledPoints));
+        EXPECT_EQ(s.coupledPoints.cols(), s.coupled.q);
+        EXPECT_LE(s.coupledPoints.cwiseAbs().maxCoeff(), synergy::SubspaceBox(s.coupled).lambda());
+    }
+    const int d = robot.armDofs()[size_t(lift)];
+    auto between = [&](planning::SectorDraw draw, double width) {
+        const planning::SectorSpace space(*scene, partition, draw, width);
+        std::mt19937 r(9);
+        auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(r); };
+        int inBetween = 0;
+        for (int k = 0; k < 1000; ++k) {
+            Eigen::VectorXd z;
+            space.sample(uniform, z);
+            if (std::abs(z[d] - rest[0][size_t(lift)]) < 0.15) ++inBetween;
+        }
+        return inBetween / 1000.0;
+    };
+    const double gaussian = between(planning::SectorDraw::Gaussian, 1.0);
+    const double demonstrations = between(planning::SectorDraw::Demonstrations, 1.0);
+    const double wide = between(planning::SectorDraw::Demonstrations, 3.0);
+    // seed 9: 0.285, 0.064 and 0.171
+    EXPECT_GT(gaussian, 0.2);
+    EXPECT_LT(demonstrations, 0.12);
+    EXPECT_GT(wide, demonstrations);
+    EXPECT_EQ(planning::sectorDrawFromName("demonstrations", "--sector-draw"), planning::SectorDraw::Demonstrations);
+    EXPECT_THROW(planning::SectorSpace(*scene, partition, planning::SectorDraw::Demonstrations, 0.0), InputError);
+
+    test::TempDir dir;
+    const std::string path = dir.path("points.json");
+    synergy::writeSectorPartitionJson(path, partition);
+    const synergy::SectorPartition back = synergy::readSectorPartitionJson(path);
+    for (int leaf : partition.leaves())
+        EXPECT_LT((back.nodes[size_t(leaf)].coupledPoints - partition.nodes[size_t(leaf)].coupledPoints).cwiseAbs().maxCoeff(), 1e-4);
+    const int leaf = partition.leaves().front();
+    const std::string field = "nodes[" + std::to_string(leaf) + "].coupled_points";
+    auto refused = [&](const std::function<void(nlohmann::json&)>& edit, const std::string& expected) {
+        nlohmann::json json = synergy::sectorPartitionToJson(partition);
+        edit(json["nodes"][size_t(leaf)]);
+        try {
+            synergy::readSectorPartitionJson(dir.write("bad.json", json.dump()));
+            ADD_FAILURE() << "read: " << expected;
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.field(), expected) << e.what();
+        }
+    };
+    refused([](nlohmann::json& n) { n["coupled_points"][0].push_back(0.0); }, field + "[0]");
+    refused([](nlohmann::json& n) { n["coupled_points"][3][0] = 50.0; }, field + "[3]");
+    refused([](nlohmann::json& n) { n["coupled_points"] = nlohmann::json::array(); }, field);
+    refused([](nlohmann::json& n) { n.erase("coupled_basis"); }, field);
 }
 
 // The motions between two sectors are counted apart: some in a walk's query (it starts far from
