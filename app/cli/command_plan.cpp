@@ -127,6 +127,11 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
         if (basis) throw InputError("", 0, "--sectors", "plans in the sectors' bases: drop --basis");
         if (cli.option("task")) throw InputError("", 0, "--sectors", "plans start -> goal: drop --task");
         sectors = synergy::readSectorPartitionJson(*file);
+        try {
+            const planning::SectorSpace fits(*scene, *sectors);  // the partition's base and arm joints are the scene's
+        } catch (const InputError& e) {
+            throw inFile(e, *file);
+        }
     }
     query.sectors = sectors ? &*sectors : nullptr;
     if (const auto draw = cli.option("sector-draw")) {

@@ -3,6 +3,11 @@
 
 #include "tests/corpus/corpus_builder.h"
 
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <functional>
+
 namespace sinergia::corpus {
 namespace {
 
@@ -19,6 +24,50 @@ std::string gloveRow(const std::string& sample, const std::string& time, const s
     std::string row = sample + "," + time + ",0,0," + type + ",sphere_40," + x + ",0.35,0.44," + qw + ",0,0,0," + sensor;
     for (int i = 1; i < 22; ++i) row += ",0.2";
     return row + "\n";
+}
+
+/// A basis of `names` with descending sigma along the coordinate axes, q = 2.
+nlohmann::json axisBasis(const std::vector<std::string>& names)
+{
+    const size_t m = names.size();
+    std::vector<double> sigma(m), fraction(m);
+    std::vector<std::vector<double>> vectors(m, std::vector<double>(m, 0.0));
+    double total = 0;
+    for (size_t i = 0; i < m; ++i) {
+        sigma[i] = 1.0 / double(i + 1);
+        total += sigma[i] * sigma[i];
+        vectors[i][i] = 1.0;
+    }
+    for (size_t i = 0; i < m; ++i) fraction[i] = sigma[i] * sigma[i] / total;
+    return {{"joint_names", names}, {"mean", std::vector<double>(m, 0.0)}, {"sigma", sigma}, {"vectors", vectors},
+            {"variance_fraction", fraction}, {"samples", 1000}, {"alpha", 0.05}, {"beta", 0.05}, {"q", 2}, {"lambda", 2.5},
+            {"data_hash", "0"}};
+}
+
+/// A partition of the mobile scene with one sector (the root), its base-and-arms basis and two
+/// demonstrated points in that basis's box: what the mutations below break.
+nlohmann::json validSectors()
+{
+    std::vector<std::string> arms;
+    for (const char* side : {"left", "right"})
+        for (const char* joint : {"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"})
+            arms.push_back(std::string("mobile/") + side + "_" + joint + "_joint");
+    std::vector<std::string> coupled = {"frame_x", "frame_y", "frame_yaw"};
+    coupled.insert(coupled.end(), arms.begin(), arms.end());
+    const nlohmann::json rules = {{"rho", {0.4, 3.3}},      {"phi", {-M_PI / 2, M_PI / 2}}, {"min_samples", 500},
+                                  {"aspect_ratio", {1.0 / 3.0, 3.0}}, {"cuts", 9},          {"regulariser", 1e-6},
+                                  {"likeness_stop", 0.0},   {"f", "parent"},              {"alpha", 0.05},
+                                  {"beta", 0.05},           {"max_depth", 20},            {"max_sectors", 512}};
+    const nlohmann::json node = {{"rho", {0.4, 3.3}}, {"phi", {-M_PI / 2, M_PI / 2}}, {"samples", 1000}, {"parent", -1},
+                                 {"p", 2}, {"basis", axisBasis(arms)}, {"coupled_basis", axisBasis(coupled)},
+                                 {"coupled_points", {{0.0, 0.0}, {0.5, -0.5}}}};
+    return {{"format", "sinergia annular-sector partition"},
+            {"frame", {{"centre", {0.0, 0.0}}, {"azimuth", M_PI}}},
+            {"joint_names", arms},
+            {"base_joints", {"mobile/base_x", "mobile/base_y", "mobile/base_yaw"}},
+            {"rules", rules},
+            {"samples", 1000},
+            {"nodes", {node}}};
 }
 
 std::string gloveRows(int n)
@@ -125,6 +174,34 @@ void handsAndBaseCases(Corpus& c)
     sectors("sector-empty", "{\"sectors\": [{}]}");
     sectors("deep", std::string(200, '[') + std::string(200, ']'));
     sectors("overflow", "{\"sectors\": [{\"rho\": [0, 1e400]}]}");
+    // a readable partition, broken in one place each
+    const std::vector<std::pair<std::string, std::function<void(nlohmann::json&)>>> broken = {
+        {"points-wide", [](nlohmann::json& j) { j["nodes"][0]["coupled_points"][1].push_back(0.0); }},
+        {"points-outside-the-box", [](nlohmann::json& j) { j["nodes"][0]["coupled_points"][1][0] = 40.0; }},
+        {"points-text", [](nlohmann::json& j) { j["nodes"][0]["coupled_points"][0][1] = "near"; }},
+        {"points-null", [](nlohmann::json& j) { j["nodes"][0]["coupled_points"][0][0] = nullptr; }},
+        {"points-none", [](nlohmann::json& j) { j["nodes"][0]["coupled_points"] = nlohmann::json::array(); }},
+        {"points-object", [](nlohmann::json& j) { j["nodes"][0]["coupled_points"] = {{"a", 1}}; }},
+        {"points-without-basis", [](nlohmann::json& j) { j["nodes"][0].erase("coupled_basis"); }},
+        {"coupled-names", [](nlohmann::json& j) { j["nodes"][0]["coupled_basis"]["joint_names"][0] = "frame_z"; }},
+        {"basis-names", [](nlohmann::json& j) { j["nodes"][0]["basis"]["joint_names"][0] = "mobile/elsewhere"; }},
+        {"split-backwards", [](nlohmann::json& j) {
+             j["nodes"][0]["split"] = {{"axis", "rho"}, {"cut", 1.0}, {"f", 0.5}, {"lower", 0}, {"upper", 0}};
+         }},
+        {"split-axis", [](nlohmann::json& j) {
+             j["nodes"][0]["split"] = {{"axis", "theta"}, {"cut", 1.0}, {"f", 0.5}, {"lower", 1}, {"upper", 2}};
+         }},
+        {"parent", [](nlohmann::json& j) { j["nodes"][0]["parent"] = 3; }},
+        {"rules-cuts", [](nlohmann::json& j) { j["rules"]["cuts"] = 0; }},
+        {"frame-missing", [](nlohmann::json& j) { j.erase("frame"); }},
+        {"base-joints-unknown", [](nlohmann::json& j) { j["base_joints"][2] = "mobile/base_roll"; }},
+        {"nodes-none", [](nlohmann::json& j) { j["nodes"] = nlohmann::json::array(); }},
+    };
+    for (const auto& [name, mutate] : broken) {
+        nlohmann::json j = validSectors();
+        mutate(j);
+        sectors(name, j.dump(1));
+    }
     c.addSpecials("sectors", ".json", plan);
 }
 
