@@ -20,3 +20,7 @@ sinergia_fuzzer(fuzz_path
   SOURCES ${PROJECT_SOURCE_DIR}/core/planning/path_io.cpp ${PROJECT_SOURCE_DIR}/core/planning/path_validator.cpp
           ${PROJECT_SOURCE_DIR}/core/planning/joint_path.cpp
   DEPS sinergia::collision nlohmann_json::nlohmann_json)
+# seed 000's readers: annular sectors, glove recordings, walker markers
+sinergia_fuzzer(fuzz_sectors DEPS sinergia::synergy)
+sinergia_fuzzer(fuzz_glove DEPS sinergia::hands)
+sinergia_fuzzer(fuzz_markers DEPS sinergia::base)

@@ -8,7 +8,7 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=$(cd "${1:-$ROOT/build-fuzz}" && pwd)
 EACH=${2:-600}
 shift $(( $# > 2 ? 2 : $# ))
-TARGETS=(${@:-fuzz_scene fuzz_urdf fuzz_bvh fuzz_recording fuzz_basis fuzz_path})
+TARGETS=(${@:-fuzz_scene fuzz_urdf fuzz_bvh fuzz_recording fuzz_basis fuzz_path fuzz_sectors fuzz_glove fuzz_markers})
 OUT=${FUZZ_OUT:-$BUILD/fuzz-runs}
 CORPUS_TOOL=${CORPUS_TOOL:-$ROOT/build/tests/run_corpus}
 
@@ -30,6 +30,9 @@ seed fuzz_bvh "$OUT/files/motion-*.bvh"
 seed fuzz_recording "$OUT/files/rec-*.csv"
 seed fuzz_basis "$OUT/files/basis-*.json"
 seed fuzz_path "$OUT/files/path-*.json" "$OUT/files/args-path.json"
+seed fuzz_sectors "$OUT/files/sectors-*.json"
+seed fuzz_glove "$OUT/files/glove-*.csv"
+seed fuzz_markers "$OUT/files/markers-*.csv"
 
 status=0
 for target in "${TARGETS[@]}"; do

@@ -169,8 +169,10 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     if (!kautham.is_null()) json["kautham"] = kautham;
     if (sectors) {
         json["sectors"] = *cli.option("sectors");
-        json["sector_draw"] = planning::sectorDrawName(query.sectorDraw);
-        if (query.sectorDraw == planning::SectorDraw::Demonstrations) json["kernel_width"] = query.sectorKernelWidth;
+        // what was drawn: a partition without the demonstrated points draws from the Gaussians
+        const planning::SectorDraw drawn = planning::effectiveSectorDraw(query.sectorDraw, *sectors);
+        json["sector_draw"] = planning::sectorDrawName(drawn);
+        if (drawn == planning::SectorDraw::Demonstrations) json["kernel_width"] = query.sectorKernelWidth;
     }
     if (task) json["task"] = query.task;
     else {

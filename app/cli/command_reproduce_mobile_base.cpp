@@ -36,7 +36,7 @@ std::string likenessText(double v)
 std::string sectorDrawText(planning::SectorDraw draw, double kernelWidth, const synergy::SectorPartition& training)
 {
     if (draw == planning::SectorDraw::Uniform) return "uniformly over the boxes (`--sector-draw uniform`, SEED_SPECS S5.6)";
-    if (draw == planning::SectorDraw::Demonstrations && training.hasBaseAndArmBases()) {
+    if (planning::effectiveSectorDraw(draw, training) == planning::SectorDraw::Demonstrations) {
         return "the demonstrations themselves: a kernel density over each sector's demonstrated points in its box (at most " +
                std::to_string(synergy::kCoupledPoints) + " of its samples, evenly spaced), the kernel's width " +
                (kernelWidth == 1.0 ? std::string("Silverman's rule") : fixed(kernelWidth, 3) + " x Silverman's rule") +

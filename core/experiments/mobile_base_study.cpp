@@ -222,8 +222,9 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
             {"planner", options.planner},
             {"goal", options.goal == MobileBaseStudyOptions::Goal::Grasp ? "grasp" : "pre-grasp"},
             {"pca", synergy::sectorPcaName(r.training.pca())},
-            {"sector_draw", planning::sectorDrawName(options.sectorDraw)},
-            {"kernel_width", options.sectorDraw == planning::SectorDraw::Demonstrations ? nlohmann::json(options.sectorKernelWidth) : nlohmann::json(nullptr)},
+            {"sector_draw", planning::sectorDrawName(planning::effectiveSectorDraw(options.sectorDraw, r.training))},
+            {"kernel_width", planning::effectiveSectorDraw(options.sectorDraw, r.training) == planning::SectorDraw::Demonstrations
+                                 ? nlohmann::json(options.sectorKernelWidth) : nlohmann::json(nullptr)},
             {"motion_resolution", {{"joints_rad", r.motionResolution}, {"base_m", r.motionResolution}}},
             {"motion_order", planning::motionCheckOrderName(options.motionOrder)},
             {"cases", cases},

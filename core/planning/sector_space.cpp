@@ -43,6 +43,11 @@ const char* sectorDrawName(SectorDraw draw)
     return "gaussian";
 }
 
+SectorDraw effectiveSectorDraw(SectorDraw draw, const synergy::SectorPartition& partition)
+{
+    return draw == SectorDraw::Demonstrations && !partition.hasCoupledPoints() ? SectorDraw::Gaussian : draw;
+}
+
 SectorDraw sectorDrawFromName(const std::string& name, const std::string& field)
 {
     return valueFromName(name, {SectorDraw::Gaussian, SectorDraw::Uniform, SectorDraw::Demonstrations}, sectorDrawName, field);

@@ -31,6 +31,9 @@ enum class SectorDraw {
 };
 /// "gaussian", "uniform", "demonstrations".
 const char* sectorDrawName(SectorDraw draw);
+/// The draw SectorSpace makes when asked for `draw` on `partition`: Demonstrations needs the
+/// leaves' demonstrated points (synergy::SectorPartition::hasCoupledPoints), else it is Gaussian.
+SectorDraw effectiveSectorDraw(SectorDraw draw, const synergy::SectorPartition& partition);
 /// @throws InputError naming `field` for any other name.
 SectorDraw sectorDrawFromName(const std::string& name, const std::string& field);
 

@@ -280,6 +280,13 @@ int SectorPartition::locate(double rho, double phi) const
     return n;
 }
 
+bool SectorPartition::hasCoupledPoints() const
+{
+    const std::vector<int> leafList = leaves();
+    return hasBaseAndArmBases() &&
+           std::all_of(leafList.begin(), leafList.end(), [&](int leaf) { return nodes[size_t(leaf)].coupledPoints.rows() > 0; });
+}
+
 bool SectorPartition::hasBaseAndArmBases() const
 {
     const std::vector<int> leafList = leaves();

@@ -122,6 +122,8 @@ struct SectorPartition {
     std::vector<SectorNeighbours> neighbours() const;
     /// True when the leaves have base-and-arms bases (Sector::coupled).
     bool hasBaseAndArmBases() const;
+    /// True when they also have their demonstrated points (Sector::coupledPoints).
+    bool hasCoupledPoints() const;
     /// What those bases hold (from the leaves' names).
     SectorPca pca() const;
 };

@@ -212,6 +212,10 @@ SectorPartition readSectorPartitionJson(const std::string& path)
         const SynergyBasis& c = p.nodes[size_t(leaf)].coupled;
         if (withBase > 0 && c.dimension() == 0)
             throw InputError(path, 0, "nodes[" + std::to_string(leaf) + "].coupled_basis", "missing where other leaves have one");
+        // their demonstrated points on every leaf or on none (files written before them: none)
+        const auto withPoints = std::count_if(leafList.begin(), leafList.end(), [&](int l) { return p.nodes[size_t(l)].coupledPoints.rows() > 0; });
+        if (withPoints > 0 && p.nodes[size_t(leaf)].coupledPoints.rows() == 0)
+            throw InputError(path, 0, "nodes[" + std::to_string(leaf) + "].coupled_points", "missing where other leaves have them");
         // with the base's yaw on every leaf or on none
         if (withBase > 0 && c.jointNames != p.nodes[size_t(leafList.front())].coupled.jointNames)
             throw InputError(path, 0, "nodes[" + std::to_string(leaf) + "].coupled_basis.joint_names", "frame_yaw on some leaves only");

@@ -119,6 +119,15 @@ TEST(CliBase, PlanInTheSectors)
                                    " --sector-draw gaussian");
     ASSERT_EQ(gaussian.exitCode, 0) << gaussian.err;
     EXPECT_EQ(gaussian.json()["sector_draw"], "gaussian");
+    // a partition file written before the demonstrated points: drawn from the Gaussians, and said so
+    auto old = nlohmann::json::parse(readText(sectors));
+    for (auto& node : old["nodes"]) node.erase("coupled_points");
+    const std::string oldFile = scratchFile("base_plan_sectors_old.json");
+    std::ofstream(oldFile) << old.dump();
+    const CliRun before = runCli("plan scenes/mobile_base/scene.yaml --start " + first + " --goal " + last + " --sectors " + oldFile);
+    ASSERT_EQ(before.exitCode, 0) << before.err;
+    EXPECT_EQ(before.json()["sector_draw"], "gaussian");
+    EXPECT_FALSE(before.json().contains("kernel_width"));
     const CliRun both = runCli("plan scenes/mobile_base/scene.yaml --task x --sectors " + sectors);
     EXPECT_EQ(both.exitCode, 2);
     for (const std::string& bad : {" --sectors " + sectors + " --sector-draw normal", std::string(" --sector-draw uniform")}) {

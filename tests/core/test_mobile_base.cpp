@@ -642,6 +642,15 @@ TEST(SectorPartition, BaseAndArmBasesCoupleTheArmsToTheBase)
     } catch (const InputError& e) {
         EXPECT_EQ(e.field(), "nodes[" + std::to_string(dropped) + "].coupled_basis") << e.what();
     }
+    // their demonstrated points on some leaves only
+    nlohmann::json some = synergy::sectorPartitionToJson(p);
+    some["nodes"][size_t(dropped)].erase("coupled_points");
+    try {
+        synergy::readSectorPartitionJson(dir.write("some_points.json", some.dump()));
+        FAIL() << "a partition with demonstrated points on some leaves only was read";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "nodes[" + std::to_string(dropped) + "].coupled_points") << e.what();
+    }
     EXPECT_THROW(synergy::addBaseAndArmBases(p, rho.head(10), phi, arms), InputError);
 }
 
@@ -1019,6 +1028,16 @@ TEST(SectorSpace, DrawsFromTheDemonstrationsWhereTheyGather)
     refused([](nlohmann::json& n) { n["coupled_points"][3][0] = 50.0; }, field + "[3]");
     refused([](nlohmann::json& n) { n["coupled_points"] = nlohmann::json::array(); }, field);
     refused([](nlohmann::json& n) { n.erase("coupled_basis"); }, field);
+    // without the points (files written before them) the draw is the Gaussian
+    EXPECT_EQ(planning::effectiveSectorDraw(planning::SectorDraw::Demonstrations, partition), planning::SectorDraw::Demonstrations);
+    EXPECT_EQ(planning::effectiveSectorDraw(planning::SectorDraw::Demonstrations, walkPartition()), planning::SectorDraw::Gaussian);
+    EXPECT_EQ(planning::effectiveSectorDraw(planning::SectorDraw::Uniform, partition), planning::SectorDraw::Uniform);
+    nlohmann::json old = synergy::sectorPartitionToJson(partition);
+    for (auto& node : old["nodes"]) node.erase("coupled_points");
+    const synergy::SectorPartition before = synergy::readSectorPartitionJson(dir.write("old.json", old.dump()));
+    EXPECT_TRUE(before.hasBaseAndArmBases());
+    EXPECT_FALSE(before.hasCoupledPoints());
+    EXPECT_EQ(planning::effectiveSectorDraw(planning::SectorDraw::Demonstrations, before), planning::SectorDraw::Gaussian);
 }
 
 // The motions between two sectors are counted apart: some in a walk's query (it starts far from
