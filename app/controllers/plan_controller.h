@@ -3,6 +3,7 @@
 #include "app/controllers/job_runner.h"
 #include "app/controllers/plan_run.h"
 #include "core/common/stop_token.h"
+#include "core/planning/sector_space.h"
 #include "core/synergy/synergy_basis.h"
 
 #include <Eigen/Core>
@@ -37,6 +38,8 @@ struct PlanJob {
     /// A mobile base's annular sectors: point-to-point runs plan with the arms in the B_p of
     /// the sector the base is in (seed 000, "Including base movements"); null: not
     std::shared_ptr<const synergy::SectorPartition> sectors;
+    /// How the sectors' boxes are drawn from (View > Sector draw; `--sector-draw`)
+    planning::SectorDraw sectorDraw = planning::SectorDraw::Demonstrations;
     /// Multi-goal runs (settings.goals): the goals' configurations and SynergyRRTConnect's guidance (may be null).
     std::vector<Eigen::VectorXd> goals;
     std::shared_ptr<const planning::SynergyGuidance> guidance;

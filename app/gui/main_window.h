@@ -19,6 +19,7 @@ class QTreeView;
 
 namespace sinergia::planning {
 class PlannerRegistry;
+enum class SectorDraw;
 }
 namespace sinergia::synergy {
 struct SectorPartition;
@@ -104,6 +105,8 @@ private:
     void updateSectorStatus();  ///< the current configuration's sector in the status bar
     /// The loaded sectors when point-to-point runs plan in them (View > Plan in the annular sectors), else null.
     std::shared_ptr<const synergy::SectorPartition> planningSectors() const;
+    /// View > Sector draw: how such runs draw from the sectors' boxes.
+    planning::SectorDraw sectorDraw() const;
 
     const planning::PlannerRegistry& m_registry;
     Workbench* m_workbench = nullptr;
@@ -137,6 +140,7 @@ private:
     QLabel* m_sectorLabel = nullptr;
     QAction* m_showSectors = nullptr;
     QAction* m_planInSectors = nullptr;  ///< point-to-point runs in the loaded sectors' B_p
+    QMenu* m_sectorDrawMenu = nullptr;   ///< View > Sector draw, one checkable action per SectorDraw
     JobRunner* m_sectorJob = nullptr;
     std::shared_ptr<const SectorOverlay> m_sectors;  ///< null until loaded
     QMenu* m_recentMenu = nullptr;

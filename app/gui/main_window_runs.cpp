@@ -62,6 +62,7 @@ void MainWindow::startRun()
     job.goal = m_workbench->configuration(ConfigSlot::Goal);
     job.partition = m_workbench->partition();
     if (job.settings.task.empty()) job.sectors = planningSectors();
+    job.sectorDraw = sectorDraw();
     job.settings.guidance = m_plannerPanel->guidance();
     if (m_plannerPanel->multiGoal()) {
         // start -> any of the checked grasp goals, guided along the session's hand synergies

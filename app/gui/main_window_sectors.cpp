@@ -7,10 +7,12 @@
 #include "app/controllers/job_runner.h"
 #include "app/controllers/sector_overlay.h"
 #include "app/controllers/workbench.h"
+#include "core/planning/sector_space.h"
 #include "widgets/log_view.h"
 #include "widgets/scene_view.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QFileDialog>
 #include <QLabel>
 #include <QMenu>
@@ -37,6 +39,30 @@ void MainWindow::buildSectorActions(QMenu* view)
     m_planInSectors->setCheckable(true);
     m_planInSectors->setChecked(true);
     m_planInSectors->setEnabled(false);
+    // how those runs draw from the sectors' boxes (plan --sectors --sector-draw)
+    m_sectorDrawMenu = view->addMenu(tr("Sector &draw"));
+    m_sectorDrawMenu->setObjectName("sectorDrawMenu");
+    m_sectorDrawMenu->setEnabled(false);
+    auto* draws = new QActionGroup(m_sectorDrawMenu);
+    const std::pair<planning::SectorDraw, QString> choices[] = {
+        {planning::SectorDraw::Demonstrations, tr("From the demonstrations (kernel density)")},
+        {planning::SectorDraw::Gaussian, tr("From the sectors' fitted Gaussians")},
+        {planning::SectorDraw::Uniform, tr("Uniformly over the boxes (SEED_SPECS S5.6)")}};
+    for (const auto& [draw, label] : choices) {
+        QAction* action = m_sectorDrawMenu->addAction(label);
+        action->setObjectName(QStringLiteral("sectorDraw_") + planning::sectorDrawName(draw));
+        action->setData(int(draw));
+        action->setCheckable(true);
+        action->setChecked(draw == planning::SectorDraw::Demonstrations);
+        draws->addAction(action);
+    }
+}
+
+planning::SectorDraw MainWindow::sectorDraw() const
+{
+    for (const QAction* action : m_sectorDrawMenu->actions())
+        if (action->isChecked()) return planning::SectorDraw(action->data().toInt());
+    return planning::SectorDraw::Demonstrations;
 }
 
 std::shared_ptr<const synergy::SectorPartition> MainWindow::planningSectors() const
@@ -66,6 +92,7 @@ bool MainWindow::loadSectors(const QString& file)
             m_sectors = loaded;
             m_showSectors->setEnabled(true);
             m_planInSectors->setEnabled(true);
+            m_sectorDrawMenu->setEnabled(true);
             m_log->append(widgets::LogView::Level::Info,
                           tr("%1 annular sectors from %2").arg(loaded->outlines.size()).arg(file));
             refreshTraces();

@@ -40,6 +40,7 @@
 #include <QFileInfo>
 #include <QDockWidget>
 #include <QLabel>
+#include <QMenu>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -577,6 +578,12 @@ private slots:
         QCOMPARE(label->text(), QString("outside the sectors"));
         QVERIFY(window->findChild<QAction*>("showSectors")->isEnabled());
         QVERIFY(window->findChild<QAction*>("planInSectors")->isEnabled());  // start -> goal runs in the sectors' B_p
+        // how they draw from the sectors' boxes: from the demonstrations unless another is chosen
+        QVERIFY(window->findChild<QMenu*>("sectorDrawMenu")->isEnabled());
+        QVERIFY(window->findChild<QAction*>("sectorDraw_demonstrations")->isChecked());
+        window->findChild<QAction*>("sectorDraw_uniform")->trigger();
+        QVERIFY(window->findChild<QAction*>("sectorDraw_uniform")->isChecked());
+        QVERIFY(!window->findChild<QAction*>("sectorDraw_demonstrations")->isChecked());  // one at a time
         // the base's x and y in metres, its yaw and the arms in degrees
         auto* joints = part<widgets::JointPanel>(*window, "jointPanel");
         QCOMPARE(joints->spinBox(int(ix))->suffix(), QString(" m"));
@@ -625,6 +632,16 @@ private slots:
         QVERIFY(run.metrics.contains("start_sector"));  // the sector synergy space's run
         QCOMPARE((run.path.waypoints.front() - job.start).norm(), 0.0);
         QCOMPARE((run.path.waypoints.back() - job.goal).norm(), 0.0);
+        // the sectors' fitted Gaussians instead of the demonstrations (View > Sector draw): another run, solved
+        job.sectorDraw = planning::SectorDraw::Gaussian;
+        QVERIFY(controller.start(job));
+        QVERIFY(finished.wait(60000));
+        const auto gaussian = finished.at(1).at(0).value<app::PlanRun>();
+        QCOMPARE(gaussian.status, planning::PlanStatus::Exact);
+        bool samePath = gaussian.path.waypoints.size() == run.path.waypoints.size();
+        for (size_t i = 0; samePath && i < run.path.waypoints.size(); ++i)
+            samePath = (gaussian.path.waypoints[i] - run.path.waypoints[i]).norm() < 1e-12;
+        QVERIFY(!samePath);  // drawn otherwise
     }
 
     void aBadFileIsReported()
