@@ -31,7 +31,6 @@ std::string likenessText(double v)
     return t.str();
 }
 
-/// The runs, one row each.
 /// How the proposed planner drew from the sectors' boxes, for the report.
 std::string sectorDrawText(planning::SectorDraw draw, double kernelWidth, const synergy::SectorPartition& training)
 {
@@ -45,6 +44,7 @@ std::string sectorDrawText(planning::SectorDraw draw, double kernelWidth, const 
     return "the sectors' fitted Gaussians, within the boxes (`--sector-draw gaussian`)";
 }
 
+/// The runs, one row each.
 void writeRunsCsv(const std::string& path, const experiments::MobileBaseStudyResult& r)
 {
     std::ostringstream csv;

@@ -213,6 +213,7 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
     }
     const auto& classic = r.cases.at(0);
     const auto& proposed = r.cases.at(1);
+    const planning::SectorDraw drawn = planning::effectiveSectorDraw(options.sectorDraw, r.training);  // the draw made
     return {{"study", "mobile-base"},
             {"scene", options.scene},
             {"seed", options.seed},
@@ -222,9 +223,8 @@ nlohmann::json mobileBaseSummaryJson(const MobileBaseStudyResult& r, const Mobil
             {"planner", options.planner},
             {"goal", options.goal == MobileBaseStudyOptions::Goal::Grasp ? "grasp" : "pre-grasp"},
             {"pca", synergy::sectorPcaName(r.training.pca())},
-            {"sector_draw", planning::sectorDrawName(planning::effectiveSectorDraw(options.sectorDraw, r.training))},
-            {"kernel_width", planning::effectiveSectorDraw(options.sectorDraw, r.training) == planning::SectorDraw::Demonstrations
-                                 ? nlohmann::json(options.sectorKernelWidth) : nlohmann::json(nullptr)},
+            {"sector_draw", planning::sectorDrawName(drawn)},
+            {"kernel_width", drawn == planning::SectorDraw::Demonstrations ? nlohmann::json(options.sectorKernelWidth) : nlohmann::json(nullptr)},
             {"motion_resolution", {{"joints_rad", r.motionResolution}, {"base_m", r.motionResolution}}},
             {"motion_order", planning::motionCheckOrderName(options.motionOrder)},
             {"cases", cases},

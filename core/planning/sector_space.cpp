@@ -54,7 +54,7 @@ SectorDraw sectorDrawFromName(const std::string& name, const std::string& field)
 }
 
 SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartition& partition, SectorDraw draw, double kernelWidth)
-    : m_partition(partition), m_draw(draw), m_lower(scene.lowerLimits()), m_upper(scene.upperLimits())
+    : m_partition(partition), m_draw(effectiveSectorDraw(draw, partition)), m_lower(scene.lowerLimits()), m_upper(scene.upperLimits())
 {
     if (!std::isfinite(kernelWidth) || kernelWidth <= 0.0) throw InputError("", 0, "kernel_width", "must be a positive number (a multiple of Silverman's width)");
     if (partition.baseJoints.size() != 3) throw InputError("", 0, "base_joints", "the partition does not name the base's x, y and yaw joints");
@@ -73,7 +73,9 @@ SectorSpace::SectorSpace(const scene::Scene& scene, const synergy::SectorPartiti
         if (s.coupled.dimension() != int(m_arms.size()) + coupledBase())
             throw InputError("", 0, "coupled_basis", "a sector's base-and-arms basis is not of the base's position, its yaw like the others', and the arms");
         m_coupled[size_t(leaf)] = std::make_unique<synergy::SubspaceBox>(s.coupled);
-        if (s.coupledPoints.rows() > 0 && s.coupledPoints.cols() == m_coupled[size_t(leaf)]->dimension()) {
+        if (m_draw == SectorDraw::Demonstrations) {
+            if (s.coupledPoints.cols() != m_coupled[size_t(leaf)]->dimension())
+                throw InputError("", 0, "coupled_points", "a sector's demonstrated points are not of its base-and-arms basis's p");
             // Silverman's rule for a d-dimensional Gaussian kernel over n points of unit spread
             const double d = double(s.coupledPoints.cols()), n = double(s.coupledPoints.rows());
             m_bandwidth[size_t(leaf)] = kernelWidth * std::pow(4.0 / (d + 2.0), 1.0 / (d + 4.0)) * std::pow(n, -1.0 / (d + 4.0));
@@ -93,15 +95,14 @@ void SectorSpace::drawCoupled(const UniformSource& uniform, int k, Eigen::Vector
 {
     const synergy::SubspaceBox& coupled = *m_coupled[size_t(k)];
     u.resize(coupled.dimension());
-    const double h = m_bandwidth[size_t(k)];
-    if (m_draw != SectorDraw::Demonstrations || h <= 0.0) {
+    if (m_draw != SectorDraw::Demonstrations) {
         for (int j = 0; j < coupled.dimension(); ++j) u[j] = drawAlong(uniform, coupled.lambda());
         return;
     }
     // one demonstrated point, moved by the kernel
     const Eigen::MatrixXd& points = m_partition.nodes[size_t(k)].coupledPoints;
     const auto row = std::min<Eigen::Index>(Eigen::Index(uniform(0.0, double(points.rows()))), points.rows() - 1);
-    for (int j = 0; j < coupled.dimension(); ++j) u[j] = truncatedNormal(uniform, points(row, j), h, coupled.lambda());
+    for (int j = 0; j < coupled.dimension(); ++j) u[j] = truncatedNormal(uniform, points(row, j), m_bandwidth[size_t(k)], coupled.lambda());
 }
 
 Eigen::VectorXd SectorSpace::coupledVector(const Eigen::VectorXd& z) const

@@ -99,7 +99,7 @@ private:
     void setArms(const Eigen::VectorXd& arms, Eigen::VectorXd& z) const;
 
     const synergy::SectorPartition& m_partition;
-    SectorDraw m_draw = SectorDraw::Gaussian;
+    SectorDraw m_draw = SectorDraw::Gaussian;  ///< the draw made (effectiveSectorDraw)
     std::array<int, 3> m_base{};
     std::vector<int> m_arms;
     std::vector<std::unique_ptr<synergy::SubspaceBox>> m_boxes;  ///< per node; leaves only
@@ -107,7 +107,7 @@ private:
     bool m_coupledYaw = false;                ///< the coupled bases hold the base's yaw (synergy::kFrameYaw)
     std::vector<int> m_leaves;                ///< the leaves with a coupled basis
     std::vector<double> m_cumulativeSamples;  ///< their demonstration samples, accumulated
-    std::vector<double> m_bandwidth;          ///< per node: SectorDraw::Demonstrations's h [sigma]
+    std::vector<double> m_bandwidth;          ///< per node: SectorDraw::Demonstrations's h [sigma] (leaves only)
     Eigen::VectorXd m_lower, m_upper;
 };
 

@@ -1005,6 +1005,15 @@ TEST(SectorSpace, DrawsFromTheDemonstrationsWhereTheyGather)
     EXPECT_GT(wide, demonstrations);
     EXPECT_EQ(planning::sectorDrawFromName("demonstrations", "--sector-draw"), planning::SectorDraw::Demonstrations);
     EXPECT_THROW(planning::SectorSpace(*scene, partition, planning::SectorDraw::Demonstrations, 0.0), InputError);
+    synergy::SectorPartition narrow = partition;  // points of another width than the basis's p
+    narrow.nodes[size_t(narrow.leaves().front())].coupledPoints = Eigen::MatrixXd::Zero(3, 1);
+    try {
+        const planning::SectorSpace refused(*scene, narrow);
+        ADD_FAILURE() << "points of another width were drawn from";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "coupled_points");
+    }
+    EXPECT_NO_THROW(planning::SectorSpace(*scene, narrow, planning::SectorDraw::Gaussian));  // not drawn from
 
     test::TempDir dir;
     const std::string path = dir.path("points.json");
