@@ -203,9 +203,12 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
     d.counters.regionMotions = 0;
     d.counters.regionValidMotions = 0;
     d.counters.regionStates = 0;
+    d.checker->prepareThread();
 }
 
 PlannerInstance::~PlannerInstance() = default;
+
+void PlannerInstance::prepareThread() const { m_impl->checker->prepareThread(); }
 
 void PlannerInstance::setProgress(PlanProgressCallback progress)
 {

@@ -42,6 +42,10 @@ public:
     /// Motions (tree extensions, roadmap edges) checked so far: about the size of the trees.
     std::uint64_t motionChecks() const;
     void setProgress(PlanProgressCallback progress);
+    /// Builds the calling thread's collision context before run() is timed. The constructor
+    /// does it for the thread that constructs; a thread that runs the instance without calling
+    /// it builds its context in its first check, within the run's time.
+    void prepareThread() const;
     /// The run's hard stop (deadline, cancel, another instance's solution), asked inside long
     /// motion checks while run() plans; unlike run()'s `stopWhen` it must not include slice ends.
     void setAbort(std::function<bool()> abort);

@@ -57,9 +57,16 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
         instance->setAbort([solved, limited] { return solved.stopRequested() || limited.stopRequested(); });
     std::vector<double> cpu(size_t(out.threads), 0.0);
     resetPeakResidentMemory();
-    const auto begin = std::chrono::steady_clock::now();
+    // the clock starts once every worker has its collision context (not planning: set-up)
+    std::atomic<int> ready{0};
+    auto prepared = [&](int worker) {
+        instances[size_t(worker)]->prepareThread();
+        ready.fetch_add(1);
+        while (ready.load() < out.threads) std::this_thread::yield();
+    };
+    std::chrono::steady_clock::time_point begin;
     // progress: totals over the instances (their counters are atomic), from worker 0 only
-    auto lastReport = begin;
+    std::chrono::steady_clock::time_point lastReport;
     auto report = [&] {
         const auto now = std::chrono::steady_clock::now();
         if (now - lastReport < std::chrono::milliseconds(100)) return;
@@ -73,6 +80,8 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
         request.progress(p);
     };
     auto work = [&](int worker) {
+        prepared(worker);
+        if (worker == 0) lastReport = begin = std::chrono::steady_clock::now();
         const double cpuBegin = threadCpuSeconds();
         std::vector<std::uint64_t> target(size_t(n), 0);
         while (!solved.stopRequested() && !limited.stopRequested()) {
