@@ -67,6 +67,7 @@ PlanRun PlanController::run(const PlanJob& job, const planning::PlannerRegistry&
             query.basis = job.basis ? &*job.basis : nullptr;
             query.sectors = job.sectors.get();
             query.sectorDraw = job.sectorDraw;
+            query.sectorKernelWidth = job.sectorKernelWidth;
         } else if (job.settings.basis == kMostAlike) {
             query.kind = experiments::PlanQuery::Kind::NewTask;
             query.task = job.settings.task;

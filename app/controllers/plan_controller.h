@@ -40,6 +40,8 @@ struct PlanJob {
     std::shared_ptr<const synergy::SectorPartition> sectors;
     /// How the sectors' boxes are drawn from (View > Sector draw; `--sector-draw`)
     planning::SectorDraw sectorDraw = planning::SectorDraw::Demonstrations;
+    /// The demonstrations' kernel, times Silverman's rule (`--kernel-width`)
+    double sectorKernelWidth = 1.0;
     /// Multi-goal runs (settings.goals): the goals' configurations and SynergyRRTConnect's guidance (may be null).
     std::vector<Eigen::VectorXd> goals;
     std::shared_ptr<const planning::SynergyGuidance> guidance;

@@ -11,6 +11,7 @@
 class QAction;
 class QCheckBox;
 class QDockWidget;
+class QDoubleSpinBox;
 class QLabel;
 class QMenu;
 class QSortFilterProxyModel;
@@ -107,6 +108,8 @@ private:
     std::shared_ptr<const synergy::SectorPartition> planningSectors() const;
     /// View > Sector draw: how such runs draw from the sectors' boxes.
     planning::SectorDraw sectorDraw() const;
+    /// View > Sector draw > kernel width: the demonstrations' kernel, times Silverman's rule.
+    double sectorKernelWidth() const;
 
     const planning::PlannerRegistry& m_registry;
     Workbench* m_workbench = nullptr;
@@ -141,6 +144,7 @@ private:
     QAction* m_showSectors = nullptr;
     QAction* m_planInSectors = nullptr;  ///< point-to-point runs in the loaded sectors' B_p
     QMenu* m_sectorDrawMenu = nullptr;   ///< View > Sector draw, one checkable action per SectorDraw
+    QDoubleSpinBox* m_kernelWidth = nullptr;  ///< in that menu: --kernel-width, for the demonstrations' draw
     JobRunner* m_sectorJob = nullptr;
     std::shared_ptr<const SectorOverlay> m_sectors;  ///< null until loaded
     QMenu* m_recentMenu = nullptr;

@@ -63,6 +63,7 @@ void MainWindow::startRun()
     job.partition = m_workbench->partition();
     if (job.settings.task.empty()) job.sectors = planningSectors();
     job.sectorDraw = sectorDraw();
+    job.sectorKernelWidth = sectorKernelWidth();
     job.settings.guidance = m_plannerPanel->guidance();
     if (m_plannerPanel->multiGoal()) {
         // start -> any of the checked grasp goals, guided along the session's hand synergies

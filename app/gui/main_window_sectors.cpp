@@ -13,9 +13,12 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QMenu>
+#include <QWidgetAction>
 
 namespace sinergia::app {
 
@@ -48,6 +51,7 @@ void MainWindow::buildSectorActions(QMenu* view)
         {planning::SectorDraw::Demonstrations, tr("From the demonstrations (kernel density)")},
         {planning::SectorDraw::Gaussian, tr("From the sectors' fitted Gaussians")},
         {planning::SectorDraw::Uniform, tr("Uniformly over the boxes (SEED_SPECS S5.6)")}};
+    QAction* demonstrations = nullptr;
     for (const auto& [draw, label] : choices) {
         QAction* action = m_sectorDrawMenu->addAction(label);
         action->setObjectName(QStringLiteral("sectorDraw_") + planning::sectorDrawName(draw));
@@ -55,8 +59,29 @@ void MainWindow::buildSectorActions(QMenu* view)
         action->setCheckable(true);
         action->setChecked(draw == planning::SectorDraw::Demonstrations);
         draws->addAction(action);
+        if (draw == planning::SectorDraw::Demonstrations) demonstrations = action;
     }
+    // the kernel's width, for the demonstrations' draw only (plan --kernel-width)
+    m_sectorDrawMenu->addSeparator();
+    auto* widthRow = new QWidget(m_sectorDrawMenu);
+    auto* widthLayout = new QHBoxLayout(widthRow);
+    widthLayout->setContentsMargins(24, 2, 8, 2);
+    widthLayout->addWidget(new QLabel(tr("Kernel width × Silverman's rule"), widthRow));
+    m_kernelWidth = new QDoubleSpinBox(widthRow);
+    m_kernelWidth->setObjectName("sectorKernelWidth");
+    m_kernelWidth->setRange(0.01, 100.0);  // as --kernel-width: (0, 100]
+    m_kernelWidth->setDecimals(2);
+    m_kernelWidth->setSingleStep(0.25);
+    m_kernelWidth->setValue(1.0);
+    m_kernelWidth->setToolTip(tr("The width of the kernel around each demonstrated point, times Silverman's rule (--kernel-width)"));
+    widthLayout->addWidget(m_kernelWidth);
+    auto* widthAction = new QWidgetAction(m_sectorDrawMenu);
+    widthAction->setDefaultWidget(widthRow);
+    m_sectorDrawMenu->addAction(widthAction);
+    connect(demonstrations, &QAction::toggled, m_kernelWidth, &QWidget::setEnabled);
 }
+
+double MainWindow::sectorKernelWidth() const { return m_kernelWidth->value(); }
 
 planning::SectorDraw MainWindow::sectorDraw() const
 {

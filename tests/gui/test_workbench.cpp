@@ -581,9 +581,18 @@ private slots:
         // how they draw from the sectors' boxes: from the demonstrations unless another is chosen
         QVERIFY(window->findChild<QMenu*>("sectorDrawMenu")->isEnabled());
         QVERIFY(window->findChild<QAction*>("sectorDraw_demonstrations")->isChecked());
+        auto* kernelWidth = window->findChild<QDoubleSpinBox*>("sectorKernelWidth");  // --kernel-width
+        QVERIFY(kernelWidth);
+        QCOMPARE(kernelWidth->value(), 1.0);
+        QVERIFY(kernelWidth->isEnabled());
+        QCOMPARE(kernelWidth->minimum() > 0.0 && kernelWidth->maximum() == 100.0, true);
         window->findChild<QAction*>("sectorDraw_uniform")->trigger();
         QVERIFY(window->findChild<QAction*>("sectorDraw_uniform")->isChecked());
         QVERIFY(!window->findChild<QAction*>("sectorDraw_demonstrations")->isChecked());  // one at a time
+        QVERIFY(!kernelWidth->isEnabled());  // the demonstrations' draw only
+        window->findChild<QAction*>("sectorDraw_demonstrations")->trigger();
+        QVERIFY(kernelWidth->isEnabled());
+        window->findChild<QAction*>("sectorDraw_uniform")->trigger();
         // the base's x and y in metres, its yaw and the arms in degrees
         auto* joints = part<widgets::JointPanel>(*window, "jointPanel");
         QCOMPARE(joints->spinBox(int(ix))->suffix(), QString(" m"));
@@ -638,10 +647,21 @@ private slots:
         QVERIFY(finished.wait(60000));
         const auto gaussian = finished.at(1).at(0).value<app::PlanRun>();
         QCOMPARE(gaussian.status, planning::PlanStatus::Exact);
-        bool samePath = gaussian.path.waypoints.size() == run.path.waypoints.size();
-        for (size_t i = 0; samePath && i < run.path.waypoints.size(); ++i)
-            samePath = (gaussian.path.waypoints[i] - run.path.waypoints[i]).norm() < 1e-12;
-        QVERIFY(!samePath);  // drawn otherwise
+        auto sameAsFirst = [&run](const app::PlanRun& other) {
+            bool same = other.path.waypoints.size() == run.path.waypoints.size();
+            for (size_t i = 0; same && i < run.path.waypoints.size(); ++i)
+                same = (other.path.waypoints[i] - run.path.waypoints[i]).norm() < 1e-12;
+            return same;
+        };
+        QVERIFY(!sameAsFirst(gaussian));  // drawn otherwise
+        // the demonstrations' draw with a wider kernel (View > Sector draw > kernel width): another path
+        job.sectorDraw = planning::SectorDraw::Demonstrations;
+        job.sectorKernelWidth = 3.0;
+        QVERIFY(controller.start(job));
+        QVERIFY(finished.wait(60000));
+        const auto wide = finished.at(2).at(0).value<app::PlanRun>();
+        QCOMPARE(wide.status, planning::PlanStatus::Exact);
+        QVERIFY(!sameAsFirst(wide));
     }
 
     void aBadFileIsReported()
