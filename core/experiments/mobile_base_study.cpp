@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <set>
 
 namespace sinergia::experiments {
@@ -120,8 +121,10 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
     // the runs: each query in its scene (the pedestals at its heights), both planners alike
     std::vector<std::shared_ptr<const scene::Scene>> scenes;
     const double resolution = options.motionResolution > 0.0 ? options.motionResolution : bundled->motionResolution();
+    std::vector<std::unique_ptr<const planning::SectorSpace>> sectorsOf;  // per query: the sectors a path's states are in
     for (auto& q : out.queries) {
         scenes.push_back(layout.placeTargets(*bundled, 0.0, q.parameters.heightLeft, q.parameters.heightRight));
+        sectorsOf.push_back(std::make_unique<const planning::SectorSpace>(*scenes.back(), out.training));
         q.straightChecks = planning::JointPath{{}, {q.start, q.goal}}.checkedStates(resolution);
     }
     const int total = 2 * options.runs;
@@ -175,7 +178,7 @@ MobileBaseStudyResult runMobileBaseStudy(const planning::PlannerRegistry& regist
             out.motionResolution = outcome.motionResolution;
             if (outcome.solved()) {
                 run.path = outcome.path.waypoints;
-                const planning::SectorSpace sectors(*scenes[size_t(qi)], out.training);
+                const planning::SectorSpace& sectors = *sectorsOf[size_t(qi)];
                 for (size_t k = 1; k < run.path.size(); ++k) {
                     const Eigen::VectorXd& a = run.path[k - 1];
                     const Eigen::VectorXd& b = run.path[k];
