@@ -8,15 +8,29 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSlider>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace sinergia::widgets {
 namespace {
 constexpr int kSliderSteps = 2000;
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+/// The length of "robot/" when two or more names all begin with it, else 0.
+size_t sharedRobotPrefix(const std::vector<std::string>& names)
+{
+    if (names.size() < 2) return 0;
+    const size_t slash = names.front().find('/');
+    if (slash == std::string::npos) return 0;
+    const std::string prefix = names.front().substr(0, slash + 1);
+    for (const auto& name : names)
+        if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return 0;
+    return prefix.size();
+}
 }  // namespace
 
 JointPanel::JointPanel(QWidget* parent) : QWidget(parent)
@@ -41,12 +55,12 @@ JointPanel::JointPanel(QWidget* parent) : QWidget(parent)
     named->addWidget(apply);
     layout->addLayout(named);
 
-    auto* scroll = new QScrollArea;
-    scroll->setWidgetResizable(true);
+    m_scroll = new QScrollArea;
+    m_scroll->setWidgetResizable(true);
     m_rows = new QWidget;
     new QGridLayout(m_rows);
-    scroll->setWidget(m_rows);
-    layout->addWidget(scroll, 1);
+    m_scroll->setWidget(m_rows);
+    layout->addWidget(m_scroll, 1);
 
     connect(m_slot, qOverload<int>(&QComboBox::currentIndexChanged), this, &JointPanel::slotChanged);
     connect(m_degrees, &QCheckBox::toggled, this, [this] { refresh(); });
@@ -63,6 +77,7 @@ void JointPanel::setJoints(const std::vector<std::string>& names, const std::vec
         delete item->widget();
         delete item;
     }
+    m_labels.clear();
     m_sliders.clear();
     m_spins.clear();
     m_lower = lower;
@@ -70,8 +85,10 @@ void JointPanel::setJoints(const std::vector<std::string>& names, const std::vec
     m_values.assign(names.size(), 0.0);
     m_linear = linear;
     m_linear.resize(names.size(), false);
+    const size_t shared = sharedRobotPrefix(names);
     for (int i = 0; i < int(names.size()); ++i) {
-        auto* label = new QLabel(QString::fromStdString(names[size_t(i)]));
+        auto* label = new QLabel(QString::fromStdString(names[size_t(i)].substr(shared)));
+        label->setToolTip(QString::fromStdString(names[size_t(i)]));
         auto* slider = new QSlider(Qt::Horizontal);
         slider->setRange(0, kSliderSteps);
         slider->setMinimumWidth(120);
@@ -81,6 +98,9 @@ void JointPanel::setJoints(const std::vector<std::string>& names, const std::vec
         grid->addWidget(label, i, 0);
         grid->addWidget(slider, i, 1);
         grid->addWidget(spin, i, 2);
+        for (QWidget* part : {static_cast<QWidget*>(label), static_cast<QWidget*>(slider), static_cast<QWidget*>(spin)})
+            part->show();  // not hidden: the rows' size below counts them (Qt shows a visible parent's new children later)
+        m_labels.push_back(label);
         m_sliders.push_back(slider);
         m_spins.push_back(spin);
         connect(slider, &QSlider::valueChanged, this, [this, i](int step) {
@@ -91,6 +111,10 @@ void JointPanel::setJoints(const std::vector<std::string>& names, const std::vec
         });
     }
     refresh();
+    // wide enough for the rows: no value cut off behind a horizontal scroll bar
+    m_scroll->setMinimumWidth(m_rows->sizeHint().width() + m_scroll->verticalScrollBar()->sizeHint().width() +
+                              2 * m_scroll->frameWidth());
+    setMinimumWidth(std::max(minimumWidth(), minimumSizeHint().width()));  // a minimum set by the window does not hide it
 }
 
 void JointPanel::setValues(const std::vector<double>& values)

@@ -10,6 +10,7 @@ class QCheckBox;
 class QDoubleSpinBox;
 class QSlider;
 class QLabel;
+class QScrollArea;
 
 namespace sinergia::widgets {
 
@@ -21,7 +22,9 @@ public:
     explicit JointPanel(QWidget* parent = nullptr);
 
     /// Joint names and limits [rad or m]; rebuilds the rows. `linear` marks the prismatic joints
-    /// (a mobile base's x and y), shown in m whatever the degrees box says; empty: none.
+    /// (a mobile base's x and y), shown in m whatever the degrees box says; empty: none. A
+    /// robot prefix every name shares ("mobile/") is left out of the rows' labels (their tool
+    /// tips name the joint in full), and the panel is at least as wide as its rows.
     void setJoints(const std::vector<std::string>& names, const std::vector<double>& lower, const std::vector<double>& upper,
                    const std::vector<bool>& linear = {});
     /// Values [rad] shown for the selected slot (no valuesEdited is emitted).
@@ -36,6 +39,8 @@ public:
     /// The spin box of joint i (for tests and keyboard users).
     QDoubleSpinBox* spinBox(int i) const { return m_spins[size_t(i)]; }
     QSlider* slider(int i) const { return m_sliders[size_t(i)]; }
+    QLabel* label(int i) const { return m_labels[size_t(i)]; }
+    QScrollArea* rowsArea() const { return m_scroll; }
 
 signals:
     void valuesEdited(const std::vector<double>& values);
@@ -52,6 +57,8 @@ private:
     QComboBox* m_named = nullptr;
     QCheckBox* m_degrees = nullptr;
     QWidget* m_rows = nullptr;
+    QScrollArea* m_scroll = nullptr;
+    std::vector<QLabel*> m_labels;
     std::vector<QSlider*> m_sliders;
     std::vector<QDoubleSpinBox*> m_spins;
     std::vector<double> m_lower, m_upper, m_values;

@@ -178,7 +178,7 @@ void MainWindow::buildDocks()
     m_partition = new widgets::PartitionPanel;
 
     QDockWidget* tree = addDock(this, tr("Scene"), "sceneDock", m_treeView, Qt::LeftDockWidgetArea);
-    m_joints->setMinimumWidth(390);
+    m_joints->setMinimumWidth(390);  // before a scene; with one, at least as wide as its rows (JointPanel::setJoints)
     QDockWidget* joints = addDock(this, tr("Joints"), "jointsDock", m_joints, Qt::LeftDockWidgetArea);
     m_ik = new widgets::IkPanel;
     QDockWidget* ik = addDock(this, tr("Hand IK"), "ikDock", m_ik, Qt::LeftDockWidgetArea);

@@ -14,6 +14,9 @@
 #include <QAbstractItemModelTester>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSortFilterProxyModel>
@@ -133,6 +136,30 @@ private slots:
         QVERIFY(std::abs(panel.spinBox(1)->value() - 30.0 * M_PI / 180) < 1e-3);
         panel.slider(0)->setValue(panel.slider(0)->maximum());
         QVERIFY(std::abs(panel.values()[0] - 3.14) < 1e-9);
+    }
+
+    // one robot's joints are labelled without its prefix (named in full in the tool tip); two
+    // robots' keep theirs; the rows fit without a horizontal scroll bar
+    void jointPanelLabelsFitTheirRows()
+    {
+        widgets::JointPanel panel;
+        panel.setMinimumWidth(150);  // as a window might
+        panel.setJoints({"a"}, {-1.0}, {1.0});
+        panel.show();  // rows replaced while shown, as when the window opens another scene
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        panel.setJoints({"mobile/base_x", "mobile/left_shoulder_pan_joint"}, {-3.0, -6.28}, {3.0, 6.28}, {true, false});
+        QCOMPARE(panel.label(0)->text(), QString("base_x"));
+        QCOMPARE(panel.label(1)->text(), QString("left_shoulder_pan_joint"));
+        QCOMPARE(panel.label(1)->toolTip(), QString("mobile/left_shoulder_pan_joint"));
+        panel.setValues({-2.5, -6.0});
+        panel.resize(panel.minimumWidth(), 400);
+        QTest::qWait(50);
+        QVERIFY(panel.minimumWidth() > 150);
+        QVERIFY(!panel.rowsArea()->horizontalScrollBar()->isVisible());
+        panel.setJoints({"left/a", "right/a"}, {-1.0, -1.0}, {1.0, 1.0});
+        QCOMPARE(panel.label(0)->text(), QString("left/a"));
+        panel.setJoints({"arm/a"}, {-1.0}, {1.0});
+        QCOMPARE(panel.label(0)->text(), QString("arm/a"));  // one joint: nothing to share
     }
 
     void animationBarScrubsAndLoops()
