@@ -111,7 +111,7 @@ void MainWindow::showRun(int id)
     m_partition->setPath(std::move(configurations), run->eta);
     m_legend->setVisible(!run->eta.empty());
     if (!run->eta.empty())
-        m_legend->setPainter([caption = tr("run %1: hand traces coloured by η per segment, Q_P = %2").arg(id).arg(run->humanLikeness, 0, 'f', 3)](
+        m_legend->setPainter([caption = tr("run %1: Q_P = %2; hand traces coloured by η per segment").arg(id).arg(run->humanLikeness, 0, 'f', 3)](
                                  QPaintDevice& d) { plots::paintEtaLegend(d, caption); });
 }
 

@@ -3,6 +3,7 @@
 #include "core/synergy/velocity_partition.h"
 #include "widgets/plots/plot_canvas.h"
 
+#include <QFontMetrics>
 #include <QLinearGradient>
 
 #include <algorithm>
@@ -61,7 +62,8 @@ void paintEtaLegend(QPaintDevice& device, const QString& caption)
     p.setPen(Qt::black);
     p.drawText(QRectF(0, 0, 86, device.height()), Qt::AlignRight | Qt::AlignVCenter, "η 0 aligned");
     p.drawText(QRectF(bar.right() + 4, 0, 120, device.height()), Qt::AlignLeft | Qt::AlignVCenter, "1 misaligned");
-    p.drawText(QRectF(bar.right() + 110, 0, device.width() - bar.right() - 110, device.height()), Qt::AlignLeft | Qt::AlignVCenter, caption);
+    const QRectF room(bar.right() + 110, 0, device.width() - bar.right() - 110, device.height());
+    p.drawText(room, Qt::AlignLeft | Qt::AlignVCenter, p.fontMetrics().elidedText(caption, Qt::ElideRight, int(room.width())));
 }
 
 }  // namespace sinergia::plots
