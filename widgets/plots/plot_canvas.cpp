@@ -2,6 +2,7 @@
 
 #include "core/common/error.h"
 
+#include <QFontMetrics>
 #include <QGuiApplication>
 
 #include <cstdlib>
@@ -38,8 +39,11 @@ PlotCanvas::PlotCanvas(QPaintDevice& device, const QString& title) : m_width(dev
     QFont font = m_painter.font();
     font.setPixelSize(18);
     font.setBold(true);
+    // a title too wide for the figure is set smaller, down to 12 px, then elided
+    const int room = width - 16;
+    while (font.pixelSize() > 12 && QFontMetrics(font).horizontalAdvance(title) > room) font.setPixelSize(font.pixelSize() - 1);
     m_painter.setFont(font);
-    m_painter.drawText(QRectF(0, 8, width, 30), Qt::AlignCenter, title);
+    m_painter.drawText(QRectF(0, 8, width, 30), Qt::AlignCenter, QFontMetrics(font).elidedText(title, Qt::ElideRight, room));
     font.setPixelSize(13);
     font.setBold(false);
     m_painter.setFont(font);

@@ -35,7 +35,11 @@ void paintVarianceSpectrum(QPaintDevice& device, const synergy::SynergyBasis& ba
     PlotCanvas canvas(device, "Variance per PMD: " + qs(basis.name.empty() ? "basis" : basis.name));
     canvas.setAxes(0.5, m + 0.5, 0.0, 100.0, "PMD", "variance [%]", 0, 5);
     auto& p = canvas.painter();
+    // every PMD's number while they fit side by side, else every step-th (and the first)
+    const double spacing = canvas.area().width() / m;
+    const int step = std::max(1, int(std::ceil((p.fontMetrics().horizontalAdvance(QString::number(m)) + 6) / spacing)));
     for (int j = 1; j <= m; ++j) {
+        if (j != 1 && j % step != 0) continue;
         const QPointF tick = canvas.map(j, 0.0);
         p.drawText(QRectF(tick.x() - 20, tick.y() + 6, 40, 18), Qt::AlignCenter, QString::number(j));
     }
@@ -62,12 +66,15 @@ void paintVarianceSpectrum(QPaintDevice& device, const synergy::SynergyBasis& ba
     p.setPen(QPen(Qt::darkGray, 1.5, Qt::DashLine));
     const double level = 100.0 * (1.0 - basis.beta);
     p.drawLine(canvas.map(0.5, level), canvas.map(m + 0.5, level));
-    p.drawText(canvas.map(0.6, level) + QPointF(4, -6), QString("%1% (1 - beta)").arg(level, 0, 'f', 0));
+    // below the line at the right, where the accumulated curve is above it and the bars are low
+    const QPointF right = canvas.map(m + 0.5, level);
+    p.drawText(QRectF(right.x() - 154, right.y() + 4, 150, 18), Qt::AlignRight | Qt::AlignTop,
+               QString("%1% (1 - beta)").arg(level, 0, 'f', 0));
     const QPointF qLine = canvas.map(basis.q + 0.5, 0.0);
     p.drawLine(qLine, canvas.map(basis.q + 0.5, 100.0));
     p.setPen(Qt::black);
     p.drawText(canvas.map(basis.q + 0.55, 60.0), QString("q = %1").arg(basis.q));
-    p.drawText(QRectF(canvas.area().right() - 300, canvas.area().top() + 40, 290, 40), Qt::AlignRight,
+    p.drawText(QRectF(canvas.area().right() - 300, canvas.area().top() + 52, 290, 40), Qt::AlignRight,
                QString("total variance %1 rad^2\n%2 samples").arg(basis.totalVariance(), 0, 'f', 3).arg(basis.samples));
 }
 
