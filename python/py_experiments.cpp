@@ -2,6 +2,8 @@
 #include "core/demos/task_basis.h"
 #include "core/experiments/benchmark.h"
 #include "core/experiments/plan_query.h"
+#include "core/planning/sector_space.h"
+#include "core/synergy/sector_partition.h"
 #include "core/synergy/human_likeness.h"
 #include "python/py_convert.h"
 #include "python/py_scene.h"
@@ -79,23 +81,45 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
 {
     scene.def("plan", [](PyScene& self, const py::handle& start, const py::handle& goal, const std::string& planner, std::uint32_t seed,
                          const py::object& basis, int pmds, double timeLimit, bool simplify, const py::dict& params, double resolution,
-                         bool humanLikeness, const std::string& motionOrder, const std::string& metric) {
+                         bool humanLikeness, const std::string& motionOrder, const std::string& metric, const py::object& sectors,
+                         const py::object& sectorDraw, const py::object& kernelWidth) {
         experiments::PlanQuery query;
         query.kind = experiments::PlanQuery::Kind::PointToPoint;
         query.start = configurationArg(self.scene(), start, "start");
         query.goal = configurationArg(self.scene(), goal, "goal");
         query.basis = basisArg(basis);
         query.pmds = pmds;
+        // a mobile base: the arms in the synergies of the annular sector the base is in (plan --sectors)
+        if (!sectors.is_none()) {
+            if (query.basis) throw InputError("", 0, "sectors", "plans in the sectors' bases: drop basis");
+            query.sectors = &sectors.cast<const synergy::SectorPartition&>();
+            const planning::SectorSpace fits(self.scene(), *query.sectors);  // the partition's joints are the scene's
+        }
+        if (!sectorDraw.is_none()) {
+            if (!query.sectors) throw InputError("", 0, "sector_draw", "draws from the sectors' boxes: give sectors");
+            query.sectorDraw = planning::sectorDrawFromName(sectorDraw.cast<std::string>(), "sector_draw");
+        }
+        if (!kernelWidth.is_none()) {
+            if (query.sectorDraw != planning::SectorDraw::Demonstrations || !query.sectors)
+                throw InputError("", 0, "kernel_width", "is the width of the sectors' 'demonstrations' draw: give sectors");
+            query.sectorKernelWidth = kernelWidth.cast<double>();
+            if (!(query.sectorKernelWidth > 0.0 && query.sectorKernelWidth <= 100.0))
+                throw InputError("", 0, "kernel_width", "must be in (0, 100]");
+        }
         return runQuery(self, query, {planner, seed, timeLimit, simplify, params, resolution, humanLikeness, motionOrder, metric});
     }, py::arg("start"), py::arg("goal"), py::arg("planner") = "RRTConnect", py::arg("seed") = 1, py::arg("basis") = py::none(),
        py::arg("pmds") = 0, py::arg("time_limit") = 10.0, py::arg("simplify") = false, py::arg("params") = py::dict(),
        py::arg("resolution") = 0.0, py::arg("human_likeness") = true, py::arg("motion_order") = "halving", py::arg("metric") = "radians",
+       py::arg("sectors") = py::none(), py::arg("sector_draw") = py::none(), py::arg("kernel_width") = py::none(),
        "Plans start -> goal (names or arrays) as sinergia-cli plan does: (path (k, dof), metrics dict).\n"
        "With a basis, in its B_q (pmds of them, 0: its q) from the start's projection to the goal's, joined by\n"
        "straight segments. The path is empty unless a solution was found (metrics['status']). Same seed, same\n"
        "path. Q_P against the scene's Free-movement partition when it names one and human_likeness is set.\n"
        "motion_order: 'halving' (the end first, then coarse to fine) or 'in-order' (the same plan, more checks).\n"
-       "metric: 'radians', or 'ranges' (nearest nodes and the range over the joints each divided by its range).");
+       "metric: 'radians', or 'ranges' (nearest nodes and the range over the joints each divided by its range).\n"
+       "sectors: a SectorPartition (load_sectors) of a mobile base: the arms in the synergies of the sector the base\n"
+       "is in (plan --sectors); sector_draw 'demonstrations' (default), 'gaussian' or 'uniform'; kernel_width the\n"
+       "demonstrations' kernel times Silverman's rule (default 1).");
     scene.def("plan_task", [](PyScene& self, const std::string& task, const py::object& basis, int pmds, int queries, int select,
                               int threads, const std::string& planner, std::uint32_t seed, double timeLimit, const py::dict& params,
                               double resolution, bool humanLikeness, const std::string& motionOrder, const std::string& metric) {

@@ -1,6 +1,7 @@
 #include "core/common/error.h"
 #include "core/synergy/human_likeness.h"
 #include "core/synergy/likeness.h"
+#include "core/synergy/sector_partition.h"
 #include "core/synergy/synergy_basis.h"
 #include "core/synergy/task_map.h"
 #include "core/synergy/velocity_partition.h"
@@ -153,6 +154,55 @@ void bindSynergy(py::module_& m)
         return humanLikenessDict(h);
     }, py::arg("partition"), py::arg("path"),
           "Q_P of a (k, m) path in the partition's joints (seed 000): index, length, per-segment (segment, length, eta).");
+
+    using synergy::SectorPartition;
+    auto nodeOf = [](const SectorPartition& p, int node) -> const synergy::Sector& {
+        if (node < 0 || node >= int(p.nodes.size()))
+            throw InputError("", 0, "sector", "no node " + std::to_string(node) + " (the partition has " + std::to_string(p.nodes.size()) + ")");
+        return p.nodes[size_t(node)];
+    };
+    py::class_<SectorPartition>(m, "SectorPartition",
+                                "A mobile base's annular-sector partition (seed 000): each sector's arm synergies (sinergia-cli base partition).")
+        .def_readonly("joint_names", &SectorPartition::jointNames, "The arm joints of the sectors' bases.")
+        .def_readonly("base_joints", &SectorPartition::baseJoints, "The base's x, y and yaw joints.")
+        .def_readonly("samples", &SectorPartition::samples, "Samples in the root sector.")
+        .def_property_readonly("leaves", &SectorPartition::leaves, "The sectors' node indices.")
+        .def_property_readonly("pca", [](const SectorPartition& p) { return std::string(synergy::sectorPcaName(p.pca())); },
+                               "What the base-and-arms bases hold: 'arms', 'position+arms' or 'base+arms'.")
+        .def_property_readonly("has_points", &SectorPartition::hasCoupledPoints,
+                               "True when the sectors keep their demonstrated points (the 'demonstrations' draw).")
+        .def("polar", [](const SectorPartition& p, double x, double y) {
+            double rho = 0.0, phi = 0.0;
+            p.frame.polar(x, y, rho, phi);
+            return py::make_tuple(rho, phi);
+        }, py::arg("x"), py::arg("y"), "(rho [m], phi [rad]) of a floor point in the partition's frame.")
+        .def("locate", &SectorPartition::locate, py::arg("rho"), py::arg("phi"),
+             "The sector (node index) holding (rho, phi); outside the root, the nearest.")
+        .def("sector", [nodeOf](const SectorPartition& p, int node) {
+            const synergy::Sector& s = nodeOf(p, node);
+            py::dict d;
+            d["rho"] = py::make_tuple(s.rho0, s.rho1);
+            d["phi"] = py::make_tuple(s.phi0, s.phi1);
+            d["samples"] = s.samples;
+            d["leaf"] = s.axis < 0;
+            d["p"] = s.basis.q;
+            d["basis"] = s.basis;
+            d["coupled_basis"] = s.coupled.dimension() > 0 ? py::cast(s.coupled) : py::object(py::none());
+            d["points"] = Eigen::MatrixXd(s.coupledPoints);
+            return d;
+        }, py::arg("node"),
+             "One node: rho and phi bounds, samples, leaf, p and its basis (the arms' B_p), the base-and-arms basis (or\n"
+             "None) and its demonstrated points (rows, units of sigma).")
+        .def("neighbours", [](const SectorPartition& p) {
+            py::list out;
+            for (const auto& n : p.neighbours()) out.append(py::make_tuple(n.a, n.b, n.likeness));
+            return out;
+        }, "(a, b, L) for every two sectors that share boundary.")
+        .def("__repr__", [](const SectorPartition& p) {
+            return "<sinergia.SectorPartition " + std::to_string(p.leaves().size()) + " sectors, " + std::to_string(p.samples) + " samples>";
+        });
+    m.def("load_sectors", &synergy::readSectorPartitionJson, py::arg("path"),
+          "Reads an annular-sector partition (sinergia-cli base partition, or reproduce --study mobile-base).");
 }
 
 }  // namespace sinergia::python

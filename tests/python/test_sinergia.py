@@ -244,14 +244,22 @@ def test_scene_shared_by_threads(single):
         np.testing.assert_array_equal(r, expected)
 
 
+def cli_path():
+    """The sinergia-cli binary, or skip (fail under CI) when it is not built."""
+    cli = os.environ.get("SINERGIA_CLI", str(ROOT / "build" / "app" / "sinergia-cli"))
+    if not os.path.isfile(cli):
+        if os.environ.get("CI"):
+            pytest.fail("CI builds sinergia-cli, but SINERGIA_CLI does not name it")
+        pytest.skip("sinergia-cli is not built")
+    return cli
+
+
 def cli_check(scene_path, q):
-    """`sinergia-cli check` of q (its JSON), or None when the CLI is not built."""
+    """`sinergia-cli check` of q (its JSON); skips (fails under CI) when the CLI is not built."""
     import json
     import subprocess
 
-    cli = os.environ.get("SINERGIA_CLI", str(ROOT / "build" / "app" / "sinergia-cli"))
-    if not os.path.isfile(cli):
-        return None
+    cli = cli_path()
     text = ",".join(repr(float(v)) for v in q)
     out = subprocess.run([cli, "check", scene_path, "--config", text], capture_output=True, text=True, check=False)
     return json.loads(out.stdout)
@@ -263,10 +271,6 @@ def test_collisions_agree_with_the_cli(single):
     qs = list(single.configurations.values()) + [solutions[0]] + list(rng.uniform(single.lower, single.upper, size=(6, single.dof)))
     for q in qs:
         report = cli_check(SINGLE, q)
-        if report is None:
-            if os.environ.get("CI"):
-                pytest.fail("CI builds sinergia-cli, but SINERGIA_CLI does not name it")
-            pytest.skip("sinergia-cli is not built")
         assert (len(report["collisions"]) > 0) == single.in_collision(q)
         assert sorted(map(sorted, report["collisions"])) == sorted(map(sorted, single.collisions(q)))
 
@@ -288,3 +292,58 @@ def test_kautham_problem_is_a_scene():
     path, metrics = scene.plan("query1_init", "query1_goal", planner="RRTConnect", seed=1, time_limit=5)
     assert metrics["status"] == "exact"
     assert np.allclose(path[0], start) and np.allclose(path[-1], goal)
+
+
+MOBILE = str(ROOT / "scenes" / "mobile_base" / "scene.yaml")
+
+
+def test_mobile_base_plans_in_its_annular_sectors(tmp_path):
+    """Seed 000's mobile base: a partition of 24 walks (base walk, map, partition), read and planned in."""
+    import subprocess
+
+    cli = cli_path()
+    markers, joints, sectors_file = tmp_path / "m.csv", tmp_path / "j.csv", tmp_path / "s.json"
+    for args in (["base", "walk", "--out", str(markers), "--count", "24"], ["base", "map", str(markers), "--out", str(joints)],
+                 ["base", "partition", str(joints), "--out", str(sectors_file), "--min-samples", "150"]):
+        subprocess.run([cli] + args, capture_output=True, check=True)
+    sectors = sinergia.load_sectors(str(sectors_file))
+    assert len(sectors.leaves) >= 2 and sectors.pca == "base+arms" and sectors.has_points
+    assert sectors.base_joints == ["mobile/base_x", "mobile/base_y", "mobile/base_yaw"] and len(sectors.joint_names) == 12
+    # every leaf holds its own middle; its basis is the arms' B_p, its points are in its base-and-arms box
+    for leaf in sectors.leaves:
+        s = sectors.sector(leaf)
+        assert s["leaf"] and s["p"] == s["basis"].q and s["samples"] >= 150
+        assert sectors.locate(sum(s["rho"]) / 2, sum(s["phi"]) / 2) == leaf
+        assert s["points"].shape == (min(s["samples"], 500), s["coupled_basis"].q)
+    assert all(0.0 <= likeness <= 1.0 for _, _, likeness in sectors.neighbours())
+    with pytest.raises(sinergia.InputError, match="no node"):
+        sectors.sector(10000)
+
+    # demonstration 1 walking in: from its first sample to one two thirds of the way
+    scene = sinergia.load_scene(MOBILE)
+    names = open(joints).readline().strip().split(",")
+    table = np.loadtxt(joints, delimiter=",", skiprows=1)
+    walk = table[table[:, names.index("execution")] == 1][:, names.index(scene.joint_names[0]):]
+    start, goal = walk[0], walk[2 * len(walk) // 3]
+    assert not scene.in_collision(np.array([start, goal])).any()
+    rho, phi = sectors.polar(start[0], start[1])
+    assert 2.0 < rho < 3.4
+    path, metrics = scene.plan(start, goal, sectors=sectors, seed=1)
+    assert metrics["status"] == "exact" and "start_sector" in metrics
+    assert np.allclose(path[0], start) and np.allclose(path[-1], goal)
+    again, _ = scene.plan(start, goal, sectors=sectors, seed=1)
+    np.testing.assert_array_equal(path, again)  # same seed, same path
+    gaussian, metrics = scene.plan(start, goal, sectors=sectors, sector_draw="gaussian", seed=1)
+    assert metrics["status"] == "exact"
+    wide, metrics = scene.plan(start, goal, sectors=sectors, kernel_width=3.0, seed=1)
+    assert metrics["status"] == "exact"
+    with pytest.raises(sinergia.InputError, match="kernel_width"):
+        scene.plan(start, goal, sectors=sectors, sector_draw="gaussian", kernel_width=2.0)
+    with pytest.raises(sinergia.InputError, match="kernel_width"):
+        scene.plan(start, goal, sectors=sectors, kernel_width=0.0)
+    with pytest.raises(sinergia.InputError, match="sector_draw"):
+        scene.plan(start, goal, sector_draw="gaussian")
+    with pytest.raises(sinergia.InputError, match="sector_draw"):
+        scene.plan(start, goal, sectors=sectors, sector_draw="sideways")
+    with pytest.raises(sinergia.InputError):  # the partition's joints are not the dual-arm scene's
+        sinergia.load_scene(DUAL).plan("home", "home", sectors=sectors)
