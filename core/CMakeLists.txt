@@ -16,7 +16,7 @@ sinergia_core_module(common
 target_include_directories(sinergia_common PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 sinergia_core_module(geometry
-  SOURCES geometry/mesh_loader.cpp geometry/inventor_loader.cpp geometry/pose.cpp geometry/tessellation.cpp
+  SOURCES geometry/mesh_loader.cpp geometry/inventor_loader.cpp geometry/inventor_shapes.cpp geometry/pose.cpp geometry/tessellation.cpp
   DEPS sinergia::common)
 # Open Inventor and VRML models (Kautham's) through Coin3D
 target_link_libraries(sinergia_geometry PRIVATE assimp::assimp Coin::Coin)

@@ -24,3 +24,9 @@ sinergia_fuzzer(fuzz_path
 sinergia_fuzzer(fuzz_sectors DEPS sinergia::synergy)
 sinergia_fuzzer(fuzz_glove DEPS sinergia::hands)
 sinergia_fuzzer(fuzz_markers DEPS sinergia::base)
+# Kautham's formats: problems (and the scene built from one), control files, synergy trees, and
+# the Inventor / VRML models their URDFs name (through Coin3D)
+sinergia_fuzzer(fuzz_kautham DEPS sinergia::scene)
+sinergia_fuzzer(fuzz_kautham_controls DEPS sinergia::scene)
+sinergia_fuzzer(fuzz_synergy_tree DEPS sinergia::synergy)
+sinergia_fuzzer(fuzz_inventor DEPS sinergia::geometry)

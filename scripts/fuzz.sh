@@ -8,7 +8,7 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=$(cd "${1:-$ROOT/build-fuzz}" && pwd)
 EACH=${2:-600}
 shift $(( $# > 2 ? 2 : $# ))
-TARGETS=(${@:-fuzz_scene fuzz_urdf fuzz_bvh fuzz_recording fuzz_basis fuzz_path fuzz_sectors fuzz_glove fuzz_markers})
+TARGETS=(${@:-fuzz_scene fuzz_urdf fuzz_bvh fuzz_recording fuzz_basis fuzz_path fuzz_sectors fuzz_glove fuzz_markers fuzz_kautham fuzz_kautham_controls fuzz_synergy_tree fuzz_inventor})
 OUT=${FUZZ_OUT:-$BUILD/fuzz-runs}
 CORPUS_TOOL=${CORPUS_TOOL:-$ROOT/build/tests/run_corpus}
 
@@ -33,6 +33,10 @@ seed fuzz_path "$OUT/files/path-*.json" "$OUT/files/args-path.json"
 seed fuzz_sectors "$OUT/files/sectors-*.json"
 seed fuzz_glove "$OUT/files/glove-*.csv"
 seed fuzz_markers "$OUT/files/markers-*.csv"
+seed fuzz_kautham "$OUT/files/kautham-problem-*.xml" "$OUT/files/kautham-controls-*-problem.xml"
+seed fuzz_kautham_controls "$OUT/files/kautham-controls-*.cntr"
+seed fuzz_synergy_tree "$OUT/files/kautham-tree-*.xml"
+seed fuzz_inventor "$OUT/files/kautham-model-*.iv" "$OUT/files/kautham-model-*.wrl"
 
 status=0
 for target in "${TARGETS[@]}"; do

@@ -2,6 +2,7 @@
 
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
+#include "core/geometry/inventor_shapes.h"
 
 #include <Inventor/SbMatrix.h>
 #include <Inventor/SoDB.h>
@@ -99,6 +100,20 @@ void addTriangle(void* data, SoCallbackAction* action, const SoPrimitiveVertex* 
     out.mesh->triangles.emplace_back(base, base + 1, base + 2);
 }
 
+/// Before Coin generates a shape's triangles: skip what has none, stop at what it would read
+/// past the end of (checkShape).
+SoCallbackAction::Response screenShape(void* data, SoCallbackAction* action, const SoNode* node)
+{
+    auto& out = *static_cast<Collector*>(data);
+    const ShapeCheck check = checkShape(action, node);
+    if (check.response == ShapeCheck::Skip) return SoCallbackAction::PRUNE;
+    if (check.response == ShapeCheck::Refuse) {
+        if (out.error.empty()) out.error = check.why;
+        return SoCallbackAction::ABORT;
+    }
+    return SoCallbackAction::CONTINUE;
+}
+
 /// Coin's read errors, first one kept ("... Occurred at line N in FILE").
 void keepReadError(const SoError* error, void* data)
 {
@@ -141,6 +156,7 @@ std::shared_ptr<const TriangleMesh> loadInventorMesh(const std::string& path, co
         if (root) {
             root->ref();
             SoCallbackAction action;
+            action.addPreCallback(SoShape::getClassTypeId(), screenShape, &collector);
             action.addTriangleCallback(SoShape::getClassTypeId(), addTriangle, &collector);
             action.apply(root);
             root->unref();

@@ -466,6 +466,67 @@ TEST(InventorLoader, ReadsInventorAndVrml)
     EXPECT_THROW(geometry::loadTriangleMesh(dir.write("deep.iv", deep), Eigen::Vector3d::Ones()), InputError);
 }
 
+// Coin reads past its arrays (or through a null node) where a shape's indices or counts exceed
+// what it draws from; those are refused naming the node and field (fuzz_inventor found the first)
+TEST(InventorLoader, RefusesShapesThatReachPastTheirData)
+{
+    TempDir dir;
+    const std::string iv = "#Inventor V2.1 ascii\nSeparator { Coordinate3 { point [ 0 0 0, 1 0 0, 0 1 0, 1 1 0 ] }\n";
+    const std::string vrml = "#VRML V2.0 utf8\nShape { geometry ";
+    const std::string points = "coord Coordinate { point [ 0 0 0, 1 0 0, 0 1 0, 1 1 0 ] } ";
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {iv + "IndexedFaceSet { coordIndex [ 0, 600000, 2, -1 ] } }\n", "coordIndex[1]"},
+        {iv + "IndexedFaceSet { coordIndex [ 0, -3, 2, -1 ] } }\n", "coordIndex[1]"},
+        {iv + "FaceSet { numVertices [ 300 ] } }\n", "uses 300 vertices"},
+        {iv + "FaceSet { startIndex 100 numVertices [ 3 ] } }\n", "startIndex 100"},
+        {iv + "FaceSet { numVertices [ 2 ] } }\n", "numVertices[0]"},
+        {iv + "TriangleStripSet { numVertices [ 30 ] } }\n", "uses 30 vertices"},
+        {iv + "QuadMesh { verticesPerColumn 20 verticesPerRow 20 } }\n", "uses 400 vertices"},
+        {iv + "Normal { vector [ 0 0 1 ] } NormalBinding { value PER_VERTEX_INDEXED }\n"
+              "IndexedFaceSet { coordIndex [ 0, 1, 2, -1 ] normalIndex [ 0, 9, 0, -1 ] } }\n", "normalIndex[1]"},
+        {iv + "Normal { vector [ 0 0 1 ] } NormalBinding { value PER_VERTEX }\n"
+              "FaceSet { numVertices [ 3 ] } }\n", "3 vertices, 1 normals"},
+        {iv + "IndexedTriangleStripSet { vertexProperty VertexProperty { vertex [ 0 0 0, 1 0 0, 0 1 0 ] }\n"
+              "coordIndex [ 0, 1, 3, -1 ] } }\n", "coordIndex[2]"},
+        {"#VRML V2.0 utf8#VRML V1.0 ascii\nSeparator { Coordinate3 { point [ 0 0 0, 1 0 0, 0 1 0 ] } "
+         "IndexedFaceSet { coordIndex [ 0, 6, 2, -1 ] } }\n", "without its Coordinate"},  // fuzz_inventor's crash
+        {vrml + "IndexedFaceSet { coordIndex [ 0, 1, 2, -1 ] } }\n", "without its Coordinate"},
+        {vrml + "IndexedFaceSet { coord Normal { vector [ 0 0 1 ] } coordIndex [ 0, 0, 0, -1 ] } }\n", "without its Coordinate"},
+        {vrml + "IndexedFaceSet { " + points + "coordIndex [ 0, 6, 2, -1 ] } }\n", "coordIndex[1]"},
+        {vrml + "IndexedFaceSet { " + points + "coordIndex [ 0, 1, 2, -1 ] normal Normal { vector [ 0 0 1 ] } } }\n",
+         "the normals' indices"},
+        {vrml + "IndexedFaceSet { " + points + "coordIndex [ 0, 1, 2, -1 ] texCoord TextureCoordinate { point [ 0 0 ] } "
+                "texCoordIndex [ 0, 0, 5, -1 ] } }\n", "texCoordIndex[2]"},
+        {vrml + "ElevationGrid { xDimension 100 zDimension 100 height [ 1 2 3 ] } }\n", "3 heights"},
+        {"#Inventor V2.1 ascii\nNurbsSurface { numUControlPoints 4 numVControlPoints 4 }\n", "NURBS"},
+    };
+    for (size_t i = 0; i < bad.size(); ++i) {
+        const std::string file = dir.write("bad" + std::to_string(i) + (bad[i].first[1] == 'V' ? ".wrl" : ".iv"), bad[i].first);
+        try {
+            geometry::loadTriangleMesh(file, Eigen::Vector3d::Ones());
+            ADD_FAILURE() << bad[i].first;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(bad[i].second), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+        }
+    }
+    // what fits reads as before: faces, strips, a quad mesh, per-face normals, lines skipped
+    const std::vector<std::pair<std::string, size_t>> good = {
+        {iv + "IndexedFaceSet { coordIndex [ 0, 1, 3, 2, -1 ] } }\n", 2},
+        {iv + "FaceSet { numVertices [ 3 ] } TriangleStripSet { startIndex 0 numVertices [ 4 ] } }\n", 3},
+        {iv + "QuadMesh { verticesPerColumn 2 verticesPerRow 2 } }\n", 2},
+        {iv + "Normal { vector [ 0 0 1 ] } NormalBinding { value PER_FACE }\n"
+              "IndexedFaceSet { coordIndex [ 0, 1, 2, -1 ] } LineSet { numVertices [ 40 ] } }\n", 1},
+        {vrml + "IndexedFaceSet { " + points + "coordIndex [ 0, 1, 2, -1, 1, 3, 2, -1 ] normalPerVertex FALSE "
+                "normal Normal { vector [ 0 0 1, 0 0 1 ] } } }\n", 2},
+        {vrml + "ElevationGrid { xDimension 2 zDimension 2 height [ 0 0 0 0 ] } }\n", 2},
+    };
+    for (size_t i = 0; i < good.size(); ++i) {
+        const std::string file = dir.write("good" + std::to_string(i) + (good[i].first[1] == 'V' ? ".wrl" : ".iv"), good[i].first);
+        EXPECT_EQ(geometry::loadTriangleMesh(file, Eigen::Vector3d::Ones())->triangles.size(), good[i].second) << good[i].first;
+    }
+}
+
 TEST(InventorLoader, KauthamsVrmlOneModel)
 {
     const std::string wrl = test::sharedData("kautham/demos/models/robots/UR5/visual/AH_support.wrl");

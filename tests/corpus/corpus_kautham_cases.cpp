@@ -142,6 +142,17 @@ void kauthamCases(Corpus& c)
     model("deep", ".iv", "#Inventor V2.1 ascii\n" + repeat("Separator { ", 200) + repeat("} ", 200));
     model("huge-vertex", ".wrl", "#VRML V1.0 ascii\nSeparator { Coordinate3 { point [ 1e30 0 0, 1 0 0, 0 1 0 ] } IndexedFaceSet { coordIndex [ 0, 1, 2, -1 ] } }\n");
     model("nan-vertex", ".wrl", "#VRML V1.0 ascii\nSeparator { Coordinate3 { point [ nan 0 0, 1 0 0, 0 1 0 ] } IndexedFaceSet { coordIndex [ 0, 1, 2, -1 ] } }\n");
+    // shapes Coin would read past the end of (fuzz_inventor found the first)
+    model("vrml2-no-coord", ".wrl", "#VRML V2.0 utf8#VRML V1.0 ascii\nSeparator { Coordinate3 { point [ 0 0 0, 1 0 0, 0 1 0 ] } "
+                                    "IndexedFaceSet { coordIndex [ 0, 6, 2, -1 ] } }\n");
+    model("index-past-points", ".iv", "#Inventor V2.1 ascii\nSeparator { Coordinate3 { point [ 0 0 0, 1 0 0, 0 1 0 ] } "
+                                      "IndexedFaceSet { coordIndex [ 0, 600000, 2, -1 ] } }\n");
+    model("faceset-past-points", ".iv", "#Inventor V2.1 ascii\nSeparator { Coordinate3 { point [ 0 0 0, 1 0 0, 0 1 0 ] } "
+                                        "FaceSet { numVertices [ 300 ] } }\n");
+    model("normal-index-past-normals", ".iv", "#Inventor V2.1 ascii\nSeparator { Normal { vector [ 0 0 1 ] } "
+                                              "NormalBinding { value PER_VERTEX_INDEXED } Coordinate3 { point [ 0 0 0, 1 0 0, 0 1 0 ] } "
+                                              "IndexedFaceSet { coordIndex [ 0, 1, 2, -1 ] normalIndex [ 0, 9, 0, -1 ] } }\n");
+    model("elevation-grid-short", ".wrl", "#VRML V2.0 utf8\nShape { geometry ElevationGrid { xDimension 100 zDimension 100 height [ 1 2 3 ] } }\n");
 }
 
 }  // namespace sinergia::corpus
