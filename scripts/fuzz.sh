@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets (see README "Robustness"), one after another, each for SECONDS,
 # seeded with the corpus's files of its format (build/tests/run_corpus --write) and the bundled
-# scenes and robot. Findings (crash-*, leak-*, timeout-*, oom-*) land in OUT/TARGET/.
+# scenes and robot; leaks inside the libraries of scripts/sanitizers/lsan.supp (Coin's class data) are
+# not findings. Findings (crash-*, leak-*, timeout-*, oom-*) land in OUT/TARGET/.
 #   bash scripts/fuzz.sh [BUILD=build-fuzz] [SECONDS=600] [TARGET...]
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -43,7 +44,7 @@ for target in "${TARGETS[@]}"; do
   dir="$OUT/$target"
   mkdir -p "$dir/corpus"
   echo "$target: ${EACH}s ..."
-  ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} nice -n 15 "$BUILD/fuzz/$target" -max_total_time="$EACH" -timeout=20 \
+  ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$ROOT/scripts/sanitizers/lsan.supp} nice -n 15 "$BUILD/fuzz/$target" -max_total_time="$EACH" -timeout=20 \
       -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$dir/" "$dir/corpus" "$dir/seeds" \
       > "$dir/log.txt" 2>&1 || status=1
   findings=$(ls "$dir" | grep -cE '^(crash|leak|timeout|oom|slow-unit)-' || true)
