@@ -114,7 +114,8 @@ void JointPanel::setJoints(const std::vector<std::string>& names, const std::vec
     // wide enough for the rows: no value cut off behind a horizontal scroll bar
     m_scroll->setMinimumWidth(m_rows->sizeHint().width() + m_scroll->verticalScrollBar()->sizeHint().width() +
                               2 * m_scroll->frameWidth());
-    setMinimumWidth(std::max(minimumWidth(), minimumSizeHint().width()));  // a minimum set by the window does not hide it
+    if (m_setMinimumWidth < 0) m_setMinimumWidth = minimumWidth();  // the window's, kept under every scene's
+    setMinimumWidth(std::max(m_setMinimumWidth, minimumSizeHint().width()));
 }
 
 void JointPanel::setValues(const std::vector<double>& values)

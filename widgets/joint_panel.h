@@ -58,6 +58,7 @@ private:
     QCheckBox* m_degrees = nullptr;
     QWidget* m_rows = nullptr;
     QScrollArea* m_scroll = nullptr;
+    int m_setMinimumWidth = -1;  ///< the minimum width set before the first rows, -1 until then
     std::vector<QLabel*> m_labels;
     std::vector<QSlider*> m_sliders;
     std::vector<QDoubleSpinBox*> m_spins;

@@ -176,7 +176,7 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
     }
 
     // built under the seed lock so that every RNG inside is reproducible
-    std::lock_guard<std::mutex> lock(detail::omplSeedMutex());
+    std::unique_lock<std::mutex> lock(detail::omplSeedMutex());
     detail::seedOmpl(seed);
     d.si->setup();
     d.planner = info->factory(d.si, context);
@@ -203,7 +203,8 @@ PlannerInstance::PlannerInstance(const collision::CollisionWorld& world, const P
     d.counters.regionMotions = 0;
     d.counters.regionValidMotions = 0;
     d.counters.regionStates = 0;
-    d.checker->prepareThread();
+    lock.unlock();
+    d.checker->prepareThread();  // not under the seed lock: it draws nothing
 }
 
 PlannerInstance::~PlannerInstance() = default;

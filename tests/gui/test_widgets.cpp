@@ -156,8 +156,10 @@ private slots:
         QTest::qWait(50);
         QVERIFY(panel.minimumWidth() > 150);
         QVERIFY(!panel.rowsArea()->horizontalScrollBar()->isVisible());
+        const int wide = panel.minimumWidth();
         panel.setJoints({"left/a", "right/a"}, {-1.0, -1.0}, {1.0, 1.0});
         QCOMPARE(panel.label(0)->text(), QString("left/a"));
+        QVERIFY(panel.minimumWidth() < wide && panel.minimumWidth() >= 150);  // narrower rows, a narrower panel
         panel.setJoints({"arm/a"}, {-1.0}, {1.0});
         QCOMPARE(panel.label(0)->text(), QString("arm/a"));  // one joint: nothing to share
     }
