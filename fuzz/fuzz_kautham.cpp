@@ -3,20 +3,12 @@
 // that inputs naming them get past the file look-ups.
 #include "core/scene/kautham_problem.h"
 #include "fuzz/fuzz_input.h"
+#include "tests/corpus/kautham_arm.h"
 
 #include <filesystem>
 #include <fstream>
 
 namespace {
-
-const char* const kArm = R"(<?xml version="1.0"?>
-<robot name="arm">
-  <link name="a"><visual><geometry><box size="0.1 0.1 0.1"/></geometry></visual></link>
-  <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0 0 0.1"/><axis xyz="0 0 1"/>
-    <limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
-  <link name="b"><collision><geometry><box size="0.3 0.04 0.04"/></geometry></collision></link>
-</robot>
-)";
 
 const char* const kControls = R"(<?xml version="1.0"?>
 <ControlSet>
@@ -32,7 +24,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***)
 {
     g_folder = (std::filesystem::temp_directory_path() / ("sinergia-fuzz-kautham-" + std::to_string(::getpid()))).string();
     std::filesystem::create_directories(g_folder);
-    std::ofstream(g_folder + "/kautham-arm.urdf") << kArm;
+    std::ofstream(g_folder + "/kautham-arm.urdf") << sinergia::corpus::kKauthamArmUrdf;
     std::ofstream(g_folder + "/kautham-arm.cntr") << kControls;
     return 0;
 }

@@ -2,18 +2,12 @@
 // and the Open Inventor / VRML models a URDF names.
 
 #include "tests/corpus/corpus_builder.h"
+#include "tests/corpus/kautham_arm.h"
 
 namespace sinergia::corpus {
 namespace {
 
-const char* const kArm = R"(<?xml version="1.0"?>
-<robot name="arm">
-  <link name="a"><visual><geometry><box size="0.1 0.1 0.1"/></geometry></visual></link>
-  <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0 0 0.1"/><axis xyz="0 0 1"/>
-    <limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
-  <link name="b"><collision><geometry><box size="0.3 0.04 0.04"/></geometry></collision></link>
-</robot>
-)";
+const char* const kArm = kKauthamArmUrdf;
 
 std::string problem(const std::string& robot = "<Robot robot=\"kautham-arm.urdf\"/>", const std::string& controls = "",
                     const std::string& queries = "<Query><Init>0.2</Init><Goal>0.8</Goal></Query>")
