@@ -30,3 +30,5 @@ sinergia_fuzzer(fuzz_kautham DEPS sinergia::scene)
 sinergia_fuzzer(fuzz_kautham_controls DEPS sinergia::scene)
 sinergia_fuzzer(fuzz_synergy_tree DEPS sinergia::synergy)
 sinergia_fuzzer(fuzz_inventor DEPS sinergia::geometry)
+# the meshes URDFs name, through assimp
+sinergia_fuzzer(fuzz_mesh DEPS sinergia::geometry)

@@ -9,7 +9,7 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=$(cd "${1:-$ROOT/build-fuzz}" && pwd)
 EACH=${2:-600}
 shift $(( $# > 2 ? 2 : $# ))
-TARGETS=(${@:-fuzz_scene fuzz_urdf fuzz_bvh fuzz_recording fuzz_basis fuzz_path fuzz_sectors fuzz_glove fuzz_markers fuzz_kautham fuzz_kautham_controls fuzz_synergy_tree fuzz_inventor})
+TARGETS=(${@:-fuzz_scene fuzz_urdf fuzz_bvh fuzz_recording fuzz_basis fuzz_path fuzz_sectors fuzz_glove fuzz_markers fuzz_kautham fuzz_kautham_controls fuzz_synergy_tree fuzz_inventor fuzz_mesh})
 OUT=${FUZZ_OUT:-$BUILD/fuzz-runs}
 CORPUS_TOOL=${CORPUS_TOOL:-$ROOT/build/tests/run_corpus}
 
@@ -38,6 +38,14 @@ seed fuzz_kautham "$OUT/files/kautham-problem-*.xml" "$OUT/files/kautham-control
 seed fuzz_kautham_controls "$OUT/files/kautham-controls-*.cntr"
 seed fuzz_synergy_tree "$OUT/files/kautham-tree-*.xml"
 seed fuzz_inventor "$OUT/files/kautham-model-*.iv" "$OUT/files/kautham-model-*.wrl"
+# fuzz_mesh's inputs start with a byte that picks the format (0 STL, 1 OBJ, 2 COLLADA, 3 PLY)
+mkdir -p "$OUT/fuzz_mesh/seeds"
+for f in "$OUT"/files/mesh-*.stl "$OUT"/files/mesh-*.obj "$ROOT"/../shared/data/*/meshes/*.STL "$ROOT"/../shared/data/*/meshes/*/*.stl \
+         "$ROOT"/../shared/data/*/meshes/*/*.dae; do
+  [[ -f "$f" && $(stat -c %s "$f") -lt 65536 ]] || continue
+  case "${f,,}" in *.stl) b='\x00' ;; *.obj) b='\x01' ;; *.dae) b='\x02' ;; *) continue ;; esac
+  { printf "$b"; cat "$f"; } > "$OUT/fuzz_mesh/seeds/$(basename "$f")"
+done
 
 status=0
 for target in "${TARGETS[@]}"; do
