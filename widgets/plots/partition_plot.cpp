@@ -55,7 +55,7 @@ void paintEtaLegend(QPaintDevice& device, const QString& caption)
 {
     QPainter p(&device);
     p.fillRect(QRect(0, 0, device.width(), device.height()), Qt::white);
-    const QRectF bar(90, 4, std::max(60, device.width() / 3), device.height() - 8.0);
+    const QRectF bar(90, 4, std::clamp(device.width() / 5, 60, 200), device.height() - 8.0);  // room for the caption
     QLinearGradient gradient(bar.topLeft(), bar.topRight());
     for (double e : {0.0, 0.25, 0.5, 0.75, 1.0}) gradient.setColorAt(e, etaColor(e));
     p.fillRect(bar, gradient);
