@@ -138,9 +138,41 @@ std::string indexedFits(SoCallbackAction* action, const SoIndexedShape* shape, b
     return {};
 }
 
-/// An Inventor face set, strip set or quad mesh: `vertices` from startIndex on.
-std::string nonIndexedFits(SoCallbackAction* action, const SoNonIndexedShape* shape, long long vertices, long long faces,
-                           long long parts)
+/// What a FaceSet's or TriangleStripSet's numVertices lists (or a QuadMesh's grid): the vertices,
+/// faces (a strip's triangles) and parts; `rest` when the last entry is -1, one more face or strip
+/// of the rest of the coordinates.
+struct Listed {
+    long long vertices = 0, faces = 0, parts = 0;
+    bool rest = false;
+};
+
+/// "" or what is wrong in `why`.
+Listed listedVertices(const SoMFInt32& numVertices, bool strips, std::string& why)
+{
+    Listed out;
+    for (int i = 0; i < numVertices.getNum(); ++i) {
+        const int n = numVertices[i];
+        if (n == -1 && i == numVertices.getNum() - 1) {
+            out.rest = true;
+            break;
+        }
+        if (n < 3) {
+            why = "numVertices[" + std::to_string(i) + "] = " + std::to_string(n) + " (at least 3)";
+            return out;
+        }
+        out.vertices += n;
+        out.faces += strips ? n - 2 : 1;
+        ++out.parts;
+        if (out.vertices > limits::kMaxMeshVertices) {
+            why = "more than " + std::to_string(limits::kMaxMeshVertices) + " vertices (the limit)";
+            return out;
+        }
+    }
+    return out;
+}
+
+/// An Inventor face set, strip set or quad mesh, its vertices from startIndex on.
+std::string nonIndexedFits(SoCallbackAction* action, const SoNonIndexedShape* shape, Listed used, bool strips)
 {
     const auto* vp = static_cast<const SoVertexProperty*>(shape->vertexProperty.getValue());
     if (shape->vertexProperty.getValue() && !isA(vp, SoVertexProperty::getClassTypeId()))
@@ -148,43 +180,29 @@ std::string nonIndexedFits(SoCallbackAction* action, const SoNonIndexedShape* sh
     const long long coords = vp && vp->vertex.getNum() > 0 ? vp->vertex.getNum() : action->getNumCoordinates();
     const long long start = shape->startIndex.getValue();
     if (start < 0 || start > coords) return "startIndex " + std::to_string(start) + " is outside the " + std::to_string(coords) + " coordinates";
-    if (vertices < 0) vertices = coords - start;  // -1: the rest of the coordinates
-    if (start + vertices > coords)
-        return "uses " + std::to_string(vertices) + " vertices from " + std::to_string(start) + ", of " + std::to_string(coords) + " coordinates";
+    if (used.rest) {
+        const long long rest = coords - start - used.vertices;
+        if (rest < 3)
+            return "numVertices' last -1 takes the rest of the coordinates: " + std::to_string(std::max(0LL, rest)) + " vertices, fewer than 3";
+        used.vertices += rest;
+        used.faces += strips ? rest - 2 : 1;
+        ++used.parts;
+    }
+    if (start + used.vertices > coords)
+        return "uses " + std::to_string(used.vertices) + " vertices from " + std::to_string(start) + ", of " + std::to_string(coords) +
+               " coordinates";
     const bool ownNormals = vp && vp->normal.getNum() > 0;
     const long long normals = ownNormals ? vp->normal.getNum() : static_cast<long long>(action->getNumNormals());
     int binding = ownNormals ? vp->normalBinding.getValue() : int(action->getNormalBinding());
     if (binding == SoNormalBinding::PER_VERTEX_INDEXED) binding = SoNormalBinding::PER_VERTEX;  // not indexed: in order
     if (binding == SoNormalBinding::PER_FACE_INDEXED) binding = SoNormalBinding::PER_FACE;
     if (binding == SoNormalBinding::PER_PART_INDEXED) binding = SoNormalBinding::PER_PART;
-    if (std::string why = normalsFit(binding, normals, nullptr, nullptr, start + vertices, faces, parts); !why.empty()) return why;
+    if (std::string why = normalsFit(binding, normals, nullptr, nullptr, start + used.vertices, used.faces, used.parts); !why.empty())
+        return why;
     const long long texture = vp && vp->texCoord.getNum() > 0 ? vp->texCoord.getNum() : action->getNumTextureCoordinates();
-    if (texture > 0 && start + vertices > texture)
-        return "uses " + std::to_string(start + vertices) + " texture coordinates of " + std::to_string(texture);
+    if (texture > 0 && start + used.vertices > texture)
+        return "uses " + std::to_string(start + used.vertices) + " texture coordinates of " + std::to_string(texture);
     return {};
-}
-
-/// Counts of a FaceSet's or TriangleStripSet's numVertices: the vertices (-1 when its last
-/// entry is -1, the rest), and their faces; "" or what is wrong in `why`.
-long long listedVertices(const SoMFInt32& numVertices, int least, long long& faces, std::string& why)
-{
-    long long total = 0;
-    faces = 0;
-    for (int i = 0; i < numVertices.getNum(); ++i) {
-        const int n = numVertices[i];
-        if (n == -1 && i == numVertices.getNum() - 1) return -1;
-        if (n < least) {
-            why = "numVertices[" + std::to_string(i) + "] = " + std::to_string(n) + " (at least " + std::to_string(least) + ")";
-            return 0;
-        }
-        total += n;
-        faces += least == 3 ? 1 : n - 2;
-        if (total > limits::kMaxMeshVertices) {
-            why = "more than " + std::to_string(limits::kMaxMeshVertices) + " vertices (the limit)";
-            return 0;
-        }
-    }
-    return total;
 }
 
 /// A VRML 2 IndexedFaceSet.
@@ -263,21 +281,20 @@ ShapeCheck checkShape(SoCallbackAction* action, const SoNode* node)
     } else if (node->isOfType(SoIndexedTriangleStripSet::getClassTypeId())) {
         why = indexedFits(action, static_cast<const SoIndexedShape*>(node), true);
     } else if (node->isOfType(SoFaceSet::getClassTypeId())) {
-        long long faces = 0;
-        const long long vertices = listedVertices(static_cast<const SoFaceSet*>(node)->numVertices, 3, faces, why);
-        if (why.empty()) why = nonIndexedFits(action, static_cast<const SoNonIndexedShape*>(node), vertices, faces, faces);
+        const Listed used = listedVertices(static_cast<const SoFaceSet*>(node)->numVertices, false, why);
+        if (why.empty()) why = nonIndexedFits(action, static_cast<const SoNonIndexedShape*>(node), used, false);
     } else if (node->isOfType(SoTriangleStripSet::getClassTypeId())) {
         const auto* strips = static_cast<const SoTriangleStripSet*>(node);
-        long long triangles = 0;
-        const long long vertices = listedVertices(strips->numVertices, 3, triangles, why);
-        if (why.empty()) why = nonIndexedFits(action, strips, vertices, triangles, strips->numVertices.getNum());
+        const Listed used = listedVertices(strips->numVertices, true, why);
+        if (why.empty()) why = nonIndexedFits(action, strips, used, true);
     } else if (node->isOfType(SoQuadMesh::getClassTypeId())) {
         const auto* mesh = static_cast<const SoQuadMesh*>(node);
         const long long columns = mesh->verticesPerColumn.getValue(), rows = mesh->verticesPerRow.getValue();
         if (columns < 0 || rows < 0 || columns * rows > limits::kMaxMeshVertices)
             why = "a mesh of " + std::to_string(rows) + " x " + std::to_string(columns) + " vertices";
         else
-            why = nonIndexedFits(action, mesh, rows * columns, std::max(0LL, rows - 1) * std::max(0LL, columns - 1), std::max(0LL, columns - 1));
+            why = nonIndexedFits(action, mesh, {rows * columns, std::max(0LL, rows - 1) * std::max(0LL, columns - 1), std::max(0LL, columns - 1), false},
+                                 false);
     } else if (node->isOfType(SoVRMLIndexedFaceSet::getClassTypeId())) {
         why = vrmlFaceSetFits(static_cast<const SoVRMLIndexedFaceSet*>(node));
     } else if (node->isOfType(SoVRMLElevationGrid::getClassTypeId())) {

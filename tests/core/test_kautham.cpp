@@ -480,6 +480,8 @@ TEST(InventorLoader, RefusesShapesThatReachPastTheirData)
         {iv + "FaceSet { numVertices [ 300 ] } }\n", "uses 300 vertices"},
         {iv + "FaceSet { startIndex 100 numVertices [ 3 ] } }\n", "startIndex 100"},
         {iv + "FaceSet { numVertices [ 2 ] } }\n", "numVertices[0]"},
+        {"#Inventor V2.1 ascii\nSeparator { Coordinate3 { point [ 0 0 0, 1 0 0 ] } FaceSet { } }\n", "the rest of the coordinates"},
+        {iv + "FaceSet { numVertices [ 3, -1 ] } }\n", "the rest of the coordinates: 1 vertices"},  // fuzz_inventor's second
         {iv + "TriangleStripSet { numVertices [ 30 ] } }\n", "uses 30 vertices"},
         {iv + "QuadMesh { verticesPerColumn 20 verticesPerRow 20 } }\n", "uses 400 vertices"},
         {iv + "Normal { vector [ 0 0 1 ] } NormalBinding { value PER_VERTEX_INDEXED }\n"
@@ -515,6 +517,8 @@ TEST(InventorLoader, RefusesShapesThatReachPastTheirData)
         {iv + "IndexedFaceSet { coordIndex [ 0, 1, 3, 2, -1 ] } }\n", 2},
         {iv + "FaceSet { numVertices [ 3 ] } TriangleStripSet { startIndex 0 numVertices [ 4 ] } }\n", 3},
         {iv + "QuadMesh { verticesPerColumn 2 verticesPerRow 2 } }\n", 2},
+        {iv + "FaceSet { } }\n", 2},                         // numVertices -1: the rest, one quad
+        {iv + "TriangleStripSet { numVertices [ -1 ] } }\n", 2},
         {iv + "Normal { vector [ 0 0 1 ] } NormalBinding { value PER_FACE }\n"
               "IndexedFaceSet { coordIndex [ 0, 1, 2, -1 ] } LineSet { numVertices [ 40 ] } }\n", 1},
         {vrml + "IndexedFaceSet { " + points + "coordIndex [ 0, 1, 2, -1, 1, 3, 2, -1 ] normalPerVertex FALSE "

@@ -146,6 +146,7 @@ void kauthamCases(Corpus& c)
     model("normal-index-past-normals", ".iv", "#Inventor V2.1 ascii\nSeparator { Normal { vector [ 0 0 1 ] } "
                                               "NormalBinding { value PER_VERTEX_INDEXED } Coordinate3 { point [ 0 0 0, 1 0 0, 0 1 0 ] } "
                                               "IndexedFaceSet { coordIndex [ 0, 1, 2, -1 ] normalIndex [ 0, 9, 0, -1 ] } }\n");
+    model("faceset-rest-too-short", ".iv", "#Inventor V2.1 ascii\nSeparator { Coordinate3 { point [ 0 0 0, 1 0 0 ] } FaceSet { } }\n");
     model("elevation-grid-short", ".wrl", "#VRML V2.0 utf8\nShape { geometry ElevationGrid { xDimension 100 zDimension 100 height [ 1 2 3 ] } }\n");
 }
 
