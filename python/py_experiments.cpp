@@ -3,8 +3,8 @@
 #include "core/experiments/benchmark.h"
 #include "core/experiments/plan_query.h"
 #include "core/planning/sector_space.h"
-#include "core/synergy/sector_partition.h"
 #include "core/synergy/human_likeness.h"
+#include "core/synergy/sector_partition.h"
 #include "python/py_convert.h"
 #include "python/py_scene.h"
 
@@ -93,18 +93,15 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
         if (!sectors.is_none()) {
             if (query.basis) throw InputError("", 0, "sectors", "plans in the sectors' bases: drop basis");
             query.sectors = &sectors.cast<const synergy::SectorPartition&>();
-            const planning::SectorSpace fits(self.scene(), *query.sectors);  // the partition's joints are the scene's
         }
         if (!sectorDraw.is_none()) {
             if (!query.sectors) throw InputError("", 0, "sector_draw", "draws from the sectors' boxes: give sectors");
             query.sectorDraw = planning::sectorDrawFromName(sectorDraw.cast<std::string>(), "sector_draw");
         }
         if (!kernelWidth.is_none()) {
-            if (query.sectorDraw != planning::SectorDraw::Demonstrations || !query.sectors)
-                throw InputError("", 0, "kernel_width", "is the width of the sectors' 'demonstrations' draw: give sectors");
+            if (!query.sectors) throw InputError("", 0, "kernel_width", "widens the draw from the sectors' demonstrations: give sectors");
             query.sectorKernelWidth = kernelWidth.cast<double>();
-            if (!(query.sectorKernelWidth > 0.0 && query.sectorKernelWidth <= 100.0))
-                throw InputError("", 0, "kernel_width", "must be in (0, 100]");
+            planning::checkKernelWidth(query.sectorKernelWidth, query.sectorDraw, "kernel_width");
         }
         return runQuery(self, query, {planner, seed, timeLimit, simplify, params, resolution, humanLikeness, motionOrder, metric});
     }, py::arg("start"), py::arg("goal"), py::arg("planner") = "RRTConnect", py::arg("seed") = 1, py::arg("basis") = py::none(),

@@ -154,9 +154,10 @@ synergy::SectorPca readSectorRuleOptions(const CliArgs& cli, synergy::SectorRule
 
 double readKernelWidth(const CliArgs& cli, planning::SectorDraw draw)
 {
-    if (cli.option("kernel-width") && draw != planning::SectorDraw::Demonstrations)
-        throw InputError("", 0, "--kernel-width", "is the width of --sector-draw demonstrations's kernel");
-    return cli.number("kernel-width", 1.0, 1e-6, 100.0);
+    if (!cli.option("kernel-width")) return 1.0;
+    const double width = cli.number("kernel-width", 1.0, -planning::kMaxKernelWidth, planning::kMaxKernelWidth);
+    planning::checkKernelWidth(width, draw, "--kernel-width");
+    return width;
 }
 
 int runBase(const std::vector<std::string>& args, const Services&)

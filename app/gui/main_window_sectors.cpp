@@ -69,7 +69,7 @@ void MainWindow::buildSectorActions(QMenu* view)
     widthLayout->addWidget(new QLabel(tr("Kernel width × Silverman's rule"), widthRow));
     m_kernelWidth = new QDoubleSpinBox(widthRow);
     m_kernelWidth->setObjectName("sectorKernelWidth");
-    m_kernelWidth->setRange(0.01, 100.0);  // as --kernel-width: (0, 100]
+    m_kernelWidth->setRange(0.01, planning::kMaxKernelWidth);  // as --kernel-width
     m_kernelWidth->setDecimals(2);
     m_kernelWidth->setSingleStep(0.25);
     m_kernelWidth->setValue(1.0);

@@ -48,6 +48,13 @@ SectorDraw effectiveSectorDraw(SectorDraw draw, const synergy::SectorPartition& 
     return draw == SectorDraw::Demonstrations && !partition.hasCoupledPoints() ? SectorDraw::Gaussian : draw;
 }
 
+void checkKernelWidth(double width, SectorDraw draw, const std::string& field)
+{
+    if (draw != SectorDraw::Demonstrations) throw InputError("", 0, field, "is the width of the demonstrations draw's kernel");
+    if (!(width > 0.0 && width <= kMaxKernelWidth))
+        throw InputError("", 0, field, "must be in (0, " + std::to_string(int(kMaxKernelWidth)) + "] (times Silverman's rule)");
+}
+
 SectorDraw sectorDrawFromName(const std::string& name, const std::string& field)
 {
     return valueFromName(name, {SectorDraw::Gaussian, SectorDraw::Uniform, SectorDraw::Demonstrations}, sectorDrawName, field);

@@ -36,6 +36,12 @@ const char* sectorDrawName(SectorDraw draw);
 SectorDraw effectiveSectorDraw(SectorDraw draw, const synergy::SectorPartition& partition);
 /// @throws InputError naming `field` for any other name.
 SectorDraw sectorDrawFromName(const std::string& name, const std::string& field);
+/// The widest kernel a user may ask for, times Silverman's rule.
+inline constexpr double kMaxKernelWidth = 100.0;
+/// A kernel width a user asked for along with `draw` (plan --kernel-width, the study's, Python's
+/// kernel_width): only the demonstrations' draw has a kernel, of a width in (0, kMaxKernelWidth].
+/// @throws InputError naming `field`.
+void checkKernelWidth(double width, SectorDraw draw, const std::string& field);
 
 /// The full space of a mobile dual-arm robot whose arms live in the B_p of the annular sector
 /// its base is in (seed 000, "Motion planning": "each annular sector has a different B_p";
