@@ -25,6 +25,7 @@
 #include <Inventor/nodes/SoQuadMesh.h>
 #include <Inventor/nodes/SoTriangleStripSet.h>
 #include <Inventor/nodes/SoVertexProperty.h>
+#include <Inventor/nodes/SoVertexShape.h>
 #include <Inventor/VRMLnodes/SoVRMLCoordinate.h>
 #include <Inventor/VRMLnodes/SoVRMLElevationGrid.h>
 #include <Inventor/VRMLnodes/SoVRMLIndexedFaceSet.h>
@@ -86,54 +87,78 @@ bool hasIndices(const SoMFInt32& index)
     return false;
 }
 
-/// Normals of an Inventor shape: bound `binding`, `count` of them (0: Coin computes them).
+/// Normals of an Inventor shape: bound `binding`, `count` of them (0: Coin computes them). An
+/// indexed binding reads them through normalIndex, or coordIndex per vertex without one; the
+/// others (and a shape without indices) read one per vertex, face or part in order.
 std::string normalsFit(int binding, long long count, const SoMFInt32* normalIndex, const SoMFInt32* coordIndex, long long vertices,
                        long long faces, long long parts)
 {
     if (count == 0) return {};
+    const bool indexed = binding == SoNormalBinding::PER_VERTEX_INDEXED || binding == SoNormalBinding::PER_FACE_INDEXED ||
+                         binding == SoNormalBinding::PER_PART_INDEXED;
+    if (indexed && normalIndex && hasIndices(*normalIndex)) return indicesWithin(*normalIndex, count, "normalIndex", "normals");
+    long long need = 0;
+    const char* what = "";
     switch (binding) {
     case SoNormalBinding::PER_VERTEX_INDEXED:
-        if (normalIndex && hasIndices(*normalIndex)) return indicesWithin(*normalIndex, count, "normalIndex", "normals");
         if (coordIndex) return indicesWithin(*coordIndex, count, "coordIndex (the normals' indices too)", "normals");
-        return vertices <= count ? "" : "uses " + std::to_string(vertices) + " normals of " + std::to_string(count);
-    case SoNormalBinding::PER_FACE_INDEXED:
-    case SoNormalBinding::PER_PART_INDEXED:
-        if (normalIndex && hasIndices(*normalIndex)) return indicesWithin(*normalIndex, count, "normalIndex", "normals");
         [[fallthrough]];
-    case SoNormalBinding::PER_FACE:
-        if (binding == SoNormalBinding::PER_FACE || binding == SoNormalBinding::PER_FACE_INDEXED)
-            return faces <= count ? "" : std::to_string(faces) + " faces, " + std::to_string(count) + " normals";
-        return parts <= count ? "" : std::to_string(parts) + " parts, " + std::to_string(count) + " normals";
-    case SoNormalBinding::PER_PART:
-        return parts <= count ? "" : std::to_string(parts) + " parts, " + std::to_string(count) + " normals";
     case SoNormalBinding::PER_VERTEX:
-        return vertices <= count ? "" : std::to_string(vertices) + " vertices, " + std::to_string(count) + " normals";
+        need = vertices, what = "vertices";
+        break;
+    case SoNormalBinding::PER_FACE_INDEXED:
+    case SoNormalBinding::PER_FACE:
+        need = faces, what = "faces";
+        break;
+    case SoNormalBinding::PER_PART_INDEXED:
+    case SoNormalBinding::PER_PART:
+        need = parts, what = "parts";
+        break;
     default:
         return {};
     }
+    return need <= count ? "" : std::to_string(need) + " " + what + ", " + std::to_string(count) + " normals";
+}
+
+/// What an Inventor vertex shape draws from: its own vertex property's arrays where it has them,
+/// else the traversal state's.
+struct Sources {
+    long long coords = 0, normals = 0, texture = 0;
+    int normalBinding = 0;
+    std::string why;  ///< a vertexProperty that is no VertexProperty
+};
+
+Sources sourcesOf(SoCallbackAction* action, const SoVertexShape* shape)
+{
+    Sources out;
+    const SoNode* node = shape->vertexProperty.getValue();
+    if (node && !isA(node, SoVertexProperty::getClassTypeId())) {
+        out.why = "vertexProperty is not a VertexProperty";
+        return out;
+    }
+    const auto* vp = static_cast<const SoVertexProperty*>(node);
+    out.coords = vp && vp->vertex.getNum() > 0 ? vp->vertex.getNum() : action->getNumCoordinates();
+    const bool ownNormals = vp && vp->normal.getNum() > 0;
+    out.normals = ownNormals ? vp->normal.getNum() : static_cast<long long>(action->getNumNormals());
+    out.normalBinding = ownNormals ? vp->normalBinding.getValue() : int(action->getNormalBinding());
+    out.texture = vp && vp->texCoord.getNum() > 0 ? vp->texCoord.getNum() : action->getNumTextureCoordinates();
+    return out;
 }
 
 /// An Inventor indexed face or strip set.
 std::string indexedFits(SoCallbackAction* action, const SoIndexedShape* shape, bool strips)
 {
-    const auto* vp = static_cast<const SoVertexProperty*>(shape->vertexProperty.getValue());
-    if (shape->vertexProperty.getValue() && !isA(vp, SoVertexProperty::getClassTypeId()))
-        return "vertexProperty is not a VertexProperty";
-    const bool ownVertices = vp && vp->vertex.getNum() > 0;
-    const long long coords = ownVertices ? vp->vertex.getNum() : action->getNumCoordinates();
-    if (std::string why = indicesWithin(shape->coordIndex, coords, "coordIndex", "coordinates"); !why.empty()) return why;
+    const Sources from = sourcesOf(action, shape);
+    if (!from.why.empty()) return from.why;
+    if (std::string why = indicesWithin(shape->coordIndex, from.coords, "coordIndex", "coordinates"); !why.empty()) return why;
     const Runs runs = runsOf(shape->coordIndex);
-    const bool ownNormals = vp && vp->normal.getNum() > 0;
-    const long long normals = ownNormals ? vp->normal.getNum() : static_cast<long long>(action->getNumNormals());
-    const int binding = ownNormals ? vp->normalBinding.getValue() : int(action->getNormalBinding());
-    if (std::string why = normalsFit(binding, normals, &shape->normalIndex, &shape->coordIndex, runs.entries,
+    if (std::string why = normalsFit(from.normalBinding, from.normals, &shape->normalIndex, &shape->coordIndex, runs.entries,
                                      strips ? runs.triangles : runs.runs, runs.runs);
         !why.empty())
         return why;
-    const long long texture = vp && vp->texCoord.getNum() > 0 ? vp->texCoord.getNum() : action->getNumTextureCoordinates();
-    if (texture > 0) {
+    if (from.texture > 0) {
         const SoMFInt32& index = hasIndices(shape->textureCoordIndex) ? shape->textureCoordIndex : shape->coordIndex;
-        if (std::string why = indicesWithin(index, texture, "textureCoordIndex", "texture coordinates"); !why.empty()) return why;
+        if (std::string why = indicesWithin(index, from.texture, "textureCoordIndex", "texture coordinates"); !why.empty()) return why;
     }
     return {};
 }
@@ -174,10 +199,9 @@ Listed listedVertices(const SoMFInt32& numVertices, bool strips, std::string& wh
 /// An Inventor face set, strip set or quad mesh, its vertices from startIndex on.
 std::string nonIndexedFits(SoCallbackAction* action, const SoNonIndexedShape* shape, Listed used, bool strips)
 {
-    const auto* vp = static_cast<const SoVertexProperty*>(shape->vertexProperty.getValue());
-    if (shape->vertexProperty.getValue() && !isA(vp, SoVertexProperty::getClassTypeId()))
-        return "vertexProperty is not a VertexProperty";
-    const long long coords = vp && vp->vertex.getNum() > 0 ? vp->vertex.getNum() : action->getNumCoordinates();
+    const Sources from = sourcesOf(action, shape);
+    if (!from.why.empty()) return from.why;
+    const long long coords = from.coords;
     const long long start = shape->startIndex.getValue();
     if (start < 0 || start > coords) return "startIndex " + std::to_string(start) + " is outside the " + std::to_string(coords) + " coordinates";
     if (used.rest) {
@@ -191,17 +215,11 @@ std::string nonIndexedFits(SoCallbackAction* action, const SoNonIndexedShape* sh
     if (start + used.vertices > coords)
         return "uses " + std::to_string(used.vertices) + " vertices from " + std::to_string(start) + ", of " + std::to_string(coords) +
                " coordinates";
-    const bool ownNormals = vp && vp->normal.getNum() > 0;
-    const long long normals = ownNormals ? vp->normal.getNum() : static_cast<long long>(action->getNumNormals());
-    int binding = ownNormals ? vp->normalBinding.getValue() : int(action->getNormalBinding());
-    if (binding == SoNormalBinding::PER_VERTEX_INDEXED) binding = SoNormalBinding::PER_VERTEX;  // not indexed: in order
-    if (binding == SoNormalBinding::PER_FACE_INDEXED) binding = SoNormalBinding::PER_FACE;
-    if (binding == SoNormalBinding::PER_PART_INDEXED) binding = SoNormalBinding::PER_PART;
-    if (std::string why = normalsFit(binding, normals, nullptr, nullptr, start + used.vertices, used.faces, used.parts); !why.empty())
+    if (std::string why = normalsFit(from.normalBinding, from.normals, nullptr, nullptr, start + used.vertices, used.faces, used.parts);
+        !why.empty())
         return why;
-    const long long texture = vp && vp->texCoord.getNum() > 0 ? vp->texCoord.getNum() : action->getNumTextureCoordinates();
-    if (texture > 0 && start + used.vertices > texture)
-        return "uses " + std::to_string(start + used.vertices) + " texture coordinates of " + std::to_string(texture);
+    if (from.texture > 0 && start + used.vertices > from.texture)
+        return "uses " + std::to_string(start + used.vertices) + " texture coordinates of " + std::to_string(from.texture);
     return {};
 }
 
