@@ -4,6 +4,7 @@
 #include "core/planning/planner_registry.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_loader.h"
+#include "widgets/plots/plot_canvas.h"
 #include "widgets/plots/synergy_plots.h"
 #include "widgets/animation_bar.h"
 #include "widgets/joint_panel.h"
@@ -95,6 +96,38 @@ private slots:
         QCOMPARE(plots::heatmapCellAt(size, n, origin + QPointF(0.5 * w, 3.5 * h)), std::make_pair(3, 0));
         QCOMPARE(plots::heatmapCellAt(size, n, origin + QPointF(4.5 * w, 0.5 * h)), std::make_pair(-1, -1));
         QCOMPARE(plots::heatmapCellAt(size, n, origin - QPointF(1, 1)), std::make_pair(-1, -1));
+    }
+
+    void plotTitlesAndLabelsFitTheFigure()
+    {
+        const QString title = "Variance per PMD: pre-grasp synergies of the right hand, 16 joints";
+        {
+            QImage wide(1200, 400, QImage::Format_ARGB32);
+            plots::PlotCanvas canvas(wide, title);
+            QCOMPARE(canvas.titlePixelSize(), 18);
+            QCOMPARE(canvas.shownTitle(), title);
+        }
+        QImage narrow(300, 200, QImage::Format_ARGB32);
+        plots::PlotCanvas canvas(narrow, title);
+        QCOMPARE(canvas.titlePixelSize(), 12);
+        QVERIFY(canvas.shownTitle().endsWith(QChar(0x2026)));
+        QFont font = canvas.painter().font();
+        font.setBold(true);
+        font.setPixelSize(12);
+        QVERIFY(QFontMetrics(font).horizontalAdvance(canvas.shownTitle()) <= 300 - 16);
+        // a title that fits once smaller is set smaller, not elided
+        QImage middle(420, 200, QImage::Format_ARGB32);
+        const QString shorter = "Variance per PMD: pre-grasp synergies, 16 joints";
+        plots::PlotCanvas smaller(middle, shorter);
+        QVERIFY(smaller.titlePixelSize() < 18);
+        QCOMPARE(smaller.shownTitle(), shorter);
+
+        // tick labels: every one while they fit, else every step-th
+        QCOMPARE(plots::labelStep(14, 40), 1);
+        QCOMPARE(plots::labelStep(14, 20), 1);
+        QCOMPARE(plots::labelStep(14, 19.9), 2);
+        QCOMPARE(plots::labelStep(14, 7), 3);
+        QCOMPARE(plots::labelStep(14, 0), 1);
     }
 
     void resultsModelSortsByValue()

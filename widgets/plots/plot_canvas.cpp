@@ -5,6 +5,7 @@
 #include <QFontMetrics>
 #include <QGuiApplication>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -43,11 +44,19 @@ PlotCanvas::PlotCanvas(QPaintDevice& device, const QString& title) : m_width(dev
     const int room = width - 16;
     while (font.pixelSize() > 12 && QFontMetrics(font).horizontalAdvance(title) > room) font.setPixelSize(font.pixelSize() - 1);
     m_painter.setFont(font);
-    m_painter.drawText(QRectF(0, 8, width, 30), Qt::AlignCenter, QFontMetrics(font).elidedText(title, Qt::ElideRight, room));
+    m_titlePixelSize = font.pixelSize();
+    m_shownTitle = QFontMetrics(font).elidedText(title, Qt::ElideRight, room);
+    m_painter.drawText(QRectF(0, 8, width, 30), Qt::AlignCenter, m_shownTitle);
     font.setPixelSize(13);
     font.setBold(false);
     m_painter.setFont(font);
     m_area = QRectF(80, 50, width - 120, height - 110);
+}
+
+int labelStep(double labelAdvance, double spacing)
+{
+    if (!(spacing > 0)) return 1;
+    return std::max(1, int(std::ceil((labelAdvance + 6) / spacing)));
 }
 
 void PlotCanvas::setAxes(double xMin, double xMax, double yMin, double yMax, const QString& xLabel,

@@ -27,13 +27,23 @@ public:
 
     int width() const { return m_width; }
     int height() const { return m_height; }
+    /// The title as drawn: set smaller (from 18 down to 12 px) until it fits the figure's width
+    /// less 16 px, then elided.
+    const QString& shownTitle() const { return m_shownTitle; }
+    int titlePixelSize() const { return m_titlePixelSize; }
 
 private:
     QPainter m_painter;
     int m_width = 0, m_height = 0;
+    QString m_shownTitle;
+    int m_titlePixelSize = 18;
     QRectF m_area;
     double m_xMin = 0, m_xMax = 1, m_yMin = 0, m_yMax = 1;
 };
+
+/// Every how many ticks a label of `labelAdvance` pixels fits beside the next one, with ticks
+/// `spacing` pixels apart (1: every tick; labels keep 6 px between them).
+int labelStep(double labelAdvance, double spacing);
 
 /// Paints `paint` on a white image of the given size and writes it as PNG.
 /// @throws InputError naming the path on failure.

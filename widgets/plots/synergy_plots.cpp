@@ -36,8 +36,7 @@ void paintVarianceSpectrum(QPaintDevice& device, const synergy::SynergyBasis& ba
     canvas.setAxes(0.5, m + 0.5, 0.0, 100.0, "PMD", "variance [%]", 0, 5);
     auto& p = canvas.painter();
     // every PMD's number while they fit side by side, else every step-th (and the first)
-    const double spacing = canvas.area().width() / m;
-    const int step = std::max(1, int(std::ceil((p.fontMetrics().horizontalAdvance(QString::number(m)) + 6) / spacing)));
+    const int step = labelStep(p.fontMetrics().horizontalAdvance(QString::number(m)), canvas.area().width() / m);
     for (int j = 1; j <= m; ++j) {
         if (j != 1 && j % step != 0) continue;
         const QPointF tick = canvas.map(j, 0.0);
