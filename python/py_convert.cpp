@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <sstream>
 
 namespace sinergia::python {
 
@@ -25,9 +26,52 @@ RowArray configurationRows(const py::handle& value, int dof, const std::string& 
 Eigen::VectorXd configurationArg(const scene::Scene& scene, const py::handle& value, const std::string& field)
 {
     if (py::isinstance<py::str>(value)) return scene.parseConfiguration(value.cast<std::string>(), field);
-    const RowArray array = configurationRows(value, scene.dofCount(), field);
-    if (array.ndim() != 1) throw InputError("", 0, field, "expected one configuration, got " + std::to_string(array.shape(0)));
-    return Eigen::Map<const Eigen::VectorXd>(array.data(), scene.dofCount());
+    return vectorArg(value, scene.dofCount(), field);
+}
+
+Eigen::VectorXd vectorArg(const py::handle& value, Eigen::Index size, const std::string& field)
+{
+    const RowArray array = RowArray::ensure(value);
+    if (!array) throw InputError("", 0, field, "expected an array of " + std::to_string(size) + " values");
+    if (array.ndim() != 1 || array.shape(0) != size) {
+        std::string shape;
+        for (py::ssize_t d = 0; d < array.ndim(); ++d) shape += (d ? ", " : "") + std::to_string(array.shape(d));
+        throw InputError("", 0, field, "expected shape (" + std::to_string(size) + ",), got (" + shape + (array.ndim() == 1 ? ",)" : ")"));
+    }
+    const Eigen::Map<const Eigen::VectorXd> v(array.data(), size);
+    if (!v.allFinite()) throw InputError("", 0, field, "values must be finite");
+    return v;
+}
+
+double numberArg(double value, double lo, double hi, const std::string& field)
+{
+    if (!(value >= lo && value <= hi)) {
+        std::ostringstream text;
+        text << "must be in [" << lo << ", " << hi << "], got " << value;
+        throw InputError("", 0, field, text.str());
+    }
+    return value;
+}
+
+long long integerArg(const py::handle& value, long long lo, long long hi, const std::string& field)
+{
+    // a Python int or anything that is one (numpy's integers: __index__), not a bool
+    if (py::isinstance<py::bool_>(value) || !PyIndex_Check(value.ptr()))
+        throw InputError("", 0, field, "expected a whole number, got " + std::string(py::str(py::type::of(value).attr("__name__"))));
+    PyObject* index = PyNumber_Index(value.ptr());
+    if (!index) throw py::error_already_set();
+    // compared as Python ints: no overflow for any size
+    const py::int_ number = py::reinterpret_steal<py::int_>(index);
+    if (number < py::int_(lo) || number > py::int_(hi))
+        throw InputError("", 0, field, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::string(py::str(value)));
+    return number.cast<long long>();
+}
+
+std::string textArg(const py::handle& value, const std::string& field)
+{
+    if (!py::isinstance<py::str>(value))
+        throw py::type_error("'" + field + "': expected text, got " + std::string(py::str(py::type::of(value).attr("__name__"))));
+    return value.cast<std::string>();
 }
 
 py::array_t<double> rowsToArray(const std::vector<Eigen::VectorXd>& rows, Eigen::Index cols)

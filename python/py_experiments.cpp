@@ -1,4 +1,6 @@
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
+#include "core/demos/virtual_demonstrator.h"
 #include "core/demos/task_basis.h"
 #include "core/experiments/benchmark.h"
 #include "core/experiments/plan_query.h"
@@ -17,7 +19,7 @@ namespace {
 /// The planner settings every plan call takes.
 struct PlanSettings {
     std::string planner;
-    std::uint32_t seed;
+    py::object seed;
     double timeLimit;
     bool simplify;
     py::dict params;
@@ -44,22 +46,19 @@ py::tuple runQuery(PyScene& self, experiments::PlanQuery& query, const PlanSetti
 {
     query.plan.planner = settings.planner;
     query.plan.params = paramsArg(settings.params);
-    query.plan.seed = settings.seed;
-    query.plan.timeLimit = settings.timeLimit;
+    query.plan.seed = std::uint32_t(integerArg(settings.seed, 0, limits::kMaxSeed, "seed"));
+    query.plan.timeLimit = numberArg(settings.timeLimit, limits::kMinTimeLimit, limits::kMaxTimeLimit, "time_limit");
     query.plan.simplify = settings.simplify;
-    if (!(settings.timeLimit > 0.0)) throw InputError("", 0, "time_limit", "must be positive");
-    if (settings.resolution < 0.0) throw InputError("", 0, "resolution", "must not be negative");
+    // 0: the scene's motion resolution
+    if (settings.resolution != 0.0) numberArg(settings.resolution, limits::kMinMotionResolution, limits::kMaxMotionResolution, "resolution");
     query.motionResolution = settings.resolution;
     query.plan.motionOrder = planning::motionCheckOrderFromName(settings.motionOrder, "motion_order");
     query.plan.metric = planning::jointMetricFromName(settings.metric, "metric");
     query.partition = settings.humanLikeness ? self.freePartition() : nullptr;
     self.planners().resolveParams(query.plan.planner, query.plan.params);  // bad input before any work
 
-    experiments::PlanOutcome outcome;
-    {
-        py::gil_scoped_release release;
-        outcome = experiments::runPlanQuery(self.scene(), self.planners(), query);
-    }
+    const experiments::PlanOutcome outcome = runInterruptible(
+        [&](const StopToken& stop) { return experiments::runPlanQuery(self.scene(), self.planners(), query, stop); });
     nlohmann::json metrics = outcome.metrics;
     metrics["status"] = planning::planStatusName(outcome.status);
     metrics["solved"] = outcome.solved();
@@ -70,36 +69,40 @@ py::tuple runQuery(PyScene& self, experiments::PlanQuery& query, const PlanSetti
     return py::make_tuple(rowsToArray(outcome.path.waypoints, self.scene().dofCount()), jsonToPython(metrics));
 }
 
-const synergy::SynergyBasis* basisArg(const py::object& basis)
+/// The basis argument (None: none), and the PMDs of it to plan in (0: its q).
+const synergy::SynergyBasis* basisArg(const py::object& basis, const py::handle& pmds, int& planned)
 {
-    return basis.is_none() ? nullptr : &basis.cast<const synergy::SynergyBasis&>();
+    const synergy::SynergyBasis* b = basis.is_none() ? nullptr : &objectArg<synergy::SynergyBasis>(basis, "sinergia.Basis", "basis");
+    planned = int(integerArg(pmds, 0, b ? b->dimension() : limits::kMaxJoints, "pmds"));
+    return b;
 }
 
 }  // namespace
 
 void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
 {
-    scene.def("plan", [](PyScene& self, const py::handle& start, const py::handle& goal, const std::string& planner, std::uint32_t seed,
-                         const py::object& basis, int pmds, double timeLimit, bool simplify, const py::dict& params, double resolution,
+    scene.def("plan", [](PyScene& self, const py::handle& start, const py::handle& goal, const std::string& planner, const py::object& seed,
+                         const py::object& basis, const py::handle& pmds, double timeLimit, bool simplify, const py::dict& params, double resolution,
                          bool humanLikeness, const std::string& motionOrder, const std::string& metric, const py::object& sectors,
                          const py::object& sectorDraw, const py::object& kernelWidth) {
         experiments::PlanQuery query;
         query.kind = experiments::PlanQuery::Kind::PointToPoint;
         query.start = configurationArg(self.scene(), start, "start");
         query.goal = configurationArg(self.scene(), goal, "goal");
-        query.basis = basisArg(basis);
-        query.pmds = pmds;
+        query.basis = basisArg(basis, pmds, query.pmds);
         // a mobile base: the arms in the synergies of the annular sector the base is in (plan --sectors)
         if (!sectors.is_none()) {
             if (query.basis) throw InputError("", 0, "sectors", "plans in the sectors' bases: drop basis");
-            query.sectors = &sectors.cast<const synergy::SectorPartition&>();
+            query.sectors = &objectArg<synergy::SectorPartition>(sectors, "sinergia.SectorPartition (load_sectors)", "sectors");
         }
         if (!sectorDraw.is_none()) {
             if (!query.sectors) throw InputError("", 0, "sector_draw", "draws from the sectors' boxes: give sectors");
-            query.sectorDraw = planning::sectorDrawFromName(sectorDraw.cast<std::string>(), "sector_draw");
+            query.sectorDraw = planning::sectorDrawFromName(textArg(sectorDraw, "sector_draw"), "sector_draw");
         }
         if (!kernelWidth.is_none()) {
             if (!query.sectors) throw InputError("", 0, "kernel_width", "widens the draw from the sectors' demonstrations: give sectors");
+            if (!py::isinstance<py::float_>(kernelWidth) && !py::isinstance<py::int_>(kernelWidth))
+                throw py::type_error("'kernel_width': expected a number, got " + std::string(py::str(py::type::of(kernelWidth).attr("__name__"))));
             query.sectorKernelWidth = kernelWidth.cast<double>();
             planning::checkKernelWidth(query.sectorKernelWidth, query.sectorDraw, "kernel_width");
         }
@@ -110,39 +113,45 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
        py::arg("sectors") = py::none(), py::arg("sector_draw") = py::none(), py::arg("kernel_width") = py::none(),
        "Plans start -> goal (names or arrays) as sinergia-cli plan does: (path (k, dof), metrics dict).\n"
        "With a basis, in its B_q (pmds of them, 0: its q) from the start's projection to the goal's, joined by\n"
-       "straight segments. The path is empty unless a solution was found (metrics['status']). Same seed, same\n"
-       "path. Q_P against the scene's Free-movement partition when it names one and human_likeness is set.\n"
+       "straight segments. metrics['solved'] says whether the path reaches the goal: with status 'approximate' (point\n"
+       "to point, no basis or sectors, as plan --out keeps it) the path is the nearest the planner came; otherwise it is\n"
+       "empty unless solved. Same seed, same path; Ctrl-C stops the planning (KeyboardInterrupt). time_limit [s] in\n"
+       "[0.001, 1e6]; resolution [rad] 0 (the scene's) or in [1e-4, 10]; seed in [0, 2^32 - 1]. Q_P against the scene's Free-movement partition when it names one and human_likeness is set.\n"
        "motion_order: 'halving' (the end first, then coarse to fine) or 'in-order' (the same plan, more checks).\n"
        "metric: 'radians', or 'ranges' (nearest nodes and the range over the joints each divided by its range).\n"
        "sectors: a SectorPartition (load_sectors) of a mobile base: the arms in the synergies of the sector the base\n"
        "is in (plan --sectors); sector_draw 'demonstrations' (default), 'gaussian' or 'uniform'; kernel_width the\n"
        "demonstrations' kernel times Silverman's rule (default 1).");
-    scene.def("plan_task", [](PyScene& self, const std::string& task, const py::object& basis, int pmds, int queries, int select,
-                              int threads, const std::string& planner, std::uint32_t seed, double timeLimit, const py::dict& params,
+    scene.def("plan_task", [](PyScene& self, const std::string& task, const py::object& basis, const py::handle& pmds,
+                              const py::handle& queries, const py::handle& select, const py::handle& threads, const std::string& planner,
+                              const py::object& seed, double timeLimit, const py::dict& params,
                               double resolution, bool humanLikeness, const std::string& motionOrder, const std::string& metric) {
         if (!self.scene().task(task)) throw InputError("", 0, "task", "no task '" + task + "' in the scene");
         experiments::PlanQuery query;
         query.kind = experiments::PlanQuery::Kind::Task;
         query.task = task;
-        query.basis = basisArg(basis);
-        query.pmds = pmds;
-        query.threads = threads;
-        query.queries.sampled = queries;
-        query.queries.selected = select;
+        query.basis = basisArg(basis, pmds, query.pmds);
+        query.threads = int(integerArg(threads, 0, limits::kMaxThreads, "threads"));
+        query.queries.sampled = int(integerArg(queries, 1, limits::kMaxQueries, "queries"));
+        query.queries.selected = int(integerArg(select, 1, limits::kMaxQueries, "select"));
         return runQuery(self, query, {planner, seed, timeLimit, false, params, resolution, humanLikeness, motionOrder, metric});
     }, py::arg("task"), py::arg("basis") = py::none(), py::arg("pmds") = 0, py::arg("queries") = 100, py::arg("select") = 10,
-       py::arg("threads") = 1, py::arg("planner") = "RRTConnect", py::arg("seed") = 1, py::arg("time_limit") = 10.0,
+       py::arg("threads") = 0, py::arg("planner") = "RRTConnect", py::arg("seed") = 1, py::arg("time_limit") = 10.0,
        py::arg("params") = py::dict(), py::arg("resolution") = 0.0, py::arg("human_likeness") = true,
        py::arg("motion_order") = "halving", py::arg("metric") = "radians",
-       "Plans a task's queries (seed 001, §III-B) as sinergia-cli plan --task does: (path, metrics).");
-    scene.def("demonstrate", [](PyScene& self, const std::string& task, int operators, int executions, std::uint32_t seed,
-                                bool collisionAware) {
+       "Plans a task's queries (seed 001, §III-B) as sinergia-cli plan --task does: (path, metrics). It samples\n"
+       "`queries` start/goal pairs of the task (1 to 100000), keeps the `select` nearest the basis's B_q (or the\n"
+       "first ones, without a basis), and plans them on `threads` threads (0: every core; the same paths for any\n"
+       "number), the first solved returned. pmds: PMDs of the basis (0: its q). Ctrl-C stops it.");
+    scene.def("demonstrate", [](PyScene& self, const std::string& task, const py::handle& operators, const py::handle& executions,
+                                const py::handle& seed, bool collisionAware) {
         const scene::TaskDefinition* definition = self.scene().task(task);
         if (!definition) throw InputError("", 0, "task", "no task '" + task + "' in the scene");
         demos::DemonstratorOptions options;
-        options.operators = operators;
-        options.executions = executions;
-        options.seed = seed;
+        options.operators = int(integerArg(operators, 1, limits::kMaxOperators, "operators"));
+        options.executions = int(integerArg(executions, 1, limits::kMaxExecutions, "executions"));
+        demos::checkDemonstratorCounts(options, "executions");
+        options.seed = std::uint32_t(integerArg(seed, 0, limits::kMaxSeed, "seed"));
         demos::MappingResult mapping;
         synergy::SynergyBasis basis;
         {
@@ -152,7 +161,8 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
         return py::make_tuple(Eigen::MatrixXd(std::move(mapping.joints.samples)), std::move(basis));
     }, py::arg("task"), py::arg("operators") = 3, py::arg("executions") = 10, py::arg("seed") = 1, py::arg("collision_aware") = true,
        "The virtual demonstrator's executions of a task mapped onto the arms (sinergia-cli demo record + demo map):\n"
-       "(joint samples (n, dof), the task's basis).");
+       "(joint samples (n, dof), the task's basis). operators 1 to 100, executions per operator 1 to 1000, at most\n"
+       "1000 executions in all.");
     scene.def("human_likeness", [](PyScene& self, const py::handle& path) {
         const synergy::VelocityPartition* partition = self.freePartition();
         if (!partition) throw InputError(self.scene().sourcePath(), 0, "velocity_partition", "the scene names no velocity partition");
@@ -160,25 +170,31 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
         std::vector<Eigen::VectorXd> waypoints;
         for (py::ssize_t i = 0; rows.ndim() == 2 && i < rows.shape(0); ++i)
             waypoints.emplace_back(Eigen::Map<const Eigen::VectorXd>(rows.data(i, 0), self.scene().dofCount()));
-        return humanLikenessDict(synergy::humanLikeness(*partition, waypoints, self.scene().jointNames()));
-    }, py::arg("path"), "Q_P of a (k, dof) path against the scene's Free-movement partition (seed 000).");
-
-    m.def("run_benchmark", [](const std::string& path, int runs, double timeLimit) {
-        experiments::Experiment experiment = experiments::readExperiment(path);
-        if (runs > 0) experiment.runs = runs;
-        if (timeLimit > 0.0) experiment.timeLimit = timeLimit;
-        const planning::PlannerRegistry registry = planning::PlannerRegistry::withOmplPlanners();
-        std::vector<experiments::RunRecord> records;
+        synergy::HumanLikeness h;
         {
             py::gil_scoped_release release;
-            records = experiments::runExperiment(experiment, registry);
+            h = synergy::humanLikeness(*partition, waypoints, self.scene().jointNames());
         }
+        return humanLikenessDict(h);
+    }, py::arg("path"), "Q_P of a (k, dof) path against the scene's Free-movement partition (seed 000).");
+
+    m.def("run_benchmark", [](const std::string& path, const py::handle& runs, double timeLimit) {
+        experiments::Experiment experiment = experiments::readExperiment(path);
+        if (const long long n = integerArg(runs, 0, limits::kMaxExperimentRuns, "runs"); n > 0) experiment.runs = int(n);
+        if (double(experiment.cases.size()) * double(experiment.runs) > double(limits::kMaxExperimentRuns))
+            throw InputError("", 0, "runs", std::to_string(experiment.cases.size()) + " cases x " + std::to_string(experiment.runs) +
+                                                " runs is more than " + std::to_string(limits::kMaxExperimentRuns) + " runs (the limit)");
+        // 0: the file's
+        if (timeLimit != 0.0) experiment.timeLimit = numberArg(timeLimit, limits::kMinTimeLimit, limits::kMaxTimeLimit, "time_limit");
+        const planning::PlannerRegistry registry = planning::PlannerRegistry::withOmplPlanners();
+        const std::vector<experiments::RunRecord> records = runInterruptible(
+            [&](const StopToken& stop) { return experiments::runExperiment(experiment, registry, {}, {}, stop); });
         nlohmann::json list = nlohmann::json::array();
         for (const auto& r : records) list.push_back(r.toJson());
         return jsonToPython(list);
     }, py::arg("experiment"), py::arg("runs") = 0, py::arg("time_limit") = 0.0,
        "Runs a benchmark experiment file (sinergia-cli bench; Table II): one dict per run. runs and time_limit\n"
-       "override the file's when positive.");
+       "override the file's when not 0 (at most 1e6 runs in all; a limit in [0.001, 1e6] s). Ctrl-C stops it.");
 }
 
 }  // namespace sinergia::python

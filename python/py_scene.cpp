@@ -95,6 +95,8 @@ Eigen::Isometry3d poseArg(const py::handle& value)
         throw InputError("", 0, "pose", "expected a 4x4 homogeneous matrix");
     Eigen::Matrix4d m = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(array.data());
     if (!m.allFinite()) throw InputError("", 0, "pose", "values must be finite");
+    if ((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-9)
+        throw InputError("", 0, "pose", "the last row of a homogeneous matrix is [0, 0, 0, 1] (a transposed pose?)");
     const Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
     if (!(r.transpose() * r).isApprox(Eigen::Matrix3d::Identity(), 1e-6) || r.determinant() < 0)
         throw InputError("", 0, "pose", "the rotation is not orthonormal");
@@ -108,18 +110,20 @@ Eigen::Isometry3d poseArg(const py::handle& value)
 
 py::class_<PyScene> bindScene(py::module_& m)
 {
-    py::class_<PyScene> cls(m, "Scene", "A scene (YAML, or a bare URDF) with its collision world; see load_scene.");
+    py::class_<PyScene> cls(m, "Scene", "A scene (YAML, a bare URDF or a Kautham problem) with its collision world; see load_scene.");
     m.def("load_scene", [](const std::string& path) { return std::make_unique<PyScene>(path); }, py::arg("path"),
-          "Loads a YAML scene or a bare URDF (that robot at the origin, its zero configuration named 'zero').\n"
+          "Loads a YAML scene, a bare URDF (that robot at the origin, its zero configuration named 'zero') or a Kautham\n"
+          "problem (.xml; its robots, obstacles, controls and queries, as sinergia-cli reads it).\n"
           "Raises InputError naming the file, line and field.");
-    cls.def_property_readonly("name", [](const PyScene& s) { return s.scene().name(); })
-        .def_property_readonly("path", [](const PyScene& s) { return s.scene().sourcePath(); })
-        .def_property_readonly("dof", [](const PyScene& s) { return s.scene().dofCount(); })
+    cls.def_property_readonly("name", [](const PyScene& s) { return s.scene().name(); }, "The scene's name.")
+        .def_property_readonly("path", [](const PyScene& s) { return s.scene().sourcePath(); }, "The file it was loaded from.")
+        .def_property_readonly("dof", [](const PyScene& s) { return s.scene().dofCount(); }, "The number of joints planned (all robots').")
         .def_property_readonly("joint_names", [](const PyScene& s) { return s.scene().jointNames(); },
                                "Joint names qualified by robot ('left/shoulder_pan_joint').")
         .def_property_readonly("lower", [](const PyScene& s) { return Eigen::VectorXd(s.scene().lowerLimits()); }, "[rad or m]")
         .def_property_readonly("upper", [](const PyScene& s) { return Eigen::VectorXd(s.scene().upperLimits()); }, "[rad or m]")
-        .def_property_readonly("velocity_limits", [](const PyScene& s) { return Eigen::VectorXd(s.scene().velocityLimits()); })
+        .def_property_readonly("velocity_limits", [](const PyScene& s) { return Eigen::VectorXd(s.scene().velocityLimits()); },
+                               "[rad/s or m/s] per joint")
         .def_property_readonly("motion_resolution", [](const PyScene& s) { return s.scene().motionResolution(); }, "[rad]")
         .def_property_readonly("configurations", [](const PyScene& s) { return configurationsDict(s.scene()); },
                                "Named configurations: name -> (dof,) array, in file order.")
@@ -127,16 +131,16 @@ py::class_<PyScene> bindScene(py::module_& m)
             std::vector<std::string> names;
             for (const auto& r : s.scene().robots()) names.push_back(r.name);
             return names;
-        })
+        }, "The robots' names, in joint order.")
         .def_property_readonly("tasks", [](const PyScene& s) {
             std::vector<std::string> names;
             for (const auto& t : s.scene().tasks()) names.push_back(t.name);
             return names;
-        })
+        }, "The scene's tasks (plan_task, demonstrate).")
         .def("configuration", [](const PyScene& s, const py::handle& q) { return configurationArg(s.scene(), q, "q"); },
              py::arg("q"), "A configuration from a name, 'v1,...,vn' text or an array.")
         .def("within_limits", [](const PyScene& s, const py::handle& q) { return s.scene().withinLimits(configurationArg(s.scene(), q, "q")); },
-             py::arg("q"))
+             py::arg("q"), "True when every joint of q is within its limits.")
         .def("in_collision", &inCollision, py::arg("q"),
              "Collision (limits not checked) of one (dof,) configuration -> bool, or of (n, dof) rows -> bool array.\n"
              "One collision context, the GIL released.")
@@ -156,7 +160,7 @@ py::class_<PyScene> bindScene(py::module_& m)
             const Eigen::VectorXd v = configurationArg(s.scene(), q, "q");
             const collision::DistanceReport r = s.distance(v);
             return std::make_pair(r.first, r.second);
-        }, py::arg("q"))
+        }, py::arg("q"), "The pair of bodies (name, name) at the minimum distance at q.")
         .def("fk", [](const PyScene& s, const py::handle& q, const std::string& link) {
             const scene::LinkRef ref = scene::findLink(s.scene(), link, "link");
             return Eigen::Matrix4d(scene::linkPose(s.scene(), configurationArg(s.scene(), q, "q"), ref).matrix());

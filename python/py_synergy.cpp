@@ -1,4 +1,5 @@
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/synergy/human_likeness.h"
 #include "core/synergy/likeness.h"
 #include "core/synergy/sector_partition.h"
@@ -10,6 +11,8 @@
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
+
+#include <limits>
 
 namespace sinergia::python {
 namespace {
@@ -66,23 +69,30 @@ py::dict humanLikenessDict(const synergy::HumanLikeness& h)
 
 void bindSynergy(py::module_& m)
 {
-    py::class_<SynergyBasis>(m, "Basis", "A synergy basis S = (mu, [sigma_1 u_1 ... sigma_m u_m]) (seed 001, §III-A).")
-        .def(py::init<>())
-        .def_readwrite("joint_names", &SynergyBasis::jointNames)
-        .def_readwrite("mean", &SynergyBasis::mean, "mu [rad]")
-        .def_readwrite("sigma", &SynergyBasis::sigma, "standard deviations along the PMDs, descending [rad]")
-        .def_readwrite("vectors", &SynergyBasis::vectors, "column j is the unit PMD u_j")
-        .def_readwrite("variance_fraction", &SynergyBasis::varianceFraction)
-        .def_readwrite("samples", &SynergyBasis::samples)
-        .def_readwrite("alpha", &SynergyBasis::alpha)
-        .def_readwrite("beta", &SynergyBasis::beta)
-        .def_readwrite("q", &SynergyBasis::q, "PMDs kept")
-        .def_readwrite("lam", &SynergyBasis::lambda, "box half-side in units of sigma (lambda)")
-        .def_readwrite("data_hash", &SynergyBasis::dataHash)
-        .def_readwrite("name", &SynergyBasis::name)
-        .def_property_readonly("dimension", &SynergyBasis::dimension)
-        .def_property_readonly("covariance", &SynergyBasis::covariance)
-        .def_property_readonly("total_variance", &SynergyBasis::totalVariance)
+    // the arrays are read-only: a basis is what its PCA gave (or its file held), so that every
+    // use of it (likeness, planning, save) can rely on its sizes; q and lam are set with checks
+    py::class_<SynergyBasis>(m, "Basis",
+                             "A synergy basis S = (mu, [sigma_1 u_1 ... sigma_m u_m]) (seed 001, §III-A), from synergy_basis or\n"
+                             "load_basis. Its arrays are read-only; q, lam and name may be set.")
+        .def_readonly("joint_names", &SynergyBasis::jointNames, "The m joints, in the order of mean and vectors' rows.")
+        .def_readonly("mean", &SynergyBasis::mean, "mu (m,) [rad]")
+        .def_readonly("sigma", &SynergyBasis::sigma, "standard deviations along the PMDs, descending (m,) [rad]")
+        .def_readonly("vectors", &SynergyBasis::vectors, "(m, m): column j is the unit PMD u_j")
+        .def_readonly("variance_fraction", &SynergyBasis::varianceFraction, "sigma_j^2 / sum sigma_k^2 (m,)")
+        .def_readonly("samples", &SynergyBasis::samples, "The number of samples of the PCA.")
+        .def_readonly("alpha", &SynergyBasis::alpha, "1 - alpha: the confidence of the box lambda")
+        .def_readonly("beta", &SynergyBasis::beta, "1 - beta: the variance share that sets q")
+        .def_property("q", [](const SynergyBasis& b) { return b.q; },
+                      [](SynergyBasis& b, const py::handle& q) { b.q = int(integerArg(q, 1, b.dimension(), "q")); },
+                      "PMDs kept, in [1, m]")
+        .def_property("lam", [](const SynergyBasis& b) { return b.lambda; },
+                      [](SynergyBasis& b, double lam) { b.lambda = numberArg(lam, 1e-9, 100.0, "lam"); },
+                      "The box half-side in units of sigma (lambda), in (0, 100]")
+        .def_readonly("data_hash", &SynergyBasis::dataHash, "A hash of the samples (empty when unknown).")
+        .def_readwrite("name", &SynergyBasis::name, "The basis's name (its task's).")
+        .def_property_readonly("dimension", &SynergyBasis::dimension, "m, the number of joints")
+        .def_property_readonly("covariance", &SynergyBasis::covariance, "The (m, m) covariance the basis spans.")
+        .def_property_readonly("total_variance", &SynergyBasis::totalVariance, "sum sigma_j^2 [rad^2]")
         .def("save", [](const SynergyBasis& b, const std::string& path) { synergy::writeBasisJson(path, b); }, py::arg("path"),
              "Writes the basis file (JSON, atomically), as sinergia-cli synergies compute does.")
         .def("__repr__", [](const SynergyBasis& b) {
@@ -93,55 +103,77 @@ void bindSynergy(py::module_& m)
     m.def("synergy_basis", [](const py::handle& samples, const py::object& jointNames, double alpha, double beta, const std::string& name) {
         const RowArray rows = RowArray::ensure(samples);
         if (!rows || rows.ndim() != 2) throw InputError("", 0, "samples", "expected an (n, m) array");
+        if (rows.shape(1) < 1 || rows.shape(1) > limits::kMaxJoints)
+            throw InputError("", 0, "samples", "expected 1 to " + std::to_string(limits::kMaxJoints) + " columns (joints), got " +
+                                                   std::to_string(rows.shape(1)));
         synergy::JointTable table;
         table.samples = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
             rows.data(), rows.shape(0), rows.shape(1));
-        if (!table.samples.allFinite()) throw InputError("", 0, "samples", "values must be finite");
+        if (!table.samples.allFinite() || table.samples.cwiseAbs().maxCoeff() > limits::kMaxCoordinate)
+            throw InputError("", 0, "samples", "values must be finite and within +-1e6");
         if (jointNames.is_none())
             for (py::ssize_t j = 0; j < rows.shape(1); ++j) table.jointNames.push_back("q" + std::to_string(j));
-        else table.jointNames = jointNames.cast<std::vector<std::string>>();
+        else if (py::isinstance<py::str>(jointNames) || !py::isinstance<py::sequence>(jointNames))
+            throw py::type_error("'joint_names': expected a list of names, got " + std::string(py::str(py::type::of(jointNames).attr("__name__"))));
+        else
+            for (const auto& item : jointNames) table.jointNames.push_back(textArg(item, "joint_names"));
         if (static_cast<py::ssize_t>(table.jointNames.size()) != rows.shape(1))
             throw InputError("", 0, "joint_names", "expected " + std::to_string(rows.shape(1)) + " names");
-        SynergyBasis basis = synergy::computeSynergyBasis(table, alpha, beta);
+        SynergyBasis basis;
+        {
+            py::gil_scoped_release release;
+            basis = synergy::computeSynergyBasis(table, alpha, beta);
+        }
         basis.name = name;
         return basis;
     }, py::arg("samples"), py::arg("joint_names") = py::none(), py::arg("alpha") = 0.05, py::arg("beta") = 0.05,
           py::arg("name") = "",
           "PCA of (n, m) joint samples [rad] (seed 001, §III-A): sample covariance, PMDs by descending sigma,\n"
-          "q PMDs until 1 - beta of the variance, box lambda for confidence 1 - alpha.");
+          "q PMDs until 1 - beta of the variance, box lambda for confidence 1 - alpha. joint_names: m names\n"
+          "(default q0, q1, ...).");
     m.def("load_basis", &synergy::readBasisJson, py::arg("path"), "Reads a basis file (sinergia-cli synergies compute).");
 
-    m.def("likeness", [](const std::vector<SynergyBasis>& bases, double floor) {
+    auto likenessOptions = [](double floor) {
         synergy::LikenessOptions options;
-        options.varianceFloor = floor;
-        return synergy::likenessMatrix(bases, basisNames(bases), options).values;
+        options.varianceFloor = numberArg(floor, 0.0, 1.0, "variance_floor");
+        return options;
+    };
+    m.def("likeness", [likenessOptions](const std::vector<SynergyBasis>& bases, double floor) {
+        return synergy::likenessMatrix(bases, basisNames(bases), likenessOptions(floor)).values;
     }, py::arg("bases"), py::arg("variance_floor") = 1e-8,
-          "Likeness L of every pair of bases (seed 001, eqs. (2)-(5)): symmetric, ones on the diagonal.");
-    m.def("likeness", [](const SynergyBasis& a, const SynergyBasis& b, double floor) {
-        synergy::LikenessOptions options;
-        options.varianceFloor = floor;
-        return synergy::likeness(a, b, options);
+          "Likeness L of every pair of bases (seed 001, eqs. (2)-(5)): symmetric, ones on the diagonal.\n"
+          "variance_floor [rad^2] in [0, 1]: every variance raised to at least it (as sinergia-cli likeness --variance-floor).");
+    m.def("likeness", [likenessOptions](const SynergyBasis& a, const SynergyBasis& b, double floor) {
+        return synergy::likeness(a, b, likenessOptions(floor));
     }, py::arg("a"), py::arg("b"), py::arg("variance_floor") = 1e-8, "L(a, b) in (0, 1].");
 
-    m.def("task_map", [](const std::vector<SynergyBasis>& bases, int dims, const std::string& origin, double threshold) {
-        return taskMapDict(synergy::computeTaskMap(synergy::likenessMatrix(bases, basisNames(bases)), dims, origin, threshold));
+    auto taskMap = [](const synergy::LikenessMatrix& matrix, const py::handle& dims, const std::string& origin, double threshold) {
+        return taskMapDict(synergy::computeTaskMap(matrix, int(integerArg(dims, 1, 3, "dims")), origin,
+                                                   numberArg(threshold, 0.0, 1.0, "family_threshold")));
+    };
+    m.def("task_map", [taskMap](const std::vector<SynergyBasis>& bases, const py::handle& dims, const std::string& origin, double threshold) {
+        return taskMap(synergy::likenessMatrix(bases, basisNames(bases)), dims, origin, threshold);
     }, py::arg("bases"), py::arg("dims") = 3, py::arg("origin") = "", py::arg("family_threshold") = 0.5,
-          "The task map of bases (seed 001, §VI-A): points whose distances approximate D = 1 - L, families.");
-    m.def("task_map", [](const Eigen::MatrixXd& likeness, const std::vector<std::string>& tasks, int dims, const std::string& origin,
-                         double threshold) {
+          "The task map of bases (seed 001, §VI-A): points whose distances approximate D = 1 - L, families.\n"
+          "dims 1 to 3; origin: the task at the map's origin (default the first); family_threshold in [0, 1].");
+    m.def("task_map", [taskMap](const Eigen::MatrixXd& likeness, const std::vector<std::string>& tasks, const py::handle& dims,
+                                const std::string& origin, double threshold) {
         synergy::LikenessMatrix matrix;
         matrix.tasks = tasks;
         matrix.values = likeness;
-        if (likeness.rows() != likeness.cols() || static_cast<size_t>(likeness.rows()) != tasks.size())
-            throw InputError("", 0, "likeness", "expected a square matrix with one row per task");
-        return taskMapDict(synergy::computeTaskMap(matrix, dims, origin, threshold));
-    }, py::arg("likeness"), py::arg("tasks"), py::arg("dims") = 3, py::arg("origin") = "", py::arg("family_threshold") = 0.5);
+        synergy::checkLikenessMatrix(matrix, "");
+        return taskMap(matrix, dims, origin, threshold);
+    }, py::arg("likeness"), py::arg("tasks"), py::arg("dims") = 3, py::arg("origin") = "", py::arg("family_threshold") = 0.5,
+          "The task map of a likeness matrix (n, n) of the n tasks named, as sinergia-cli taskmap reads it: values in\n"
+          "[0, 1], ones on the diagonal, symmetric.");
 
     py::class_<synergy::VelocityPartition>(m, "VelocityPartition", "Velocity synergies in a k-d partition (seed 000).")
-        .def_readonly("joint_names", &synergy::VelocityPartition::jointNames)
-        .def_readonly("min_samples", &synergy::VelocityPartition::minSamples)
-        .def_property_readonly("cells", [](const synergy::VelocityPartition& p) { return p.leaves().size(); })
-        .def("locate", &synergy::VelocityPartition::locate, py::arg("q"), "The leaf (node index) whose box holds q.");
+        .def_readonly("joint_names", &synergy::VelocityPartition::jointNames, "The joints the partition's cells split.")
+        .def_readonly("min_samples", &synergy::VelocityPartition::minSamples, "The fewest samples a cell was split to.")
+        .def_property_readonly("cells", [](const synergy::VelocityPartition& p) { return p.leaves().size(); }, "The number of leaves.")
+        .def("locate", [](const synergy::VelocityPartition& p, const py::handle& q) {
+            return p.locate(vectorArg(q, Eigen::Index(p.jointNames.size()), "q"));
+        }, py::arg("q"), "The leaf (node index) whose box holds q, a configuration of the partition's joints.");
     m.def("load_partition", &synergy::readVelocityPartition, py::arg("path"),
           "Reads a velocity partition (sinergia-cli synergies velocity).");
     m.def("human_likeness", [](const synergy::VelocityPartition& partition, const py::handle& path) {
@@ -172,14 +204,18 @@ void bindSynergy(py::module_& m)
         .def_property_readonly("has_points", &SectorPartition::hasCoupledPoints,
                                "True when the sectors keep their demonstrated points (the 'demonstrations' draw).")
         .def("polar", [](const SectorPartition& p, double x, double y) {
+            numberArg(x, -limits::kMaxCoordinate, limits::kMaxCoordinate, "x");
+            numberArg(y, -limits::kMaxCoordinate, limits::kMaxCoordinate, "y");
             double rho = 0.0, phi = 0.0;
             p.frame.polar(x, y, rho, phi);
             return py::make_tuple(rho, phi);
         }, py::arg("x"), py::arg("y"), "(rho [m], phi [rad]) of a floor point in the partition's frame.")
-        .def("locate", &SectorPartition::locate, py::arg("rho"), py::arg("phi"),
+        .def("locate", [](const SectorPartition& p, double rho, double phi) {
+            return p.locate(numberArg(rho, 0.0, limits::kMaxCoordinate, "rho"), numberArg(phi, -limits::kMaxCoordinate, limits::kMaxCoordinate, "phi"));
+        }, py::arg("rho"), py::arg("phi"),
              "The sector (node index) holding (rho, phi); outside the root, the nearest.")
-        .def("sector", [nodeOf](const SectorPartition& p, int node) {
-            const synergy::Sector& s = nodeOf(p, node);
+        .def("sector", [nodeOf](const SectorPartition& p, const py::handle& node) {
+            const synergy::Sector& s = nodeOf(p, int(integerArg(node, 0, std::numeric_limits<int>::max(), "node")));
             py::dict d;
             d["rho"] = py::make_tuple(s.rho0, s.rho1);
             d["phi"] = py::make_tuple(s.phi0, s.phi1);

@@ -37,6 +37,14 @@ inline constexpr long long kMaxMotionSteps = 1'000'000;  ///< states checked on 
 inline constexpr double kMinTrajectoryPeriod = 1e-4;  ///< [s] smallest sample period of a trajectory (10 kHz)
 inline constexpr long long kMaxTrajectorySamples = 20'000'000;  ///< samples of one trajectory
 
+// options of a run (the CLI's and Python's)
+inline constexpr double kMinTimeLimit = 1e-3;          ///< [s] a planning time limit
+inline constexpr double kMaxTimeLimit = 1e6;           ///< [s]
+inline constexpr double kMaxMotionResolution = 10.0;   ///< [rad] coarsest --resolution
+inline constexpr int kMaxQueries = 100'000;            ///< task queries sampled or selected; a study's runs
+inline constexpr int kMaxThreads = 1'024;
+inline constexpr long long kMaxSeed = 4'294'967'295LL;  ///< seeds are 32-bit
+
 // experiments and demonstrations
 inline constexpr int kMaxOperators = 100;
 inline constexpr int kMaxExecutions = 1'000;  ///< operators x executions of one demonstration set

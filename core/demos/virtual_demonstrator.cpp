@@ -1,6 +1,7 @@
 #include "core/demos/virtual_demonstrator.h"
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/demos/demonstrator_body.h"
 #include "core/scene/hand_chains.h"
 
@@ -83,6 +84,14 @@ const Stroke& strokeAt(const std::vector<Stroke>& list, double t)
 constexpr int kAttempts = 40;
 
 }  // namespace
+
+void checkDemonstratorCounts(const DemonstratorOptions& options, const std::string& field)
+{
+    if (double(options.operators) * double(options.executions) > double(limits::kMaxExecutions))
+        throw InputError("", 0, field,
+                         std::to_string(options.operators) + " operators x " + std::to_string(options.executions) + " executions is more than " +
+                             std::to_string(limits::kMaxExecutions) + " executions (the limit)");
+}
 
 Recording recordDemonstrations(const scene::Scene& scene, const scene::TaskDefinition& task,
                                const DemonstratorOptions& options)

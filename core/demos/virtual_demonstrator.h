@@ -17,6 +17,10 @@ struct DemonstratorOptions {
     bool avoidCollisions = true;
 };
 
+/// @throws InputError naming `field` when operators x executions is more than
+///         limits::kMaxExecutions (the executions of one demonstration set).
+void checkDemonstratorCounts(const DemonstratorOptions& options, const std::string& field);
+
 /// A virtual demonstrator: records executions of a scene task as people make them, so that
 /// everything works without a motion-capture rig. Each operator has a style (pace, how far
 /// the hand path bulges and in which direction, the lag of one hand behind the other, wrist

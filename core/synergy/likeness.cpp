@@ -45,6 +45,9 @@ double logLikeness(const SynergyBasis& a, const SynergyBasis& b, const LikenessO
 
     // eq. (4): ln Phi_AB = -1/2 d^T S^-1 d - 1/2 (m ln 2pi + ln |S|)
     const Eigen::LLT<Eigen::MatrixXd> cholesky(0.5 * (sum + sum.transpose()));
+    if (cholesky.info() != Eigen::Success)
+        throw InputError("", 0, "variance_floor",
+                         "the bases' summed covariance is singular (a joint that moved in neither): give a positive variance floor");
     const Eigen::MatrixXd l = cholesky.matrixL();
     double logDet = 0.0;
     for (int j = 0; j < m; ++j) logDet += 2.0 * std::log(l(j, j));
@@ -94,31 +97,35 @@ LikenessMatrix readLikenessJson(const std::string& path)
     if (!json.is_object()) fields.fail("", "a likeness file is a JSON object");
     matrix.tasks = fields.names(fields.require(json, "tasks", ""), "tasks", size_t(limits::kMaxJoints));
     const auto n = static_cast<Eigen::Index>(matrix.tasks.size());
-    if (n < 2) fields.fail("tasks", "needs at least 2 tasks");
     const auto& rows = fields.require(json, "likeness", "");
     if (!rows.is_array() || Eigen::Index(rows.size()) != n) fields.fail("likeness", "expected an n x n matrix");
     matrix.values.resize(n, n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        const std::string row = "likeness[" + std::to_string(i) + "]";
-        const Eigen::VectorXd values = fields.vector(rows[size_t(i)], row, size_t(n));
+    for (Eigen::Index i = 0; i < n; ++i) matrix.values.row(i) = fields.vector(rows[size_t(i)], "likeness[" + std::to_string(i) + "]", size_t(n)).transpose();
+    checkLikenessMatrix(matrix, path);
+    return matrix;
+}
+
+void checkLikenessMatrix(const LikenessMatrix& matrix, const std::string& source)
+{
+    const auto n = static_cast<Eigen::Index>(matrix.tasks.size());
+    if (n < 2) throw InputError(source, 0, "tasks", "needs at least 2 tasks");
+    if (matrix.values.rows() != n || matrix.values.cols() != n)
+        throw InputError(source, 0, "likeness", "expected a " + std::to_string(n) + " x " + std::to_string(n) + " matrix, one row and column per task");
+    const auto at = [](Eigen::Index i, Eigen::Index j) { return "likeness[" + std::to_string(i) + "][" + std::to_string(j) + "]"; };
+    for (Eigen::Index i = 0; i < n; ++i)
         for (Eigen::Index j = 0; j < n; ++j) {
-            const double v = values[j];
-            const std::string field = row + "[" + std::to_string(j) + "]";
-            if (!(v >= 0.0 && v <= 1.0 + 1e-12)) fields.fail(field, "must be in [0, 1]: a likeness is a share of its maximum");
-            matrix.values(i, j) = v;
+            const double v = matrix.values(i, j);
+            if (!(v >= 0.0 && v <= 1.0 + 1e-12)) throw InputError(source, 0, at(i, j), "must be in [0, 1]: a likeness is a share of its maximum");
         }
-    }
     // L(S, S) = 1 and L(A, B) = L(B, A)
     for (Eigen::Index i = 0; i < n; ++i) {
-        if (std::abs(matrix.values(i, i) - 1.0) > 1e-9)
-            fields.fail("likeness[" + std::to_string(i) + "][" + std::to_string(i) + "]", "the diagonal is 1 (L(S, S) = 1)");
+        if (std::abs(matrix.values(i, i) - 1.0) > 1e-9) throw InputError(source, 0, at(i, i), "the diagonal is 1 (L(S, S) = 1)");
         for (Eigen::Index j = i + 1; j < n; ++j)
             if (std::abs(matrix.values(i, j) - matrix.values(j, i)) > 1e-9 * std::max(1e-300, std::abs(matrix.values(i, j))) &&
                 std::abs(matrix.values(i, j) - matrix.values(j, i)) > 1e-12)
-                fields.fail("likeness[" + std::to_string(i) + "][" + std::to_string(j) + "]",
-                            "differs from likeness[" + std::to_string(j) + "][" + std::to_string(i) + "]: the matrix is symmetric");
+                throw InputError(source, 0, at(i, j),
+                                 "differs from " + at(j, i) + ": the matrix is symmetric");
     }
-    return matrix;
 }
 
 }  // namespace sinergia::synergy

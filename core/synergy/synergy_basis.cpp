@@ -59,6 +59,7 @@ SynergyBasis computeSynergyBasis(const Eigen::MatrixXd& samples, const std::vect
     if (!(alpha > 0.0 && alpha < 1.0)) throw InputError("", 0, "alpha", "must be in (0, 1)");
     if (!(beta >= 0.0 && beta < 1.0)) throw InputError("", 0, "beta", "must be in [0, 1)");
     if (samples.rows() < 2) throw InputError("", 0, "samples", "a synergy basis needs at least 2 samples");
+    if (samples.cols() < 1) throw InputError("", 0, "samples", "a synergy basis needs at least 1 joint");
     const Eigen::VectorXd mean = samples.colwise().mean().transpose();
     const Eigen::MatrixXd centred = samples.rowwise() - mean.transpose();
     const Eigen::MatrixXd covariance = centred.transpose() * centred / double(samples.rows() - 1);

@@ -216,6 +216,97 @@ def test_bad_arguments_raise_input_error(single):
         single.fk("home", "arm/no_link")
 
 
+def test_arguments_are_checked_as_the_cli_checks_its_options(single, dual):
+    """Every argument is bounded and typed as the CLI's option is: an error naming it, never a crash or a hang."""
+    a = np.array([-2.207, 2.97, 2.45, 2.026, -0.126, -1.682])
+    for kwargs, name in [({"time_limit": float("inf")}, "time_limit"), ({"time_limit": 0.0}, "time_limit"),
+                         ({"resolution": float("inf")}, "resolution"), ({"resolution": float("nan")}, "resolution"),
+                         ({"resolution": 1e-12}, "resolution"), ({"seed": -1}, "seed"), ({"seed": 2**32}, "seed"),
+                         ({"seed": 1.5}, "seed")]:
+        with pytest.raises(sinergia.InputError, match=f"'{name}'"):
+            single.plan(a, "goal", **kwargs)
+    _, basis = dual.demonstrate("assembly", operators=1, executions=2, seed=1)
+    for kwargs, name in [({"pmds": -3}, "pmds"), ({"pmds": basis.dimension + 1}, "pmds"), ({"threads": -4}, "threads"),
+                         ({"queries": 2**31 - 1}, "queries"), ({"select": 0}, "select"), ({"queries": 0}, "queries")]:
+        with pytest.raises(sinergia.InputError, match=f"'{name}'"):
+            dual.plan_task("assembly", basis=basis, **kwargs)
+    with pytest.raises(TypeError, match="'basis': expected a sinergia.Basis, got str"):
+        single.plan("start", "goal", basis="basis.json")
+    with pytest.raises(TypeError, match="'sectors'"):
+        single.plan("start", "goal", sectors=5)
+    for kwargs, name in [({"operators": 2**31 - 1}, "operators"), ({"executions": 0}, "executions"),
+                         ({"operators": 100, "executions": 100}, "executions")]:
+        with pytest.raises(sinergia.InputError, match=f"'{name}'"):
+            dual.demonstrate("assembly", **kwargs)
+    with pytest.raises(sinergia.InputError, match="'runs'"):
+        sinergia.run_benchmark(str(ROOT / "scenes" / "dual_arm" / "experiments" / "smoke.yaml"), runs=2**31 - 1)
+
+    # one configuration is one (dof,) vector
+    with pytest.raises(sinergia.InputError, match=r"expected shape \(6,\), got \(1, 6\)"):
+        single.configuration(np.zeros((1, 6)))
+    # a pose's last row is [0, 0, 0, 1]: a transposed one is refused, not solved as another pose
+    pose = single.fk("home", "arm/tcp")
+    assert len(single.ik("arm/tcp", pose)[0]) > 0
+    with pytest.raises(sinergia.InputError, match="last row"):
+        single.ik("arm/tcp", pose.T)
+
+
+def test_synergy_arguments_are_checked(dual):
+    rng = np.random.default_rng(0)
+    with pytest.raises(sinergia.InputError, match="at least 1 joint|columns"):
+        sinergia.synergy_basis(np.zeros((5, 0)))
+    with pytest.raises(sinergia.InputError, match="within"):
+        sinergia.synergy_basis(np.array([[1e170, 0.0], [-1e170, 1.0], [0.0, 2.0]]))
+    with pytest.raises(TypeError, match="'joint_names'"):
+        sinergia.synergy_basis(rng.normal(size=(10, 2)), joint_names="ab")
+    a = sinergia.synergy_basis(rng.normal(size=(100, 4)))
+    c = sinergia.synergy_basis(rng.normal(size=(100, 4)) * [1, 2, 3, 4])
+    for floor in (-1.0, float("nan"), float("inf")):
+        with pytest.raises(sinergia.InputError, match="'variance_floor'"):
+            sinergia.likeness(a, c, variance_floor=floor)
+    # two bases of joints that never moved, at different means: no likeness without a floor (was L = 1)
+    x, y = sinergia.synergy_basis(np.ones((5, 3))), sinergia.synergy_basis(2 * np.ones((5, 3)))
+    assert sinergia.likeness(x, y) < 1e-6
+    with pytest.raises(sinergia.InputError, match="singular"):
+        sinergia.likeness(x, y, variance_floor=0.0)
+    # a basis's arrays are what its PCA gave: read-only; q and lam are set with checks
+    with pytest.raises(AttributeError):
+        a.mean = a.mean[:2].copy()
+    with pytest.raises(sinergia.InputError, match="'q'"):
+        a.q = 5
+    with pytest.raises(sinergia.InputError, match="'lam'"):
+        a.lam = float("nan")
+    a.q, a.lam = 2, 2.0
+    assert (a.q, a.lam) == (2, 2.0)
+    # a likeness matrix as the taskmap command reads it
+    for matrix in ([[1, np.nan], [np.nan, 1]], [[1, 5.0], [-5.0, 1]], [[1, 0.2], [0.3, 1]], [[0.5, 0.2], [0.2, 1]]):
+        with pytest.raises(sinergia.InputError, match="likeness"):
+            sinergia.task_map(np.array(matrix), ["a", "b"], dims=2)
+    with pytest.raises(sinergia.InputError, match="'family_threshold'"):
+        sinergia.task_map([a, c], family_threshold=float("nan"))
+    # a velocity partition locates configurations of its own joints
+    partition = sinergia.load_partition(str(ROOT / "scenes" / "dual_arm" / "free.partition.json"))
+    for q in (np.zeros(0), np.zeros(2), np.full(12, np.nan)):
+        with pytest.raises(sinergia.InputError, match="'q'"):
+            partition.locate(q)
+    assert partition.locate(dual.configurations["home"]) >= 0
+
+
+def test_ctrl_c_stops_a_plan(single):
+    """SIGINT during a plan raises KeyboardInterrupt soon after, not at the end of the time limit."""
+    import _thread
+    import threading
+    import time
+
+    timer = threading.Timer(0.5, _thread.interrupt_main)
+    begin = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        single.plan("start", "goal", planner="RRTstar", time_limit=120)
+    timer.cancel()
+    assert time.monotonic() - begin < 60
+
+
 def test_demonstration_basis_plans_a_task(dual):
     samples, basis = dual.demonstrate("assembly", operators=1, executions=3, seed=1)
     assert samples.shape[1] == dual.dof and basis.samples == len(samples)
