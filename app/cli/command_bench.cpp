@@ -144,11 +144,8 @@ int runBench(const std::vector<std::string>& args, const Services& services)
     const fs::path folder(out);
     const std::string experimentFile = (folder / "experiment.json").string();
     const std::string recordsFile = (folder / "records.jsonl").string();
+    createOutputFolder(out);
     std::error_code error;
-    if (fs::exists(folder, error) && !fs::is_directory(folder, error))
-        throw InputError(out, 0, "--out", "is a file: bench writes a folder (records, summary, logs)");
-    fs::create_directories(folder, error);
-    if (error) throw InputError(out, 0, "--out", "cannot create the folder: " + error.message());
     std::vector<experiments::RunRecord> previous;
     if (fs::exists(experimentFile, error)) {
         const nlohmann::json existing = readFolderExperiment(experimentFile);

@@ -86,7 +86,7 @@ int analyse(const std::vector<std::string>& args)
             throw inFile(e, glovePath);  // what the recording holds is too little
         }
     }();
-    fs::create_directories(out);
+    createOutputFolder(out);
     synergy::writeJointCsv((fs::path(out) / "mapped.joints.csv").string(), mapping.joints);
     synergy::writeBasisJson((fs::path(out) / "pre_grasp.basis.json").string(), synergies.preGrasp);
     for (const auto& f : synergies.families) synergy::writeBasisJson((fs::path(out) / (f.name + ".basis.json")).string(), f);

@@ -8,6 +8,7 @@
 #include "widgets/plots/synergy_plots.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/version.h"
 #include "core/experiments/benchmark.h"
 #include "core/experiments/dual_arm_study.h"
@@ -124,14 +125,20 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
     const std::string scenePath = cli.positionals().empty() ? std::string(SINERGIA_DEFAULT_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
     const auto motionOrder = readMotionOrder(cli);
+    // every option read before the folder is touched: a bad one leaves an older report as it was
+    demos::DemonstratorOptions demo;
+    demo.operators = static_cast<int>(cli.integer("operators", 3, 1, limits::kMaxOperators));
+    demo.executions = static_cast<int>(cli.integer("executions", 10, 1, limits::kMaxExecutions));
+    demos::checkDemonstratorCounts(demo, "--executions");
+    demo.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, limits::kMaxSeriesSeed));
+    const int runs = static_cast<int>(cli.integer("runs", 3, 1, limits::kMaxQueries));
+    const double timeLimit = cli.number("time-limit", 5.0, limits::kMinTimeLimit, limits::kMaxTimeLimit);
+    const int threads = static_cast<int>(cli.integer("threads", 1, 0, limits::kMaxThreads));
+    const int queries = static_cast<int>(cli.integer("queries", 100, 1, limits::kMaxQueries));
+    const int select = static_cast<int>(cli.integer("select", 10, 1, limits::kMaxQueries));
     auto scene = scene::loadScene(scenePath);
-    {
-        std::error_code error;
-        if (fs::exists(out, error) && !fs::is_directory(out, error))
-            throw InputError(out, 0, "--out", "is a file: reproduce writes a report folder");
-        fs::create_directories(out, error);
-        if (error) throw InputError(out, 0, "--out", "cannot create the folder: " + error.message());
-    }
+    experiments::checkDualArmScene(*scene);
+    createOutputFolder(out);
     // until the report is whole, the folder says so: a run killed into an older report leaves a
     // mix of old and new files, and no README.md that would look complete
     const std::string incomplete = (fs::path(out) / "INCOMPLETE.md").string();
@@ -142,13 +149,8 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
         std::error_code ignored;
         fs::remove(fs::path(out) / "README.md", ignored);
     }
-    demos::DemonstratorOptions demo;
-    demo.operators = static_cast<int>(cli.integer("operators", 3, 1, 100));
-    demo.executions = static_cast<int>(cli.integer("executions", 10, 1, 1000));
-    demo.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, 2147483647));
     const std::vector<std::string>& tasks = experiments::kDualArmTasks;
     const std::vector<std::string>& all = experiments::kDualArmBases;
-    experiments::checkDualArmScene(*scene);
 
     std::ostringstream report;
     report << "# Seed 001 reproduced on " << scene->name() << "\n\n"
@@ -228,10 +230,7 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
     }
 
     // Table II
-    experiments::Experiment experiment = experiments::dualArmExperiment(
-        scenePath, demo.seed, static_cast<int>(cli.integer("runs", 3, 1, 100000)), cli.number("time-limit", 5.0, 1e-3, 1e6),
-        static_cast<int>(cli.integer("threads", 1, 0, 1024)), static_cast<int>(cli.integer("queries", 100, 1, 100000)),
-        static_cast<int>(cli.integer("select", 10, 1, 100000)));
+    experiments::Experiment experiment = experiments::dualArmExperiment(scenePath, demo.seed, runs, timeLimit, threads, queries, select);
     experiment.motionOrder = motionOrder;
     std::vector<experiments::RunRecord> records;
     {

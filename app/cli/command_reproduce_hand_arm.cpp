@@ -161,7 +161,7 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     options.goalHand = experiments::graspHandFromName(cli.option("goal-hand").value_or("contact"), "--goal-hand");
     if (auto glove = cli.option("glove")) options.recording = hands::readGloveCsv(*glove);
     if (auto families = cli.option("families")) options.families = hands::readGraspFamilies(*families);
-    fs::create_directories(out);
+    createOutputFolder(out);
     const experiments::HandArmStudyResult r =
         experiments::runHandArmStudy(*scene, services.planners, options, [](const std::string& s) { std::cerr << "reproduce: " << s << "\n"; });
     writeFigures(out, r);

@@ -107,7 +107,7 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
     options.human.seed = std::uint32_t(cli.integer("seed", 1, 0, 4294967295LL));
     options.training.network.seed = options.human.seed;
     options.training.network.maxEpochs = int(cli.integer("epochs", options.training.network.maxEpochs, 1, 1000000));
-    fs::create_directories(out);
+    createOutputFolder(out);
     const experiments::HumanLikeIkStudyResult r =
         experiments::runHumanLikeIkStudy(scene, options, [](const std::string& s) { std::cerr << "reproduce: " << s << "\n"; });
     const experiments::HumanLikeIkSummary summary = experiments::summariseHumanLikeIkStudy(r);

@@ -85,7 +85,7 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     options.goal = goal == "grasp" ? experiments::MobileBaseStudyOptions::Goal::Grasp : experiments::MobileBaseStudyOptions::Goal::PreGrasp;
     const double range = cli.number("range", 0.0, 0.0, 100.0);
     if (range > 0.0) options.params["range"] = fixed(range, 6);
-    fs::create_directories(out);
+    createOutputFolder(out);
     options.progress = [](int done, int total, const std::string& name, const std::string& status) {
         std::cerr << "\rreproduce: run " << done << "/" << total << " (" << name << ": " << status << ")   " << std::flush;
     };

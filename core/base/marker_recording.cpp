@@ -104,7 +104,7 @@ MarkerRecording readMarkerCsv(const std::string& path)
             for (int x = 0; x < 3; ++x) positions[a][p][x] = need(std::string(kArms[a]) + "_" + kPoints[p] + "_" + kAxes[x]);
         for (int q = 0; q < 4; ++q) quaternion[a][q] = need(std::string(kArms[a]) + "_" + kQuaternion[q]);
     }
-    RunClock<std::pair<int, int>> clock;
+    RunClock<std::pair<int, int>> clock(limits::kMaxDeviceGap);
     recording.samples.reserve(csv.rows.size());
     for (size_t r = 0; r < csv.rows.size(); ++r) {
         MarkerSample s;
@@ -112,6 +112,8 @@ MarkerRecording readMarkerCsv(const std::string& path)
         if (id != std::floor(id) || std::abs(id) > 9e15) throw InputError(path, csv.lines[r], "sample", "must be an integer");
         s.id = static_cast<long long>(id);
         s.time = csv.number(r, time);
+        if (!finiteWithin(s.time, limits::kMaxRecordingSeconds))
+            throw InputError(path, csv.lines[r], "time", "beyond a day (" + std::to_string(limits::kMaxRecordingSeconds) + " s)");
         s.operatorId = integerCell(csv, r, op);
         s.execution = integerCell(csv, r, execution);
         s.thetaT = csv.number(r, theta);
@@ -141,6 +143,17 @@ MarkerRecording readMarkerCsv(const std::string& path)
 MarkerRecording resampleMarkers(const MarkerRecording& recording, double rate)
 {
     if (std::abs(recording.rate - rate) < 1e-9) return recording;
+    // the samples it makes, before making them: every run's span at the new rate
+    double made = 0.0;
+    for (size_t begin = 0, end = 0; begin < recording.samples.size(); begin = end) {
+        while (end < recording.samples.size() && recording.samples[end].operatorId == recording.samples[begin].operatorId &&
+               recording.samples[end].execution == recording.samples[begin].execution)
+            ++end;
+        made += std::floor((recording.samples[end - 1].time - recording.samples[begin].time) * rate) + 1.0;
+    }
+    if (!(made <= double(kMaxMarkerSamples)))
+        throw InputError("", 0, "rate_hz", "resampling to " + std::to_string(rate) + " Hz makes more than " + std::to_string(kMaxMarkerSamples) +
+                                               " samples (the limit)");
     MarkerRecording out;
     out.rate = rate;
     long long id = 0;

@@ -117,4 +117,14 @@ std::string readTextFile(const std::string& path, std::uintmax_t maxBytes)
     return text;
 }
 
+void createOutputFolder(const std::string& path, const std::string& field)
+{
+    namespace fs = std::filesystem;
+    std::error_code error;
+    if (fs::exists(path, error) && !fs::is_directory(path, error))
+        throw InputError(path, 0, field, "is a file: a folder of output files is written here");
+    fs::create_directories(path, error);
+    if (error) throw InputError(path, 0, field, "cannot create the folder: " + error.message());
+}
+
 }  // namespace sinergia

@@ -15,6 +15,11 @@ namespace sinergia {
 ///         no permission, a full disk).
 void writeFileAtomically(const std::string& path, const std::string& contents);
 
+/// Makes `path` a folder that output can be written into (with its parents), or says why not.
+/// @throws InputError naming the path and `field` when it is a file or cannot be created
+///         (no permission, a read-only or special file system such as /proc).
+void createOutputFolder(const std::string& path, const std::string& field = "--out");
+
 /// Reads a whole file, refusing special files and files larger than `maxBytes` first
 /// (checkInputFile). @throws InputError naming the path when it cannot be read.
 std::string readTextFile(const std::string& path, std::uintmax_t maxBytes = limits::kMaxJsonBytes);

@@ -3,10 +3,13 @@
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace sinergia {
@@ -23,6 +26,20 @@ std::vector<std::string> splitCsvLine(const std::string& line)
     }
     if (!line.empty() && line.back() == ',') cells.emplace_back();
     return cells;
+}
+
+void requireDistinctColumns(const std::vector<std::string>& names, const std::string& path, int line, bool ignoreCase)
+{
+    std::map<std::string, size_t> seen;
+    for (size_t c = 0; c < names.size(); ++c) {
+        if (names[c].empty()) continue;
+        std::string key = names[c];
+        if (ignoreCase) std::transform(key.begin(), key.end(), key.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+        const auto [at, fresh] = seen.emplace(key, c);
+        if (!fresh)
+            throw InputError(path, line, names[c],
+                             "column named twice (columns " + std::to_string(at->second + 1) + " and " + std::to_string(c + 1) + ")");
+    }
 }
 
 int CsvFile::column(const std::string& name) const
@@ -68,6 +85,7 @@ CsvFile readCsv(const std::string& path)
             if (csv.header.size() > size_t(limits::kMaxJoints) + 16)
                 throw InputError(path, number, "", "more than " + std::to_string(limits::kMaxJoints + 16) + " columns (the limit)");
             csv.headerLine = number;
+            requireDistinctColumns(csv.header, path, number);
             continue;
         }
         if (row.size() != csv.header.size())

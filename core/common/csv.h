@@ -26,4 +26,8 @@ CsvFile readCsv(const std::string& path);
 
 std::vector<std::string> splitCsvLine(const std::string& line);
 
+/// @throws InputError naming the file, the line and the name when two of `names` (a header's
+///         columns) are the same (ignoring case with `ignoreCase`); empty names are not compared.
+void requireDistinctColumns(const std::vector<std::string>& names, const std::string& path, int line, bool ignoreCase = false);
+
 }  // namespace sinergia

@@ -27,6 +27,7 @@ inline constexpr long long kMaxCsvCells = 10'000'000;  ///< cells of one CSV fil
 inline constexpr long long kMaxBvhFrames = 2'000'000;  ///< frames of one BVH
 inline constexpr double kMaxBvhFrameTime = 10.0;       ///< [s] BVH frame time
 inline constexpr double kMaxRecordingSeconds = 86'400.0;  ///< [s] duration of an imported recording
+inline constexpr double kMaxDeviceGap = 1.0;  ///< [s] between two rows of one run of a glove or marker recording
 inline constexpr long long kMaxMeshVertices = 10'000'000;  ///< vertices of one mesh
 
 // magnitudes
@@ -44,6 +45,7 @@ inline constexpr double kMaxMotionResolution = 10.0;   ///< [rad] coarsest --res
 inline constexpr int kMaxQueries = 100'000;            ///< task queries sampled or selected; a study's runs
 inline constexpr int kMaxThreads = 1'024;
 inline constexpr long long kMaxSeed = 4'294'967'295LL;  ///< seeds are 32-bit
+inline constexpr long long kMaxSeriesSeed = 2'147'483'647LL;  ///< the first seed of a series of runs (seed + run stays 32-bit)
 
 // experiments and demonstrations
 inline constexpr int kMaxOperators = 100;

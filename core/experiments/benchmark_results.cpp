@@ -166,9 +166,7 @@ std::vector<CaseSummary> summarize(const std::vector<RunRecord>& records)
 void writeBenchmarkResults(const std::string& directory, const Experiment& experiment,
                            const std::vector<RunRecord>& unsorted, const std::string& provenance)
 {
-    std::error_code error;
-    fs::create_directories(fs::path(directory) / "logs", error);
-    if (error) throw InputError(directory, 0, "--out", "cannot create the folder: " + error.message());
+    createOutputFolder((fs::path(directory) / "logs").string());
     std::vector<RunRecord> records = unsorted;
     std::sort(records.begin(), records.end(), [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
 

@@ -71,7 +71,7 @@ GloveRecording readGloveCsv(const std::string& path)
 
     GloveRecording recording;
     recording.samples.reserve(csv.rows.size());
-    RunClock<std::tuple<int, int, int>> clock;
+    RunClock<std::tuple<int, int, int>> clock(limits::kMaxDeviceGap);
     auto index = [&](size_t r, int column, const std::string& field) {
         const double v = csv.number(r, column);
         if (v != std::floor(v) || v < 0 || v >= kMaxGloveIndex)
@@ -81,7 +81,9 @@ GloveRecording readGloveCsv(const std::string& path)
     for (size_t r = 0; r < csv.rows.size(); ++r) {
         const int line = csv.lines[r];
         GloveSample s;
-        s.id = (long long)csv.number(r, sample);
+        const double id = csv.number(r, sample);
+        if (id != std::floor(id) || std::abs(id) > 9e15) throw InputError(path, line, "sample", "must be an integer");
+        s.id = static_cast<long long>(id);
         s.time = csv.number(r, time);
         s.operatorId = index(r, op, "operator");
         s.repetition = index(r, repetition, "repetition");
@@ -96,8 +98,8 @@ GloveRecording readGloveCsv(const std::string& path)
         s.orientation = unitQuaternion(csv.number(r, pose[3]), csv.number(r, pose[4]), csv.number(r, pose[5]), csv.number(r, pose[6]), path, line, "qw");
         for (int k = 0; k < kGloveSensors; ++k) {
             s.sensors[size_t(k)] = csv.number(r, sensors[size_t(k)]);
-            if (!finiteWithin(s.sensors[size_t(k)], limits::kMaxCoordinate))
-                throw InputError(path, line, csv.header[size_t(sensors[size_t(k)])], "beyond " + std::to_string(limits::kMaxCoordinate) + " rad");
+            if (!finiteWithin(s.sensors[size_t(k)], 2.0 * M_PI))
+                throw InputError(path, line, csv.header[size_t(sensors[size_t(k)])], "a joint angle beyond one turn (+-2 pi rad)");
         }
         if (!finiteWithin(s.time, limits::kMaxRecordingSeconds))
             throw InputError(path, line, "time", "beyond a day (" + std::to_string(limits::kMaxRecordingSeconds) + " s)");

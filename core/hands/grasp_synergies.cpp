@@ -69,6 +69,36 @@ Eigen::MatrixXd phaseHandSamples(const GraspMapping& mapping, const std::vector<
     return out;
 }
 
+int bestOneToOneMatch(const std::vector<int>& cluster, const std::vector<int>& family, int clusters, int families)
+{
+    if (cluster.size() != family.size()) throw InputError("", 0, "families", "one family per clustered item");
+    if (families > kMaxMatchedFamilies)
+        throw InputError("", 0, "families", std::to_string(families) + " families is more than " + std::to_string(kMaxMatchedFamilies));
+    if (clusters > families) throw InputError("", 0, "families", "more clusters than families");
+    // count[c][f]: the items of cluster c in family f
+    std::vector<std::vector<int>> count(size_t(clusters), std::vector<int>(size_t(families), 0));
+    for (size_t i = 0; i < cluster.size(); ++i) ++count[size_t(cluster[i])][size_t(family[i])];
+    // best[mask]: the most items matched when the first popcount(mask) clusters took the families in mask
+    // (exact, 2^families x families steps, where trying every permutation took families!)
+    std::vector<int> best(size_t(1) << families, -1);
+    best[0] = 0;
+    int most = 0;
+    for (size_t mask = 0; mask < best.size(); ++mask) {
+        if (best[mask] < 0) continue;
+        const int c = __builtin_popcountll(mask);
+        if (c == clusters) {
+            most = std::max(most, best[mask]);
+            continue;
+        }
+        for (int f = 0; f < families; ++f)
+            if (!(mask & (size_t(1) << f))) {
+                int& next = best[mask | (size_t(1) << f)];
+                next = std::max(next, best[mask] + count[size_t(c)][size_t(f)]);
+            }
+    }
+    return most;
+}
+
 FamilyClustering clusterGraspBases(const std::vector<synergy::SynergyBasis>& bases, const std::vector<int>& types,
                                    const GraspFamilies& families)
 {
@@ -80,16 +110,9 @@ FamilyClustering clusterGraspBases(const std::vector<synergy::SynergyBasis>& bas
     const std::vector<int> label = averageLinkage(Eigen::MatrixXd::Ones(n, n) - out.likeness, std::max(1, k));
     out.cluster.assign(families.familyOf.size(), -1);
     for (int i = 0; i < n; ++i) out.cluster[size_t(types[size_t(i)])] = label[size_t(i)];
-    // the best one-to-one matching of clusters to families (at most 4! permutations of small sets)
-    const int f = int(families.names.size());
-    std::vector<int> perm(size_t(std::max(f, k)));
-    std::iota(perm.begin(), perm.end(), 0);
-    int bestMatch = 0;
-    do {
-        int match = 0;
-        for (int i = 0; i < n; ++i) match += perm[size_t(label[size_t(i)])] == families.familyOf[size_t(types[size_t(i)])];
-        bestMatch = std::max(bestMatch, match);
-    } while (std::next_permutation(perm.begin(), perm.end()));
+    std::vector<int> family(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) family[size_t(i)] = families.familyOf[size_t(types[size_t(i)])];
+    const int bestMatch = n > 0 ? bestOneToOneMatch(label, family, std::max(1, k), int(families.names.size())) : 0;
     out.agreement = n > 0 ? double(bestMatch) / n : 0.0;
     int agree = 0, pairs = 0;
     for (int i = 0; i < n; ++i)

@@ -47,6 +47,14 @@ Eigen::MatrixXd phaseHandSamples(const GraspMapping& mapping, const std::vector<
 GraspSynergies computeGraspSynergies(const GraspMapping& mapping, const GraspFamilies& families, const PhaseSplitOptions& phases = {},
                                      double alpha = 0.05, double beta = 0.05);
 
+/// The most families a one-to-one matching of clusters to families takes (the grasp types' 15).
+inline constexpr int kMaxMatchedFamilies = 20;
+
+/// The most items (of cluster[i] in [0, clusters), family[i] in [0, families)) that the best
+/// one-to-one matching of clusters to families puts in their own family.
+/// @throws InputError for more than kMaxMatchedFamilies families or more clusters than families.
+int bestOneToOneMatch(const std::vector<int>& cluster, const std::vector<int>& family, int clusters, int families);
+
 /// The clustering check on given per-type bases.
 FamilyClustering clusterGraspBases(const std::vector<synergy::SynergyBasis>& bases, const std::vector<int>& types,
                                    const GraspFamilies& families);

@@ -5,6 +5,7 @@
 #include "core/common/error.h"
 
 #include <algorithm>
+#include <cctype>
 #include <sstream>
 
 namespace sinergia::hands {
@@ -98,6 +99,14 @@ GraspFamilies readGraspFamilies(const std::string& path)
             throw InputError(path, line, "grasp_type",
                              "grasp type '" + type + "' is named twice (first on line " + std::to_string(namedAt[size_t(t)]) + ")");
         if (family.empty()) throw InputError(path, line, "family", "empty family name");
+        // a family's basis is written as FAMILY.basis.json beside pre_grasp.basis.json
+        const bool plain = family.size() <= 64 && family.front() != '.' &&
+                           std::all_of(family.begin(), family.end(), [](char c) { return std::isalnum((unsigned char)c) || c == '_' || c == '-' || c == '.'; });
+        if (!plain)
+            throw InputError(path, line, "family",
+                             "'" + family + "' is not a plain name (letters, digits, '_', '-', '.'; up to 64, not starting with '.'): it names the family's basis file");
+        if (family == "pre_grasp" || family == "pre-grasp")
+            throw InputError(path, line, "family", "'" + family + "' is the pre-grasp basis's name: name the family otherwise");
         namedAt[size_t(t)] = line;
         auto at = std::find(families.names.begin(), families.names.end(), family);
         if (at == families.names.end()) at = families.names.insert(families.names.end(), family);

@@ -241,9 +241,7 @@ KauthamImportFiles writeKauthamImport(const std::string& folder, const scene::Ka
     const auto& scene = plan.scene;
     const auto& settings = plan.settings;
     const auto& basis = plan.basis;
-    std::error_code ec;
-    fs::create_directories(folder, ec);
-    if (ec) throw InputError(folder, 0, "--out", "cannot create the folder: " + ec.message());
+    createOutputFolder(folder);
     std::vector<std::string> written;
     const std::string stem = fs::path(problem.path).filename().string();
     const std::string scenePath = (fs::path(folder) / "scene.yaml").string();

@@ -1,5 +1,6 @@
 #include "core/motion/opensim_motion.h"
 
+#include "core/common/csv.h"
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
 
@@ -103,6 +104,7 @@ MotionFile readMotionFile(const std::string& path, size_t maxRows)
         requireUtf8(line, path, number, "columns");
         f.columns = split(trim(line), f.delimiter);
         f.columnsLine = number;
+        requireDistinctColumns(f.columns, path, number, true);
         break;
     }
     if (f.columns.empty()) throw InputError(path, number, "", "no column names after endheader");

@@ -1,5 +1,6 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/json_file.h"
 #include "core/synergy/sector_partition.h"
 #include "core/synergy/subspace.h"
@@ -21,6 +22,15 @@ double finite(const json& j, const std::string& key, const std::string& path, co
     const double v = j[key].get<double>();
     if (!std::isfinite(v)) throw InputError(path, 0, field + key, "not a finite number");
     return v;
+}
+
+/// A whole number of j[key] in [lo, hi], checked before it is converted.
+long long whole(const json& j, const std::string& key, const std::string& path, const std::string& field, double lo, double hi)
+{
+    const double v = finite(j, key, path, field);
+    if (v != std::floor(v) || v < lo || v > hi)
+        throw InputError(path, 0, field + key, "must be a whole number in [" + std::to_string((long long)lo) + ", " + std::to_string((long long)hi) + "]");
+    return static_cast<long long>(v);
 }
 
 std::pair<double, double> range(const json& j, const std::string& key, const std::string& path, const std::string& field)
@@ -51,6 +61,45 @@ Eigen::MatrixXd coupledPointsFromJson(const json& j, const SynergyBasis& coupled
         }
     }
     return points;
+}
+
+/// The tree a partition is: the root the rules' sector, every split's cut inside its node and its
+/// two children (distinct, naming it as their parent) its halves, each node's samples its
+/// children's, within the rules' depth and sector count.
+void checkSectorTree(const SectorPartition& p, const std::string& path)
+{
+    const auto fail = [&](int node, const std::string& key, const std::string& why) {
+        throw InputError(path, 0, "nodes[" + std::to_string(node) + "]." + key, why);
+    };
+    const Sector& root = p.nodes.front();
+    if (root.rho0 != p.rules.rhoMin || root.rho1 != p.rules.rhoMax || root.phi0 != p.rules.phiMin || root.phi1 != p.rules.phiMax)
+        fail(0, "rho", "the root is the rules' sector (rules.rho and rules.phi)");
+    if (root.samples != p.samples) fail(0, "samples", "the root holds the partition's samples (" + std::to_string(p.samples) + ")");
+    std::vector<int> depth(p.nodes.size(), 0);
+    std::vector<int> reached(p.nodes.size(), 0);
+    for (size_t i = 0; i < p.nodes.size(); ++i) {
+        const Sector& s = p.nodes[i];
+        const int n = int(i);
+        if (i > 0 && reached[i] != 1) fail(n, "parent", "is not the child of one split of its parent");
+        if (depth[i] > p.rules.maxDepth) fail(n, "parent", "deeper than rules.max_depth (" + std::to_string(p.rules.maxDepth) + ")");
+        if (s.axis < 0) continue;
+        const double lo = s.axis == 0 ? s.rho0 : s.phi0, hi = s.axis == 0 ? s.rho1 : s.phi1;
+        if (!(s.cut > lo && s.cut < hi)) fail(n, "split.cut", "must be inside the node's " + std::string(s.axis == 0 ? "rho" : "phi") + " range");
+        if (s.lower == s.upper) fail(n, "split", "lower and upper are the same node");
+        const Sector &a = p.nodes[size_t(s.lower)], &b = p.nodes[size_t(s.upper)];
+        if (a.parent != n || b.parent != n) fail(n, "split", "its children must name it as their parent");
+        const bool halves = s.axis == 0 ? (a.rho0 == s.rho0 && a.rho1 == s.cut && b.rho0 == s.cut && b.rho1 == s.rho1 && a.phi0 == s.phi0 &&
+                                           a.phi1 == s.phi1 && b.phi0 == s.phi0 && b.phi1 == s.phi1)
+                                        : (a.phi0 == s.phi0 && a.phi1 == s.cut && b.phi0 == s.cut && b.phi1 == s.phi1 && a.rho0 == s.rho0 &&
+                                           a.rho1 == s.rho1 && b.rho0 == s.rho0 && b.rho1 == s.rho1);
+        if (!halves) fail(n, "split", "its children must be its two halves at the cut");
+        if (a.samples + b.samples != s.samples) fail(n, "samples", "must be its children's (" + std::to_string(a.samples + b.samples) + ")");
+        ++reached[size_t(s.lower)];
+        ++reached[size_t(s.upper)];
+        depth[size_t(s.lower)] = depth[size_t(s.upper)] = depth[i] + 1;
+    }
+    if (p.leaves().size() > size_t(p.rules.maxSectors))
+        throw InputError(path, 0, "nodes", "more sectors than rules.max_sectors (" + std::to_string(p.rules.maxSectors) + ")");
 }
 
 }  // namespace
@@ -126,7 +175,11 @@ SectorPartition readSectorPartitionJson(const std::string& path)
             throw InputError(path, 0, "base_joints", "expected the base's x, y and yaw joints");
         for (const auto& n : j["base_joints"]) {
             if (!n.is_string()) throw InputError(path, 0, "base_joints", "names must be strings");
-            p.baseJoints.push_back(n.get<std::string>());
+            const std::string name = n.get<std::string>();
+            if (std::find(p.baseJoints.begin(), p.baseJoints.end(), name) != p.baseJoints.end() ||
+                std::find(p.jointNames.begin(), p.jointNames.end(), name) != p.jointNames.end())
+                throw InputError(path, 0, "base_joints", "'" + name + "' is named twice, or is one of the arms' joint_names");
+            p.baseJoints.push_back(name);
         }
     }
     if (!j.contains("frame") || !j["frame"].is_object()) throw InputError(path, 0, "frame", "missing");
@@ -135,14 +188,17 @@ SectorPartition readSectorPartitionJson(const std::string& path)
         throw InputError(path, 0, "frame.centre", "expected [x, y]");
     p.frame.centreX = centre[0].get<double>();
     p.frame.centreY = centre[1].get<double>();
+    if (!finiteWithin(p.frame.centreX, limits::kMaxCoordinate) || !finiteWithin(p.frame.centreY, limits::kMaxCoordinate))
+        throw InputError(path, 0, "frame.centre", "must be within +-1e6 m");
     p.frame.azimuth = finite(j["frame"], "azimuth", path, "frame.");
+    if (std::abs(p.frame.azimuth) > 2.0 * M_PI) throw InputError(path, 0, "frame.azimuth", "must be within [-2 pi, 2 pi] rad");
     if (!j.contains("rules") || !j["rules"].is_object()) throw InputError(path, 0, "rules", "missing");
     const json& r = j["rules"];
     std::tie(p.rules.rhoMin, p.rules.rhoMax) = range(r, "rho", path, "rules.");
     std::tie(p.rules.phiMin, p.rules.phiMax) = range(r, "phi", path, "rules.");
     std::tie(p.rules.aspectMin, p.rules.aspectMax) = range(r, "aspect_ratio", path, "rules.");
-    p.rules.minSamples = int(finite(r, "min_samples", path, "rules."));
-    p.rules.cuts = int(finite(r, "cuts", path, "rules."));
+    p.rules.minSamples = int(whole(r, "min_samples", path, "rules.", 0, 1e9));
+    p.rules.cuts = int(whole(r, "cuts", path, "rules.", 0, 1e6));
     p.rules.regulariser = finite(r, "regulariser", path, "rules.");
     p.rules.likenessStop = finite(r, "likeness_stop", path, "rules.");
     // written since the siblings' f (SEED_SPECS S5.5's other reading); older files: the parent's
@@ -153,15 +209,15 @@ SectorPartition readSectorPartitionJson(const std::string& path)
     }
     p.rules.alpha = finite(r, "alpha", path, "rules.");
     p.rules.beta = finite(r, "beta", path, "rules.");
-    p.rules.maxDepth = int(finite(r, "max_depth", path, "rules."));
-    p.rules.maxSectors = int(finite(r, "max_sectors", path, "rules."));
+    p.rules.maxDepth = int(whole(r, "max_depth", path, "rules.", 0, 1e6));
+    p.rules.maxSectors = int(whole(r, "max_sectors", path, "rules.", 0, 1e9));
     try {
         p.rules.check();
     } catch (const InputError& e) {
         throw InputError(path, 0, "rules." + e.field(), e.message());
     }
-    p.samples = static_cast<long long>(finite(j, "samples", path, ""));
-    p.outside = j.contains("outside") ? static_cast<long long>(finite(j, "outside", path, "")) : 0;
+    p.samples = whole(j, "samples", path, "", 0, 1e12);
+    p.outside = j.contains("outside") ? whole(j, "outside", path, "", 0, 1e12) : 0;
     p.buildSeconds = j.contains("build_seconds") ? finite(j, "build_seconds", path, "") : 0.0;
     if (!j.contains("nodes") || !j["nodes"].is_array() || j["nodes"].empty() || j["nodes"].size() > kMaxNodes)
         throw InputError(path, 0, "nodes", "missing, empty or more than " + std::to_string(kMaxNodes));
@@ -172,8 +228,8 @@ SectorPartition readSectorPartitionJson(const std::string& path)
         Sector s;
         std::tie(s.rho0, s.rho1) = range(n, "rho", path, field);
         std::tie(s.phi0, s.phi1) = range(n, "phi", path, field);
-        s.samples = static_cast<long long>(finite(n, "samples", path, field));
-        s.parent = int(finite(n, "parent", path, field));
+        s.samples = whole(n, "samples", path, field, 0, 1e12);
+        s.parent = int(whole(n, "parent", path, field, -1, double(kMaxNodes)));
         if (!n.contains("basis")) throw InputError(path, 0, field + "basis", "missing");
         s.basis = basisFromJson(n["basis"], path);
         if (s.basis.jointNames != p.jointNames) throw InputError(path, 0, field + "basis.joint_names", "not the partition's joints");
@@ -196,8 +252,8 @@ SectorPartition readSectorPartitionJson(const std::string& path)
             s.cut = finite(sp, "cut", path, field + "split.");
             s.f = finite(sp, "f", path, field + "split.");
             s.logF = sp.contains("log_f") ? finite(sp, "log_f", path, field + "split.") : std::log(std::max(s.f, 1e-300));
-            s.lower = int(finite(sp, "lower", path, field + "split."));
-            s.upper = int(finite(sp, "upper", path, field + "split."));
+            s.lower = int(whole(sp, "lower", path, field + "split.", 0, double(kMaxNodes)));
+            s.upper = int(whole(sp, "upper", path, field + "split.", 0, double(kMaxNodes)));
             // children come after their parent: the tree has no cycles
             if (s.lower <= i || s.upper <= i || s.lower >= count || s.upper >= count)
                 throw InputError(path, 0, field + "split", "children must be later nodes of the file");
@@ -205,6 +261,7 @@ SectorPartition readSectorPartitionJson(const std::string& path)
         if ((i == 0) != (s.parent < 0) || s.parent >= i) throw InputError(path, 0, field + "parent", "must be an earlier node (-1 for the root)");
         p.nodes.push_back(std::move(s));
     }
+    checkSectorTree(p, path);
     // base-and-arms bases: on every leaf or on none
     const std::vector<int> leafList = p.leaves();
     const auto withBase = std::count_if(leafList.begin(), leafList.end(), [&](int leaf) { return p.nodes[size_t(leaf)].coupled.dimension() > 0; });

@@ -144,5 +144,26 @@ TEST(Faults, ReproduceKilledIsMarkedIncompleteThenRedone)
     EXPECT_EQ(temporaryFiles(dir), 0);
 }
 
+// A bad option is refused before the report folder is touched: an older report stays whole;
+// an --out that cannot be a folder is exit 2 naming it, for every study.
+TEST(Faults, BadOptionsLeaveAnOlderReportAsItWas)
+{
+    const std::string dir = scratchDir("fault-options");
+    std::ofstream(dir + "/README.md") << "older report\n";
+    for (const char* option : {"--runs 0", "--operators 0", "--executions 0", "--seed -1", "--time-limit 0", "--operators 100 --executions 100"}) {
+        const CliRun run = runCli("reproduce --out " + dir + " " + option);
+        EXPECT_EQ(run.exitCode, 2) << option << ": " << run.err;
+        EXPECT_EQ(readText(dir + "/README.md"), "older report\n") << option;
+        EXPECT_FALSE(fs::exists(dir + "/INCOMPLETE.md")) << option;
+    }
+    std::ofstream(dir + "/afile") << "x";
+    for (const char* study : {"dual-arm", "mobile-base", "hand-arm", "human-like-ik"})
+        for (const std::string& out : {std::string("/proc/sinergia-report"), dir + "/afile"}) {
+            const CliRun run = runCli(std::string("reproduce --study ") + study + " --out " + out);
+            EXPECT_EQ(run.exitCode, 2) << study << " " << out << ": " << run.err;
+            EXPECT_NE(run.err.find("'--out'"), std::string::npos) << study << ": " << run.err;
+        }
+}
+
 }  // namespace
 }  // namespace sinergia::test

@@ -148,6 +148,26 @@ TEST(CliHandArm, RecordsAnalysesAndNamesBadInput)
     EXPECT_NE(twice.err.find(scratch("families.csv") + ":4: 'grasp_type'"), std::string::npos) << twice.err;
     CliRun study = runCli("reproduce --study hand-arm --out " + dir + " --families " + scratch("families.csv"));
     EXPECT_EQ(study.exitCode, 2);
+    // every type its own family: the clustering check matches 15 clusters to 15 families (it
+    // tried all 15! ways); a family named like a path is refused before anything is written
+    {
+        std::ofstream each(scratch("each.csv"));
+        each << "grasp_type,family\n";
+        for (const char* type : {"large_diameter", "small_diameter", "medium_wrap", "adducted_thumb", "light_tool", "thumb_4_finger",
+                                 "thumb_3_finger", "thumb_2_finger", "thumb_index_finger", "power_disk", "power_sphere", "precision_disk",
+                                 "precision_sphere", "tripod", "lateral_pinch"})
+            each << type << "," << type << "\n";
+    }
+    CliRun each = runCli("grasp analyse " + glove + " --out " + scratch("each") + " --families " + scratch("each.csv"));
+    EXPECT_EQ(each.exitCode, 0) << each.err;
+    EXPECT_TRUE(fs::exists(fs::path(scratch("each")) / "tripod.basis.json"));
+    std::string escaping = readAll(scratch("each.csv"));
+    escaping.replace(escaping.find("tripod,tripod"), 13, "tripod,../../escaped");
+    std::ofstream(scratch("escaping.csv")) << escaping;
+    CliRun escaped = runCli("grasp analyse " + glove + " --out " + scratch("esc/out") + " --families " + scratch("escaping.csv"));
+    EXPECT_EQ(escaped.exitCode, 2);
+    EXPECT_NE(escaped.err.find(scratch("escaping.csv") + ":15: 'family'"), std::string::npos) << escaped.err;
+    EXPECT_FALSE(fs::exists(scratch("escaped.basis.json")));
 }
 
 }  // namespace

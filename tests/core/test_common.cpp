@@ -91,6 +91,16 @@ TEST(Csv, LinesCellsAndErrors)
         EXPECT_EQ(e.field(), "b");
     }
     EXPECT_EQ(splitCsvLine("x, y ,z"), (std::vector<std::string>{"x", "y", "z"}));
+    // a column named twice: which one a reader takes would be a guess
+    std::ofstream(file) << "# c\nx,y,z,x\n1,2,3,4\n";
+    try {
+        readCsv(file);
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.line(), 2);
+        EXPECT_EQ(e.field(), "x");
+        EXPECT_NE(std::string(e.what()).find("twice"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

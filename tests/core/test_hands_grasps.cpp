@@ -16,6 +16,7 @@
 #include <Eigen/Eigenvalues>
 #include <fstream>
 #include <iostream>
+#include <numeric>
 #include <random>
 #include <set>
 #include <sstream>
@@ -137,6 +138,39 @@ TEST(GloveRecording, CsvRoundTripsAndNamesBadCells)
     const std::string type = hands::graspTypes()[size_t(small.samples[3].graspType)].name;
     unknown.replace(unknown.find(type, at), type.size(), "platform");
     writeText(dir.path("unknown.csv"), unknown);
+    {
+        // a sensor beyond one turn, and a row 2 s after the one before it in its demonstration
+        std::istringstream lines(text);
+        std::string line, header, first, second;
+        while (std::getline(lines, line)) {
+            if (line.empty() || line[0] == '#') continue;
+            if (header.empty()) header = line;
+            else if (first.empty()) first = line;
+            else if (second.empty()) second = line;
+        }
+        std::vector<std::string> names, cells;
+        std::stringstream h(header), r(second);
+        for (std::string c; std::getline(h, c, ',');) names.push_back(c);
+        for (std::string c; std::getline(r, c, ',');) cells.push_back(c);
+        const auto join = [](const std::vector<std::string>& v) {
+            std::string out;
+            for (size_t c = 0; c < v.size(); ++c) out += (c ? "," : "") + v[c];
+            return out;
+        };
+        const size_t pip = size_t(std::find(names.begin(), names.end(), "index_pip") - names.begin());
+        const size_t time = size_t(std::find(names.begin(), names.end(), "time") - names.begin());
+        std::vector<std::string> turned = cells, late = cells;
+        turned[pip] = "100000";
+        late[time] = std::to_string(std::stod(cells[time]) + 2.0);
+        writeText(dir.path("turn.csv"), header + "\n" + first + "\n" + join(turned) + "\n");
+        const InputError e3 = errorOf([&] { hands::readGloveCsv(dir.path("turn.csv")); });
+        EXPECT_EQ(e3.field(), "index_pip");
+        EXPECT_EQ(e3.line(), 3);
+        writeText(dir.path("late.csv"), header + "\n" + first + "\n" + join(late) + "\n");
+        const InputError e4 = errorOf([&] { hands::readGloveCsv(dir.path("late.csv")); });
+        EXPECT_EQ(e4.field(), "time");
+        EXPECT_EQ(e4.line(), 3);
+    }
     const InputError e2 = errorOf([&] { hands::readGloveCsv(dir.path("unknown.csv")); });
     EXPECT_EQ(e2.field(), "grasp_type");
     EXPECT_EQ(e2.line(), 6);
@@ -160,6 +194,50 @@ TEST(GraspFamilies, FileRoundTripsAndRejectsATypeNamedTwice)
     EXPECT_NE(std::string(e.what()).find("twice"), std::string::npos);
     writeText(dir.path("unknown.csv"), "grasp_type,family\nhook,other\n");
     EXPECT_EQ(errorOf([&] { hands::readGraspFamilies(dir.path("unknown.csv")); }).line(), 2);
+}
+
+// A family's name is its basis file's: a path, a name starting with '.' or the pre-grasp
+// basis's own name is refused naming the line and "family".
+TEST(GraspFamilies, NamesAreFileNames)
+{
+    test::TempDir dir;
+    const auto families = hands::defaultGraspFamilies();
+    hands::writeGraspFamilies(dir.path("families.csv"), families);
+    const std::string text = readText(dir.path("families.csv"));
+    for (const std::string name : {"../../escaped", "a/b", ".hidden", "pre_grasp", "with space"}) {
+        std::string bad = text;
+        bad.replace(bad.find("circular"), 8, name);
+        writeText(dir.path("bad.csv"), bad);
+        const InputError e = errorOf([&] { hands::readGraspFamilies(dir.path("bad.csv")); });
+        EXPECT_EQ(e.field(), "family") << name;
+        EXPECT_GT(e.line(), 1) << name;
+    }
+}
+
+// The best one-to-one matching of clusters to families is the brute force's on small cases, and
+// fast for every type in its own family (15 families: 15! permutations took hours).
+TEST(GraspSynergies, ClusterMatchingIsExactAndNotFactorial)
+{
+    std::mt19937 rng(3);
+    for (int trial = 0; trial < 200; ++trial) {
+        const int families = 1 + int(rng() % 5), clusters = 1 + int(rng() % families), n = 1 + int(rng() % 12);
+        std::vector<int> cluster(static_cast<size_t>(n)), family(static_cast<size_t>(n));
+        for (int i = 0; i < n; ++i) cluster[size_t(i)] = int(rng() % clusters), family[size_t(i)] = int(rng() % families);
+        std::vector<int> perm(static_cast<size_t>(families));
+        std::iota(perm.begin(), perm.end(), 0);
+        int brute = 0;
+        do {
+            int match = 0;
+            for (int i = 0; i < n; ++i) match += perm[size_t(cluster[size_t(i)])] == family[size_t(i)];
+            brute = std::max(brute, match);
+        } while (std::next_permutation(perm.begin(), perm.end()));
+        EXPECT_EQ(hands::bestOneToOneMatch(cluster, family, clusters, families), brute) << trial;
+    }
+    std::vector<int> each(15);
+    std::iota(each.begin(), each.end(), 0);
+    std::vector<int> reversed(each.rbegin(), each.rend());
+    EXPECT_EQ(hands::bestOneToOneMatch(each, reversed, 15, 15), 15);
+    EXPECT_THROW(hands::bestOneToOneMatch(each, each, 15, 40), InputError);
 }
 
 TEST(GloveMapping, ReproducesFlexionsAndFingertipsWithoutJumps)

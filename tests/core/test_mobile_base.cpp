@@ -29,9 +29,11 @@
 #include <mutex>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <set>
 #include <thread>
+#include <tuple>
 
 using namespace sinergia;
 
@@ -405,6 +407,34 @@ TEST(MarkerRecording, BadInputNamesFileLineAndField)
     }
 }
 
+// Rows of one run further apart than a device's dropout, or beyond a day, are refused naming the
+// line and "time" (resampling would invent the rows between); a resampling that would make more
+// samples than the reader's limit is refused before it allocates them.
+TEST(MarkerRecording, GapsAndSpansAreBounded)
+{
+    test::TempDir dir;
+    const auto withTimes = [&](const std::string& name, const std::string& rate, double t0, double t1) {
+        std::string header, row;
+        markerFile(dir, [&](std::string& h, std::string& r) { header = h, row = r; });
+        const std::string rest = row.substr(row.find(",1,1,0"));
+        const std::string path = dir.path(name);
+        std::ofstream(path) << "# rate_hz: " << rate << "\n" << header << "\n0," << t0 << rest << "\n1," << t1 << rest << "\n";
+        return path;
+    };
+    EXPECT_NO_THROW(base::readMarkerCsv(withTimes("ok.csv", "49", 0.0, 0.5)));
+    for (const auto& [name, t0, t1] : {std::tuple{"gap.csv", 0.0, 5.0}, std::tuple{"late.csv", 0.0, 1e7}, std::tuple{"far.csv", 1e7, 1e7 + 0.02}}) {
+        const InputError e = markerError(withTimes(name, "49", t0, t1));
+        EXPECT_EQ(e.field(), "time") << name << ": " << e.what();
+        EXPECT_GT(e.line(), 2) << name;
+    }
+    base::MarkerRecording long_;
+    long_.rate = 1.0;
+    base::MarkerSample a;
+    long_.samples = {a, a};
+    long_.samples[1].time = 1e6;  // two rows a (valid) run of 1e6 s apart at 1 Hz: 5e7 rows at 50 Hz
+    EXPECT_THROW(base::resampleMarkers(long_, 50.0), InputError);
+}
+
 // ---------------------------------------------------------------------------------------------
 // the annular-sector partition
 
@@ -580,6 +610,47 @@ TEST(SectorPartition, DeterministicAndJsonRoundTrip)
         EXPECT_LT((back.nodes[i].basis.mean - a.nodes[i].basis.mean).norm(), 1e-12);
     }
     EXPECT_EQ(back.locate(2.0, 0.3), a.locate(2.0, 0.3));
+}
+
+// A partition file is a tree: a file whose nodes are not one (a cut outside its node, a split
+// into one node twice, children that are not its halves or do not name it, counts that do not
+// add up), or whose frame or base joints are nonsense, is refused naming the field.
+TEST(SectorPartition, AFileThatIsNotATreeIsRefused)
+{
+    const Planted p = plantedRegions(1.56, 12000, 9);
+    synergy::SectorPartition partition = synergy::buildSectorPartition(p.rho, p.phi, p.arms, p.names);
+    partition.baseJoints = {"bx", "by", "byaw"};
+    const nlohmann::json good = synergy::sectorPartitionToJson(partition);
+    int split = -1;
+    for (size_t i = 0; i < partition.nodes.size() && split < 0; ++i)
+        if (partition.nodes[i].axis >= 0) split = int(i);
+    ASSERT_GE(split, 0);
+    const synergy::Sector& s = partition.nodes[size_t(split)];
+    const std::string at = "nodes[" + std::to_string(split) + "]";
+    test::TempDir dir;
+    EXPECT_NO_THROW(synergy::readSectorPartitionJson(dir.write("good.json", good.dump())));
+    const std::vector<std::pair<std::function<void(nlohmann::json&)>, std::string>> cases = {
+        {[&](nlohmann::json& j) { j["nodes"][size_t(split)]["split"]["cut"] = 1e300; }, at + ".split.cut"},
+        {[&](nlohmann::json& j) { j["nodes"][size_t(split)]["split"]["upper"] = s.lower; }, at + ".split"},
+        {[&](nlohmann::json& j) { j["nodes"][size_t(s.lower)]["rho"] = {s.rho0, s.rho1 + 0.1}; }, at + ".split"},
+        {[&](nlohmann::json& j) { j["nodes"][size_t(s.lower)]["samples"] = -5; }, "nodes[" + std::to_string(s.lower) + "].samples"},
+        {[&](nlohmann::json& j) { j["nodes"][size_t(s.lower)]["samples"] = 1e300; }, "nodes[" + std::to_string(s.lower) + "].samples"},
+        {[&](nlohmann::json& j) { j["nodes"][size_t(s.lower)]["samples"] = s.samples; }, at + ".samples"},
+        {[&](nlohmann::json& j) { j["samples"] = 7; }, "nodes[0].samples"},
+        {[&](nlohmann::json& j) { j["frame"]["centre"] = {1e308, 0.0}; }, "frame.centre"},
+        {[&](nlohmann::json& j) { j["frame"]["azimuth"] = 1e300; }, "frame.azimuth"},
+        {[&](nlohmann::json& j) { j["base_joints"][0] = "j1"; }, "base_joints"},
+    };
+    for (const auto& [corrupt, field] : cases) {
+        nlohmann::json bad = good;
+        corrupt(bad);
+        try {
+            synergy::readSectorPartitionJson(dir.write("bad.json", bad.dump()));
+            ADD_FAILURE() << "accepted a file with a bad " << field;
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.field(), field) << e.what();
+        }
+    }
 }
 
 // A base-and-arms basis finds the coupling of the arms to where the base stands: in planted
