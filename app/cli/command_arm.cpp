@@ -4,6 +4,7 @@
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/version.h"
 #include "core/experiments/human_like_ik_study.h"
 #include "core/motion/arm_csv.h"
@@ -53,7 +54,7 @@ motion::IhmpModel trainOnVirtualHuman(const motion::ArmScene& scene, const CliAr
     motion::VirtualHumanOptions& human = options.human;
     human.subjects = int(cli.integer("subjects", 5, 1, 100));
     human.trials = int(cli.integer("trials", 5, 1, 100));
-    human.seed = std::uint32_t(cli.integer("seed", 1, 0, 4294967295LL));
+    human.seed = std::uint32_t(cli.integer("seed", 1, 0, limits::kMaxSeed));
     options.training.network.seed = human.seed;
     options.training.network.maxEpochs = int(cli.integer("epochs", options.training.network.maxEpochs, 0, 1000000));
     if (heldOut > human.trials)

@@ -11,6 +11,7 @@
 #include "core/base/marker_recording.h"
 #include "core/base/virtual_walker.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/version.h"
 #include "core/demos/mapping_report.h"
 #include "core/scene/scene_loader.h"
@@ -49,7 +50,7 @@ int runWalk(const std::vector<std::string>& args)
     const auto scene = scene::loadScene(sceneOf(cli, 0));
     const base::MobileDualArm robot(*scene);
     base::WalkerOptions options;
-    options.seed = std::uint32_t(cli.integer("seed", 1, 0, 4294967295LL));
+    options.seed = std::uint32_t(cli.integer("seed", 1, 0, limits::kMaxSeed));
     const auto grid = base::walkParameterGrid();
     const int first = int(cli.integer("first", 1, 1, 216));
     const int count = int(cli.integer("count", 216 - first + 1, 1, 216 - first + 1));
@@ -155,7 +156,7 @@ synergy::SectorPca readSectorRuleOptions(const CliArgs& cli, synergy::SectorRule
 double readKernelWidth(const CliArgs& cli, planning::SectorDraw draw)
 {
     if (!cli.option("kernel-width")) return 1.0;
-    const double width = cli.number("kernel-width", 1.0, -planning::kMaxKernelWidth, planning::kMaxKernelWidth);
+    const double width = cli.number("kernel-width", 1.0, 0.0, planning::kMaxKernelWidth);
     planning::checkKernelWidth(width, draw, "--kernel-width");
     return width;
 }

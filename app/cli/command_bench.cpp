@@ -3,6 +3,7 @@
 #include "app/cli/commands.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/json_file.h"
 #include "core/common/version.h"
 #include "core/experiments/benchmark.h"
@@ -38,7 +39,7 @@ nlohmann::json experimentJson(const experiments::Experiment& e)
     return {{"name", e.name}, {"path", e.path}, {"scene", e.scenePath}, {"runs", e.runs}, {"time_limit_s", e.timeLimit},
             {"seed", e.seed}, {"threads", e.threads}, {"jobs", e.jobs}, {"queries", e.queries}, {"select", e.select},
             {"motion_order", planning::motionCheckOrderName(e.motionOrder)}, {"metric", planning::jointMetricName(e.metric)},
-            {"cases", cases}};
+            {"motion_resolution", e.motionResolution}, {"cases", cases}};
 }
 
 std::string provenance(const experiments::Experiment& e, const std::string& shard)
@@ -48,6 +49,7 @@ std::string provenance(const experiments::Experiment& e, const std::string& shar
          << " runs per case, time limit " << e.timeLimit << " s, seed " << e.seed << ", " << e.select << " of "
          << e.queries << " task queries, planner threads " << e.threads << ", jobs " << e.jobs << ", machine threads "
          << std::thread::hardware_concurrency() << ", motions checked " << planning::motionCheckOrderDescription(e.motionOrder)
+         << (e.motionResolution > 0 ? " every " + formatNumber(e.motionResolution) + " rad" : std::string(" at the scene's resolution"))
          << ", distances in " << planning::jointMetricName(e.metric) << (shard.empty() ? "" : ", shard " + shard) << ".";
     return text.str();
 }
@@ -63,13 +65,15 @@ void printProgress(const experiments::BenchmarkProgress& p)
 
 /// A bench folder's experiment.json. A folder from before the motion order was recorded
 /// counted its checks in order: it reads as "in-order"; one from before the metric was
-/// recorded measured in radians.
+/// recorded measured in radians; one from before the motion resolution was recorded reads as
+/// the scene's (0), which it was unless --resolution was given.
 nlohmann::json readFolderExperiment(const std::string& file)
 {
     nlohmann::json e = readJsonFile(file);
     if (!e.is_object()) throw InputError(file, 0, "", "not a bench experiment.json (expected an object)");
     if (!e.contains("motion_order")) e["motion_order"] = planning::motionCheckOrderName(planning::MotionCheckOrder::InOrder);
     if (!e.contains("metric")) e["metric"] = planning::jointMetricName(planning::JointMetric::Radians);
+    if (!e.contains("motion_resolution")) e["motion_resolution"] = 0.0;
     return e;
 }
 
@@ -127,11 +131,11 @@ int runBench(const std::vector<std::string>& args, const Services& services)
                        "sinergia-cli bench EXPERIMENT.yaml --out DIR [--shard K/N] [--threads N] [--jobs N] [--runs N] "
                        "[--time-limit S] [--resolution RAD] [--motion-order halving|in-order] [--metric radians|ranges] [--quiet]\n   or: sinergia-cli bench merge DIR... --out DIR"});
     experiments::Experiment experiment = experiments::readExperiment(cli.positionals()[0]);
-    experiment.threads = static_cast<int>(cli.integer("threads", experiment.threads, 0, 1024));
+    experiment.threads = static_cast<int>(cli.integer("threads", experiment.threads, 0, limits::kMaxThreads));
     experiment.jobs = static_cast<int>(cli.integer("jobs", experiment.jobs, 1, 1024));
     experiment.runs = static_cast<int>(cli.integer("runs", experiment.runs, 1, 1000000));
-    experiment.timeLimit = cli.number("time-limit", experiment.timeLimit, 1e-3, 1e6);
-    if (cli.option("resolution")) experiment.motionResolution = cli.number("resolution", 0.02, 1e-4, 10.0);
+    experiment.timeLimit = cli.number("time-limit", experiment.timeLimit, limits::kMinTimeLimit, limits::kMaxTimeLimit);
+    if (cli.option("resolution")) experiment.motionResolution = cli.number("resolution", 0.02, limits::kMinMotionResolution, limits::kMaxMotionResolution);
     if (cli.option("motion-order")) experiment.motionOrder = readMotionOrder(cli);
     experiment.metric = readMetric(cli, experiment.metric);
     const std::string shardText = cli.option("shard").value_or("");
@@ -151,9 +155,14 @@ int runBench(const std::vector<std::string>& args, const Services& services)
         const nlohmann::json existing = readFolderExperiment(experimentFile);
         if (existing != e) {
             const std::string order = existing["motion_order"].is_string() ? existing["motion_order"].get<std::string>() : "";
-            const std::string hint = order != e["motion_order"].get<std::string>() ? "; its motions were checked " + order +
-                                                                                         ": --motion-order " + order + " resumes it"
-                                                                                   : "";
+            std::string hint = order != e["motion_order"].get<std::string>() ? "; its motions were checked " + order +
+                                                                                   ": --motion-order " + order + " resumes it"
+                                                                             : "";
+            if (hint.empty() && existing["motion_resolution"] != e["motion_resolution"]) {
+                const double was = existing["motion_resolution"].is_number() ? existing["motion_resolution"].get<double>() : 0.0;
+                hint = was > 0 ? "; its motions were checked every " + formatNumber(was) + " rad: --resolution " + formatNumber(was) + " resumes it"
+                               : "; its motions were checked at the scene's resolution: leave out --resolution to resume it";
+            }
             throw InputError(out, 0, "--out",
                              "holds results of another experiment or other settings (its experiment.json differs" + hint +
                                  "): give another --out, or remove the folder to start again");

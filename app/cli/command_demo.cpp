@@ -3,6 +3,7 @@
 #include "app/cli/commands.h"
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/demos/bvh.h"
 #include "core/demos/mapping.h"
 #include "core/demos/mapping_report.h"
@@ -30,9 +31,10 @@ int runRecord(const std::vector<std::string>& args)
     auto scene = scene::loadScene(cli.positionals()[0]);
     const auto& task = findTask(*scene, cli.required("task"));
     demos::DemonstratorOptions options;
-    options.operators = static_cast<int>(cli.integer("operators", 3, 1, 100));
-    options.executions = static_cast<int>(cli.integer("executions", 10, 1, 1000));
-    options.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, 4294967295LL));
+    options.operators = static_cast<int>(cli.integer("operators", 3, 1, limits::kMaxOperators));
+    options.executions = static_cast<int>(cli.integer("executions", 10, 1, limits::kMaxExecutions));
+    demos::checkDemonstratorCounts(options, "--executions");
+    options.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, limits::kMaxSeed));
     const std::string out = cli.required("out");
     const demos::Recording recording = demos::recordDemonstrations(*scene, task, options);
     demos::writeRecordingCsv(out, recording);

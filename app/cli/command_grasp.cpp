@@ -6,6 +6,7 @@
 #include "app/cli/commands.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/hands/glove_mapping.h"
 #include "core/hands/grasp_synergies.h"
 #include "core/hands/virtual_glove.h"
@@ -43,9 +44,9 @@ int record(const std::vector<std::string>& args)
                        "  the virtual glove: reach, pre-shape and close on the grasp types' objects; SCENE defaults to scenes/hand_arm\n"});
     const auto scene = handScene(cli, 0);
     hands::VirtualGloveOptions options;
-    options.operators = int(cli.integer("operators", 3, 1, 100));
+    options.operators = int(cli.integer("operators", 3, 1, limits::kMaxOperators));
     options.repetitions = int(cli.integer("repetitions", 4, 1, 1000));
-    options.seed = std::uint32_t(cli.integer("seed", 1, 0, 4294967295LL));
+    options.seed = std::uint32_t(cli.integer("seed", 1, 0, limits::kMaxSeed));
     if (auto types = cli.option("types")) {
         std::stringstream list(*types);
         for (std::string name; std::getline(list, name, ',');) {

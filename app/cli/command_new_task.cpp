@@ -3,6 +3,7 @@
 #include "app/cli/commands.h"
 #include "core/planning/plan_report.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/experiments/plan_query.h"
 #include "core/planning/path_io.h"
 #include "core/planning/planner_registry.h"
@@ -47,11 +48,11 @@ int runPlanNewTask(const std::vector<std::string>& args, const Services& service
     for (size_t i = 0; i < library.size(); ++i) library[i].name = names[i];
     query.library = library;
     query.plan.planner = cli.option("planner").value_or("RRTConnect");
-    query.plan.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, 4294967295LL));
-    query.plan.timeLimit = cli.number("time-limit", 10.0, 1e-3, 1e6);
-    query.threads = static_cast<int>(cli.integer("threads", 0, 0, 1024));
-    query.queries.sampled = static_cast<int>(cli.integer("queries", 100, 1, 100000));
-    query.queries.selected = static_cast<int>(cli.integer("select", 10, 1, 100000));
+    query.plan.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, limits::kMaxSeed));
+    query.plan.timeLimit = cli.number("time-limit", 10.0, limits::kMinTimeLimit, limits::kMaxTimeLimit);
+    query.threads = static_cast<int>(cli.integer("threads", 0, 0, limits::kMaxThreads));
+    query.queries.sampled = static_cast<int>(cli.integer("queries", 100, 1, limits::kMaxQueries));
+    query.queries.selected = static_cast<int>(cli.integer("select", 10, 1, limits::kMaxQueries));
     const experiments::PlanOutcome outcome = experiments::runPlanQuery(*scene, services.planners, query);
     const experiments::NewTaskResult& result = *outcome.newTask;
     nlohmann::json json;

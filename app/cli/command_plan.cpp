@@ -2,6 +2,7 @@
 #include "app/cli/cli_output.h"
 #include "app/cli/commands.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/version.h"
 #include "core/experiments/plan_query.h"
 #include "core/planning/path_io.h"
@@ -78,10 +79,11 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     experiments::PlanQuery query;
     query.plan.planner = cli.option("planner").value_or("RRTConnect");
     query.plan.params = parseParams(cli.all("param"));
-    query.plan.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, 4294967295LL));
-    query.plan.timeLimit = cli.number("time-limit", 10.0, 1e-3, 1e6);
+    query.plan.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, limits::kMaxSeed));
+    query.plan.timeLimit = cli.number("time-limit", 10.0, limits::kMinTimeLimit, limits::kMaxTimeLimit);
     query.plan.simplify = cli.flag("simplify");
-    query.motionResolution = cli.option("resolution") ? cli.number("resolution", 0.02, 1e-4, 10.0) : 0.0;
+    query.motionResolution =
+        cli.option("resolution") ? cli.number("resolution", 0.02, limits::kMinMotionResolution, limits::kMaxMotionResolution) : 0.0;
     query.plan.motionOrder = readMotionOrder(cli);
     query.plan.metric = readMetric(cli);
     std::optional<synergy::SynergyBasis> basis;
@@ -120,7 +122,8 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     }
     services.planners.resolveParams(query.plan.planner, query.plan.params);  // bad input before any work
     query.basis = basis ? &*basis : nullptr;
-    query.pmds = static_cast<int>(cli.integer("pmds", 0, 0, 1000));
+    query.pmds = static_cast<int>(cli.integer("pmds", 0, 0, limits::kMaxJoints));
+    if (cli.option("pmds") && !basis) throw InputError("", 0, "--pmds", "chooses the PMDs of a basis: give --basis");
     // a mobile base: the arms in the synergies of the annular sector the base is in (seed 000)
     std::optional<synergy::SectorPartition> sectors;
     if (auto file = cli.option("sectors")) {
@@ -140,6 +143,10 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
     }
     if (cli.option("kernel-width") && !sectors) throw InputError("", 0, "--kernel-width", "widens the draw from the sectors' demonstrations: give --sectors");
     query.sectorKernelWidth = readKernelWidth(cli, query.sectorDraw);
+    if (cli.option("kernel-width") && sectors &&
+        planning::effectiveSectorDraw(query.sectorDraw, *sectors) != planning::SectorDraw::Demonstrations)
+        throw InputError(*cli.option("sectors"), 0, "--kernel-width",
+                         "the partition keeps no demonstrated points (written before them), so its draw is the Gaussian's, which has no kernel");
     const std::optional<synergy::VelocityPartition> partition = partitionFor(cli, *scene);
     query.partition = partition ? &*partition : kauthamTree.get();
     const bool task = cli.option("task").has_value();
@@ -147,9 +154,9 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
         query.kind = experiments::PlanQuery::Kind::Task;
         query.task = *cli.option("task");
         if (!scene->task(query.task)) throw InputError("", 0, "--task", "no task '" + query.task + "' in the scene");
-        query.threads = static_cast<int>(cli.integer("threads", 0, 0, 1024));
-        query.queries.sampled = static_cast<int>(cli.integer("queries", 100, 1, 100000));
-        query.queries.selected = static_cast<int>(cli.integer("select", 10, 1, 100000));
+        query.threads = static_cast<int>(cli.integer("threads", 0, 0, limits::kMaxThreads));
+        query.queries.sampled = static_cast<int>(cli.integer("queries", 100, 1, limits::kMaxQueries));
+        query.queries.selected = static_cast<int>(cli.integer("select", 10, 1, limits::kMaxQueries));
     } else if (kautham.is_null()) {
         query.start = scene->parseConfiguration(cli.required("start"), "--start");
         query.goal = scene->parseConfiguration(cli.required("goal"), "--goal");

@@ -24,6 +24,7 @@
 #include "core/trajectory/scene_limits.h"
 #include "core/trajectory/time_optimal.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
@@ -350,13 +351,29 @@ int runReproduce(const std::vector<std::string>& allArgs, const Services& servic
     // --study picks the study (dual-arm by default); the rest are the study's own arguments
     std::vector<std::string> args;
     std::string name = "dual-arm";
+    bool named = false;
     for (size_t i = 0; i < allArgs.size(); ++i) {
         if (allArgs[i] != "--study") {
             args.push_back(allArgs[i]);
             continue;
         }
         if (i + 1 >= allArgs.size()) throw InputError("", 0, "--study", "missing value");
+        if (named) throw InputError("", 0, "--study", "given twice");
+        named = true;
         name = allArgs[++i];
+    }
+    // `reproduce --help`: the default study's options, then the studies
+    if (!named && (std::find(args.begin(), args.end(), "--help") != args.end() || std::find(args.begin(), args.end(), "-h") != args.end())) {
+        std::string text = "  --study NAME: the study (dual-arm by default):";
+        for (const Study& study : studies()) text += "\n    " + study.name + ": " + study.summary;
+        text += "\n    all: every study, each into DIR/<study>\n  sinergia-cli reproduce --study NAME --help: that study's options\n";
+        try {
+            return studies().front().run(args, services);
+        } catch (const HelpRequested& help) {
+            std::string usage = help.what();
+            if (!usage.empty() && usage.back() != '\n') usage += "\n";
+            throw HelpRequested(usage + text);
+        }
     }
     if (name == "all") {
         // every study into DIR/<study>; --runs, --time-limit and --motion-order go to the studies that plan

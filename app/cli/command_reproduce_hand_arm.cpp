@@ -7,6 +7,7 @@
 #include "widgets/plots/motion_plots.h"
 #include "widgets/plots/plot_canvas.h"
 #include "core/common/atomic_file.h"
+#include "core/common/input_limits.h"
 #include "core/common/json_file.h"
 #include "core/common/version.h"
 #include "core/experiments/hand_arm_study.h"
@@ -148,10 +149,10 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     const std::string out = cli.required("out");
     const auto scene = scene::loadScene(scenePath);
     experiments::HandArmStudyOptions options;
-    options.runs = int(cli.integer("runs", 20, 1, 10000));
-    options.timeLimit = cli.number("time-limit", 60.0, 1e-3, 1e6);
-    options.glove.seed = std::uint32_t(cli.integer("seed", 1, 0, 4294967295LL));
-    options.glove.operators = int(cli.integer("operators", 3, 1, 100));
+    options.runs = int(cli.integer("runs", 20, 1, limits::kMaxQueries));
+    options.timeLimit = cli.number("time-limit", 60.0, limits::kMinTimeLimit, limits::kMaxTimeLimit);
+    options.glove.seed = std::uint32_t(cli.integer("seed", 1, 0, limits::kMaxSeed));
+    options.glove.operators = int(cli.integer("operators", 3, 1, limits::kMaxOperators));
     options.glove.repetitions = int(cli.integer("repetitions", 4, 1, 1000));
     options.steer = cli.number("steer", 0.5, 0.0, 1.0);
     options.range = cli.number("range", 0.2, 0.01, 10.0);

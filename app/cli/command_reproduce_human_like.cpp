@@ -6,6 +6,7 @@
 #include "widgets/plots/motion_plots.h"
 #include "widgets/plots/plot_canvas.h"
 #include "core/common/atomic_file.h"
+#include "core/common/input_limits.h"
 #include "core/common/version.h"
 #include "core/motion/arm_scene_loader.h"
 #include "core/experiments/human_like_ik_study.h"
@@ -104,7 +105,7 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
     experiments::HumanLikeIkStudyOptions options;
     options.human.subjects = int(cli.integer("subjects", 5, 1, 100));
     options.human.trials = int(cli.integer("trials", 5, 2, 100));
-    options.human.seed = std::uint32_t(cli.integer("seed", 1, 0, 4294967295LL));
+    options.human.seed = std::uint32_t(cli.integer("seed", 1, 0, limits::kMaxSeed));
     options.training.network.seed = options.human.seed;
     options.training.network.maxEpochs = int(cli.integer("epochs", options.training.network.maxEpochs, 1, 1000000));
     createOutputFolder(out);
@@ -155,6 +156,18 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
         for (size_t s = 0; s < 5; ++s) md << fixed(kSeedTable6[m][s], 4) << (s < 4 ? ", " : "");
         md << (m + 1 < kHumanLikeIkMethods.size() ? "; " : ".\n\n");
     }
+    // S scores the postures; whether they put the hand where the subject's was is another question
+    md << "Where the hands went (every frame, against the subjects' hand positions; reached: within "
+       << fixed(1e3 * options.tolerance, 1) << " mm):\n\n| method | reached | mean error [mm] | largest [mm] |\n|---|---|---|---|\n";
+    nlohmann::json reach = nlohmann::json::object();
+    for (size_t m = 0; m < kHumanLikeIkMethods.size(); ++m) {
+        const auto& h = summary.reach[m];
+        md << "| " << kHumanLikeIkMethods[m] << " | " << fixed(100 * h.reachedShare, 1) << " % | " << fixed(1e3 * h.meanError, 1) << " | "
+           << fixed(1e3 * h.maxError, 1) << " |\n";
+        reach[kHumanLikeIkMethods[m]] = {{"reached_share", h.reachedShare}, {"mean_error_m", h.meanError}, {"max_error_m", h.maxError}};
+    }
+    md << "\nIHMP's joints come from its coupling network and are not corrected onto the target (CMMP, TPE and LNA "
+          "hold the hand position as a constraint): S scores its postures whether or not the hand is on the target.\n\n";
     md << "Ordering IHMP > CMMP > TPE > LNA per subject:";
     nlohmann::json subjects = nlohmann::json::array();
     for (size_t s = 0; s < nSubjects; ++s) {
@@ -288,6 +301,7 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
         {"training_cpu_seconds", r.trainingCpuSeconds},
         {"drawing_error_m", {{"mean", drawingMean}, {"max", drawingMax}}},
         {"ik_ms_per_target", summary.ikMsPerTarget},
+        {"reach", reach},
         {"table7", "not reproduced"}};
     writeFileAtomically((fs::path(out) / "summary.json").string(), summaryJson.dump(2) + "\n");
     printJson({{"out", out}, {"report", (fs::path(out) / "README.md").string()}, {"summary", (fs::path(out) / "summary.json").string()},

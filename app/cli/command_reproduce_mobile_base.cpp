@@ -8,6 +8,7 @@
 #include "widgets/plots/sector_plot.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/version.h"
 #include "core/experiments/mobile_base_study.h"
 #include "core/planning/path_io.h"
@@ -70,10 +71,10 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     experiments::MobileBaseStudyOptions options;
     options.scene = cli.positionals().empty() ? std::string(SINERGIA_MOBILE_SCENE) : cli.positionals()[0];
     const std::string out = cli.required("out");
-    options.runs = int(cli.integer("runs", 100, 1, 100000));
-    options.timeLimit = cli.number("time-limit", 100.0, 1e-3, 1e6);
-    options.seed = std::uint32_t(cli.integer("seed", 1, 0, 2147483647));
-    options.walker.seed = std::uint32_t(cli.integer("walker-seed", 1, 0, 4294967295LL));
+    options.runs = int(cli.integer("runs", 100, 1, limits::kMaxQueries));
+    options.timeLimit = cli.number("time-limit", 100.0, limits::kMinTimeLimit, limits::kMaxTimeLimit);
+    options.seed = std::uint32_t(cli.integer("seed", 1, 0, limits::kMaxSeriesSeed));
+    options.walker.seed = std::uint32_t(cli.integer("walker-seed", 1, 0, limits::kMaxSeed));
     options.queries = int(cli.integer("queries", 10, 1, 216));
     options.motionOrder = readMotionOrder(cli);
     options.pca = readSectorRuleOptions(cli, options.rules);

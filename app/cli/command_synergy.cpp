@@ -22,7 +22,7 @@ namespace {
 int runCompute(const std::vector<std::string>& args)
 {
     CliArgs cli(args, {{"alpha", "beta", "out", "name", "plot"}, {}, {}, 1, 1,
-                       "sinergia-cli synergies compute joints.csv [--alpha 0.05] [--beta 0.05] [--name TASK] --out basis.json [--plot spectrum.png]"});
+                       "sinergia-cli synergies compute joints.csv [--alpha 0.05] [--beta 0.05] [--name TASK (default: the file name without .joints.csv)] --out basis.json [--plot spectrum.png]"});
     const synergy::JointTable table = synergy::readJointCsv(cli.positionals()[0]);
     const double alpha = cli.number("alpha", 0.05, 1e-9, 1.0 - 1e-9), beta = cli.number("beta", 0.05, 0.0, 1.0 - 1e-9);
     synergy::SynergyBasis basis;
@@ -31,7 +31,10 @@ int runCompute(const std::vector<std::string>& args)
     } catch (const InputError& e) {
         throw inFile(e, cli.positionals()[0]);  // too few samples, or samples that overflow
     }
-    basis.name = cli.option("name").value_or(std::filesystem::path(cli.positionals()[0]).stem().string());
+    // free.joints.csv (demo map's name for the Free-movement table) names the basis free
+    std::string stem = std::filesystem::path(cli.positionals()[0]).stem().string();
+    if (stem.size() > 7 && stem.compare(stem.size() - 7, 7, ".joints") == 0) stem.resize(stem.size() - 7);
+    basis.name = cli.option("name").value_or(stem);
     const std::string out = cli.required("out");
     synergy::writeBasisJson(out, basis);
     if (auto plot = cli.option("plot")) plots::plotVarianceSpectrum(basis, *plot);

@@ -67,6 +67,13 @@ void SessionController::openFile(const QString& path, bool recovered)
                         throw InputError(path.toStdString(), 0, "scene", "not a Sinergia session (expected an object with a scene)");
                     scenePath = json.value("scene", std::string());
                     if (scenePath.empty()) throw std::runtime_error(path.toStdString() + ": the session names no scene");
+                    // sessions saved before the scene was written absolute: relative to the session's folder
+                    // when it is not where the working folder would put it
+                    std::error_code ignored;
+                    const std::filesystem::path beside = std::filesystem::path(path.toStdString()).parent_path() / scenePath;
+                    if (std::filesystem::path(scenePath).is_relative() && !std::filesystem::exists(scenePath, ignored) &&
+                        std::filesystem::exists(beside, ignored))
+                        scenePath = beside.lexically_normal().string();
                 }
                 read->opened->scene = scene::loadScene(scenePath);
                 read->opened->world = std::make_shared<const collision::CollisionWorld>(read->opened->scene);

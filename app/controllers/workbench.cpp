@@ -3,6 +3,7 @@
 #include "core/collision/collision_context.h"
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
+#include "core/planning/path_io.h"
 #include "core/scene/scene.h"
 #include "core/synergy/subspace.h"
 #include "core/synergy/velocity_partition.h"
@@ -269,7 +270,8 @@ nlohmann::json Workbench::toJson() const
     nlohmann::json j;
     j["format"] = "sinergia-session";
     j["version"] = 1;
-    j["scene"] = m_scene ? m_scene->sourcePath() : std::string();
+    // absolute, so that the session opens from any folder (as a path file's scene)
+    j["scene"] = m_scene ? planning::absoluteScenePath(m_scene->sourcePath()) : std::string();
     for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal})
         j["configurations"][configSlotName(slot)] = toStd(m_configs[size_t(slot)]);
     j["bases"] = nlohmann::json::array();
@@ -294,7 +296,7 @@ void Workbench::fromJson(const nlohmann::json& j, const std::string& source)
     auto apply = [&] {
         if (!j.is_object() || j.value("format", "") != "sinergia-session")
             throw InputError(source, 0, "format", "not a Sinergia session (expected format: sinergia-session)");
-        if (!m_scene || m_scene->sourcePath() != j.value("scene", std::string()))
+        if (!m_scene || planning::absoluteScenePath(m_scene->sourcePath()) != planning::absoluteScenePath(j.value("scene", std::string())))
             throw InputError(source, 0, "scene", "the session's scene is not the loaded one");
         const int n = m_scene->dofCount();
         std::array<Eigen::VectorXd, 3> configs = m_configs;

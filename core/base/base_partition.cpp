@@ -29,8 +29,20 @@ synergy::SectorPartition partitionJointTable(const MobileDualArm& robot, const T
     const Eigen::Index n = Eigen::Index(rows.size());
     Eigen::VectorXd rho(n), phi(n), yaw(n);
     Eigen::MatrixXd armSamples(n, Eigen::Index(arms.size()));
+    // every arm angle a configuration of the robot: within its joint's limits (a table of another
+    // robot, or corrupted, would give the sectors nonsense synergies)
+    const Eigen::VectorXd& lower = robot.scene().lowerLimits();
+    const Eigen::VectorXd& upper = robot.scene().upperLimits();
     for (Eigen::Index r = 0; r < n; ++r) {
         const auto row = table.samples.row(rows[size_t(r)]);
+        for (size_t j = 0; j < arms.size(); ++j) {
+            const int dof = robot.armDofs()[j];
+            const double v = row[arms[j]];
+            if (!(v >= lower[dof] - 1e-6 && v <= upper[dof] + 1e-6))
+                throw InputError(source, 0, armNames[j],
+                                 "sample " + std::to_string(rows[size_t(r)] + 1) + ": " + formatNumber(v) + " rad is outside the joint's limits [" +
+                                     formatNumber(lower[dof]) + ", " + formatNumber(upper[dof]) + "]");
+        }
         frame.polar(row[cx], row[cy], rho[r], phi[r]);
         yaw[r] = row[cyaw];
         for (size_t j = 0; j < arms.size(); ++j) armSamples(r, Eigen::Index(j)) = row[arms[j]];

@@ -43,6 +43,7 @@ double statedRate(const std::string& path, int& line)
             throw InputError(path, line, "rate_hz", "'" + value + "' is not a number");
         return rate;
     }
+    line = 0;  // not stated
     return 0.0;
 }
 
@@ -84,7 +85,7 @@ MarkerRecording readMarkerCsv(const std::string& path)
     MarkerRecording recording;
     int rateLine = 0;
     recording.rate = statedRate(path, rateLine);
-    if (recording.rate == 0.0)
+    if (rateLine == 0)
         throw InputError(path, 1, "rate_hz", "the capture rate is not stated: the file must begin with '# rate_hz: <Hz>'");
     if (!(recording.rate > 0.0 && recording.rate <= kMaxMarkerRate))
         throw InputError(path, rateLine, "rate_hz", "must be in (0, " + std::to_string(int(kMaxMarkerRate)) + "] Hz");

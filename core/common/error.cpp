@@ -1,5 +1,7 @@
 #include "core/common/error.h"
 
+#include <sstream>
+
 namespace sinergia {
 namespace {
 
@@ -31,6 +33,13 @@ InputError inFile(const InputError& error, const std::string& file)
 {
     if (!error.file().empty()) return error;
     return InputError(file, error.line(), error.field(), error.message());
+}
+
+std::string formatNumber(double value)
+{
+    std::ostringstream text;
+    text << value;
+    return text.str();
 }
 
 }  // namespace sinergia

@@ -31,4 +31,7 @@ private:
 /// after its reader (a table with too few samples for a basis, a path for other joints).
 InputError inFile(const InputError& error, const std::string& file);
 
+/// A number as a message shows it: the shortest of %g's six digits (0.01, 1e-05, 2.5).
+std::string formatNumber(double value);
+
 }  // namespace sinergia

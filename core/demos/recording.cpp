@@ -17,13 +17,6 @@ namespace {
 const char* kHands[2] = {"left", "right"};
 const char* kFields[9] = {"x", "y", "z", "qw", "qx", "qy", "qz", "flexion", "abduction"};
 
-std::string formatNumber(double value)
-{
-    std::ostringstream text;
-    text << value;
-    return text.str();
-}
-
 }  // namespace
 
 Eigen::Isometry3d WristSample::handPose() const

@@ -211,6 +211,19 @@ HumanLikeIkSummary summariseHumanLikeIkStudy(const HumanLikeIkStudyResult& r)
         s.orderingBreaks.push_back(breaks);
     }
     s.ikMsPerTarget = 1e3 * r.ikSeconds / double(std::max<size_t>(r.frames, 1)) / 4.0;
+    for (const auto& runs : r.runs) {
+        HumanLikeIkSummary::Reach reach;
+        size_t frames = 0, reached = 0;
+        for (const auto& run : runs)
+            for (const auto& f : run.result.frames) {
+                ++frames;
+                reached += f.reached;
+                reach.meanError += f.positionError;
+                reach.maxError = std::max(reach.maxError, f.positionError);
+            }
+        if (frames > 0) reach.meanError /= double(frames), reach.reachedShare = double(reached) / double(frames);
+        s.reach.push_back(reach);
+    }
     return s;
 }
 

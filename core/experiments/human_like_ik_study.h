@@ -95,6 +95,13 @@ struct HumanLikeIkSummary {
     /// [method][joint]: D_E per joint, mean over the subjects (index 0, IHMP, is Table 5's mean column).
     std::vector<std::vector<double>> curveDistanceMean;
     double ikMsPerTarget = 0.0;  ///< mean over the four methods [ms]
+    /// [method]: where its hand went against the subjects' hand positions, over every frame: the
+    /// share within the study's tolerance, the mean and the largest position error [m]. S scores
+    /// the posture alone; this says whether the posture puts the hand on the target.
+    struct Reach {
+        double reachedShare = 0.0, meanError = 0.0, maxError = 0.0;
+    };
+    std::vector<Reach> reach;
 };
 
 HumanLikeIkSummary summariseHumanLikeIkStudy(const HumanLikeIkStudyResult& result);

@@ -37,6 +37,12 @@ std::vector<ArmTarget> readArmTargets(const std::string& path)
         ArmTarget t;
         t.time = ct >= 0 ? csv.number(r, ct) : 0.01 * double(r);
         t.pose.translation() << csv.number(r, cx), csv.number(r, cy), csv.number(r, cz);
+        for (int k = 0; k < 3; ++k)
+            if (!finiteWithin(t.pose.translation()[k], limits::kMaxCoordinate))
+                throw InputError(path, csv.lines[r], csv.header[size_t(k == 0 ? cx : k == 1 ? cy : cz)], "beyond +-1e6 m");
+        if (rpyCount)
+            for (const int c : {cr, cp, cw})
+                if (std::abs(csv.number(r, c)) > 1e3) throw InputError(path, csv.lines[r], csv.header[size_t(c)], "an angle beyond +-1000 rad");
         t.hasOrientation = rpyCount || quatCount;
         if (rpyCount) t.pose.linear() = rotationFromRpy({csv.number(r, cr), csv.number(r, cp), csv.number(r, cw)});
         if (quatCount) {

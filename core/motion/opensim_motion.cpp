@@ -71,6 +71,7 @@ MotionFile readMotionFile(const std::string& path, size_t maxRows)
     std::string line;
     int number = 0;
     bool ended = false;
+    int inDegreesLine = 0;
     // header: key=value lines up to endheader
     while (std::getline(in, line)) {
         ++number;
@@ -86,12 +87,16 @@ MotionFile readMotionFile(const std::string& path, size_t maxRows)
             continue;
         }
         const auto eq = t.find('=');
-        if (eq != std::string::npos) f.header[lower(trim(t.substr(0, eq)))] = trim(t.substr(eq + 1));
+        if (eq != std::string::npos) {
+            const std::string key = lower(trim(t.substr(0, eq)));
+            f.header[key] = trim(t.substr(eq + 1));
+            if (key == "indegrees") inDegreesLine = number;
+        }
     }
     if (!ended) throw InputError(path, number, "endheader", "no 'endheader' line: not an OpenSim motion file");
     if (f.header.count("indegrees")) {
         const std::string v = lower(f.header["indegrees"]);
-        if (v != "yes" && v != "no") throw InputError(path, 0, "inDegrees", "'" + v + "' is neither yes nor no");
+        if (v != "yes" && v != "no") throw InputError(path, inDegreesLine, "inDegrees", "'" + v + "' is neither yes nor no");
         f.inDegrees = v == "yes";
     } else {
         f.warnings.push_back("no inDegrees in the header: the angles are read as radians");

@@ -636,6 +636,12 @@ KauthamScene buildKauthamScene(const KauthamProblem& problem)
             if (Eigen::Index(values->size()) != k)
                 throw InputError(problem.path, query.line, which,
                                  "has " + std::to_string(values->size()) + " values; the controls are " + std::to_string(k));
+            // Kautham's controls are in [0, 1]: 0.5 is the offset, the ends the joints' ranges
+            for (Eigen::Index c = 0; c < k; ++c)
+                if (!((*values)[size_t(c)] >= 0.0 && (*values)[size_t(c)] <= 1.0))
+                    throw InputError(problem.path, query.line, which,
+                                     "control " + std::to_string(c + 1) + " is " + formatNumber((*values)[size_t(c)]) +
+                                         ": Kautham's controls are in [0, 1]");
             const Eigen::VectorXd q = map.configuration(Eigen::Map<const Eigen::VectorXd>(values->data(), k));
             d.configurations.emplace_back(name + (std::string(which) == "Init" ? "_init" : "_goal"), q);
         }

@@ -284,6 +284,10 @@ std::shared_ptr<const Scene> loadScene(const std::string& path)
     const YAML::Node root = loadYamlFile(path);
     YamlReader reader(path);
     if (!root.IsMap()) throw InputError(path, 1, "", "a scene file is a YAML map (scene, robots, obstacles, ...)");
+    if (root["arm"] && !root["robots"])
+        reader.fail(root["arm"], "arm",
+                    "this is an arm scene (seed 002's human-like IK), not a planning scene: `sinergia-cli arm ik|train` and "
+                    "`reproduce --study human-like-ik` read it, and the window's Arm tab opens it (Open arm scene...)");
     reader.rejectUnknownKeys(root, {"scene", "description", "motion_resolution", "mesh_paths", "robots",
                                     "obstacles", "objects", "allowed_collisions", "configurations", "tasks", "velocity_partition"},
                              "");

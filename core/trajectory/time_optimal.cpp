@@ -75,13 +75,6 @@ void checkInput(const planning::JointPath& path, const JointLimits& limits, doub
         throw InputError("", 0, "limits", "velocity and acceleration limits must be positive");
 }
 
-std::string formatNumber(double value)
-{
-    std::ostringstream out;
-    out << value;
-    return out.str();
-}
-
 /// Why a trajectory cannot be used (empty when it can): times not strictly increasing,
 /// non-finite samples, or a limit exceeded by more than 1e-6 (relative).
 std::string checkTrajectory(const Trajectory& t, const JointLimits& limits)

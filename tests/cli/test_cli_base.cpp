@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace sinergia::test {
@@ -212,6 +213,23 @@ TEST(CliBase, BadPartitionInputIsExit2)
     const CliRun pca = runCli("base partition " + walked().joints + " --pca base --out " + scratchFile("s.json"));
     EXPECT_EQ(pca.exitCode, 2);
     EXPECT_NE(pca.err.find("--pca"), std::string::npos) << pca.err;
+    // an arm angle no joint of the robot can take
+    std::ifstream in(walked().joints);
+    std::string header, first, rest((std::istreambuf_iterator<char>(in)), {});
+    const size_t headerEnd = rest.find('\n'), firstEnd = rest.find('\n', headerEnd + 1);
+    header = rest.substr(0, headerEnd);
+    first = rest.substr(headerEnd + 1, firstEnd - headerEnd - 1);
+    size_t column = 0;
+    for (size_t at = 0; at < header.find("mobile/left_elbow_joint"); ++at) column += header[at] == ',';
+    size_t begin = 0;
+    for (size_t c = 0; c < column; ++c) begin = first.find(',', begin) + 1;
+    first.replace(begin, first.find(',', begin) - begin, "900000");
+    const std::string huge = scratchFile("base_huge_joint.csv");
+    std::ofstream(huge) << header << "\n" << first << "\n" << rest.substr(firstEnd + 1);
+    const CliRun outside = runCli("base partition " + huge + " --out " + scratchFile("s.json"));
+    EXPECT_EQ(outside.exitCode, 2);
+    EXPECT_NE(outside.err.find("'mobile/left_elbow_joint'"), std::string::npos) << outside.err;
+    EXPECT_NE(outside.err.find("outside the joint's limits"), std::string::npos) << outside.err;
 }
 
 // The partition's sectors get their base-and-arms bases by default (frame_x, frame_y, frame_yaw,

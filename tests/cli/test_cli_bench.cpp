@@ -104,6 +104,21 @@ TEST(CliBench, ShardsMergeToOneRun)
         EXPECT_NE(readText(dir + "/old_merged/summary.md").find("motions checked in order"), std::string::npos);
         EXPECT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/x --motion-order sideways --quiet").exitCode, 2);
     }
+    // the motion resolution is part of the experiment: a folder checked at another one is refused,
+    // naming the resolution that resumes it
+    {
+        auto experiment = nlohmann::json::parse(readText(dir + "/all/experiment.json"));
+        EXPECT_EQ(experiment["motion_resolution"], 0.0);  // the scene's
+        CliRun finer = runCli("bench " + dir + "/exp.yaml --out " + dir + "/all --resolution 0.01 --quiet");
+        EXPECT_EQ(finer.exitCode, 2);
+        EXPECT_NE(finer.err.find("leave out --resolution"), std::string::npos) << finer.err;
+        ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --runs 1 --out " + dir + "/fine --resolution 0.01 --quiet").exitCode, 0);
+        EXPECT_EQ(nlohmann::json::parse(readText(dir + "/fine/experiment.json"))["motion_resolution"], 0.01);
+        EXPECT_NE(readText(dir + "/fine/summary.md").find("every 0.01 rad"), std::string::npos);
+        CliRun coarse = runCli("bench " + dir + "/exp.yaml --runs 1 --out " + dir + "/fine --quiet");
+        EXPECT_EQ(coarse.exitCode, 2);
+        EXPECT_NE(coarse.err.find("--resolution 0.01 resumes it"), std::string::npos) << coarse.err;
+    }
     ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/s0 --shard 0/2 --quiet").exitCode, 0);
     ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/s1 --shard 1/2 --quiet").exitCode, 0);
     CliRun merge = runCli("bench merge " + dir + "/s0 " + dir + "/s1 --out " + dir + "/merged");

@@ -38,9 +38,12 @@ TEST(CliSynergy, FromDemonstrationsToTaskMap)
         EXPECT_EQ(map.json()["runs"].get<long>() - map.json()["splits"].get<long>(), 6) << t;
         EXPECT_LE(map.json()["largest_step_rad"].get<double>(), 0.5);
         EXPECT_TRUE(map.json()["split_reasons"].contains("limits"));
-        CliRun compute = runCli("synergies compute " + dir + "/" + t + ".joints.csv --name " + t + " --out " + dir + "/" + t +
+        // a table named TASK.joints.csv names its basis TASK (--name for another): the likeness
+        // matrix and the task map then speak of the tasks
+        CliRun compute = runCli("synergies compute " + dir + "/" + t + ".joints.csv --out " + dir + "/" + t +
                                 ".basis.json --plot " + dir + "/" + t + ".png");
         ASSERT_EQ(compute.exitCode, 0) << compute.err;
+        EXPECT_EQ(compute.json()["name"], t);
         EXPECT_EQ(compute.json()["runs"], map.json()["runs"]) << "the table keeps the runs";
         EXPECT_TRUE(isPng(dir + "/" + t + ".png"));
         bases.push_back(dir + "/" + t + ".basis.json");
@@ -73,7 +76,7 @@ TEST(CliSynergy, FromDemonstrationsToTaskMap)
     EXPECT_DOUBLE_EQ(l["likeness"][0][2].get<double>(), l["likeness"][2][0].get<double>());
     EXPECT_TRUE(isPng(dir + "/heatmap.png"));
 
-    CliRun map = runCli("taskmap " + dir + "/likeness.json --out " + dir + "/map.json --plot " + dir + "/map.png");
+    CliRun map = runCli("taskmap " + dir + "/likeness.json --origin free --out " + dir + "/map.json --plot " + dir + "/map.png");
     ASSERT_EQ(map.exitCode, 0) << map.err;
     std::ifstream in(dir + "/map.json");
     auto m = nlohmann::json::parse(in);

@@ -48,5 +48,26 @@ TEST(CliUsage, TheOverviewNamesEveryCommand)
     }
 }
 
+// `reproduce --help` names every study before the default study's options; --study is given once.
+TEST(CliUsage, ReproduceNamesItsStudies)
+{
+    const CliRun help = runCli("reproduce --help");
+    EXPECT_EQ(help.exitCode, 0) << help.err;
+    for (const char* study : {"dual-arm", "human-like-ik", "hand-arm", "mobile-base", "all", "--runs"})
+        EXPECT_NE(help.out.find(study), std::string::npos) << study << ": " << help.out;
+    const CliRun twice = runCli("reproduce --study mobile-base --study hand-arm --out /tmp/x");
+    EXPECT_EQ(twice.exitCode, 2);
+    EXPECT_NE(twice.err.find("'--study': given twice"), std::string::npos) << twice.err;
+    // an arm scene is not a planning scene: the message says where it is read
+    const CliRun arm = runCli("info scenes/pepper_arm/scene.yaml");
+    EXPECT_EQ(arm.exitCode, 2);
+    EXPECT_NE(arm.err.find("arm scene"), std::string::npos) << arm.err;
+    EXPECT_NE(arm.err.find("scene.yaml:15: 'arm'"), std::string::npos) << arm.err;
+    // an option that means nothing without another is refused, not ignored
+    const CliRun pmds = runCli("plan scenes/single_arm/scene.yaml --start start --goal goal --pmds 3");
+    EXPECT_EQ(pmds.exitCode, 2);
+    EXPECT_NE(pmds.err.find("'--pmds'"), std::string::npos) << pmds.err;
+}
+
 }  // namespace
 }  // namespace sinergia::test

@@ -212,6 +212,12 @@ TEST(KauthamProblem, BadInputNamesFileLineAndField)
     text.replace(text.find("<Init>0.2"), 9, "<Init>nan");
     four.write("demos/arm/problem.xml", text);
     expectError([&] { scene::readKauthamProblem(nan); }, "problem.xml", 0, "Init");
+    // a control outside Kautham's [0, 1]: the query's line (imported, it would be a scene the loader refuses)
+    TempDir six;
+    const std::string outside = armProblem(six, kCoupled);
+    text.replace(text.find("<Init>nan"), 9, "<Init>5.0");
+    six.write("demos/arm/problem.xml", text);
+    expectError([&] { scene::buildKauthamScene(scene::readKauthamProblem(outside)); }, "problem.xml", 0, "controls are in [0, 1]");
     // turning the base cannot be planned
     TempDir five;
     const std::string turns = armProblem(five, "<ControlSet><Control><DOF name=\"arm/X2\" value=\"1\"/></Control>"

@@ -128,7 +128,7 @@ TEST(MotionMot, BadFilesNameFileLineAndField)
     expectInputError(dir.write("back.mot", motHeader("inDegrees=yes\n") + columns + "0.1\t1\t2\t3\t4\n0.0\t1\t2\t3\t4\n"), 7,
                      "time");
     expectInputError(dir.write("empty.mot", motHeader("inDegrees=yes\n") + columns), 5, "");
-    expectInputError(dir.write("degrees.mot", motHeader("inDegrees=maybe\n") + columns + "0\t1\t2\t3\t4\n"), 0, "inDegrees");
+    expectInputError(dir.write("degrees.mot", motHeader("inDegrees=maybe\n") + columns + "0\t1\t2\t3\t4\n"), 3, "inDegrees");
     // a coordinate missing (only the left arm's elbow): the message lists the accepted names
     const std::string left = dir.write("left.mot", motHeader("inDegrees=yes\n") +
                                                        "time\telv_angle\tshoulder_elv\tshoulder_rot\telbow_flexion_l\n0\t1\t2\t3\t4\n");
