@@ -72,11 +72,15 @@ ArmIkResult solveIhmp(const ArmModel& arm, const IhmpModel& model, const std::ve
     ArmVector previous = arm.clamped(start);
     for (size_t k = 0; k < targets.size(); ++k) {
         const ArmTarget& target = targets[k];
+        // the network and the decision read a hand pose: a target without an orientation keeps the
+        // hand's present one (an identity rotation is a pose no subject held)
+        Eigen::Isometry3d pose = target.pose;
+        if (!target.hasOrientation) pose.linear() = arm.toolPose(previous).linear();
         const bool given = forced && k < forced->size();
         const PlanningLevel level = given ? (*forced)[k].level : planningLevel(arm.toolPose(previous), goal, model.hps);
-        const Primitive p = given ? (*forced)[k].primitive : model.decision.decide(level, motionFeatures(arm, previous, target.pose));
+        const Primitive p = given ? (*forced)[k].primitive : model.decision.decide(level, motionFeatures(arm, previous, pose));
         ArmIkFrame frame;
-        frame.q = model.network->predict(modelIndex(level, p), target.pose, previous);
+        frame.q = model.network->predict(modelIndex(level, p), pose, previous);
         frame.level = int(level);
         frame.primitive = int(p);
         measureFrame(arm, target, tolerance, frame);

@@ -196,6 +196,25 @@ TEST(MotionIhmp, FollowsAnUnseenTrialWithLevelsAndPrimitives)
         similarity += 1.0 / (1.0 + (f.q - trials[0].joints[k]).cwiseQuotient(scene.model.ranges()).norm()) / double(r.frames.size());
     }
     EXPECT_GT(similarity, 0.9);
+
+    // the same hand positions without their orientations (arm ik's x, y, z targets): the hand
+    // keeps its present orientation as the network's input, and goes about as near the targets as
+    // with the poses (with an identity rotation, a pose no subject held, it missed by ~0.2 m)
+    std::vector<ArmTarget> positions = trials[0].targets;
+    for (auto& t : positions) t.hasOrientation = false, t.pose.linear().setIdentity();
+    const auto meanError = [](const ArmIkResult& result) {
+        double sum = 0.0;
+        for (const auto& f : result.frames) sum += f.positionError;
+        return sum / double(result.frames.size());
+    };
+    const ArmIkResult withPoses = r;
+    const ArmIkResult withPositions = solveIhmp(scene.model, model, positions, trials[0].joints[0], 5e-3);
+    std::vector<ArmTarget> identity = positions;
+    for (auto& t : identity) t.hasOrientation = true;
+    const ArmIkResult withIdentity = solveIhmp(scene.model, model, identity, trials[0].joints[0], 5e-3);
+    EXPECT_LT(meanError(withPositions), 2.5 * meanError(withPoses));
+    EXPECT_LT(meanError(withPositions), 0.5 * meanError(withIdentity))
+        << meanError(withPoses) << " " << meanError(withPositions) << " " << meanError(withIdentity);
 }
 
 // A stop request ends training after the epoch under way; the report says so.
