@@ -85,7 +85,13 @@ void SceneView::setScene(std::shared_ptr<const scene::Scene> scene, std::shared_
     m_scene = std::move(scene);
     if (meshes)
         for (const auto& [key, mesh] : *meshes) m_meshes.emplace(key, mesh);
-    m_q.assign(m_scene ? size_t(m_scene->dofCount()) : 0u, 0.0);
+    // the configuration the window shows first, so that the fit frames it (a mobile base stands
+    // away from its zero)
+    m_q.clear();
+    if (m_scene) {
+        const Eigen::VectorXd rest = m_scene->restConfiguration();
+        m_q.assign(rest.data(), rest.data() + rest.size());
+    }
     m_ghostVisible = {false, false};
     m_traces.clear();
     m_highlighted.clear();
@@ -193,7 +199,7 @@ void SceneView::fitToScene()
         }
     }
     m_target = (lo + hi) / 2;
-    m_distance = std::max(0.5f, (hi - lo).length() * 1.1f);
+    m_distance = std::max(0.5f, (hi - lo).length() * 1.3f);  // the bounding sphere within the 40 degree field, nearly
     update();
 }
 

@@ -177,8 +177,7 @@ bool AnalysisController::importRecordings(std::shared_ptr<const scene::Scene> sc
                 const demos::Recording recording =
                     bvh ? demos::importBvh(*scene, file.toStdString()) : demos::readRecordingCsv(file.toStdString());
                 // the person's rest posture: the scene's home, or its first named configuration
-                Eigen::VectorXd reference = scene->namedConfiguration("home").value_or(
-                    scene->namedConfigurations().empty() ? Eigen::VectorXd::Zero(scene->dofCount()) : scene->namedConfigurations().front().second);
+                const Eigen::VectorXd reference = scene->restConfiguration();
                 const scene::TaskDefinition* task = scene->task(recording.task);
                 const collision::CollisionWorld world(task ? scene->forTask(*task) : scene);
                 demos::MappingOptions options;

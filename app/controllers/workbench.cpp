@@ -92,13 +92,10 @@ void Workbench::setScene(std::shared_ptr<const scene::Scene> scene, std::shared_
                 emit warning(tr("the scene's velocity partition was not read, so runs get no Q_P: %1").arg(QString::fromUtf8(e.what())));
             }
         }
-        // "home", else the scene's first configuration (a Kautham problem's query1_init), else zero
-        const auto& named = m_scene->namedConfigurations();
-        const Eigen::VectorXd home = m_scene->namedConfiguration("home").value_or(
-            named.empty() ? Eigen::VectorXd::Zero(m_scene->dofCount()) : named.front().second);
+        const Eigen::VectorXd home = m_scene->restConfiguration();
         for (auto& q : m_configs) q = home;
         // the first start and its goal: a task's NAME_start/NAME_goal, a Kautham query's NAME_init/NAME_goal
-        for (const auto& [name, q] : named) {
+        for (const auto& [name, q] : m_scene->namedConfigurations()) {
             std::string base;
             for (const char* suffix : {"_start", "_init"}) {
                 const std::string s(suffix);

@@ -96,6 +96,12 @@ int Scene::robotIndex(const std::string& name) const
     return -1;
 }
 
+Eigen::VectorXd Scene::restConfiguration() const
+{
+    if (auto home = namedConfiguration("home")) return *home;
+    return m_d.configurations.empty() ? Eigen::VectorXd::Zero(dofCount()) : m_d.configurations.front().second;
+}
+
 std::optional<Eigen::VectorXd> Scene::namedConfiguration(const std::string& name) const
 {
     for (const auto& [n, q] : m_d.configurations)

@@ -99,6 +99,9 @@ public:
     /// Index of a robot by name, or -1.
     int robotIndex(const std::string& name) const;
     std::optional<Eigen::VectorXd> namedConfiguration(const std::string& name) const;
+    /// Where a session starts: "home", else the first named configuration (a Kautham problem's
+    /// query1_init), else all zeros.
+    Eigen::VectorXd restConfiguration() const;
 
     /// A configuration from text: a named configuration or comma-separated values
     /// (dofCount of them). @throws InputError naming `field` otherwise.
