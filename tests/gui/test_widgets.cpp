@@ -128,6 +128,15 @@ private slots:
         QCOMPARE(plots::labelStep(14, 19.9), 2);
         QCOMPARE(plots::labelStep(14, 7), 3);
         QCOMPARE(plots::labelStep(14, 0), 1);
+        // ticks at round numbers, within the range
+        const std::vector<double> unit = plots::niceTicks(0.0, 1.0, 5);
+        QCOMPARE(unit.size(), size_t(6));
+        for (size_t k = 0; k < unit.size(); ++k) QVERIFY(std::abs(unit[k] - 0.2 * double(k)) < 1e-12);
+        const std::vector<double> wide = plots::niceTicks(-5.26, 2.46, 5);
+        QCOMPARE(wide.front(), -4.0);
+        QCOMPARE(wide.back(), 2.0);
+        QCOMPARE(wide.size(), size_t(4));
+        QVERIFY(plots::niceTicks(1.0, 1.0, 5).empty());
     }
 
     void resultsModelSortsByValue()

@@ -53,6 +53,27 @@ PlotCanvas::PlotCanvas(QPaintDevice& device, const QString& title) : m_width(dev
     m_area = QRectF(80, 50, width - 120, height - 110);
 }
 
+std::vector<double> niceTicks(double lo, double hi, int about)
+{
+    std::vector<double> ticks;
+    if (about <= 0 || !(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
+    // the step of 1, 2 or 5 times a power of ten nearest (hi - lo) / about
+    const double raw = (hi - lo) / about, power = std::pow(10.0, std::floor(std::log10(raw)));
+    double step = 10.0 * power;
+    for (const double f : {1.0, 2.0, 5.0})
+        if (f * power >= raw * 0.75) {
+            step = f * power;
+            break;
+        }
+    const double first = std::ceil(lo / step - 1e-9);
+    for (int k = 0; k <= 4 * about + 4; ++k) {
+        const double t = (first + k) * step;
+        if (t > hi + 1e-9 * step) break;
+        ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
+    }
+    return ticks;
+}
+
 int labelStep(double labelAdvance, double spacing)
 {
     if (!(spacing > 0)) return 1;
@@ -68,17 +89,15 @@ void PlotCanvas::setAxes(double xMin, double xMax, double yMin, double yMax, con
     m_yMax = yMax > yMin ? yMax : yMin + 1;
     m_painter.setPen(QPen(Qt::black, 1.2));
     m_painter.drawRect(m_area);
-    for (int i = 0; xTicks > 0 && i <= xTicks; ++i) {
-        const double x = m_xMin + (m_xMax - m_xMin) * i / xTicks;
+    for (const double x : niceTicks(m_xMin, m_xMax, xTicks)) {
         const QPointF p = map(x, m_yMin);
         m_painter.drawLine(p, p + QPointF(0, 5));
-        m_painter.drawText(QRectF(p.x() - 40, p.y() + 6, 80, 18), Qt::AlignCenter, QString::number(x, 'g', 3));
+        m_painter.drawText(QRectF(p.x() - 40, p.y() + 6, 80, 18), Qt::AlignCenter, QString::number(x, 'g', 4));
     }
-    for (int i = 0; yTicks > 0 && i <= yTicks; ++i) {
-        const double y = m_yMin + (m_yMax - m_yMin) * i / yTicks;
+    for (const double y : niceTicks(m_yMin, m_yMax, yTicks)) {
         const QPointF p = map(m_xMin, y);
         m_painter.drawLine(p, p - QPointF(5, 0));
-        m_painter.drawText(QRectF(p.x() - 75, p.y() - 9, 68, 18), Qt::AlignRight | Qt::AlignVCenter, QString::number(y, 'g', 3));
+        m_painter.drawText(QRectF(p.x() - 75, p.y() - 9, 68, 18), Qt::AlignRight | Qt::AlignVCenter, QString::number(y, 'g', 4));
     }
     m_painter.drawText(QRectF(m_area.left(), m_area.bottom() + 26, m_area.width(), 20), Qt::AlignCenter, xLabel);
     m_painter.save();

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <vector>
 
 namespace sinergia::plots {
 
@@ -40,6 +41,10 @@ private:
     QRectF m_area;
     double m_xMin = 0, m_xMax = 1, m_yMin = 0, m_yMax = 1;
 };
+
+/// Tick values within [lo, hi] about `about` intervals apart, at multiples of a step of 1, 2 or 5
+/// times a power of ten (0.2, 0.5, 1, 2, ...), so that their labels are round numbers.
+std::vector<double> niceTicks(double lo, double hi, int about);
 
 /// Every how many ticks a label of `labelAdvance` pixels fits beside the next one, with ticks
 /// `spacing` pixels apart (1: every tick; labels keep 6 px between them).

@@ -3,6 +3,7 @@
 #include "core/synergy/sector_partition.h"
 #include "widgets/plots/plot_canvas.h"
 
+#include <QFontMetricsF>
 #include <QPainterPath>
 
 #include <algorithm>
@@ -100,8 +101,20 @@ void paintSectorPartition(QPaintDevice& device, const synergy::SectorPartition& 
         double x = 0, y = 0;
         partition.frame.point(0.5 * (s.rho0 + s.rho1), 0.5 * (s.phi0 + s.phi1), x, y);
         const QPointF at = canvas.map(x, y);
-        p.drawText(QRectF(at.x() - 40, at.y() - 12, 80, 24), Qt::AlignCenter,
-                   QString("%1/m²\np=%2").arg(area > 0 ? double(s.samples) / area : 0.0, 0, 'f', 0).arg(s.basis.q));
+        // only what fits the sector on the figure: both lines, p alone, or nothing (small inner
+        // sectors would run their labels into their neighbours')
+        const double scale = std::abs(canvas.map(1.0, 0.0).x() - canvas.map(0.0, 0.0).x());  // px per m
+        const double arc = 0.5 * (s.rho0 + s.rho1) * (s.phi1 - s.phi0) * scale, radial = (s.rho1 - s.rho0) * scale;
+        const double across = std::max(arc, radial), along = std::min(arc, radial);
+        const QString density = QString("%1/m²").arg(area > 0 ? double(s.samples) / area : 0.0, 0, 'f', 0), q = QString("p=%1").arg(s.basis.q);
+        const QFontMetricsF metrics(p.font());
+        const double line = metrics.height();
+        QString text;
+        if (std::max(metrics.horizontalAdvance(density), metrics.horizontalAdvance(q)) + 4 <= across && 2 * line + 2 <= along)
+            text = density + "\n" + q;
+        else if (metrics.horizontalAdvance(q) + 4 <= across && line + 2 <= along)
+            text = q;
+        if (!text.isEmpty()) p.drawText(QRectF(at.x() - 40, at.y() - line, 80, 2 * line), Qt::AlignCenter, text);
     }
     // the scale
     const QRectF bar(canvas.area().right() - 170, canvas.area().top() + 8, 150, 10);

@@ -157,7 +157,10 @@ void paintTimeFit(QPaintDevice& device, const synergy::TimeFit& fit)
         const QColor color = paletteColor(index);
         // the plane's line at this q
         p.setPen(QPen(color, 2, Qt::DashLine));
+        p.save();
+        p.setClipRect(canvas.area());  // a steep line leaves the axes' range
         p.drawLine(canvas.map(0.0, fit.kappa0 + fit.kappaQ * q), canvas.map(1.0, fit.kappa0 + fit.kappaL + fit.kappaQ * q));
+        p.restore();
         p.setPen(QPen(Qt::black, 1));
         p.setBrush(color);
         for (const auto& r : fit.rows)
@@ -250,7 +253,8 @@ void plotLikenessHeatmap(const synergy::LikenessMatrix& matrix, const std::strin
 {
     const int n = static_cast<int>(matrix.tasks.size());
     const int cell = std::clamp(560 / std::max(n, 1), 50, 140);
-    savePng(170 + n * cell, 100 + n * cell, qs(path), [&](QPaintDevice& d) { paintLikenessHeatmap(d, matrix); });
+    // as tall as its rows: heatmapCellSize keeps a cell at most 90 px high
+    savePng(170 + n * cell, 100 + n * std::min(cell, 90), qs(path), [&](QPaintDevice& d) { paintLikenessHeatmap(d, matrix); });
 }
 
 void plotTaskMap(const synergy::TaskMap& map, const std::string& path)
