@@ -1,4 +1,5 @@
 #include "app/cli/cli_args.h"
+#include <algorithm>
 
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
@@ -70,6 +71,42 @@ std::string CliArgs::required(const std::string& name) const
     auto value = option(name);
     if (!value) throw InputError("", 0, "--" + name, "is required");
     return *value;
+}
+
+std::vector<std::string> CliArgs::list(const std::string& name, bool distinct) const
+{
+    std::vector<std::string> items;
+    const auto value = option(name);
+    if (!value) return items;
+    const std::string field = "--" + name;
+    if (value->find_first_not_of(" \t") == std::string::npos) throw InputError("", 0, field, "is an empty list");
+    size_t begin = 0;
+    for (;;) {
+        const size_t end = value->find(',', begin);
+        std::string item = value->substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+        const auto first = item.find_first_not_of(" \t"), last = item.find_last_not_of(" \t");
+        item = first == std::string::npos ? std::string() : item.substr(first, last - first + 1);
+        if (item.empty()) throw InputError("", 0, field, "'" + *value + "' has an empty item (a comma too many)");
+        if (distinct && std::find(items.begin(), items.end(), item) != items.end())
+            throw InputError("", 0, field, "'" + item + "' is given twice");
+        items.push_back(std::move(item));
+        if (end == std::string::npos) break;
+        begin = end + 1;
+    }
+    return items;
+}
+
+std::vector<double> CliArgs::numbers(const std::string& name) const
+{
+    std::vector<double> values;
+    for (const std::string& item : list(name, false)) {
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(item.c_str(), &end);
+        if (*end != '\0' || errno == ERANGE || !std::isfinite(v)) throw InputError("", 0, "--" + name, "'" + item + "' is not a number");
+        values.push_back(v);
+    }
+    return values;
 }
 
 std::vector<std::string> CliArgs::all(const std::string& name) const

@@ -50,6 +50,12 @@ public:
     /// The option's value; throws InputError naming it when absent.
     std::string required(const std::string& name) const;
     std::vector<std::string> all(const std::string& name) const;
+    /// The option's comma-separated items, trimmed (empty when the option is absent).
+    /// @throws InputError naming it for an empty list, an empty item (a trailing comma, ",,") or,
+    ///         with `distinct`, an item given twice.
+    std::vector<std::string> list(const std::string& name, bool distinct = true) const;
+    /// The option's comma-separated numbers (list(name, false) as finite numbers).
+    std::vector<double> numbers(const std::string& name) const;
 
     /// Numbers with range checks; throw InputError naming the option.
     double number(const std::string& name, double fallback, double minimum, double maximum) const;

@@ -24,19 +24,12 @@
 namespace sinergia::cli {
 namespace {
 
-motion::ArmVector parseArmVector(const std::string& text, const std::string& option)
+/// --start's five joint values [rad].
+motion::ArmVector parseArmVector(const CliArgs& cli, const std::string& name)
 {
-    std::stringstream in(text);
-    std::string cell;
-    std::vector<double> values;
-    while (std::getline(in, cell, ',')) {
-        char* end = nullptr;
-        const double v = std::strtod(cell.c_str(), &end);
-        if (cell.empty() || *end != '\0') throw InputError("", 0, option, "'" + cell + "' is not a number");
-        values.push_back(v);
-    }
+    const std::vector<double> values = cli.numbers(name);
     if (values.size() != size_t(motion::kArmDof))
-        throw InputError("", 0, option, "expected " + std::to_string(motion::kArmDof) + " comma-separated joint values [rad]");
+        throw InputError("", 0, "--" + name, "expected " + std::to_string(motion::kArmDof) + " comma-separated joint values [rad]");
     motion::ArmVector q;
     for (int i = 0; i < motion::kArmDof; ++i) q[i] = values[size_t(i)];
     return q;
@@ -56,7 +49,7 @@ motion::IhmpModel trainOnVirtualHuman(const motion::ArmScene& scene, const CliAr
     human.trials = int(cli.integer("trials", 5, 1, 100));
     human.seed = std::uint32_t(cli.integer("seed", 1, 0, limits::kMaxSeed));
     options.training.network.seed = human.seed;
-    options.training.network.maxEpochs = int(cli.integer("epochs", options.training.network.maxEpochs, 0, 1000000));
+    options.training.network.maxEpochs = int(cli.integer("epochs", options.training.network.maxEpochs, 1, 1000000));  // 0 would be an untrained model
     if (heldOut > human.trials)
         throw InputError("", 0, "--hold-out", "trial " + std::to_string(heldOut) + " of " + std::to_string(human.trials));
     if (heldOut > 0 && human.trials < 2) throw InputError("", 0, "--hold-out", "needs at least 2 trials to train on the others");
@@ -83,12 +76,12 @@ int runArmIk(const std::vector<std::string>& args)
     const std::string method = cli.required("method");
     if (method != "IHMP" && method != "CMMP" && method != "TPE" && method != "LNA")
         throw InputError("", 0, "--method", "'" + method + "' is not one of IHMP, CMMP, TPE, LNA");
-    const std::vector<motion::ArmTarget> targets = motion::readArmTargets(cli.required("targets"));
     const std::string out = cli.required("out");
     const double tolerance = cli.number("tolerance", 5e-3, 1e-9, 1.0);
     motion::ArmVector start = scene.hanging;
-    if (auto s = cli.option("start")) start = parseArmVector(*s, "--start");
+    if (cli.option("start")) start = parseArmVector(cli, "start");
     if (!scene.model.withinLimits(start)) throw InputError("", 0, "--start", "outside the arm's joint limits");
+    const std::vector<motion::ArmTarget> targets = motion::readArmTargets(cli.required("targets"));
 
     // a trained model from `arm train`, checked before anything is solved
     std::optional<motion::IhmpModelFile> modelFile;
@@ -146,7 +139,7 @@ int runArmTrain(const std::vector<std::string>& args)
                        "[--hold-out TRIAL]"});
     const motion::ArmScene scene = motion::loadArmScene(cli.positionals()[0]);
     const std::string out = cli.required("out");
-    const int heldOut = int(cli.integer("hold-out", 0, 1, 100));
+    const int heldOut = cli.option("hold-out") ? int(cli.integer("hold-out", 0, 1, 100)) : 0;  // 0: none
     nlohmann::json provenance;
     const motion::IhmpModel model = trainOnVirtualHuman(scene, cli, "arm train", heldOut, &provenance);
     motion::writeIhmpModel(out, scene.model, model, provenance);

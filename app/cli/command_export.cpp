@@ -34,6 +34,8 @@ int runExport(const std::vector<std::string>& args, const Services&)
     options.accelerationScale = cli.number("acc-scale", 1.0, 1e-3, 1.0);
     options.acceleration = cli.number("acc-limit", 2.0, 1e-3, 1000.0);
     options.arm = cli.option("arm").value_or("");
+    if (!options.arm.empty() && options.format != "ros-yaml" && options.format != "urscript")
+        throw InputError("", 0, "--arm", "names the robot of a ros-yaml or urscript export; " + options.format + " writes every joint");
     const std::string method = cli.option("method").value_or("optimal");
     if (method != "optimal" && method != "trapezoid")
         throw InputError("", 0, "--method", "unknown timing '" + method + "' (optimal, trapezoid)");
@@ -42,8 +44,8 @@ int runExport(const std::vector<std::string>& args, const Services&)
     options.derivatives = cli.flag("derivatives");
     options.allowApproximate = cli.flag("allow-approximate");
     options.urscript.servo = !cli.flag("movej");
-    options.urscript.lookahead = cli.number("lookahead", 0.1, 0.0, 1.0);
-    options.urscript.gain = cli.number("gain", 300.0, 0.0, 10000.0);
+    options.urscript.lookahead = cli.number("lookahead", 0.1, 0.03, 0.2);  // URScript servoj's range
+    options.urscript.gain = cli.number("gain", 300.0, 100.0, 2000.0);
     options.urscript.blend = cli.number("blend", 0.01, 0.0, 1.0);
 
     // timed exports take the limits of the scene the path was planned in

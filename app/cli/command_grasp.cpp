@@ -47,13 +47,10 @@ int record(const std::vector<std::string>& args)
     options.operators = int(cli.integer("operators", 3, 1, limits::kMaxOperators));
     options.repetitions = int(cli.integer("repetitions", 4, 1, 1000));
     options.seed = std::uint32_t(cli.integer("seed", 1, 0, limits::kMaxSeed));
-    if (auto types = cli.option("types")) {
-        std::stringstream list(*types);
-        for (std::string name; std::getline(list, name, ',');) {
-            const int t = hands::graspTypeIndex(name);
-            if (t < 0) throw InputError("", 0, "--types", "unknown grasp type '" + name + "'");
-            options.types.push_back(t);
-        }
+    for (const std::string& name : cli.list("types")) {
+        const int t = hands::graspTypeIndex(name);
+        if (t < 0) throw InputError("", 0, "--types", "unknown grasp type '" + name + "'");
+        options.types.push_back(t);
     }
     const std::string robot = cli.option("robot").value_or("right");
     const auto recording = hands::recordGraspDemonstrations(*scene, robot, home(*scene), options);

@@ -5,6 +5,7 @@
 #include "core/planning/planner_registry.h"
 #include "core/scene/scene_loader.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 
@@ -89,8 +90,11 @@ int runInfo(const std::vector<std::string>& args, const Services&)
     for (const auto& robot : json["robots"]) {
         std::cout << "robot " << robot["name"].get<std::string>() << " (" << robot["model"].get<std::string>()
                   << ", " << robot["links"] << " links)\n";
+        // the name column as wide as the longest name
+        size_t width = 24;
+        for (const auto& j : robot["joints"]) width = std::max(width, j["name"].get<std::string>().size() + 2);
         for (const auto& j : robot["joints"])
-            std::cout << "  " << std::left << std::setw(24) << j["name"].get<std::string>() << std::setw(11)
+            std::cout << "  " << std::left << std::setw(int(width)) << j["name"].get<std::string>() << std::setw(11)
                       << j["type"].get<std::string>() << "[" << j["lower"].get<double>() << ", "
                       << j["upper"].get<double>() << "] " << (j["type"] == "prismatic" ? "m, " : "rad, ")
                       << j["velocity"].get<double>() << (j["type"] == "prismatic" ? " m/s\n" : " rad/s\n");

@@ -28,20 +28,9 @@ Eigen::VectorXd referenceConfiguration(const scene::Scene& scene, const CliArgs&
     return scene::defaultIkReference(scene);
 }
 
-Eigen::Isometry3d parsePose(const std::string& text)
+Eigen::Isometry3d parsePose(const CliArgs& cli)
 {
-    std::vector<double> v;
-    std::stringstream stream(text);
-    std::string item;
-    while (std::getline(stream, item, ',')) {
-        try {
-            size_t used = 0;
-            v.push_back(std::stod(item, &used));
-            if (used != item.size()) throw std::invalid_argument(item);
-        } catch (const std::exception&) {
-            throw InputError("", 0, "--pose", "'" + item + "' is not a number");
-        }
-    }
+    const std::vector<double> v = cli.numbers("pose");
     if (v.size() != 7) throw InputError("", 0, "--pose", "expected x,y,z,qw,qx,qy,qz (7 numbers)");
     for (double x : v)
         if (!(std::abs(x) <= 1e6)) throw InputError("", 0, "--pose", "values must be finite and within +-1e6");
@@ -71,7 +60,8 @@ int runIk(const std::vector<std::string>& args, const Services&)
                        "sinergia-cli ik SCENE --link ROBOT/LINK --pose x,y,z,qw,qx,qy,qz [--config NAME|q]"});
     auto scene = scene::loadScene(cli.positionals()[0]);
     const scene::LinkRef ref = scene::findLink(*scene, cli.required("link"), "--link");
-    const Eigen::Isometry3d target = parsePose(cli.required("pose"));
+    cli.required("pose");
+    const Eigen::Isometry3d target = parsePose(cli);
     const scene::LinkIkSolutions ik = scene::solveLinkIk(*scene, ref, target, referenceConfiguration(*scene, cli));
     const auto& robot = scene->robots()[ref.robot];
 

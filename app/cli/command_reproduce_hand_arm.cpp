@@ -7,6 +7,7 @@
 #include "widgets/plots/motion_plots.h"
 #include "widgets/plots/plot_canvas.h"
 #include "core/common/atomic_file.h"
+#include "core/common/error.h"
 #include "core/common/input_limits.h"
 #include "core/common/json_file.h"
 #include "core/common/version.h"
@@ -160,7 +161,13 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     options.metric = readMetric(cli);
     options.ablation = cli.flag("ablation");
     options.goalHand = experiments::graspHandFromName(cli.option("goal-hand").value_or("contact"), "--goal-hand");
-    if (auto glove = cli.option("glove")) options.recording = hands::readGloveCsv(*glove);
+    if (auto glove = cli.option("glove")) {
+        // a recording given: the virtual glove's options would be ignored
+        for (const char* virtualOnly : {"seed", "operators", "repetitions"})
+            if (cli.option(virtualOnly))
+                throw InputError("", 0, std::string("--") + virtualOnly, "sets the virtual glove; --glove gives the recording instead");
+        options.recording = hands::readGloveCsv(*glove);
+    }
     if (auto families = cli.option("families")) options.families = hands::readGraspFamilies(*families);
     createOutputFolder(out);
     const experiments::HandArmStudyResult r =

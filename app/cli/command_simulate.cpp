@@ -20,10 +20,7 @@ int runSimulate(const std::vector<std::string>& args, const Services&)
     sim::ExecutionOptions options;
     options.contactTolerance = cli.number("contact-tolerance", options.contactTolerance, 0.0, 0.1);
     options.settleSeconds = cli.number("settle", options.settleSeconds, 0.0, 60.0);
-    if (auto planned = cli.option("planned")) {
-        std::stringstream list(*planned);
-        for (std::string name; std::getline(list, name, ',');) options.plannedObjects.push_back(name);
-    }
+    options.plannedObjects = cli.list("planned");
     const collision::CollisionWorld world(scene);
     sim::ExecutionReport report;
     try {

@@ -118,10 +118,8 @@ int runLikeness(const std::vector<std::string>& args, const Services&)
         bases.push_back(synergy::readBasisJson(file));
         names.push_back(bases.back().name.empty() ? std::filesystem::path(file).stem().string() : bases.back().name);
     }
-    if (auto given = cli.option("names")) {
-        names.clear();
-        std::stringstream stream(*given);
-        for (std::string item; std::getline(stream, item, ',');) names.push_back(item);
+    if (cli.option("names")) {
+        names = cli.list("names");
         if (names.size() != bases.size())
             throw InputError("", 0, "--names", "gives " + std::to_string(names.size()) + " names for " +
                                                    std::to_string(bases.size()) + " bases");

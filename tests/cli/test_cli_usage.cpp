@@ -67,6 +67,15 @@ TEST(CliUsage, ReproduceNamesItsStudies)
     const CliRun pmds = runCli("plan scenes/single_arm/scene.yaml --start start --goal goal --pmds 3");
     EXPECT_EQ(pmds.exitCode, 2);
     EXPECT_NE(pmds.err.find("'--pmds'"), std::string::npos) << pmds.err;
+    // comma lists: no empty item (a trailing comma), no item twice, never silently shortened
+    for (const auto& [args, option] : {std::pair{"arm ik scenes/pepper_arm/scene.yaml --method LNA --targets x.csv --out y.csv --start 1.55,-0.1,0,0.1,0,", "'--start'"},
+                                       std::pair{"grasp record --out /tmp/g.csv --types tripod,tripod", "'--types'"},
+                                       std::pair{"grasp record --out /tmp/g.csv --types tripod,", "'--types'"},
+                                       std::pair{"grasp record --out /tmp/g.csv --types ''", "'--types'"}}) {
+        const CliRun run = runCli(args);
+        EXPECT_EQ(run.exitCode, 2) << args;
+        EXPECT_NE(run.err.find(option), std::string::npos) << args << ": " << run.err;
+    }
 }
 
 }  // namespace
