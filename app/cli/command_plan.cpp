@@ -41,7 +41,10 @@ std::optional<synergy::VelocityPartition> partitionFor(const CliArgs& cli, const
 {
     const std::string file = cli.option("partition").value_or(scene.velocityPartitionPath());
     if (file.empty()) return std::nullopt;
-    return synergy::readVelocityPartition(file);
+    synergy::VelocityPartition partition = synergy::readVelocityPartition(file);
+    if (!synergy::partitionMatches(partition, scene.jointNames()))
+        throw InputError(file, 0, "joint_names", "the partition's joints are not the scene's (another robot or another order)");
+    return partition;
 }
 
 }  // namespace

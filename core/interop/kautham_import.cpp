@@ -76,15 +76,23 @@ KauthamPlanSettings kauthamPlanSettings(const scene::KauthamProblem& problem, co
     };
     // Kautham's RRT and RRT-Connect wrappers extend by 0.05 unless told otherwise
     if ((s.plan.planner == "RRT" || s.plan.planner == "RRTConnect") && declares("range")) s.plan.params["range"] = "0.05";
-    for (auto [name, value] : problem.parameters) {
+    std::map<std::string, std::pair<std::string, int>> sourceOf;  // a registry parameter: Kautham's name, its line
+    for (size_t k = 0; k < problem.parameters.size(); ++k) {
+        auto [name, value] = problem.parameters[k];
+        const int line = k < problem.parameterLines.size() ? problem.parameterLines[k] : 0;
         if (!name.empty() && name[0] == '_') name = name.substr(1);
-        auto number = [&]() {
+        auto number = [&, line]() {
             char* end = nullptr;
             const double v = std::strtod(value.c_str(), &end);
             if (end == value.c_str() || !std::isfinite(v))
-                throw InputError(problem.path, 0, "Parameter " + name, "expected a number, got '" + value + "'");
+                throw InputError(problem.path, line, "Parameter " + name, "expected a number, got '" + value + "'");
             return v;
         };
+        for (const auto& [kautham, registryName] : {std::pair{"Range", "range"}, std::pair{"Goal Bias", "goal_bias"},
+                                                     std::pair{"Exploration", "exploration"}, std::pair{"Initial Lambda", "initial_lambda"},
+                                                     std::pair{"Update Frequency", "update_freq"},
+                                                     std::pair{"Use Original Extend (0/1)", "original_extend"}})
+            if (name == kautham) sourceOf[registryName] = {name, line};
         auto trimmed = [&]() {
             std::ostringstream t;
             t << number();
@@ -93,7 +101,7 @@ KauthamPlanSettings kauthamPlanSettings(const scene::KauthamProblem& problem, co
         if (name == "Max Planning Time") {
             s.plan.timeLimit = number();
             if (!(s.plan.timeLimit > 0.0 && s.plan.timeLimit <= 1e6))
-                throw InputError(problem.path, 0, "Parameter " + name, "must be in (0, 1e6] s");
+                throw InputError(problem.path, line, "Parameter " + name, "must be in (0, 1e6] s");
         } else if (name == "Simplify Solution") {
             const double v = number();
             s.plan.simplify = v >= 1.0;
@@ -119,7 +127,15 @@ KauthamPlanSettings kauthamPlanSettings(const scene::KauthamProblem& problem, co
             s.warnings.push_back(where + "parameter '" + name + "' = " + value + " not understood for " + s.plan.planner + ", ignored");
         }
     }
-    registry.resolveParams(s.plan.planner, s.plan.params);  // in range, or an InputError
+    try {
+        registry.resolveParams(s.plan.planner, s.plan.params);  // in range, or an InputError
+    } catch (const InputError& e) {
+        // the problem's <Parameter> line, under Kautham's name
+        const std::string field = e.field().rfind("param ", 0) == 0 ? e.field().substr(6) : e.field();
+        const auto it = sourceOf.find(field);
+        if (it == sourceOf.end()) throw;
+        throw InputError(problem.path, it->second.second, "Parameter " + it->second.first, e.message());
+    }
     return s;
 }
 

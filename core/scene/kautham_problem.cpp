@@ -318,6 +318,7 @@ KauthamProblem readKauthamProblem(const std::string& path, const std::vector<std
             for (const TiXmlElement* p = parameters->FirstChildElement("Parameter"); p; p = p->NextSiblingElement("Parameter")) {
                 xml.checkKnown(warnings, p, {"name"}, {});
                 problem.parameters.emplace_back(xml.text(p, "name", true), p->GetText() ? p->GetText() : "");
+                problem.parameterLines.push_back(p->Row());
             }
             if (const TiXmlElement* tree = parameters->FirstChildElement("SynergyTree")) {
                 xml.checkKnown(warnings, tree, {"synergyTree"}, {});

@@ -52,6 +52,7 @@ struct KauthamProblem {
     std::optional<KauthamControlSet> robotControls;  ///< none: Kautham's default controls
     std::string plannerName;                          ///< "omplRRT", ...
     std::vector<std::pair<std::string, std::string>> parameters;  ///< Kautham's names, in file order
+    std::vector<int> parameterLines;                              ///< the line of each of parameters
     std::string synergyTreePath;                      ///< resolved, or ""
     struct Query {
         std::vector<double> init, goal;  ///< control values in [0, 1]

@@ -218,6 +218,11 @@ TEST(KauthamProblem, BadInputNamesFileLineAndField)
     text.replace(text.find("<Init>nan"), 9, "<Init>5.0");
     six.write("demos/arm/problem.xml", text);
     expectError([&] { scene::buildKauthamScene(scene::readKauthamProblem(outside)); }, "problem.xml", 0, "controls are in [0, 1]");
+    // a planner parameter out of the planner's range: the <Parameter>'s line, under Kautham's name
+    TempDir seven;
+    const std::string range = armProblem(seven, kCoupled, "\n    <Parameter name=\"Range\">-1</Parameter>");
+    expectError([&] { interop::prepareKauthamPlan(scene::readKauthamProblem(range), planning::PlannerRegistry::withOmplPlanners()); },
+                "problem.xml", 9, "'Parameter Range'");
     // turning the base cannot be planned
     TempDir five;
     const std::string turns = armProblem(five, "<ControlSet><Control><DOF name=\"arm/X2\" value=\"1\"/></Control>"
