@@ -121,6 +121,10 @@ void handsAndBaseCases(Corpus& c)
     glove("cells", h + "0,0,0\n");
     glove("type-not-utf8", h + gloveRow("0", "0", "tri\xff\xfe") + gloveRows(3));
     glove("few-samples", h + gloveRows(3));
+    glove("sensor-beyond-a-turn", h + gloveRow("0", "0", "tripod", "0.19", "1", "100000") + gloveRows(3));
+    glove("gap", h + gloveRow("0", "0") + gloveRow("1", "5"));
+    glove("sample-fraction", h + gloveRow("-3.5", "0") + gloveRows(3));
+    glove("column-twice", std::string(kGloveHeader).substr(0, std::string(kGloveHeader).size() - 1) + ",index_pip\n");
     c.addSpecials("glove", ".csv", analyse);
 
     // grasp family tables, beside a glove recording
@@ -136,6 +140,9 @@ void handsAndBaseCases(Corpus& c)
     families("type-twice", "grasp_type,family\ntripod,circular\ntripod,lateral_pinch\n");
     families("empty-family", "grasp_type,family\ntripod,\n");
     families("not-utf8", "grasp_type,family\ntripod,circ\xff\n");
+    families("family-a-path", "grasp_type,family\ntripod,../../escaped\n");
+    families("family-pre-grasp", "grasp_type,family\ntripod,pre_grasp\n");
+    families("column-twice", "grasp_type,family,family\ntripod,circular,power\n");
 
     // walker marker recordings through base map
     const std::vector<std::string> map = {"base", "map", "{file}", "--out", "{dir}/joints.csv"};
@@ -156,6 +163,9 @@ void handsAndBaseCases(Corpus& c)
     markers("rate-zero", "# rate_hz: 0\n" + markerHeader() + markerRow("0", "0") + markerRow("1", "0.02"));
     markers("rate-huge", "# rate_hz: 1e12\n" + markerHeader() + markerRow("0", "0") + markerRow("1", "0.02"));
     markers("column-not-utf8", "# rate_hz: 50\nsample,time,\xff\xfe\n0,0,0\n");
+    markers("gap", "# rate_hz: 49\n" + markerHeader() + markerRow("0", "0") + markerRow("1", "1e7"));
+    markers("beyond-a-day", m + markerRow("0", "1e7") + markerRow("1", "1e7"));
+    markers("column-twice", "# rate_hz: 50\n" + markerHeader().substr(0, markerHeader().size() - 1) + ",time\n");
     c.addSpecials("markers", ".csv", map);
 
     // annular-sector partitions given to plan --sectors
@@ -196,6 +206,19 @@ void handsAndBaseCases(Corpus& c)
         {"frame-missing", [](nlohmann::json& j) { j.erase("frame"); }},
         {"base-joints-unknown", [](nlohmann::json& j) { j["base_joints"][2] = "mobile/base_roll"; }},
         {"nodes-none", [](nlohmann::json& j) { j["nodes"] = nlohmann::json::array(); }},
+        {"samples-negative", [](nlohmann::json& j) { j["nodes"][0]["samples"] = -5; }},
+        {"samples-huge", [](nlohmann::json& j) { j["nodes"][0]["samples"] = 1e300; }},
+        {"root-not-the-rules", [](nlohmann::json& j) { j["nodes"][0]["rho"] = {0.5, 3.3}; }},
+        {"centre-far", [](nlohmann::json& j) { j["frame"]["centre"] = {1e308, 0.0}; }},
+        {"azimuth-huge", [](nlohmann::json& j) { j["frame"]["azimuth"] = 1e300; }},
+        {"base-joint-an-arm", [](nlohmann::json& j) { j["base_joints"][0] = "mobile/left_elbow_joint"; }},
+        {"split-outside", [](nlohmann::json& j) {
+             nlohmann::json child = j["nodes"][0];
+             child["parent"] = 0;
+             j["nodes"][0]["split"] = {{"axis", "rho"}, {"cut", 1e300}, {"f", 0.5}, {"lower", 1}, {"upper", 2}};
+             j["nodes"].push_back(child);
+             j["nodes"].push_back(child);
+         }},
     };
     for (const auto& [name, mutate] : broken) {
         nlohmann::json j = validSectors();
