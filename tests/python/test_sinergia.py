@@ -295,16 +295,23 @@ def test_synergy_arguments_are_checked(dual):
 def test_ctrl_c_stops_a_plan(single):
     """SIGINT during a plan raises KeyboardInterrupt soon after, not at the end of the time limit."""
     import _thread
+    import signal
     import threading
     import time
 
-    timer = threading.Timer(0.5, _thread.interrupt_main)
-    begin = time.monotonic()
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        single.plan("start", "goal", planner="RRTstar", time_limit=120)
-    timer.cancel()
-    assert time.monotonic() - begin < 60
+    # Python handles SIGINT only where it was not ignored at its start (a background job's is):
+    # handle it here as an interactive session does
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        timer = threading.Timer(0.5, _thread.interrupt_main)
+        begin = time.monotonic()
+        timer.start()
+        with pytest.raises(KeyboardInterrupt):
+            single.plan("start", "goal", planner="RRTstar", time_limit=120)
+        timer.cancel()
+        assert time.monotonic() - begin < 60
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def test_demonstration_basis_plans_a_task(dual):
