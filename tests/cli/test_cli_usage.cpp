@@ -55,7 +55,7 @@ TEST(CliUsage, ReproduceNamesItsStudies)
     EXPECT_EQ(help.exitCode, 0) << help.err;
     for (const char* study : {"dual-arm", "human-like-ik", "hand-arm", "mobile-base", "all", "--runs"})
         EXPECT_NE(help.out.find(study), std::string::npos) << study << ": " << help.out;
-    const CliRun twice = runCli("reproduce --study mobile-base --study hand-arm --out /tmp/x");
+    const CliRun twice = runCli("reproduce --study mobile-base --study hand-arm --out " + scratchDir("usage-twice"));
     EXPECT_EQ(twice.exitCode, 2);
     EXPECT_NE(twice.err.find("'--study': given twice"), std::string::npos) << twice.err;
     // an arm scene is not a planning scene: the message says where it is read
@@ -68,10 +68,11 @@ TEST(CliUsage, ReproduceNamesItsStudies)
     EXPECT_EQ(pmds.exitCode, 2);
     EXPECT_NE(pmds.err.find("'--pmds'"), std::string::npos) << pmds.err;
     // comma lists: no empty item (a trailing comma), no item twice, never silently shortened
-    for (const auto& [args, option] : {std::pair{"arm ik scenes/pepper_arm/scene.yaml --method LNA --targets x.csv --out y.csv --start 1.55,-0.1,0,0.1,0,", "'--start'"},
-                                       std::pair{"grasp record --out /tmp/g.csv --types tripod,tripod", "'--types'"},
-                                       std::pair{"grasp record --out /tmp/g.csv --types tripod,", "'--types'"},
-                                       std::pair{"grasp record --out /tmp/g.csv --types ''", "'--types'"}}) {
+    const std::string glove = scratchDir("usage-lists") + "/g.csv";
+    for (const auto& [args, option] : {std::pair{std::string("arm ik scenes/pepper_arm/scene.yaml --method LNA --targets x.csv --out y.csv --start 1.55,-0.1,0,0.1,0,"), "'--start'"},
+                                       std::pair{"grasp record --out " + glove + " --types tripod,tripod", "'--types'"},
+                                       std::pair{"grasp record --out " + glove + " --types tripod,", "'--types'"},
+                                       std::pair{"grasp record --out " + glove + " --types ''", "'--types'"}}) {
         const CliRun run = runCli(args);
         EXPECT_EQ(run.exitCode, 2) << args;
         EXPECT_NE(run.err.find(option), std::string::npos) << args << ": " << run.err;
