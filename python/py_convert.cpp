@@ -67,10 +67,14 @@ long long integerArg(const py::handle& value, long long lo, long long hi, const 
     return number.cast<long long>();
 }
 
+py::type_error typeError(const std::string& field, const std::string& expected, const py::handle& got)
+{
+    return py::type_error("'" + field + "': expected " + expected + ", got " + std::string(py::str(py::type::of(got).attr("__name__"))));
+}
+
 std::string textArg(const py::handle& value, const std::string& field)
 {
-    if (!py::isinstance<py::str>(value))
-        throw py::type_error("'" + field + "': expected text, got " + std::string(py::str(py::type::of(value).attr("__name__"))));
+    if (!py::isinstance<py::str>(value)) throw typeError(field, "text", value);
     return value.cast<std::string>();
 }
 

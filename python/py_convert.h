@@ -43,6 +43,9 @@ double numberArg(double value, double lo, double hi, const std::string& field);
 /// @throws InputError naming `field` for another type or a value outside.
 long long integerArg(const py::handle& value, long long lo, long long hi, const std::string& field);
 
+/// A TypeError naming `field`, what it expects and the Python type it got.
+py::type_error typeError(const std::string& field, const std::string& expected, const py::handle& got);
+
 /// A text argument. @throws a TypeError naming `field` for another type.
 std::string textArg(const py::handle& value, const std::string& field);
 
@@ -51,8 +54,7 @@ std::string textArg(const py::handle& value, const std::string& field);
 template <class T>
 const T& objectArg(const py::handle& value, const char* typeName, const std::string& field)
 {
-    if (!py::isinstance<T>(value))
-        throw py::type_error("'" + field + "': expected a " + typeName + ", got " + std::string(py::str(py::type::of(value).attr("__name__"))));
+    if (!py::isinstance<T>(value)) throw typeError(field, std::string("a ") + typeName, value);
     return value.cast<const T&>();
 }
 

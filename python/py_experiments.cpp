@@ -102,7 +102,7 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
         if (!kernelWidth.is_none()) {
             if (!query.sectors) throw InputError("", 0, "kernel_width", "widens the draw from the sectors' demonstrations: give sectors");
             if (!py::isinstance<py::float_>(kernelWidth) && !py::isinstance<py::int_>(kernelWidth))
-                throw py::type_error("'kernel_width': expected a number, got " + std::string(py::str(py::type::of(kernelWidth).attr("__name__"))));
+                throw typeError("kernel_width", "a number", kernelWidth);
             query.sectorKernelWidth = kernelWidth.cast<double>();
             planning::checkKernelWidth(query.sectorKernelWidth, query.sectorDraw, "kernel_width");
         }

@@ -114,7 +114,7 @@ void bindSynergy(py::module_& m)
         if (jointNames.is_none())
             for (py::ssize_t j = 0; j < rows.shape(1); ++j) table.jointNames.push_back("q" + std::to_string(j));
         else if (py::isinstance<py::str>(jointNames) || !py::isinstance<py::sequence>(jointNames))
-            throw py::type_error("'joint_names': expected a list of names, got " + std::string(py::str(py::type::of(jointNames).attr("__name__"))));
+            throw typeError("joint_names", "a list of names", jointNames);
         else
             for (const auto& item : jointNames) table.jointNames.push_back(textArg(item, "joint_names"));
         if (static_cast<py::ssize_t>(table.jointNames.size()) != rows.shape(1))

@@ -144,25 +144,24 @@ MarkerRecording readMarkerCsv(const std::string& path)
 MarkerRecording resampleMarkers(const MarkerRecording& recording, double rate)
 {
     if (std::abs(recording.rate - rate) < 1e-9) return recording;
-    // the samples it makes, before making them: every run's span at the new rate
-    double made = 0.0;
+    // the runs: [begin, end) of each (operator, execution)
+    std::vector<std::pair<size_t, size_t>> runs;
     for (size_t begin = 0, end = 0; begin < recording.samples.size(); begin = end) {
         while (end < recording.samples.size() && recording.samples[end].operatorId == recording.samples[begin].operatorId &&
                recording.samples[end].execution == recording.samples[begin].execution)
             ++end;
-        made += std::floor((recording.samples[end - 1].time - recording.samples[begin].time) * rate) + 1.0;
+        runs.emplace_back(begin, end);
     }
+    // the samples it makes, before making them: every run's span at the new rate
+    double made = 0.0;
+    for (const auto& [begin, end] : runs) made += std::floor((recording.samples[end - 1].time - recording.samples[begin].time) * rate) + 1.0;
     if (!(made <= double(kMaxMarkerSamples)))
         throw InputError("", 0, "rate_hz", "resampling to " + std::to_string(rate) + " Hz makes more than " + std::to_string(kMaxMarkerSamples) +
                                                " samples (the limit)");
     MarkerRecording out;
     out.rate = rate;
     long long id = 0;
-    for (size_t begin = 0; begin < recording.samples.size();) {
-        size_t end = begin;
-        while (end < recording.samples.size() && recording.samples[end].operatorId == recording.samples[begin].operatorId &&
-               recording.samples[end].execution == recording.samples[begin].execution)
-            ++end;
+    for (const auto& [begin, end] : runs) {
         const double t0 = recording.samples[begin].time, t1 = recording.samples[end - 1].time;
         size_t k = begin;
         for (long long i = 0; t0 + double(i) / rate <= t1 + 1e-9; ++i) {
@@ -185,7 +184,6 @@ MarkerRecording resampleMarkers(const MarkerRecording& recording, double rate)
             }
             out.samples.push_back(s);
         }
-        begin = end;
     }
     return out;
 }

@@ -88,11 +88,10 @@ KauthamPlanSettings kauthamPlanSettings(const scene::KauthamProblem& problem, co
                 throw InputError(problem.path, line, "Parameter " + name, "expected a number, got '" + value + "'");
             return v;
         };
-        for (const auto& [kautham, registryName] : {std::pair{"Range", "range"}, std::pair{"Goal Bias", "goal_bias"},
-                                                     std::pair{"Exploration", "exploration"}, std::pair{"Initial Lambda", "initial_lambda"},
-                                                     std::pair{"Update Frequency", "update_freq"},
-                                                     std::pair{"Use Original Extend (0/1)", "original_extend"}})
-            if (name == kautham) sourceOf[registryName] = {name, line};
+        auto set = [&, line](const std::string& registryName, const std::string& text) {
+            s.plan.params[registryName] = text;
+            sourceOf[registryName] = {name, line};
+        };
         auto trimmed = [&]() {
             std::ostringstream t;
             t << number();
@@ -108,17 +107,17 @@ KauthamPlanSettings kauthamPlanSettings(const scene::KauthamProblem& problem, co
             if (v >= 1.0 && v < 2.0)
                 s.warnings.push_back(where + "Simplify Solution 1 (B-spline smoothing) runs as a shortcut simplification");
         } else if (name == "Range" && declares("range")) {
-            s.plan.params["range"] = trimmed();
+            set("range", trimmed());
         } else if (name == "Goal Bias" && declares("goal_bias")) {
-            s.plan.params["goal_bias"] = trimmed();
+            set("goal_bias", trimmed());
         } else if (name == "Exploration" && declares("exploration")) {
-            s.plan.params["exploration"] = trimmed();
+            set("exploration", trimmed());
         } else if (name == "Initial Lambda" && declares("initial_lambda")) {
-            s.plan.params["initial_lambda"] = trimmed();
+            set("initial_lambda", trimmed());
         } else if (name == "Update Frequency" && declares("update_freq")) {
-            s.plan.params["update_freq"] = trimmed();
+            set("update_freq", trimmed());
         } else if (name == "Use Original Extend (0/1)" && declares("original_extend")) {
-            s.plan.params["original_extend"] = number() != 0.0 ? "1" : "0";
+            set("original_extend", number() != 0.0 ? "1" : "0");
         } else if (name == "Speed Factor" || name == "Cspace Drawn" || name == "Path Drawn") {
             s.warnings.push_back(where + "parameter '" + name + "' is Kautham's display setting, no effect on planning");
         } else if (name == "Incremental (0/1)") {
