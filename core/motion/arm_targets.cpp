@@ -16,6 +16,13 @@ double ArmIkResult::maxPositionError() const
     return e;
 }
 
+Eigen::Isometry3d modelPose(const ArmModel& model, const ArmTarget& target, const ArmVector& previous)
+{
+    Eigen::Isometry3d pose = target.pose;
+    if (!target.hasOrientation) pose.linear() = model.toolPose(previous).linear();
+    return pose;
+}
+
 void measureFrame(const ArmModel& model, const ArmTarget& target, double tolerance, ArmIkFrame& frame)
 {
     const Eigen::Isometry3d hand = model.toolPose(frame.q);

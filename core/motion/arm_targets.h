@@ -33,6 +33,11 @@ struct ArmIkResult {
     double maxPositionError() const;
 };
 
+/// The hand pose a learnt model reads for `target` (the coupling network, the decision models):
+/// the target's, or for a target without an orientation its position with the hand's present
+/// orientation at `previous` (an identity rotation is a pose no subject held).
+Eigen::Isometry3d modelPose(const ArmModel& model, const ArmTarget& target, const ArmVector& previous);
+
 /// Errors of configuration q against a target.
 void measureFrame(const ArmModel& model, const ArmTarget& target, double tolerance, ArmIkFrame& frame);
 

@@ -72,10 +72,7 @@ ArmIkResult solveIhmp(const ArmModel& arm, const IhmpModel& model, const std::ve
     ArmVector previous = arm.clamped(start);
     for (size_t k = 0; k < targets.size(); ++k) {
         const ArmTarget& target = targets[k];
-        // the network and the decision read a hand pose: a target without an orientation keeps the
-        // hand's present one (an identity rotation is a pose no subject held)
-        Eigen::Isometry3d pose = target.pose;
-        if (!target.hasOrientation) pose.linear() = arm.toolPose(previous).linear();
+        const Eigen::Isometry3d pose = modelPose(arm, target, previous);
         const bool given = forced && k < forced->size();
         const PlanningLevel level = given ? (*forced)[k].level : planningLevel(arm.toolPose(previous), goal, model.hps);
         const Primitive p = given ? (*forced)[k].primitive : model.decision.decide(level, motionFeatures(arm, previous, pose));
@@ -100,7 +97,7 @@ ArmIkResult solveCmmp(const ArmModel& arm, const DecisionModel& pooled, const st
         const ArmTarget& target = targets[k];
         const Primitive p = forced && k < forced->size()
                                 ? (*forced)[k].primitive
-                                : pooled.decide(PlanningLevel::Reaching, motionFeatures(arm, previous, target.pose));
+                                : pooled.decide(PlanningLevel::Reaching, motionFeatures(arm, previous, modelPose(arm, target, previous)));
         ArmIkFrame frame = solvePotentialEnergyFrame(arm, target, previous, activeJoints(p), options);
         frame.primitive = int(p);
         result.frames.push_back(frame);
