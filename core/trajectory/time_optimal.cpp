@@ -1,7 +1,6 @@
 #include "core/trajectory/time_optimal.h"
 
 #include "core/common/error.h"
-#include "core/common/input_limits.h"
 #include "core/trajectory/blended_path.h"
 #include "core/trajectory/phase_integration.h"
 
@@ -123,8 +122,9 @@ Trajectory timeOptimal(const planning::JointPath& input, const JointLimits& limi
     out.jointNames = path.jointNames;
     out.method = "time-optimal (blend " + formatNumber(options.maxDeviation) + " rad" +
                  (stretches.size() > 1 ? ", rest at " + std::to_string(stretches.size() - 1) + " reversal(s)" : std::string()) + ")";
-    auto sample = [&](double t) {
-        Eigen::VectorXd q = path.waypoints.back(), v = Eigen::VectorXd::Zero(n), a = Eigen::VectorXd::Zero(n);
+    double total = 0.0;
+    for (const TimedPiece& piece : pieces) total += piece.duration();
+    sampleEvery(out, total, period, [&](double t, Eigen::VectorXd& q, Eigen::VectorXd& v, Eigen::VectorXd& a) {
         double begin = 0.0;
         for (const TimedPiece& piece : pieces) {
             if (t > begin + piece.duration()) {
@@ -137,28 +137,15 @@ Trajectory timeOptimal(const planning::JointPath& input, const JointLimits& limi
             q = piece.path.position(s);
             v = tangent * sd;
             a = tangent * sdd + piece.path.curvature(s) * sd * sd;
-            break;
+            return;
         }
-        out.times.push_back(t);
-        out.positions.push_back(q);
-        out.velocities.push_back(v);
-        out.accelerations.push_back(a);
-    };
-    double total = 0.0;
-    for (const TimedPiece& piece : pieces) total += piece.duration();
-    if (!(total / period <= double(limits::kMaxTrajectorySamples)))
-        throw InputError("", 0, "--period", "the trajectory would have more than " + std::to_string(limits::kMaxTrajectorySamples) +
-                                                " samples (the limit): give a longer period");
-    const long long steps = total > 0 ? static_cast<long long>(std::ceil(total / period - 1e-9)) : 0;
-    for (long long k = 0; k < steps; ++k) sample(double(k) * period);
-    sample(total > 0 ? std::max(total, steps > 0 ? out.times.back() + 1e-9 : 0.0) : 0.0);
-    // exactly on the waypoints and at rest at both ends
+        q = path.waypoints.back();
+        v = Eigen::VectorXd::Zero(n);
+        a = Eigen::VectorXd::Zero(n);
+    });
+    // exactly on the waypoints
     out.positions.front() = path.waypoints.front();
     out.positions.back() = path.waypoints.back();
-    out.velocities.front().setZero();
-    out.accelerations.front().setZero();
-    out.velocities.back().setZero();
-    out.accelerations.back().setZero();
     return out;
 }
 

@@ -135,8 +135,8 @@ Trajectory timeWithTrapezoids(const planning::JointPath& input, const JointLimit
     Trajectory out;
     out.jointNames = path.jointNames;
     out.method = "synchronised trapezoidal profiles, rest at every waypoint";
-    auto sample = [&](double t) {
-        Eigen::VectorXd q = path.waypoints.back(), v = Eigen::VectorXd::Zero(n), a = Eigen::VectorXd::Zero(n);
+    const Eigen::VectorXd& end = path.waypoints.back();
+    sampleEvery(out, clock, period, [&](double t, Eigen::VectorXd& q, Eigen::VectorXd& v, Eigen::VectorXd& a) {
         for (const auto& seg : segments) {
             if (t > seg.begin + seg.profile.duration) continue;
             double s, ds, dds;
@@ -144,17 +144,28 @@ Trajectory timeWithTrapezoids(const planning::JointPath& input, const JointLimit
             q = seg.from + s * seg.delta;
             v = ds * seg.delta;
             a = dds * seg.delta;
-            break;
+            return;
         }
-        out.times.push_back(t);
-        out.positions.push_back(q);
-        out.velocities.push_back(v);
-        out.accelerations.push_back(a);
-    };
-    const double total = clock;
+        q = end;
+        v = Eigen::VectorXd::Zero(n);
+        a = Eigen::VectorXd::Zero(n);
+    });
+    return out;
+}
+
+void sampleEvery(Trajectory& out, double total, double period, const TimedState& state)
+{
     if (!(total / period <= double(limits::kMaxTrajectorySamples)))
         throw InputError("", 0, "--period", "the trajectory would have more than " + std::to_string(limits::kMaxTrajectorySamples) +
                                                 " samples (the limit): give a longer period");
+    auto sample = [&](double t) {
+        Eigen::VectorXd q, v, a;
+        state(t, q, v, a);
+        out.times.push_back(t);
+        out.positions.push_back(std::move(q));
+        out.velocities.push_back(std::move(v));
+        out.accelerations.push_back(std::move(a));
+    };
     const long long steps = total > 0 ? static_cast<long long>(std::ceil(total / period - 1e-9)) : 0;
     for (long long k = 0; k < steps; ++k) sample(double(k) * period);
     sample(total > 0 ? std::max(total, steps > 0 ? out.times.back() + 1e-9 : 0.0) : 0.0);
@@ -163,7 +174,6 @@ Trajectory timeWithTrapezoids(const planning::JointPath& input, const JointLimit
     out.accelerations.front().setZero();
     out.velocities.back().setZero();
     out.accelerations.back().setZero();
-    return out;
 }
 
 double velocityLimitRatio(const Trajectory& t, const JointLimits& limits)

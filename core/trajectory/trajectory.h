@@ -3,6 +3,7 @@
 #include "core/planning/joint_path.h"
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,14 @@ planning::JointPath cleanPath(const planning::JointPath& path, const JointLimits
 /// increase; the trajectory starts and ends at rest and keeps every limit.
 /// @throws InputError for an empty path, a non-positive period or a non-positive limit.
 Trajectory timeWithTrapezoids(const planning::JointPath& path, const JointLimits& limits, double period);
+
+/// The state of a timed path at t [s]: its positions, velocities and accelerations.
+using TimedState = std::function<void(double t, Eigen::VectorXd& q, Eigen::VectorXd& v, Eigen::VectorXd& a)>;
+
+/// Samples `state` over [0, total] every `period` [s] into `out`'s times, positions, velocities
+/// and accelerations (the last sample lands on the end), at rest at both ends.
+/// @throws InputError (`--period`) when that would be more than limits::kMaxTrajectorySamples samples.
+void sampleEvery(Trajectory& out, double total, double period, const TimedState& state);
 
 /// The largest |velocity| / limit and |acceleration| / limit over all samples (<= 1 + 1e-9 when limits hold).
 double velocityLimitRatio(const Trajectory& trajectory, const JointLimits& limits);
