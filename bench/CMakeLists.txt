@@ -10,6 +10,11 @@ add_executable(bench_planning bench_planning.cpp)
 target_link_libraries(bench_planning PRIVATE sinergia::planning sinergia::collision sinergia::scene sinergia::warnings)
 target_compile_definitions(bench_planning PRIVATE SINERGIA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Task plans on one thread and on two: wall time ratio, and the same results on both.
+add_executable(bench_task_threads bench_task_threads.cpp)
+target_link_libraries(bench_task_threads PRIVATE sinergia::planning sinergia::collision sinergia::scene sinergia::warnings)
+target_compile_definitions(bench_task_threads PRIVATE SINERGIA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The human-likeness index of a long path against a velocity partition.
 add_executable(bench_human_likeness bench_human_likeness.cpp)
 target_link_libraries(bench_human_likeness PRIVATE sinergia::synergy benchmark::benchmark sinergia::warnings)

@@ -142,7 +142,7 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
        "Plans a task's queries (seed 001, §III-B) as sinergia-cli plan --task does: (path, metrics). It samples\n"
        "`queries` start/goal pairs of the task (1 to 100000), keeps the `select` nearest the basis's B_q (or the\n"
        "first ones, without a basis), and plans them on `threads` threads (0: every core; the same paths for any\n"
-       "number), the first solved returned. pmds: PMDs of the basis (0: its q). Ctrl-C stops it.");
+       "number), the one solved in the fewest samples returned. pmds: PMDs of the basis (0: its q). Ctrl-C stops it.");
     scene.def("demonstrate", [](PyScene& self, const std::string& task, const py::handle& operators, const py::handle& executions,
                                 const py::handle& seed, bool collisionAware) {
         const scene::TaskDefinition* definition = self.scene().task(task);

@@ -22,7 +22,7 @@ struct PlanSettings {
     std::uint32_t seed = 1;
     double timeLimit = 10.0;  ///< [s]
     bool simplify = false;    ///< shortcut the path after planning (kept only when not longer)
-    int threads = 1;          ///< task runs: planner threads (1 = deterministic round robin)
+    int threads = 1;          ///< task runs: planner threads (any number gives the same result, planTask)
     std::string task;         ///< empty: point to point between the start and goal configurations
     std::string basis;        ///< name of a session basis to plan in its subspace, kMostAlike, or empty: full space
     int queries = 100;        ///< task runs: N_c

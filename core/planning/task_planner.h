@@ -11,7 +11,7 @@ namespace sinergia::planning {
 struct TaskPlanRequest {
     PlanRequest plan;          ///< planner, parameters, seed, time limit (for the whole run)
     int threads = 0;           ///< planner threads; 0 = the machine's hardware threads
-    std::uint64_t slice = 64;  ///< samples an instance draws per turn of its thread's round robin
+    std::uint64_t slice = 64;  ///< the rounds' horizon of samples doubles up to this, then grows by at least this (planTask)
     /// Called about every 100 ms from the first worker thread with the totals over all
     /// instances (elapsed wall time, samples, collision checks); may be empty.
     PlanProgressCallback progress;
@@ -19,12 +19,15 @@ struct TaskPlanRequest {
 
 struct TaskPlanResult {
     PlanResult result;   ///< status, the winner's metrics (time: wall clock of the whole run), full path
-    int winner = -1;     ///< index into the queries of the instance that solved first
+    int winner = -1;     ///< index into the queries of the instance that won (see planTask)
     int threads = 1;
     int dimension = 0;   ///< of the planning space
     int pmds = 0;        ///< 0 in the full space
     double pathInSubspace = 0.0;  ///< [%] of the path length inside B_q (0 in the full space)
-    std::uint64_t totalCollisionChecks = 0;  ///< over all instances
+    /// Over all instances, each up to where the clock of samples stops it (its first stop check
+    /// past the winner's samples, or at them after the winner in query order), not what it drew
+    /// ahead of that on another thread.
+    std::uint64_t totalCollisionChecks = 0;
     std::uint64_t totalIterations = 0;
     /// [s] CPU time of the planner threads, summed: unlike the wall clock, not stretched when
     /// other processes share the cores (with one thread, the time the run needed).
@@ -43,12 +46,13 @@ struct TaskPlanResult {
 };
 
 /// Plans task queries in parallel (seed 001, §III-B): one planner instance per query, their
-/// seeds derived from the request's seed; `threads` workers each run their share of the
-/// instances in a fixed round robin (`slice` samples per turn); the first exact solution
-/// stops all the others through a shared stop source. With one thread the run is fully
-/// reproducible (same seed, same path); with more, which instance wins can depend on timing
-/// and the result records it. The returned path is c_s -> c'_s -> (path in the space) ->
-/// c'_g -> c_g, validated end to end.
+/// seeds derived from the request's seed, racing on a clock of samples: the winner is the
+/// instance that solves in the fewest samples (the first in query order among equals), and it
+/// stops the others. `threads` workers share the instances (a fixed round robin) in rounds up
+/// to a horizon of samples and meet at each round's end, so the same seed gives the same
+/// winner, path and counts for any number of threads (a run that ends at its time limit
+/// excepted). The returned path is c_s -> c'_s -> (path in the space) -> c'_g -> c_g, validated
+/// end to end.
 /// @throws InputError for bad planner parameters or an empty query set.
 TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSpace& space, const PlannerRegistry& registry,
                         const TaskQuerySet& queries, const TaskPlanRequest& request, const StopToken& stop = {});

@@ -4,6 +4,7 @@
 #include "core/common/error.h"
 #include "core/demos/mapping.h"
 #include "core/demos/virtual_demonstrator.h"
+#include "core/planning/planner_instance.h"
 #include "core/planning/planner_registry.h"
 #include "core/planning/synergy_space.h"
 #include "core/planning/task_planner.h"
@@ -183,7 +184,7 @@ TEST(TaskPlanner, ConnectingSegmentsAreCounted)
     EXPECT_DOUBLE_EQ(full.result.metrics.timeSeconds, full.planningSeconds);
 }
 
-// Several threads: the first solution stops the others; planTask returns with every worker
+// Several threads: the winning solution stops the others; planTask returns with every worker
 // joined, long before the time limit.
 TEST(TaskPlanner, FirstSolutionStopsTheOthers)
 {
@@ -207,6 +208,58 @@ TEST(TaskPlanner, FirstSolutionStopsTheOthers)
     EXPECT_EQ(result.pmds, 0);
     EXPECT_EQ(result.pathInSubspace, 0.0);
     EXPECT_TRUE(result.validation.valid);
+}
+
+// The instances race on a clock of samples: the same seed gives the same winner, path and
+// counts on one, two and three threads, for planners that solve after many samples and for
+// KPIECE1, which here solves some queries before drawing any (box, seed 10); the winner solved
+// in the fewest samples.
+TEST(TaskPlanner, AnyNumberOfThreadsGivesTheSameResult)
+{
+    const auto& f = fixture();
+    collision::CollisionWorld world(f.scene->forTask(*f.scene->task("box")));
+    const JointSpace space(*f.scene);
+    TaskQueryOptions options;
+    options.sampled = 100;
+    options.selected = 10;
+    for (const auto& [planner, seed] : std::vector<std::pair<std::string, std::uint32_t>>{
+             {"RRTConnect", 1}, {"RRTConnect", 4}, {"RRT", 2}, {"KPIECE1", 10}, {"BiTRRT", 3}}) {
+        options.seed = seed;
+        const TaskQuerySet queries = sampleTaskQueries(world, *f.scene->task("box"), nullptr, options);
+        ASSERT_GE(queries.queries.size(), 3u);
+        TaskPlanRequest request;
+        request.plan.planner = planner;
+        request.plan.seed = seed;
+        request.plan.timeLimit = 60.0;
+        request.threads = 1;
+        const TaskPlanResult one = planTask(world, space, f.registry, queries, request);
+        ASSERT_EQ(one.result.status, PlanStatus::Exact) << planner;
+        for (int threads : {2, 3}) {
+            request.threads = threads;
+            const TaskPlanResult more = planTask(world, space, f.registry, queries, request);
+            SCOPED_TRACE(planner + " seed " + std::to_string(seed) + ", " + std::to_string(threads) + " threads");
+            ASSERT_EQ(more.result.status, PlanStatus::Exact);
+            EXPECT_EQ(more.winner, one.winner);
+            EXPECT_EQ(more.result.path.waypoints, one.result.path.waypoints);
+            EXPECT_EQ(more.result.metrics.iterations, one.result.metrics.iterations);
+            EXPECT_EQ(more.result.metrics.collisionChecks, one.result.metrics.collisionChecks);
+            EXPECT_EQ(more.totalIterations, one.totalIterations);
+            EXPECT_EQ(more.totalCollisionChecks, one.totalCollisionChecks);
+        }
+        // no instance solves its query in fewer samples than the winner did (each alone, as far)
+        for (int i = 0; i < int(queries.queries.size()); ++i) {
+            PlanRequest alone = request.plan;
+            alone.seed = request.plan.seed * 1000003u + static_cast<std::uint32_t>(i) * 7919u + 1u;
+            PlannerInstance instance(world, space, f.registry.resolve(planner, {}), queries.queries[size_t(i)].zStart,
+                                     queries.queries[size_t(i)].zGoal, alone);
+            const std::uint64_t cap = one.result.metrics.iterations;
+            const PlanStatus status = instance.run([&] { return instance.iterations() > cap; });
+            if (status != PlanStatus::Exact) continue;
+            EXPECT_TRUE(instance.iterations() > cap || (instance.iterations() == cap && i >= one.winner))
+                << planner << ": query " << i << " solves in " << instance.iterations() << " samples, the winner "
+                << one.winner << " in " << cap;
+        }
+    }
 }
 
 // Cancelling the run returns with status cancelled.
