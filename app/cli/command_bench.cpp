@@ -134,6 +134,7 @@ int runBench(const std::vector<std::string>& args, const Services& services)
     experiment.threads = static_cast<int>(cli.integer("threads", experiment.threads, 0, limits::kMaxThreads));
     experiment.jobs = static_cast<int>(cli.integer("jobs", experiment.jobs, 1, 1024));
     experiment.runs = static_cast<int>(cli.integer("runs", experiment.runs, 1, 1000000));
+    if (cli.option("runs")) experiments::checkRunSeeds(experiment.seed, experiment.runs, "", "--runs");
     experiment.timeLimit = cli.number("time-limit", experiment.timeLimit, limits::kMinTimeLimit, limits::kMaxTimeLimit);
     if (cli.option("resolution")) experiment.motionResolution = cli.number("resolution", 0.02, limits::kMinMotionResolution, limits::kMaxMotionResolution);
     if (cli.option("motion-order")) experiment.motionOrder = readMotionOrder(cli);

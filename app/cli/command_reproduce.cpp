@@ -133,6 +133,7 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
     demos::checkDemonstratorCounts(demo, "--executions");
     demo.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, limits::kMaxSeriesSeed));
     const int runs = static_cast<int>(cli.integer("runs", 3, 1, limits::kMaxQueries));
+    experiments::checkRunSeeds(demo.seed, runs, "", "--seed");
     const double timeLimit = cli.number("time-limit", 5.0, limits::kMinTimeLimit, limits::kMaxTimeLimit);
     const int threads = static_cast<int>(cli.integer("threads", 1, 0, limits::kMaxThreads));
     const int queries = static_cast<int>(cli.integer("queries", 100, 1, limits::kMaxQueries));

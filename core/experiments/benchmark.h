@@ -66,6 +66,14 @@ struct Experiment {
 /// @throws InputError naming the file, line and field.
 Experiment readExperiment(const std::string& path);
 
+/// The planner seed of run `run` of an experiment with `runs` runs per case: seed x S + run, S
+/// the least power of ten of at least max(1000, runs) (seed 1's runs are 1000, 1001, ... up to
+/// 1000 runs), so that the runs of two seeds never share a planner seed.
+std::uint32_t runSeed(std::uint32_t seed, int run, int runs);
+/// @throws InputError naming `file` and `field` when the last run's planner seed would not fit
+/// in 32 bits (it would wrap round onto another seed's runs).
+void checkRunSeeds(std::uint32_t seed, int runs, const std::string& file, const std::string& field);
+
 /// One run of one case, as written to the JSON-lines records.
 struct RunRecord {
     int index = 0;  ///< global run index (case-major), the unit of sharding

@@ -29,6 +29,30 @@ namespace fs = std::filesystem;
 
 std::string BenchmarkCase::name() const { return task + "/" + basis + "/" + planner; }
 
+/// S of runSeed: the least power of ten of at least max(1000, runs).
+static std::uint64_t runSeedStride(int runs)
+{
+    std::uint64_t stride = 1000;
+    while (stride < std::uint64_t(std::max(runs, 1))) stride *= 10;
+    return stride;
+}
+
+std::uint32_t runSeed(std::uint32_t seed, int run, int runs)
+{
+    return std::uint32_t(std::uint64_t(seed) * runSeedStride(runs) + std::uint64_t(run));
+}
+
+void checkRunSeeds(std::uint32_t seed, int runs, const std::string& file, const std::string& field)
+{
+    const std::uint64_t stride = runSeedStride(runs);
+    const std::uint64_t last = std::uint64_t(seed) * stride + std::uint64_t(std::max(runs, 1) - 1);
+    if (last > 0xffffffffULL)
+        throw InputError(file, 0, field,
+                         "seed " + std::to_string(seed) + " with " + std::to_string(runs) + " runs gives run seeds up to " +
+                             std::to_string(last) + ", past 2^32 - 1 (run k's seed is seed x " + std::to_string(stride) +
+                             " + k): give a seed of at most " + std::to_string((0xffffffffULL - std::uint64_t(runs - 1)) / stride));
+}
+
 Experiment readExperiment(const std::string& path)
 {
     const YAML::Node root = scene::loadYamlFile(path);
@@ -51,11 +75,19 @@ Experiment readExperiment(const std::string& path)
     };
     e.runs = integer("runs", 5, 1, 1000000);
     e.seed = std::uint32_t(integer("seed", 1, 0, 2147483647));
+    if (root["seed"]) {
+        try {
+            checkRunSeeds(e.seed, e.runs, "", "seed");
+        } catch (const InputError& error) {
+            reader.fail(root["seed"], "seed", error.message());
+        }
+    } else {
+        checkRunSeeds(e.seed, e.runs, path, "runs");
+    }
     e.threads = integer("threads", 1, 0, 1024);
     e.jobs = integer("jobs", 1, 1, 1024);
     e.queries = integer("queries", 100, 1, 100000);
     e.select = integer("select", 10, 1, 1000);
-    if (root["time_limit"]) e.timeLimit = reader.number(root["time_limit"], "time_limit");
     if (root["time_limit"]) e.timeLimit = reader.number(root["time_limit"], "time_limit", 1e-3, 1e6);
     if (!(e.timeLimit > 0)) reader.fail(root["time_limit"], "time_limit", "must be positive");
     if (root["motion_resolution"]) {
@@ -141,6 +173,7 @@ std::vector<RunRecord> runExperiment(const Experiment& experiment, const plannin
 {
     if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
         throw InputError("", 0, "--shard", "expected K/N with 0 <= K < N");
+    checkRunSeeds(experiment.seed, experiment.runs, experiment.path, "seed");
     const auto scene = scene::loadScene(experiment.scenePath);
     for (const auto& c : experiment.cases) {
         if (!scene->task(c.task)) throw InputError(experiment.path, 0, "tasks", "no task '" + c.task + "' in the scene");
@@ -205,7 +238,7 @@ std::vector<RunRecord> runExperimentWithBases(const Experiment& experiment, cons
             record.index = jobs[j].index;
             record.benchCase = c;
             record.run = jobs[j].run;
-            record.seed = experiment.seed * 1000u + std::uint32_t(jobs[j].run);
+            record.seed = runSeed(experiment.seed, jobs[j].run, experiment.runs);
             record.threads = experiment.threads;
             record.jobs = experiment.jobs;
             // the task's queries through the one planning entry point; in the full space the

@@ -47,6 +47,30 @@ TEST(Experiment, ReadsCasesAndRejectsUnknownFields)
     EXPECT_THROW(readExperiment(file), InputError);
 }
 
+// Run seeds: seed x 1000 + run up to 1000 runs, then a larger power of ten, so that no two
+// seeds' runs share a planner seed; a seed whose runs would pass 2^32 - 1 is refused, naming
+// the file, line and field.
+TEST(Experiment, RunSeedsNeverWrapOrOverlap)
+{
+    EXPECT_EQ(runSeed(1, 0, 20), 1000u);
+    EXPECT_EQ(runSeed(1, 999, 1000), 1999u);
+    EXPECT_EQ(runSeed(2, 0, 1000), 2000u);
+    EXPECT_EQ(runSeed(1, 1000, 1001), 11000u) << "more runs than 1000: a stride of 10 000";
+    EXPECT_NE(runSeed(1, 1000, 1001), runSeed(2, 0, 1001));
+    EXPECT_NO_THROW(checkRunSeeds(4294967, 295, "", "seed"));
+    EXPECT_THROW(checkRunSeeds(4294967, 297, "", "seed"), InputError);
+    EXPECT_THROW(checkRunSeeds(536870913, 3, "", "seed"), InputError) << "536870913 x 1000 wraps onto seed 1's runs";
+    const std::string file = test::scratchDir("exp") + "/wrap.yaml";
+    std::ofstream(file) << "scene: x.yaml\ntasks: [pouring]\nruns: 3\nseed: 536870913\n";
+    try {
+        readExperiment(file);
+        ADD_FAILURE() << "a wrapping seed was read";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "seed");
+        EXPECT_EQ(e.line(), 4);
+    }
+}
+
 // motion_order: halving by default, in-order on request (the same plans, each case's motions
 // checked in order); any other value names the file, line and field.
 TEST(Experiment, MotionOrder)
