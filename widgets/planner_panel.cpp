@@ -283,6 +283,8 @@ void PlannerPanel::setMetric(planning::JointMetric metric) { m_metric->setCurren
 void PlannerPanel::setThreads(int threads) { m_threads->setValue(threads); }
 int PlannerPanel::queries() const { return m_queries->value(); }
 int PlannerPanel::select() const { return m_select->value(); }
+void PlannerPanel::setQueries(int queries) { m_queries->setValue(queries); }
+void PlannerPanel::setSelect(int select) { m_select->setValue(select); }
 
 void PlannerPanel::setRunning(bool running)
 {

@@ -74,6 +74,8 @@ public:
     void setThreads(int threads);
     int queries() const;
     int select() const;
+    void setQueries(int queries);
+    void setSelect(int select);
 
     /// Running: Run disabled, Cancel enabled, progress shown.
     void setRunning(bool running);

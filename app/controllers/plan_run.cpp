@@ -1,6 +1,8 @@
 #include "app/controllers/plan_run.h"
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
+#include "core/common/json_file.h"
 #include "core/planning/path_io.h"
 
 namespace sinergia::app {
@@ -13,24 +15,37 @@ nlohmann::json planSettingsToJson(const PlanSettings& s)
             {"motion_order", planning::motionCheckOrderName(s.motionOrder)}, {"metric", planning::jointMetricName(s.metric)}};
 }
 
-PlanSettings planSettingsFromJson(const nlohmann::json& j)
+PlanSettings planSettingsFromJson(const nlohmann::json& j, const std::string& source, const std::string& field)
 {
+    const JsonFields fields(source);
+    if (!j.is_object()) fields.fail(field, "expected an object");
+    for (const auto& [key, value] : j.items())
+        if (!planSettingsToJson(PlanSettings()).contains(key)) fields.fail(field + "." + key, "unknown field");
+    auto at = [&](const char* key) { return field + "." + key; };
     PlanSettings s;
-    s.planner = j.value("planner", s.planner);
-    s.params = j.value("params", s.params);
-    s.seed = j.value("seed", s.seed);
-    s.timeLimit = j.value("time_limit_s", s.timeLimit);
-    s.simplify = j.value("simplify", s.simplify);
-    s.threads = j.value("threads", s.threads);
-    s.task = j.value("task", s.task);
-    s.basis = j.value("basis", s.basis);
-    s.queries = j.value("queries", s.queries);
-    s.select = j.value("select", s.select);
-    s.goals = j.value("goals", s.goals);
-    s.guidance = j.value("guidance", s.guidance);
+    if (j.contains("planner")) s.planner = fields.text(j["planner"], at("planner"));
+    if (j.contains("params")) {
+        if (!j["params"].is_object()) fields.fail(at("params"), "expected an object of parameter values");
+        s.params.clear();
+        for (const auto& [key, value] : j["params"].items()) s.params[key] = fields.text(value, at("params") + "." + key);
+    }
+    if (j.contains("seed")) s.seed = std::uint32_t(fields.integer(j["seed"], at("seed"), 0, limits::kMaxSeed));
+    if (j.contains("time_limit_s")) {
+        s.timeLimit = fields.number(j["time_limit_s"], at("time_limit_s"));
+        if (s.timeLimit < limits::kMinTimeLimit || s.timeLimit > limits::kMaxTimeLimit)
+            fields.fail(at("time_limit_s"), "must be in [" + formatNumber(limits::kMinTimeLimit) + ", " + formatNumber(limits::kMaxTimeLimit) + "] s");
+    }
+    if (j.contains("simplify")) s.simplify = fields.boolean(j["simplify"], at("simplify"));
+    if (j.contains("threads")) s.threads = int(fields.integer(j["threads"], at("threads"), 0, limits::kMaxThreads));
+    if (j.contains("task")) s.task = fields.text(j["task"], at("task"));
+    if (j.contains("basis")) s.basis = fields.text(j["basis"], at("basis"));
+    if (j.contains("queries")) s.queries = int(fields.integer(j["queries"], at("queries"), 1, limits::kMaxQueries));
+    if (j.contains("select")) s.select = int(fields.integer(j["select"], at("select"), 1, limits::kMaxQueries));
+    if (j.contains("goals")) s.goals = fields.names(j["goals"], at("goals"), 1000);
+    if (j.contains("guidance")) s.guidance = fields.text(j["guidance"], at("guidance"));
     // sessions saved before these were kept planned with the defaults
-    s.motionOrder = planning::motionCheckOrderFromName(j.value("motion_order", std::string("halving")), "motion_order");
-    s.metric = planning::jointMetricFromName(j.value("metric", std::string("radians")), "metric");
+    if (j.contains("motion_order")) s.motionOrder = planning::motionCheckOrderFromName(fields.text(j["motion_order"], at("motion_order")), at("motion_order"));
+    if (j.contains("metric")) s.metric = planning::jointMetricFromName(fields.text(j["metric"], at("metric")), at("metric"));
     return s;
 }
 
@@ -44,23 +59,45 @@ nlohmann::json planRunToJson(const PlanRun& run)
     return j;
 }
 
-PlanRun planRunFromJson(const nlohmann::json& j, const std::string& source)
+PlanRun planRunFromJson(const nlohmann::json& j, const std::string& source, const std::string& field)
 {
-    if (!j.is_object() || !j.contains("id") || !j.contains("status"))
-        throw InputError(source, 0, "runs", "a run needs an id and a status");
+    const JsonFields fields(source);
+    if (!j.is_object()) fields.fail(field, "expected an object (a run)");
+    for (const char* key : {"id", "status"})
+        if (!j.contains(key)) fields.fail(field + "." + key, "a run needs an id and a status");
+    for (const auto& [key, value] : j.items())
+        if (key != "id" && key != "settings" && key != "status" && key != "message" && key != "metrics" && key != "eta" &&
+            key != "human_likeness" && key != "path")
+            fields.fail(field + "." + key, "unknown field");
     PlanRun run;
-    run.id = j.at("id").get<int>();
-    run.settings = planSettingsFromJson(j.value("settings", nlohmann::json::object()));
-    if (!j.at("status").is_string()) throw InputError(source, 0, "runs.status", "must be a status name");
+    run.id = int(fields.integer(j["id"], field + ".id", 1, kMaxRunId));
+    if (j.contains("settings")) run.settings = planSettingsFromJson(j["settings"], source, field + ".settings");
     try {
-        run.status = planning::planStatusFromName(j.at("status").get<std::string>());
+        run.status = planning::planStatusFromName(fields.text(j["status"], field + ".status"));
     } catch (const InputError& e) {
-        throw InputError(source, 0, "runs.status", e.message());
+        if (!e.file().empty()) throw;
+        fields.fail(field + ".status", e.message());
     }
-    run.message = j.value("message", std::string());
-    run.metrics = j.value("metrics", nlohmann::json::object());
-    run.eta = j.value("eta", std::vector<double>());
-    if (j.contains("human_likeness") && j["human_likeness"].is_number()) run.humanLikeness = j["human_likeness"].get<double>();
+    if (j.contains("message")) run.message = fields.text(j["message"], field + ".message");
+    if (j.contains("metrics")) {
+        if (!j["metrics"].is_object()) fields.fail(field + ".metrics", "expected an object");
+        run.metrics = j["metrics"];
+        // what the window reads of them
+        for (const char* key : {"time_s", "length_rad"})
+            if (run.metrics.contains(key) && fields.number(run.metrics[key], field + ".metrics." + key) < 0)
+                fields.fail(field + ".metrics." + key, "must not be negative");
+        for (const char* key : {"iterations", "tree_nodes", "collision_checks"})
+            if (run.metrics.contains(key)) fields.integer(run.metrics[key], field + ".metrics." + key, 0, std::numeric_limits<long long>::max());
+        if (run.metrics.contains("goal_index")) fields.integer(run.metrics["goal_index"], field + ".metrics.goal_index", -1, 1000);
+    }
+    if (j.contains("eta")) {
+        const nlohmann::json& eta = fields.array(j["eta"], field + ".eta", 10'000'000);
+        for (size_t k = 0; k < eta.size(); ++k) run.eta.push_back(fields.number(eta[k], field + ".eta[" + std::to_string(k) + "]"));
+    }
+    if (j.contains("human_likeness") && !j["human_likeness"].is_null()) {
+        run.humanLikeness = fields.number(j["human_likeness"], field + ".human_likeness");
+        if (run.humanLikeness < 0 || run.humanLikeness > 1) fields.fail(field + ".human_likeness", "must be in [0, 1]");
+    }
     if (j.contains("path")) run.path = planning::pathFromJson(j["path"], source).path;
     return run;
 }

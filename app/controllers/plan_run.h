@@ -53,9 +53,15 @@ struct PlanRun {
 };
 
 nlohmann::json planSettingsToJson(const PlanSettings& settings);
-PlanSettings planSettingsFromJson(const nlohmann::json& json);
+/// @throws InputError naming `source` and the field under `field` for a wrong type, an unknown
+/// field or a value out of range (as the CLI's options are bounded).
+PlanSettings planSettingsFromJson(const nlohmann::json& json, const std::string& source = "",
+                                  const std::string& field = "plan_settings");
 nlohmann::json planRunToJson(const PlanRun& run);
-/// @throws InputError (source named) for a malformed run.
-PlanRun planRunFromJson(const nlohmann::json& json, const std::string& source);
+/// The largest run id a session holds (its next run's id must still fit an int).
+inline constexpr int kMaxRunId = std::numeric_limits<int>::max() - 1;
+/// @throws InputError naming `source` and the field under `field` for a malformed run. Its path
+/// is checked against a scene by the caller (Workbench::fromJson).
+PlanRun planRunFromJson(const nlohmann::json& json, const std::string& source, const std::string& field = "runs[0]");
 
 }  // namespace sinergia::app

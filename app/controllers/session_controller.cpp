@@ -14,6 +14,7 @@
 
 #include <exception>
 #include <filesystem>
+#include <optional>
 
 namespace sinergia::app {
 
@@ -52,7 +53,8 @@ void SessionController::openFile(const QString& path, bool recovered)
 {
     struct Read {
         std::shared_ptr<Opened> opened = std::make_shared<Opened>();
-        QString sessionText, error;
+        std::shared_ptr<const nlohmann::json> session;  ///< parsed once, on the worker
+        QString error;
     };
     auto read = std::make_shared<Read>();
     const bool started = m_runner.start(
@@ -60,20 +62,15 @@ void SessionController::openFile(const QString& path, bool recovered)
             try {
                 std::string scenePath = path.toStdString();
                 if (path.endsWith(".json", Qt::CaseInsensitive)) {
-                    const std::string text = readTextFile(path.toStdString());
-                    read->sessionText = QString::fromStdString(text);
-                    const nlohmann::json json = parseJsonText(text, path.toStdString());
+                    auto parsed = std::make_shared<nlohmann::json>(parseJsonText(readTextFile(path.toStdString()), path.toStdString()));
+                    const nlohmann::json& json = *parsed;
+                    read->session = parsed;
                     if (!json.is_object() || (json.contains("scene") && !json["scene"].is_string()))
                         throw InputError(path.toStdString(), 0, "scene", "not a Sinergia session (expected an object with a scene)");
                     scenePath = json.value("scene", std::string());
                     if (scenePath.empty()) throw std::runtime_error(path.toStdString() + ": the session names no scene");
                     // sessions saved before the scene was written absolute: relative to the session's folder
-                    // when it is not where the working folder would put it
-                    std::error_code ignored;
-                    const std::filesystem::path beside = std::filesystem::path(path.toStdString()).parent_path() / scenePath;
-                    if (std::filesystem::path(scenePath).is_relative() && !std::filesystem::exists(scenePath, ignored) &&
-                        std::filesystem::exists(beside, ignored))
-                        scenePath = beside.lexically_normal().string();
+                    scenePath = sessionScenePath(path.toStdString(), scenePath);
                 }
                 read->opened->scene = scene::loadScene(scenePath);
                 read->opened->world = std::make_shared<const collision::CollisionWorld>(read->opened->scene);
@@ -82,25 +79,28 @@ void SessionController::openFile(const QString& path, bool recovered)
                 read->error = QString::fromUtf8(e.what());
             }
         },
-        [this, path, read, recovered] { finishOpen(path, read->opened, read->sessionText, read->error, recovered); });
+        [this, path, read, recovered] { finishOpen(path, read->opened, read->session, read->error, recovered); });
     if (!started) emit failed(tr("still opening another file"));
 }
 
-void SessionController::finishOpen(const QString& path, std::shared_ptr<const Opened> prepared, const QString& sessionText,
-                                   const QString& error, bool recovered)
+void SessionController::finishOpen(const QString& path, std::shared_ptr<const Opened> prepared,
+                                   std::shared_ptr<const nlohmann::json> session, const QString& error, bool recovered)
 {
     if (!error.isEmpty()) {
         emit failed(error);
         return;
     }
     try {
+        // the whole session read and checked against its scene before anything open is replaced
+        std::optional<SessionContent> content;
+        if (session) content = readSession(*session, path.toStdString(), *prepared->scene);
         m_workbench.setScene(prepared->scene, prepared->world, prepared->meshes);
-        if (!sessionText.isEmpty()) m_workbench.fromJson(parseJsonText(sessionText.toStdString(), path.toStdString()), path.toStdString());
+        if (content) m_workbench.apply(std::move(*content));
     } catch (const std::exception& e) {
         emit failed(QString::fromUtf8(e.what()));
         return;
     }
-    m_sessionPath = sessionText.isEmpty() || recovered ? QString() : path;
+    m_sessionPath = !session || recovered ? QString() : path;
     if (recovered) m_workbench.setModified(true);
     else addRecent(path);
     emit opened(path);
@@ -141,6 +141,14 @@ bool SessionController::hasRecovery() const
 void SessionController::discardRecovery()
 {
     if (!m_recoveryFile.isEmpty()) QFile::remove(m_recoveryFile);
+}
+
+QString SessionController::setRecoveryAside()
+{
+    if (!hasRecovery()) return {};
+    const QString aside = m_recoveryFile + ".old";
+    QFile::remove(aside);
+    return QFile::rename(m_recoveryFile, aside) ? aside : QString();
 }
 
 QStringList SessionController::recentFiles() const

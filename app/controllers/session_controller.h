@@ -3,6 +3,7 @@
 #include "app/controllers/job_runner.h"
 
 #include <QObject>
+#include <nlohmann/json_fwd.hpp>
 #include <QString>
 #include <QStringList>
 
@@ -43,6 +44,9 @@ public:
     void recover();
     /// Removes the recovery file (after a clean save or close).
     void discardRecovery();
+    /// Moves the recovery file aside (beside it, as `.old`, replacing an older one), so that the
+    /// next start does not offer it again and nothing is lost; returns where it went, or "".
+    QString setRecoveryAside();
 
     QStringList recentFiles() const;
 
@@ -54,8 +58,8 @@ signals:
 private:
     void addRecent(const QString& path);
     struct Opened;
-    void finishOpen(const QString& path, std::shared_ptr<const Opened> prepared, const QString& sessionText, const QString& error,
-                    bool recovered);
+    void finishOpen(const QString& path, std::shared_ptr<const Opened> prepared, std::shared_ptr<const nlohmann::json> session,
+                    const QString& error, bool recovered);
     void openFile(const QString& path, bool recovered);
 
     Workbench& m_workbench;

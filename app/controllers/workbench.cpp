@@ -3,6 +3,7 @@
 #include "core/collision/collision_context.h"
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
+#include "core/common/json_file.h"
 #include "core/planning/path_io.h"
 #include "core/scene/scene.h"
 #include "core/synergy/subspace.h"
@@ -11,7 +12,9 @@
 #include <QDateTime>
 #include <QUndoStack>
 
+#include <filesystem>
 #include <map>
+#include <set>
 
 namespace sinergia::app {
 namespace {
@@ -287,65 +290,114 @@ nlohmann::json Workbench::toJson() const
     return j;
 }
 
+std::string sessionScenePath(const std::string& sessionPath, const std::string& scene)
+{
+    if (scene.empty() || std::filesystem::path(scene).is_absolute()) return scene;
+    return (std::filesystem::path(sessionPath).parent_path() / scene).lexically_normal().string();
+}
+
+SessionContent readSession(const nlohmann::json& j, const std::string& source, const scene::Scene& sessionScene)
+{
+    // every field typed, bounded and named (file and field)
+    const JsonFields fields(source);
+    if (!j.is_object() || j.value("format", "") != "sinergia-session")
+        fields.fail("format", "not a Sinergia session (expected format: sinergia-session)");
+    for (const auto& [key, value] : j.items())
+        if (key != "format" && key != "version" && key != "scene" && key != "configurations" && key != "bases" &&
+            key != "likeness" && key != "grasps" && key != "runs" && key != "next_run_id" && key != "plan_settings")
+            fields.fail(key, "unknown field (a session has format, version, scene, configurations, bases, likeness, grasps, "
+                             "runs, next_run_id, plan_settings)");
+    if (j.contains("version")) fields.integer(j["version"], "version", 1, 1);
+    const std::string scene = fields.text(fields.require(j, "scene", ""), "scene");
+    if (planning::absoluteScenePath(sessionScene.sourcePath()) != planning::absoluteScenePath(sessionScenePath(source, scene)))
+        fields.fail("scene", "the session's scene is not the loaded one");
+    const int n = sessionScene.dofCount();
+    const Eigen::VectorXd& lower = sessionScene.lowerLimits();
+    const Eigen::VectorXd& upper = sessionScene.upperLimits();
+    const std::vector<std::string> jointNames = sessionScene.jointNames();
+    auto checkLimits = [&](const Eigen::VectorXd& q, const std::string& field) {
+        for (int k = 0; k < n; ++k)
+            if (!(q[k] >= lower[k] - 1e-6 && q[k] <= upper[k] + 1e-6))
+                fields.fail(field, "joint '" + jointNames[size_t(k)] + "' = " + formatNumber(q[k]) + " is outside its limits [" +
+                                       formatNumber(lower[k]) + ", " + formatNumber(upper[k]) + "]");
+    };
+    SessionContent out;
+    const nlohmann::json& configurations = fields.require(j, "configurations", "");
+    std::array<Eigen::VectorXd, 3>& configs = out.configs;
+    for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) {
+        const std::string field = std::string("configurations.") + configSlotName(slot);
+        configs[size_t(slot)] = fields.vector(fields.require(configurations, configSlotName(slot), "configurations"), field, size_t(n));
+        checkLimits(configs[size_t(slot)], field);
+    }
+    std::vector<synergy::SynergyBasis>& bases = out.bases;
+    std::vector<nlohmann::json>& demonstrations = out.demonstrations;
+    if (j.contains("bases")) {
+        const nlohmann::json& list = fields.array(j["bases"], "bases", kMaxSessionBases);
+        std::set<std::string> names;
+        for (size_t i = 0; i < list.size(); ++i) {
+            const std::string field = "bases[" + std::to_string(i) + "]";
+            if (!list[i].is_object() || !list[i].contains("basis")) fields.fail(field, "each entry needs a basis");
+            try {
+                bases.push_back(synergy::basisFromJson(list[i]["basis"], source));
+                synergy::basisColumns(bases.back(), jointNames);
+            } catch (const InputError& e) {
+                fields.fail(field + ".basis" + (e.field().empty() ? std::string() : "." + e.field()), e.message());
+            }
+            if (!names.insert(bases.back().name).second) fields.fail(field + ".basis.name", "'" + bases.back().name + "' is given twice");
+            const nlohmann::json d = list[i].value("demonstrations", nlohmann::json::object());
+            if (!d.is_object()) fields.fail(field + ".demonstrations", "expected an object");
+            demonstrations.push_back(d);
+        }
+    }
+    out.grasps = j.contains("grasps") ? graspSetFromJson(j["grasps"], source, n) : GraspSet();
+    if (out.grasps.partition && !synergy::partitionMatches(*out.grasps.partition, jointNames))
+        fields.fail("grasps.partition.joint_names", "the partition is not over the scene's joints");
+    std::vector<PlanRun>& runs = out.runs;
+    std::set<int> ids;
+    if (j.contains("runs")) {
+        const nlohmann::json& list = fields.array(j["runs"], "runs", kMaxSessionRuns);
+        for (size_t i = 0; i < list.size(); ++i) {
+            const std::string field = "runs[" + std::to_string(i) + "]";
+            runs.push_back(planRunFromJson(list[i], source, field));
+            if (!ids.insert(runs.back().id).second) fields.fail(field + ".id", std::to_string(runs.back().id) + " is given twice");
+            const planning::JointPath& path = runs.back().path;
+            if (path.empty()) continue;
+            if (path.jointNames != jointNames)
+                fields.fail(field + ".path.joint_names", "the path is not over the scene's joints, in its order");
+            for (size_t w = 0; w < path.waypoints.size(); ++w) checkLimits(path.waypoints[w], field + ".path.waypoints[" + std::to_string(w) + "]");
+        }
+    }
+    const int largestId = ids.empty() ? 0 : *ids.rbegin();
+    out.nextRunId = j.contains("next_run_id") ? int(fields.integer(j["next_run_id"], "next_run_id", largestId + 1, kMaxRunId + 1))
+                                              : largestId + 1;
+    out.settings = j.contains("plan_settings") ? planSettingsFromJson(j["plan_settings"], source) : PlanSettings();
+    // "likeness" is recomputed from the bases: the file's copy is for other readers
+    return out;
+}
+
 void Workbench::fromJson(const nlohmann::json& j, const std::string& source)
 {
-    // a field of the wrong type is bad input that names the file, not a library error
-    auto apply = [&] {
-        if (!j.is_object() || j.value("format", "") != "sinergia-session")
-            throw InputError(source, 0, "format", "not a Sinergia session (expected format: sinergia-session)");
-        if (!m_scene || planning::absoluteScenePath(m_scene->sourcePath()) != planning::absoluteScenePath(j.value("scene", std::string())))
-            throw InputError(source, 0, "scene", "the session's scene is not the loaded one");
-        const int n = m_scene->dofCount();
-        std::array<Eigen::VectorXd, 3> configs = m_configs;
-        for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) {
-            const auto values = j.at("configurations").value(configSlotName(slot), std::vector<double>());
-            if (int(values.size()) != n)
-                throw InputError(source, 0, std::string("configurations.") + configSlotName(slot), "expected " + std::to_string(n) + " values");
-            configs[size_t(slot)] = Eigen::Map<const Eigen::VectorXd>(values.data(), n);
-        }
-        std::vector<synergy::SynergyBasis> bases;
-        std::vector<nlohmann::json> demonstrations;
-        for (const auto& b : j.value("bases", nlohmann::json::array())) {
-            if (!b.is_object() || !b.contains("basis")) throw InputError(source, 0, "bases", "each entry needs a basis");
-            bases.push_back(synergy::basisFromJson(b["basis"], source));
-            try {
-                synergy::basisColumns(bases.back(), m_scene->jointNames());
-            } catch (const InputError& e) {
-                throw InputError(source, 0, "bases", e.message());
-            }
-            demonstrations.push_back(b.value("demonstrations", nlohmann::json::object()));
-        }
-        GraspSet grasps = j.contains("grasps") ? graspSetFromJson(j["grasps"], source, n) : GraspSet();
-        if (grasps.partition && !synergy::partitionMatches(*grasps.partition, m_scene->jointNames()))
-            throw InputError(source, 0, "grasps.partition.joint_names", "the partition is not over the scene's joints");
-        std::vector<PlanRun> runs;
-        for (const auto& r : j.value("runs", nlohmann::json::array())) runs.push_back(planRunFromJson(r, source));
+    if (!m_scene) throw InputError(source, 0, "scene", "no scene is loaded");
+    apply(readSession(j, source, *m_scene));
+}
 
-        const int nextRunId = j.value("next_run_id", int(runs.size()) + 1);
-        const PlanSettings settings = planSettingsFromJson(j.value("plan_settings", nlohmann::json::object()));
-
-        // everything parsed: apply
-        m_configs = configs;
-        m_bases = std::move(bases);
-        m_demonstrations = std::move(demonstrations);
-        recomputeLikeness();
-        m_grasps = std::move(grasps);
-        m_runs = std::move(runs);
-        m_nextRunId = nextRunId;
-        m_planSettings = settings;
-        m_undo->clear();
-        updateCollision();
-        for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) emit configurationChanged(slot);
-        emit basesChanged();
-        emit graspsChanged();
-        emit runsReset();
-        setModified(false);
-    };
-    try {
-        apply();
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError(source, 0, "", std::string("malformed session: ") + e.what());
-    }
+void Workbench::apply(SessionContent content)
+{
+    m_configs = std::move(content.configs);
+    m_bases = std::move(content.bases);
+    m_demonstrations = std::move(content.demonstrations);
+    recomputeLikeness();
+    m_grasps = std::move(content.grasps);
+    m_runs = std::move(content.runs);
+    m_nextRunId = content.nextRunId;
+    m_planSettings = content.settings;
+    m_undo->clear();
+    updateCollision();
+    for (ConfigSlot slot : {ConfigSlot::Current, ConfigSlot::Start, ConfigSlot::Goal}) emit configurationChanged(slot);
+    emit basesChanged();
+    emit graspsChanged();
+    emit runsReset();
+    setModified(false);
 }
 
 }  // namespace sinergia::app

@@ -34,6 +34,30 @@ namespace sinergia::app {
 enum class ConfigSlot { Current = 0, Start = 1, Goal = 2 };
 const char* configSlotName(ConfigSlot slot);
 
+/// What a session holds at most: bases (their likeness is computed on opening, n^2) and runs.
+inline constexpr size_t kMaxSessionBases = 256;
+inline constexpr size_t kMaxSessionRuns = 10'000;
+
+/// A session's `scene` as a path: a relative one is relative to the session's folder.
+std::string sessionScenePath(const std::string& sessionPath, const std::string& scene);
+
+/// What a session file holds for its scene, read and checked (Workbench::fromJson applies it).
+struct SessionContent {
+    std::array<Eigen::VectorXd, 3> configs;  ///< by ConfigSlot
+    std::vector<synergy::SynergyBasis> bases;
+    std::vector<nlohmann::json> demonstrations;  ///< how each basis was made
+    GraspSet grasps;
+    std::vector<PlanRun> runs;
+    int nextRunId = 1;
+    PlanSettings settings;
+};
+
+/// Reads a session against `scene` (the one its `scene` names) without changing anything.
+/// @throws InputError naming `source` and the field: configurations within the scene's limits,
+/// bases of its joints with distinct names, runs with distinct ids whose paths are over its
+/// joints (in order) and within their limits, bounded plan settings, no unknown field.
+SessionContent readSession(const nlohmann::json& json, const std::string& source, const scene::Scene& scene);
+
 /// The open session: the scene, the three edited configurations (with undo), the synergy
 /// bases and their likeness, the runs and their paths. It lives on the GUI thread; jobs get
 /// immutable snapshots (the scene is shared as const) and hand results back by value.
@@ -106,7 +130,10 @@ public:
     /// The whole session as one JSON document (scene by reference), and back.
     nlohmann::json toJson() const;
     /// @throws InputError (naming `source`) for a malformed session or one whose scene does not load.
+    /// readSession against the loaded scene, then apply(); nothing changes when it throws.
     void fromJson(const nlohmann::json& json, const std::string& source);
+    /// Replaces the configurations, bases, grasps, runs and settings with a session's (undo cleared).
+    void apply(SessionContent content);
 
 signals:
     void sceneChanged();

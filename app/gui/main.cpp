@@ -13,11 +13,13 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QImageWriter>
 #include <QMessageBox>
 #include <QStandardPaths>
 #include <QTimer>
 
 #include <iostream>
+#include <memory>
 
 int main(int argc, char** argv)
 {
@@ -47,13 +49,23 @@ int main(int argc, char** argv)
 
     const QString file = parser.positionalArguments().value(0, SINERGIA_DEFAULT_SCENE);
     auto& session = window.session();
+    if (scripted)  // what the Log dock would show, where a script sees it
+        QObject::connect(&window.workbench(), &sinergia::app::Workbench::warning, &window,
+                         [](const QString& message) { std::cerr << "warning: " << message.toStdString() << std::endl; });
     if (parser.isSet(screenshot)) {
         const QString png = parser.value(screenshot);
         QObject::connect(&session, &sinergia::app::SessionController::opened, &window, [&window, png] {
             QTimer::singleShot(500, &window, [&window, png] {
-                const bool ok = window.grab().save(png);
-                std::cout << (ok ? "saved " : "could not save ") << png.toStdString() << std::endl;
-                QApplication::exit(ok ? 0 : 1);
+                QImageWriter writer(png);
+                if (!writer.write(window.grab().toImage())) {
+                    // an output that cannot be written is bad input, as the CLI's --out
+                    std::cerr << "--screenshot: could not save " << png.toStdString() << ": " << writer.errorString().toStdString()
+                              << " (the folder must exist; formats: png, jpg, bmp, ...)" << std::endl;
+                    QApplication::exit(2);
+                    return;
+                }
+                std::cout << "saved " << png.toStdString() << std::endl;
+                QApplication::exit(0);
             });
         });
         QObject::connect(&session, &sinergia::app::SessionController::failed, &window, [](const QString& message) {
@@ -65,19 +77,37 @@ int main(int argc, char** argv)
         const QString out = parser.value(saveSession);
         QObject::connect(&session, &sinergia::app::SessionController::opened, &window, [&session, out] {
             QString error;
-            const bool ok = session.save(out, &error);
-            std::cout << (ok ? "saved " + out.toStdString() : "could not save: " + error.toStdString()) << std::endl;
-            QApplication::exit(ok ? 0 : 1);
+            if (!session.save(out, &error)) {
+                std::cerr << "--save-session: could not save: " << error.toStdString() << std::endl;
+                QApplication::exit(2);
+                return;
+            }
+            std::cout << "saved " << out.toStdString() << std::endl;
+            QApplication::exit(0);
         });
         QObject::connect(&session, &sinergia::app::SessionController::failed, &window, [](const QString& message) {
             std::cerr << message.toStdString() << std::endl;
             QApplication::exit(2);
         });
     }
-    if (session.hasRecovery() &&
-        QMessageBox::question(&window, "Recover", "Sinergia did not close cleanly. Recover the autosaved session?") == QMessageBox::Yes)
-        session.recover();
-    else
+    if (!session.hasRecovery()) {
         session.open(file);
+    } else if (QMessageBox::question(&window, "Recover", "Sinergia did not close cleanly. Recover the autosaved session?") ==
+               QMessageBox::Yes) {
+        // a recovery file that cannot be opened is set aside, and the file asked for opens instead
+        auto once = std::make_shared<QMetaObject::Connection>();
+        *once = QObject::connect(&session, &sinergia::app::SessionController::failed, &window, [&session, file, once] {
+            QObject::disconnect(*once);
+            const QString aside = session.setRecoveryAside();
+            std::cerr << "the autosaved session could not be opened" << (aside.isEmpty() ? "" : "; it is kept as " + aside.toStdString())
+                      << std::endl;
+            session.open(file);
+        });
+        QObject::connect(&session, &sinergia::app::SessionController::opened, &window, [once] { QObject::disconnect(*once); });
+        session.recover();
+    } else {
+        session.setRecoveryAside();  // declined: not offered again, and kept
+        session.open(file);
+    }
     return app.exec();
 }

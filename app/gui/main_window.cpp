@@ -379,6 +379,8 @@ void MainWindow::connectWorkbench()
         m_plannerPanel->setMotionOrder(s.motionOrder);
         m_plannerPanel->setMetric(s.metric);
         m_plannerPanel->setThreads(s.threads);
+        m_plannerPanel->setQueries(s.queries);
+        m_plannerPanel->setSelect(s.select);
         m_plannerPanel->setTask(s.task);
         m_plannerPanel->setBasis(s.basis == kMostAlike ? std::string() : s.basis, s.basis == kMostAlike);
         m_plannerPanel->setGuidance(s.guidance);

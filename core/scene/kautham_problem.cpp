@@ -9,6 +9,7 @@
 #include <tinyxml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -673,12 +674,18 @@ KauthamScene buildKauthamScene(const KauthamProblem& problem)
         extent += std::sqrt(squares);
     }
     double step = 0.01 * extent;
-    if (problem.plannerName == "omplRRT")
-        for (const auto& [name, value] : problem.parameters)
-            if (name == "Range") {
-                const double range = std::atof(value.c_str());
-                if (range > 0.0 && range <= 4.0 * step) step = range / 5.0;
-            }
+    for (size_t p = 0; p < problem.parameters.size(); ++p) {
+        const auto& [name, value] = problem.parameters[p];
+        if (name != "Range") continue;
+        // OMPL's extension range: a positive length (a bad one would set the motion-check step)
+        char* end = nullptr;
+        const double range = std::strtod(value.c_str(), &end);
+        while (end && std::isspace(static_cast<unsigned char>(*end))) ++end;
+        if (end == value.c_str() || *end != '\0' || !std::isfinite(range) || range <= 0.0)
+            throw InputError(problem.path, problem.parameterLines[p], "Parameter Range",
+                             "'" + value + "' is not a positive number (the planner's extension range)");
+        if (problem.plannerName == "omplRRT" && range <= 4.0 * step) step = range / 5.0;
+    }
     out.kauthamMotionStep = step;
     d.motionResolution = std::clamp(step, limits::kMinMotionResolution, 10.0);
     return out;

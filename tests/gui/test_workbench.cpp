@@ -55,7 +55,9 @@
 #include <QStandardPaths>
 #include <QUndoStack>
 
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <thread>
 
@@ -704,6 +706,75 @@ private slots:
         window->session().open("/dev/zero");
         QVERIFY(failed.wait(10000));
         QVERIFY(failed.first().at(0).toString().contains("/dev/zero"));
+    }
+
+    // a session is read whole against its scene before anything is replaced: values outside the
+    // scene's limits, paths over other joints, ids given twice, unknown fields and out-of-range
+    // settings are refused naming the file and the field, and the open scene and runs stay; a
+    // relative scene is the session's folder's; queries and select come back to the panel
+    void sessionsAreCheckedAgainstTheirScene()
+    {
+        auto window = openWindow();
+        const auto* before = window->workbench().scene().get();
+        const std::string scene = SINERGIA_SOURCE_DIR "/scenes/single_arm/scene.yaml";
+        nlohmann::json good = {{"format", "sinergia-session"}, {"version", 1}, {"scene", scene},
+                               {"configurations", {{"current", std::vector<double>(6, 0.0)}, {"start", std::vector<double>(6, 0.0)},
+                                                   {"goal", std::vector<double>(6, 0.0)}}},
+                               {"plan_settings", {{"queries", 50}, {"select", 5}}}};
+        auto variant = [&](const std::function<void(nlohmann::json&)>& change) {
+            nlohmann::json j = good;
+            change(j);
+            return j;
+        };
+        const nlohmann::json path = {{"joint_names", {"arm/shoulder_pan_joint", "arm/shoulder_lift_joint", "arm/elbow_joint",
+                                                      "arm/wrist_1_joint", "arm/wrist_2_joint", "arm/wrist_3_joint"}},
+                                     {"waypoints", {std::vector<double>(6, 0.0), std::vector<double>(6, 999999.0)}}};
+        const std::vector<std::pair<nlohmann::json, std::string>> bad = {
+            {variant([](nlohmann::json& j) { j["configurations"]["start"][0] = 1e300; }), "configurations.start"},
+            {variant([](nlohmann::json& j) { j["junk"] = nlohmann::json::array(); }), "junk"},
+            {variant([](nlohmann::json& j) { j["version"] = 999; }), "version"},
+            {variant([](nlohmann::json& j) { j["plan_settings"]["threads"] = -5; }), "plan_settings.threads"},
+            {variant([&](nlohmann::json& j) { j["runs"] = {{{"id", 1}, {"status", "exact"}, {"path", path}}}; }),
+             "runs[0].path.waypoints[1]"},
+            {variant([](nlohmann::json& j) { j["runs"] = {{{"id", 1}, {"status", "exact"}}, {{"id", 1}, {"status", "exact"}}}; }),
+             "runs[1].id"},
+            {variant([](nlohmann::json& j) {
+                 j["runs"] = {{{"id", 3}, {"status", "exact"}}};
+                 j["next_run_id"] = 2;
+             }),
+             "next_run_id"},
+            {variant([](nlohmann::json& j) { j["runs"] = {{{"id", 1}, {"status", "exact"}, {"metrics", {{"time_s", "fast"}}}}}; }),
+             "runs[0].metrics.time_s"}};
+        QSignalSpy failed(&window->session(), &app::SessionController::failed);
+        for (size_t i = 0; i < bad.size(); ++i) {
+            const std::string file = m_dir.path("checked-" + std::to_string(i) + ".json");
+            std::ofstream(file) << bad[i].first.dump();
+            failed.clear();
+            window->session().open(QString::fromStdString(file));
+            QVERIFY2(failed.wait(10000), file.c_str());
+            const QString message = failed.first().at(0).toString();
+            QVERIFY2(message.contains(QString::fromStdString(file)) && message.contains(QString::fromStdString("'" + bad[i].second)),
+                     qPrintable(message));
+            QCOMPARE(window->workbench().scene().get(), before);  // the open scene stays
+        }
+        // relative to the session's folder, wherever the working folder is
+        const std::string folder = m_dir.path("beside");
+        std::filesystem::create_directories(folder);
+        {
+            std::ifstream in(scene);
+            std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            const std::string urdf = "../robots/";
+            text.replace(text.find(urdf), urdf.size(), SINERGIA_SOURCE_DIR "/scenes/robots/");
+            std::ofstream(folder + "/scene.yaml") << text;
+        }
+        nlohmann::json relative = good;
+        relative["scene"] = "scene.yaml";
+        std::ofstream(folder + "/session.json") << relative.dump();
+        auto reopened = openWindow(QString::fromStdString(folder + "/session.json"));
+        QCOMPARE(QString::fromStdString(reopened->workbench().scene()->sourcePath()),
+                 QString::fromStdString(folder + "/scene.yaml"));
+        QCOMPARE(part<widgets::PlannerPanel>(*reopened, "plannerPanel")->queries(), 50);
+        QCOMPARE(part<widgets::PlannerPanel>(*reopened, "plannerPanel")->select(), 5);
     }
 };
 
