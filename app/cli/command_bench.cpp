@@ -77,6 +77,27 @@ nlohmann::json readFolderExperiment(const std::string& file)
     return e;
 }
 
+/// What makes two experiment.json different experiments, as "'key' is A there and B here", or
+/// "" when they are one: every setting but how its runs were spread over processes (`jobs`) and
+/// where its file was read from (`path`); scenes compared as canonical paths, so that a
+/// checkout reached through a link is the same.
+std::string settingsDifference(const nlohmann::json& there, const nlohmann::json& here)
+{
+    std::set<std::string> keys;
+    for (const auto& [key, value] : there.items()) keys.insert(key);
+    for (const auto& [key, value] : here.items()) keys.insert(key);
+    for (const std::string& key : keys) {
+        if (key == "jobs" || key == "path") continue;
+        const nlohmann::json a = there.value(key, nlohmann::json()), b = here.value(key, nlohmann::json());
+        if (key == "scene" && a.is_string() && b.is_string()) {
+            std::error_code ignored;
+            if (fs::weakly_canonical(a.get<std::string>(), ignored) == fs::weakly_canonical(b.get<std::string>(), ignored)) continue;
+        }
+        if (a != b) return "'" + key + "' is " + dumpJson(a) + " there and " + dumpJson(b) + " here";
+    }
+    return "";
+}
+
 int runMerge(const std::vector<std::string>& args)
 {
     CliArgs cli(args, {{"out"}, {}, {}, 1, 10000, "sinergia-cli bench merge DIR... --out DIR"});
@@ -89,7 +110,8 @@ int runMerge(const std::vector<std::string>& args)
         nlohmann::json e = readFolderExperiment(file);
         e.erase("shard");
         if (experiment.is_null()) experiment = e;
-        else if (e != experiment) throw InputError(file, 0, "", "a shard of another experiment (settings differ)");
+        else if (const std::string difference = settingsDifference(e, experiment); !difference.empty())
+            throw InputError(file, 0, "", "a shard of another experiment (" + difference + ")");
         for (auto& r : experiments::readRunRecords(dir))
             if (seen.insert(r.index).second) records.push_back(std::move(r));
     }
@@ -154,7 +176,7 @@ int runBench(const std::vector<std::string>& args, const Services& services)
     std::vector<experiments::RunRecord> previous;
     if (fs::exists(experimentFile, error)) {
         const nlohmann::json existing = readFolderExperiment(experimentFile);
-        if (existing != e) {
+        if (const std::string difference = settingsDifference(existing, e); !difference.empty()) {
             const std::string order = existing["motion_order"].is_string() ? existing["motion_order"].get<std::string>() : "";
             std::string hint = order != e["motion_order"].get<std::string>() ? "; its motions were checked " + order +
                                                                                    ": --motion-order " + order + " resumes it"
@@ -165,8 +187,8 @@ int runBench(const std::vector<std::string>& args, const Services& services)
                                : "; its motions were checked at the scene's resolution: leave out --resolution to resume it";
             }
             throw InputError(out, 0, "--out",
-                             "holds results of another experiment or other settings (its experiment.json differs" + hint +
-                                 "): give another --out, or remove the folder to start again");
+                             "holds results of another experiment or other settings (its experiment.json differs: " + difference +
+                                 hint + "): give another --out, or remove the folder to start again");
         }
         if (fs::exists(recordsFile, error)) previous = experiments::readRunRecords(out, true);
         for (const auto& r : previous) experiment.completedRuns.insert(r.index);

@@ -79,6 +79,7 @@ TEST(CliBench, ShardsMergeToOneRun)
         CliRun other = runCli("bench " + dir + "/exp.yaml --runs 1 --out " + dir + "/killed --quiet");
         EXPECT_EQ(other.exitCode, 2);
         EXPECT_NE(other.err.find("another experiment"), std::string::npos) << other.err;
+        EXPECT_NE(other.err.find("'runs' is 2 there and 1 here"), std::string::npos) << other.err << ": it names the setting";
         // a file as --out
         std::ofstream(dir + "/file") << "x";
         EXPECT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/file --quiet").exitCode, 2);
@@ -119,8 +120,11 @@ TEST(CliBench, ShardsMergeToOneRun)
         EXPECT_EQ(coarse.exitCode, 2);
         EXPECT_NE(coarse.err.find("--resolution 0.01 resumes it"), std::string::npos) << coarse.err;
     }
-    ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/s0 --shard 0/2 --quiet").exitCode, 0);
-    ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/s1 --shard 1/2 --quiet").exitCode, 0);
+    // how runs are spread over processes (--jobs) and the path the experiment is read through (a
+    // link) are not settings: shards made either way merge
+    std::filesystem::create_directory_symlink(dir, dir + "/link");
+    ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/s0 --shard 0/2 --jobs 2 --quiet").exitCode, 0);
+    ASSERT_EQ(runCli("bench " + dir + "/link/exp.yaml --out " + dir + "/s1 --shard 1/2 --quiet").exitCode, 0);
     CliRun merge = runCli("bench merge " + dir + "/s0 " + dir + "/s1 --out " + dir + "/merged");
     ASSERT_EQ(merge.exitCode, 0) << merge.err;
     EXPECT_TRUE(merge.json()["complete"].get<bool>());
@@ -131,7 +135,7 @@ TEST(CliBench, ShardsMergeToOneRun)
     while (std::getline(a, la) && std::getline(b, lb)) {
         auto ja = nlohmann::json::parse(la), jb = nlohmann::json::parse(lb);
         for (auto* j : {&ja, &jb})
-            for (const char* k : {"time_s", "cpu_s", "planning_cpu_s", "peak_memory_mb"}) j->erase(k);
+            for (const char* k : {"time_s", "cpu_s", "planning_cpu_s", "peak_memory_mb", "jobs"}) j->erase(k);
         EXPECT_EQ(ja, jb);
         ++lines;
     }
