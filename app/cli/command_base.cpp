@@ -56,6 +56,7 @@ int runWalk(const std::vector<std::string>& args)
     const int count = int(cli.integer("count", 216 - first + 1, 1, 216 - first + 1));
     const std::string out = cli.required("out");
     const std::vector<base::WalkParameters> some(grid.begin() + first - 1, grid.begin() + first - 1 + count);
+    options.firstIndex = first - 1;  // a slice of the whole walk, demonstration for demonstration
     base::WalkRecording walks = base::recordWalks(robot, base::TargetLayout{}, some, options);
     // executions numbered as in the whole grid
     for (auto& s : walks.markers.samples) s.execution += first - 1;

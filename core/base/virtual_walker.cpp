@@ -141,6 +141,7 @@ void checkOptions(const WalkerOptions& o)
     if (!(o.reachDuration > 0.1 && o.reachDuration <= 10 && o.holdDuration >= 0 && o.holdDuration <= 10))
         fail("reach", "reach in (0.1, 10] s, hold in [0, 10] s");
     if (!(o.humanUpperArm > 0.1 && o.humanUpperArm < 0.6)) fail("upper-arm", "must be in (0.1, 0.6) m");
+    if (o.firstIndex < 0) fail("first", "must not be negative");
 }
 
 }  // namespace
@@ -226,7 +227,8 @@ WalkRecording recordWalks(const MobileDualArm& robot, const TargetLayout& layout
             context = std::make_unique<collision::CollisionContext>(*world);
         }
         for (int attempt = 0;; ++attempt) {
-        std::mt19937 rng(options.seed * 1000003u + static_cast<std::uint32_t>(k) * 7919u + 17u + 104729u * static_cast<std::uint32_t>(attempt));
+        const auto index = static_cast<std::uint32_t>(options.firstIndex) + static_cast<std::uint32_t>(k);
+        std::mt19937 rng(options.seed * 1000003u + index * 7919u + 17u + 104729u * static_cast<std::uint32_t>(attempt));
         std::uniform_real_distribution<double> unit(-1.0, 1.0);
         std::normal_distribution<double> normal(0.0, 1.0);
         auto between = [&](double a, double b) { return a + (b - a) * 0.5 * (unit(rng) + 1.0); };

@@ -27,7 +27,10 @@ std::vector<WalkParameters> walkParameterGrid();
 /// The virtual walker's human (SEED_SPECS S5.7; every value a [C] default).
 struct WalkerOptions {
     double rate = 50.0;                 ///< [Hz]
-    std::uint32_t seed = 1;             ///< demonstration k draws from (seed, k): a subset gives the same demonstrations
+    std::uint32_t seed = 1;             ///< demonstration k draws from (seed, firstIndex + k)
+    /// Where the parameters given start in the seed's grid (walkParameterGrid): a slice of the
+    /// grid recorded with its first index gives the same demonstrations as the whole grid does.
+    int firstIndex = 0;
     double speedMin = 1.0, speedMax = 1.3;      ///< [m/s] peak walking speed, drawn per demonstration
     double prepareMin = 1.0, prepareMax = 1.5;  ///< [m] d_prep: remaining distance when the arms start to prepare
     double timingNoise = 0.1;           ///< +-10% on every duration

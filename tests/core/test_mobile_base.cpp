@@ -224,6 +224,15 @@ TEST(VirtualWalker, SeededAndWalksToTheTable)
         EXPECT_GT(d.times.back(), 2.0);
         EXPECT_LT(d.times.back(), 12.0);
     }
+    // a slice of the grid recorded with its first index is that slice of the whole walk
+    const std::vector<base::WalkParameters> four(grid.begin() + 98, grid.begin() + 102);
+    options.seed = 7;
+    const base::WalkRecording longer = base::recordWalks(robot, layout, four, options);
+    options.firstIndex = 2;
+    const base::WalkRecording sliced = base::recordWalks(robot, layout, two, options);
+    ASSERT_EQ(sliced.demonstrations.size(), 2u);
+    for (size_t k = 0; k < 2; ++k)
+        EXPECT_EQ(sliced.demonstrations[k].configurations, longer.demonstrations[k + 2].configurations) << k;
 }
 
 // A run ends where the base jumps (every marker moved 1 m from one frame on) and where a frame
