@@ -7,6 +7,7 @@
 
 #include "core/collision/collision_context.h"
 #include "core/planning/motion_planner.h"
+#include "core/common/statistics.h"
 #include "core/planning/planner_registry.h"
 #include "core/planning/planning_space.h"
 #include "core/scene/scene_loader.h"
@@ -19,14 +20,6 @@
 
 namespace {
 using namespace sinergia;
-
-double median(std::vector<double> values)
-{
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const size_t n = values.size();
-    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
 
 /// Mean cost of one collision check [s] over the configurations a planner visits: the
 /// named ones, repeated.

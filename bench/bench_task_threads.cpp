@@ -5,6 +5,7 @@
 // rounds and the first to solve in query order wins, for any number of threads).
 // Run: build/bench/bench_task_threads [seeds = 20] [time-limit-s = 10]
 
+#include "core/common/statistics.h"
 #include "core/planning/planner_registry.h"
 #include "core/planning/scene_task_plan.h"
 #include "core/scene/scene_loader.h"
@@ -15,18 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace {
 using namespace sinergia;
-
-double median(std::vector<double> values)
-{
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const size_t n = values.size();
-    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-}  // namespace
 
 int main(int argc, char** argv)
 {
