@@ -111,7 +111,7 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     // The instances race on a clock of samples: the winner is the instance that solves in the
     // fewest samples (the first in query order among equals), as if every instance drew one
     // sample per tick. They run in rounds up to a horizon of samples (1, 2, 4, ... `slice`, then
-    // `slice` or an eighth more a round, whichever is more), and the workers meet at each
+    // `slice` or an eighth more a round, whichever is more; a single query `slice` at a time), and the workers meet at each
     // round's end (no instance gets more than a round ahead of another); once an instance has
     // solved, one that could no longer beat it stops. The winner, its path and the counts are
     // then the same for any number of threads (a run that ends at its time limit excepted).
@@ -129,7 +129,10 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     };
     RoundBarrier barrier(out.threads);
     const std::uint64_t slice = std::max<std::uint64_t>(1, request.slice);
-    std::uint64_t horizon = 1;  // this round's; the same for every worker
+    // this round's, the same for every worker; a planner restarts its solve at each round (OMPL's
+    // RRTConnect grows its start tree first again), so a single query, which races no one, runs
+    // in rounds of `slice` from the start, as it always has
+    std::uint64_t horizon = n == 1 ? slice : 1;
     std::uint64_t previousHorizon = 0;
     std::vector<char> started(static_cast<size_t>(n), 0);
     std::vector<Ledger> ledgers(static_cast<size_t>(n));
@@ -184,7 +187,7 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
             }
             another = barrier.arrive([&] {
                 previousHorizon = horizon;
-                horizon = horizon < slice ? std::min(2 * horizon, slice) : horizon + std::max(slice, horizon / 8);
+                horizon = horizon < slice ? std::min(2 * horizon, slice) : horizon + (n == 1 ? slice : std::max(slice, horizon / 8));
                 return best.load() == none && !limited.stopRequested();
             });
         }
