@@ -72,7 +72,13 @@ void SessionController::openFile(const QString& path, bool recovered)
                     // sessions saved before the scene was written absolute: relative to the session's folder
                     scenePath = sessionScenePath(path.toStdString(), scenePath);
                 }
-                read->opened->scene = scene::loadScene(scenePath);
+                try {
+                    read->opened->scene = scene::loadScene(scenePath);
+                } catch (const std::exception& e) {
+                    if (!read->session) throw;
+                    // the scene a session names: the session and its field, then why
+                    throw InputError(path.toStdString(), 0, "scene", std::string("the session's scene could not be opened: ") + e.what());
+                }
                 read->opened->world = std::make_shared<const collision::CollisionWorld>(read->opened->scene);
                 read->opened->meshes = std::make_shared<const scene::MeshLibrary>(scene::tessellateScene(*read->opened->scene));
             } catch (const std::exception& e) {

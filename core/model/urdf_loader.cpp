@@ -149,6 +149,15 @@ geometry::Shape toShape(const urdf::Geometry& g, const std::string& urdfPath,
                 throw InputError(urdfPath, 0, "link " + linkName, "mesh scale factors must be non-zero and within +-1e6");
         shape.meshPath = resolveMeshPath(mesh.filename, fs::path(urdfPath).parent_path().string(),
                                          searchPaths);
+        if (shape.meshPath.empty()) {
+            // there, but a device, a folder or a FIFO: say so rather than "not found"
+            std::error_code ignored;
+            const fs::path plain = fs::path(mesh.filename).is_absolute() ? fs::path(mesh.filename)
+                                                                        : fs::path(urdfPath).parent_path() / mesh.filename;
+            if (fs::exists(plain, ignored))
+                throw InputError(urdfPath, 0, "link " + linkName,
+                                 "mesh '" + mesh.filename + "' is not a regular file (a folder, a device or a FIFO)");
+        }
         if (shape.meshPath.empty())
             throw InputError(urdfPath, 0, "link " + linkName,
                              "mesh '" + mesh.filename + "' not found (searched the URDF's folder"

@@ -163,6 +163,8 @@ void urdfCases(Corpus& c)
     urdf("mesh-missing", robot(link("a", "<mesh filename=\"package://nowhere/mesh.stl\"/>")));
     urdf("mesh-scale-zero", robot(link("a", "<mesh filename=\"" + c.urdf() + "\" scale=\"0 1 1\"/>")));
     urdf("mesh-not-a-mesh", robot(link("a", "<mesh filename=\"" + c.urdf() + "\"/>")));
+    urdf("mesh-dev-zero", robot(link("a", "<mesh filename=\"/dev/zero\"/>")));
+    urdf("mesh-folder", robot(link("a", "<mesh filename=\"/tmp\"/>")));
     urdf("axis-zero", robot(two + joint("j", "a", "b", "<axis xyz=\"0 0 0\"/><limit lower=\"-1\" upper=\"1\"/>")));
     urdf("limits-reversed", robot(two + joint("j", "a", "b", "<axis xyz=\"0 0 1\"/><limit lower=\"1\" upper=\"-1\"/>")));
     urdf("limits-huge", robot(two + joint("j", "a", "b", "<axis xyz=\"0 0 1\"/><limit lower=\"-1e300\" upper=\"1e300\"/>")));
