@@ -39,7 +39,9 @@ nlohmann::json experimentJson(const experiments::Experiment& e)
     return {{"name", e.name}, {"path", e.path}, {"scene", e.scenePath}, {"runs", e.runs}, {"time_limit_s", e.timeLimit},
             {"seed", e.seed}, {"threads", e.threads}, {"jobs", e.jobs}, {"queries", e.queries}, {"select", e.select},
             {"motion_order", planning::motionCheckOrderName(e.motionOrder)}, {"metric", planning::jointMetricName(e.metric)},
-            {"motion_resolution", e.motionResolution}, {"cases", cases}};
+            {"motion_resolution", e.motionResolution}, {"cases", cases},
+            // how a run's task queries race (planTask) and its seeds are derived (runSeed)
+            {"winner", "fewest-samples"}};
 }
 
 std::string provenance(const experiments::Experiment& e, const std::string& shard)
@@ -66,7 +68,8 @@ void printProgress(const experiments::BenchmarkProgress& p)
 /// A bench folder's experiment.json. A folder from before the motion order was recorded
 /// counted its checks in order: it reads as "in-order"; one from before the metric was
 /// recorded measured in radians; one from before the motion resolution was recorded reads as
-/// the scene's (0), which it was unless --resolution was given.
+/// the scene's (0), which it was unless --resolution was given; one from before the winner
+/// rule was recorded raced on the wall clock.
 nlohmann::json readFolderExperiment(const std::string& file)
 {
     nlohmann::json e = readJsonFile(file);
@@ -74,6 +77,9 @@ nlohmann::json readFolderExperiment(const std::string& file)
     if (!e.contains("motion_order")) e["motion_order"] = planning::motionCheckOrderName(planning::MotionCheckOrder::InOrder);
     if (!e.contains("metric")) e["metric"] = planning::jointMetricName(planning::JointMetric::Radians);
     if (!e.contains("motion_resolution")) e["motion_resolution"] = 0.0;
+    // before 2026-12-25 a run's task queries raced on the wall clock (and a run past the
+    // 1000th took the next seed's run seeds): such a folder is not resumed or merged with these
+    if (!e.contains("winner")) e["winner"] = "wall-clock";
     return e;
 }
 
