@@ -105,6 +105,18 @@ TEST(CliBench, ShardsMergeToOneRun)
         EXPECT_NE(readText(dir + "/old_merged/summary.md").find("motions checked in order"), std::string::npos);
         EXPECT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/x --motion-order sideways --quiet").exitCode, 2);
     }
+    // a folder from before the winner rule was recorded raced its task queries on the wall clock:
+    // not resumed with runs of the clock of samples
+    {
+        std::filesystem::create_directories(dir + "/raced");
+        auto experiment = nlohmann::json::parse(readText(dir + "/all/experiment.json"));
+        EXPECT_EQ(experiment["winner"], "fewest-samples");
+        experiment.erase("winner");
+        std::ofstream(dir + "/raced/experiment.json") << experiment.dump(2);
+        CliRun refused = runCli("bench " + dir + "/exp.yaml --out " + dir + "/raced --quiet");
+        EXPECT_EQ(refused.exitCode, 2);
+        EXPECT_NE(refused.err.find("'winner' is \"wall-clock\" there"), std::string::npos) << refused.err;
+    }
     // the motion resolution is part of the experiment: a folder checked at another one is refused,
     // naming the resolution that resumes it
     {
