@@ -7,6 +7,7 @@
 #include "core/common/json_file.h"
 #include "core/common/version.h"
 #include "core/experiments/benchmark.h"
+#include "core/planning/task_planner.h"
 
 #include <filesystem>
 #include <fstream>
@@ -40,8 +41,8 @@ nlohmann::json experimentJson(const experiments::Experiment& e)
             {"seed", e.seed}, {"threads", e.threads}, {"jobs", e.jobs}, {"queries", e.queries}, {"select", e.select},
             {"motion_order", planning::motionCheckOrderName(e.motionOrder)}, {"metric", planning::jointMetricName(e.metric)},
             {"motion_resolution", e.motionResolution}, {"cases", cases},
-            // how a run's task queries race (planTask) and its seeds are derived (runSeed)
-            {"winner", "fewest-samples"}};
+            // how a run's task queries race (planTask); its seeds (runSeed) changed with it
+            {"winner", planning::kTaskWinnerRule}};
 }
 
 std::string provenance(const experiments::Experiment& e, const std::string& shard)

@@ -7,6 +7,17 @@
 
 namespace sinergia::app {
 
+void rejectUnknownFields(const JsonFields& fields, const nlohmann::json& object, const std::string& field,
+                         const std::set<std::string>& known)
+{
+    for (const auto& item : object.items()) {
+        if (known.count(item.key())) continue;
+        std::string list;
+        for (const std::string& name : known) list += (list.empty() ? "" : ", ") + name;
+        fields.fail((field.empty() ? "" : field + ".") + item.key(), "unknown field (known: " + list + ")");
+    }
+}
+
 nlohmann::json planSettingsToJson(const PlanSettings& s)
 {
     return {{"planner", s.planner}, {"params", s.params},  {"seed", s.seed},       {"time_limit_s", s.timeLimit}, {"simplify", s.simplify},
@@ -19,8 +30,13 @@ PlanSettings planSettingsFromJson(const nlohmann::json& j, const std::string& so
 {
     const JsonFields fields(source);
     if (!j.is_object()) fields.fail(field, "expected an object");
-    for (const auto& [key, value] : j.items())
-        if (!planSettingsToJson(PlanSettings()).contains(key)) fields.fail(field + "." + key, "unknown field");
+    static const std::set<std::string> known = [] {
+        const nlohmann::json defaults = planSettingsToJson(PlanSettings());
+        std::set<std::string> keys;
+        for (const auto& item : defaults.items()) keys.insert(item.key());
+        return keys;
+    }();
+    rejectUnknownFields(fields, j, field, known);
     auto at = [&](const char* key) { return field + "." + key; };
     PlanSettings s;
     if (j.contains("planner")) s.planner = fields.text(j["planner"], at("planner"));
@@ -65,10 +81,7 @@ PlanRun planRunFromJson(const nlohmann::json& j, const std::string& source, cons
     if (!j.is_object()) fields.fail(field, "expected an object (a run)");
     for (const char* key : {"id", "status"})
         if (!j.contains(key)) fields.fail(field + "." + key, "a run needs an id and a status");
-    for (const auto& [key, value] : j.items())
-        if (key != "id" && key != "settings" && key != "status" && key != "message" && key != "metrics" && key != "eta" &&
-            key != "human_likeness" && key != "path")
-            fields.fail(field + "." + key, "unknown field");
+    rejectUnknownFields(fields, j, field, {"id", "settings", "status", "message", "metrics", "eta", "human_likeness", "path"});
     PlanRun run;
     run.id = int(fields.integer(j["id"], field + ".id", 1, kMaxRunId));
     if (j.contains("settings")) run.settings = planSettingsFromJson(j["settings"], source, field + ".settings");

@@ -9,8 +9,13 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
+
+namespace sinergia {
+class JsonFields;
+}
 
 namespace sinergia::app {
 
@@ -51,6 +56,11 @@ struct PlanRun {
     std::vector<double> eta;        ///< per path segment, empty without a partition
     bool solved() const { return status == planning::PlanStatus::Exact && !path.empty(); }
 };
+
+/// Refuses a member of `object` not in `known`, naming it under `field` ("" at the top) and
+/// listing the known ones (the session's readers).
+void rejectUnknownFields(const JsonFields& fields, const nlohmann::json& object, const std::string& field,
+                         const std::set<std::string>& known);
 
 nlohmann::json planSettingsToJson(const PlanSettings& settings);
 /// @throws InputError naming `source` and the field under `field` for a wrong type, an unknown

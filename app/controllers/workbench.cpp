@@ -302,11 +302,8 @@ SessionContent readSession(const nlohmann::json& j, const std::string& source, c
     const JsonFields fields(source);
     if (!j.is_object() || j.value("format", "") != "sinergia-session")
         fields.fail("format", "not a Sinergia session (expected format: sinergia-session)");
-    for (const auto& [key, value] : j.items())
-        if (key != "format" && key != "version" && key != "scene" && key != "configurations" && key != "bases" &&
-            key != "likeness" && key != "grasps" && key != "runs" && key != "next_run_id" && key != "plan_settings")
-            fields.fail(key, "unknown field (a session has format, version, scene, configurations, bases, likeness, grasps, "
-                             "runs, next_run_id, plan_settings)");
+    rejectUnknownFields(fields, j, "",
+                        {"format", "version", "scene", "configurations", "bases", "likeness", "grasps", "runs", "next_run_id", "plan_settings"});
     if (j.contains("version")) fields.integer(j["version"], "version", 1, 1);
     const std::string scene = fields.text(fields.require(j, "scene", ""), "scene");
     if (planning::absoluteScenePath(sessionScene.sourcePath()) != planning::absoluteScenePath(sessionScenePath(source, scene)))

@@ -75,14 +75,10 @@ Experiment readExperiment(const std::string& path)
     };
     e.runs = integer("runs", 5, 1, 1000000);
     e.seed = std::uint32_t(integer("seed", 1, 0, 2147483647));
-    if (root["seed"]) {
-        try {
-            checkRunSeeds(e.seed, e.runs, "", "seed");
-        } catch (const InputError& error) {
-            reader.fail(root["seed"], "seed", error.message());
-        }
-    } else {
-        checkRunSeeds(e.seed, e.runs, path, "runs");
+    try {
+        checkRunSeeds(e.seed, e.runs, "", "seed");
+    } catch (const InputError& error) {
+        reader.fail(root["seed"], "seed", error.message());  // the default seed fits any runs
     }
     e.threads = integer("threads", 1, 0, 1024);
     e.jobs = integer("jobs", 1, 1, 1024);

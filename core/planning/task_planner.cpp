@@ -103,7 +103,7 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     std::vector<std::unique_ptr<PlannerInstance>> instances;
     for (int i = 0; i < n; ++i) {
         PlanRequest r = request.plan;
-        r.seed = request.plan.seed * 1000003u + static_cast<std::uint32_t>(i) * 7919u + 1u;
+        r.seed = taskInstanceSeed(request.plan.seed, i);
         instances.push_back(std::make_unique<PlannerInstance>(world, space, planner, queries.queries[size_t(i)].zStart,
                                                               queries.queries[size_t(i)].zGoal, r));
     }
@@ -111,10 +111,11 @@ TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSp
     // The instances race on a clock of samples: the winner is the instance that solves in the
     // fewest samples (the first in query order among equals), as if every instance drew one
     // sample per tick. They run in rounds up to a horizon of samples (1, 2, 4, ... `slice`, then
-    // `slice` or an eighth more a round, whichever is more; a single query `slice` at a time), and the workers meet at each
-    // round's end (no instance gets more than a round ahead of another); once an instance has
-    // solved, one that could no longer beat it stops. The winner, its path and the counts are
-    // then the same for any number of threads (a run that ends at its time limit excepted).
+    // `slice` or an eighth more a round, whichever is more; a single query `slice` at a time),
+    // and the workers meet at each round's end (no instance gets more than a round ahead of
+    // another); once an instance has solved, one that could no longer beat it stops. The
+    // winner, its path and the counts are then the same for any number of threads (a run that
+    // ends at its time limit excepted).
     const std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
     auto key = [n](int i, std::uint64_t samples) { return samples * std::uint64_t(n) + std::uint64_t(i); };
     std::atomic<std::uint64_t> best{none};  // key of the best solution so far

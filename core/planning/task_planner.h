@@ -54,6 +54,15 @@ struct TaskPlanResult {
 /// excepted). The returned path is c_s -> c'_s -> (path in the space) -> c'_g -> c_g, validated
 /// end to end.
 /// @throws InputError for bad planner parameters or an empty query set.
+/// The seed of the planner instance of query `query` in a task plan seeded `seed`.
+inline std::uint32_t taskInstanceSeed(std::uint32_t seed, int query)
+{
+    return seed * 1000003u + static_cast<std::uint32_t>(query) * 7919u + 1u;
+}
+
+/// How planTask picks its winner, as a bench folder's experiment.json records it (`winner`).
+inline constexpr const char* kTaskWinnerRule = "fewest-samples";
+
 TaskPlanResult planTask(const collision::CollisionWorld& world, const PlanningSpace& space, const PlannerRegistry& registry,
                         const TaskQuerySet& queries, const TaskPlanRequest& request, const StopToken& stop = {});
 

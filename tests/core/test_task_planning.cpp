@@ -249,7 +249,7 @@ TEST(TaskPlanner, AnyNumberOfThreadsGivesTheSameResult)
         // no instance solves its query in fewer samples than the winner did (each alone, as far)
         for (int i = 0; i < int(queries.queries.size()); ++i) {
             PlanRequest alone = request.plan;
-            alone.seed = request.plan.seed * 1000003u + static_cast<std::uint32_t>(i) * 7919u + 1u;
+            alone.seed = taskInstanceSeed(request.plan.seed, i);
             PlannerInstance instance(world, space, f.registry.resolve(planner, {}), queries.queries[size_t(i)].zStart,
                                      queries.queries[size_t(i)].zGoal, alone);
             const std::uint64_t cap = one.result.metrics.iterations;
