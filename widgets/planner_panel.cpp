@@ -2,6 +2,7 @@
 
 #include "core/planning/motion_planner.h"
 #include "core/planning/planner_registry.h"
+#include "core/planning/synergy_guidance.h"
 #include "widgets/parameter_editor.h"
 
 #include <QCheckBox>
@@ -25,7 +26,6 @@ namespace {
 const QString kPointToPoint = QObject::tr("start → goal");
 const QString kGraspGoals = QObject::tr("start → grasp goals");
 constexpr int kKindRole = Qt::UserRole;  ///< the Plan items that are not tasks: "p2p", "goals" (tasks have none)
-const char* const kGuidance[] = {"proper", "mismatched", "none"};
 const QString kNoBasis = QObject::tr("(none: full space)");
 const QString kMostAlikeBasis = QObject::tr("(most alike)");
 }  // namespace
@@ -51,9 +51,9 @@ PlannerPanel::PlannerPanel(const planning::PlannerRegistry& registry, QWidget* p
     m_goalsLabel = new QLabel(tr("Goals"));
     form->addRow(m_goalsLabel, m_goals);
     m_guidance = new QComboBox;
-    m_guidance->addItem(tr("proper synergies"), kGuidance[0]);
-    m_guidance->addItem(tr("mismatched synergies"), kGuidance[1]);
-    m_guidance->addItem(tr("none"), kGuidance[2]);
+    m_guidance->addItem(tr("proper synergies"), planning::kGuidanceNames[0]);
+    m_guidance->addItem(tr("mismatched synergies"), planning::kGuidanceNames[1]);
+    m_guidance->addItem(tr("none"), planning::kGuidanceNames[2]);
     m_guidance->setToolTip(tr("SynergyRRTConnect: the start tree steers along the pre-grasp synergies, each goal tree along its family's "
                               "grasp synergies (proper) or the next family's (mismatched, seed 000's control case)"));
     m_guidanceLabel = new QLabel(tr("Guidance"));

@@ -4,6 +4,10 @@
 #include "core/common/input_limits.h"
 #include "core/common/json_file.h"
 #include "core/planning/path_io.h"
+#include "core/planning/synergy_guidance.h"
+
+#include <algorithm>
+#include <iterator>
 
 namespace sinergia::app {
 
@@ -58,7 +62,11 @@ PlanSettings planSettingsFromJson(const nlohmann::json& j, const std::string& so
     if (j.contains("queries")) s.queries = int(fields.integer(j["queries"], at("queries"), 1, limits::kMaxQueries));
     if (j.contains("select")) s.select = int(fields.integer(j["select"], at("select"), 1, limits::kMaxQueries));
     if (j.contains("goals")) s.goals = fields.names(j["goals"], at("goals"), 1000);
-    if (j.contains("guidance")) s.guidance = fields.text(j["guidance"], at("guidance"));
+    if (j.contains("guidance")) {
+        s.guidance = fields.text(j["guidance"], at("guidance"));
+        if (std::find(std::begin(planning::kGuidanceNames), std::end(planning::kGuidanceNames), s.guidance) == std::end(planning::kGuidanceNames))
+            fields.fail(at("guidance"), "'" + s.guidance + "' is not one of proper, mismatched, none");
+    }
     // sessions saved before these were kept planned with the defaults
     if (j.contains("motion_order")) s.motionOrder = planning::motionCheckOrderFromName(fields.text(j["motion_order"], at("motion_order")), at("motion_order"));
     if (j.contains("metric")) s.metric = planning::jointMetricFromName(fields.text(j["metric"], at("metric")), at("metric"));

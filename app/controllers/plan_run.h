@@ -35,7 +35,7 @@ struct PlanSettings {
     /// Grasp goals of the session (GraspSet) to plan to, any of them: a multi-goal run from the
     /// start (seed 000's grasps); empty: not. `task` and `basis` are not used then.
     std::vector<std::string> goals;
-    std::string guidance = "proper";  ///< multi-goal SynergyRRTConnect runs: proper, mismatched or none
+    std::string guidance = "proper";  ///< multi-goal SynergyRRTConnect runs: one of planning::kGuidanceNames
     planning::MotionCheckOrder motionOrder = planning::MotionCheckOrder::Halving;
     planning::JointMetric metric = planning::JointMetric::Radians;
 };

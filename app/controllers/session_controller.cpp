@@ -26,8 +26,9 @@ struct SessionController::Opened {
     std::shared_ptr<const scene::MeshLibrary> meshes;
 };
 
-SessionController::SessionController(Workbench& workbench, QString recoveryFile, QObject* parent)
-    : QObject(parent), m_workbench(workbench), m_recoveryFile(std::move(recoveryFile)), m_autosave(new QTimer(this)), m_runner(this)
+SessionController::SessionController(Workbench& workbench, const planning::PlannerRegistry& registry, QString recoveryFile,
+                                     QObject* parent)
+    : QObject(parent), m_workbench(workbench), m_registry(registry), m_recoveryFile(std::move(recoveryFile)), m_autosave(new QTimer(this)), m_runner(this)
 {
     connect(m_autosave, &QTimer::timeout, this, &SessionController::autosave);
     setAutosaveInterval(60);
@@ -99,7 +100,7 @@ void SessionController::finishOpen(const QString& path, std::shared_ptr<const Op
     try {
         // the whole session read and checked against its scene before anything open is replaced
         std::optional<SessionContent> content;
-        if (session) content = readSession(*session, path.toStdString(), *prepared->scene);
+        if (session) content = readSession(*session, path.toStdString(), *prepared->scene, m_registry);
         m_workbench.setScene(prepared->scene, prepared->world, prepared->meshes);
         if (content) m_workbench.apply(std::move(*content));
     } catch (const std::exception& e) {

@@ -11,6 +11,9 @@
 
 class QTimer;
 
+namespace sinergia::planning {
+class PlannerRegistry;
+}
 namespace sinergia::scene {
 class Scene;
 }
@@ -24,8 +27,9 @@ class Workbench;
 class SessionController : public QObject {
     Q_OBJECT
 public:
+    /// @param registry what a session's planner settings are checked against.
     /// @param recoveryFile where autosave writes; empty: autosave is off.
-    SessionController(Workbench& workbench, QString recoveryFile, QObject* parent = nullptr);
+    SessionController(Workbench& workbench, const planning::PlannerRegistry& registry, QString recoveryFile, QObject* parent = nullptr);
 
     /// Opens a scene (.yaml) or a session (.json) in the background; `opened` or `failed` follows.
     void open(const QString& path);
@@ -63,6 +67,7 @@ private:
     void openFile(const QString& path, bool recovered);
 
     Workbench& m_workbench;
+    const planning::PlannerRegistry& m_registry;
     QString m_recoveryFile;
     QString m_sessionPath;
     QTimer* m_autosave = nullptr;

@@ -5,6 +5,7 @@
 #include "core/common/error.h"
 #include "core/common/json_file.h"
 #include "core/planning/path_io.h"
+#include "core/planning/planner_registry.h"
 #include "core/scene/scene.h"
 #include "core/synergy/subspace.h"
 #include "core/synergy/velocity_partition.h"
@@ -12,6 +13,7 @@
 #include <QDateTime>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -296,7 +298,8 @@ std::string sessionScenePath(const std::string& sessionPath, const std::string& 
     return (std::filesystem::path(sessionPath).parent_path() / scene).lexically_normal().string();
 }
 
-SessionContent readSession(const nlohmann::json& j, const std::string& source, const scene::Scene& sessionScene)
+SessionContent readSession(const nlohmann::json& j, const std::string& source, const scene::Scene& sessionScene,
+                           const planning::PlannerRegistry& registry)
 {
     // every field typed, bounded and named (file and field)
     const JsonFields fields(source);
@@ -368,14 +371,25 @@ SessionContent readSession(const nlohmann::json& j, const std::string& source, c
     out.nextRunId = j.contains("next_run_id") ? int(fields.integer(j["next_run_id"], "next_run_id", largestId + 1, kMaxRunId + 1))
                                               : largestId + 1;
     out.settings = j.contains("plan_settings") ? planSettingsFromJson(j["plan_settings"], source) : PlanSettings();
+    // what the next Run plans with: never silently another planner, task or basis
+    try {
+        registry.resolveParams(out.settings.planner, out.settings.params);
+    } catch (const InputError& e) {
+        const std::string at = e.field() == "planner" ? "planner" : "params." + e.field().substr(e.field().find(' ') + 1);
+        fields.fail("plan_settings." + at, e.message());
+    }
+    const std::string& task = out.settings.task;
+    const auto& tasks = sessionScene.tasks();
+    if (!task.empty() && std::none_of(tasks.begin(), tasks.end(), [&](const auto& t) { return t.name == task; }))
+        fields.fail("plan_settings.task", "the scene has no task '" + task + "'");
+    const std::string& basis = out.settings.basis;
+    if (!basis.empty() && basis != kMostAlike && std::none_of(bases.begin(), bases.end(), [&](const auto& b) { return b.name == basis; }))
+        fields.fail("plan_settings.basis", "the session has no basis '" + basis + "'");
+    for (size_t g = 0; g < out.settings.goals.size(); ++g)
+        if (!out.grasps.goal(out.settings.goals[g]))
+            fields.fail("plan_settings.goals[" + std::to_string(g) + "]", "the session has no grasp goal '" + out.settings.goals[g] + "'");
     // "likeness" is recomputed from the bases: the file's copy is for other readers
     return out;
-}
-
-void Workbench::fromJson(const nlohmann::json& j, const std::string& source)
-{
-    if (!m_scene) throw InputError(source, 0, "scene", "no scene is loaded");
-    apply(readSession(j, source, *m_scene));
 }
 
 void Workbench::apply(SessionContent content)

@@ -55,8 +55,11 @@ struct SessionContent {
 /// Reads a session against `scene` (the one its `scene` names) without changing anything.
 /// @throws InputError naming `source` and the field: configurations within the scene's limits,
 /// bases of its joints with distinct names, runs with distinct ids whose paths are over its
-/// joints (in order) and within their limits, bounded plan settings, no unknown field.
-SessionContent readSession(const nlohmann::json& json, const std::string& source, const scene::Scene& scene);
+/// joints (in order) and within their limits, bounded plan settings, no unknown field; the
+/// settings the next run uses name a planner of `registry` with parameters it declares, a task
+/// of the scene and a basis of the session.
+SessionContent readSession(const nlohmann::json& json, const std::string& source, const scene::Scene& scene,
+                           const planning::PlannerRegistry& registry);
 
 /// The open session: the scene, the three edited configurations (with undo), the synergy
 /// bases and their likeness, the runs and their paths. It lives on the GUI thread; jobs get
@@ -129,9 +132,6 @@ public:
 
     /// The whole session as one JSON document (scene by reference), and back.
     nlohmann::json toJson() const;
-    /// @throws InputError (naming `source`) for a malformed session or one whose scene does not load.
-    /// readSession against the loaded scene, then apply(); nothing changes when it throws.
-    void fromJson(const nlohmann::json& json, const std::string& source);
     /// Replaces the configurations, bases, grasps, runs and settings with a session's (undo cleared).
     void apply(SessionContent content);
 

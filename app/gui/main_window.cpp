@@ -94,7 +94,7 @@ MainWindow::MainWindow(const planning::PlannerRegistry& registry, const QString&
     : QMainWindow(parent), m_registry(registry), m_preview(std::make_shared<const PathPreview>())
 {
     m_workbench = new Workbench(this);
-    m_session = new SessionController(*m_workbench, recoveryFile, this);
+    m_session = new SessionController(*m_workbench, registry, recoveryFile, this);
     m_plan = new PlanController(registry, this);
     m_analysis = new AnalysisController(this);
 

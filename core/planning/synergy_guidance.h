@@ -17,4 +17,9 @@ struct SynergyGuidance {
     std::vector<std::shared_ptr<const synergy::SubspaceBox>> goals;
 };
 
+/// How a multi-goal run is guided, by name (the window's choice, kept in sessions): each goal
+/// tree along its own family's synergies, along the next family's (seed 000's mismatched
+/// case), or not at all.
+inline const char* const kGuidanceNames[] = {"proper", "mismatched", "none"};
+
 }  // namespace sinergia::planning

@@ -744,7 +744,15 @@ private slots:
              }),
              "next_run_id"},
             {variant([](nlohmann::json& j) { j["runs"] = {{{"id", 1}, {"status", "exact"}, {"metrics", {{"time_s", "fast"}}}}}; }),
-             "runs[0].metrics.time_s"}};
+             "runs[0].metrics.time_s"},
+            // what the next Run would plan with is never silently replaced
+            {variant([](nlohmann::json& j) { j["plan_settings"]["planner"] = "NoSuchPlanner"; }), "plan_settings.planner"},
+            {variant([](nlohmann::json& j) { j["plan_settings"]["params"] = {{"range", "-1"}}; }), "plan_settings.params.range"},
+            {variant([](nlohmann::json& j) { j["plan_settings"]["params"] = {{"junk", "1"}}; }), "plan_settings.params.junk"},
+            {variant([](nlohmann::json& j) { j["plan_settings"]["task"] = "NoSuchTask"; }), "plan_settings.task"},
+            {variant([](nlohmann::json& j) { j["plan_settings"]["basis"] = "no-such-basis"; }), "plan_settings.basis"},
+            {variant([](nlohmann::json& j) { j["plan_settings"]["guidance"] = "sideways"; }), "plan_settings.guidance"},
+            {variant([](nlohmann::json& j) { j["plan_settings"]["goals"] = {"grasp nowhere"}; }), "plan_settings.goals[0]"}};
         QSignalSpy failed(&window->session(), &app::SessionController::failed);
         for (size_t i = 0; i < bad.size(); ++i) {
             const std::string file = m_dir.path("checked-" + std::to_string(i) + ".json");
@@ -769,12 +777,16 @@ private slots:
         }
         nlohmann::json relative = good;
         relative["scene"] = "scene.yaml";
+        relative["plan_settings"]["planner"] = "RRT";
+        relative["plan_settings"]["params"] = {{"range", "0.5"}};
         std::ofstream(folder + "/session.json") << relative.dump();
         auto reopened = openWindow(QString::fromStdString(folder + "/session.json"));
         QCOMPARE(QString::fromStdString(reopened->workbench().scene()->sourcePath()),
                  QString::fromStdString(folder + "/scene.yaml"));
         QCOMPARE(part<widgets::PlannerPanel>(*reopened, "plannerPanel")->queries(), 50);
         QCOMPARE(part<widgets::PlannerPanel>(*reopened, "plannerPanel")->select(), 5);
+        QCOMPARE(part<widgets::PlannerPanel>(*reopened, "plannerPanel")->planner(), std::string("RRT"));
+        QCOMPARE(part<widgets::PlannerPanel>(*reopened, "plannerPanel")->params().at("range"), std::string("0.5"));
     }
 };
 
