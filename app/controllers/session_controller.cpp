@@ -66,8 +66,9 @@ void SessionController::openFile(const QString& path, bool recovered)
                     auto parsed = std::make_shared<nlohmann::json>(parseJsonText(readTextFile(path.toStdString()), path.toStdString()));
                     const nlohmann::json& json = *parsed;
                     read->session = parsed;
-                    if (!json.is_object() || (json.contains("scene") && !json["scene"].is_string()))
-                        throw InputError(path.toStdString(), 0, "scene", "not a Sinergia session (expected an object with a scene)");
+                    checkSessionFormat(json, path.toStdString());
+                    if (json.contains("scene") && !json["scene"].is_string())
+                        throw InputError(path.toStdString(), 0, "scene", "expected the path of the session's scene");
                     scenePath = json.value("scene", std::string());
                     if (scenePath.empty()) throw std::runtime_error(path.toStdString() + ": the session names no scene");
                     // sessions saved before the scene was written absolute: relative to the session's folder

@@ -298,13 +298,19 @@ std::string sessionScenePath(const std::string& sessionPath, const std::string& 
     return (std::filesystem::path(sessionPath).parent_path() / scene).lexically_normal().string();
 }
 
+void checkSessionFormat(const nlohmann::json& j, const std::string& source)
+{
+    const auto format = j.is_object() ? j.find("format") : j.end();
+    if (!j.is_object() || format == j.end() || !format->is_string() || *format != "sinergia-session")
+        throw InputError(source, 0, "format", "not a Sinergia session (expected format: sinergia-session)");
+}
+
 SessionContent readSession(const nlohmann::json& j, const std::string& source, const scene::Scene& sessionScene,
                            const planning::PlannerRegistry& registry)
 {
     // every field typed, bounded and named (file and field)
+    checkSessionFormat(j, source);
     const JsonFields fields(source);
-    if (!j.is_object() || j.value("format", "") != "sinergia-session")
-        fields.fail("format", "not a Sinergia session (expected format: sinergia-session)");
     rejectUnknownFields(fields, j, "",
                         {"format", "version", "scene", "configurations", "bases", "likeness", "grasps", "runs", "next_run_id", "plan_settings"});
     if (j.contains("version")) fields.integer(j["version"], "version", 1, 1);

@@ -52,6 +52,9 @@ struct SessionContent {
     PlanSettings settings;
 };
 
+/// @throws InputError naming `source` and its `format` field unless `json` is a Sinergia session.
+void checkSessionFormat(const nlohmann::json& json, const std::string& source);
+
 /// Reads a session against `scene` (the one its `scene` names) without changing anything.
 /// @throws InputError naming `source` and the field: configurations within the scene's limits,
 /// bases of its joints with distinct names, runs with distinct ids whose paths are over its

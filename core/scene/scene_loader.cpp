@@ -288,6 +288,14 @@ std::shared_ptr<const Scene> loadScene(const std::string& path)
         reader.fail(root["arm"], "arm",
                     "this is an arm scene (seed 002's human-like IK), not a planning scene: `sinergia-cli arm ik|train` and "
                     "`reproduce --study human-like-ik` read it, and the window's Arm tab opens it (Open arm scene...)");
+    // the project's other JSON files, passed where a scene is read
+    if (const YAML::Node format = root["format"]; format && format.IsScalar() && format.Scalar() == "sinergia-session")
+        reader.fail(format, "format",
+                    "this is a Sinergia session, not a scene: the window opens it (`sinergia FILE`), and its `scene` field "
+                    "names the scene the commands read");
+    if (root["waypoints"] && root["joint_names"] && !root["robots"])
+        reader.fail(root["waypoints"], "waypoints",
+                    "this is a path file, not a scene: `validate SCENE FILE`, `humanlike SCENE FILE` and `export FILE` read it");
     reader.rejectUnknownKeys(root, {"scene", "description", "motion_resolution", "mesh_paths", "robots",
                                     "obstacles", "objects", "allowed_collisions", "configurations", "tasks", "velocity_partition"},
                              "");

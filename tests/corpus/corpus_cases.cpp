@@ -18,6 +18,12 @@ void sceneCases(Corpus& c)
     scene("syntax", "scene: [unclosed\n");
     scene("not-a-map", "- a\n- b\n");
     scene("binary", std::string("\x00\x01\x02\xff\xfe", 5));
+    // the project's other files where a scene is read: say what they are
+    c.add("scene/a-session", "scene-a-session.json",
+          "{\"format\": \"sinergia-session\", \"version\": 1, \"scene\": \"" + c.dualArm() + "\", \"runs\": []}", info,
+          "scene-a-session.json:1: 'format': this is a Sinergia session, not a scene");
+    c.add("scene/a-path", "scene-a-path.json", "{\"joint_names\": [\"a\"], \"waypoints\": [[0], [1]]}", info,
+          "scene-a-path.json:1: 'waypoints': this is a path file, not a scene");
     scene("unknown-field", sceneWith(c, "colour: red\n"));
     scene("duplicate-key", sceneWith(c, "", "", "scene: a\nscene: b\n"));
     scene("duplicate-configuration", sceneWith(c, "configurations:\n  home: [0, 0, 0, 0, 0, 0]\n  home: [0, 0, 0, 0, 0, 0]\n"));
