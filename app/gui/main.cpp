@@ -6,6 +6,7 @@
 #include "app/controllers/session_controller.h"
 #include "app/controllers/workbench.h"
 #include "app/gui/main_window.h"
+#include "widgets/plots/plot_canvas.h"
 #include "widgets/scene_view.h"
 #include "core/common/version.h"
 #include "core/planning/planner_registry.h"
@@ -13,7 +14,6 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
-#include <QImageWriter>
 #include <QMessageBox>
 #include <QStandardPaths>
 #include <QTimer>
@@ -56,11 +56,11 @@ int main(int argc, char** argv)
         const QString png = parser.value(screenshot);
         QObject::connect(&session, &sinergia::app::SessionController::opened, &window, [&window, png] {
             QTimer::singleShot(500, &window, [&window, png] {
-                QImageWriter writer(png);
-                if (!writer.write(window.grab().toImage())) {
+                try {
+                    sinergia::plots::writeImageFile(window.grab().toImage(), png, "--screenshot");
+                } catch (const std::exception& e) {
                     // an output that cannot be written is bad input, as the CLI's --out
-                    std::cerr << "--screenshot: could not save " << png.toStdString() << ": " << writer.errorString().toStdString()
-                              << " (the folder must exist; formats: png, jpg, bmp, ...)" << std::endl;
+                    std::cerr << e.what() << std::endl;
                     QApplication::exit(2);
                     return;
                 }

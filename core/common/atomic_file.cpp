@@ -69,35 +69,76 @@ int removeStaleTemporaries(const std::string& path)
     return removed;
 }
 
-void writeFileAtomically(const std::string& path, const std::string& contents)
-{
-    if (path.empty()) throw InputError(path, 0, "", "no file name given");
-    struct stat info {};
-    if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
-        throw InputError(path, 0, "", "is a folder: give the name of a file to write");
-    if (!path.empty() && path.back() == '/') throw InputError(path, 0, "", "names a folder: give the name of a file to write");
-    removeStaleTemporaries(path);
+namespace {
 
-    TemporaryFile temporary(path + ".tmp-" + std::to_string(::getpid()));
-    temporary.fd() = ::open(temporary.path().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-    if (temporary.fd() < 0)
-        throw InputError(path, 0, "", std::string("cannot write (") + std::strerror(errno) + "; does the folder exist?)");
+void writeAll(int fd, const std::string& path, const std::string& contents)
+{
     const char* data = contents.data();
     size_t left = contents.size();
     while (left > 0) {
-        const ssize_t written = ::write(temporary.fd(), data, left);
+        const ssize_t written = ::write(fd, data, left);
         if (written < 0 && errno == EINTR) continue;
         if (written <= 0) throw InputError(path, 0, "", std::string("write failed: ") + std::strerror(errno));
         data += written;
         left -= size_t(written);
     }
+}
+
+/// A device, FIFO or socket (/dev/stdout, a pipe) is written in place, never replaced by a file;
+/// a FIFO nobody reads is refused instead of waited on.
+void writeSpecialFile(const std::string& path, const std::string& contents)
+{
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
+        throw InputError(path, 0, "", errno == ENXIO ? std::string("is a FIFO that no process reads")
+                                                     : std::string("cannot write (") + std::strerror(errno) + ")");
+    const int flags = ::fcntl(fd, F_GETFL);
+    if (flags >= 0) ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
+    try {
+        writeAll(fd, path, contents);
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
+    if (::close(fd) != 0) throw InputError(path, 0, "", std::string("write failed: ") + std::strerror(errno));
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::string& given, const std::string& contents)
+{
+    if (given.empty()) throw InputError(given, 0, "", "no file name given");
+    struct stat info {};
+    const bool exists = ::stat(given.c_str(), &info) == 0;
+    if (exists && S_ISDIR(info.st_mode)) throw InputError(given, 0, "", "is a folder: give the name of a file to write");
+    if (given.back() == '/') throw InputError(given, 0, "", "names a folder: give the name of a file to write");
+    if (exists && !S_ISREG(info.st_mode)) {
+        writeSpecialFile(given, contents);
+        return;
+    }
+    // a symbolic link stays one: the file it names is replaced, beside itself
+    std::string path = given;
+    struct stat link {};
+    if (::lstat(given.c_str(), &link) == 0 && S_ISLNK(link.st_mode)) {
+        if (!exists) throw InputError(given, 0, "", "is a symbolic link to a file that does not exist");
+        std::error_code error;
+        path = fs::canonical(given, error).string();
+        if (error) throw InputError(given, 0, "", "cannot resolve the symbolic link: " + error.message());
+    }
+    removeStaleTemporaries(path);
+
+    TemporaryFile temporary(path + ".tmp-" + std::to_string(::getpid()));
+    temporary.fd() = ::open(temporary.path().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (temporary.fd() < 0)
+        throw InputError(given, 0, "", std::string("cannot write (") + std::strerror(errno) + "; does the folder exist?)");
+    writeAll(temporary.fd(), given, contents);
     if (::fsync(temporary.fd()) != 0 && errno != EINVAL && errno != EROFS)
-        throw InputError(path, 0, "", std::string("write failed: ") + std::strerror(errno));
+        throw InputError(given, 0, "", std::string("write failed: ") + std::strerror(errno));
     const int closed = ::close(temporary.fd());
     temporary.fd() = -1;
-    if (closed != 0) throw InputError(path, 0, "", std::string("write failed: ") + std::strerror(errno));
+    if (closed != 0) throw InputError(given, 0, "", std::string("write failed: ") + std::strerror(errno));
     if (::rename(temporary.path().c_str(), path.c_str()) != 0)
-        throw InputError(path, 0, "", std::string("cannot replace the file: ") + std::strerror(errno));
+        throw InputError(given, 0, "", std::string("cannot replace the file: ") + std::strerror(errno));
     temporary.commit();
 }
 

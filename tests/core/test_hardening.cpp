@@ -183,6 +183,45 @@ TEST(AtomicWrites, NoTemporaryFilesLeft)
     EXPECT_EQ(files, 2);  // the file and the live writer's
 }
 
+TEST(AtomicWrites, SpecialFilesAreWrittenInPlaceAndLinksKept)
+{
+    TempDir dir;
+    // /dev/full stays a device: the write fails, nothing replaces it
+    try {
+        writeFileAtomically("/dev/full", "x");
+        FAIL() << "wrote to /dev/full";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("space"), std::string::npos) << e.what();
+    }
+    struct stat info {};
+    ASSERT_EQ(::stat("/dev/full", &info), 0);
+    EXPECT_TRUE(S_ISCHR(info.st_mode));
+    writeFileAtomically("/dev/null", "x");
+    ASSERT_EQ(::stat("/dev/null", &info), 0);
+    EXPECT_TRUE(S_ISCHR(info.st_mode));
+    // a FIFO nobody reads is refused at once, not waited on
+    const std::string fifo = dir.path("fifo");
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    try {
+        writeFileAtomically(fifo, "x");
+        FAIL() << "wrote to a FIFO without a reader";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("no process reads"), std::string::npos) << e.what();
+    }
+    ASSERT_EQ(::lstat(fifo.c_str(), &info), 0);
+    EXPECT_TRUE(S_ISFIFO(info.st_mode));
+    // a symbolic link stays a link; the file it names gets the contents
+    dir.write("real.json", "old");
+    const std::string link = dir.path("link.json");
+    fs::create_symlink(dir.path("real.json"), link);
+    writeFileAtomically(link, "new");
+    EXPECT_TRUE(fs::is_symlink(link));
+    EXPECT_EQ(readTextFile(dir.path("real.json")), "new");
+    fs::create_symlink(dir.path("missing.json"), dir.path("dangling.json"));
+    EXPECT_THROW(writeFileAtomically(dir.path("dangling.json"), "x"), InputError);
+    EXPECT_TRUE(fs::is_symlink(dir.path("dangling.json")));
+}
+
 // A URDF whose joints close a cycle (or join a link to itself) is refused; urdfdom's model of it
 // holds itself by shared pointers and leaked (found by fuzz_urdf; the ASan build checks leaks).
 TEST(UrdfFiles, CyclesAreRefusedAndFreed)

@@ -1,6 +1,11 @@
 #include "widgets/plots/plot_canvas.h"
 
+#include "core/common/atomic_file.h"
 #include "core/common/error.h"
+
+#include <QBuffer>
+#include <QFileInfo>
+#include <QImageWriter>
 
 #include <QFontMetrics>
 #include <QGuiApplication>
@@ -119,7 +124,25 @@ void savePng(int width, int height, const QString& path, const std::function<voi
     QImage image(width, height, QImage::Format_ARGB32_Premultiplied);
     image.fill(Qt::white);
     paint(image);
-    if (!image.save(path, "PNG")) throw InputError(path.toStdString(), 0, "--plot", "cannot write the PNG");
+    writeImageFile(image, path, "--plot", "png");
+}
+
+void writeImageFile(const QImage& image, const QString& path, const std::string& field, const char* given)
+{
+    QByteArray format = given ? QByteArray(given) : QFileInfo(path).suffix().toLower().toLatin1();
+    if (format.isEmpty()) format = "png";
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    QImageWriter writer(&buffer, format);
+    if (!writer.write(image))
+        throw InputError(path.toStdString(), 0, field, "cannot encode the image as " + format.toStdString() + ": " +
+                                                           writer.errorString().toStdString() + " (formats: png, jpg, bmp, ...)");
+    try {
+        writeFileAtomically(path.toStdString(), bytes.toStdString());
+    } catch (const InputError& e) {
+        throw InputError(path.toStdString(), 0, field, e.message());
+    }
 }
 
 }  // namespace sinergia::plots

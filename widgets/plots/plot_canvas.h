@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace sinergia::plots {
@@ -53,6 +54,11 @@ int labelStep(double labelAdvance, double spacing);
 /// Paints `paint` on a white image of the given size and writes it as PNG.
 /// @throws InputError naming the path on failure.
 void savePng(int width, int height, const QString& path, const std::function<void(QPaintDevice&)>& paint);
+
+/// Encodes `image` as `format` (null: the format the file name's suffix names, png when it names
+/// none) and writes it atomically (writeFileAtomically: a full disk or a kill never leaves half an
+/// image). @throws InputError naming the path and `field` when it cannot be encoded or written.
+void writeImageFile(const QImage& image, const QString& path, const std::string& field, const char* format = nullptr);
 
 /// Ensures a QGuiApplication exists (offscreen platform when no display is set), so that
 /// fonts render in a headless process.
