@@ -4,7 +4,7 @@ add_executable(sinergia-cli
   cli/main.cpp cli/cli_args.cpp cli/cli_output.cpp
   cli/command_info.cpp cli/command_check.cpp cli/command_plan.cpp
   cli/command_validate.cpp cli/command_export.cpp cli/command_kinematics.cpp
-  cli/command_demo.cpp cli/command_synergy.cpp cli/command_bench.cpp cli/command_new_task.cpp cli/command_reproduce.cpp cli/command_humanlike.cpp cli/command_simulate.cpp
+  cli/command_demo.cpp cli/command_synergy.cpp cli/command_bench.cpp cli/command_new_task.cpp cli/command_reproduce.cpp cli/report_folder.cpp cli/command_humanlike.cpp cli/command_simulate.cpp
   cli/command_arm.cpp cli/command_reproduce_human_like.cpp cli/command_reproduce_hand_arm.cpp cli/command_grasp.cpp
   cli/command_base.cpp cli/command_reproduce_mobile_base.cpp cli/command_kautham.cpp)
 target_link_libraries(sinergia-cli PRIVATE sinergia_plots sinergia::motion_scene sinergia::motion sinergia::sim sinergia::trajectory sinergia::interop sinergia::experiments sinergia::base sinergia::demos sinergia::synergy sinergia::planning sinergia::collision sinergia::scene

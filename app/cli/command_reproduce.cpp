@@ -2,6 +2,7 @@
 
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/report_folder.h"
 #include "app/cli/commands.h"
 #include "widgets/plots/path_plot.h"
 #include "widgets/plots/plot_canvas.h"
@@ -140,17 +141,7 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
     const int select = static_cast<int>(cli.integer("select", 10, 1, limits::kMaxQueries));
     auto scene = scene::loadScene(scenePath);
     experiments::checkDualArmScene(*scene);
-    createOutputFolder(out);
-    // until the report is whole, the folder says so: a run killed into an older report leaves a
-    // mix of old and new files, and no README.md that would look complete
-    const std::string incomplete = (fs::path(out) / "INCOMPLETE.md").string();
-    writeFileAtomically(incomplete, "# Incomplete report\n\nsinergia-cli reproduce (pid " + std::to_string(::getpid()) +
-                                        ") is writing this folder, or was stopped before it finished: the files here may "
-                                        "mix old and new results. Run reproduce again with the same --out.\n");
-    {
-        std::error_code ignored;
-        fs::remove(fs::path(out) / "README.md", ignored);
-    }
+    ReportFolder folder(out);
     const std::vector<std::string>& tasks = experiments::kDualArmTasks;
     const std::vector<std::string>& all = experiments::kDualArmBases;
 
@@ -322,11 +313,7 @@ int runDualArmStudy(const std::vector<std::string>& args, const Services& servic
         report << "\n";
         if (bottle) writeBottlePlan(report, out, *scene, *bottle, partition);
     }
-    writeFileAtomically((fs::path(out) / "README.md").string(), report.str());
-    {
-        std::error_code ignored;
-        fs::remove(incomplete, ignored);
-    }
+    folder.finish(report.str());
     printJson({{"out", out}, {"report", (fs::path(out) / "README.md").string()}, {"runs", records.size()}, {"complete", true}});
     return kExitSuccess;
 }

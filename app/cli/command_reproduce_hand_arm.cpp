@@ -3,6 +3,7 @@
 
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/report_folder.h"
 #include "app/cli/commands.h"
 #include "widgets/plots/motion_plots.h"
 #include "widgets/plots/plot_canvas.h"
@@ -169,7 +170,7 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
         options.recording = hands::readGloveCsv(*glove);
     }
     if (auto families = cli.option("families")) options.families = hands::readGraspFamilies(*families);
-    createOutputFolder(out);
+    ReportFolder folder(out);
     const experiments::HandArmStudyResult r =
         experiments::runHandArmStudy(*scene, services.planners, options, [](const std::string& s) { std::cerr << "reproduce: " << s << "\n"; });
     writeFigures(out, r);
@@ -294,7 +295,6 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     }
     md << "\nFigures: `variance.png`, `phase_split.png`, `planning.png`. Bases: `pre_grasp.basis.json` and one per family; "
           "`records.json`: every run.\n";
-    writeFileAtomically((fs::path(out) / "README.md").string(), md.str());
 
     nlohmann::json records = nlohmann::json::object();
     nlohmann::json summary = {{"study", "hand-arm"},
@@ -330,6 +330,7 @@ int runReproduceHandArm(const std::vector<std::string>& args, const Services& se
     }
     writeFileAtomically((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
     writeFileAtomically((fs::path(out) / "records.json").string(), records.dump(1) + "\n");
+    folder.finish(md.str());
     printJson({{"out", out}, {"report", (fs::path(out) / "README.md").string()}, {"summary", (fs::path(out) / "summary.json").string()}});
     return kExitSuccess;
 }

@@ -2,6 +2,7 @@
 
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/report_folder.h"
 #include "app/cli/commands.h"
 #include "widgets/plots/motion_plots.h"
 #include "widgets/plots/plot_canvas.h"
@@ -108,7 +109,7 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
     options.human.seed = std::uint32_t(cli.integer("seed", 1, 0, limits::kMaxSeed));
     options.training.network.seed = options.human.seed;
     options.training.network.maxEpochs = int(cli.integer("epochs", options.training.network.maxEpochs, 1, 1000000));
-    createOutputFolder(out);
+    ReportFolder folder(out);
     const experiments::HumanLikeIkStudyResult r =
         experiments::runHumanLikeIkStudy(scene, options, [](const std::string& s) { std::cerr << "reproduce: " << s << "\n"; });
     const experiments::HumanLikeIkSummary summary = experiments::summariseHumanLikeIkStudy(r);
@@ -283,7 +284,6 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
        << "the subject (numbers in `fig11_trial.csv`):\n\n![fig11](fig11_similarity.png)\n\n";
     for (int j = 1; j <= motion::kArmDof; ++j) md << "![theta" << j << "](fig11_theta" << j << ".png)\n";
     md << "\n## Table 7\n\nThe subjects' ratings of Pepper's motion: not reproduced (no people here).\n";
-    writeFileAtomically((fs::path(out) / "README.md").string(), md.str());
 
     nlohmann::json summaryJson = {
         {"study", "human-like-ik"},
@@ -304,6 +304,7 @@ int runReproduceHumanLikeIk(const std::vector<std::string>& args)
         {"reach", reach},
         {"table7", "not reproduced"}};
     writeFileAtomically((fs::path(out) / "summary.json").string(), summaryJson.dump(2) + "\n");
+    folder.finish(md.str());
     printJson({{"out", out}, {"report", (fs::path(out) / "README.md").string()}, {"summary", (fs::path(out) / "summary.json").string()},
                {"training_seconds", r.trainingSeconds}, {"training_cpu_seconds", r.trainingCpuSeconds}});
     return kExitSuccess;

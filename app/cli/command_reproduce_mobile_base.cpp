@@ -3,6 +3,7 @@
 
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/report_folder.h"
 #include "app/cli/commands.h"
 #include "widgets/plots/plot_canvas.h"
 #include "widgets/plots/sector_plot.h"
@@ -86,7 +87,7 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     options.goal = goal == "grasp" ? experiments::MobileBaseStudyOptions::Goal::Grasp : experiments::MobileBaseStudyOptions::Goal::PreGrasp;
     const double range = cli.number("range", 0.0, 0.0, 100.0);
     if (range > 0.0) options.params["range"] = fixed(range, 6);
-    createOutputFolder(out);
+    ReportFolder folder(out);
     options.progress = [](int done, int total, const std::string& name, const std::string& status) {
         std::cerr << "\rreproduce: run " << done << "/" << total << " (" << name << ": " << status << ")   " << std::flush;
     };
@@ -209,9 +210,11 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
        << "; fewer collision checks: " << yesNo(proposed.checks.median < classic.checks.median)
        << "; higher valid-segment rate: " << yesNo(proposed.validSegments.mean > classic.validSegments.mean)
        << "; arm path no longer: " << yesNo(proposed.length.median <= classic.length.median) << ".\n";
-    writeFileAtomically((fs::path(out) / "README.md").string(), md.str());
+    // stopped runs (Ctrl-C) are not a whole report: INCOMPLETE.md stays, README.md is not written
+    if (!r.cancelled) folder.finish(md.str());
     printJson({{"out", out},
-               {"report", (fs::path(out) / "README.md").string()},
+               {"report", (fs::path(out) / (r.cancelled ? "INCOMPLETE.md" : "README.md")).string()},
+               {"complete", !r.cancelled},
                {"sectors", r.partition.leaves().size()},
                {"classic_median_time_s", classic.time.median},
                {"proposed_median_time_s", proposed.time.median},

@@ -124,7 +124,8 @@ TEST(Faults, BenchKilledResumesToEveryRun)
 }
 
 // reproduce killed into a folder holding a whole report: the folder is marked incomplete
-// (no README.md beside INCOMPLETE.md) until a re-run writes it whole again.
+// (no README.md beside INCOMPLETE.md) until a re-run writes it whole again; a re-run removes the
+// files the earlier report listed, and nothing else.
 TEST(Faults, ReproduceKilledIsMarkedIncompleteThenRedone)
 {
     const std::string dir = scratchDir("fault-reproduce");
@@ -137,10 +138,23 @@ TEST(Faults, ReproduceKilledIsMarkedIncompleteThenRedone)
         const bool marked = fs::exists(dir + "/r/INCOMPLETE.md");
         EXPECT_NE(whole, marked) << "killed at " << at << " of the run: README.md and INCOMPLETE.md";
     }
+    // what an earlier report wrote goes; what the folder held besides stays
+    runSeconds(args);
+    const std::string manifest = readText(dir + "/r/.report-files");
+    for (const char* file : {"README.md\n", "summary.json\n", "fig10_similarity.png\n"})
+        EXPECT_NE(manifest.find(file), std::string::npos) << file << " not in the manifest:\n" << manifest;
+    std::ofstream(dir + "/r/bottle_assembly.path.json") << "{}";
+    std::ofstream(dir + "/r/.report-files", std::ios::app) << "bottle_assembly.path.json\n../outside.txt\n";
+    std::ofstream(dir + "/outside.txt") << "not the report's";
+    std::ofstream(dir + "/r/mine.txt") << "the user's";
     runSeconds(args);
     EXPECT_TRUE(fs::exists(dir + "/r/README.md"));
     EXPECT_FALSE(fs::exists(dir + "/r/INCOMPLETE.md"));
     EXPECT_TRUE(parses(readText(dir + "/r/summary.json")));
+    EXPECT_FALSE(fs::exists(dir + "/r/bottle_assembly.path.json")) << "a file of the earlier report stayed";
+    EXPECT_TRUE(fs::exists(dir + "/r/mine.txt"));
+    EXPECT_TRUE(fs::exists(dir + "/outside.txt"));
+    EXPECT_EQ(readText(dir + "/r/.report-files"), manifest);
     EXPECT_EQ(temporaryFiles(dir), 0);
 }
 
