@@ -109,6 +109,8 @@ int runMerge(const std::vector<std::string>& args)
 {
     CliArgs cli(args, {{"out"}, {}, {}, 1, 10000, "sinergia-cli bench merge DIR... --out DIR"});
     const std::string out = cli.required("out");
+    createOutputFolder(out);
+    const FolderLock lock(out, "--out");
     nlohmann::json experiment;
     std::vector<experiments::RunRecord> records;
     std::set<int> seen;
@@ -144,9 +146,23 @@ int runMerge(const std::vector<std::string>& args)
     } catch (const InputError& error) {
         throw InputError((fs::path(cli.positionals().front()) / "experiment.json").string(), 0, error.field(), error.message());
     }
-    experiments::writeBenchmarkResults(out, e, records, provenance(e, ""));
-    writeFileAtomically((fs::path(out) / "experiment.json").string(), dumpJson(experiment, 2) + "\n");
     const size_t expected = experiment["cases"].size() * size_t(e.runs);
+    // shards still missing: the summary says so, and which cases lack runs
+    std::string missing;
+    if (records.size() < expected) {
+        std::vector<int> perCase(experiment["cases"].size(), 0);
+        for (const auto& r : records)
+            if (r.index >= 0 && size_t(r.index) < expected) ++perCase[size_t(r.index / e.runs)];
+        std::string cases;
+        for (size_t c = 0; c < perCase.size(); ++c)
+            if (perCase[c] < e.runs)
+                cases += (cases.empty() ? "" : ", ") + experiment["cases"][c].dump() + " " + std::to_string(perCase[c]) + "/" +
+                         std::to_string(e.runs);
+        missing = " **Incomplete: " + std::to_string(records.size()) + " of " + std::to_string(expected) +
+                  " runs merged; cases short of runs: " + cases + ".**";
+    }
+    experiments::writeBenchmarkResults(out, e, records, provenance(e, "") + missing);
+    writeFileAtomically((fs::path(out) / "experiment.json").string(), dumpJson(experiment, 2) + "\n");
     printJson({{"out", out}, {"runs", records.size()}, {"expected_runs", expected}, {"complete", records.size() == expected}});
     return records.size() == expected ? kExitSuccess : kExitFailed;
 }
@@ -179,6 +195,7 @@ int runBench(const std::vector<std::string>& args, const Services& services)
     const std::string experimentFile = (folder / "experiment.json").string();
     const std::string recordsFile = (folder / "records.jsonl").string();
     createOutputFolder(out);
+    const FolderLock lock(out, "--out");
     std::error_code error;
     std::vector<experiments::RunRecord> previous;
     if (fs::exists(experimentFile, error)) {
@@ -197,8 +214,15 @@ int runBench(const std::vector<std::string>& args, const Services& services)
                              "holds results of another experiment or other settings (its experiment.json differs: " + difference +
                                  hint + "): give another --out, or remove the folder to start again");
         }
-        if (fs::exists(recordsFile, error)) previous = experiments::readRunRecords(out, true);
-        for (const auto& r : previous) experiment.completedRuns.insert(r.index);
+        if (fs::exists(recordsFile, error)) {
+            // a run recorded twice (records concatenated by hand) is one run, as for merge
+            size_t repeated = 0;
+            for (auto& r : experiments::readRunRecords(out, true)) {
+                if (experiment.completedRuns.insert(r.index).second) previous.push_back(std::move(r));
+                else ++repeated;
+            }
+            if (repeated > 0) std::cerr << "resuming: " << repeated << " repeated run records dropped from " << recordsFile << "\n";
+        }
     } else if (fs::exists(recordsFile, error)) {
         throw InputError(recordsFile, 0, "--out", "run records without experiment.json: not a bench folder that can be resumed");
     } else {

@@ -1,7 +1,5 @@
 #include "app/cli/report_folder.h"
 
-#include "core/common/atomic_file.h"
-
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
@@ -28,6 +26,7 @@ bool insideFolder(const fs::path& relative)
 ReportFolder::ReportFolder(std::string out) : m_out(std::move(out))
 {
     createOutputFolder(m_out);
+    m_lock = std::make_unique<FolderLock>(m_out, "--out");
     const fs::path folder(m_out);
     // the earlier report's own files, as it listed them; README.md and summary.json in any case
     std::error_code ignored;
@@ -56,7 +55,7 @@ void ReportFolder::finish(const std::string& readme)
     for (fs::recursive_directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
         if (!it->is_regular_file(error)) continue;
         const fs::path relative = it->path().lexically_relative(folder);
-        if (relative == kIncomplete || relative == kManifest) continue;
+        if (relative == kIncomplete || relative == kManifest || relative == ".lock") continue;
         if (it->last_write_time(error) >= m_begun) list << relative.generic_string() << "\n";
     }
     writeFileAtomically(path(kManifest), list.str());

@@ -1,6 +1,9 @@
 #pragma once
 
+#include "core/common/atomic_file.h"
+
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace sinergia::cli {
@@ -9,7 +12,8 @@ namespace sinergia::cli {
 /// and no README.md or summary.json, so a run that is stopped never leaves a report that looks
 /// whole beside another run's files. The files an earlier report listed in its manifest
 /// (`.report-files`) are removed first, so that none of them stays beside the new ones (a
-/// Bottle plan of another seed); files the folder held besides are left alone.
+/// Bottle plan of another seed); files the folder held besides are left alone. One process at a
+/// time writes the folder (FolderLock).
 class ReportFolder {
 public:
     /// Makes the folder (createOutputFolder), removes the earlier report's files and marks it incomplete.
@@ -25,6 +29,7 @@ public:
 
 private:
     std::string m_out;
+    std::unique_ptr<FolderLock> m_lock;
     std::filesystem::file_time_type m_begun;
 };
 

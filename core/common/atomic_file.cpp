@@ -8,6 +8,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -140,6 +141,34 @@ void writeFileAtomically(const std::string& given, const std::string& contents)
     if (::rename(temporary.path().c_str(), path.c_str()) != 0)
         throw InputError(given, 0, "", std::string("cannot replace the file: ") + std::strerror(errno));
     temporary.commit();
+}
+
+FolderLock::FolderLock(const std::string& folder, const std::string& field)
+{
+    const std::string path = (fs::path(folder) / ".lock").string();
+    m_fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (m_fd < 0) throw InputError(folder, 0, field, std::string("cannot lock the folder (") + std::strerror(errno) + ")");
+    if (::flock(m_fd, LOCK_EX | LOCK_NB) != 0) {
+        const int why = errno;
+        char holder[32] = {};
+        const ssize_t n = ::pread(m_fd, holder, sizeof holder - 1, 0);
+        ::close(m_fd);
+        m_fd = -1;
+        if (why != EWOULDBLOCK) throw InputError(folder, 0, field, std::string("cannot lock the folder (") + std::strerror(why) + ")");
+        const std::string pid = n > 0 ? std::string(holder, size_t(n)) : std::string();
+        throw InputError(folder, 0, field,
+                         "another process" + (pid.empty() ? std::string() : " (pid " + pid + ")") +
+                             " is writing this folder: wait for it to finish, or give another folder");
+    }
+    const std::string pid = std::to_string(::getpid());
+    if (::ftruncate(m_fd, 0) == 0 && ::pwrite(m_fd, pid.data(), pid.size(), 0) < 0) {
+        // the pid is only for the message of a second writer
+    }
+}
+
+FolderLock::~FolderLock()
+{
+    if (m_fd >= 0) ::close(m_fd);  // closing drops the lock; the file stays for the next writer
 }
 
 std::string readTextFile(const std::string& path, std::uintmax_t maxBytes)

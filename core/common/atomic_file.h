@@ -24,6 +24,21 @@ void createOutputFolder(const std::string& path, const std::string& field = "--o
 /// (checkInputFile). @throws InputError naming the path when it cannot be read.
 std::string readTextFile(const std::string& path, std::uintmax_t maxBytes = limits::kMaxJsonBytes);
 
+/// Holds a folder for one writer while it lives: an exclusive lock (flock) on `folder/.lock`, which
+/// the system drops when the process ends however it ends. A second writer of the same folder
+/// (two `bench` runs given one --out) is refused instead of each losing the other's results.
+class FolderLock {
+public:
+    /// @throws InputError naming `folder` and `field` when another process holds it.
+    FolderLock(const std::string& folder, const std::string& field);
+    ~FolderLock();
+    FolderLock(const FolderLock&) = delete;
+    FolderLock& operator=(const FolderLock&) = delete;
+
+private:
+    int m_fd = -1;
+};
+
 /// Removes `path.tmp-PID` files of `path` whose writing process no longer runs; returns how
 /// many were removed.
 int removeStaleTemporaries(const std::string& path);

@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -75,6 +79,22 @@ TEST(CliBench, ShardsMergeToOneRun)
         EXPECT_EQ(resumed.json()["resumed_runs"], 1);
         EXPECT_EQ(resumed.json()["runs"], 4);  // 2 cases x 2 runs, one kept
         EXPECT_EQ(readText(dir + "/killed/records.jsonl").substr(0, first.size()), first);
+        // records repeated (concatenated by hand) are one run each
+        std::ofstream(dir + "/killed/records.jsonl", std::ios::app) << first << "\n" << first << "\n";
+        CliRun repeated = runCli("bench " + dir + "/exp.yaml --out " + dir + "/killed --quiet");
+        ASSERT_EQ(repeated.exitCode, 0) << repeated.err;
+        EXPECT_EQ(repeated.json()["runs"], 4);
+        EXPECT_NE(repeated.err.find("2 repeated run records dropped"), std::string::npos) << repeated.err;
+        // a folder another process writes is refused, not shared: each would lose the other's runs
+        {
+            const int held = ::open((dir + "/killed/.lock").c_str(), O_RDWR | O_CREAT, 0666);
+            ASSERT_GE(held, 0);
+            ASSERT_EQ(::flock(held, LOCK_EX | LOCK_NB), 0);
+            CliRun locked = runCli("bench " + dir + "/exp.yaml --out " + dir + "/killed --quiet");
+            EXPECT_EQ(locked.exitCode, 2);
+            EXPECT_NE(locked.err.find("another process"), std::string::npos) << locked.err;
+            ::close(held);
+        }
         // another experiment's folder is refused, and left as it was
         CliRun other = runCli("bench " + dir + "/exp.yaml --runs 1 --out " + dir + "/killed --quiet");
         EXPECT_EQ(other.exitCode, 2);
@@ -137,6 +157,12 @@ TEST(CliBench, ShardsMergeToOneRun)
     std::filesystem::create_directory_symlink(dir, dir + "/link");
     ASSERT_EQ(runCli("bench " + dir + "/exp.yaml --out " + dir + "/s0 --shard 0/2 --jobs 2 --quiet").exitCode, 0);
     ASSERT_EQ(runCli("bench " + dir + "/link/exp.yaml --out " + dir + "/s1 --shard 1/2 --quiet").exitCode, 0);
+    // one shard alone merges, and its summary says what is missing
+    CliRun half = runCli("bench merge " + dir + "/s0 --out " + dir + "/half");
+    EXPECT_EQ(half.exitCode, 1) << half.err;
+    EXPECT_FALSE(half.json()["complete"].get<bool>());
+    EXPECT_NE(readText(dir + "/half/summary.md").find("Incomplete: 2 of 4 runs merged"), std::string::npos)
+        << readText(dir + "/half/summary.md");
     CliRun merge = runCli("bench merge " + dir + "/s0 " + dir + "/s1 --out " + dir + "/merged");
     ASSERT_EQ(merge.exitCode, 0) << merge.err;
     EXPECT_TRUE(merge.json()["complete"].get<bool>());
