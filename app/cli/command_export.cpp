@@ -58,7 +58,16 @@ int runExport(const std::vector<std::string>& args, const Services&)
     }
     const nlohmann::json report = trajectory::exportPath(file, scene.get(), input, cli.required("out"), options);
     printJson(report);
-    return report.value("collision_free", true) ? kExitSuccess : kExitFailed;
+    if (report.contains("default_velocity_limit_joints") && !report["default_velocity_limit_joints"].empty())
+        std::cerr << "sinergia-cli export: warning: no velocity limit in the URDF for " << report["default_velocity_limit_joints"].dump()
+                  << ": timed at 1 rad/s (x --vel-scale)\n";
+    if (!report.value("collision_free", true)) {
+        std::cerr << "sinergia-cli export: the timed trajectory collides at sample " << report["collision"]["sample"] << " (t = "
+                  << report["collision"]["time_s"] << " s: " << report["collision"]["reason"].get<std::string>()
+                  << "); not written. --method trapezoid stays on the path's segments; a smaller --max-deviation keeps the blends nearer\n";
+        return kExitFailed;
+    }
+    return kExitSuccess;
 }
 
 }  // namespace sinergia::cli

@@ -33,7 +33,13 @@ int runSimulate(const std::vector<std::string>& args, const Services&)
         contacts.push_back({{"pair", {c.first, c.second}}, {"time_s", c.time}, {"depth_m", c.depth}});
     nlohmann::json moved = nlohmann::json::array();
     for (const auto& m : report.movedObjects) moved.push_back({{"object", m.name}, {"displacement_m", m.displacement}, {"fell", m.fell}});
+    auto violations = [](const std::vector<sim::LimitViolation>& list) {
+        nlohmann::json out = nlohmann::json::array();
+        for (const auto& v : list) out.push_back({{"joint", v.joint}, {"time_s", v.time}, {"value", v.value}, {"limit", v.limit}});
+        return out;
+    };
     printJson({{"clean", report.clean()}, {"unplanned_contacts", contacts}, {"moved_objects", moved},
+               {"outside_limits", violations(report.outsideLimits)}, {"over_velocity_limits", violations(report.overVelocity)},
                {"peak_velocity_rad_s", report.peakVelocity}, {"peak_acceleration_rad_s2", report.peakAcceleration},
                {"simulated_s", report.simulatedSeconds}});
     return report.clean() ? kExitSuccess : kExitFailed;

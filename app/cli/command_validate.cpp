@@ -19,9 +19,13 @@ int runValidate(const std::vector<std::string>& args, const Services&)
     const double resolution = cli.number("resolution", scene->motionResolution(), limits::kMinMotionResolution, 10.0);
     // a task's path is checked in the task's scene (the objects it moves travel with the hands):
     // the task given, or the one the path file names
+    if (file.path.waypoints.empty()) throw InputError(cli.positionals()[1], 0, "waypoints", "the path has no waypoints");
     std::string taskName = cli.option("task").value_or(file.metadata.value("task", std::string()));
     const scene::TaskDefinition* task = taskName.empty() ? nullptr : scene->task(taskName);
-    if (!taskName.empty() && !task) throw InputError("", 0, "--task", "no task '" + taskName + "' in the scene");
+    if (!taskName.empty() && !task) {
+        if (cli.option("task")) throw InputError("", 0, "--task", "no task '" + taskName + "' in the scene");
+        throw InputError(cli.positionals()[1], 0, "metadata.task", "names task '" + taskName + "', which the scene has not (--task NAME overrides it)");
+    }
     collision::CollisionWorld world(task ? scene->forTask(*task) : scene);
     planning::PathValidation validation;
     try {

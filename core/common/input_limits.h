@@ -35,8 +35,12 @@ inline constexpr double kMaxCoordinate = 1e6;         ///< [m] |position|, size,
 inline constexpr double kMinSize = 1e-9;              ///< [m] smallest primitive size (radius, side)
 inline constexpr double kMinMotionResolution = 1e-4;  ///< [rad] finest motion_resolution (and --resolution)
 inline constexpr long long kMaxMotionSteps = 1'000'000;  ///< states checked on one segment; beyond: not free
+inline constexpr long long kMaxPathCheckStates = 20'000'000;  ///< states validating one path checks (about a minute)
 inline constexpr double kMinTrajectoryPeriod = 1e-4;  ///< [s] smallest sample period of a trajectory (10 kHz)
-inline constexpr long long kMaxTrajectorySamples = 20'000'000;  ///< samples of one trajectory
+inline constexpr long long kMaxTrajectorySamples = 20'000'000;  ///< samples of one trajectory read
+/// samples x joints of a trajectory an export makes: its rows, their derivatives and the file it
+/// writes stay within a few hundred MB (12 joints: 416 666 samples, 55 min at 8 ms)
+inline constexpr long long kMaxTrajectoryValues = 5'000'000;
 
 // options of a run (the CLI's and Python's)
 inline constexpr double kMinTimeLimit = 1e-3;          ///< [s] a planning time limit

@@ -60,7 +60,9 @@ PathFile pathFromJson(const nlohmann::json& json, const std::string& file)
     if (json.contains("metadata") && !json["metadata"].is_null()) {  // sessions store paths with null metadata
         result.metadata = json["metadata"];
         if (!result.metadata.is_object()) fields.fail("metadata", "expected an object, got " + std::string(result.metadata.type_name()));
-        if (result.metadata.contains("scene")) fields.text(result.metadata["scene"], "metadata.scene");
+        // what the readers take from it: text where text is read
+        for (const char* key : {"scene", "status", "task", "planner", "basis"})
+            if (result.metadata.contains(key)) fields.text(result.metadata[key], std::string("metadata.") + key);
     }
     return result;
 }

@@ -5,6 +5,7 @@
 #include "core/common/input_limits.h"
 #include "core/scene/scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sinergia::planning {
@@ -23,6 +24,17 @@ PathValidation validatePath(const collision::CollisionWorld& world, const JointP
         result.reason = "the path has no waypoints";
         return result;
     }
+    // the whole path's checks bounded before any is made: a long path at a fine resolution
+    // would take hours
+    double total = 0.0;
+    for (size_t s = 0; s + 1 < path.waypoints.size(); ++s)
+        total += double(std::min(motionSteps((path.waypoints[s + 1] - path.waypoints[s]).cwiseAbs().maxCoeff(), resolution),
+                                 limits::kMaxMotionSteps + 1));
+    if (total > double(limits::kMaxPathCheckStates))
+        throw InputError("", 0, "resolution",
+                         "checking the path every " + formatNumber(resolution) + " rad takes " + formatNumber(total) +
+                             " states, more than the limit of " + std::to_string(limits::kMaxPathCheckStates) +
+                             ": give a coarser resolution");
     collision::CollisionContext context(world);
     auto check = [&](const Eigen::VectorXd& q) -> std::string {
         ++result.checkedStates;

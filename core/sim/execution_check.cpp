@@ -14,6 +14,10 @@
 namespace sinergia::sim {
 namespace {
 
+constexpr double kPhysicsStep = 0.008;            ///< [s] at most (125 Hz, the exports' default period)
+constexpr long long kMaxPhysicsSteps = 2'000'000;  ///< over the trajectory and the settling
+constexpr double kLimitTolerance = 1e-6;          ///< [rad] as the scene reader's
+
 btTransform toBullet(const Eigen::Isometry3d& pose)
 {
     const Eigen::Matrix3d& r = pose.linear();
@@ -54,14 +58,18 @@ ExecutionReport checkExecution(const collision::CollisionWorld& world, const tra
     const auto& scene = world.scene();
     if (trajectory.jointNames != scene.jointNames()) throw InputError("", 0, "joint_names", "the trajectory's joints are not the scene's");
     if (trajectory.times.size() < 2) throw InputError("", 0, "time_from_start", "a trajectory of at least 2 samples is needed");
-    {
-        const double period = trajectory.times[1] - trajectory.times[0];
-        if (!(period >= limits::kMinTrajectoryPeriod && period <= 1.0))
-            throw InputError("", 0, "time_from_start", "the sample period must be in [1e-4, 1] s");
-        // one physics step a sample: an hour at 500 Hz at most
-        if (double(trajectory.times.size()) + options.settleSeconds / period > 2e6)
-            throw InputError("", 0, "time_from_start", "more than 2 000 000 physics steps (the limit)");
-    }
+    // the physics runs at a fixed step over the trajectory's own times, the links driven to its
+    // positions interpolated between the samples: sparse or irregular samples are replayed as
+    // long as they last, and what happens between two samples is seen
+    double smallest = 1.0;
+    for (size_t i = 1; i < trajectory.times.size(); ++i) smallest = std::min(smallest, trajectory.times[i] - trajectory.times[i - 1]);
+    if (!(smallest >= limits::kMinTrajectoryPeriod * (1.0 - 1e-6)))
+        throw InputError("", 0, "time_from_start", "times must increase by at least 1e-4 s");
+    const double step = std::min(kPhysicsStep, smallest);
+    const double duration = trajectory.duration();
+    if (!(duration / step + options.settleSeconds / step <= double(kMaxPhysicsSteps)))
+        throw InputError("", 0, "time_from_start",
+                         "more than " + std::to_string(kMaxPhysicsSteps) + " physics steps of " + formatNumber(step) + " s (the limit)");
 
     // the Bullet world and what it holds; the bodies leave the world before anything is freed,
     // also when a shape cannot be built halfway
@@ -136,9 +144,37 @@ ExecutionReport checkExecution(const collision::CollisionWorld& world, const tra
     }
 
     ExecutionReport report;
+    // what is commanded: the stated derivatives, and the motion between samples itself
+    const Eigen::VectorXd lower = scene.lowerLimits(), upper = scene.upperLimits(), velocityLimits = scene.velocityLimits();
+    const std::vector<std::string> names = scene.jointNames();
+    auto noteLimit = [&](std::vector<LimitViolation>& list, int joint, double time, double value, double limit) {
+        for (auto& v : list)
+            if (v.joint == names[size_t(joint)]) {
+                if (std::abs(value) > std::abs(v.value)) v.value = value;
+                return;
+            }
+        list.push_back({names[size_t(joint)], time, value, limit});
+    };
+    Eigen::VectorXd previousVelocity = Eigen::VectorXd::Zero(lower.size());
     for (size_t i = 0; i < trajectory.times.size(); ++i) {
+        const Eigen::VectorXd& q = trajectory.positions[i];
         report.peakVelocity = std::max(report.peakVelocity, trajectory.velocities[i].cwiseAbs().maxCoeff());
         report.peakAcceleration = std::max(report.peakAcceleration, trajectory.accelerations[i].cwiseAbs().maxCoeff());
+        for (Eigen::Index j = 0; j < q.size(); ++j) {
+            if (q[j] < lower[j] - kLimitTolerance) noteLimit(report.outsideLimits, int(j), trajectory.times[i], q[j], lower[j]);
+            if (q[j] > upper[j] + kLimitTolerance) noteLimit(report.outsideLimits, int(j), trajectory.times[i], q[j], upper[j]);
+        }
+        if (i == 0) continue;
+        const double dt = trajectory.times[i] - trajectory.times[i - 1];
+        const Eigen::VectorXd velocity = (q - trajectory.positions[i - 1]) / dt;
+        report.peakVelocity = std::max(report.peakVelocity, velocity.cwiseAbs().maxCoeff());
+        if (i > 1) report.peakAcceleration = std::max(report.peakAcceleration, ((velocity - previousVelocity) / dt).cwiseAbs().maxCoeff());
+        previousVelocity = velocity;
+        for (Eigen::Index j = 0; j < q.size(); ++j) {
+            const double v = std::max(std::abs(velocity[j]), std::abs(trajectory.velocities[i][j]));
+            if (velocityLimits[j] > 0 && v > velocityLimits[j] * (1.0 + 1e-6))
+                noteLimit(report.overVelocity, int(j), trajectory.times[i], v, velocityLimits[j]);
+        }
     }
     auto planned = [&](const collision::CollisionBody& a, const collision::CollisionBody& b) {
         const auto isPlannedObject = [&](const collision::CollisionBody& x) {
@@ -167,15 +203,18 @@ ExecutionReport checkExecution(const collision::CollisionWorld& world, const tra
             if (world.bodies()[a].robot < 0 && world.bodies()[b].robot < 0) continue;
             driven.emplace_back(int(a), int(b));
         }
-    const double period = trajectory.times[1] - trajectory.times[0];
-    const size_t steps = trajectory.times.size() + size_t(std::ceil(options.settleSeconds / period));
-    for (size_t step = 0; step < steps; ++step) {
-        const size_t sample = std::min(step, trajectory.times.size() - 1);
-        const double time = double(step) * period;
+    const size_t steps = size_t(std::ceil((duration + options.settleSeconds) / step - 1e-9)) + 1;
+    size_t sample = 0;  // the samples bracketing the time: sample, sample + 1
+    Eigen::VectorXd q(lower.size());
+    for (size_t k = 0; k < steps; ++k) {
+        const double time = std::min(double(k) * step, duration + options.settleSeconds);
+        while (sample + 2 < trajectory.times.size() && trajectory.times[sample + 1] <= time) ++sample;
+        const double t0 = trajectory.times[sample], t1 = trajectory.times[sample + 1];
+        const double u = std::clamp((time - t0) / (t1 - t0), 0.0, 1.0);
+        q = trajectory.positions[sample] + u * (trajectory.positions[sample + 1] - trajectory.positions[sample]);
         // drive the links
         for (size_t r = 0; r < scene.robots().size(); ++r)
-            model::computeLinkPoses(*scene.robots()[r].model, scene.robots()[r].base,
-                                    trajectory.positions[sample].data() + scene.robots()[r].dofOffset, poses[r]);
+            model::computeLinkPoses(*scene.robots()[r].model, scene.robots()[r].base, q.data() + scene.robots()[r].dofOffset, poses[r]);
         for (size_t b = 0; b < world.bodies().size(); ++b) {
             const auto& body = world.bodies()[b];
             if (body.robot < 0) continue;
@@ -183,7 +222,7 @@ ExecutionReport checkExecution(const collision::CollisionWorld& world, const tra
             bodies[b]->getMotionState()->setWorldTransform(t);
             bodies[b]->setWorldTransform(t);
         }
-        dynamics.stepSimulation(btScalar(period), 10, btScalar(1.0 / 480.0));
+        dynamics.stepSimulation(btScalar(step), 10, btScalar(1.0 / 480.0));
         for (const auto& [a, b] : driven) {
             const auto& A = world.bodies()[size_t(a)];
             const auto& B = world.bodies()[size_t(b)];
@@ -206,7 +245,7 @@ ExecutionReport checkExecution(const collision::CollisionWorld& world, const tra
             record(a, b, depth, time);
         }
     }
-    report.simulatedSeconds = double(steps) * period;
+    report.simulatedSeconds = duration + options.settleSeconds;
     for (size_t b = 0; b < world.bodies().size(); ++b) {
         if (world.bodies()[b].robot >= 0 || bodies[b]->getInvMass() == 0) continue;
         const btVector3 p = bodies[b]->getWorldTransform().getOrigin();

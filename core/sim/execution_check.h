@@ -22,13 +22,25 @@ struct MovedObject {
     bool fell = false;          ///< dropped more than 5 cm
 };
 
+/// A joint commanded past one of the scene's limits: where it first did, and its worst value.
+struct LimitViolation {
+    std::string joint;
+    double time = 0.0;   ///< [s] first sample past the limit
+    double value = 0.0;  ///< worst position [rad] or |velocity| [rad/s]
+    double limit = 0.0;  ///< the limit it passed
+};
+
 struct ExecutionReport {
     std::vector<UnplannedContact> contacts;  ///< the first contact of each pair, deepest depth seen
     std::vector<MovedObject> movedObjects;
-    double peakVelocity = 0.0;      ///< largest |joint velocity| commanded [rad/s]
-    double peakAcceleration = 0.0;  ///< largest |joint acceleration| commanded [rad/s^2]
-    double simulatedSeconds = 0.0;
-    bool clean() const { return contacts.empty() && movedObjects.empty(); }
+    std::vector<LimitViolation> outsideLimits;  ///< positions outside the joints' limits
+    std::vector<LimitViolation> overVelocity;   ///< velocities (stated, or between samples) over the URDF's limits
+    /// largest |joint velocity| commanded [rad/s]: stated, or between two samples
+    double peakVelocity = 0.0;
+    /// largest |joint acceleration| commanded [rad/s^2]: stated, or between three samples
+    double peakAcceleration = 0.0;
+    double simulatedSeconds = 0.0;  ///< the trajectory's duration and the settling
+    bool clean() const { return contacts.empty() && movedObjects.empty() && outsideLimits.empty() && overVelocity.empty(); }
 };
 
 struct ExecutionOptions {
@@ -41,10 +53,12 @@ struct ExecutionOptions {
 };
 
 /// Replays a timed trajectory in a Bullet world: the robots' links as kinematic bodies
-/// driven along the samples, obstacles static, the scene's objects dynamic
+/// driven along the samples (interpolated between them, at a fixed step of at most 8 ms and
+/// no longer than the shortest interval, over the trajectory's own times), obstacles static, the scene's objects dynamic
 /// bodies under gravity; every contact deeper than the tolerance between pairs the collision
 /// world checks (and robot links against objects not planned) is reported, with objects that
-/// moved or fell and the peak joint velocity and acceleration commanded.
+/// moved or fell, positions outside the joints' limits, velocities over the URDF's, and the peak
+/// joint velocity and acceleration commanded.
 /// Primitive shapes only: a mesh's convex hull would report contacts the mesh does not have
 /// (5 mm between the real UR5's base and upper arm), so mesh scenes are refused.
 /// @throws InputError when the trajectory's joints are not the scene's, or a body is a mesh.

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -17,7 +19,6 @@
 namespace sinergia::trajectory {
 namespace {
 
-std::vector<double> vec(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
 Eigen::VectorXd pick(const Eigen::VectorXd& v, const std::vector<int>& joints)
 {
@@ -48,12 +49,15 @@ void checkTrajectory(const Trajectory& t, const std::string& file)
         if (i == 0 && t.times[i] < 0.0) throw InputError(file, 0, at, "a trajectory starts at time 0 or later");
         if (i > 0 && !(t.times[i] - t.times[i - 1] >= limits::kMinTrajectoryPeriod * (1.0 - 1e-6)))
             throw InputError(file, 0, at, "times must increase by at least 1e-4 s (the shortest period)");
-        for (const auto* rows : {&t.positions, &t.velocities, &t.accelerations}) {
+        const std::pair<const char*, const std::vector<Eigen::VectorXd>*> rowsOf[] = {
+            {"positions", &t.positions}, {"velocities", &t.velocities}, {"accelerations", &t.accelerations}};
+        for (const auto& [key, rows] : rowsOf) {
             const Eigen::VectorXd& row = (*rows)[i];
-            if (row.size() != Eigen::Index(t.jointNames.size())) throw InputError(file, 0, at, "a row of the wrong size");
+            const std::string field = std::string(key) + "[" + std::to_string(i) + "]";
+            if (row.size() != Eigen::Index(t.jointNames.size())) throw InputError(file, 0, field, "a row of the wrong size");
             for (Eigen::Index j = 0; j < row.size(); ++j)
                 if (!finiteWithin(row[j], limits::kMaxCoordinate))
-                    throw InputError(file, 0, at, "a value is not finite or outside +-1e6");
+                    throw InputError(file, 0, field, "a value is not finite or outside +-1e6");
         }
     }
 }
@@ -69,48 +73,78 @@ std::vector<int> jointsOf(const Trajectory& trajectory, const std::string& robot
     return joints;
 }
 
+namespace {
+
+/// The shortest text that reads back as `v` (as nlohmann's dump writes numbers).
+void putNumber(std::string& out, double v)
+{
+    char buffer[32];
+    const auto written = std::to_chars(buffer, buffer + sizeof buffer, v);
+    out.append(buffer, written.ptr);
+}
+
+void putRows(std::string& out, const char* key, const std::vector<Eigen::VectorXd>& rows)
+{
+    out += ",\n \"";
+    out += key;
+    out += "\": [";
+    for (size_t i = 0; i < rows.size(); ++i) {
+        out += i ? ",\n  [" : "\n  [";
+        for (Eigen::Index j = 0; j < rows[i].size(); ++j) {
+            if (j) out += ',';
+            putNumber(out, rows[i][j]);
+        }
+        out += ']';
+    }
+    out += "\n ]";
+}
+
+}  // namespace
+
 void writeTrajectoryJson(const std::string& file, const Trajectory& t, const ExportInfo& info)
 {
-    nlohmann::json json;
-    json["joint_names"] = t.jointNames;
-    json["time_from_start"] = t.times;
-    for (const char* key : {"positions", "velocities", "accelerations"}) json[key] = nlohmann::json::array();
+    // written as text, row by row: a DOM of a long trajectory took ten times the file's size
+    std::string out = "{\n \"joint_names\": " + dumpJson(t.jointNames) + ",\n \"time_from_start\": [";
     for (size_t i = 0; i < t.times.size(); ++i) {
-        json["positions"].push_back(vec(t.positions[i]));
-        json["velocities"].push_back(vec(t.velocities[i]));
-        json["accelerations"].push_back(vec(t.accelerations[i]));
+        if (i) out += ',';
+        putNumber(out, t.times[i]);
     }
-    json["units"] = {{"time", "s"}, {"position", "rad"}, {"velocity", "rad/s"}, {"acceleration", "rad/s^2"}};
-    json["method"] = t.method;
-    json["source"] = {{"path", info.source}, {"planner", info.planner}, {"seed", info.seed}, {"limits", info.limits}};
-    writeFileAtomically(file, dumpJson(json, 1) + "\n");
+    out += ']';
+    putRows(out, "positions", t.positions);
+    putRows(out, "velocities", t.velocities);
+    putRows(out, "accelerations", t.accelerations);
+    const nlohmann::json units = {{"time", "s"}, {"position", "rad"}, {"velocity", "rad/s"}, {"acceleration", "rad/s^2"}};
+    const nlohmann::json source = {{"path", info.source}, {"planner", info.planner}, {"seed", info.seed}, {"limits", info.limits}};
+    out += ",\n \"units\": " + dumpJson(units) + ",\n \"method\": " + dumpJson(t.method) + ",\n \"source\": " + dumpJson(source) + "\n}\n";
+    writeFileAtomically(file, out);
 }
 
 Trajectory readTrajectoryJson(const std::string& file)
 {
     Trajectory t;
-    try {
-        const auto json = readJsonFile(file);
-        t.jointNames = json.at("joint_names").get<std::vector<std::string>>();
-        t.times = json.at("time_from_start").get<std::vector<double>>();
-        t.method = json.value("method", "");
-        auto rows = [&](const char* key, std::vector<Eigen::VectorXd>& out) {
-            for (const auto& row : json.at(key)) {
-                const auto v = row.get<std::vector<double>>();
-                if (v.size() != t.jointNames.size()) throw InputError(file, 0, key, "a row of the wrong size");
-                out.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size())));
-            }
-            if (out.size() != t.times.size()) throw InputError(file, 0, key, "one row per time is needed");
-        };
-        rows("positions", t.positions);
-        rows("velocities", t.velocities);
-        rows("accelerations", t.accelerations);
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError(file, 0, "", std::string("not a trajectory file: ") + e.what());
-    }
+    const auto json = readJsonFile(file);
+    const JsonFields fields(file);
+    if (!json.is_object()) fields.fail("", "a trajectory file is a JSON object (joint_names, time_from_start, positions, ...)");
+    t.jointNames = fields.names(fields.require(json, "joint_names", ""), "joint_names", size_t(limits::kMaxJoints));
+    if (t.jointNames.empty()) fields.fail("joint_names", "no joints");
+    const nlohmann::json& times = fields.array(fields.require(json, "time_from_start", ""), "time_from_start", size_t(limits::kMaxTrajectorySamples));
+    t.times.reserve(times.size());
+    for (size_t i = 0; i < times.size(); ++i) t.times.push_back(fields.number(times[i], "time_from_start[" + std::to_string(i) + "]"));
+    if (json.contains("method")) t.method = fields.text(json["method"], "method");
+    auto rows = [&](const char* key, std::vector<Eigen::VectorXd>& out) {
+        const nlohmann::json& list = fields.array(fields.require(json, key, ""), key, times.size());
+        if (list.size() != times.size()) fields.fail(key, "one row per time is needed (" + std::to_string(times.size()) + ")");
+        out.reserve(list.size());
+        for (size_t i = 0; i < list.size(); ++i)
+            out.push_back(fields.vector(list[i], std::string(key) + "[" + std::to_string(i) + "]", t.jointNames.size()));
+    };
+    rows("positions", t.positions);
+    rows("velocities", t.velocities);
+    rows("accelerations", t.accelerations);
     checkTrajectory(t, file);
     return t;
 }
+
 
 void writeTrajectoryCsv(const std::string& file, const Trajectory& t, bool derivatives)
 {
@@ -219,36 +253,93 @@ Trajectory readRosJointTrajectoryYaml(const std::string& file)
     return t;
 }
 
+std::vector<int> urArmJoints(const Trajectory& t, const std::string& arm)
+{
+    static const char* const kUrJoints[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                            "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+    const size_t slash = arm.find('/');
+    const std::string robot = arm.substr(0, slash), prefix = slash == std::string::npos ? std::string() : arm.substr(slash + 1);
+    const std::vector<int> all = jointsOf(t, robot);
+    // the arms: a prefix before shoulder_pan_joint whose five other joints follow
+    std::vector<std::pair<std::string, std::vector<int>>> arms;
+    for (int j : all) {
+        const std::string local = t.jointNames[size_t(j)].substr(robot.size() + 1);
+        const std::string end = kUrJoints[0];
+        if (local.size() < end.size() || local.compare(local.size() - end.size(), end.size(), end) != 0) continue;
+        const std::string armPrefix = local.substr(0, local.size() - end.size());
+        std::vector<int> joints;
+        for (const char* name : kUrJoints)
+            for (int k : all)
+                if (t.jointNames[size_t(k)] == robot + "/" + armPrefix + name) joints.push_back(k);
+        if (joints.size() == 6) arms.emplace_back(armPrefix, joints);
+    }
+    std::string choices;
+    for (const auto& [p, joints] : arms) choices += (choices.empty() ? "" : ", ") + (p.empty() ? robot : robot + "/" + p);
+    for (const auto& [p, joints] : arms)
+        if (slash != std::string::npos ? p == prefix : arms.size() == 1) return joints;
+    if (arms.empty())
+        throw InputError("", 0, "--arm", "robot '" + robot + "' has no UR arm (joints shoulder_pan_joint ... wrist_3_joint)");
+    throw InputError("", 0, "--arm", "'" + arm + "' names " + (slash == std::string::npos ? "a robot with " + std::to_string(arms.size()) + " UR arms" : "no UR arm") +
+                                         ": --arm " + choices);
+}
+
+namespace {
+
+/// Text from a path file made safe for a URScript comment: one line, printable.
+std::string commentText(const std::string& text)
+{
+    std::string out = text;
+    for (char& c : out)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+    return out;
+}
+
+/// A URScript identifier from a robot or arm name: letters, digits and underscores.
+std::string identifier(const std::string& name)
+{
+    std::string out = name;
+    for (char& c : out)
+        if (!std::isalnum(static_cast<unsigned char>(c)) || static_cast<unsigned char>(c) > 0x7f) c = '_';
+    return out;
+}
+
+}  // namespace
+
 void writeUrScript(const std::string& file, const Trajectory& t, const std::string& robot, const ExportInfo& info,
                    const UrScriptOptions& options)
 {
-    const std::vector<int> joints = jointsOf(t, robot);
-    if (joints.size() != 6) throw InputError("", 0, "--arm", "a UR arm has 6 joints; '" + robot + "' has " + std::to_string(joints.size()));
+    const std::vector<int> joints = urArmJoints(t, robot);
     if (options.lookahead < 0.03 || options.lookahead > 0.2) throw InputError("", 0, "--lookahead", "must be in [0.03, 0.2] s");
     if (options.gain < 100 || options.gain > 2000) throw InputError("", 0, "--gain", "must be in [100, 2000]");
+    if (!(options.speed > 0) || !(options.acceleration > 0)) throw InputError("", 0, "--vel-scale", "movej needs a positive speed and acceleration");
     const double period = t.times.size() > 1 ? t.times[1] - t.times[0] : 0.008;
+    const std::vector<Eigen::VectorXd>& moves = options.servo || options.targets.empty() ? t.positions : options.targets;
     std::ostringstream out;
     out << std::setprecision(10);
-    out << "# Sinergia " << (options.servo ? "servoj" : "movej") << " program for arm '" << robot << "'\n"
-        << "# source: " << info.source << "\n# planner: " << info.planner << ", seed " << info.seed << "\n# limits: " << info.limits
-        << "\n# timing: " << t.method << "; " << t.times.size() << " samples, " << t.duration() << " s\n";
-    out << "def sinergia_" << robot << "():\n";
-    auto q = [&](size_t i) {
+    out << "# Sinergia " << (options.servo ? "servoj" : "movej") << " program for arm '" << commentText(robot) << "'\n"
+        << "# source: " << commentText(info.source) << "\n# planner: " << commentText(info.planner) << ", seed " << commentText(info.seed)
+        << "\n# limits: " << commentText(info.limits) << "\n# timing: " << commentText(t.method) << "; " << t.times.size() << " samples, "
+        << t.duration() << " s\n";
+    const std::string name = "sinergia_" + identifier(robot);
+    out << "def " << name << "():\n";
+    auto q = [&](const Eigen::VectorXd& row) {
         std::ostringstream l;
         l << std::setprecision(10) << '[';
-        for (size_t k = 0; k < joints.size(); ++k) l << (k ? ", " : "") << t.positions[i][joints[k]];
+        for (size_t k = 0; k < joints.size(); ++k) l << (k ? ", " : "") << row[joints[k]];
         return l.str() + "]";
     };
-    out << "  # move to the start first, slowly\n  movej(" << q(0) << ", a=0.5, v=0.3)\n";
+    out << "  # move to the start first, slowly\n  movej(" << q(moves.front()) << ", a=0.5, v=0.3)\n";
     if (options.servo) {
         for (size_t i = 1; i < t.times.size(); ++i)
-            out << "  servoj(" << q(i) << ", 0, 0, " << period << ", " << options.lookahead << ", " << options.gain << ")\n";
+            out << "  servoj(" << q(t.positions[i]) << ", 0, 0, " << period << ", " << options.lookahead << ", " << options.gain << ")\n";
         out << "  stopj(2.0)\n";
     } else {
-        for (size_t i = 1; i < t.times.size(); ++i)
-            out << "  movej(" << q(i) << ", a=1.0, v=0.5, r=" << (i + 1 == t.times.size() ? 0.0 : options.blend) << ")\n";
+        // one move per target at the arm's limits, blended except at the end
+        for (size_t i = 1; i < moves.size(); ++i)
+            out << "  movej(" << q(moves[i]) << ", a=" << options.acceleration << ", v=" << options.speed
+                << ", r=" << (i + 1 == moves.size() ? 0.0 : options.blend) << ")\n";
     }
-    out << "end\nsinergia_" << robot << "()\n";
+    out << "end\n" << name << "()\n";
     writeFileAtomically(file, out.str());
 }
 

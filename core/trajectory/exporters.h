@@ -41,8 +41,18 @@ struct UrScriptOptions {
     bool servo = true;
     double lookahead = 0.1;  ///< servoj lookahead_time [s], 0.03..0.2
     double gain = 300.0;     ///< servoj gain, 100..2000
-    double blend = 0.01;     ///< movej blend radius [m]
+    double blend = 0.01;     ///< movej blend radius [m]; under half the tool's travel between targets (the UR manual)
+    /// movej: the joint speed [rad/s] and acceleration [rad/s^2] of every move (the arm's
+    /// slowest limit, scaled), and the targets: the path's waypoints (empty: the samples)
+    double speed = 0.5, acceleration = 1.0;
+    std::vector<Eigen::VectorXd> targets;
 };
+
+/// The six joints of a UR arm in `trajectory`, in the order URScript takes them: `arm` is a
+/// robot (its joints ending in shoulder_pan_joint ... wrist_3_joint: a robot with a hand drives
+/// its arm) or ROBOT/PREFIX for a robot with two arms (`mobile/left_`).
+/// @throws InputError naming --arm when there is not exactly one such arm, listing the choices.
+std::vector<int> urArmJoints(const Trajectory& trajectory, const std::string& arm);
 void writeUrScript(const std::string& file, const Trajectory& trajectory, const std::string& robot, const ExportInfo& info,
                    const UrScriptOptions& options = {});
 

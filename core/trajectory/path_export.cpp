@@ -2,12 +2,18 @@
 
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
+
+#include <algorithm>
+#include <limits>
 #include "core/planning/path_validator.h"
 #include "core/scene/scene.h"
 #include "core/trajectory/scene_limits.h"
 #include "core/trajectory/time_optimal.h"
 
 namespace sinergia::trajectory {
+namespace {
+constexpr double kLimitTolerance = 1e-6;  ///< [rad] past a limit that is rounding, as the scene reader's
+}
 
 nlohmann::json exportPath(const planning::PathFile& file, const scene::Scene* scenePtr, const std::string& source,
                           const std::string& out, const PathExportOptions& options)
@@ -35,18 +41,58 @@ nlohmann::json exportPath(const planning::PathFile& file, const scene::Scene* sc
     if (format == "urscript" && options.arm.empty())
         throw InputError("", 0, "arm", "URScript is per arm: name the robot (e.g. --arm left)");
     const JointLimits limits = sceneJointLimits(scene, options.velocityScale, options.acceleration, options.accelerationScale);
-    // time-optimal along the blended path (trapezoids when it cannot), or trapezoids on request
-    const Trajectory t = options.timeOptimal ? timeParameterise(file.path, limits, options.period, options.maxDeviation)
-                                             : timeWithTrapezoids(file.path, limits, options.period);
+    // a waypoint outside the limits is not moved into them without a word (validate refuses it too)
+    for (size_t w = 0; w < file.path.waypoints.size(); ++w)
+        for (Eigen::Index j = 0; j < limits.lower.size(); ++j) {
+            const double q = file.path.waypoints[w][j];
+            if (q < limits.lower[j] - kLimitTolerance || q > limits.upper[j] + kLimitTolerance)
+                throw InputError(source, 0, "waypoints[" + std::to_string(w) + "]",
+                                 "joint '" + scene.jointNames()[size_t(j)] + "' = " + formatNumber(q) + " is outside its limits [" +
+                                     formatNumber(limits.lower[j]) + ", " + formatNumber(limits.upper[j]) + "]");
+        }
+    std::vector<std::string> defaulted;  // joints whose URDF gives no velocity limit: 1 rad/s
+    for (Eigen::Index j = 0; j < scene.velocityLimits().size(); ++j)
+        if (!(scene.velocityLimits()[j] > 0)) defaulted.push_back(scene.jointNames()[size_t(j)]);
+    const std::string taskName = file.metadata.value("task", std::string());
+    const scene::TaskDefinition* task = taskName.empty() ? nullptr : scene.task(taskName);
+    if (!taskName.empty() && !task) throw InputError(source, 0, "metadata.task", "names task '" + taskName + "', which the scene has not");
+
+    // time-optimal along the blended path, or trapezoids on request; trapezoids too when they
+    // are faster (the integration keeps a margin under the limits) or the blends cannot be timed
+    Trajectory t = timeWithTrapezoids(file.path, limits, options.period);
+    if (options.timeOptimal) {
+        Trajectory optimal = timeParameterise(file.path, limits, options.period, options.maxDeviation);
+        if (optimal.duration() <= t.duration()) t = std::move(optimal);
+        else t.method += " (faster here than the time-optimal timing through blends, " + formatNumber(optimal.duration()) + " s)";
+    }
 
     // the samples stay on the path: check them at the scene's resolution
     planning::JointPath sampled;
     sampled.jointNames = t.jointNames;
     sampled.waypoints = t.positions;
-    const std::string taskName = file.metadata.value("task", std::string());
-    const scene::TaskDefinition* task = taskName.empty() ? nullptr : scene.task(taskName);
     const collision::CollisionWorld world(task ? scene.forTask(*task) : scene.shared_from_this());
     const planning::PathValidation validation = planning::validatePath(world, sampled, scene.motionResolution());
+    nlohmann::json report = {{"out", out},
+                             {"format", format},
+                             {"samples", t.times.size()},
+                             {"duration_s", t.duration()},
+                             {"period_s", options.period},
+                             {"method", t.method},
+                             {"velocity_limit_ratio", velocityLimitRatio(t, limits)},
+                             {"acceleration_limit_ratio", accelerationLimitRatio(t, limits)},
+                             {"collision_free", validation.valid},
+                             {"default_velocity_limit_joints", defaulted},
+                             {"status", status},
+                             {"timed", true},
+                             {"written", validation.valid}};
+    if (!validation.valid) {
+        // a controller file that collides is not written
+        const size_t sample = size_t(std::max(0, validation.firstInvalidSegment));
+        report["collision"] = {{"sample", sample},
+                               {"time_s", sample < t.times.size() ? t.times[sample] : t.duration()},
+                               {"reason", validation.reason}};
+        return report;
+    }
 
     ExportInfo info;
     info.source = source;
@@ -57,18 +103,19 @@ nlohmann::json exportPath(const planning::PathFile& file, const scene::Scene* sc
     if (format == "json") writeTrajectoryJson(out, t, info);
     else if (format == "csv") writeTrajectoryCsv(out, t, options.derivatives);
     else if (format == "ros-yaml") writeRosJointTrajectoryYaml(out, t, options.arm);
-    else writeUrScript(out, t, options.arm, info, options.urscript);
-    return {{"out", out},
-            {"format", format},
-            {"samples", t.times.size()},
-            {"duration_s", t.duration()},
-            {"period_s", options.period},
-            {"method", t.method},
-            {"velocity_limit_ratio", velocityLimitRatio(t, limits)},
-            {"acceleration_limit_ratio", accelerationLimitRatio(t, limits)},
-            {"collision_free", validation.valid},
-            {"status", status},
-            {"timed", true}};
+    else {
+        // movej: the path's waypoints, at the arm's slowest scaled limits
+        UrScriptOptions script = options.urscript;
+        const std::vector<int> arm = urArmJoints(t, options.arm);
+        script.speed = script.acceleration = std::numeric_limits<double>::infinity();
+        for (int j : arm) {
+            script.speed = std::min(script.speed, limits.velocity[j]);
+            script.acceleration = std::min(script.acceleration, limits.acceleration[j]);
+        }
+        script.targets = cleanPath(file.path, limits).waypoints;
+        writeUrScript(out, t, options.arm, info, script);
+    }
+    return report;
 }
 
 }  // namespace sinergia::trajectory

@@ -28,13 +28,14 @@ struct PathExportOptions {
     UrScriptOptions urscript;
 };
 
-/// Exports a path file: untimed (json, csv) as planned, or cleaned, timed under the scene's
-/// limits, resampled at the period, checked for collisions (in the task's scene when the path
-/// names a task) and written atomically. Shared by `sinergia-cli export` and the workbench.
+/// Exports a path file: untimed (json, csv) as planned, or timed under the scene's limits (the
+/// faster of the time-optimal timing and trapezoids), resampled at the period, checked for
+/// collisions (in the task's scene when the path names a task) and written atomically; a timed
+/// trajectory whose samples collide is not written. Shared by `sinergia-cli export` and the workbench.
 /// @returns the report `sinergia-cli export` prints (out, format, samples, duration_s, method,
-///          limit ratios, collision_free, ...).
+///          limit ratios, collision_free, written, collision, default_velocity_limit_joints, ...).
 /// @throws InputError for an unknown format, an approximate path without allowApproximate, a
-///         path of other joints than the scene's, a timed export without a scene, or a URScript export without an arm.
+///         path of other joints than the scene's or outside their limits, a task the scene has not, a timed export without a scene, or a URScript export without an arm.
 /// @param scene the scene the path was planned in (may be null for untimed exports)
 nlohmann::json exportPath(const planning::PathFile& file, const scene::Scene* scene, const std::string& source,
                           const std::string& out, const PathExportOptions& options);

@@ -124,9 +124,11 @@ Trajectory timeOptimal(const planning::JointPath& input, const JointLimits& limi
                  (stretches.size() > 1 ? ", rest at " + std::to_string(stretches.size() - 1) + " reversal(s)" : std::string()) + ")";
     double total = 0.0;
     for (const TimedPiece& piece : pieces) total += piece.duration();
+    size_t current = 0;  // the samples come in time order: each finds its piece from the last one's
+    double begin = 0.0;  // of the current piece
     sampleEvery(out, total, period, [&](double t, Eigen::VectorXd& q, Eigen::VectorXd& v, Eigen::VectorXd& a) {
-        double begin = 0.0;
-        for (const TimedPiece& piece : pieces) {
+        for (; current < pieces.size(); ++current) {
+            const TimedPiece& piece = pieces[current];
             if (t > begin + piece.duration()) {
                 begin += piece.duration();
                 continue;

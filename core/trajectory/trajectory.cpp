@@ -136,8 +136,10 @@ Trajectory timeWithTrapezoids(const planning::JointPath& input, const JointLimit
     out.jointNames = path.jointNames;
     out.method = "synchronised trapezoidal profiles, rest at every waypoint";
     const Eigen::VectorXd& end = path.waypoints.back();
+    size_t current = 0;  // the samples come in time order: each finds its segment from the last one's
     sampleEvery(out, clock, period, [&](double t, Eigen::VectorXd& q, Eigen::VectorXd& v, Eigen::VectorXd& a) {
-        for (const auto& seg : segments) {
+        for (; current < segments.size(); ++current) {
+            const Segment& seg = segments[current];
             if (t > seg.begin + seg.profile.duration) continue;
             double s, ds, dds;
             seg.profile.at(t - seg.begin, s, ds, dds);
@@ -155,9 +157,13 @@ Trajectory timeWithTrapezoids(const planning::JointPath& input, const JointLimit
 
 void sampleEvery(Trajectory& out, double total, double period, const TimedState& state)
 {
-    if (!(total / period <= double(limits::kMaxTrajectorySamples)))
-        throw InputError("", 0, "--period", "the trajectory would have more than " + std::to_string(limits::kMaxTrajectorySamples) +
-                                                " samples (the limit): give a longer period");
+    const double joints = double(std::max<size_t>(1, out.jointNames.size()));
+    if (!((total / period + 2.0) * joints <= double(limits::kMaxTrajectoryValues)))
+        throw InputError("", 0, "--period",
+                         "the trajectory would have " + formatNumber(std::ceil(total / period) + 1) + " samples of " +
+                             std::to_string(out.jointNames.size()) + " joints, more than the limit of " +
+                             std::to_string(limits::kMaxTrajectoryValues) + " values (" + formatNumber(total) +
+                             " s): give a longer --period, or larger --vel-scale/--acc-scale");
     auto sample = [&](double t) {
         Eigen::VectorXd q, v, a;
         state(t, q, v, a);
@@ -166,7 +172,14 @@ void sampleEvery(Trajectory& out, double total, double period, const TimedState&
         out.velocities.push_back(std::move(v));
         out.accelerations.push_back(std::move(a));
     };
-    const long long steps = total > 0 ? static_cast<long long>(std::ceil(total / period - 1e-9)) : 0;
+    long long steps = total > 0 ? static_cast<long long>(std::ceil(total / period - 1e-9)) : 0;
+    // no last step shorter than a trajectory's shortest period (1e-4 s): the last regular sample
+    // gives way to the end, whose step is then up to a period longer
+    if (steps > 1 && total - double(steps - 1) * period < limits::kMinTrajectoryPeriod) --steps;
+    out.times.reserve(size_t(steps) + 1);
+    out.positions.reserve(size_t(steps) + 1);
+    out.velocities.reserve(size_t(steps) + 1);
+    out.accelerations.reserve(size_t(steps) + 1);
     for (long long k = 0; k < steps; ++k) sample(double(k) * period);
     sample(total > 0 ? std::max(total, steps > 0 ? out.times.back() + 1e-9 : 0.0) : 0.0);
     // at rest at both ends

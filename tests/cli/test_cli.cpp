@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -334,19 +335,61 @@ TEST(CliExport, TimedTrajectories)
         EXPECT_LE(run.json()["acceleration_limit_ratio"].get<double>(), 1.0 + 1e-9);
         EXPECT_TRUE(run.json()["collision_free"].get<bool>());
     }
-    // time-optimal by default, no slower than the trapezoids (beyond its 1% planning margin)
+    // the default is never slower than the trapezoids: on a path of one or two straight segments
+    // they are the time-optimal timing itself (the integration keeps a 1% margin), and win
     CliRun optimal = runCli("export " + dir + "/p.json --format json --period 0.008 --out " + dir + "/o.json");
     CliRun trapezoid = runCli("export " + dir + "/p.json --format json --period 0.008 --method trapezoid --out " + dir + "/z.json");
     ASSERT_EQ(optimal.exitCode, 0) << optimal.err;
     ASSERT_EQ(trapezoid.exitCode, 0) << trapezoid.err;
-    EXPECT_EQ(optimal.json()["method"].get<std::string>(), "time-optimal (blend 0.05 rad)");
     EXPECT_EQ(trapezoid.json()["method"].get<std::string>(), "synchronised trapezoidal profiles, rest at every waypoint");
-    EXPECT_LE(optimal.json()["duration_s"].get<double>(), trapezoid.json()["duration_s"].get<double>() / 0.99 + 0.01);
-    CliRun wide = runCli("export " + dir + "/p.json --format json --period 0.008 --max-deviation 0.2 --out " + dir + "/w.json");
+    EXPECT_LE(optimal.json()["duration_s"].get<double>(), trapezoid.json()["duration_s"].get<double>());
+    // which of the two it took, it says
+    const std::string chosen = optimal.json()["method"].get<std::string>();
+    EXPECT_TRUE(chosen == "time-optimal (blend 0.05 rad)" ||
+                chosen.rfind("synchronised trapezoidal profiles, rest at every waypoint (faster here than the time-optimal", 0) == 0)
+        << chosen;
+    // through gentle turns the blends win: a path along a quarter circle of the right shoulder
+    {
+        std::ifstream planned(dir + "/p.json");
+        nlohmann::json arc = nlohmann::json::parse(planned);
+        const std::vector<double> home = arc["waypoints"][0];
+        arc["waypoints"] = nlohmann::json::array();
+        for (int k = 0; k <= 12; ++k) {
+            std::vector<double> q = home;
+            q[6] += 0.6 * std::sin(k * M_PI / 24);
+            q[7] += 0.6 * (1 - std::cos(k * M_PI / 24)) * -1;
+            arc["waypoints"].push_back(q);
+        }
+        std::ofstream(dir + "/arc.json") << arc.dump();
+    }
+    CliRun wide = runCli("export " + dir + "/arc.json --format json --period 0.008 --max-deviation 0.2 --out " + dir + "/w.json");
+    CliRun stops = runCli("export " + dir + "/arc.json --format json --period 0.008 --method trapezoid --out " + dir + "/ws.json");
     ASSERT_EQ(wide.exitCode, 0) << wide.err;
+    ASSERT_EQ(stops.exitCode, 0) << stops.err;
     EXPECT_EQ(wide.json()["method"].get<std::string>(), "time-optimal (blend 0.2 rad)");
+    EXPECT_LT(wide.json()["duration_s"].get<double>(), 0.8 * stops.json()["duration_s"].get<double>());
     EXPECT_EQ(runCli("export " + dir + "/p.json --format json --period 0.008 --method fastest --out " + dir + "/x.json").exitCode, 2);
     EXPECT_EQ(runCli("export " + dir + "/p.json --format json --period 0.008 --max-deviation 0 --out " + dir + "/x.json").exitCode, 2);
+    // a trajectory that collides is not written; one outside the limits is refused
+    {
+        std::ifstream planned(dir + "/p.json");
+        nlohmann::json into = nlohmann::json::parse(planned), outside = into;
+        std::vector<double> down = into["waypoints"][0];
+        down[2] = -2.0;  // the left elbow opened: the hand goes into the table
+        into["waypoints"] = {into["waypoints"][0], down};
+        std::ofstream(dir + "/into.json") << into.dump();
+        CliRun hit = runCli("export " + dir + "/into.json --format csv --period 0.008 --out " + dir + "/into.csv");
+        EXPECT_EQ(hit.exitCode, 1) << hit.err;
+        EXPECT_FALSE(hit.json()["written"].get<bool>());
+        EXPECT_NE(hit.err.find("not written"), std::string::npos) << hit.err;
+        EXPECT_FALSE(std::filesystem::exists(dir + "/into.csv"));
+        outside["waypoints"][1][0] = 3.5;
+        std::ofstream(dir + "/outside.json") << outside.dump();
+        CliRun refused = runCli("export " + dir + "/outside.json --format csv --period 0.008 --out " + dir + "/outside.csv");
+        EXPECT_EQ(refused.exitCode, 2);
+        EXPECT_NE(refused.err.find("'waypoints[1]': joint 'left/shoulder_pan_joint' = 3.5 is outside its limits"), std::string::npos)
+            << refused.err;
+    }
     CliRun script = runCli("export " + dir + "/p.json --format urscript --arm right --out " + dir + "/right.script");
     ASSERT_EQ(script.exitCode, 0) << script.err;
     std::ifstream in(dir + "/right.script");

@@ -53,6 +53,30 @@ TEST(ExecutionCheck, PlannedPathIsCleanStraightLineHitsTheBox)
         EXPECT_GT(c.time, 0.0);
     }
     EXPECT_TRUE(box);
+
+    // the same straight motion as two samples a second apart: replayed over its second, what
+    // happens between the samples is seen, and so is its speed between them
+    trajectory::Trajectory sparse;
+    sparse.jointNames = scene->jointNames();
+    sparse.times = {0.0, 10.0};
+    sparse.positions = straight.waypoints;
+    sparse.velocities = sparse.accelerations = {Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};
+    const ExecutionReport between = checkExecution(world, sparse);
+    EXPECT_FALSE(between.contacts.empty()) << "the motion between two samples goes through the box";
+    EXPECT_NEAR(between.simulatedSeconds, 10.0 + ExecutionOptions().settleSeconds, 1e-9);
+    EXPECT_GT(between.peakVelocity, 0.0) << "between the samples it moves, whatever their stated velocities";
+    EXPECT_TRUE(between.overVelocity.empty()) << "slowly";
+    sparse.times = {0.0, 0.01};
+    const ExecutionReport fast = checkExecution(world, sparse);
+    ASSERT_FALSE(fast.overVelocity.empty()) << "over its limits in 10 ms";
+    EXPECT_FALSE(fast.clean());
+    // a position outside the limits
+    sparse.times = {0.0, 10.0};
+    sparse.positions.back()[5] = scene->upperLimits()[5] + 0.1;
+    const ExecutionReport outside = checkExecution(world, sparse);
+    ASSERT_EQ(outside.outsideLimits.size(), 1u);
+    EXPECT_EQ(outside.outsideLimits.front().joint, scene->jointNames()[5]);
+    EXPECT_FALSE(outside.clean());
 }
 
 // Pushing a hand down through the table is flagged; resting objects stay where they are.

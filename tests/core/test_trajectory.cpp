@@ -1,6 +1,7 @@
 // Timing paths for controllers and the exports.
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/scene/scene_loader.h"
 #include "core/synergy/subspace.h"
 #include "core/trajectory/exporters.h"
@@ -30,8 +31,10 @@ void expectWellTimed(const Trajectory& t, const planning::JointPath& p, const Jo
     ASSERT_GE(t.times.size(), 2u);
     EXPECT_DOUBLE_EQ(t.times.front(), 0.0);
     for (size_t i = 1; i < t.times.size(); ++i) {
-        EXPECT_GT(t.times[i], t.times[i - 1]) << i;
-        EXPECT_LE(t.times[i] - t.times[i - 1], period + 1e-12);
+        // every step a period but the last, which is no shorter than a trajectory's shortest
+        // period and at most that much longer than one
+        EXPECT_GE(t.times[i] - t.times[i - 1], limits::kMinTrajectoryPeriod * (1 - 1e-9)) << i;
+        EXPECT_LE(t.times[i] - t.times[i - 1], period + (i + 1 == t.times.size() ? limits::kMinTrajectoryPeriod : 1e-12)) << i;
     }
     EXPECT_LE(velocityLimitRatio(t, l), 1.0 + 1e-9);
     EXPECT_LE(accelerationLimitRatio(t, l), 1.0 + 1e-9);
@@ -98,19 +101,22 @@ TEST(Exporters, RoundTrips)
 // URScript: a movej to the start, then one servoj per sample with the arm's 6 joints and the period.
 TEST(Exporters, UrScriptStructure)
 {
+    const std::vector<std::string> ur = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
     planning::JointPath twoArms;
     for (const char* robot : {"left", "right"})
-        for (int j = 0; j < 6; ++j) twoArms.jointNames.push_back(std::string(robot) + "/j" + std::to_string(j));
+        for (const std::string& joint : ur) twoArms.jointNames.push_back(std::string(robot) + "/" + joint);
     twoArms.waypoints = {Eigen::VectorXd::Zero(12), Eigen::VectorXd::LinSpaced(12, 0.1, 1.2)};
     const JointLimits l = limits(12);
     const Trajectory t = timeWithTrapezoids(twoArms, l, 0.008);
-    writeUrScript(test::scratchFile("right.script"), t, "right", {"p.json", "RRTConnect", "1", "test"});
+    // text from the path file stays in its comment line
+    writeUrScript(test::scratchFile("right.script"), t, "right", {"p.json", "RRTConnect\nmovej([0,0,0,0,0,0])", "1", "test"});
     std::ifstream in(test::scratchFile("right.script"));
     std::string line;
     int servos = 0, movejBeforeServo = 0;
     const std::regex servo(R"(^  servoj\(\[([^\]]*)\], 0, 0, 0\.008, 0\.1, 300\)$)");
     while (std::getline(in, line)) {
         std::smatch m;
+        EXPECT_NE(line.rfind("movej([0,0,0,0,0,0])", 0), 0u) << "a line of the path file's text";
         if (line.rfind("  movej(", 0) == 0 && servos == 0) ++movejBeforeServo;
         if (line.find("servoj") == std::string::npos || line[0] == '#') continue;
         ASSERT_TRUE(std::regex_match(line, m, servo)) << line;
@@ -128,6 +134,30 @@ TEST(Exporters, UrScriptStructure)
     EXPECT_EQ(movejBeforeServo, 1);
     EXPECT_THROW(writeUrScript(test::scratchFile("x.script"), timeWithTrapezoids(path({{0, 0}, {1, 1}}), limits(2), 0.008), "arm", {}),
                  InputError) << "not a 6-joint arm";
+    // the arm of a robot with a hand, and each arm of a robot with two, by ROBOT/PREFIX
+    Trajectory hand;
+    for (const std::string& joint : ur) hand.jointNames.push_back("right-hand/" + joint);
+    hand.jointNames.push_back("right-hand/joint_0.0");
+    hand.jointNames.insert(hand.jointNames.begin(), "right-hand/joint_15.0");
+    EXPECT_EQ(urArmJoints(hand, "right-hand"), (std::vector<int>{1, 2, 3, 4, 5, 6}));
+    Trajectory mobile;
+    mobile.jointNames = {"mobile/base_x"};
+    for (const char* side : {"left_", "right_"})
+        for (const std::string& joint : ur) mobile.jointNames.push_back(std::string("mobile/") + side + joint);
+    EXPECT_EQ(urArmJoints(mobile, "mobile/right_"), (std::vector<int>{7, 8, 9, 10, 11, 12}));
+    try {
+        urArmJoints(mobile, "mobile");
+        ADD_FAILURE() << "two arms, none chosen";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("--arm mobile/left_, mobile/right_"), std::string::npos) << e.what();
+    }
+    // a robot name that is not an identifier becomes one
+    Trajectory dashed = t;
+    for (auto& name : dashed.jointNames) name = "ur-5." + name;
+    writeUrScript(test::scratchFile("dashed.script"), dashed, "ur-5.right", {});
+    std::ifstream script(test::scratchFile("dashed.script"));
+    const std::string text((std::istreambuf_iterator<char>(script)), {});
+    EXPECT_NE(text.find("\ndef sinergia_ur_5_right():\n"), std::string::npos) << text.substr(0, 400);
 }
 
 }  // namespace

@@ -125,6 +125,10 @@ void pathCases(Corpus& c)
     const std::vector<std::pair<std::string, std::function<void(Json&)>>> mutations = {
         {"metadata-array", [](Json& j) { j["metadata"] = Json::array(); }},
         {"metadata-scene-number", [](Json& j) { j["metadata"]["scene"] = 3; }},
+        {"metadata-status-number", [](Json& j) { j["metadata"]["status"] = 3; }},
+        {"metadata-task-number", [](Json& j) { j["metadata"]["task"] = 7; }},
+        {"metadata-planner-object", [](Json& j) { j["metadata"]["planner"] = Json::object(); }},
+        {"waypoints-empty", [](Json& j) { j["waypoints"] = Json::array(); }},
         {"names-numbers", [](Json& j) { j["joint_names"] = {1, 2, 3, 4, 5, 6}; }},
         {"names-duplicate", [](Json& j) { j["joint_names"][1] = j["joint_names"][0]; }},
         {"names-missing", [](Json& j) { j.erase("joint_names"); }},
