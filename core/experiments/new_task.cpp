@@ -12,7 +12,7 @@ planning::TaskPlanResult planWith(const collision::CollisionWorld& world, const 
                         int& kept, const StopToken& stop)
 {
     const planning::SynergySpace space(world.scene(), basis);
-    const planning::TaskQuerySet queries = planning::sampleTaskQueries(world, task, &space.box(), request.queries);
+    const planning::TaskQuerySet queries = planning::sampleTaskQueries(world, task, &space.box(), request.queries, stop);
     kept = queries.kept;
     if (queries.queries.empty()) {
         planning::TaskPlanResult none;

@@ -234,7 +234,7 @@ void planTaskQueries(PlanOutcome& out, const scene::Scene& scene, const planning
     planning::TaskQueryOptions options = query.queries;
     options.seed = query.plan.seed;
     const synergy::SubspaceBox* box = subspace ? &subspace->box() : chooser ? &chooser->box() : nullptr;
-    planning::TaskQuerySet queries = planning::sampleTaskQueries(world, task, box, options);
+    planning::TaskQuerySet queries = planning::sampleTaskQueries(world, task, box, options, stop);
     if (!subspace)
         for (auto& q : queries.queries) {  // the full space plans from c_s to c_g themselves
             q.startProjected = q.zStart = q.start;

@@ -28,7 +28,7 @@ SceneTaskPlan planSceneTask(const scene::Scene& scene, const std::string& taskNa
     }
     SceneTaskPlan plan;
     plan.spaceKind = space->kind();
-    plan.queries = sampleTaskQueries(world, *task, synergySpace ? &synergySpace->box() : nullptr, queryOptions);
+    plan.queries = sampleTaskQueries(world, *task, synergySpace ? &synergySpace->box() : nullptr, queryOptions, stop);
     if (plan.queries.queries.empty() || stop.stopRequested()) return plan;
     plan.result = planTask(world, *space, registry, plan.queries, request, stop);
     return plan;

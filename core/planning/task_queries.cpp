@@ -55,7 +55,7 @@ std::vector<Candidate> configurations(const scene::Scene& scene, const scene::Ha
 }  // namespace
 
 TaskQuerySet sampleTaskQueries(const collision::CollisionWorld& world, const scene::TaskDefinition& task,
-                               const synergy::SubspaceBox* box, const TaskQueryOptions& options)
+                               const synergy::SubspaceBox* box, const TaskQueryOptions& options, const StopToken& stop)
 {
     if (task.freeMovement) throw InputError("", 0, "--task", "'" + task.name + "' is free movement: it has no goal to plan to");
     if (options.sampled < 1 || options.selected < 1) throw InputError("", 0, "--queries", "need at least one query");
@@ -73,7 +73,7 @@ TaskQuerySet sampleTaskQueries(const collision::CollisionWorld& world, const sce
     TaskQuerySet set;
     std::mt19937 rng(options.seed);
     std::vector<TaskQuery> kept;
-    for (int i = 0; i < options.sampled; ++i) {
+    for (int i = 0; i < options.sampled && !stop.stopRequested(); ++i) {
         ++set.sampled;
         std::array<Eigen::Isometry3d, 2> start, goal;
         for (int h = 0; h < 2; ++h) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/common/stop_token.h"
 #include "core/scene/task_definition.h"
 
 #include <Eigen/Core>
@@ -54,9 +55,10 @@ struct TaskQuerySet {
 /// check its nearest member failed. The `selected` nearest queries are returned.
 /// Without one (full space), the combination nearest the task's named configuration is
 /// taken (its human-like elbow) and the first `selected` valid queries are returned.
-/// Seeded: the same seed gives the same queries.
+/// Seeded: the same seed gives the same queries. A `stop` requested ends the sampling at the
+/// next query (what was kept so far is returned; the caller sees the request).
 /// @throws InputError for a free-movement task (it has no goal) or bad options.
 TaskQuerySet sampleTaskQueries(const collision::CollisionWorld& world, const scene::TaskDefinition& task,
-                               const synergy::SubspaceBox* box, const TaskQueryOptions& options);
+                               const synergy::SubspaceBox* box, const TaskQueryOptions& options, const StopToken& stop = {});
 
 }  // namespace sinergia::planning

@@ -292,8 +292,8 @@ def test_synergy_arguments_are_checked(dual):
     assert partition.locate(dual.configurations["home"]) >= 0
 
 
-def test_ctrl_c_stops_a_plan(single):
-    """SIGINT during a plan raises KeyboardInterrupt soon after, not at the end of the time limit."""
+def _interrupted_after(seconds, call):
+    """Runs call() with SIGINT sent after `seconds`; the seconds it took to raise KeyboardInterrupt."""
     import _thread
     import signal
     import threading
@@ -303,15 +303,25 @@ def test_ctrl_c_stops_a_plan(single):
     # handle it here as an interactive session does
     previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     try:
-        timer = threading.Timer(0.5, _thread.interrupt_main)
+        timer = threading.Timer(seconds, _thread.interrupt_main)
         begin = time.monotonic()
         timer.start()
         with pytest.raises(KeyboardInterrupt):
-            single.plan("start", "goal", planner="RRTstar", time_limit=120)
+            call()
         timer.cancel()
-        assert time.monotonic() - begin < 60
+        return time.monotonic() - begin
     finally:
         signal.signal(signal.SIGINT, previous)
+
+
+def test_ctrl_c_stops_a_plan(single):
+    """SIGINT during a plan raises KeyboardInterrupt soon after, not at the end of the time limit."""
+    assert _interrupted_after(0.5, lambda: single.plan("start", "goal", planner="RRTstar", time_limit=120)) < 60
+
+
+def test_ctrl_c_stops_the_sampling_of_task_queries(dual):
+    """100000 task queries take half a minute to sample: Ctrl-C stops them, not only the planners."""
+    assert _interrupted_after(0.5, lambda: dual.plan_task("assembly", queries=100000, threads=1)) < 10
 
 
 def test_demonstration_basis_plans_a_task(dual):
