@@ -46,7 +46,14 @@ void writeRecordingCsv(const std::string& path, const Recording& recording)
                 << ',' << w.abduction;
         out << '\n';
     }
-    writeFileAtomically(path, out.str());
+    // never a recording its reader refuses (readCsv's size limit)
+    const std::string text = out.str();
+    if (text.size() > limits::kMaxCsvBytes)
+        throw InputError(path, 0, "",
+                         "the recording would be " + std::to_string(text.size() >> 20) + " MiB, more than the " +
+                             std::to_string(limits::kMaxCsvBytes >> 20) + " MiB a recording is read up to (demo map): record fewer "
+                             "operators or executions (in several files), or import a shorter motion");
+    writeFileAtomically(path, text);
 }
 
 Recording readRecordingCsv(const std::string& path)
