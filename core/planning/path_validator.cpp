@@ -53,6 +53,15 @@ PathValidation validatePath(const collision::CollisionWorld& world, const JointP
     for (size_t s = 0; s + 1 < path.waypoints.size(); ++s) {
         const Eigen::VectorXd& a = path.waypoints[s];
         const Eigen::VectorXd& b = path.waypoints[s + 1];
+        // a waypoint outside the limits says so, before its segment is found too long to check
+        for (int i = 0; i < scene.dofCount(); ++i)
+            if (b[i] < scene.lowerLimits()[i] - 1e-9 || b[i] > scene.upperLimits()[i] + 1e-9) {
+                result.firstInvalidSegment = static_cast<int>(s);
+                result.firstInvalidFraction = 1.0;
+                result.reason = "waypoint " + std::to_string(s + 1) + ": joint " + scene.jointNames()[size_t(i)] + " outside its limits";
+                break;
+            }
+        if (!result.reason.empty()) return result;
         const long long steps = motionSteps((b - a).cwiseAbs().maxCoeff(), resolution);
         if (steps > limits::kMaxMotionSteps) {
             // never report a segment free that was not checked at the resolution
