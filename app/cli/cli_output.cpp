@@ -2,9 +2,11 @@
 
 #include "core/common/json_file.h"
 
+#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 namespace sinergia::cli {
@@ -30,6 +32,25 @@ std::string fixed(double v, int precision)
     std::ostringstream t;
     t << std::fixed << std::setprecision(precision) << v;
     return t.str();
+}
+
+std::function<void(int, int)> stderrProgress(std::string what)
+{
+    using Clock = std::chrono::steady_clock;
+    struct State {
+        Clock::time_point begin = Clock::now(), shown = Clock::time_point::min();
+        bool any = false;
+    };
+    auto state = std::make_shared<State>();
+    return [state, what = std::move(what)](int done, int total) {
+        const Clock::time_point now = Clock::now();
+        const bool last = done >= total;
+        if (now - state->begin < std::chrono::seconds(1) && !(last && state->any)) return;
+        if (!last && now - state->shown < std::chrono::milliseconds(250)) return;
+        state->shown = now;
+        state->any = true;
+        std::cerr << "\r" << what << " " << done << "/" << total << (last ? "\n" : "") << std::flush;
+    };
 }
 
 }  // namespace sinergia::cli

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,5 +23,10 @@ nlohmann::json finiteOrNull(double value);
 
 /// `v` in fixed notation with `precision` decimals, for the reports' tables.
 std::string fixed(double v, int precision);
+
+/// Progress of a long loop on stderr (stdout keeps the JSON answer): once the work has lasted a
+/// second, "\r<what> done/total" at most four times a second, and a newline at the end. Quick
+/// work prints nothing.
+std::function<void(int done, int total)> stderrProgress(std::string what);
 
 }  // namespace sinergia::cli

@@ -36,6 +36,7 @@ int runRecord(const std::vector<std::string>& args)
     demos::checkDemonstratorCounts(options, "--executions");
     options.seed = static_cast<std::uint32_t>(cli.integer("seed", 1, 0, limits::kMaxSeed));
     const std::string out = cli.required("out");
+    options.progress = stderrProgress("demo record: executions");
     const demos::Recording recording = demos::recordDemonstrations(*scene, task, options);
     demos::writeRecordingCsv(out, recording);
     printJson({{"task", task.name}, {"operators", options.operators}, {"executions", options.executions},

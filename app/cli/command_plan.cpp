@@ -160,6 +160,7 @@ int runPlan(const std::vector<std::string>& args, const Services& services)
         query.threads = static_cast<int>(cli.integer("threads", 0, 0, limits::kMaxThreads));
         query.queries.sampled = static_cast<int>(cli.integer("queries", 100, 1, limits::kMaxQueries));
         query.queries.selected = static_cast<int>(cli.integer("select", 10, 1, limits::kMaxQueries));
+        query.queries.progress = stderrProgress("plan: task queries sampled");
     } else if (kautham.is_null()) {
         query.start = scene->parseConfiguration(cli.required("start"), "--start");
         query.goal = scene->parseConfiguration(cli.required("goal"), "--goal");

@@ -3,6 +3,7 @@
 #include "core/demos/recording.h"
 #include "core/scene/scene.h"
 
+#include <functional>
 #include <cstdint>
 
 namespace sinergia::demos {
@@ -15,6 +16,8 @@ struct DemonstratorOptions {
     /// The person's arms are the scene's: motions that would put an arm through the table,
     /// the torso, an object or the other arm are drawn again (see DemonstratorBody).
     bool avoidCollisions = true;
+    /// Called after each execution with (executions done, in all); may be empty.
+    std::function<void(int, int)> progress;
 };
 
 /// @throws InputError naming `field` when operators x executions is more than

@@ -74,6 +74,7 @@ TaskQuerySet sampleTaskQueries(const collision::CollisionWorld& world, const sce
     std::mt19937 rng(options.seed);
     std::vector<TaskQuery> kept;
     for (int i = 0; i < options.sampled && !stop.stopRequested(); ++i) {
+        if (options.progress && i > 0) options.progress(i, options.sampled);
         ++set.sampled;
         std::array<Eigen::Isometry3d, 2> start, goal;
         for (int h = 0; h < 2; ++h) {
@@ -146,6 +147,7 @@ TaskQuerySet sampleTaskQueries(const collision::CollisionWorld& world, const sce
         std::stable_sort(kept.begin(), kept.end(), [](const TaskQuery& a, const TaskQuery& b) { return a.distance < b.distance; });
     if (int(kept.size()) > options.selected) kept.resize(size_t(options.selected));
     set.queries = std::move(kept);
+    if (options.progress) options.progress(set.sampled, options.sampled);
     return set;
 }
 

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -22,6 +23,8 @@ struct TaskQueryOptions {
     int selected = 10;   ///< n_c: the ones planned, closest to B_q
     double maxDistance = std::numeric_limits<double>::infinity();  ///< [rad] d(c_s, B_q) + d(c_g, B_q)
     std::uint32_t seed = 1;
+    /// Called after each query drawn with (drawn, N_c); may be empty.
+    std::function<void(int, int)> progress;
 };
 
 /// One task query c = {c_s, c_g} and its projections onto B_q (the configurations
