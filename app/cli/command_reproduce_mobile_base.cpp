@@ -95,7 +95,7 @@ int runReproduceMobileBase(const std::vector<std::string>& args, const Services&
     const experiments::MobileBaseStudyResult r = experiments::runMobileBaseStudy(services.planners, options);
     std::cerr << "\n";
     const nlohmann::json summary = experiments::mobileBaseSummaryJson(r, options);
-    writeFileAtomically((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
+    if (!r.cancelled) writeFileAtomically((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
     synergy::writeSectorPartitionJson((fs::path(out) / "sectors.json").string(), r.partition);
     synergy::writeSectorPartitionJson((fs::path(out) / "training_sectors.json").string(), r.training);
     writeRunsCsv((fs::path(out) / "runs.csv").string(), r);

@@ -288,7 +288,14 @@ nlohmann::json Workbench::toJson() const
     j["runs"] = nlohmann::json::array();
     for (const auto& r : m_runs) j["runs"].push_back(planRunToJson(r));
     j["next_run_id"] = m_nextRunId;
-    j["plan_settings"] = planSettingsToJson(m_planSettings);
+    // the last run's settings may name what this session no longer has (another scene's task, a
+    // basis or grasp goal since replaced): saved without them, so that the session opens again
+    PlanSettings settings = m_planSettings;
+    if (!settings.task.empty() && (!m_scene || !m_scene->task(settings.task))) settings.task.clear();
+    if (!settings.basis.empty() && settings.basis != kMostAlike && !basis(settings.basis)) settings.basis.clear();
+    settings.goals.erase(std::remove_if(settings.goals.begin(), settings.goals.end(), [&](const std::string& g) { return !m_grasps.goal(g); }),
+                         settings.goals.end());
+    j["plan_settings"] = planSettingsToJson(settings);
     return j;
 }
 

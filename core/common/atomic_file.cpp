@@ -85,10 +85,27 @@ void writeAll(int fd, const std::string& path, const std::string& contents)
     }
 }
 
-/// A device, FIFO or socket (/dev/stdout, a pipe) is written in place, never replaced by a file;
-/// a FIFO nobody reads is refused instead of waited on.
-void writeSpecialFile(const std::string& path, const std::string& contents)
+/// The descriptor a name of the process's own streams means (/dev/stdout, /dev/fd/N,
+/// /proc/self/fd/N), or -1: written to directly, whatever it is open on (a file opened for
+/// appending stays appended to, a pipe stays a pipe).
+int ownStream(const std::string& path)
 {
+    if (path == "/dev/stdout") return 1;
+    if (path == "/dev/stderr") return 2;
+    for (const char* prefix : {"/dev/fd/", "/proc/self/fd/"}) {
+        const std::string p = prefix;
+        if (path.size() > p.size() && path.compare(0, p.size(), p) == 0 &&
+            path.find_first_not_of("0123456789", p.size()) == std::string::npos && path.size() - p.size() <= 6)
+            return std::stoi(path.substr(p.size()));
+    }
+    return -1;
+}
+
+/// A device or FIFO (a pipe) is written in place, never replaced by a file; a FIFO nobody reads
+/// is refused instead of waited on, and so is a socket (open(2) cannot write one).
+void writeSpecialFile(const std::string& path, const std::string& contents, const struct stat& info)
+{
+    if (S_ISSOCK(info.st_mode)) throw InputError(path, 0, "", "is a socket: output goes to a file, a device or a FIFO");
     const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd < 0)
         throw InputError(path, 0, "", errno == ENXIO ? std::string("is a FIFO that no process reads")
@@ -113,8 +130,13 @@ void writeFileAtomically(const std::string& given, const std::string& contents)
     const bool exists = ::stat(given.c_str(), &info) == 0;
     if (exists && S_ISDIR(info.st_mode)) throw InputError(given, 0, "", "is a folder: give the name of a file to write");
     if (given.back() == '/') throw InputError(given, 0, "", "names a folder: give the name of a file to write");
+    if (const int fd = ownStream(given); fd >= 0) {
+        if (::fcntl(fd, F_GETFD) < 0) throw InputError(given, 0, "", "names a stream this process does not have open");
+        writeAll(fd, given, contents);
+        return;
+    }
     if (exists && !S_ISREG(info.st_mode)) {
-        writeSpecialFile(given, contents);
+        writeSpecialFile(given, contents, info);
         return;
     }
     // a symbolic link stays one: the file it names is replaced, beside itself

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <vector>
 #include <memory>
 
 namespace sinergia::sim {
@@ -61,11 +62,13 @@ ExecutionReport checkExecution(const collision::CollisionWorld& world, const tra
     // the physics runs at a fixed step over the trajectory's own times, the links driven to its
     // positions interpolated between the samples: sparse or irregular samples are replayed as
     // long as they last, and what happens between two samples is seen
-    double smallest = 1.0;
-    for (size_t i = 1; i < trajectory.times.size(); ++i) smallest = std::min(smallest, trajectory.times[i] - trajectory.times[i - 1]);
-    if (!(smallest >= limits::kMinTrajectoryPeriod * (1.0 - 1e-6)))
+    std::vector<double> intervals;
+    for (size_t i = 1; i < trajectory.times.size(); ++i) intervals.push_back(trajectory.times[i] - trajectory.times[i - 1]);
+    if (!(*std::min_element(intervals.begin(), intervals.end()) >= limits::kMinTrajectoryPeriod * (1.0 - 1e-6)))
         throw InputError("", 0, "time_from_start", "times must increase by at least 1e-4 s");
-    const double step = std::min(kPhysicsStep, smallest);
+    // the samples' own period (a short last step does not set it)
+    std::nth_element(intervals.begin(), intervals.begin() + intervals.size() / 2, intervals.end());
+    const double step = std::min(kPhysicsStep, intervals[intervals.size() / 2]);
     const double duration = trajectory.duration();
     if (!(duration / step + options.settleSeconds / step <= double(kMaxPhysicsSteps)))
         throw InputError("", 0, "time_from_start",
@@ -147,13 +150,23 @@ ExecutionReport checkExecution(const collision::CollisionWorld& world, const tra
     // what is commanded: the stated derivatives, and the motion between samples itself
     const Eigen::VectorXd lower = scene.lowerLimits(), upper = scene.upperLimits(), velocityLimits = scene.velocityLimits();
     const std::vector<std::string> names = scene.jointNames();
+    // per joint: where it first passed a limit, and the value furthest past one (with that limit)
     auto noteLimit = [&](std::vector<LimitViolation>& list, int joint, double time, double value, double limit) {
         for (auto& v : list)
             if (v.joint == names[size_t(joint)]) {
-                if (std::abs(value) > std::abs(v.value)) v.value = value;
+                if (std::abs(value - limit) > std::abs(v.value - v.limit)) {
+                    v.value = value;
+                    v.limit = limit;
+                }
                 return;
             }
         list.push_back({names[size_t(joint)], time, value, limit});
+    };
+    auto noteVelocity = [&](size_t i, const Eigen::VectorXd& velocity) {
+        for (Eigen::Index j = 0; j < velocity.size(); ++j) {
+            const double v = std::abs(velocity[j]);
+            if (velocityLimits[j] > 0 && v > velocityLimits[j] * (1.0 + 1e-6)) noteLimit(report.overVelocity, int(j), trajectory.times[i], v, velocityLimits[j]);
+        }
     };
     Eigen::VectorXd previousVelocity = Eigen::VectorXd::Zero(lower.size());
     for (size_t i = 0; i < trajectory.times.size(); ++i) {
@@ -164,17 +177,14 @@ ExecutionReport checkExecution(const collision::CollisionWorld& world, const tra
             if (q[j] < lower[j] - kLimitTolerance) noteLimit(report.outsideLimits, int(j), trajectory.times[i], q[j], lower[j]);
             if (q[j] > upper[j] + kLimitTolerance) noteLimit(report.outsideLimits, int(j), trajectory.times[i], q[j], upper[j]);
         }
+        noteVelocity(i, trajectory.velocities[i]);
         if (i == 0) continue;
         const double dt = trajectory.times[i] - trajectory.times[i - 1];
         const Eigen::VectorXd velocity = (q - trajectory.positions[i - 1]) / dt;
         report.peakVelocity = std::max(report.peakVelocity, velocity.cwiseAbs().maxCoeff());
         if (i > 1) report.peakAcceleration = std::max(report.peakAcceleration, ((velocity - previousVelocity) / dt).cwiseAbs().maxCoeff());
         previousVelocity = velocity;
-        for (Eigen::Index j = 0; j < q.size(); ++j) {
-            const double v = std::max(std::abs(velocity[j]), std::abs(trajectory.velocities[i][j]));
-            if (velocityLimits[j] > 0 && v > velocityLimits[j] * (1.0 + 1e-6))
-                noteLimit(report.overVelocity, int(j), trajectory.times[i], v, velocityLimits[j]);
-        }
+        noteVelocity(i, velocity);
     }
     auto planned = [&](const collision::CollisionBody& a, const collision::CollisionBody& b) {
         const auto isPlannedObject = [&](const collision::CollisionBody& x) {

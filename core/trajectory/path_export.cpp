@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include "core/planning/path_validator.h"
 #include "core/scene/scene.h"
 #include "core/trajectory/scene_limits.h"
@@ -59,11 +60,23 @@ nlohmann::json exportPath(const planning::PathFile& file, const scene::Scene* sc
 
     // time-optimal along the blended path, or trapezoids on request; trapezoids too when they
     // are faster (the integration keeps a margin under the limits) or the blends cannot be timed
-    Trajectory t = timeWithTrapezoids(file.path, limits, options.period);
-    if (options.timeOptimal) {
+    std::optional<Trajectory> trapezoids;
+    try {
+        trapezoids = timeWithTrapezoids(file.path, limits, options.period);
+    } catch (const InputError&) {
+        if (!options.timeOptimal) throw;  // too long to sample: the blends' timing may still fit
+    }
+    Trajectory t;
+    if (!options.timeOptimal) {
+        t = std::move(*trapezoids);
+    } else {
         Trajectory optimal = timeParameterise(file.path, limits, options.period, options.maxDeviation);
-        if (optimal.duration() <= t.duration()) t = std::move(optimal);
-        else t.method += " (faster here than the time-optimal timing through blends, " + formatNumber(optimal.duration()) + " s)";
+        if (!trapezoids || optimal.duration() <= trapezoids->duration()) {
+            t = std::move(optimal);
+        } else {
+            t = std::move(*trapezoids);
+            t.method += " (faster here than the time-optimal timing through blends, " + formatNumber(optimal.duration()) + " s)";
+        }
     }
 
     // the samples stay on the path: check them at the scene's resolution
@@ -87,10 +100,11 @@ nlohmann::json exportPath(const planning::PathFile& file, const scene::Scene* sc
                              {"written", validation.valid}};
     if (!validation.valid) {
         // a controller file that collides is not written
-        const size_t sample = size_t(std::max(0, validation.firstInvalidSegment));
-        report["collision"] = {{"sample", sample},
-                               {"time_s", sample < t.times.size() ? t.times[sample] : t.duration()},
-                               {"reason", validation.reason}};
+        // the state found is on the segment after `sample`, at its fraction
+        const size_t sample = std::min(size_t(std::max(0, validation.firstInvalidSegment)), t.times.size() - 1);
+        const double fraction = validation.firstInvalidFraction;
+        const double time = sample + 1 < t.times.size() ? t.times[sample] + fraction * (t.times[sample + 1] - t.times[sample]) : t.times[sample];
+        report["collision"] = {{"sample", fraction > 0.5 ? sample + 1 : sample}, {"time_s", time}, {"reason", validation.reason}};
         return report;
     }
 
@@ -112,7 +126,16 @@ nlohmann::json exportPath(const planning::PathFile& file, const scene::Scene* sc
             script.speed = std::min(script.speed, limits.velocity[j]);
             script.acceleration = std::min(script.acceleration, limits.acceleration[j]);
         }
-        script.targets = cleanPath(file.path, limits).waypoints;
+        // where this arm does not move (the other one does), no move: a blend needs travel
+        for (const Eigen::VectorXd& q : cleanPath(file.path, limits).waypoints) {
+            double change = script.targets.empty() ? 0.0 : std::numeric_limits<double>::infinity();
+            if (!script.targets.empty()) {
+                change = 0.0;
+                for (int j : arm) change = std::max(change, std::abs(q[j] - script.targets.back()[j]));
+            }
+            if (script.targets.empty() || change > 1e-6) script.targets.push_back(q);
+            else script.targets.back() = q;
+        }
         writeUrScript(out, t, options.arm, info, script);
     }
     return report;

@@ -181,7 +181,8 @@ void sampleEvery(Trajectory& out, double total, double period, const TimedState&
     out.velocities.reserve(size_t(steps) + 1);
     out.accelerations.reserve(size_t(steps) + 1);
     for (long long k = 0; k < steps; ++k) sample(double(k) * period);
-    sample(total > 0 ? std::max(total, steps > 0 ? out.times.back() + 1e-9 : 0.0) : 0.0);
+    // a motion shorter than the shortest period still ends a period after it starts
+    sample(total > 0 ? std::max({total, steps > 0 ? out.times.back() + 1e-9 : 0.0, limits::kMinTrajectoryPeriod}) : 0.0);
     // at rest at both ends
     out.velocities.front().setZero();
     out.accelerations.front().setZero();

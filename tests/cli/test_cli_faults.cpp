@@ -144,9 +144,14 @@ TEST(Faults, ReproduceKilledIsMarkedIncompleteThenRedone)
     for (const char* file : {"README.md\n", "summary.json\n", "fig10_similarity.png\n"})
         EXPECT_NE(manifest.find(file), std::string::npos) << file << " not in the manifest:\n" << manifest;
     std::ofstream(dir + "/r/bottle_assembly.path.json") << "{}";
-    std::ofstream(dir + "/r/.report-files", std::ios::app) << "bottle_assembly.path.json\n../outside.txt\n";
+    std::ofstream(dir + "/r/.report-files", std::ios::app) << "bottle_assembly.path.json\n../outside.txt\nlinked/victim.txt\n";
     std::ofstream(dir + "/outside.txt") << "not the report's";
+    std::ofstream(dir + "/victim.txt") << "not the report's either";
+    fs::create_directory_symlink(dir, dir + "/r/linked");
     std::ofstream(dir + "/r/mine.txt") << "the user's";
+    // a user's file dated after the run (copied with its time, a wrong clock) is not the report's
+    std::ofstream(dir + "/r/later.txt") << "the user's too";
+    fs::last_write_time(dir + "/r/later.txt", fs::file_time_type::clock::now() + std::chrono::hours(24 * 365));
     runSeconds(args);
     EXPECT_TRUE(fs::exists(dir + "/r/README.md"));
     EXPECT_FALSE(fs::exists(dir + "/r/INCOMPLETE.md"));
@@ -154,6 +159,9 @@ TEST(Faults, ReproduceKilledIsMarkedIncompleteThenRedone)
     EXPECT_FALSE(fs::exists(dir + "/r/bottle_assembly.path.json")) << "a file of the earlier report stayed";
     EXPECT_TRUE(fs::exists(dir + "/r/mine.txt"));
     EXPECT_TRUE(fs::exists(dir + "/outside.txt"));
+    EXPECT_TRUE(fs::exists(dir + "/victim.txt")) << "removed through a linked folder";
+    runSeconds(args);
+    EXPECT_TRUE(fs::exists(dir + "/r/later.txt")) << "a file dated later was taken for the report's";
     EXPECT_EQ(readText(dir + "/r/.report-files"), manifest);
     EXPECT_EQ(temporaryFiles(dir), 0);
 }

@@ -23,6 +23,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -210,6 +211,21 @@ TEST(AtomicWrites, SpecialFilesAreWrittenInPlaceAndLinksKept)
     }
     ASSERT_EQ(::lstat(fifo.c_str(), &info), 0);
     EXPECT_TRUE(S_ISFIFO(info.st_mode));
+    // the process's own stream is written to, whatever it is open on: a file opened for
+    // appending is appended to, not replaced
+    {
+        const std::string log = dir.path("log.txt");
+        dir.write("log.txt", "old line\n");
+        const int saved = ::dup(2);
+        const int appended = ::open(log.c_str(), O_WRONLY | O_APPEND);
+        ASSERT_GE(appended, 0);
+        ::dup2(appended, 2);
+        writeFileAtomically("/dev/stderr", "new line\n");
+        ::dup2(saved, 2);
+        ::close(appended);
+        ::close(saved);
+        EXPECT_EQ(readTextFile(log), "old line\nnew line\n");
+    }
     // a symbolic link stays a link; the file it names gets the contents
     dir.write("real.json", "old");
     const std::string link = dir.path("link.json");

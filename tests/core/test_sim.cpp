@@ -76,6 +76,8 @@ TEST(ExecutionCheck, PlannedPathIsCleanStraightLineHitsTheBox)
     const ExecutionReport outside = checkExecution(world, sparse);
     ASSERT_EQ(outside.outsideLimits.size(), 1u);
     EXPECT_EQ(outside.outsideLimits.front().joint, scene->jointNames()[5]);
+    EXPECT_NEAR(outside.outsideLimits.front().value, scene->upperLimits()[5] + 0.1, 1e-9);
+    EXPECT_NEAR(outside.outsideLimits.front().limit, scene->upperLimits()[5], 1e-9);
     EXPECT_FALSE(outside.clean());
 }
 

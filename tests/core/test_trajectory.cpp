@@ -59,6 +59,7 @@ TEST(Trapezoids, LimitsMonotonicTimesRestAtEnds)
         path({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}),                    // a right angle
         path({{0, 0, 0}, {1, 1, 1}, {1e-9, 0, 0}}),                  // back near the start
         path({{0, 0, 0}, {0, 0, 0}, {0.5, 0, 0}, {0.5, 0, 0}, {0.5, 1e-9, 0}, {0.5, 0.5, 0.5}}),  // duplicates
+        path({{0, 0, 0}, {2e-6, 0, 0}}),  // a motion shorter than the shortest period
     };
     for (const auto& p : paths) {
         SCOPED_TRACE(p.waypoints.size());

@@ -785,6 +785,17 @@ private slots:
                  QString::fromStdString(folder + "/scene.yaml"));
         QCOMPARE(part<widgets::PlannerPanel>(*reopened, "plannerPanel")->queries(), 50);
         QCOMPARE(part<widgets::PlannerPanel>(*reopened, "plannerPanel")->select(), 5);
+        // settings naming what the session no longer has (another scene's task, a basis since
+        // removed) are saved without it: the window opens what it saved
+        reopened->workbench().planSettings().task = "another scene's task";
+        reopened->workbench().planSettings().basis = "a basis since removed";
+        reopened->workbench().planSettings().goals = {"grasp gone"};
+        const QString saved = QString::fromStdString(m_dir.path("saved-stale.json"));
+        QVERIFY(reopened->session().save(saved));
+        QSignalSpy savedFailed(&reopened->session(), &app::SessionController::failed);
+        QSignalSpy savedOpened(&reopened->session(), &app::SessionController::opened);
+        reopened->session().open(saved);
+        QVERIFY2(savedOpened.wait(10000), savedFailed.isEmpty() ? "" : qPrintable(savedFailed.first().at(0).toString()));
         QCOMPARE(part<widgets::PlannerPanel>(*reopened, "plannerPanel")->planner(), std::string("RRT"));
         QCOMPARE(part<widgets::PlannerPanel>(*reopened, "plannerPanel")->params().at("range"), std::string("0.5"));
     }
