@@ -121,8 +121,16 @@ bool MainWindow::exportShownRun(const QString& file, const QString& format, QStr
     try {
         if (!run) throw InputError("", 0, "run", "select a solved run first");
         const nlohmann::json report = exportRun(*m_workbench, *run, file.toStdString(), format.toStdString(), arm.toStdString());
-        if (message) *message = QString::fromStdString(report.dump());
-        return report.value("collision_free", true);
+        const bool free = report.value("collision_free", true);
+        if (message)
+            *message = free ? QString::fromStdString(report.dump())
+                            : tr("%1 not written: the timed trajectory collides at sample %2 (t = %3 s: %4); the trapezoidal "
+                                 "timing stays on the path's segments")
+                                  .arg(file)
+                                  .arg(QString::fromStdString(report["collision"]["sample"].dump()))
+                                  .arg(report["collision"]["time_s"].get<double>(), 0, 'f', 3)
+                                  .arg(QString::fromStdString(report["collision"]["reason"].get<std::string>()));
+        return free;
     } catch (const std::exception& e) {
         if (message) *message = QString::fromUtf8(e.what());
         return false;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -259,6 +260,13 @@ std::vector<int> urArmJoints(const Trajectory& t, const std::string& arm)
                                             "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
     const size_t slash = arm.find('/');
     const std::string robot = arm.substr(0, slash), prefix = slash == std::string::npos ? std::string() : arm.substr(slash + 1);
+    if (slash == std::string::npos && std::none_of(t.jointNames.begin(), t.jointNames.end(), [&](const std::string& n) { return n.rfind(robot + "/", 0) == 0; }))
+        for (const std::string& name : t.jointNames)  // an arm's prefix given as a robot: say which robot holds it
+            for (const std::string& armPrefix : {robot + "_", robot}) {
+                const std::string wanted = "/" + armPrefix + "shoulder_pan_joint";
+                if (name.size() > wanted.size() && name.compare(name.size() - wanted.size(), wanted.size(), wanted) == 0)
+                    throw InputError("", 0, "--arm", "no robot '" + robot + "'; its arm is --arm " + name.substr(0, name.find('/')) + "/" + armPrefix);
+            }
     const std::vector<int> all = jointsOf(t, robot);
     // the arms: a prefix before shoulder_pan_joint whose five other joints follow
     std::vector<std::pair<std::string, std::vector<int>>> arms;

@@ -152,6 +152,12 @@ TEST(Exporters, UrScriptStructure)
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("--arm mobile/left_, mobile/right_"), std::string::npos) << e.what();
     }
+    try {
+        urArmJoints(mobile, "left");
+        ADD_FAILURE() << "no robot 'left'";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("its arm is --arm mobile/left_"), std::string::npos) << e.what();
+    }
     // a robot name that is not an identifier becomes one
     Trajectory dashed = t;
     for (auto& name : dashed.jointNames) name = "ur-5." + name;
