@@ -9,9 +9,19 @@
 
 namespace sinergia::python {
 
+RowArray realArray(const py::handle& value, const std::string& field)
+{
+    if (const py::array probe = py::array::ensure(value)) {
+        const char kind = probe.dtype().kind();
+        if (kind != 'f' && kind != 'i' && kind != 'u')
+            throw InputError("", 0, field, "expected real numbers, got an array of " + std::string(py::str(probe.dtype())));
+    }
+    return RowArray::ensure(value);
+}
+
 RowArray configurationRows(const py::handle& value, int dof, const std::string& field)
 {
-    RowArray array = RowArray::ensure(value);
+    RowArray array = realArray(value, field);
     if (!array) throw InputError("", 0, field, "expected an array of joint values");
     const bool row = array.ndim() == 1 && array.shape(0) == dof;
     const bool rows = array.ndim() == 2 && array.shape(1) == dof;
@@ -31,7 +41,7 @@ Eigen::VectorXd configurationArg(const scene::Scene& scene, const py::handle& va
 
 Eigen::VectorXd vectorArg(const py::handle& value, Eigen::Index size, const std::string& field)
 {
-    const RowArray array = RowArray::ensure(value);
+    const RowArray array = realArray(value, field);
     if (!array) throw InputError("", 0, field, "expected an array of " + std::to_string(size) + " values");
     if (array.ndim() != 1 || array.shape(0) != size) {
         std::string shape;

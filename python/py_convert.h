@@ -27,6 +27,11 @@ namespace py = pybind11;
 /// A C-contiguous float64 view of any array-like (copied only when it is not one already).
 using RowArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+/// `value` as a RowArray when it holds real numbers (numpy integers or floats); null when it is
+/// no array at all. @throws InputError naming `field` for complex, boolean, text or object
+/// arrays, which numpy would silently turn into floats (dropping an imaginary part).
+RowArray realArray(const py::handle& value, const std::string& field);
+
 /// Configurations as rows: an (n, dof) array, or one (dof,) vector as one row.
 /// @throws InputError naming `field` for other shapes or non-finite values.
 RowArray configurationRows(const py::handle& value, int dof, const std::string& field);

@@ -101,9 +101,15 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
         }
         if (!kernelWidth.is_none()) {
             if (!query.sectors) throw InputError("", 0, "kernel_width", "widens the draw from the sectors' demonstrations: give sectors");
-            if (!py::isinstance<py::float_>(kernelWidth) && !py::isinstance<py::int_>(kernelWidth))
+            // a real number (numpy's too), not a bool; one too large for a double is refused as such
+            if (py::isinstance<py::bool_>(kernelWidth) || !PyNumber_Check(kernelWidth.ptr()) || PyComplex_Check(kernelWidth.ptr()))
                 throw typeError("kernel_width", "a number", kernelWidth);
-            query.sectorKernelWidth = kernelWidth.cast<double>();
+            const double width = PyFloat_AsDouble(kernelWidth.ptr());
+            if (width == -1.0 && PyErr_Occurred()) {
+                PyErr_Clear();
+                throw InputError("", 0, "kernel_width", "is not a number a double holds");
+            }
+            query.sectorKernelWidth = width;
             planning::checkKernelWidth(query.sectorKernelWidth, query.sectorDraw, "kernel_width");
         }
         return runQuery(self, query, {planner, seed, timeLimit, simplify, params, resolution, humanLikeness, motionOrder, metric});
@@ -153,16 +159,16 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
         demos::checkDemonstratorCounts(options, "executions");
         options.seed = std::uint32_t(integerArg(seed, 0, limits::kMaxSeed, "seed"));
         demos::MappingResult mapping;
-        synergy::SynergyBasis basis;
-        {
-            py::gil_scoped_release release;
-            basis = demos::demonstratedBasis(self.scene(), *definition, options, collisionAware, &mapping);
-        }
+        const synergy::SynergyBasis basis = runInterruptible([&](const StopToken& stop) {
+            demos::DemonstratorOptions stoppable = options;
+            stoppable.stop = stop;
+            return demos::demonstratedBasis(self.scene(), *definition, stoppable, collisionAware, &mapping);
+        });
         return py::make_tuple(Eigen::MatrixXd(std::move(mapping.joints.samples)), std::move(basis));
     }, py::arg("task"), py::arg("operators") = 3, py::arg("executions") = 10, py::arg("seed") = 1, py::arg("collision_aware") = true,
        "The virtual demonstrator's executions of a task mapped onto the arms (sinergia-cli demo record + demo map):\n"
        "(joint samples (n, dof), the task's basis). operators 1 to 100, executions per operator 1 to 1000, at most\n"
-       "1000 executions in all.");
+       "1000 executions in all. Ctrl-C stops it.");
     scene.def("human_likeness", [](PyScene& self, const py::handle& path) {
         const synergy::VelocityPartition* partition = self.freePartition();
         if (!partition) throw InputError(self.scene().sourcePath(), 0, "velocity_partition", "the scene names no velocity partition");
@@ -170,6 +176,7 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
         std::vector<Eigen::VectorXd> waypoints;
         for (py::ssize_t i = 0; rows.ndim() == 2 && i < rows.shape(0); ++i)
             waypoints.emplace_back(Eigen::Map<const Eigen::VectorXd>(rows.data(i, 0), self.scene().dofCount()));
+        if (waypoints.size() < 2) throw InputError("", 0, "path", "a human-likeness index needs at least 2 waypoints, as a (k, dof) array");
         synergy::HumanLikeness h;
         {
             py::gil_scoped_release release;

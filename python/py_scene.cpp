@@ -90,7 +90,7 @@ py::dict configurationsDict(const scene::Scene& scene)
 
 Eigen::Isometry3d poseArg(const py::handle& value)
 {
-    const RowArray array = RowArray::ensure(value);
+    const RowArray array = realArray(value, "pose");
     if (!array || array.ndim() != 2 || array.shape(0) != 4 || array.shape(1) != 4)
         throw InputError("", 0, "pose", "expected a 4x4 homogeneous matrix");
     Eigen::Matrix4d m = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(array.data());

@@ -101,8 +101,9 @@ void bindSynergy(py::module_& m)
         });
 
     m.def("synergy_basis", [](const py::handle& samples, const py::object& jointNames, double alpha, double beta, const std::string& name) {
-        const RowArray rows = RowArray::ensure(samples);
+        const RowArray rows = realArray(samples, "samples");
         if (!rows || rows.ndim() != 2) throw InputError("", 0, "samples", "expected an (n, m) array");
+        if (rows.shape(0) < 2) throw InputError("", 0, "samples", "a synergy basis needs at least 2 samples, got " + std::to_string(rows.shape(0)));
         if (rows.shape(1) < 1 || rows.shape(1) > limits::kMaxJoints)
             throw InputError("", 0, "samples", "expected 1 to " + std::to_string(limits::kMaxJoints) + " columns (joints), got " +
                                                    std::to_string(rows.shape(1)));
@@ -119,6 +120,13 @@ void bindSynergy(py::module_& m)
             for (const auto& item : jointNames) table.jointNames.push_back(textArg(item, "joint_names"));
         if (static_cast<py::ssize_t>(table.jointNames.size()) != rows.shape(1))
             throw InputError("", 0, "joint_names", "expected " + std::to_string(rows.shape(1)) + " names");
+        // as the basis file's reader will ask of them
+        for (size_t j = 0; j < table.jointNames.size(); ++j) {
+            if (table.jointNames[j].empty()) throw InputError("", 0, "joint_names", "name " + std::to_string(j) + " is empty");
+            for (size_t k = 0; k < j; ++k)
+                if (table.jointNames[k] == table.jointNames[j])
+                    throw InputError("", 0, "joint_names", "'" + table.jointNames[j] + "' is given twice");
+        }
         SynergyBasis basis;
         {
             py::gil_scoped_release release;
@@ -151,21 +159,31 @@ void bindSynergy(py::module_& m)
         return taskMapDict(synergy::computeTaskMap(matrix, int(integerArg(dims, 1, 3, "dims")), origin,
                                                    numberArg(threshold, 0.0, 1.0, "family_threshold")));
     };
+    auto matrixMap = [taskMap](const py::handle& likeness, const std::vector<std::string>& tasks, const py::handle& dims,
+                               const std::string& origin, double threshold) {
+        const RowArray rows = realArray(likeness, "likeness");
+        if (!rows || rows.ndim() != 2) throw InputError("", 0, "likeness", "expected an (n, n) array");
+        synergy::LikenessMatrix matrix;
+        matrix.tasks = tasks;
+        matrix.values = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(rows.data(), rows.shape(0),
+                                                                                                                rows.shape(1));
+        synergy::checkLikenessMatrix(matrix, "");
+        return taskMap(matrix, dims, origin, threshold);
+    };
+    const char* const matrixHelp =
+        "The task map of a likeness matrix (n, n) of the n tasks named, as sinergia-cli taskmap reads it: values in\n"
+        "[0, 1], ones on the diagonal, symmetric.";
+    // a numpy array is a likeness matrix, whatever its size (an empty one is not an empty list of bases)
+    m.def("task_map", [matrixMap](const py::array& likeness, const std::vector<std::string>& tasks, const py::handle& dims,
+                                  const std::string& origin, double threshold) { return matrixMap(likeness, tasks, dims, origin, threshold); },
+          py::arg("likeness"), py::arg("tasks"), py::arg("dims") = 3, py::arg("origin") = "", py::arg("family_threshold") = 0.5, matrixHelp);
     m.def("task_map", [taskMap](const std::vector<SynergyBasis>& bases, const py::handle& dims, const std::string& origin, double threshold) {
         return taskMap(synergy::likenessMatrix(bases, basisNames(bases)), dims, origin, threshold);
     }, py::arg("bases"), py::arg("dims") = 3, py::arg("origin") = "", py::arg("family_threshold") = 0.5,
           "The task map of bases (seed 001, §VI-A): points whose distances approximate D = 1 - L, families.\n"
           "dims 1 to 3; origin: the task at the map's origin (default the first); family_threshold in [0, 1].");
-    m.def("task_map", [taskMap](const Eigen::MatrixXd& likeness, const std::vector<std::string>& tasks, const py::handle& dims,
-                                const std::string& origin, double threshold) {
-        synergy::LikenessMatrix matrix;
-        matrix.tasks = tasks;
-        matrix.values = likeness;
-        synergy::checkLikenessMatrix(matrix, "");
-        return taskMap(matrix, dims, origin, threshold);
-    }, py::arg("likeness"), py::arg("tasks"), py::arg("dims") = 3, py::arg("origin") = "", py::arg("family_threshold") = 0.5,
-          "The task map of a likeness matrix (n, n) of the n tasks named, as sinergia-cli taskmap reads it: values in\n"
-          "[0, 1], ones on the diagonal, symmetric.");
+    m.def("task_map", matrixMap, py::arg("likeness"), py::arg("tasks"), py::arg("dims") = 3, py::arg("origin") = "",
+          py::arg("family_threshold") = 0.5, matrixHelp);
 
     py::class_<synergy::VelocityPartition>(m, "VelocityPartition", "Velocity synergies in a k-d partition (seed 000).")
         .def_readonly("joint_names", &synergy::VelocityPartition::jointNames, "The joints the partition's cells split.")
@@ -178,6 +196,7 @@ void bindSynergy(py::module_& m)
           "Reads a velocity partition (sinergia-cli synergies velocity).");
     m.def("human_likeness", [](const synergy::VelocityPartition& partition, const py::handle& path) {
         const auto waypoints = waypointsArg(path, static_cast<int>(partition.jointNames.size()));
+        if (waypoints.size() < 2) throw InputError("", 0, "path", "a human-likeness index needs at least 2 waypoints");
         synergy::HumanLikeness h;
         {
             py::gil_scoped_release release;
@@ -190,7 +209,7 @@ void bindSynergy(py::module_& m)
     using synergy::SectorPartition;
     auto nodeOf = [](const SectorPartition& p, int node) -> const synergy::Sector& {
         if (node < 0 || node >= int(p.nodes.size()))
-            throw InputError("", 0, "sector", "no node " + std::to_string(node) + " (the partition has " + std::to_string(p.nodes.size()) + ")");
+            throw InputError("", 0, "node", "no node " + std::to_string(node) + " (the partition has " + std::to_string(p.nodes.size()) + ")");
         return p.nodes[size_t(node)];
     };
     py::class_<SectorPartition>(m, "SectorPartition",

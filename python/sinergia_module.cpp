@@ -19,10 +19,15 @@ PYBIND11_MODULE(sinergia, m)
         try {
             if (p) std::rethrow_exception(p);
         } catch (const sinergia::InputError& e) {
-            py::object error = py::reinterpret_borrow<py::object>(inputError)(e.what());
-            error.attr("file") = e.file();
+            // a message, file or field may hold bytes that are not UTF-8 (a file name, a Latin-1
+            // key): escaped, so that the error itself arrives
+            auto text = [](const std::string& bytes) {
+                return py::reinterpret_steal<py::object>(PyUnicode_DecodeUTF8(bytes.data(), py::ssize_t(bytes.size()), "backslashreplace"));
+            };
+            py::object error = py::reinterpret_borrow<py::object>(inputError)(text(e.what()));
+            error.attr("file") = text(e.file());
             error.attr("line") = e.line();
-            error.attr("field") = e.field();
+            error.attr("field") = text(e.field());
             PyErr_SetObject(inputError.ptr(), error.ptr());
         }
     });

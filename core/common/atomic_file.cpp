@@ -126,6 +126,7 @@ void writeSpecialFile(const std::string& path, const std::string& contents, cons
 void writeFileAtomically(const std::string& given, const std::string& contents)
 {
     if (given.empty()) throw InputError(given, 0, "", "no file name given");
+    if (given.find('\0') != std::string::npos) throw InputError(given.substr(0, given.find('\0')), 0, "", "the file name holds a NUL byte");
     struct stat info {};
     const bool exists = ::stat(given.c_str(), &info) == 0;
     if (exists && S_ISDIR(info.st_mode)) throw InputError(given, 0, "", "is a folder: give the name of a file to write");
@@ -212,6 +213,7 @@ std::string readTextFile(const std::string& path, std::uintmax_t maxBytes)
 void createOutputFolder(const std::string& path, const std::string& field)
 {
     namespace fs = std::filesystem;
+    if (path.find('\0') != std::string::npos) throw InputError(path.substr(0, path.find('\0')), 0, field, "the folder name holds a NUL byte");
     std::error_code error;
     if (fs::exists(path, error) && !fs::is_directory(path, error))
         throw InputError(path, 0, field, "is a file: a folder of output files is written here");

@@ -11,6 +11,8 @@ namespace sinergia {
 
 void checkInputFile(const std::string& path, std::uintmax_t maxBytes)
 {
+    // C's calls would read the name up to its first NUL: another file
+    if (path.find('\0') != std::string::npos) throw InputError(path.substr(0, path.find('\0')), 0, "", "the file name holds a NUL byte");
     struct stat info {};
     // stat follows links: a link to a device is a device
     if (::stat(path.c_str(), &info) != 0) throw InputError(path, 0, "", "no such file");

@@ -270,6 +270,7 @@ Recording recordDemonstrations(const scene::Scene& scene, const scene::TaskDefin
                 recording.samples.push_back(sample);
             }
             if (options.progress) options.progress(op * options.executions + ex + 1, options.operators * options.executions);
+            if (options.stop.stopRequested()) return recording;
         }
     }
     return recording;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/common/stop_token.h"
 #include "core/demos/recording.h"
 #include "core/scene/scene.h"
 
@@ -18,6 +19,8 @@ struct DemonstratorOptions {
     bool avoidCollisions = true;
     /// Called after each execution with (executions done, in all); may be empty.
     std::function<void(int, int)> progress;
+    /// Requested: the recording ends after the execution under way (the caller sees the request).
+    StopToken stop;
 };
 
 /// @throws InputError naming `field` when operators x executions is more than

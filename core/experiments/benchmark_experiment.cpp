@@ -187,7 +187,11 @@ std::vector<RunRecord> runExperiment(const Experiment& experiment, const plannin
         } else {
             const scene::TaskDefinition* task = scene->task(name);
             if (!task) throw InputError(experiment.path, 0, "bases." + name, "'demonstrate' needs a scene task of that name");
-            bases[name] = demos::demonstratedBasis(*scene, *task, experiment.demonstrations);
+            demos::DemonstratorOptions demonstrations = experiment.demonstrations;
+            demonstrations.stop = stop;  // Ctrl-C while the bases are demonstrated, too
+            if (stop.stopRequested()) return {};
+            bases[name] = demos::demonstratedBasis(*scene, *task, demonstrations);
+            if (stop.stopRequested()) return {};
         }
     }
     std::unique_ptr<synergy::VelocityPartition> partition;

@@ -44,7 +44,8 @@ DlsIkResult solveDlsIk(const RobotModel& model, const Eigen::Isometry3d& base, i
             result.converged = true;
             break;
         }
-        if (result.iterations == options.maxIterations) break;
+        // a link no joint moves (the root) is where it is
+        if (result.iterations == options.maxIterations || chain.empty()) break;
 
         // geometric Jacobian of the tip
         for (size_t c = 0; c < chain.size(); ++c) {

@@ -455,3 +455,34 @@ def test_mobile_base_plans_in_its_annular_sectors(tmp_path):
         scene.plan(start, goal, sectors=sectors, sector_draw="sideways")
     with pytest.raises(sinergia.InputError):  # the partition's joints are not the dual-arm scene's
         sinergia.load_scene(DUAL).plan("home", "home", sectors=sectors)
+
+
+def test_bad_arguments_are_typed_errors_not_crashes(single, tmp_path):
+    """Found by an audit of the module: each was a segfault, a silently wrong result or an untyped error."""
+    # no rows, or names the basis file's reader refuses
+    with pytest.raises(sinergia.InputError, match="at least 2 samples"):
+        sinergia.synergy_basis(np.zeros((0, 3)))
+    for names, why in ((["a", "a", "b"], "given twice"), (["", "b", "c"], "is empty")):
+        with pytest.raises(sinergia.InputError, match=why):
+            sinergia.synergy_basis(np.random.default_rng(1).normal(size=(10, 3)), names)
+    # complex, boolean and text arrays are not taken for numbers
+    for bad in (np.ones((10, 3)) * 1j, np.ones((10, 3), dtype=bool), [["1", "2", "3"]] * 10):
+        with pytest.raises(sinergia.InputError, match="'samples'"):
+            sinergia.synergy_basis(bad)
+    with pytest.raises(sinergia.InputError, match="'q'"):
+        single.fk(np.zeros(6, dtype=complex), "arm/tcp")
+    # the root link: no joint moves it, so an unreachable pose has no solution
+    solutions, _ = single.ik("arm/base_link", single.fk("home", "arm/tcp"))
+    assert len(solutions) == 0
+    # a NUL in a file name would read another file
+    with pytest.raises(sinergia.InputError, match="NUL"):
+        sinergia.load_scene(SINGLE + "\0/../nothing.yaml")
+    # a file whose bytes are not UTF-8 still gives the error, with its file
+    bad = tmp_path / "latin.json"
+    bad.write_bytes(b"\xff")
+    with pytest.raises(sinergia.InputError) as error:
+        sinergia.load_basis(str(bad))
+    assert error.value.file == str(bad)
+    # an empty numpy array is an empty likeness matrix, not an empty list of bases
+    with pytest.raises(sinergia.InputError, match="'likeness'|'tasks'"):
+        sinergia.task_map(np.zeros((0, 0)), [])
