@@ -9,6 +9,18 @@
 
 namespace sinergia::python {
 
+std::string pathArg(const py::handle& value, const std::string& field)
+{
+    PyObject* name = PyOS_FSPath(value.ptr());
+    if (!name) {
+        PyErr_Clear();
+        throw typeError(field, "a file name (str or os.PathLike)", value);
+    }
+    const py::object owned = py::reinterpret_steal<py::object>(name);
+    if (!py::isinstance<py::str>(owned)) throw typeError(field, "a file name as text", value);
+    return owned.cast<std::string>();
+}
+
 RowArray realArray(const py::handle& value, const std::string& field)
 {
     if (const py::array probe = py::array::ensure(value)) {

@@ -54,6 +54,9 @@ py::type_error typeError(const std::string& field, const std::string& expected, 
 /// A text argument. @throws a TypeError naming `field` for another type.
 std::string textArg(const py::handle& value, const std::string& field);
 
+/// A file name: text or any os.PathLike (pathlib.Path). @throws TypeError naming `field` otherwise.
+std::string pathArg(const py::handle& value, const std::string& field);
+
 /// `value` as a bound C++ object of type T (`typeName` as Python spells it).
 /// @throws a TypeError naming `field` and the type given, instead of pybind11's bare cast error.
 template <class T>

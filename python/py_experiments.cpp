@@ -185,7 +185,8 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
         return humanLikenessDict(h);
     }, py::arg("path"), "Q_P of a (k, dof) path against the scene's Free-movement partition (seed 000).");
 
-    m.def("run_benchmark", [](const std::string& path, const py::handle& runs, double timeLimit) {
+    m.def("run_benchmark", [](const py::handle& file, const py::handle& runs, double timeLimit) {
+        const std::string path = pathArg(file, "path");
         experiments::Experiment experiment = experiments::readExperiment(path);
         if (const long long n = integerArg(runs, 0, limits::kMaxExperimentRuns, "runs"); n > 0) experiment.runs = int(n);
         if (double(experiment.cases.size()) * double(experiment.runs) > double(limits::kMaxExperimentRuns))

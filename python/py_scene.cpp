@@ -111,7 +111,7 @@ Eigen::Isometry3d poseArg(const py::handle& value)
 py::class_<PyScene> bindScene(py::module_& m)
 {
     py::class_<PyScene> cls(m, "Scene", "A scene (YAML, a bare URDF or a Kautham problem) with its collision world; see load_scene.");
-    m.def("load_scene", [](const std::string& path) { return std::make_unique<PyScene>(path); }, py::arg("path"),
+    m.def("load_scene", [](const py::handle& path) { return std::make_unique<PyScene>(pathArg(path, "path")); }, py::arg("path"),
           "Loads a YAML scene, a bare URDF (that robot at the origin, its zero configuration named 'zero') or a Kautham\n"
           "problem (.xml; its robots, obstacles, controls and queries, as sinergia-cli reads it).\n"
           "Raises InputError naming the file, line and field.");

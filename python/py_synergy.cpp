@@ -93,7 +93,7 @@ void bindSynergy(py::module_& m)
         .def_property_readonly("dimension", &SynergyBasis::dimension, "m, the number of joints")
         .def_property_readonly("covariance", &SynergyBasis::covariance, "The (m, m) covariance the basis spans.")
         .def_property_readonly("total_variance", &SynergyBasis::totalVariance, "sum sigma_j^2 [rad^2]")
-        .def("save", [](const SynergyBasis& b, const std::string& path) { synergy::writeBasisJson(path, b); }, py::arg("path"),
+        .def("save", [](const SynergyBasis& b, const py::handle& path) { synergy::writeBasisJson(pathArg(path, "path"), b); }, py::arg("path"),
              "Writes the basis file (JSON, atomically), as sinergia-cli synergies compute does.")
         .def("__repr__", [](const SynergyBasis& b) {
             return "<sinergia.Basis '" + b.name + "' m=" + std::to_string(b.dimension()) + " q=" + std::to_string(b.q) +
@@ -139,7 +139,7 @@ void bindSynergy(py::module_& m)
           "PCA of (n, m) joint samples [rad] (seed 001, §III-A): sample covariance, PMDs by descending sigma,\n"
           "q PMDs until 1 - beta of the variance, box lambda for confidence 1 - alpha. joint_names: m names\n"
           "(default q0, q1, ...).");
-    m.def("load_basis", &synergy::readBasisJson, py::arg("path"), "Reads a basis file (sinergia-cli synergies compute).");
+    m.def("load_basis", [](const py::handle& path) { return synergy::readBasisJson(pathArg(path, "path")); }, py::arg("path"), "Reads a basis file (sinergia-cli synergies compute).");
 
     auto likenessOptions = [](double floor) {
         synergy::LikenessOptions options;
@@ -192,7 +192,7 @@ void bindSynergy(py::module_& m)
         .def("locate", [](const synergy::VelocityPartition& p, const py::handle& q) {
             return p.locate(vectorArg(q, Eigen::Index(p.jointNames.size()), "q"));
         }, py::arg("q"), "The leaf (node index) whose box holds q, a configuration of the partition's joints.");
-    m.def("load_partition", &synergy::readVelocityPartition, py::arg("path"),
+    m.def("load_partition", [](const py::handle& path) { return synergy::readVelocityPartition(pathArg(path, "path")); }, py::arg("path"),
           "Reads a velocity partition (sinergia-cli synergies velocity).");
     m.def("human_likeness", [](const synergy::VelocityPartition& partition, const py::handle& path) {
         const auto waypoints = waypointsArg(path, static_cast<int>(partition.jointNames.size()));
@@ -256,7 +256,7 @@ void bindSynergy(py::module_& m)
         .def("__repr__", [](const SectorPartition& p) {
             return "<sinergia.SectorPartition " + std::to_string(p.leaves().size()) + " sectors, " + std::to_string(p.samples) + " samples>";
         });
-    m.def("load_sectors", &synergy::readSectorPartitionJson, py::arg("path"),
+    m.def("load_sectors", [](const py::handle& path) { return synergy::readSectorPartitionJson(pathArg(path, "path")); }, py::arg("path"),
           "Reads an annular-sector partition (sinergia-cli base partition, or reproduce --study mobile-base).");
 }
 

@@ -486,3 +486,13 @@ def test_bad_arguments_are_typed_errors_not_crashes(single, tmp_path):
     # an empty numpy array is an empty likeness matrix, not an empty list of bases
     with pytest.raises(sinergia.InputError, match="'likeness'|'tasks'"):
         sinergia.task_map(np.zeros((0, 0)), [])
+
+
+def test_file_names_may_be_paths(tmp_path):
+    """pathlib.Path (any os.PathLike) wherever a file name is read or written."""
+    scene = sinergia.load_scene(pathlib.Path(SINGLE))
+    basis = sinergia.synergy_basis(np.random.default_rng(2).normal(size=(20, 6)), scene.joint_names)
+    basis.save(tmp_path / "b.json")
+    assert sinergia.load_basis(tmp_path / "b.json").joint_names == scene.joint_names
+    with pytest.raises(TypeError, match="'path'"):
+        sinergia.load_scene(3)
