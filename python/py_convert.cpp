@@ -9,6 +9,26 @@
 
 namespace sinergia::python {
 
+double realArg(const py::handle& value, const std::string& field)
+{
+    if (py::isinstance<py::bool_>(value) || py::isinstance<py::str>(value) || PyComplex_Check(value.ptr()) || !PyNumber_Check(value.ptr()))
+        throw typeError(field, "a number", value);
+    const double v = PyFloat_AsDouble(value.ptr());
+    if (v == -1.0 && PyErr_Occurred()) {
+        PyErr_Clear();
+        throw InputError("", 0, field, "is not a number a double holds");
+    }
+    return v;
+}
+
+bool flagArg(const py::handle& value, const std::string& field)
+{
+    if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
+    const std::string type = py::str(py::type::of(value).attr("__name__"));
+    if (type == "bool_" || type == "bool") return PyObject_IsTrue(value.ptr()) == 1;  // numpy's bool
+    throw typeError(field, "True or False", value);
+}
+
 std::string pathArg(const py::handle& value, const std::string& field)
 {
     PyObject* name = PyOS_FSPath(value.ptr());

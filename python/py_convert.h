@@ -54,6 +54,13 @@ py::type_error typeError(const std::string& field, const std::string& expected, 
 /// A text argument. @throws a TypeError naming `field` for another type.
 std::string textArg(const py::handle& value, const std::string& field);
 
+/// A real number: a Python or numpy int or float, not a bool, text or a complex number.
+/// @throws TypeError naming `field` for another type, InputError for one no double holds.
+double realArg(const py::handle& value, const std::string& field);
+
+/// A flag: True or False (numpy's too), not None or a number. @throws TypeError naming `field`.
+bool flagArg(const py::handle& value, const std::string& field);
+
 /// A file name: text or any os.PathLike (pathlib.Path). @throws TypeError naming `field` otherwise.
 std::string pathArg(const py::handle& value, const std::string& field);
 

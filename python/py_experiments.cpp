@@ -20,11 +20,11 @@ namespace {
 struct PlanSettings {
     std::string planner;
     py::object seed;
-    double timeLimit;
-    bool simplify;
+    py::object timeLimit;
+    py::object simplify;
     py::dict params;
-    double resolution;
-    bool humanLikeness;
+    py::object resolution;
+    py::object humanLikeness;
     std::string motionOrder;  ///< "halving" or "in-order"
     std::string metric;       ///< "radians" or "ranges"
 };
@@ -47,14 +47,15 @@ py::tuple runQuery(PyScene& self, experiments::PlanQuery& query, const PlanSetti
     query.plan.planner = settings.planner;
     query.plan.params = paramsArg(settings.params);
     query.plan.seed = std::uint32_t(integerArg(settings.seed, 0, limits::kMaxSeed, "seed"));
-    query.plan.timeLimit = numberArg(settings.timeLimit, limits::kMinTimeLimit, limits::kMaxTimeLimit, "time_limit");
-    query.plan.simplify = settings.simplify;
+    query.plan.timeLimit = numberArg(realArg(settings.timeLimit, "time_limit"), limits::kMinTimeLimit, limits::kMaxTimeLimit, "time_limit");
+    query.plan.simplify = flagArg(settings.simplify, "simplify");
     // 0: the scene's motion resolution
-    if (settings.resolution != 0.0) numberArg(settings.resolution, limits::kMinMotionResolution, limits::kMaxMotionResolution, "resolution");
-    query.motionResolution = settings.resolution;
+    const double resolution = realArg(settings.resolution, "resolution");
+    if (resolution != 0.0) numberArg(resolution, limits::kMinMotionResolution, limits::kMaxMotionResolution, "resolution");
+    query.motionResolution = resolution;
     query.plan.motionOrder = planning::motionCheckOrderFromName(settings.motionOrder, "motion_order");
     query.plan.metric = planning::jointMetricFromName(settings.metric, "metric");
-    query.partition = settings.humanLikeness ? self.freePartition() : nullptr;
+    query.partition = flagArg(settings.humanLikeness, "human_likeness") ? self.freePartition() : nullptr;
     self.planners().resolveParams(query.plan.planner, query.plan.params);  // bad input before any work
 
     const experiments::PlanOutcome outcome = runInterruptible(
@@ -82,8 +83,8 @@ const synergy::SynergyBasis* basisArg(const py::object& basis, const py::handle&
 void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
 {
     scene.def("plan", [](PyScene& self, const py::handle& start, const py::handle& goal, const std::string& planner, const py::object& seed,
-                         const py::object& basis, const py::handle& pmds, double timeLimit, bool simplify, const py::dict& params, double resolution,
-                         bool humanLikeness, const std::string& motionOrder, const std::string& metric, const py::object& sectors,
+                         const py::object& basis, const py::handle& pmds, const py::object& timeLimit, const py::object& simplify,
+                         const py::dict& params, const py::object& resolution, const py::object& humanLikeness, const std::string& motionOrder, const std::string& metric, const py::object& sectors,
                          const py::object& sectorDraw, const py::object& kernelWidth) {
         experiments::PlanQuery query;
         query.kind = experiments::PlanQuery::Kind::PointToPoint;
@@ -102,14 +103,7 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
         if (!kernelWidth.is_none()) {
             if (!query.sectors) throw InputError("", 0, "kernel_width", "widens the draw from the sectors' demonstrations: give sectors");
             // a real number (numpy's too), not a bool; one too large for a double is refused as such
-            if (py::isinstance<py::bool_>(kernelWidth) || !PyNumber_Check(kernelWidth.ptr()) || PyComplex_Check(kernelWidth.ptr()))
-                throw typeError("kernel_width", "a number", kernelWidth);
-            const double width = PyFloat_AsDouble(kernelWidth.ptr());
-            if (width == -1.0 && PyErr_Occurred()) {
-                PyErr_Clear();
-                throw InputError("", 0, "kernel_width", "is not a number a double holds");
-            }
-            query.sectorKernelWidth = width;
+            query.sectorKernelWidth = realArg(kernelWidth, "kernel_width");
             planning::checkKernelWidth(query.sectorKernelWidth, query.sectorDraw, "kernel_width");
         }
         return runQuery(self, query, {planner, seed, timeLimit, simplify, params, resolution, humanLikeness, motionOrder, metric});
@@ -130,8 +124,9 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
        "demonstrations' kernel times Silverman's rule (default 1).");
     scene.def("plan_task", [](PyScene& self, const std::string& task, const py::object& basis, const py::handle& pmds,
                               const py::handle& queries, const py::handle& select, const py::handle& threads, const std::string& planner,
-                              const py::object& seed, double timeLimit, const py::dict& params,
-                              double resolution, bool humanLikeness, const std::string& motionOrder, const std::string& metric) {
+                              const py::object& seed, const py::object& timeLimit, const py::dict& params,
+                              const py::object& resolution, const py::object& humanLikeness, const std::string& motionOrder,
+                              const std::string& metric) {
         if (!self.scene().task(task)) throw InputError("", 0, "task", "no task '" + task + "' in the scene");
         experiments::PlanQuery query;
         query.kind = experiments::PlanQuery::Kind::Task;
@@ -140,7 +135,7 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
         query.threads = int(integerArg(threads, 0, limits::kMaxThreads, "threads"));
         query.queries.sampled = int(integerArg(queries, 1, limits::kMaxQueries, "queries"));
         query.queries.selected = int(integerArg(select, 1, limits::kMaxQueries, "select"));
-        return runQuery(self, query, {planner, seed, timeLimit, false, params, resolution, humanLikeness, motionOrder, metric});
+        return runQuery(self, query, {planner, seed, timeLimit, py::bool_(false), params, resolution, humanLikeness, motionOrder, metric});
     }, py::arg("task"), py::arg("basis") = py::none(), py::arg("pmds") = 0, py::arg("queries") = 100, py::arg("select") = 10,
        py::arg("threads") = 0, py::arg("planner") = "RRTConnect", py::arg("seed") = 1, py::arg("time_limit") = 10.0,
        py::arg("params") = py::dict(), py::arg("resolution") = 0.0, py::arg("human_likeness") = true,
@@ -150,7 +145,8 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
        "first ones, without a basis), and plans them on `threads` threads (0: every core; the same paths for any\n"
        "number), the one solved in the fewest samples returned. pmds: PMDs of the basis (0: its q). Ctrl-C stops it.");
     scene.def("demonstrate", [](PyScene& self, const std::string& task, const py::handle& operators, const py::handle& executions,
-                                const py::handle& seed, bool collisionAware) {
+                                const py::handle& seed, const py::handle& collisionAwareArg) {
+        const bool collisionAware = flagArg(collisionAwareArg, "collision_aware");
         const scene::TaskDefinition* definition = self.scene().task(task);
         if (!definition) throw InputError("", 0, "task", "no task '" + task + "' in the scene");
         demos::DemonstratorOptions options;
@@ -185,8 +181,9 @@ void bindExperiments(py::module_& m, py::class_<PyScene>& scene)
         return humanLikenessDict(h);
     }, py::arg("path"), "Q_P of a (k, dof) path against the scene's Free-movement partition (seed 000).");
 
-    m.def("run_benchmark", [](const py::handle& file, const py::handle& runs, double timeLimit) {
-        const std::string path = pathArg(file, "path");
+    m.def("run_benchmark", [](const py::handle& file, const py::handle& runs, const py::handle& timeLimitArg) {
+        const double timeLimit = realArg(timeLimitArg, "time_limit");
+        const std::string path = pathArg(file, "experiment");
         experiments::Experiment experiment = experiments::readExperiment(path);
         if (const long long n = integerArg(runs, 0, limits::kMaxExperimentRuns, "runs"); n > 0) experiment.runs = int(n);
         if (double(experiment.cases.size()) * double(experiment.runs) > double(limits::kMaxExperimentRuns))

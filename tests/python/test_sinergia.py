@@ -496,3 +496,13 @@ def test_file_names_may_be_paths(tmp_path):
     assert sinergia.load_basis(tmp_path / "b.json").joint_names == scene.joint_names
     with pytest.raises(TypeError, match="'path'"):
         sinergia.load_scene(3)
+
+
+def test_numbers_and_flags_are_not_each_other(single):
+    """time_limit=True ran a 1 s plan and simplify=None was taken as False; each is now a TypeError naming it."""
+    for kwargs, name in (({"time_limit": True}, "time_limit"), ({"simplify": None}, "simplify"),
+                         ({"resolution": "0.01"}, "resolution"), ({"human_likeness": 1}, "human_likeness")):
+        with pytest.raises(TypeError, match=f"'{name}'"):
+            single.plan("start", "goal", **kwargs)
+    path, metrics = single.plan("start", "goal", time_limit=np.float32(5), simplify=np.bool_(True))
+    assert metrics["status"] == "exact"
