@@ -86,7 +86,7 @@ void bindSynergy(py::module_& m)
                       [](SynergyBasis& b, const py::handle& q) { b.q = int(integerArg(q, 1, b.dimension(), "q")); },
                       "PMDs kept, in [1, m]")
         .def_property("lam", [](const SynergyBasis& b) { return b.lambda; },
-                      [](SynergyBasis& b, double lam) { b.lambda = numberArg(lam, 1e-9, 100.0, "lam"); },
+                      [](SynergyBasis& b, const py::handle& lam) { b.lambda = numberArg(realArg(lam, "lam"), 1e-9, 100.0, "lam"); },
                       "The box half-side in units of sigma (lambda), in (0, 100]")
         .def_readonly("data_hash", &SynergyBasis::dataHash, "A hash of the samples (empty when unknown).")
         .def_readwrite("name", &SynergyBasis::name, "The basis's name (its task's).")
@@ -100,7 +100,9 @@ void bindSynergy(py::module_& m)
                    " samples=" + std::to_string(b.samples) + ">";
         });
 
-    m.def("synergy_basis", [](const py::handle& samples, const py::object& jointNames, double alpha, double beta, const std::string& name) {
+    m.def("synergy_basis", [](const py::handle& samples, const py::object& jointNames, const py::handle& alphaArg, const py::handle& betaArg,
+                              const std::string& name) {
+        const double alpha = realArg(alphaArg, "alpha"), beta = realArg(betaArg, "beta");
         const RowArray rows = realArray(samples, "samples");
         if (!rows || rows.ndim() != 2) throw InputError("", 0, "samples", "expected an (n, m) array");
         if (rows.shape(0) < 2) throw InputError("", 0, "samples", "a synergy basis needs at least 2 samples, got " + std::to_string(rows.shape(0)));
@@ -141,26 +143,26 @@ void bindSynergy(py::module_& m)
           "(default q0, q1, ...).");
     m.def("load_basis", [](const py::handle& path) { return synergy::readBasisJson(pathArg(path, "path")); }, py::arg("path"), "Reads a basis file (sinergia-cli synergies compute).");
 
-    auto likenessOptions = [](double floor) {
+    auto likenessOptions = [](const py::handle& floor) {
         synergy::LikenessOptions options;
-        options.varianceFloor = numberArg(floor, 0.0, 1.0, "variance_floor");
+        options.varianceFloor = numberArg(realArg(floor, "variance_floor"), 0.0, 1.0, "variance_floor");
         return options;
     };
-    m.def("likeness", [likenessOptions](const std::vector<SynergyBasis>& bases, double floor) {
+    m.def("likeness", [likenessOptions](const std::vector<SynergyBasis>& bases, const py::handle& floor) {
         return synergy::likenessMatrix(bases, basisNames(bases), likenessOptions(floor)).values;
     }, py::arg("bases"), py::arg("variance_floor") = 1e-8,
           "Likeness L of every pair of bases (seed 001, eqs. (2)-(5)): symmetric, ones on the diagonal.\n"
           "variance_floor [rad^2] in [0, 1]: every variance raised to at least it (as sinergia-cli likeness --variance-floor).");
-    m.def("likeness", [likenessOptions](const SynergyBasis& a, const SynergyBasis& b, double floor) {
+    m.def("likeness", [likenessOptions](const SynergyBasis& a, const SynergyBasis& b, const py::handle& floor) {
         return synergy::likeness(a, b, likenessOptions(floor));
     }, py::arg("a"), py::arg("b"), py::arg("variance_floor") = 1e-8, "L(a, b) in (0, 1].");
 
-    auto taskMap = [](const synergy::LikenessMatrix& matrix, const py::handle& dims, const std::string& origin, double threshold) {
+    auto taskMap = [](const synergy::LikenessMatrix& matrix, const py::handle& dims, const std::string& origin, const py::handle& threshold) {
         return taskMapDict(synergy::computeTaskMap(matrix, int(integerArg(dims, 1, 3, "dims")), origin,
-                                                   numberArg(threshold, 0.0, 1.0, "family_threshold")));
+                                                   numberArg(realArg(threshold, "family_threshold"), 0.0, 1.0, "family_threshold")));
     };
     auto matrixMap = [taskMap](const py::handle& likeness, const std::vector<std::string>& tasks, const py::handle& dims,
-                               const std::string& origin, double threshold) {
+                               const std::string& origin, const py::handle& threshold) {
         const RowArray rows = realArray(likeness, "likeness");
         if (!rows || rows.ndim() != 2) throw InputError("", 0, "likeness", "expected an (n, n) array");
         synergy::LikenessMatrix matrix;
@@ -175,9 +177,9 @@ void bindSynergy(py::module_& m)
         "[0, 1], ones on the diagonal, symmetric.";
     // a numpy array is a likeness matrix, whatever its size (an empty one is not an empty list of bases)
     m.def("task_map", [matrixMap](const py::array& likeness, const std::vector<std::string>& tasks, const py::handle& dims,
-                                  const std::string& origin, double threshold) { return matrixMap(likeness, tasks, dims, origin, threshold); },
+                                  const std::string& origin, const py::handle& threshold) { return matrixMap(likeness, tasks, dims, origin, threshold); },
           py::arg("likeness"), py::arg("tasks"), py::arg("dims") = 3, py::arg("origin") = "", py::arg("family_threshold") = 0.5, matrixHelp);
-    m.def("task_map", [taskMap](const std::vector<SynergyBasis>& bases, const py::handle& dims, const std::string& origin, double threshold) {
+    m.def("task_map", [taskMap](const std::vector<SynergyBasis>& bases, const py::handle& dims, const std::string& origin, const py::handle& threshold) {
         return taskMap(synergy::likenessMatrix(bases, basisNames(bases)), dims, origin, threshold);
     }, py::arg("bases"), py::arg("dims") = 3, py::arg("origin") = "", py::arg("family_threshold") = 0.5,
           "The task map of bases (seed 001, §VI-A): points whose distances approximate D = 1 - L, families.\n"
@@ -222,15 +224,16 @@ void bindSynergy(py::module_& m)
                                "What the base-and-arms bases hold: 'arms', 'position+arms' or 'base+arms'.")
         .def_property_readonly("has_points", &SectorPartition::hasCoupledPoints,
                                "True when the sectors keep their demonstrated points (the 'demonstrations' draw).")
-        .def("polar", [](const SectorPartition& p, double x, double y) {
-            numberArg(x, -limits::kMaxCoordinate, limits::kMaxCoordinate, "x");
-            numberArg(y, -limits::kMaxCoordinate, limits::kMaxCoordinate, "y");
+        .def("polar", [](const SectorPartition& p, const py::handle& xArg, const py::handle& yArg) {
+            const double x = numberArg(realArg(xArg, "x"), -limits::kMaxCoordinate, limits::kMaxCoordinate, "x");
+            const double y = numberArg(realArg(yArg, "y"), -limits::kMaxCoordinate, limits::kMaxCoordinate, "y");
             double rho = 0.0, phi = 0.0;
             p.frame.polar(x, y, rho, phi);
             return py::make_tuple(rho, phi);
         }, py::arg("x"), py::arg("y"), "(rho [m], phi [rad]) of a floor point in the partition's frame.")
-        .def("locate", [](const SectorPartition& p, double rho, double phi) {
-            return p.locate(numberArg(rho, 0.0, limits::kMaxCoordinate, "rho"), numberArg(phi, -limits::kMaxCoordinate, limits::kMaxCoordinate, "phi"));
+        .def("locate", [](const SectorPartition& p, const py::handle& rho, const py::handle& phi) {
+            return p.locate(numberArg(realArg(rho, "rho"), 0.0, limits::kMaxCoordinate, "rho"),
+                            numberArg(realArg(phi, "phi"), -limits::kMaxCoordinate, limits::kMaxCoordinate, "phi"));
         }, py::arg("rho"), py::arg("phi"),
              "The sector (node index) holding (rho, phi); outside the root, the nearest.")
         .def("sector", [nodeOf](const SectorPartition& p, const py::handle& node) {

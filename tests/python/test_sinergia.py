@@ -506,3 +506,15 @@ def test_numbers_and_flags_are_not_each_other(single):
             single.plan("start", "goal", **kwargs)
     path, metrics = single.plan("start", "goal", time_limit=np.float32(5), simplify=np.bool_(True))
     assert metrics["status"] == "exact"
+
+
+def test_the_other_numbers_are_typed_too(dual):
+    """synergy_basis, likeness, task_map, Basis.lam: a bool or text is not a number, named."""
+    samples = np.random.default_rng(3).normal(size=(30, 3))
+    basis = sinergia.synergy_basis(samples, alpha=np.float64(0.05))
+    for call, name in ((lambda: sinergia.synergy_basis(samples, alpha=True), "alpha"),
+                       (lambda: sinergia.likeness(basis, basis, variance_floor="0"), "variance_floor"),
+                       (lambda: sinergia.task_map(np.eye(3), ["a", "b", "c"], family_threshold=False), "family_threshold"),
+                       (lambda: setattr(basis, "lam", "2"), "lam")):
+        with pytest.raises(TypeError, match=f"'{name}'"):
+            call()
