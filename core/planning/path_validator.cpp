@@ -36,11 +36,15 @@ PathValidation validatePath(const collision::CollisionWorld& world, const JointP
                              " states, more than the limit of " + std::to_string(limits::kMaxPathCheckStates) +
                              ": give a coarser resolution");
     collision::CollisionContext context(world);
-    auto check = [&](const Eigen::VectorXd& q) -> std::string {
-        ++result.checkedStates;
+    auto outsideLimits = [&](const Eigen::VectorXd& q) -> std::string {
         for (int i = 0; i < scene.dofCount(); ++i)
             if (q[i] < scene.lowerLimits()[i] - 1e-9 || q[i] > scene.upperLimits()[i] + 1e-9)
-                return "joint " + scene.jointNames()[i] + " outside its limits";
+                return "joint " + scene.jointNames()[size_t(i)] + " outside its limits";
+        return {};
+    };
+    auto check = [&](const Eigen::VectorXd& q) -> std::string {
+        ++result.checkedStates;
+        if (std::string why = outsideLimits(q); !why.empty()) return why;
         collision::CollisionReport report = context.check(q);
         if (report.inCollision) return "collision " + report.pairs.front().first + " - " + report.pairs.front().second;
         return {};
@@ -54,14 +58,12 @@ PathValidation validatePath(const collision::CollisionWorld& world, const JointP
         const Eigen::VectorXd& a = path.waypoints[s];
         const Eigen::VectorXd& b = path.waypoints[s + 1];
         // a waypoint outside the limits says so, before its segment is found too long to check
-        for (int i = 0; i < scene.dofCount(); ++i)
-            if (b[i] < scene.lowerLimits()[i] - 1e-9 || b[i] > scene.upperLimits()[i] + 1e-9) {
-                result.firstInvalidSegment = static_cast<int>(s);
-                result.firstInvalidFraction = 1.0;
-                result.reason = "waypoint " + std::to_string(s + 1) + ": joint " + scene.jointNames()[size_t(i)] + " outside its limits";
-                break;
-            }
-        if (!result.reason.empty()) return result;
+        if (std::string why = outsideLimits(b); !why.empty()) {
+            result.firstInvalidSegment = static_cast<int>(s);
+            result.firstInvalidFraction = 1.0;
+            result.reason = "waypoint " + std::to_string(s + 1) + ": " + why;
+            return result;
+        }
         const long long steps = motionSteps((b - a).cwiseAbs().maxCoeff(), resolution);
         if (steps > limits::kMaxMotionSteps) {
             // never report a segment free that was not checked at the resolution

@@ -2,14 +2,14 @@
 
 #include "core/collision/collision_world.h"
 #include "core/common/error.h"
-
-#include <algorithm>
-#include <limits>
-#include <optional>
 #include "core/planning/path_validator.h"
 #include "core/scene/scene.h"
 #include "core/trajectory/scene_limits.h"
 #include "core/trajectory/time_optimal.h"
+
+#include <algorithm>
+#include <limits>
+#include <optional>
 
 namespace sinergia::trajectory {
 namespace {
@@ -99,8 +99,8 @@ nlohmann::json exportPath(const planning::PathFile& file, const scene::Scene* sc
                              {"timed", true},
                              {"written", validation.valid}};
     if (!validation.valid) {
-        // a controller file that collides is not written
-        // the state found is on the segment after `sample`, at its fraction
+        // a controller file that collides is not written; the state found is on the segment
+        // after `sample`, at its fraction
         const size_t sample = std::min(size_t(std::max(0, validation.firstInvalidSegment)), t.times.size() - 1);
         const double fraction = validation.firstInvalidFraction;
         const double time = sample + 1 < t.times.size() ? t.times[sample] + fraction * (t.times[sample + 1] - t.times[sample]) : t.times[sample];
@@ -128,12 +128,9 @@ nlohmann::json exportPath(const planning::PathFile& file, const scene::Scene* sc
         }
         // where this arm does not move (the other one does), no move: a blend needs travel
         for (const Eigen::VectorXd& q : cleanPath(file.path, limits).waypoints) {
-            double change = script.targets.empty() ? 0.0 : std::numeric_limits<double>::infinity();
-            if (!script.targets.empty()) {
-                change = 0.0;
-                for (int j : arm) change = std::max(change, std::abs(q[j] - script.targets.back()[j]));
-            }
-            if (script.targets.empty() || change > 1e-6) script.targets.push_back(q);
+            const bool moves = script.targets.empty() ||
+                               std::any_of(arm.begin(), arm.end(), [&](int j) { return std::abs(q[j] - script.targets.back()[j]) > 1e-6; });
+            if (moves) script.targets.push_back(q);
             else script.targets.back() = q;
         }
         writeUrScript(out, t, options.arm, info, script);
